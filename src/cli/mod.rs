@@ -1,0 +1,83 @@
+//! The command-line front end: argument parsing, dispatch and the exit-status contract.
+//!
+//! Every user error exits with status 2 and one line on stderr naming the bad value.
+
+mod args;
+mod output;
+mod simulate;
+
+use clap::{Parser, Subcommand};
+
+pub use args::parse_vector;
+
+/// A user-facing failure: one line, exit status 2.
+#[derive(Debug)]
+pub struct CliError(pub String);
+
+impl<E: std::fmt::Display> From<E> for CliError {
+    fn from(err: E) -> Self {
+        CliError(err.to_string())
+    }
+}
+
+#[derive(Parser)]
+#[command(
+    name = "orthoglide",
+    version,
+    about = "Shaking-force balancing of the Orthoglide"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan the cases, solve every sample, and report peaks, reductions and trajectories.
+    Simulate(simulate::SimulateArgs),
+}
+
+/// Runs the CLI on the process arguments; returns the exit status.
+pub fn main() -> i32 {
+    run(std::env::args_os())
+}
+
+/// Runs the CLI on the given arguments (the first is the program name).
+pub fn run<I, T>(arguments: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(arguments) {
+        Ok(cli) => cli,
+        Err(err) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                err.kind(),
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion
+            ) {
+                let _ = err.print();
+                return 0;
+            }
+            // clap adds usage lines after a blank line; the contract is one line.
+            let rendered = err.render().to_string();
+            let message: Vec<&str> = rendered
+                .lines()
+                .take_while(|line| !line.trim().is_empty())
+                .map(str::trim)
+                .collect();
+            eprintln!("{}", message.join(" "));
+            return 2;
+        }
+    };
+    let result = match cli.command {
+        Command::Simulate(args) => simulate::run(&args),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(CliError(message)) => {
+            eprintln!("error: {message}");
+            2
+        }
+    }
+}

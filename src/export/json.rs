@@ -1,0 +1,155 @@
+//! JSON writer: summary figures per case plus the samples as columns of vectors.
+
+use std::io::Write;
+
+use serde::ser::{Serialize, SerializeStruct, Serializer};
+
+use super::triple;
+use crate::physics::{CaseResult, Comparison, RobotParams, Sample};
+
+#[derive(serde::Serialize)]
+struct Document<'a> {
+    parameters: &'a RobotParams,
+    from_m: [f64; 3],
+    to_m: [f64; 3],
+    duration_s: f64,
+    sample_count: usize,
+    cases: Vec<CaseDocument<'a>>,
+    /// The second case against the first (the paper's comparison); null with one case.
+    force_reduction_percent: Option<f64>,
+    moment_reduction_percent: Option<f64>,
+}
+
+#[derive(serde::Serialize)]
+struct Endpoint {
+    platform_m: [f64; 3],
+    actuators_m: [f64; 3],
+    com_m: [f64; 3],
+}
+
+impl Endpoint {
+    fn of(sample: Option<&Sample>) -> Self {
+        let sample = sample.copied().unwrap_or_default();
+        Self {
+            platform_m: triple(&sample.platform_m),
+            actuators_m: triple(&sample.actuators_m),
+            com_m: triple(&sample.com_m),
+        }
+    }
+}
+
+#[derive(serde::Serialize)]
+struct CaseDocument<'a> {
+    name: String,
+    peak_force_n: f64,
+    peak_force_time_s: f64,
+    peak_moment_nm: f64,
+    peak_moment_time_s: f64,
+    rms_force_n: f64,
+    peak_actuator_speed_mps: f64,
+    peak_actuator_accel_mps2: f64,
+    max_solver_residual_m: f64,
+    force_reduction_percent: Option<f64>,
+    moment_reduction_percent: Option<f64>,
+    start: Endpoint,
+    end: Endpoint,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    samples: Option<Columns<'a>>,
+}
+
+/// The samples, one array per quantity, so a reader can plot a column without reshaping.
+struct Columns<'a>(&'a [Sample]);
+
+struct Column<'a, F>(&'a [Sample], F);
+
+impl<T: Serialize, F: Fn(&Sample) -> T> Serialize for Column<'_, F> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.iter().map(&self.1))
+    }
+}
+
+impl Serialize for Columns<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let s = self.0;
+        let mut doc = serializer.serialize_struct("samples", 11)?;
+        doc.serialize_field("t_s", &Column(s, |x: &Sample| x.t_s))?;
+        doc.serialize_field("platform_m", &Column(s, |x: &Sample| triple(&x.platform_m)))?;
+        doc.serialize_field(
+            "actuators_m",
+            &Column(s, |x: &Sample| triple(&x.actuators_m)),
+        )?;
+        doc.serialize_field(
+            "actuator_speeds_mps",
+            &Column(s, |x: &Sample| triple(&x.actuator_speed_mps)),
+        )?;
+        doc.serialize_field(
+            "actuator_accels_mps2",
+            &Column(s, |x: &Sample| triple(&x.actuator_accel_mps2)),
+        )?;
+        doc.serialize_field("com_m", &Column(s, |x: &Sample| triple(&x.com_m)))?;
+        doc.serialize_field(
+            "com_accel_mps2",
+            &Column(s, |x: &Sample| triple(&x.com_accel_mps2)),
+        )?;
+        doc.serialize_field("force_n", &Column(s, |x: &Sample| triple(&x.force_n)))?;
+        doc.serialize_field("moment_nm", &Column(s, |x: &Sample| triple(&x.moment_nm)))?;
+        doc.serialize_field(
+            "solver_residual_m",
+            &Column(s, |x: &Sample| x.solver_residual_m),
+        )?;
+        doc.end()
+    }
+}
+
+fn case_document<'a>(
+    comparison: &Comparison,
+    index: usize,
+    case: &'a CaseResult,
+    with_samples: bool,
+) -> CaseDocument<'a> {
+    let summary = &case.summary;
+    CaseDocument {
+        name: case.name(),
+        peak_force_n: summary.peak_force_n,
+        peak_force_time_s: summary.peak_force_time_s,
+        peak_moment_nm: summary.peak_moment_nm,
+        peak_moment_time_s: summary.peak_moment_time_s,
+        rms_force_n: summary.rms_force_n,
+        peak_actuator_speed_mps: summary.peak_actuator_speed_mps,
+        peak_actuator_accel_mps2: summary.peak_actuator_accel_mps2,
+        max_solver_residual_m: summary.max_solver_residual_m,
+        force_reduction_percent: comparison.force_reduction_percent(index),
+        moment_reduction_percent: comparison.moment_reduction_percent(index),
+        start: Endpoint::of(case.samples.first()),
+        end: Endpoint::of(case.samples.last()),
+        samples: with_samples.then_some(Columns(&case.samples)),
+    }
+}
+
+/// Writes the comparison; `with_samples = false` keeps only the summary figures.
+pub fn write(
+    comparison: &Comparison,
+    with_samples: bool,
+    out: impl Write,
+) -> serde_json::Result<()> {
+    let document = Document {
+        parameters: &comparison.params,
+        from_m: triple(&comparison.request.from_m),
+        to_m: triple(&comparison.request.to_m),
+        duration_s: comparison.request.duration_s,
+        sample_count: comparison.request.samples,
+        cases: comparison
+            .cases
+            .iter()
+            .enumerate()
+            .map(|(index, case)| case_document(comparison, index, case, with_samples))
+            .collect(),
+        force_reduction_percent: comparison.force_reduction_percent(1),
+        moment_reduction_percent: comparison.moment_reduction_percent(1),
+    };
+    // serde_json writes punctuation a byte at a time: buffer here, monomorphised, so that a
+    // `dyn Write` underneath sees large writes only.
+    let mut buffered = std::io::BufWriter::with_capacity(1 << 16, out);
+    serde_json::to_writer(&mut buffered, &document)?;
+    buffered.flush().map_err(serde_json::Error::io)
+}

@@ -1,0 +1,5 @@
+//! The `orthoglide` binary.
+
+fn main() {
+    std::process::exit(orthoglide::cli::main());
+}

@@ -1,0 +1,22 @@
+//! The physics layer: kinematics, the COM model, the COM-space solver, profiles and shaking loads.
+//!
+//! Depends on nalgebra only; the renderer and the apps build on it unchanged.
+
+pub mod com;
+pub mod dynamics;
+pub mod error;
+pub mod kinematics;
+pub mod params;
+pub mod plan;
+pub mod profile;
+pub mod sampling;
+pub mod solver;
+pub mod summary;
+
+pub use com::ComModel;
+pub use error::{Axis, KinematicsError, ParamError, PhysicsError, SolveError, SolveFailure};
+pub use kinematics::{Mat3, Vec3};
+pub use params::{ConfigError, RobotParams};
+pub use plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
+pub use profile::Profile;
+pub use summary::{CaseResult, CaseSummary, Comparison};

@@ -1,0 +1,282 @@
+//! `orthoglide simulate` through the binary: outputs, and the bad-input contract.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use common::assert_close;
+use orthoglide::physics::Vec3;
+
+fn orthoglide(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("orthoglide-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let output = orthoglide(args);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("valid JSON")
+}
+
+fn vec3(value: &serde_json::Value) -> Vec3 {
+    let a = value.as_array().expect("an array");
+    Vec3::new(
+        a[0].as_f64().unwrap(),
+        a[1].as_f64().unwrap(),
+        a[2].as_f64().unwrap(),
+    )
+}
+
+#[test]
+fn table_summarises_the_paper_comparison() {
+    let output = orthoglide(&["simulate", "--to", "-0.1,0.07,-0.11"]);
+    assert!(output.status.success());
+    let text = String::from_utf8(output.stdout).unwrap();
+    for needle in [
+        "platform-line/quintic",
+        "com-line/bang-bang",
+        "0.181247",
+        "0.342029",
+        "0.174956",
+        "%",
+    ] {
+        assert!(text.contains(needle), "missing {needle} in\n{text}");
+    }
+    assert!(text.lines().count() < 20, "the table has no samples");
+}
+
+#[test]
+fn json_contract_keys_and_values() {
+    let doc = json(&[
+        "simulate",
+        "--to",
+        "-0.1,0.07,-0.11",
+        "--format",
+        "json",
+        "--samples",
+        "501",
+    ]);
+    let cases = doc["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 2);
+    assert_eq!(cases[0]["name"], "platform-line/quintic");
+    assert_eq!(cases[1]["name"], "com-line/bang-bang");
+    for case in cases {
+        for key in ["peak_force_n", "peak_moment_nm", "rms_force_n"] {
+            assert!(case[key].as_f64().unwrap() > 0.0, "{key}");
+        }
+        for end in ["start", "end"] {
+            for key in ["platform_m", "actuators_m", "com_m"] {
+                vec3(&case[end][key]);
+            }
+        }
+        let samples = &case["samples"];
+        assert_eq!(samples["t_s"].as_array().unwrap().len(), 501);
+        for key in ["platform_m", "actuators_m", "com_m", "force_n", "moment_nm"] {
+            assert_eq!(samples[key].as_array().unwrap().len(), 501, "{key}");
+        }
+        assert_close(samples["t_s"][500].as_f64().unwrap(), 1.0, 1e-15, "last t");
+        let end = vec3(&case["end"]["actuators_m"]);
+        common::assert_vec_close(
+            &end,
+            &Vec3::new(0.1812472, 0.3420294, 0.1749561),
+            1e-7,
+            "paper actuators",
+        );
+    }
+    // Case 2's peak is 4 M |D| / t_f^2 with D from eq. (8).
+    let to = Vec3::new(-0.1, 0.07, -0.11);
+    let d = common::eq8(common::ik(to), to) - common::eq8(common::ik(Vec3::zeros()), Vec3::zeros());
+    assert_close(
+        cases[1]["peak_force_n"].as_f64().unwrap(),
+        4.0 * common::total_mass() * d.norm(),
+        1e-12,
+        "peak",
+    );
+    let reduction = 100.0
+        * (1.0
+            - cases[1]["peak_force_n"].as_f64().unwrap()
+                / cases[0]["peak_force_n"].as_f64().unwrap());
+    assert_close(
+        doc["force_reduction_percent"].as_f64().unwrap(),
+        reduction,
+        1e-9,
+        "reduction",
+    );
+    assert!(doc["moment_reduction_percent"].as_f64().is_some());
+}
+
+#[test]
+fn csv_has_a_unit_header_and_a_row_per_sample_and_case() {
+    let dir = scratch_dir("csv");
+    let out = dir.join("motion.csv");
+    let output = orthoglide(&[
+        "simulate",
+        "--to",
+        "0.05,-0.05,0.02",
+        "--samples",
+        "11",
+        "--format",
+        "csv",
+        "--case",
+        "platform-line/cycloidal",
+        "--case",
+        "com-line/s-curve:0.5",
+        "--case",
+        "com-line/trapezoidal",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(output.stdout.is_empty());
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "case");
+    for column in [
+        "t_s",
+        "platform_x_m",
+        "actuator_z_m",
+        "com_y_m",
+        "force_x_n",
+        "moment_z_nm",
+        "actuator_speed_x_mps",
+    ] {
+        assert!(header.contains(&column), "{column}");
+    }
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 33);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    assert_eq!(rows[11][0], "com-line/s-curve:0.5");
+    assert_eq!(rows[32][0], "com-line/trapezoidal");
+    let t = header.iter().position(|c| *c == "t_s").unwrap();
+    assert_eq!(rows[10][t].parse::<f64>().unwrap(), 1.0);
+    // Nothing but the output is left in the folder.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+fn expect_refusal(args: &[&str], mentions: &str, out: &Path) {
+    let output = orthoglide(args);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: one line, got\n{stderr}"
+    );
+    assert!(
+        stderr.contains(mentions),
+        "{args:?}: '{mentions}' not in {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{args:?}");
+    assert!(!out.exists(), "{args:?} left {}", out.display());
+}
+
+#[test]
+fn bad_inputs_exit_2_with_one_line_and_no_output_file() {
+    let dir = scratch_dir("bad");
+    let out = dir.join("never.json");
+    let out_arg = out.to_str().unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let zero_mass = write("zero.toml", "[masses]\nleg_kg = 0\n");
+    let negative_slider = write("negative.toml", "[masses]\nslider_kg = -0.2\n");
+    let fraction = write("fraction.toml", "[mass_centres]\nslider_fraction = 1.2\n");
+    let malformed = write("malformed.toml", "[geometry\nleg_length_m = 0.31\n");
+    let missing = dir.join("absent.toml");
+    let paper_to = "-0.1,0.07,-0.11";
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["--to", "0.5,0.5,0.5"], "--to"),
+        (vec!["--from", "0,0.3,0.2", "--to", paper_to], "--from"),
+        (vec!["--to", "0.15,0.15,0.15"], "parallel singularity"),
+        (vec!["--to", "NaN,0,0"], "NaN"),
+        (vec!["--to", "inf,0,0"], "inf"),
+        (vec!["--to", "0,0"], "got 2"),
+        (vec!["--to", "0,0,0,0"], "got 4"),
+        (vec!["--to", "a,b,c"], "'a'"),
+        (vec!["--to", paper_to, "--duration", "0"], "--duration"),
+        (vec!["--to", paper_to, "--duration", "-1"], "--duration"),
+        (vec!["--to", paper_to, "--duration", "nan"], "--duration"),
+        (vec!["--to", paper_to, "--samples", "1"], "--samples"),
+        (vec!["--to", paper_to, "--samples", "-3"], "--samples"),
+        (
+            vec!["--to", paper_to, "--config", &zero_mass],
+            "masses.leg_kg",
+        ),
+        (
+            vec!["--to", paper_to, "--config", &negative_slider],
+            "masses.slider_kg",
+        ),
+        (
+            vec!["--to", paper_to, "--config", &fraction],
+            "mass_centres.slider_fraction",
+        ),
+        (
+            vec!["--to", paper_to, "--config", &malformed],
+            "malformed TOML",
+        ),
+        (
+            vec!["--to", paper_to, "--config", missing.to_str().unwrap()],
+            "absent.toml",
+        ),
+        (
+            vec!["--to", paper_to, "--case", "com-line/linear"],
+            "linear",
+        ),
+        (
+            vec!["--to", paper_to, "--case", "sideways/quintic"],
+            "sideways",
+        ),
+        (vec!["--to", paper_to, "--format", "yaml"], "yaml"),
+        (
+            vec![
+                "--from",
+                "-0.219,-0.176,-0.215",
+                "--to",
+                "-0.216,0.043,-0.197",
+                "--samples",
+                "101",
+            ],
+            "sample",
+        ),
+        (vec![], "--to"),
+    ];
+    for (extra, mentions) in cases {
+        let mut args = vec!["simulate", "--out", out_arg];
+        args.extend(extra);
+        expect_refusal(&args, mentions, &out);
+    }
+    // A folder that does not exist: refused, nothing created.
+    let nowhere = dir.join("no/such/dir/out.json");
+    expect_refusal(
+        &[
+            "simulate",
+            "--to",
+            paper_to,
+            "--out",
+            nowhere.to_str().unwrap(),
+        ],
+        "--out",
+        &nowhere,
+    );
+}

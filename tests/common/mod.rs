@@ -1,0 +1,76 @@
+//! Independent reference formulas for the tests, written from the paper and model.md.
+#![allow(dead_code)]
+
+use orthoglide::physics::{RobotParams, Vec3};
+
+pub const L: f64 = 0.31;
+pub const OFFSET: f64 = 0.1;
+pub const M1: f64 = 0.396;
+pub const M2: f64 = 0.248;
+pub const M3: f64 = 0.905;
+
+pub fn total_mass() -> f64 {
+    3.0 * (M1 + M2) + M3
+}
+
+/// Eq. (1)-(3) with s = +1, written out.
+pub fn ik(p: Vec3) -> Vec3 {
+    Vec3::new(
+        p.x + (L * L - p.y * p.y - p.z * p.z).sqrt(),
+        p.y + (L * L - p.x * p.x - p.z * p.z).sqrt(),
+        p.z + (L * L - p.x * p.x - p.y * p.y).sqrt(),
+    )
+}
+
+/// Eq. (8) of the paper, literally (lambda = mu = 1/2).
+pub fn eq8(rho: Vec3, p: Vec3) -> Vec3 {
+    let m = total_mass();
+    let axis = |r: f64, q: f64| (M1 * (r + 3.0 * q) / 2.0 + M2 * (r + OFFSET) + M3 * q) / m;
+    Vec3::new(axis(rho.x, p.x), axis(rho.y, p.y), axis(rho.z, p.z))
+}
+
+/// Positions of every moving link's mass centre, with masses, straight from section 2.2's joints.
+pub fn link_centres(params: &RobotParams, rho: Vec3, p: Vec3) -> Vec<(f64, Vec3)> {
+    let l = params.geometry.slider_offset_m;
+    let lambda = params.mass_centres.leg_fraction;
+    let mu = params.mass_centres.slider_fraction;
+    let b = [
+        Vec3::new(rho.x, 0.0, 0.0),
+        Vec3::new(0.0, rho.y, 0.0),
+        Vec3::new(0.0, 0.0, rho.z),
+    ];
+    let a = [
+        Vec3::new(rho.x + l, 0.0, l),
+        Vec3::new(l, rho.y + l, 0.0),
+        Vec3::new(0.0, l, rho.z + l),
+    ];
+    let mut links = vec![(params.masses.platform_kg + params.masses.payload_kg, p)];
+    for i in 0..3 {
+        links.push((params.masses.leg_kg, b[i] + lambda * (p - b[i])));
+        links.push((params.masses.slider_kg, b[i] + mu * (a[i] - b[i])));
+    }
+    links
+}
+
+/// Eq. (7): the mass-weighted mean of the link centres.
+pub fn com_of_links(params: &RobotParams, rho: Vec3, p: Vec3) -> Vec3 {
+    let links = link_centres(params, rho, p);
+    let mass: f64 = links.iter().map(|(m, _)| m).sum();
+    links.iter().fold(Vec3::zeros(), |acc, (m, r)| acc + *m * r) / mass
+}
+
+pub fn assert_close(actual: f64, expected: f64, tolerance: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{what}: {actual} differs from {expected} by {:e} > {tolerance:e}",
+        (actual - expected).abs()
+    );
+}
+
+pub fn assert_vec_close(actual: &Vec3, expected: &Vec3, tolerance: f64, what: &str) {
+    let gap = (actual - expected).amax();
+    assert!(
+        gap <= tolerance,
+        "{what}: {actual:?} vs {expected:?}, gap {gap:e} > {tolerance:e}"
+    );
+}
