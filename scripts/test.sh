@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then runs every check
-# (fmt, clippy, unit, property and CLI tests).
+# (fmt, clippy, unit, property, CLI and snapshot tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
 
 ensure_rust_components
+# Headless rendering without a GPU: Mesa's software Vulkan (lavapipe).
+ensure_apt_packages mesa-vulkan-drivers libvulkan1
 
 step "cargo fmt --check"
 cargo fmt --all -- --check

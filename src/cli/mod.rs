@@ -4,6 +4,7 @@
 
 mod args;
 mod output;
+mod render;
 mod simulate;
 
 use clap::{Parser, Subcommand};
@@ -35,6 +36,10 @@ struct Cli {
 enum Command {
     /// Plan the cases, solve every sample, and report peaks, reductions and trajectories.
     Simulate(simulate::SimulateArgs),
+    /// Draw the robot and the cases' paths to PNG, one frame or an animation, without a window.
+    Render(Box<render::RenderArgs>),
+    /// Draw the shaking-force and moment comparison charts to PNG.
+    Chart(render::ChartArgs),
 }
 
 /// Runs the CLI on the process arguments; returns the exit status.
@@ -72,6 +77,8 @@ where
     };
     let result = match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Render(args) => render::run_render(&args),
+        Command::Chart(args) => render::run_chart(&args),
     };
     match result {
         Ok(()) => 0,

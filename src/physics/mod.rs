@@ -12,6 +12,7 @@ pub mod profile;
 pub mod sampling;
 pub mod solver;
 pub mod summary;
+pub mod workspace;
 
 pub use com::ComModel;
 pub use error::{Axis, KinematicsError, ParamError, PhysicsError, SolveError, SolveFailure};

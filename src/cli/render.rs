@@ -1,0 +1,236 @@
+//! `orthoglide render` and `orthoglide chart`: PNG frames and charts without a window.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use image::RgbaImage;
+
+use super::args::{MotionArgs, parse_vector};
+use super::{CliError, output};
+use crate::figure::Figures;
+use crate::physics::workspace;
+use crate::physics::{Comparison, Vec3};
+use crate::scene::{self, OrbitCamera};
+
+/// The paper's end pose, the default target of the renderers.
+pub const PAPER_TARGET: &str = "-0.1,0.07,-0.11";
+const MAX_FRAMES: usize = 10_000;
+/// Checked before a device exists; the device may allow less.
+const MAX_SIDE_PX: u32 = 8192;
+
+#[derive(Args)]
+pub struct FrameSize {
+    /// Image width in pixels.
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 1280,
+        allow_hyphen_values = true
+    )]
+    width: u32,
+    /// Image height in pixels.
+    #[arg(
+        long,
+        value_name = "H",
+        default_value_t = 720,
+        allow_hyphen_values = true
+    )]
+    height: u32,
+}
+
+impl FrameSize {
+    fn checked(&self) -> Result<[u32; 2], CliError> {
+        for (flag, value) in [("--width", self.width), ("--height", self.height)] {
+            if !(16..=MAX_SIDE_PX).contains(&value) {
+                return Err(CliError(format!(
+                    "{flag} {value}: must lie in 16..={MAX_SIDE_PX} px"
+                )));
+            }
+        }
+        Ok([self.width, self.height])
+    }
+}
+
+#[derive(Args)]
+pub struct RenderArgs {
+    /// End platform pose X,Y,Z in metres.
+    #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
+    to: Vec3,
+    #[command(flatten)]
+    motion: MotionArgs,
+    /// The instant drawn, in seconds (default: mid-motion).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    time: Option<f64>,
+    #[command(flatten)]
+    size: FrameSize,
+    /// Camera azimuth about +z, from +x, in degrees.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    azimuth: Option<f32>,
+    /// Camera elevation above the x-y plane, in degrees.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    elevation: Option<f32>,
+    /// Camera distance from its target, in metres.
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    distance: Option<f32>,
+    /// Leave out the workspace box.
+    #[arg(long)]
+    no_workspace: bool,
+    /// The PNG to write (one frame).
+    #[arg(long, value_name = "FILE.png", required_unless_present = "frames")]
+    out: Option<PathBuf>,
+    /// Render an animation of N frames evenly spaced over the motion into --out-dir.
+    #[arg(long, value_name = "N", requires = "out_dir", conflicts_with = "time")]
+    frames: Option<usize>,
+    /// Where the frames go, as frame_0000.png, frame_0001.png, ...
+    #[arg(long, value_name = "DIR")]
+    out_dir: Option<PathBuf>,
+    /// Also write the shaking-force and moment charts to this PNG.
+    #[arg(long, value_name = "FILE.png")]
+    chart: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct ChartArgs {
+    /// End platform pose X,Y,Z in metres.
+    #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
+    to: Vec3,
+    #[command(flatten)]
+    motion: MotionArgs,
+    #[command(flatten)]
+    size: FrameSize,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE.png")]
+    out: PathBuf,
+}
+
+fn check_png_path(flag: &str, path: &Path) -> Result<(), CliError> {
+    let is_png = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if is_png {
+        Ok(())
+    } else {
+        Err(CliError(format!(
+            "{flag} {}: the file name must end in .png",
+            path.display()
+        )))
+    }
+}
+
+fn camera(args: &RenderArgs) -> Result<OrbitCamera, CliError> {
+    let default = OrbitCamera::default();
+    OrbitCamera {
+        azimuth_deg: args.azimuth.unwrap_or(default.azimuth_deg),
+        elevation_deg: args.elevation.unwrap_or(default.elevation_deg),
+        distance_m: args.distance.unwrap_or(default.distance_m),
+        ..default
+    }
+    .validated()
+    .map_err(|message| CliError(format!("--azimuth/--elevation/--distance: {message}")))
+}
+
+/// Writes a PNG so that it appears whole or not at all.
+pub fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
+    output::write_atomically(path, |out| {
+        crate::figure::encode_png(image, out)
+            .map_err(|err| CliError(format!("PNG encoding failed: {err}")))
+    })
+}
+
+fn caption(comparison: &Comparison, names: &[String], time_s: f64) -> Vec<String> {
+    let mut lines = vec![format!(
+        "t = {time_s:.3} s of {} s; peak |F|: {}",
+        comparison.request.duration_s,
+        comparison
+            .cases
+            .iter()
+            .zip(names)
+            .map(|(case, name)| format!("{name} {:.3} N", case.summary.peak_force_n))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )];
+    if let Some(reduction) = comparison.force_reduction_percent(1) {
+        lines.push(format!("peak shaking force reduced by {reduction:.1} %"));
+    }
+    lines
+}
+
+pub fn run_render(args: &RenderArgs) -> Result<(), CliError> {
+    let (params, comparison) = args.motion.solve(args.to)?;
+    let duration = comparison.request.duration_s;
+    let times: Vec<f64> = match args.frames {
+        Some(0) => return Err(CliError("--frames 0: must be at least 1".into())),
+        Some(n) if n > MAX_FRAMES => {
+            return Err(CliError(format!("--frames {n}: at most {MAX_FRAMES}")));
+        }
+        Some(1) => vec![0.5 * duration],
+        Some(n) => (0..n)
+            .map(|k| duration * k as f64 / (n - 1) as f64)
+            .collect(),
+        None => {
+            let time = args.time.unwrap_or(0.5 * duration);
+            if !(time.is_finite() && (0.0..=duration).contains(&time)) {
+                return Err(CliError(format!(
+                    "--time {time}: must lie in [0, {duration}] s"
+                )));
+            }
+            vec![time]
+        }
+    };
+    let camera = camera(args)?;
+    if let Some(path) = &args.out {
+        check_png_path("--out", path)?;
+    }
+    if let Some(path) = &args.chart {
+        check_png_path("--chart", path)?;
+    }
+    let size = args.size.checked()?;
+    let mut figures = Figures::new().map_err(|err| CliError(err.to_string()))?;
+    figures
+        .check_size(size)
+        .map_err(|err| CliError(format!("--width/--height: {err}")))?;
+    if let Some(dir) = &args.out_dir {
+        std::fs::create_dir_all(dir)
+            .map_err(|err| CliError(format!("--out-dir {}: {err}", dir.display())))?;
+    }
+    let names: Vec<String> = comparison.cases.iter().map(|c| c.name()).collect();
+    let workspace = (!args.no_workspace).then(|| {
+        workspace::conditioned_cube(&params.geometry, workspace::DEFAULT_MIN_INVERSE_CONDITION)
+    });
+    for (index, &time_s) in times.iter().enumerate() {
+        let scene = scene::comparison_scene(&params, &comparison, time_s, workspace);
+        let image = figures
+            .scene_frame(&scene, &camera, size, &caption(&comparison, &names, time_s))
+            .map_err(|err| CliError(err.to_string()))?;
+        let path = match (&args.out_dir, args.frames) {
+            (Some(dir), Some(_)) => dir.join(format!("frame_{index:04}.png")),
+            _ => args
+                .out
+                .clone()
+                .unwrap_or_else(|| PathBuf::from("frame.png")),
+        };
+        save_png(&path, &image)?;
+    }
+    if let Some(path) = &args.chart {
+        let image = figures
+            .chart_frame(&comparison, size)
+            .map_err(|err| CliError(err.to_string()))?;
+        save_png(path, &image)?;
+    }
+    Ok(())
+}
+
+pub fn run_chart(args: &ChartArgs) -> Result<(), CliError> {
+    check_png_path("--out", &args.out)?;
+    let size = args.size.checked()?;
+    let (_, comparison) = args.motion.solve(args.to)?;
+    let mut figures = Figures::new().map_err(|err| CliError(err.to_string()))?;
+    figures
+        .check_size(size)
+        .map_err(|err| CliError(format!("--width/--height: {err}")))?;
+    let image = figures
+        .chart_frame(&comparison, size)
+        .map_err(|err| CliError(err.to_string()))?;
+    save_png(&args.out, &image)
+}

@@ -1,0 +1,324 @@
+//! Headless figures: a 3D frame with its legend and labels, or the comparison charts, as images.
+//!
+//! The 3D part comes from the shared scene renderer; text and charts are painted by egui into
+//! the same texture, so slides and the app show the same thing.
+
+use egui::{Color32, FontId, RichText};
+use image::RgbaImage;
+
+use crate::physics::Comparison;
+use crate::render::headless::{GpuError, HeadlessGpu};
+use crate::render::{RendererSettings, SceneRenderer};
+use crate::scene::{OrbitCamera, Scene, palette};
+use crate::ui::charts::{self, CaseSeries, ChartKind};
+use crate::ui::{colour32, overlay};
+
+/// egui blends in gamma space (its text is tuned for it), so figures are finished on a plain
+/// 8-bit canvas holding sRGB-encoded bytes; the scene's sRGB output is copied in bit for bit.
+const CANVAS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// Everything needed to draw figures without a window; reuse it for sequences.
+pub struct Figures {
+    gpu: HeadlessGpu,
+    scene_renderer: SceneRenderer,
+    egui_renderer: egui_wgpu::Renderer,
+    ctx: egui::Context,
+}
+
+/// PNG with fast compression: frames are for slides and tests, and deflate dominates otherwise.
+pub fn encode_png(image: &RgbaImage, out: impl std::io::Write) -> image::ImageResult<()> {
+    use image::ImageEncoder;
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    PngEncoder::new_with_quality(out, CompressionType::Fast, FilterType::Sub).write_image(
+        image.as_raw(),
+        image.width(),
+        image.height(),
+        image::ExtendedColorType::Rgba8,
+    )
+}
+
+/// The comparison's cases paired with their palette colours.
+pub fn case_series<'a>(comparison: &'a Comparison, names: &'a [String]) -> Vec<CaseSeries<'a>> {
+    comparison
+        .cases
+        .iter()
+        .zip(names)
+        .enumerate()
+        .map(|(index, (case, name))| CaseSeries {
+            name: name.as_str(),
+            colour: palette::case_colour(index),
+            samples: &case.samples,
+            summary: &case.summary,
+        })
+        .collect()
+}
+
+/// Text sizes scale with the frame so a 4K slide reads like a 720p one.
+fn points_per_pixel(size_px: [u32; 2]) -> f32 {
+    (size_px[1] as f32 / 720.0).clamp(0.5, 6.0)
+}
+
+impl Figures {
+    pub fn new() -> Result<Self, GpuError> {
+        let gpu = HeadlessGpu::new()?;
+        let scene_renderer = SceneRenderer::new(&gpu.device, RendererSettings::default());
+        let egui_renderer = egui_wgpu::Renderer::new(
+            &gpu.device,
+            CANVAS_FORMAT,
+            egui_wgpu::RendererOptions::PREDICTABLE,
+        );
+        let ctx = egui::Context::default();
+        ctx.set_visuals(egui::Visuals::light());
+        Ok(Self {
+            gpu,
+            scene_renderer,
+            egui_renderer,
+            ctx,
+        })
+    }
+
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.gpu.adapter_info
+    }
+
+    pub fn check_size(&self, size_px: [u32; 2]) -> Result<(), GpuError> {
+        self.gpu.check_size(size_px[0], size_px[1])
+    }
+
+    /// The 3D scene with labels, legend and caption lines.
+    pub fn scene_frame(
+        &mut self,
+        scene: &Scene,
+        camera: &OrbitCamera,
+        size_px: [u32; 2],
+        caption: &[String],
+    ) -> Result<RgbaImage, GpuError> {
+        self.check_size(size_px)?;
+        let canvas = self.canvas(size_px);
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.scene_renderer.render(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &mut encoder,
+            scene,
+            camera,
+            size_px,
+        );
+        let Some((output, _)) = self.scene_renderer.output() else {
+            return Err(GpuError::Readback("the renderer produced no frame".into()));
+        };
+        encoder.copy_texture_to_texture(
+            output.as_image_copy(),
+            canvas.as_image_copy(),
+            output.size(),
+        );
+        self.gpu.queue.submit([encoder.finish()]);
+        let view = canvas.create_view(&Default::default());
+        self.paint_egui(&view, size_px, None, |ui| {
+            let rect = ui.max_rect();
+            overlay::paint_labels(ui.painter(), rect, scene, camera, 15.0);
+            egui::Area::new(egui::Id::unique("legend"))
+                .fade_in(false)
+                .fixed_pos(rect.min + egui::vec2(14.0, 14.0))
+                .show(ui.ctx(), |ui| overlay::legend(ui, scene, 14.0));
+            egui::Area::new(egui::Id::unique("caption"))
+                .fade_in(false)
+                .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(14.0, -12.0))
+                .show(ui.ctx(), |ui| {
+                    for line in caption {
+                        ui.label(
+                            RichText::new(line)
+                                .font(FontId::proportional(13.0))
+                                .color(colour32(palette::TEXT)),
+                        );
+                    }
+                });
+        })?;
+        self.read(&canvas)
+    }
+
+    fn canvas(&self, size_px: [u32; 2]) -> wgpu::Texture {
+        self.gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("orthoglide figure canvas"),
+            size: wgpu::Extent3d {
+                width: size_px[0],
+                height: size_px[1],
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: CANVAS_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        })
+    }
+
+    /// The comparison charts: the reductions in large type, then |F|(t) and |M|(t).
+    pub fn chart_frame(
+        &mut self,
+        comparison: &Comparison,
+        size_px: [u32; 2],
+    ) -> Result<RgbaImage, GpuError> {
+        self.check_size(size_px)?;
+        let texture = self.canvas(size_px);
+        let view = texture.create_view(&Default::default());
+        let names: Vec<String> = comparison.cases.iter().map(|c| c.name()).collect();
+        let reductions = (
+            comparison.force_reduction_percent(1),
+            comparison.moment_reduction_percent(1),
+        );
+        let request = comparison.request;
+        self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
+            let cases = case_series(comparison, &names);
+            egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
+                ui.label(
+                    RichText::new("Shaking force balancing of the Orthoglide")
+                        .font(FontId::proportional(22.0))
+                        .color(colour32(palette::TEXT)),
+                );
+                let p = |v: &crate::physics::Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
+                ui.label(
+                    RichText::new(format!(
+                        "platform from {} m to {} m in {} s, {} samples",
+                        p(&request.from_m),
+                        p(&request.to_m),
+                        request.duration_s,
+                        request.samples
+                    ))
+                    .font(FontId::proportional(14.0)),
+                );
+                if let (Some(force), Some(moment)) = reductions {
+                    ui.label(
+                        RichText::new(format!(
+                            "peak shaking force {}{force:.1} %   peak shaking moment {}{moment:.1} %",
+                            if force >= 0.0 { "\u{2212}" } else { "+" },
+                            if moment >= 0.0 { "\u{2212}" } else { "+" },
+                        ))
+                        .font(FontId::proportional(30.0))
+                        .strong()
+                        .color(Color32::from_rgb(0x1a, 0x1a, 0x1a)),
+                    );
+                    ui.label(
+                        RichText::new(format!("{} relative to {}", names[1], names[0]))
+                            .font(FontId::proportional(14.0)),
+                    );
+                }
+                ui.add_space(8.0);
+                let height = ((ui.available_height() - 24.0) / 2.0).max(60.0);
+                charts::chart(ui, "force", ChartKind::ForceMagnitude, &cases, None, height, false);
+                charts::chart(ui, "moment", ChartKind::MomentMagnitude, &cases, None, height, false);
+            });
+        })?;
+        self.read(&texture)
+    }
+
+    fn read(&self, texture: &wgpu::Texture) -> Result<RgbaImage, GpuError> {
+        let pixels = self.gpu.read_rgba(texture)?;
+        RgbaImage::from_raw(texture.width(), texture.height(), pixels)
+            .ok_or_else(|| GpuError::Readback("the pixel buffer has the wrong size".into()))
+    }
+
+    /// Runs egui over `view`: cleared to `clear` when given, otherwise drawn over what is there.
+    fn paint_egui(
+        &mut self,
+        view: &wgpu::TextureView,
+        size_px: [u32; 2],
+        clear: Option<crate::scene::Colour>,
+        mut build: impl FnMut(&mut egui::Ui),
+    ) -> Result<(), GpuError> {
+        let scale = points_per_pixel(size_px);
+        let screen = egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(size_px[0] as f32, size_px[1] as f32) / scale,
+        );
+        let mut input = egui::RawInput {
+            screen_rect: Some(screen),
+            max_texture_side: Some(self.gpu.max_texture_side_px() as usize),
+            ..Default::default()
+        };
+        input
+            .viewports
+            .entry(egui::ViewportId::ROOT)
+            .or_default()
+            .native_pixels_per_point = Some(scale);
+        // Layout settles on the second pass (sizes measured on the first); fonts load on the first.
+        let mut output = self.ctx.run_ui(input.clone(), &mut build);
+        for _ in 0..2 {
+            self.apply_textures(&mut output.textures_delta);
+            self.free_textures(&mut output.textures_delta);
+            output = self.ctx.run_ui(input.clone(), &mut build);
+        }
+        self.apply_textures(&mut output.textures_delta);
+        let primitives = self
+            .ctx
+            .tessellate(std::mem::take(&mut output.shapes), output.pixels_per_point);
+        let descriptor = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: size_px,
+            pixels_per_point: output.pixels_per_point,
+        };
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let mut commands = self.egui_renderer.update_buffers(
+            device,
+            queue,
+            &mut encoder,
+            &primitives,
+            &descriptor,
+        );
+        {
+            // The canvas holds encoded bytes, so the clear colour goes in encoded too.
+            let load = match clear {
+                Some(colour) => wgpu::LoadOp::Clear(wgpu::Color {
+                    r: colour.r as f64 / 255.0,
+                    g: colour.g as f64 / 255.0,
+                    b: colour.b as f64 / 255.0,
+                    a: colour.a as f64 / 255.0,
+                }),
+                None => wgpu::LoadOp::Load,
+            };
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("orthoglide egui overlay"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            self.egui_renderer
+                .render(&mut pass, &primitives, &descriptor);
+        }
+        commands.push(encoder.finish());
+        queue.submit(commands);
+        self.free_textures(&mut output.textures_delta);
+        Ok(())
+    }
+
+    fn apply_textures(&mut self, delta: &mut egui::TexturesDelta) {
+        for (id, image_deltas) in delta.set.drain() {
+            for image_delta in &image_deltas {
+                self.egui_renderer.update_texture(
+                    &self.gpu.device,
+                    &self.gpu.queue,
+                    id,
+                    image_delta,
+                );
+            }
+        }
+    }
+
+    fn free_textures(&mut self, delta: &mut egui::TexturesDelta) {
+        for id in delta.free.drain() {
+            self.egui_renderer.free_texture(&id);
+        }
+    }
+}

@@ -1,0 +1,551 @@
+//! The wgpu scene renderer: draws a `Scene` into a texture it owns, for any front end.
+//!
+//! It knows wgpu, glam and the scene layer, nothing of any UI: the egui app composites its
+//! output with `Compositor`, the headless CLI reads it back with `headless`.
+
+pub mod composite;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
+pub mod mesh;
+mod target;
+
+use bytemuck::{Pod, Zeroable};
+use glam::Vec3;
+use wgpu::util::DeviceExt;
+
+pub use composite::Compositor;
+use mesh::{MeshSet, MeshVertex};
+use target::RenderTarget;
+
+use crate::scene::{Layer, OrbitCamera, Scene, Shape, Solid};
+
+/// The format of the texture the renderer hands out: 8-bit sRGB, so it reads back as PNG bytes.
+pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub const SCENE_SHADER: &str = include_str!("../../shaders/scene.wgsl");
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct Globals {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light_dir: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct InstanceData {
+    model: [[f32; 4]; 4],
+    colour: [f32; 4],
+    params: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct LineVertex {
+    position: [f32; 3],
+    colour: [f32; 4],
+}
+
+/// Which pipeline a run of instances uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Pass {
+    Opaque,
+    Translucent,
+    Overlay,
+}
+
+/// One draw call: a run of consecutive instances of one shape.
+#[derive(Debug, Clone)]
+struct DrawRun {
+    pass: Pass,
+    shape: Shape,
+    instances: std::ops::Range<u32>,
+}
+
+/// Settings fixed when the renderer is created.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RendererSettings {
+    /// 1 (off) or 4: edges are anti-aliased by multisampling.
+    pub sample_count: u32,
+}
+
+impl Default for RendererSettings {
+    fn default() -> Self {
+        Self { sample_count: 4 }
+    }
+}
+
+/// A growable GPU buffer for per-frame data.
+struct DynamicBuffer {
+    buffer: wgpu::Buffer,
+    capacity: u64,
+    usage: wgpu::BufferUsages,
+    label: &'static str,
+}
+
+impl DynamicBuffer {
+    fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
+        let capacity = 4096;
+        Self {
+            buffer: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: capacity,
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            capacity,
+            usage,
+            label,
+        }
+    }
+
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        let needed = bytes.len() as u64;
+        if needed > self.capacity {
+            self.capacity = needed.next_power_of_two();
+            self.buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(self.label),
+                size: self.capacity,
+                usage: self.usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+        }
+        if !bytes.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytes);
+        }
+    }
+}
+
+/// Draws scenes into its own sRGB texture.
+pub struct SceneRenderer {
+    settings: RendererSettings,
+    meshes: MeshSet,
+    vertex_buffer: wgpu::Buffer,
+    index_buffer: wgpu::Buffer,
+    globals_buffer: wgpu::Buffer,
+    globals_bind_group: wgpu::BindGroup,
+    opaque_pipeline: wgpu::RenderPipeline,
+    translucent_pipeline: wgpu::RenderPipeline,
+    overlay_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    instances: DynamicBuffer,
+    lines: DynamicBuffer,
+    runs: Vec<DrawRun>,
+    line_vertex_count: u32,
+    clear_colour: wgpu::Color,
+    target: Option<RenderTarget>,
+}
+
+fn to_instance(solid: &Solid) -> InstanceData {
+    InstanceData {
+        model: solid.transform.to_cols_array_2d(),
+        colour: solid.colour.to_linear(),
+        params: [solid.emissive, 0.0, 0.0, 0.0],
+    }
+}
+
+impl SceneRenderer {
+    pub fn new(device: &wgpu::Device, settings: RendererSettings) -> Self {
+        let meshes = MeshSet::build();
+        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("orthoglide mesh vertices"),
+            contents: bytemuck::cast_slice(&meshes.vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("orthoglide mesh indices"),
+            contents: bytemuck::cast_slice(&meshes.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        let globals_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("orthoglide globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("orthoglide globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let globals_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("orthoglide globals"),
+            layout: &globals_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals_buffer.as_entire_binding(),
+            }],
+        });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("orthoglide scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SCENE_SHADER.into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("orthoglide scene"),
+            bind_group_layouts: &[Some(&globals_layout)],
+            immediate_size: 0,
+        });
+        let builder = PipelineBuilder {
+            device,
+            shader: &shader,
+            layout: &layout,
+            sample_count: settings.sample_count,
+        };
+        Self {
+            settings,
+            opaque_pipeline: builder.mesh(Pass::Opaque),
+            translucent_pipeline: builder.mesh(Pass::Translucent),
+            overlay_pipeline: builder.mesh(Pass::Overlay),
+            line_pipeline: builder.lines(),
+            meshes,
+            vertex_buffer,
+            index_buffer,
+            globals_buffer,
+            globals_bind_group,
+            instances: DynamicBuffer::new(
+                device,
+                "orthoglide instances",
+                wgpu::BufferUsages::VERTEX,
+            ),
+            lines: DynamicBuffer::new(device, "orthoglide lines", wgpu::BufferUsages::VERTEX),
+            runs: Vec::new(),
+            line_vertex_count: 0,
+            clear_colour: wgpu::Color::WHITE,
+            target: None,
+        }
+    }
+
+    pub fn settings(&self) -> RendererSettings {
+        self.settings
+    }
+
+    /// Uploads the scene for a `size_px` frame; call `encode` afterwards.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        camera: &OrbitCamera,
+        size_px: [u32; 2],
+    ) {
+        let size_px = [size_px[0].max(1), size_px[1].max(1)];
+        if self.target.as_ref().is_none_or(|t| t.size_px != size_px) {
+            self.target = Some(RenderTarget::new(
+                device,
+                size_px,
+                self.settings.sample_count,
+            ));
+        }
+        let aspect = size_px[0] as f32 / size_px[1] as f32;
+        let eye = camera.eye();
+        let key_light =
+            (Vec3::new(0.45, -0.35, 0.82) + 0.3 * (eye - camera.target).normalize()).normalize();
+        let globals = Globals {
+            view_proj: camera.view_projection(aspect).to_cols_array_2d(),
+            eye: eye.extend(1.0).into(),
+            light_dir: key_light.extend(0.0).into(),
+        };
+        queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
+
+        let mut ordered: Vec<(Pass, &Solid)> = Vec::with_capacity(scene.solids.len());
+        for shape in Shape::ALL {
+            ordered.extend(
+                scene
+                    .solids
+                    .iter()
+                    .filter(|s| s.layer == Layer::Opaque && s.shape == shape)
+                    .map(|s| (Pass::Opaque, s)),
+            );
+        }
+        // Back to front, so blending composes in the right order.
+        let mut translucent: Vec<&Solid> = scene
+            .solids
+            .iter()
+            .filter(|s| s.layer == Layer::Translucent)
+            .collect();
+        translucent.sort_by(|a, b| {
+            let da = a
+                .transform
+                .transform_point3(Vec3::ZERO)
+                .distance_squared(eye);
+            let db = b
+                .transform
+                .transform_point3(Vec3::ZERO)
+                .distance_squared(eye);
+            db.total_cmp(&da)
+        });
+        ordered.extend(translucent.into_iter().map(|s| (Pass::Translucent, s)));
+        ordered.extend(
+            scene
+                .solids
+                .iter()
+                .filter(|s| s.layer == Layer::Overlay)
+                .map(|s| (Pass::Overlay, s)),
+        );
+        self.runs.clear();
+        for (index, (pass, solid)) in ordered.iter().enumerate() {
+            let index = index as u32;
+            match self.runs.last_mut() {
+                Some(run) if run.pass == *pass && run.shape == solid.shape => {
+                    run.instances.end = index + 1
+                }
+                _ => self.runs.push(DrawRun {
+                    pass: *pass,
+                    shape: solid.shape,
+                    instances: index..index + 1,
+                }),
+            }
+        }
+        let instance_data: Vec<InstanceData> =
+            ordered.iter().map(|(_, s)| to_instance(s)).collect();
+        self.instances
+            .write(device, queue, bytemuck::cast_slice(&instance_data));
+
+        let line_data: Vec<LineVertex> = scene
+            .lines
+            .iter()
+            .flat_map(|line| {
+                let colour = line.colour.to_linear();
+                [
+                    LineVertex {
+                        position: line.from.into(),
+                        colour,
+                    },
+                    LineVertex {
+                        position: line.to.into(),
+                        colour,
+                    },
+                ]
+            })
+            .collect();
+        self.line_vertex_count = line_data.len() as u32;
+        self.lines
+            .write(device, queue, bytemuck::cast_slice(&line_data));
+        let [r, g, b, a] = scene.background.to_linear();
+        self.clear_colour = wgpu::Color {
+            r: r as f64,
+            g: g as f64,
+            b: b as f64,
+            a: a as f64,
+        };
+    }
+
+    /// Records the frame prepared last into `encoder`.
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+        let Some(target) = &self.target else { return };
+        let (view, resolve_target) = match &target.multisampled_view {
+            Some(msaa) => (msaa, Some(&target.output_view)),
+            None => (&target.output_view, None),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("orthoglide scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(self.clear_colour),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &target.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.globals_bind_group, &[]);
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
+        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        let draw_runs =
+            |wanted: Pass, pipeline: &wgpu::RenderPipeline, pass: &mut wgpu::RenderPass<'_>| {
+                pass.set_pipeline(pipeline);
+                for run in self.runs.iter().filter(|r| r.pass == wanted) {
+                    pass.draw_indexed(self.meshes.range(run.shape), 0, run.instances.clone());
+                }
+            };
+        draw_runs(Pass::Opaque, &self.opaque_pipeline, &mut pass);
+        if self.line_vertex_count > 0 {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
+            pass.draw(0..self.line_vertex_count, 0..1);
+            pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        }
+        draw_runs(Pass::Translucent, &self.translucent_pipeline, &mut pass);
+        draw_runs(Pass::Overlay, &self.overlay_pipeline, &mut pass);
+    }
+
+    /// Prepares and records a frame in one go.
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &Scene,
+        camera: &OrbitCamera,
+        size_px: [u32; 2],
+    ) {
+        self.prepare(device, queue, scene, camera, size_px);
+        self.encode(encoder);
+    }
+
+    /// The resolved frame (sRGB, single-sampled), valid after `prepare`.
+    pub fn output(&self) -> Option<(&wgpu::Texture, &wgpu::TextureView)> {
+        self.target.as_ref().map(|t| (&t.output, &t.output_view))
+    }
+}
+
+/// Creates the four pipelines that share one shader and layout.
+struct PipelineBuilder<'a> {
+    device: &'a wgpu::Device,
+    shader: &'a wgpu::ShaderModule,
+    layout: &'a wgpu::PipelineLayout,
+    sample_count: u32,
+}
+
+const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
+    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4
+];
+const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
+
+/// What differs between the pipelines.
+struct PipelineSpec<'a> {
+    label: &'a str,
+    entry_points: (&'a str, &'a str),
+    topology: wgpu::PrimitiveTopology,
+    cull_mode: Option<wgpu::Face>,
+    depth_write: bool,
+    depth_compare: wgpu::CompareFunction,
+    blend: wgpu::BlendState,
+}
+
+impl PipelineBuilder<'_> {
+    fn pipeline(
+        &self,
+        spec: PipelineSpec<'_>,
+        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+    ) -> wgpu::RenderPipeline {
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(spec.label),
+                layout: Some(self.layout),
+                vertex: wgpu::VertexState {
+                    module: self.shader,
+                    entry_point: Some(spec.entry_points.0),
+                    compilation_options: Default::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: spec.topology,
+                    cull_mode: spec.cull_mode,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(spec.depth_write),
+                    depth_compare: Some(spec.depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: self.sample_count,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: self.shader,
+                    entry_point: Some(spec.entry_points.1),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: OUTPUT_FORMAT,
+                        blend: Some(spec.blend),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+
+    fn mesh(&self, pass: Pass) -> wgpu::RenderPipeline {
+        let buffers = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<MeshVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &MESH_ATTRIBUTES,
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<InstanceData>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &INSTANCE_ATTRIBUTES,
+            }),
+        ];
+        let (label, depth_write, depth_compare, blend) = match pass {
+            Pass::Opaque => (
+                "orthoglide opaque",
+                true,
+                wgpu::CompareFunction::Less,
+                wgpu::BlendState::REPLACE,
+            ),
+            Pass::Translucent => (
+                "orthoglide translucent",
+                false,
+                wgpu::CompareFunction::LessEqual,
+                wgpu::BlendState::ALPHA_BLENDING,
+            ),
+            // Drawn over everything: markers that must read through the robot.
+            Pass::Overlay => (
+                "orthoglide overlay",
+                false,
+                wgpu::CompareFunction::Always,
+                wgpu::BlendState::ALPHA_BLENDING,
+            ),
+        };
+        let spec = PipelineSpec {
+            label,
+            entry_points: ("vs_mesh", "fs_mesh"),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            cull_mode: Some(wgpu::Face::Back),
+            depth_write,
+            depth_compare,
+            blend,
+        };
+        self.pipeline(spec, &buffers)
+    }
+
+    fn lines(&self) -> wgpu::RenderPipeline {
+        let buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<LineVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &LINE_ATTRIBUTES,
+        })];
+        let spec = PipelineSpec {
+            label: "orthoglide lines",
+            entry_points: ("vs_line", "fs_line"),
+            topology: wgpu::PrimitiveTopology::LineList,
+            cull_mode: None,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::LessEqual,
+            blend: wgpu::BlendState::ALPHA_BLENDING,
+        };
+        self.pipeline(spec, &buffers)
+    }
+}

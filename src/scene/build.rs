@@ -1,0 +1,357 @@
+//! Builds a scene from solved cases: robots at a time, paths, ghosts, grid, triad, workspace.
+
+use glam::Vec3;
+
+use super::palette::{self, Colour};
+pub use super::robot::RobotLook;
+use super::robot::{self, RobotPose};
+use super::{Layer, LegendEntry, Scene, Shape, Solid, Swatch};
+use crate::physics::workspace::WorkspaceBox;
+use crate::physics::{ComModel, Comparison, RobotParams, Sample, kinematics};
+
+/// One solved case as the scene sees it.
+#[derive(Debug, Clone, Copy)]
+pub struct CaseView<'a> {
+    pub name: &'a str,
+    pub samples: &'a [Sample],
+    pub colour: Colour,
+}
+
+/// What to draw and when.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneOptions {
+    pub time_s: f64,
+    /// Which cases get a robot, and how it looks.
+    pub robots: Vec<(usize, RobotLook)>,
+    pub workspace: Option<WorkspaceBox>,
+    pub show_paths: bool,
+    pub show_endpoints: bool,
+    pub show_grid: bool,
+}
+
+impl SceneOptions {
+    /// The last case solid and every other as a ghost: with the paper's pair, the balanced
+    /// motion in front and the baseline behind it.
+    pub fn for_cases(case_count: usize, time_s: f64) -> Self {
+        let robots = (0..case_count)
+            .map(|i| {
+                let look = if i + 1 == case_count {
+                    RobotLook::Solid
+                } else {
+                    RobotLook::Ghost
+                };
+                (i, look)
+            })
+            .collect();
+        Self {
+            time_s,
+            robots,
+            workspace: None,
+            show_paths: true,
+            show_endpoints: true,
+            show_grid: true,
+        }
+    }
+}
+
+pub const GROUND_Z_M: f32 = -0.26;
+const RAIL_START_M: f32 = 0.08;
+const RAIL_END_M: f32 = 0.5;
+const RAIL_HALF_WIDTH_M: f32 = 0.009;
+const PATH_RADIUS_M: f32 = 0.0032;
+const BEAD_RADIUS_M: f32 = 0.0042;
+const PATH_SEGMENTS: usize = 160;
+const COM_BEADS: usize = 21;
+
+fn to_scene(v: &nalgebra::Vector3<f64>) -> Vec3 {
+    Vec3::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+/// The robot at time t: the platform interpolated between samples, the rest recomputed from it
+/// so the legs keep length L exactly.
+pub fn pose_at(params: &RobotParams, samples: &[Sample], time_s: f64) -> Option<RobotPose> {
+    let (first, last) = (samples.first()?, samples.last()?);
+    let span = last.t_s - first.t_s;
+    let position = if span > 0.0 {
+        ((time_s - first.t_s) / span).clamp(0.0, 1.0) * (samples.len() - 1) as f64
+    } else {
+        0.0
+    };
+    let index = (position.floor() as usize).min(samples.len() - 1);
+    let next = (index + 1).min(samples.len() - 1);
+    let fraction = position - index as f64;
+    let platform = samples[index]
+        .platform_m
+        .lerp(&samples[next].platform_m, fraction);
+    let nearest = if fraction < 0.5 {
+        &samples[index]
+    } else {
+        &samples[next]
+    };
+    let (actuators, com) = match kinematics::inverse_kinematics(&params.geometry, &platform) {
+        Ok(actuators) => (
+            actuators,
+            ComModel::new(params).com_of_state(&actuators, &platform),
+        ),
+        Err(_) => (nearest.actuators_m, nearest.com_m),
+    };
+    Some(RobotPose {
+        platform: to_scene(&platform),
+        actuators: to_scene(&actuators),
+        com: to_scene(&com),
+    })
+}
+
+fn add_rails(scene: &mut Scene) {
+    for axis in 0..3 {
+        let dir = Vec3::AXES[axis];
+        let mut half = Vec3::splat(RAIL_HALF_WIDTH_M);
+        half[axis] = 0.5 * (RAIL_END_M - RAIL_START_M);
+        let centre = dir * 0.5 * (RAIL_START_M + RAIL_END_M);
+        scene.solids.push(Solid::cuboid(
+            centre,
+            glam::Mat3::IDENTITY,
+            half,
+            palette::RAIL,
+        ));
+    }
+}
+
+fn add_grid(scene: &mut Scene) {
+    let (min, max, step) = (-0.35f32, 0.6f32, 0.05f32);
+    let count = ((max - min) / step).round() as i32;
+    for k in 0..=count {
+        let v = min + k as f32 * step;
+        let colour = if k % 2 == 1 {
+            palette::GRID_MAJOR
+        } else {
+            palette::GRID
+        };
+        scene.line(
+            Vec3::new(v, min, GROUND_Z_M),
+            Vec3::new(v, max, GROUND_Z_M),
+            colour,
+        );
+        scene.line(
+            Vec3::new(min, v, GROUND_Z_M),
+            Vec3::new(max, v, GROUND_Z_M),
+            colour,
+        );
+    }
+}
+
+fn add_triad(scene: &mut Scene) {
+    let length = 0.07;
+    for (axis, (colour, name)) in [
+        (palette::AXIS_X, "x"),
+        (palette::AXIS_Y, "y"),
+        (palette::AXIS_Z, "z"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let dir = Vec3::AXES[axis];
+        scene.solids.push(Solid::segment(
+            Shape::Cylinder,
+            Vec3::ZERO,
+            dir * length,
+            0.0028,
+            colour,
+        ));
+        scene.solids.push(Solid::segment(
+            Shape::Cone,
+            dir * length,
+            dir * (length + 0.02),
+            0.007,
+            colour,
+        ));
+        scene.label(dir * (length + 0.035), name, colour);
+    }
+}
+
+fn add_workspace(scene: &mut Scene, workspace: &WorkspaceBox) {
+    let (lo, hi) = (to_scene(&workspace.min_m), to_scene(&workspace.max_m));
+    let corner = |i: usize| {
+        Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        )
+    };
+    for i in 0..8usize {
+        for bit in [1usize, 2, 4] {
+            if i & bit == 0 {
+                scene.line(corner(i), corner(i | bit), palette::WORKSPACE);
+            }
+        }
+    }
+    scene.label(Vec3::new(hi.x, lo.y, hi.z), "workspace", palette::WORKSPACE);
+}
+
+/// Alpha of the see-through copy of the paths, drawn over the robot where it hides them.
+const XRAY_ALPHA: u8 = 90;
+
+/// `thickness` widens the earlier cases' paths, so that a later case drawn on top of a nearly
+/// identical path leaves a rim of the earlier colour visible.
+fn add_paths(scene: &mut Scene, case: &CaseView, thickness: f32) {
+    let samples = case.samples;
+    let (path_radius, bead_radius) = (PATH_RADIUS_M * thickness, BEAD_RADIUS_M * thickness);
+    if samples.len() < 2 {
+        return;
+    }
+    let mut path = Vec::new();
+    let stride = samples.len().div_ceil(PATH_SEGMENTS).max(1);
+    let mut previous = to_scene(&samples[0].platform_m);
+    for sample in samples.iter().step_by(stride).skip(1).chain(samples.last()) {
+        let point = to_scene(&sample.platform_m);
+        if point.distance(previous) > 1e-5 {
+            path.push(Solid::segment(
+                Shape::Cylinder,
+                previous,
+                point,
+                path_radius,
+                case.colour,
+            ));
+        }
+        previous = point;
+    }
+    // Beads evenly spaced in time: their spacing shows the COM's speed profile.
+    for k in 0..COM_BEADS {
+        let index = k * (samples.len() - 1) / (COM_BEADS - 1);
+        path.push(Solid::sphere(
+            to_scene(&samples[index].com_m),
+            bead_radius,
+            case.colour,
+        ));
+    }
+    let xray: Vec<Solid> = path
+        .iter()
+        .map(|solid| {
+            let mut ghost = *solid;
+            ghost.colour = solid.colour.with_alpha(XRAY_ALPHA);
+            ghost.with_layer(Layer::Overlay).with_emissive(0.5)
+        })
+        .collect();
+    scene.solids.extend(path);
+    scene.solids.extend(xray);
+}
+
+fn add_com_depth_cue(scene: &mut Scene, com: Vec3) {
+    let ground = Vec3::new(com.x, com.y, GROUND_Z_M);
+    scene.solids.push(Solid::segment(
+        Shape::Cylinder,
+        ground,
+        ground + Vec3::Z * 0.0008,
+        0.024,
+        palette::SHADOW,
+    ));
+    // A dashed drop line: dashes of 1 cm.
+    let height = com.z - GROUND_Z_M;
+    let dashes = (height / 0.02).floor().max(0.0) as usize;
+    for k in 0..dashes {
+        let z0 = GROUND_Z_M + k as f32 * 0.02;
+        scene.line(
+            Vec3::new(com.x, com.y, z0),
+            Vec3::new(com.x, com.y, z0 + 0.01),
+            palette::COM_OUTLINE,
+        );
+    }
+}
+
+/// The whole frame for the given cases.
+pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOptions) -> Scene {
+    let mut scene = Scene {
+        background: palette::BACKGROUND,
+        focus: Vec3::new(0.08, 0.08, 0.02),
+        ..Scene::default()
+    };
+    if options.show_grid {
+        add_grid(&mut scene);
+    }
+    add_triad(&mut scene);
+    add_rails(&mut scene);
+    if let Some(workspace) = &options.workspace {
+        add_workspace(&mut scene, workspace);
+    }
+    if options.show_endpoints
+        && let Some(case) = cases.first()
+    {
+        for (time, text) in [(f64::NEG_INFINITY, "start"), (f64::INFINITY, "end")] {
+            if let Some(pose) = pose_at(params, case.samples, time) {
+                robot::add_pose_outline(&mut scene, &pose, palette::SLIDER);
+                scene.label(
+                    pose.platform + Vec3::new(0.0, 0.0, -0.05),
+                    text,
+                    palette::TEXT,
+                );
+            }
+        }
+    }
+    if options.show_paths {
+        let last = cases.len().saturating_sub(1).max(1) as f32;
+        for (index, case) in cases.iter().enumerate() {
+            add_paths(&mut scene, case, 1.0 + 0.7 * (1.0 - index as f32 / last));
+        }
+    }
+    for &(index, look) in &options.robots {
+        let Some(case) = cases.get(index) else {
+            continue;
+        };
+        if let Some(pose) = pose_at(params, case.samples, options.time_s) {
+            robot::add_robot(&mut scene, &pose, case.colour, look);
+            if look == RobotLook::Solid {
+                add_com_depth_cue(&mut scene, pose.com);
+            }
+        }
+    }
+    scene.legend.push(LegendEntry {
+        text: "common centre of mass".into(),
+        colour: palette::COM,
+        swatch: Swatch::Marker,
+    });
+    for (index, case) in cases.iter().enumerate() {
+        let ghost = options
+            .robots
+            .iter()
+            .any(|&(i, look)| i == index && look == RobotLook::Ghost);
+        let suffix = if ghost { " (translucent robot)" } else { "" };
+        scene.legend.push(LegendEntry {
+            text: format!("{}: platform path{suffix}", case.name),
+            colour: case.colour,
+            swatch: Swatch::Line,
+        });
+        scene.legend.push(LegendEntry {
+            text: format!("{}: COM path", case.name),
+            colour: case.colour,
+            swatch: Swatch::Dots,
+        });
+    }
+    scene
+}
+
+/// The usual frame of a comparison: every case's paths, the last case's robot solid and the
+/// others as ghosts, coloured by the palette in case order.
+pub fn comparison_scene(
+    params: &RobotParams,
+    comparison: &Comparison,
+    time_s: f64,
+    workspace: Option<WorkspaceBox>,
+) -> Scene {
+    let names: Vec<String> = comparison.cases.iter().map(|case| case.name()).collect();
+    let views: Vec<CaseView> = comparison
+        .cases
+        .iter()
+        .zip(&names)
+        .enumerate()
+        .map(|(index, (case, name))| CaseView {
+            name,
+            samples: &case.samples,
+            colour: palette::case_colour(index),
+        })
+        .collect();
+    let options = SceneOptions {
+        workspace,
+        ..SceneOptions::for_cases(views.len(), time_s)
+    };
+    build_scene(params, &views, &options)
+}

@@ -1,0 +1,155 @@
+//! The orbit camera shared by every front end: z up, angles in degrees, distances in metres.
+
+use glam::{Mat4, Vec3, Vec4Swizzles};
+
+/// Looks at `target` from `distance_m`, at `azimuth_deg` about +z (from +x) and `elevation_deg`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrbitCamera {
+    pub target: Vec3,
+    pub azimuth_deg: f32,
+    pub elevation_deg: f32,
+    pub distance_m: f32,
+    pub fov_y_deg: f32,
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        Self {
+            target: Vec3::new(0.04, 0.06, 0.02),
+            azimuth_deg: 50.0,
+            elevation_deg: 20.0,
+            distance_m: 1.0,
+            fov_y_deg: 35.0,
+        }
+    }
+}
+
+/// Elevation stays short of the poles, where the up vector would be undefined.
+pub const MAX_ELEVATION_DEG: f32 = 89.0;
+pub const MIN_DISTANCE_M: f32 = 0.1;
+pub const MAX_DISTANCE_M: f32 = 20.0;
+
+impl OrbitCamera {
+    pub fn eye(&self) -> Vec3 {
+        let (az, el) = (
+            self.azimuth_deg.to_radians(),
+            self.elevation_deg.to_radians(),
+        );
+        self.target
+            + self.distance_m * Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin())
+    }
+
+    pub fn view(&self) -> Mat4 {
+        Mat4::look_at_rh(self.eye(), self.target, Vec3::Z)
+    }
+
+    /// Depth in [0, 1], as wgpu expects.
+    pub fn projection(&self, aspect: f32) -> Mat4 {
+        let near = (self.distance_m * 0.02).max(0.005);
+        let far = self.distance_m * 10.0 + 5.0;
+        Mat4::perspective_rh(self.fov_y_deg.to_radians(), aspect.max(1e-3), near, far)
+    }
+
+    pub fn view_projection(&self, aspect: f32) -> Mat4 {
+        self.projection(aspect) * self.view()
+    }
+
+    /// Pixel position (origin top left, y down) of a world point, or None behind the camera.
+    pub fn project(&self, world: Vec3, width_px: f32, height_px: f32) -> Option<[f32; 2]> {
+        let clip = self.view_projection(width_px / height_px) * world.extend(1.0);
+        if clip.w <= 0.0 {
+            return None;
+        }
+        let ndc = clip.xyz() / clip.w;
+        Some([
+            (ndc.x + 1.0) * 0.5 * width_px,
+            (1.0 - ndc.y) * 0.5 * height_px,
+        ])
+    }
+
+    /// Turns about the target; elevation is clamped short of the poles.
+    pub fn orbit(&mut self, d_azimuth_deg: f32, d_elevation_deg: f32) {
+        self.azimuth_deg = (self.azimuth_deg + d_azimuth_deg).rem_euclid(360.0);
+        self.elevation_deg =
+            (self.elevation_deg + d_elevation_deg).clamp(-MAX_ELEVATION_DEG, MAX_ELEVATION_DEG);
+    }
+
+    /// Multiplies the distance, within sane bounds.
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance_m = (self.distance_m * factor).clamp(MIN_DISTANCE_M, MAX_DISTANCE_M);
+        }
+    }
+
+    /// Moves the target in the view plane by a fraction of the visible height.
+    pub fn pan(&mut self, dx_fraction: f32, dy_fraction: f32) {
+        let view = self.view();
+        let right = view.row(0).xyz();
+        let up = view.row(1).xyz();
+        let visible_height = 2.0 * self.distance_m * (self.fov_y_deg.to_radians() * 0.5).tan();
+        self.target += (-dx_fraction * right + dy_fraction * up) * visible_height;
+    }
+
+    /// A world-space ray (origin, unit direction) through a pixel, for picking.
+    pub fn ray(&self, pixel: [f32; 2], width_px: f32, height_px: f32) -> (Vec3, Vec3) {
+        let inverse = self.view_projection(width_px / height_px).inverse();
+        let ndc_x = pixel[0] / width_px * 2.0 - 1.0;
+        let ndc_y = 1.0 - pixel[1] / height_px * 2.0;
+        let near = inverse.project_point3(Vec3::new(ndc_x, ndc_y, 0.0));
+        let far = inverse.project_point3(Vec3::new(ndc_x, ndc_y, 1.0));
+        (near, (far - near).normalize())
+    }
+
+    /// Accepts camera settings from a user, refusing non-finite or out-of-range values.
+    pub fn validated(self) -> Result<Self, String> {
+        let finite = [
+            self.azimuth_deg,
+            self.elevation_deg,
+            self.distance_m,
+            self.fov_y_deg,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && self.target.is_finite();
+        if !finite {
+            return Err("camera values must be finite numbers".into());
+        }
+        if self.elevation_deg.abs() > MAX_ELEVATION_DEG {
+            return Err(format!(
+                "elevation {} deg is outside [-{MAX_ELEVATION_DEG}, {MAX_ELEVATION_DEG}]",
+                self.elevation_deg
+            ));
+        }
+        if !(MIN_DISTANCE_M..=MAX_DISTANCE_M).contains(&self.distance_m) {
+            return Err(format!(
+                "distance {} m is outside [{MIN_DISTANCE_M}, {MAX_DISTANCE_M}]",
+                self.distance_m
+            ));
+        }
+        Ok(self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn target_projects_to_the_centre_and_rays_go_back_through_it() {
+        let camera = OrbitCamera::default();
+        let [x, y] = camera.project(camera.target, 1280.0, 720.0).unwrap();
+        assert!((x - 640.0).abs() < 1e-3 && (y - 360.0).abs() < 1e-3);
+        let (origin, direction) = camera.ray([640.0, 360.0], 1280.0, 720.0);
+        let to_target = (camera.target - origin).normalize();
+        assert!(direction.dot(to_target) > 0.99999);
+    }
+
+    #[test]
+    fn up_is_up_on_screen() {
+        let camera = OrbitCamera::default();
+        let above = camera
+            .project(camera.target + Vec3::Z * 0.1, 800.0, 600.0)
+            .unwrap();
+        assert!(above[1] < 300.0);
+    }
+}

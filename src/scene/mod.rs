@@ -1,0 +1,183 @@
+//! The scene layer: plain data (shapes, lines, labels) built from a solved case, no GPU types.
+
+pub mod build;
+pub mod camera;
+pub mod palette;
+pub mod robot;
+
+use glam::{Mat3, Mat4, Quat, Vec3};
+
+pub use build::{CaseView, RobotLook, SceneOptions, build_scene, comparison_scene};
+pub use camera::OrbitCamera;
+pub use palette::Colour;
+
+/// The unit meshes every solid is an instance of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Shape {
+    /// [-1, 1]^3, scaled by half extents.
+    Cube,
+    /// Radius 1 around +z, from z = 0 to z = 1.
+    Cylinder,
+    /// Radius 1.
+    Sphere,
+    /// Base radius 1 at z = 0, apex at z = 1.
+    Cone,
+}
+
+impl Shape {
+    pub const ALL: [Shape; 4] = [Shape::Cube, Shape::Cylinder, Shape::Sphere, Shape::Cone];
+}
+
+/// When a solid is drawn, and how it meets the depth buffer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Layer {
+    Opaque,
+    /// Alpha-blended after the opaque pass, sorted back to front.
+    Translucent,
+    /// Drawn last, ignoring depth: markers that must read through the robot (the COM).
+    Overlay,
+}
+
+/// One instance of a unit mesh.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solid {
+    pub shape: Shape,
+    pub transform: Mat4,
+    pub colour: Colour,
+    /// 0: fully lit; 1: flat colour, for markers whose colour must not change with the light.
+    pub emissive: f32,
+    pub layer: Layer,
+}
+
+impl Solid {
+    fn new(shape: Shape, transform: Mat4, colour: Colour) -> Self {
+        let layer = if colour.a < 255 {
+            Layer::Translucent
+        } else {
+            Layer::Opaque
+        };
+        Self {
+            shape,
+            transform,
+            colour,
+            emissive: 0.0,
+            layer,
+        }
+    }
+
+    pub fn sphere(centre: Vec3, radius: f32, colour: Colour) -> Self {
+        Self::new(
+            Shape::Sphere,
+            Mat4::from_scale_rotation_translation(Vec3::splat(radius), Quat::IDENTITY, centre),
+            colour,
+        )
+    }
+
+    /// A cylinder (or cone) whose axis runs from `from` to `to`.
+    pub fn segment(shape: Shape, from: Vec3, to: Vec3, radius: f32, colour: Colour) -> Self {
+        let axis = to - from;
+        let length = axis.length();
+        let rotation = if length > 0.0 {
+            Quat::from_rotation_arc(Vec3::Z, axis / length)
+        } else {
+            Quat::IDENTITY
+        };
+        Self::new(
+            shape,
+            Mat4::from_scale_rotation_translation(
+                Vec3::new(radius, radius, length),
+                rotation,
+                from,
+            ),
+            colour,
+        )
+    }
+
+    /// A box with the given centre, orientation (columns: local axes) and half extents.
+    pub fn cuboid(centre: Vec3, axes: Mat3, half_extents: Vec3, colour: Colour) -> Self {
+        let rotation = Quat::from_mat3(&axes);
+        Self::new(
+            Shape::Cube,
+            Mat4::from_scale_rotation_translation(half_extents, rotation, centre),
+            colour,
+        )
+    }
+
+    pub fn with_layer(mut self, layer: Layer) -> Self {
+        self.layer = layer;
+        self
+    }
+
+    pub fn with_emissive(mut self, emissive: f32) -> Self {
+        self.emissive = emissive;
+        self
+    }
+
+    /// The world position of the local origin (a sphere's centre, a segment's start).
+    pub fn origin(&self) -> Vec3 {
+        self.transform.w_axis.truncate()
+    }
+}
+
+/// A one-pixel line (grid, wireframes, drop lines).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineSegment {
+    pub from: Vec3,
+    pub to: Vec3,
+    pub colour: Colour,
+}
+
+/// Text anchored at a world point; front ends project and draw it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    pub anchor: Vec3,
+    pub text: String,
+    pub colour: Colour,
+}
+
+/// How a legend row draws its swatch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Swatch {
+    /// A solid bar: a platform path.
+    Line,
+    /// A row of dots: a COM path.
+    Dots,
+    /// A disc with an outline: the COM marker.
+    Marker,
+}
+
+/// One row of the legend.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendEntry {
+    pub text: String,
+    pub colour: Colour,
+    pub swatch: Swatch,
+}
+
+/// Everything a frame shows.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Scene {
+    pub solids: Vec<Solid>,
+    pub lines: Vec<LineSegment>,
+    pub labels: Vec<Label>,
+    pub legend: Vec<LegendEntry>,
+    pub background: Colour,
+    /// Where a camera should look by default.
+    pub focus: Vec3,
+    /// The COM marker centres, one per drawn robot (for tests and front ends).
+    pub com_markers: Vec<Vec3>,
+}
+
+impl Scene {
+    pub fn line(&mut self, from: Vec3, to: Vec3, colour: Colour) {
+        self.lines.push(LineSegment { from, to, colour });
+    }
+
+    pub fn label(&mut self, anchor: Vec3, text: impl Into<String>, colour: Colour) {
+        self.labels.push(Label {
+            anchor,
+            text: text.into(),
+            colour,
+        });
+    }
+}

@@ -1,0 +1,144 @@
+//! One Orthoglide at one pose, as solids: rails, sliders, parallelogram legs, platform, COM.
+
+use glam::{Mat3, Vec3};
+
+use super::palette::{self, Colour};
+use super::{Layer, Scene, Shape, Solid};
+
+/// How a robot is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RobotLook {
+    Solid,
+    /// Translucent and without joints: a second case, or a start/end pose.
+    Ghost,
+}
+
+/// A robot's joint positions, already in scene (f32) coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotPose {
+    pub platform: Vec3,
+    pub actuators: Vec3,
+    pub com: Vec3,
+}
+
+const SLIDER_HALF_EXTENTS: Vec3 = Vec3::new(0.034, 0.026, 0.026);
+const PARALLELOGRAM_HALF_WIDTH: f32 = 0.022;
+const BAR_RADIUS: f32 = 0.0045;
+const CROSSBAR_RADIUS: f32 = 0.004;
+const JOINT_RADIUS: f32 = 0.0068;
+const PLATFORM_HALF_SIDE: f32 = 0.024;
+pub const COM_RADIUS: f32 = 0.017;
+const COM_OUTLINE_RADIUS: f32 = 0.0215;
+const GHOST_ALPHA: u8 = 110;
+
+fn unit(axis: usize) -> Vec3 {
+    Vec3::AXES[axis]
+}
+
+/// The direction of a leg's crossbars: fixed per leg, across the leg at home.
+fn crossbar_direction(axis: usize) -> Vec3 {
+    unit((axis + 1) % 3)
+}
+
+fn tint(colour: Colour, look: RobotLook) -> Colour {
+    match look {
+        RobotLook::Solid => colour,
+        RobotLook::Ghost => colour.with_alpha(GHOST_ALPHA),
+    }
+}
+
+/// Adds the moving parts of one robot (rails are shared and added once by the builder).
+pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: RobotLook) {
+    let p = pose.platform;
+    for axis in 0..3 {
+        let b = unit(axis) * pose.actuators[axis];
+        scene.solids.push(Solid::cuboid(
+            b,
+            Mat3::IDENTITY,
+            swizzle_half_extents(axis),
+            tint(palette::SLIDER, look),
+        ));
+        let w = crossbar_direction(axis) * PARALLELOGRAM_HALF_WIDTH;
+        for side in [-1.0, 1.0] {
+            scene.solids.push(Solid::segment(
+                Shape::Cylinder,
+                b + side * w,
+                p + side * w,
+                BAR_RADIUS,
+                tint(palette::LEG, look),
+            ));
+        }
+        for end in [b, p] {
+            scene.solids.push(Solid::segment(
+                Shape::Cylinder,
+                end - w,
+                end + w,
+                CROSSBAR_RADIUS,
+                tint(palette::LEG, look),
+            ));
+            if look == RobotLook::Solid {
+                for side in [-1.0, 1.0] {
+                    scene
+                        .solids
+                        .push(Solid::sphere(end + side * w, JOINT_RADIUS, palette::JOINT));
+                }
+            }
+        }
+    }
+    scene.solids.push(Solid::cuboid(
+        p,
+        Mat3::IDENTITY,
+        Vec3::splat(PLATFORM_HALF_SIDE),
+        tint(accent, look),
+    ));
+    add_com_marker(scene, pose.com, look);
+}
+
+fn swizzle_half_extents(axis: usize) -> Vec3 {
+    let e = SLIDER_HALF_EXTENTS;
+    match axis {
+        0 => e,
+        1 => Vec3::new(e.y, e.x, e.z),
+        _ => Vec3::new(e.y, e.z, e.x),
+    }
+}
+
+/// The COM: a large outlined marker drawn over everything, so it reads from the back of a room.
+fn add_com_marker(scene: &mut Scene, com: Vec3, look: RobotLook) {
+    match look {
+        RobotLook::Solid => {
+            scene.solids.push(
+                Solid::sphere(com, COM_OUTLINE_RADIUS, palette::COM_OUTLINE)
+                    .with_layer(Layer::Overlay)
+                    .with_emissive(1.0),
+            );
+            scene.solids.push(
+                Solid::sphere(com, COM_RADIUS, palette::COM)
+                    .with_layer(Layer::Overlay)
+                    .with_emissive(0.45),
+            );
+        }
+        RobotLook::Ghost => {
+            scene.solids.push(Solid::sphere(
+                com,
+                COM_RADIUS * 0.8,
+                palette::COM.with_alpha(120),
+            ));
+        }
+    }
+    scene.com_markers.push(com);
+}
+
+/// Thin lines for a start or end pose: legs and a platform outline, no clutter.
+pub fn add_pose_outline(scene: &mut Scene, pose: &RobotPose, colour: Colour) {
+    let p = pose.platform;
+    for axis in 0..3 {
+        scene.line(unit(axis) * pose.actuators[axis], p, colour);
+    }
+    scene.solids.push(Solid::cuboid(
+        p,
+        Mat3::IDENTITY,
+        Vec3::splat(PLATFORM_HALF_SIDE),
+        colour.with_alpha(GHOST_ALPHA),
+    ));
+}
