@@ -26,3 +26,39 @@ ensure_apt_packages() {
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
+
+# The version of a package as Cargo.lock pins it.
+locked_version() {
+  awk -v name="$1" '$0 == "name = \"" name "\"" { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock
+}
+
+# binaryen's wasm-opt from the npm registry (Debian's binaryen 108 corrupts wasm-bindgen's
+# externref table), in target/tools; prints the path to the wasm-opt it installed.
+BINARYEN_VERSION=132.0.0
+ensure_wasm_opt() {
+  local prefix=target/tools
+  local wasm_opt="$prefix/node_modules/.bin/wasm-opt"
+  if [ ! -x "$wasm_opt" ] || ! "$wasm_opt" --version 2>/dev/null | grep -q "version ${BINARYEN_VERSION%%.*}"; then
+    command -v npm >/dev/null 2>&1 || ensure_apt_packages nodejs npm
+    step "npm install binaryen@$BINARYEN_VERSION" >&2
+    mkdir -p "$prefix"
+    npm install --prefix "$prefix" --no-save --no-audit --no-fund "binaryen@$BINARYEN_VERSION" >&2
+  fi
+  echo "$wasm_opt"
+}
+
+# The wasm32 target, wasm-bindgen-cli at the version in Cargo.lock, and binaryen's wasm-opt.
+ensure_wasm_toolchain() {
+  if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+    step "rustup target add wasm32-unknown-unknown"
+    rustup target add wasm32-unknown-unknown
+  fi
+  local version
+  version=$(locked_version wasm-bindgen)
+  if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
+    step "cargo install wasm-bindgen-cli --version $version"
+    # The registry mirror can lag the lockfile of wasm-bindgen-cli itself: retry unlocked.
+    cargo install wasm-bindgen-cli --version "$version" --locked \
+      || cargo install wasm-bindgen-cli --version "$version"
+  fi
+}

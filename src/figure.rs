@@ -69,6 +69,7 @@ impl Figures {
         );
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::light());
+        crate::ui::install_fonts(&ctx);
         Ok(Self {
             gpu,
             scene_renderer,

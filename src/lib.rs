@@ -1,6 +1,8 @@
 //! Orthoglide Balance Lab: shaking-force balancing of the Orthoglide, from physics to pixels.
 
+pub mod app;
 pub mod export;
+pub mod parse;
 pub mod physics;
 pub mod render;
 pub mod scene;
@@ -11,3 +13,6 @@ pub mod figure;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -61,28 +61,7 @@ impl MotionArgs {
     }
 }
 
-/// `X,Y,Z` in metres; each part must be a finite number.
-pub fn parse_vector(text: &str) -> Result<Vec3, String> {
-    let parts: Vec<&str> = text.split(',').collect();
-    if parts.len() != 3 {
-        return Err(format!(
-            "expected three comma-separated numbers X,Y,Z, got {}",
-            parts.len()
-        ));
-    }
-    let mut values = [0.0; 3];
-    for (value, part) in values.iter_mut().zip(&parts) {
-        let number: f64 = part
-            .trim()
-            .parse()
-            .map_err(|_| format!("'{}' is not a number", part.trim()))?;
-        if !number.is_finite() {
-            return Err(format!("'{}' is not a finite number", part.trim()));
-        }
-        *value = number;
-    }
-    Ok(Vec3::from(values))
-}
+pub use crate::parse::parse_vector;
 
 /// Loads `--config` or the prototype's defaults.
 pub fn load_params(path: Option<&std::path::Path>) -> Result<RobotParams, CliError> {
@@ -115,21 +94,4 @@ pub fn flag_error(err: PhysicsError) -> CliError {
         _ => err.to_string(),
     };
     CliError(message)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn vectors_parse_and_refuse_garbage() {
-        assert_eq!(
-            parse_vector("-0.1, 0.07,-0.11").unwrap(),
-            Vec3::new(-0.1, 0.07, -0.11)
-        );
-        assert!(parse_vector("1,2").unwrap_err().contains("got 2"));
-        assert!(parse_vector("1,2,x").unwrap_err().contains("'x'"));
-        assert!(parse_vector("1,NaN,0").unwrap_err().contains("finite"));
-        assert!(parse_vector("inf,0,0").unwrap_err().contains("finite"));
-    }
 }

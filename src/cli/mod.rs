@@ -2,14 +2,14 @@
 //!
 //! Every user error exits with status 2 and one line on stderr naming the bad value.
 
+mod app;
 mod args;
 mod output;
 mod render;
+mod serve;
 mod simulate;
 
 use clap::{Parser, Subcommand};
-
-pub use args::parse_vector;
 
 /// A user-facing failure: one line, exit status 2.
 #[derive(Debug)]
@@ -28,8 +28,9 @@ impl<E: std::fmt::Display> From<E> for CliError {
     about = "Shaking-force balancing of the Orthoglide"
 )]
 struct Cli {
+    /// Without a subcommand: the interactive app in a window.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -40,6 +41,10 @@ enum Command {
     Render(Box<render::RenderArgs>),
     /// Draw the shaking-force and moment comparison charts to PNG.
     Chart(render::ChartArgs),
+    /// Open the interactive app in a native window (the default).
+    App(app::AppArgs),
+    /// Serve the built web app (dist/) on 127.0.0.1.
+    Serve(serve::ServeArgs),
 }
 
 /// Runs the CLI on the process arguments; returns the exit status.
@@ -76,9 +81,12 @@ where
         }
     };
     let result = match cli.command {
-        Command::Simulate(args) => simulate::run(&args),
-        Command::Render(args) => render::run_render(&args),
-        Command::Chart(args) => render::run_chart(&args),
+        Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Render(args)) => render::run_render(&args),
+        Some(Command::Chart(args)) => render::run_chart(&args),
+        Some(Command::App(args)) => app::run(&args),
+        Some(Command::Serve(args)) => serve::run(&args),
+        None => app::run(&app::AppArgs::default()),
     };
     match result {
         Ok(()) => 0,

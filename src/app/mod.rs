@@ -1,0 +1,476 @@
+//! The interactive app (browser and native window): live 3D Orthoglide, draggable target,
+//! live solver, linked charts, playback, shareable state.
+
+mod bottom;
+mod controls;
+mod fields;
+pub mod platform;
+pub mod ranking;
+pub mod settings;
+mod solver;
+pub mod summary;
+mod teaching;
+pub mod url;
+mod viewport;
+
+use std::collections::VecDeque;
+
+use egui::RichText;
+use web_time::Instant;
+
+use crate::export;
+use crate::physics::workspace::{self, WorkspaceBox};
+use crate::physics::{Comparison, kinematics};
+use crate::scene::{self, CaseView, RobotLook, SceneOptions, palette};
+use crate::ui::charts::ChartKind;
+use fields::FieldTexts;
+use ranking::RankRow;
+use settings::{Settings, View};
+use solver::LiveSolver;
+use summary::{HandlePositions, Summary};
+use viewport::Viewport;
+pub use viewport::ViewportResources;
+
+/// Where the app publishes its summary for `window.orthoglide.summary()`.
+pub type SummarySink = std::rc::Rc<std::cell::RefCell<String>>;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum BottomTab {
+    Charts,
+    Ranking,
+}
+
+/// Frames averaged for `frame_ms`.
+const FRAME_WINDOW: usize = 60;
+
+pub struct OrthoglideApp {
+    settings: Settings,
+    view: View,
+    /// The last valid solution; refused edits never replace it.
+    solution: Comparison,
+    solver: LiveSolver,
+    fields: FieldTexts,
+    viewport: Viewport,
+    ranking: Option<(Settings, Vec<RankRow>)>,
+    chart_kinds: Vec<ChartKind>,
+    bottom_tab: BottomTab,
+    message: Option<String>,
+    /// The target handles show red until an accepted change.
+    refused: bool,
+    backend: String,
+    has_renderer: bool,
+    frame_ms: VecDeque<f64>,
+    solve_ms: f64,
+    frames: u64,
+    summary_sink: Option<SummarySink>,
+    workspace: Option<(f64, WorkspaceBox)>,
+    published_query: String,
+    show_teaching: bool,
+    handles: HandlePositions,
+    fullscreen: bool,
+    first_frame_ms: Option<f64>,
+}
+
+/// A short name for the graphics backend, as the summary reports it.
+pub fn backend_name(backend: wgpu::Backend) -> &'static str {
+    match backend {
+        wgpu::Backend::BrowserWebGpu => "webgpu",
+        wgpu::Backend::Gl => {
+            if cfg!(target_arch = "wasm32") {
+                "webgl2"
+            } else {
+                "gl"
+            }
+        }
+        wgpu::Backend::Vulkan => "vulkan",
+        wgpu::Backend::Metal => "metal",
+        wgpu::Backend::Dx12 => "dx12",
+        wgpu::Backend::Noop => "none",
+    }
+}
+
+impl OrthoglideApp {
+    /// `query` is the page's URL query (empty natively); `summary_sink` receives the summary.
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        query: &str,
+        summary_sink: Option<SummarySink>,
+    ) -> Self {
+        cc.egui_ctx.set_visuals(egui::Visuals::light());
+        crate::ui::install_fonts(&cc.egui_ctx);
+        let render_state = cc.wgpu_render_state.as_ref();
+        if let Some(render_state) = render_state {
+            ViewportResources::install(render_state);
+        }
+        let backend = render_state
+            .map(|rs| backend_name(rs.adapter.get_info().backend))
+            .unwrap_or("none")
+            .to_string();
+        let (mut settings, mut view) = (Settings::default(), View::default());
+        let mut warnings = url::apply_query(query, &mut settings, &mut view);
+        let mut solver = LiveSolver::default();
+        let solution = match solver.solve(&settings) {
+            Ok(solution) => solution,
+            Err(err) => {
+                warnings.push(format!(
+                    "URL state refused ({err}); showing the paper's example"
+                ));
+                settings = Settings::default();
+                // The paper's example is tested to solve; nothing a user typed reaches here.
+                solver.solve(&settings).expect("the paper's example solves")
+            }
+        };
+        view.time_s = view.time_s.min(settings.duration_s);
+        if view.presentation {
+            view.playing = true;
+        }
+        Self {
+            settings,
+            view,
+            solution,
+            solver,
+            fields: FieldTexts::default(),
+            viewport: Viewport::default(),
+            ranking: None,
+            chart_kinds: vec![ChartKind::ForceMagnitude, ChartKind::MomentMagnitude],
+            bottom_tab: BottomTab::Charts,
+            message: (!warnings.is_empty()).then(|| warnings.join("\n")),
+            refused: false,
+            backend,
+            has_renderer: render_state.is_some(),
+            frame_ms: VecDeque::with_capacity(FRAME_WINDOW),
+            solve_ms: 0.0,
+            frames: 0,
+            summary_sink,
+            workspace: None,
+            published_query: String::new(),
+            show_teaching: false,
+            handles: HandlePositions::default(),
+            fullscreen: false,
+            first_frame_ms: None,
+        }
+    }
+
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    pub fn message(&self) -> Option<&str> {
+        self.message.as_deref()
+    }
+
+    /// Tries a change: it sticks only if both cases solve; otherwise the message says why.
+    fn propose(&mut self, what: &str, change: impl FnOnce(&mut Settings)) {
+        let mut candidate = self.settings.clone();
+        change(&mut candidate);
+        if candidate == self.settings {
+            return;
+        }
+        let started = Instant::now();
+        let result = self.solver.solve(&candidate);
+        self.solve_ms = started.elapsed().as_secs_f64() * 1e3;
+        match result {
+            Ok(solution) => {
+                let old = std::mem::replace(&mut self.solution, solution);
+                self.solver.recycle(old);
+                self.settings = candidate;
+                self.view.time_s = self.view.time_s.min(self.settings.duration_s);
+                self.message = None;
+                self.refused = false;
+            }
+            Err(err) => self.refuse(format!("{what} refused: {err}")),
+        }
+    }
+
+    fn refuse(&mut self, message: String) {
+        self.message = Some(message);
+        self.refused = true;
+    }
+
+    fn toggle_play(&mut self) {
+        if !self.view.playing && self.view.time_s >= self.settings.duration_s {
+            self.view.time_s = 0.0;
+        }
+        self.view.playing = !self.view.playing;
+    }
+
+    fn advance_time(&mut self, ctx: &egui::Context) {
+        if !self.view.playing {
+            return;
+        }
+        let dt = ctx.input(|i| i.stable_dt).min(0.1) as f64;
+        let duration = self.settings.duration_s;
+        self.view.time_s += dt * self.view.speed;
+        if self.view.time_s > duration {
+            if self.view.looping || self.view.presentation {
+                self.view.time_s %= duration;
+            } else {
+                self.view.time_s = duration;
+                self.view.playing = false;
+            }
+        }
+        ctx.request_repaint();
+    }
+
+    fn workspace_box(&mut self) -> WorkspaceBox {
+        let leg = self.settings.params.geometry.leg_length_m;
+        match self.workspace {
+            Some((cached_leg, cube)) if cached_leg == leg => cube,
+            _ => {
+                let cube = workspace::conditioned_cube(
+                    &self.settings.params.geometry,
+                    workspace::DEFAULT_MIN_INVERSE_CONDITION,
+                );
+                self.workspace = Some((leg, cube));
+                cube
+            }
+        }
+    }
+
+    fn scene(&mut self) -> scene::Scene {
+        let workspace = self.view.show_workspace.then(|| self.workspace_box());
+        let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
+        let views: Vec<CaseView> = self
+            .solution
+            .cases
+            .iter()
+            .zip(&names)
+            .enumerate()
+            .map(|(index, (case, name))| CaseView {
+                name,
+                samples: &case.samples,
+                colour: palette::case_colour(index),
+            })
+            .collect();
+        let robots = if self.view.show_both {
+            vec![(0, RobotLook::Ghost), (1, RobotLook::Solid)]
+        } else {
+            vec![(self.view.selected_case.min(1), RobotLook::Solid)]
+        };
+        let options = SceneOptions {
+            robots,
+            workspace,
+            ..SceneOptions::for_cases(views.len(), self.view.time_s)
+        };
+        scene::build_scene(&self.settings.params, &views, &options)
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0));
+            ui.label(RichText::new(format!("renderer: {}", self.backend)).small())
+                .on_hover_text("The graphics backend this page runs on");
+            ui.separator();
+            let presenting = self.view.presentation;
+            if ui
+                .selectable_label(presenting, "Presentation")
+                .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
+                .clicked()
+            {
+                self.view.presentation = !presenting;
+                self.view.playing = self.view.presentation || self.view.playing;
+                self.fullscreen = self.view.presentation;
+                platform::set_fullscreen(ui.ctx(), self.fullscreen);
+            }
+            if ui
+                .button("Reset view")
+                .on_hover_text("Back to the default camera")
+                .clicked()
+            {
+                self.view.camera = Default::default();
+            }
+            if !presenting {
+                ui.toggle_value(&mut self.show_teaching, "Explain")
+                    .on_hover_text("The method in five sentences and its equations");
+                if ui
+                    .button("Copy link")
+                    .on_hover_text("Copy a link that opens exactly this state")
+                    .clicked()
+                {
+                    let link = platform::share_link(&url::to_query(&self.settings, &self.view));
+                    ui.ctx().copy_text(link);
+                    self.message = Some("link copied".into());
+                }
+                if ui
+                    .button("CSV")
+                    .on_hover_text("Download both cases' samples as CSV")
+                    .clicked()
+                {
+                    let mut bytes = Vec::new();
+                    self.message = Some(match export::csv::write(&self.solution, &mut bytes) {
+                        Ok(()) => platform::download("orthoglide.csv", "text/csv", &bytes)
+                            .unwrap_or_else(|e| e),
+                        Err(err) => format!("CSV export failed: {err}"),
+                    });
+                }
+                if ui
+                    .button("JSON")
+                    .on_hover_text("Download the summary and samples as JSON")
+                    .clicked()
+                {
+                    let mut bytes = Vec::new();
+                    self.message = Some(
+                        match export::json::write(&self.solution, true, &mut bytes) {
+                            Ok(()) => {
+                                platform::download("orthoglide.json", "application/json", &bytes)
+                                    .unwrap_or_else(|e| e)
+                            }
+                            Err(err) => format!("JSON export failed: {err}"),
+                        },
+                    );
+                }
+            }
+        });
+    }
+
+    fn central(&mut self, ui: &mut egui::Ui) {
+        if let Some(message) = &self.message {
+            let colour = if self.refused {
+                egui::Color32::from_rgb(0xB0, 0x10, 0x10)
+            } else {
+                colour32_text()
+            };
+            ui.label(RichText::new(message).color(colour));
+        }
+        if self.view.presentation {
+            self.presentation_overlay(ui);
+        }
+        if !self.has_renderer {
+            ui.label(
+                "No wgpu renderer is available here, so the 3D view is off; the charts still work.",
+            );
+            return;
+        }
+        let scene = self.scene();
+        let target = self.settings.to_m;
+        let editable = !self.view.presentation;
+        let output = self.viewport.show(
+            ui,
+            scene,
+            &mut self.view.camera,
+            &target,
+            self.refused,
+            editable,
+        );
+        let to_css = |p: [f32; 2]| {
+            [
+                p[0] + output.rect.map_or(0.0, |r| r.min.x),
+                p[1] + output.rect.map_or(0.0, |r| r.min.y),
+            ]
+        };
+        self.handles = HandlePositions {
+            origin: output.handle_origin_pt.map(to_css),
+            x: output.handle_tips_pt[0].map(to_css),
+            y: output.handle_tips_pt[1].map(to_css),
+            z: output.handle_tips_pt[2].map(to_css),
+        };
+        if let Some((axis, coordinate)) = output.proposed_coordinate_m {
+            let mut proposed = target;
+            proposed[axis] = coordinate;
+            match kinematics::evaluate(&self.settings.params.geometry, &proposed) {
+                Ok(_) => self.propose("target", |s| s.to_m = proposed),
+                Err(err) => self.refuse(format!("target refused: {err}")),
+            }
+        }
+    }
+
+    fn publish(&mut self, started: Instant) {
+        self.frames += 1;
+        if self.first_frame_ms.is_none() {
+            self.first_frame_ms = platform::page_time_ms();
+        }
+        if self.frame_ms.len() == FRAME_WINDOW {
+            self.frame_ms.pop_front();
+        }
+        self.frame_ms
+            .push_back(started.elapsed().as_secs_f64() * 1e3);
+        let query = url::to_query(&self.settings, &self.view);
+        // The address bar follows the state, but not every animation frame.
+        if !self.view.playing && query != self.published_query {
+            platform::replace_query(&query);
+            self.published_query = query.clone();
+        }
+        let Some(sink) = &self.summary_sink else {
+            return;
+        };
+        let request = &self.solution.request;
+        let summary = Summary {
+            from: [request.from_m.x, request.from_m.y, request.from_m.z],
+            to: [request.to_m.x, request.to_m.y, request.to_m.z],
+            duration_s: request.duration_s,
+            backend: self.backend.clone(),
+            cases: Summary::cases_of(&self.solution),
+            force_reduction_percent: self.solution.force_reduction_percent(1),
+            moment_reduction_percent: self.solution.moment_reduction_percent(1),
+            frame_ms: self.frame_ms.iter().sum::<f64>() / self.frame_ms.len().max(1) as f64,
+            solve_ms: self.solve_ms,
+            frames: self.frames,
+            time_s: self.view.time_s,
+            playing: self.view.playing,
+            presentation: self.view.presentation,
+            message: self.message.clone(),
+            handles: self.handles.clone(),
+            first_frame_ms: self.first_frame_ms,
+            query,
+        };
+        if let Ok(json) = serde_json::to_string(&summary) {
+            *sink.borrow_mut() = json;
+        }
+    }
+}
+
+fn colour32_text() -> egui::Color32 {
+    crate::ui::colour32(palette::TEXT)
+}
+
+impl eframe::App for OrthoglideApp {
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let started = Instant::now();
+        let ctx = ui.ctx().clone();
+        self.advance_time(&ctx);
+        let typing = ctx.memory(|m| m.focused().is_some());
+        if !typing && ctx.input(|i| i.key_pressed(egui::Key::Space)) {
+            self.toggle_play();
+        }
+        if self.view.presentation && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            self.view.presentation = false;
+            self.fullscreen = false;
+            platform::set_fullscreen(&ctx, false);
+        }
+        let zoom = if self.view.presentation { 1.5 } else { 1.0 };
+        if ctx.zoom_factor() != zoom {
+            ctx.set_zoom_factor(zoom);
+        }
+        egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
+        if self.view.presentation {
+            egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
+        } else {
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(330.0)
+                .min_size(330.0)
+                .show(ui, |ui| self.controls(ui));
+            if self.show_teaching {
+                egui::Panel::right("teaching")
+                    .resizable(true)
+                    .default_size(320.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, teaching::show)
+                    });
+            }
+            egui::Panel::bottom("charts")
+                .resizable(true)
+                .default_size(360.0)
+                .min_size(200.0)
+                .show(ui, |ui| self.bottom(ui));
+        }
+        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        self.publish(started);
+        // A slow heartbeat keeps the summary fresh for tools even when nothing moves.
+        ctx.request_repaint_after(std::time::Duration::from_secs(1));
+    }
+}

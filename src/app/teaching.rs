@@ -1,0 +1,39 @@
+//! The explanation panel: the method in five sentences and its equations.
+
+use egui::RichText;
+
+const METHOD: [&str; 5] = [
+    "The Orthoglide's three orthogonal actuators push parallelogram legs that keep its platform translating.",
+    "Every motion accelerates the robot's common centre of mass (COM), and the frame feels the shaking force F = M s'' (M: total moving mass, s'': COM acceleration).",
+    "Usually the platform follows a straight line with a quintic profile, whose peak acceleration is 10 S / (sqrt(3) t^2) for a stroke S in time t.",
+    "The paper moves the COM itself on a straight line with a bang-bang profile instead, whose peak 4 S / t^2 is the least any rest-to-rest motion can have: about 31 % less.",
+    "At every instant a 3x3 nonlinear system (eq. 12) gives the platform pose whose COM lies on that line, and the inverse kinematics gives the actuators.",
+];
+
+const EQUATIONS: [&str; 5] = [
+    "F = M s''                       shaking force (eq. 4)",
+    "quintic:   |a|max = 10 S / (sqrt(3) t^2) = 5.77 S / t^2",
+    "bang-bang: |a|max = 4 S / t^2   (1 - 4 sqrt(3)/10 = 31 % less)",
+    "M S = (m1 (1 - lambda) + m2) rho + (3 lambda m1 + m3) p + 2 mu m2 l",
+    "rho_x = p_x + s_x sqrt(L^2 - p_y^2 - p_z^2)  (and y, z alike)",
+];
+
+pub fn show(ui: &mut egui::Ui) {
+    ui.heading("How it works");
+    for (index, sentence) in METHOD.iter().enumerate() {
+        ui.label(format!("{}. {sentence}", index + 1));
+    }
+    ui.add_space(6.0);
+    ui.label(RichText::new("Equations").strong());
+    for equation in EQUATIONS {
+        ui.label(RichText::new(equation).monospace());
+    }
+    ui.add_space(6.0);
+    ui.label(
+        RichText::new(
+            "Source: J. Geng, V. Arakelian, D. Chablat, \"Shaking Force Balancing of the Orthoglide\"; \
+             conventions and errata in docs/model.md.",
+        )
+        .small(),
+    );
+}

@@ -1,0 +1,234 @@
+//! The app's state as a URL query (`?to=-0.1,0.07,-0.11&duration=1...`) and back.
+//!
+//! Each key is parsed on its own; a bad value is reported and leaves that part of the state
+//! as it was, so a mangled link still opens the app.
+
+use super::settings::{MAX_SPEED, MIN_SPEED, Settings, View};
+use crate::parse::{parse_number, parse_vector, quote};
+use crate::physics::{CaseSpec, Vec3};
+use crate::scene::OrbitCamera;
+
+fn vector(v: &Vec3) -> String {
+    format!("{},{},{}", v.x, v.y, v.z)
+}
+
+fn flag(on: bool) -> &'static str {
+    if on { "1" } else { "0" }
+}
+
+/// The query string, without the leading `?`.
+pub fn to_query(settings: &Settings, view: &View) -> String {
+    let p = &settings.params;
+    let pairs = [
+        ("from", vector(&settings.from_m)),
+        ("to", vector(&settings.to_m)),
+        ("duration", settings.duration_s.to_string()),
+        ("case1", settings.cases[0].to_string()),
+        ("case2", settings.cases[1].to_string()),
+        ("leg_length", p.geometry.leg_length_m.to_string()),
+        ("slider_offset", p.geometry.slider_offset_m.to_string()),
+        ("leg_kg", p.masses.leg_kg.to_string()),
+        ("slider_kg", p.masses.slider_kg.to_string()),
+        ("platform_kg", p.masses.platform_kg.to_string()),
+        ("payload_kg", p.masses.payload_kg.to_string()),
+        ("leg_fraction", p.mass_centres.leg_fraction.to_string()),
+        (
+            "slider_fraction",
+            p.mass_centres.slider_fraction.to_string(),
+        ),
+        ("t", format!("{:.4}", view.time_s)),
+        ("speed", view.speed.to_string()),
+        ("loop", flag(view.looping).into()),
+        ("both", flag(view.show_both).into()),
+        ("workspace", flag(view.show_workspace).into()),
+        ("present", flag(view.presentation).into()),
+        ("az", format!("{:.1}", view.camera.azimuth_deg)),
+        ("el", format!("{:.1}", view.camera.elevation_deg)),
+        ("dist", format!("{:.3}", view.camera.distance_m)),
+    ];
+    pairs
+        .iter()
+        .map(|(key, value)| format!("{key}={}", encode(value)))
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+/// Percent-encodes what a query value must not contain raw.
+fn encode(value: &str) -> String {
+    let mut out = String::with_capacity(value.len());
+    for byte in value.bytes() {
+        match byte {
+            b'A'..=b'Z'
+            | b'a'..=b'z'
+            | b'0'..=b'9'
+            | b'-'
+            | b'_'
+            | b'.'
+            | b'~'
+            | b','
+            | b'/'
+            | b':' => out.push(byte as char),
+            _ => out.push_str(&format!("%{byte:02X}")),
+        }
+    }
+    out
+}
+
+/// Undoes percent-encoding and `+` for space; invalid sequences are kept as typed.
+fn decode(value: &str) -> String {
+    let bytes = value.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' => {
+                let hex = bytes
+                    .get(i + 1..i + 3)
+                    .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
+                    .and_then(|h| std::str::from_utf8(h).ok())
+                    .and_then(|h| u8::from_str_radix(h, 16).ok());
+                match hex {
+                    Some(decoded) => {
+                        out.push(decoded);
+                        i += 2;
+                    }
+                    None => out.push(b'%'),
+                }
+            }
+            other => out.push(other),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Longer than any valid value; anything past it is refused unread.
+const MAX_VALUE_BYTES: usize = 200;
+
+fn boolean(text: &str) -> Result<bool, String> {
+    match text {
+        "1" | "true" | "yes" | "on" => Ok(true),
+        "0" | "false" | "no" | "off" => Ok(false),
+        other => Err(format!("{} is not 0 or 1", quote(other))),
+    }
+}
+
+/// Applies a query (with or without `?`) to the state; returns one message per refused key.
+/// The physics it leaves may still be unsolvable: the caller solves and falls back.
+pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec<String> {
+    let mut warnings = Vec::new();
+    let query = query.strip_prefix('?').unwrap_or(query);
+    for pair in query.split('&').filter(|p| !p.is_empty()) {
+        let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
+        let value = decode(raw);
+        let p = &mut settings.params;
+        let result: Result<(), String> = (|| {
+            if value.len() > MAX_VALUE_BYTES {
+                return Err(format!("a value of {} bytes is too long", value.len()));
+            }
+            match key {
+                "from" => settings.from_m = parse_vector(&value)?,
+                "to" => settings.to_m = parse_vector(&value)?,
+                "duration" => {
+                    let duration = parse_number(&value)?;
+                    if duration <= 0.0 {
+                        return Err(format!("{} must be > 0 s", quote(&value)));
+                    }
+                    settings.duration_s = duration;
+                }
+                "case1" | "case2" => {
+                    let case: CaseSpec = value.parse().map_err(|err| format!("{err}"))?;
+                    settings.cases[usize::from(key == "case2")] = case;
+                }
+                "leg_length" => p.geometry.leg_length_m = parse_number(&value)?,
+                "slider_offset" => p.geometry.slider_offset_m = parse_number(&value)?,
+                "leg_kg" => p.masses.leg_kg = parse_number(&value)?,
+                "slider_kg" => p.masses.slider_kg = parse_number(&value)?,
+                "platform_kg" => p.masses.platform_kg = parse_number(&value)?,
+                "payload_kg" => p.masses.payload_kg = parse_number(&value)?,
+                "leg_fraction" => p.mass_centres.leg_fraction = parse_number(&value)?,
+                "slider_fraction" => p.mass_centres.slider_fraction = parse_number(&value)?,
+                "t" => view.time_s = parse_number(&value)?.max(0.0),
+                "speed" => view.speed = parse_number(&value)?.clamp(MIN_SPEED, MAX_SPEED),
+                "loop" => view.looping = boolean(&value)?,
+                "both" => view.show_both = boolean(&value)?,
+                "workspace" => view.show_workspace = boolean(&value)?,
+                "present" => view.presentation = boolean(&value)?,
+                "az" | "el" | "dist" => {
+                    let number = parse_number(&value)? as f32;
+                    let mut camera = view.camera;
+                    match key {
+                        "az" => camera.azimuth_deg = number,
+                        "el" => camera.elevation_deg = number,
+                        _ => camera.distance_m = number,
+                    }
+                    view.camera = OrbitCamera::validated(camera)?;
+                }
+                // Read by the web entry point before the app starts.
+                "backend" => {}
+                _ => return Err("unknown key".to_string()),
+            }
+            Ok(())
+        })();
+        if let Err(reason) = result {
+            warnings.push(format!("URL: {}: {reason}; ignored", quote(key)));
+        }
+    }
+    if let Err(err) = settings.params.validate() {
+        warnings.push(format!("URL: {err}; using the prototype's parameters"));
+        settings.params = Default::default();
+    }
+    warnings
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn state_round_trips_through_the_query() {
+        let mut settings = Settings {
+            to_m: Vec3::new(0.05, -0.02, 0.03),
+            duration_s: 0.8,
+            ..Settings::default()
+        };
+        settings.cases[1] = "com-line/s-curve:0.4".parse().unwrap();
+        settings.params.masses.payload_kg = 0.25;
+        let mut view = View {
+            speed: 0.5,
+            presentation: true,
+            ..View::default()
+        };
+        view.camera.azimuth_deg = 120.0;
+        let query = to_query(&settings, &view);
+        let (mut back, mut back_view) = (Settings::default(), View::default());
+        assert!(apply_query(&query, &mut back, &mut back_view).is_empty());
+        assert_eq!(back, settings);
+        assert_eq!(back_view.speed, 0.5);
+        assert!(back_view.presentation);
+        assert_eq!(back_view.camera.azimuth_deg, 120.0);
+    }
+
+    #[test]
+    fn garbage_keys_are_refused_one_by_one() {
+        let (mut settings, mut view) = (Settings::default(), View::default());
+        let huge = "9".repeat(50_000);
+        let query = format!(
+            "?to=abc&duration=NaN&from=1e400,0,0&case1={huge}&leg_kg=-1&present=maybe&zzz=1&to2"
+        );
+        let warnings = apply_query(&query, &mut settings, &mut view);
+        assert_eq!(warnings.len(), 8, "{warnings:#?}");
+        assert!(warnings.iter().all(|w| w.len() < 200));
+        assert_eq!(settings, Settings::default());
+        assert!(!view.presentation);
+    }
+
+    #[test]
+    fn percent_encoding_decodes() {
+        assert_eq!(decode("com-line%2Fs-curve%3A0.5"), "com-line/s-curve:0.5");
+        assert_eq!(decode("100%"), "100%");
+        assert_eq!(decode("%zz"), "%zz");
+        assert_eq!(encode("a b&c"), "a%20b%26c");
+    }
+}

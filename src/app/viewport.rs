@@ -1,0 +1,300 @@
+//! The 3D viewport: the shared scene renderer in an egui paint callback, orbit, pan and zoom,
+//! and the target handles (three axis arrows at the end pose) that drag the target.
+
+use std::sync::Arc;
+
+use egui::{Pos2, Rect, Sense, Vec2};
+use glam::Vec3;
+
+use crate::render::{Compositor, RendererSettings, SceneRenderer};
+use crate::scene::{Layer, OrbitCamera, Scene, Shape, Solid, palette};
+use crate::ui::overlay;
+
+/// Renderer state that lives in egui-wgpu's callback resources, as the paint callback needs it.
+pub struct ViewportResources {
+    renderer: SceneRenderer,
+    compositor: Compositor,
+}
+
+impl ViewportResources {
+    /// Call once with the app's render state; without it the viewport shows a notice.
+    pub fn install(render_state: &egui_wgpu::RenderState) {
+        let device = &render_state.device;
+        let resources = Self {
+            renderer: SceneRenderer::new(device, RendererSettings::default()),
+            // eframe draws egui without multisampling on the web and by default natively.
+            compositor: Compositor::new(device, render_state.target_format, 1),
+        };
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(resources);
+    }
+}
+
+struct SceneCallback {
+    scene: Arc<Scene>,
+    camera: OrbitCamera,
+    size_px: [u32; 2],
+}
+
+impl egui_wgpu::CallbackTrait for SceneCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(resources) = resources.get_mut::<ViewportResources>() {
+            resources.renderer.render(
+                device,
+                queue,
+                encoder,
+                &self.scene,
+                &self.camera,
+                self.size_px,
+            );
+            if let Some((_, view)) = resources.renderer.output() {
+                resources.compositor.bind(device, view);
+            }
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(resources) = resources.get::<ViewportResources>() {
+            resources.compositor.draw(pass);
+        }
+    }
+}
+
+/// Length of a target handle.
+pub const HANDLE_LENGTH_M: f32 = 0.08;
+/// How close the pointer must come to a handle to grab it.
+const GRAB_DISTANCE_PT: f32 = 12.0;
+const ORBIT_DEG_PER_PT: f32 = 0.4;
+
+enum Drag {
+    /// Along one axis: the screen direction and length of the handle at the drag's start.
+    Handle {
+        axis: usize,
+        start_pointer: Pos2,
+        /// The target's coordinate on this axis at the start, in full precision.
+        start_coordinate_m: f64,
+        screen_axis: Vec2,
+    },
+    Orbit,
+    Pan,
+}
+
+/// Interaction state that outlives a frame.
+#[derive(Default)]
+pub struct Viewport {
+    drag: Option<Drag>,
+    hovered_axis: Option<usize>,
+}
+
+/// What a frame of the viewport reports.
+#[derive(Debug, Clone, Default)]
+pub struct ViewportOutput {
+    /// The axis and the coordinate the user is dragging the target to this frame, not yet checked.
+    pub proposed_coordinate_m: Option<(usize, f64)>,
+    pub dragging_handle: bool,
+    /// Screen positions (points, canvas-relative) of the handle origin and tips.
+    pub handle_origin_pt: Option<[f32; 2]>,
+    pub handle_tips_pt: [Option<[f32; 2]>; 3],
+    pub rect: Option<Rect>,
+}
+
+fn project(camera: &OrbitCamera, rect: Rect, world: Vec3) -> Option<Pos2> {
+    camera
+        .project(world, rect.width(), rect.height())
+        .map(|[x, y]| rect.min + Vec2::new(x, y))
+}
+
+fn distance_to_segment(point: Pos2, a: Pos2, b: Pos2) -> f32 {
+    let ab = b - a;
+    let t = ((point - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+    (a + ab * t - point).length()
+}
+
+const AXIS_COLOURS: [palette::Colour; 3] = [palette::AXIS_X, palette::AXIS_Y, palette::AXIS_Z];
+
+/// The handles as solids, drawn over everything so they can always be grabbed.
+fn add_handles(scene: &mut Scene, origin: Vec3, highlighted: Option<usize>, refused: bool) {
+    for (axis, colour) in AXIS_COLOURS.iter().enumerate() {
+        let colour = if refused {
+            palette::Colour::srgb(0xD0, 0x20, 0x20)
+        } else if highlighted == Some(axis) {
+            palette::Colour::srgb(0xFF, 0xC8, 0x00)
+        } else {
+            *colour
+        };
+        let tip = origin + Vec3::AXES[axis] * HANDLE_LENGTH_M;
+        for solid in [
+            Solid::segment(Shape::Cylinder, origin, tip, 0.0035, colour),
+            Solid::segment(
+                Shape::Cone,
+                tip,
+                tip + Vec3::AXES[axis] * 0.022,
+                0.009,
+                colour,
+            ),
+        ] {
+            scene
+                .solids
+                .push(solid.with_layer(Layer::Overlay).with_emissive(0.3));
+        }
+    }
+    scene.solids.push(
+        Solid::sphere(origin, 0.008, palette::COM_OUTLINE)
+            .with_layer(Layer::Overlay)
+            .with_emissive(1.0),
+    );
+}
+
+impl Viewport {
+    /// Draws `scene` with the target handles at `target_m`; orbit/pan/zoom update `camera`.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        mut scene: Scene,
+        camera: &mut OrbitCamera,
+        target: &crate::physics::Vec3,
+        refused: bool,
+        editable: bool,
+    ) -> ViewportOutput {
+        let target_m = Vec3::new(target.x as f32, target.y as f32, target.z as f32);
+        let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
+        let mut output = ViewportOutput {
+            rect: Some(rect),
+            ..Default::default()
+        };
+        let origin = project(camera, rect, target_m);
+        let tips: [Option<Pos2>; 3] = std::array::from_fn(|axis| {
+            project(camera, rect, target_m + Vec3::AXES[axis] * HANDLE_LENGTH_M)
+        });
+        output.handle_origin_pt = origin.map(|p| [p.x - rect.min.x, p.y - rect.min.y]);
+        output.handle_tips_pt = tips.map(|tip| tip.map(|p| [p.x - rect.min.x, p.y - rect.min.y]));
+        // The handle nearest a point, if the point is close enough to grab it.
+        let handle_at = |point: Pos2| -> Option<usize> {
+            let origin = origin?;
+            (0..3)
+                .filter_map(|axis| {
+                    tips[axis].map(|tip| (axis, distance_to_segment(point, origin, tip)))
+                })
+                .filter(|(_, distance)| *distance < GRAB_DISTANCE_PT)
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(axis, _)| axis)
+        };
+        if self.drag.is_none() {
+            self.hovered_axis = response
+                .hover_pos()
+                .filter(|_| editable)
+                .and_then(handle_at);
+        }
+        if response.drag_started() {
+            // Decide from where the button went down, not from the hover of an earlier frame.
+            let press = ui
+                .input(|i| i.pointer.press_origin())
+                .or(response.interact_pointer_pos());
+            let pan = response.dragged_by(egui::PointerButton::Secondary)
+                || response.dragged_by(egui::PointerButton::Middle)
+                || ui.input(|i| i.modifiers.shift);
+            let grabbed = press
+                .filter(|_| editable && !pan)
+                .and_then(|p| handle_at(p).map(|axis| (axis, p)));
+            self.drag = match (grabbed, origin) {
+                (Some((axis, start_pointer)), Some(origin)) => tips[axis].map(|tip| Drag::Handle {
+                    axis,
+                    start_pointer,
+                    start_coordinate_m: target[axis],
+                    screen_axis: tip - origin,
+                }),
+                _ if pan => Some(Drag::Pan),
+                _ => Some(Drag::Orbit),
+            };
+        }
+        if response.dragged() {
+            let delta = response.drag_delta();
+            match &self.drag {
+                Some(Drag::Handle {
+                    axis,
+                    start_pointer,
+                    start_coordinate_m,
+                    screen_axis,
+                }) => {
+                    let length = screen_axis.length();
+                    if let (Some(pointer), true) = (response.interact_pointer_pos(), length > 1.0) {
+                        // Pointer travel along the handle's screen direction, in handle lengths.
+                        let along =
+                            (pointer - *start_pointer).dot(*screen_axis) / (length * length);
+                        let moved_m = f64::from(along * HANDLE_LENGTH_M);
+                        // Millimetre steps: readable numbers, and links that stay short.
+                        let coordinate = ((start_coordinate_m + moved_m) * 1000.0).round() / 1000.0;
+                        output.proposed_coordinate_m = Some((*axis, coordinate));
+                    }
+                    output.dragging_handle = true;
+                }
+                Some(Drag::Orbit) => {
+                    camera.orbit(-delta.x * ORBIT_DEG_PER_PT, delta.y * ORBIT_DEG_PER_PT)
+                }
+                Some(Drag::Pan) => camera.pan(delta.x / rect.height(), delta.y / rect.height()),
+                None => {}
+            }
+        }
+        if response.drag_stopped() {
+            self.drag = None;
+        }
+        if response.hovered() {
+            let (scroll, zoom, touch) =
+                ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta(), i.multi_touch()));
+            if scroll != 0.0 {
+                camera.zoom((-scroll * 0.0025).exp());
+            }
+            if zoom != 1.0 && zoom > 0.0 {
+                camera.zoom(1.0 / zoom);
+            }
+            if let Some(touch) = touch {
+                camera.pan(
+                    touch.translation_delta.x / rect.height(),
+                    touch.translation_delta.y / rect.height(),
+                );
+            }
+        }
+        let highlighted = match &self.drag {
+            Some(Drag::Handle { axis, .. }) => Some(*axis),
+            _ => self.hovered_axis,
+        };
+        if editable {
+            add_handles(&mut scene, target_m, highlighted, refused);
+        }
+        if highlighted.is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+        }
+        let pixels_per_point = ui.ctx().pixels_per_point();
+        let size_px = [
+            (rect.width() * pixels_per_point).round().max(1.0) as u32,
+            (rect.height() * pixels_per_point).round().max(1.0) as u32,
+        ];
+        let scene = Arc::new(scene);
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            SceneCallback {
+                scene: scene.clone(),
+                camera: *camera,
+                size_px,
+            },
+        ));
+        overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
+        output
+    }
+}

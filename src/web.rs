@@ -1,0 +1,117 @@
+//! The browser entry point: starts the app on the page's canvas, exposes
+//! `window.orthoglide.summary()`, and shows any panic on the page instead of freezing.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+
+use crate::app::{OrthoglideApp, SummarySink};
+
+const CANVAS_ID: &str = "orthoglide_canvas";
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+/// Puts text into the page's status element and makes it visible.
+fn show_status(text: &str, is_error: bool) {
+    let Some(element) = document().and_then(|d| d.get_element_by_id("status")) else {
+        return;
+    };
+    element.set_text_content(Some(text));
+    let _ = element.set_attribute("class", if is_error { "error" } else { "" });
+    if let Some(canvas) = document().and_then(|d| d.get_element_by_id(CANVAS_ID))
+        && is_error
+    {
+        let _ = canvas.set_attribute("style", "opacity: 0.25");
+    }
+}
+
+fn hide_status() {
+    if let Some(element) = document().and_then(|d| d.get_element_by_id("status")) {
+        let _ = element.set_attribute("class", "hidden");
+    }
+}
+
+/// Chains after eframe's own hook (which logs to the console) and puts the panic on the page.
+fn install_panic_display() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        previous(info);
+        show_status(
+            &format!("The app stopped: {info}. Reload the page to start again."),
+            true,
+        );
+    }));
+}
+
+/// `?backend=webgl` or `?backend=webgpu` forces one; by default WebGPU where the browser has it.
+fn backends(query: &str) -> wgpu::Backends {
+    let value = query
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|pair| pair.strip_prefix("backend="));
+    match value {
+        Some("webgl") | Some("webgl2") => wgpu::Backends::GL,
+        Some("webgpu") => wgpu::Backends::BROWSER_WEBGPU,
+        _ => wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL,
+    }
+}
+
+fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or("no window")?;
+    let api = js_sys::Object::new();
+    let summary = Closure::<dyn Fn() -> JsValue>::new(move || {
+        js_sys::JSON::parse(&sink.borrow()).unwrap_or(JsValue::NULL)
+    });
+    js_sys::Reflect::set(&api, &"summary".into(), summary.as_ref())?;
+    // The page lives as long as the app: the closure is never freed.
+    summary.forget();
+    js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;
+    Ok(())
+}
+
+pub fn start() {
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    let runner = eframe::WebRunner::new();
+    install_panic_display();
+    let sink: SummarySink = Rc::new(RefCell::new("null".to_string()));
+    if let Err(err) = expose_summary(sink.clone()) {
+        show_status(
+            &format!("could not expose window.orthoglide: {err:?}"),
+            true,
+        );
+    }
+    let query = crate::app::platform::initial_query();
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.instance_descriptor.backends = backends(&query);
+    let options = eframe::WebOptions {
+        wgpu_options: egui_wgpu::WgpuConfiguration {
+            wgpu_setup: setup.into(),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(canvas) = document()
+            .and_then(|d| d.get_element_by_id(CANVAS_ID))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_status("the page has no canvas to draw on", true);
+            return;
+        };
+        let result = runner
+            .start(
+                canvas,
+                options,
+                Box::new(move |cc| Ok(Box::new(OrthoglideApp::new(cc, &query, Some(sink))))),
+            )
+            .await;
+        match result {
+            Ok(()) => hide_status(),
+            Err(err) => show_status(&format!("The app could not start: {err:?}"), true),
+        }
+    });
+}

@@ -1,0 +1,387 @@
+//! End to end: the built site (dist/, from web/build.sh) in Debian's headless Chromium, on
+//! WebGPU and on WebGL2, driven over WebDriver. Screenshots and the measured figures go to
+//! target/e2e/.
+
+mod support;
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+use serde_json::Value;
+use support::webdriver::{Driver, Session};
+
+const WEBGPU_FLAGS: &[&str] = &[
+    "--enable-unsafe-webgpu",
+    "--enable-features=Vulkan",
+    "--use-vulkan=swiftshader",
+    "--use-webgpu-adapter=swiftshader",
+    // The compositor needs a GL to show the WebGPU canvas in a headless screenshot.
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+];
+const WEBGL_FLAGS: &[&str] = &["--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+const LOAD_TIMEOUT: Duration = Duration::from_secs(60);
+
+fn dist() -> PathBuf {
+    let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist");
+    assert!(
+        dist.join("index.html").is_file() && dist.join("orthoglide_bg.wasm").is_file(),
+        "dist/ is not built: run web/build.sh (scripts/test.sh does)"
+    );
+    dist
+}
+
+fn artifacts() -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/e2e");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `orthoglide serve` on a free port, stopped on drop.
+struct Server {
+    process: Child,
+    url: String,
+}
+
+impl Server {
+    fn start(dist: &Path) -> Self {
+        let mut process = Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+            .args(["serve", dist.to_str().unwrap(), "--port", "0"])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("the server starts");
+        let mut line = String::new();
+        BufReader::new(process.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let url = line
+            .split_whitespace()
+            .last()
+            .filter(|u| u.starts_with("http://127.0.0.1:"))
+            .unwrap_or_else(|| panic!("unexpected server banner: {line}"))
+            .to_string();
+        Self { process, url }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.process.kill();
+        let _ = self.process.wait();
+    }
+}
+
+/// Waits until the app has drawn a few frames and returns its summary.
+fn wait_until_running(session: &Session) -> Value {
+    session.wait_for(
+        "const s = window.orthoglide && window.orthoglide.summary(); return s && s.frames >= 1 ? s : null;",
+        LOAD_TIMEOUT,
+    )
+}
+
+/// The summary once the handles stop moving between frames (the first frames lay out panels).
+fn settled_summary(session: &Session) -> Value {
+    let mut previous = session.execute("return window.orthoglide.summary();");
+    for _ in 0..20 {
+        std::thread::sleep(Duration::from_millis(1100));
+        let current = session.execute("return window.orthoglide.summary();");
+        if current["handles"] == previous["handles"] && current["frames"] != previous["frames"] {
+            return current;
+        }
+        previous = current;
+    }
+    panic!("the handles never settled: {}", previous["handles"]);
+}
+
+fn vec3(value: &Value) -> [f64; 3] {
+    let a = value
+        .as_array()
+        .unwrap_or_else(|| panic!("not a vector: {value}"));
+    [
+        a[0].as_f64().unwrap(),
+        a[1].as_f64().unwrap(),
+        a[2].as_f64().unwrap(),
+    ]
+}
+
+fn point(value: &Value) -> [f64; 2] {
+    let a = value
+        .as_array()
+        .unwrap_or_else(|| panic!("not a point: {value}"));
+    [a[0].as_f64().unwrap(), a[1].as_f64().unwrap()]
+}
+
+/// The peaks `orthoglide simulate` reports for the state in a summary.
+fn cli_peaks(summary: &Value) -> Vec<(String, f64, f64)> {
+    let coords = |v: [f64; 3]| format!("{},{},{}", v[0], v[1], v[2]);
+    let mut args = vec![
+        "simulate".to_string(),
+        "--format".into(),
+        "json".into(),
+        "--from".into(),
+        coords(vec3(&summary["from"])),
+        "--to".into(),
+        coords(vec3(&summary["to"])),
+        "--duration".into(),
+        summary["duration_s"].to_string(),
+    ];
+    for case in summary["cases"].as_array().unwrap() {
+        args.push("--case".into());
+        args.push(case["name"].as_str().unwrap().to_string());
+    }
+    let output = Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let doc: Value = serde_json::from_slice(&output.stdout).unwrap();
+    doc["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            (
+                c["name"].as_str().unwrap().to_string(),
+                c["peak_force_n"].as_f64().unwrap(),
+                c["peak_moment_nm"].as_f64().unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn assert_peaks_match_cli(summary: &Value) {
+    let expected = cli_peaks(summary);
+    let cases = summary["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), expected.len());
+    for (case, (name, force, moment)) in cases.iter().zip(&expected) {
+        assert_eq!(case["name"].as_str().unwrap(), name);
+        let (app_force, app_moment) = (
+            case["peak_force_n"].as_f64().unwrap(),
+            case["peak_moment_nm"].as_f64().unwrap(),
+        );
+        assert!(
+            (app_force - force).abs() <= 1e-9 * force,
+            "{name}: app {app_force} N, CLI {force} N"
+        );
+        assert!(
+            (app_moment - moment).abs() <= 1e-9 * moment,
+            "{name}: app {app_moment}, CLI {moment}"
+        );
+    }
+}
+
+fn assert_no_console_errors(session: &Session, context: &str) {
+    let errors: Vec<Value> = session
+        .console()
+        .into_iter()
+        .filter(|entry| entry["level"] == "SEVERE")
+        .collect();
+    assert!(errors.is_empty(), "{context}: console errors: {errors:#?}");
+}
+
+fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> usize {
+    let (x0, y0, w, h) = region;
+    let mut colours: Vec<[u8; 4]> = (y0..y0 + h)
+        .flat_map(|y| (x0..x0 + w).map(move |x| (x, y)))
+        .map(|(x, y)| image.get_pixel(x, y).0)
+        .collect();
+    colours.sort_unstable();
+    colours.dedup();
+    colours.len()
+}
+
+struct BackendRun {
+    name: &'static str,
+    screenshot: image::RgbaImage,
+    first_frame_ms: f64,
+    drag_frame_ms: f64,
+    solve_ms: f64,
+}
+
+fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&str]) -> BackendRun {
+    let profile = tempdir(name);
+    let session = driver.session(flags, &profile);
+    let param = if name == "webgpu" { "webgpu" } else { "webgl" };
+    session.navigate(&format!("{}?backend={param}", server.url));
+    let before = wait_until_running(&session);
+
+    assert_eq!(
+        before["backend"], name,
+        "the app runs on {}",
+        before["backend"]
+    );
+    assert_eq!(
+        vec3(&before["to"]),
+        [-0.1, 0.07, -0.11],
+        "the paper's target by default"
+    );
+    assert_peaks_match_cli(&before);
+    // Let a few more frames land before the screenshot.
+    std::thread::sleep(Duration::from_millis(500));
+    let png = session.screenshot();
+    std::fs::write(artifacts().join(format!("{name}.png")), &png).unwrap();
+    let screenshot = image::load_from_memory(&png).unwrap().to_rgba8();
+    // The 3D viewport (right of the controls, above the charts) is drawn, not blank.
+    let viewport = (420, 80, 800, 400);
+    assert!(
+        distinct_colours(&screenshot, viewport) > 300,
+        "{name}: the 3D viewport looks blank"
+    );
+
+    // Drag the x handle of the target 80 px along its screen direction; read where the handles
+    // are now, after the layout has settled.
+    let settled = settled_summary(&session);
+    let handles = &settled["handles"];
+    let (origin, tip) = (point(&handles["origin"]), point(&handles["x"]));
+    let along = [tip[0] - origin[0], tip[1] - origin[1]];
+    let length = (along[0].powi(2) + along[1].powi(2)).sqrt();
+    assert!(length > 10.0, "{name}: the x handle is {length} px long");
+    let grab = [origin[0] + 0.6 * along[0], origin[1] + 0.6 * along[1]];
+    let drop = [
+        grab[0] + along[0] / length * 80.0,
+        grab[1] + along[1] / length * 80.0,
+    ];
+    session.drag(grab, drop, 30);
+    let after = session.wait_for(
+        "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
+        Duration::from_secs(20),
+    );
+    let (to_before, to_after) = (vec3(&before["to"]), vec3(&after["to"]));
+    assert!(
+        to_after[0] > to_before[0] + 0.005,
+        "{name}: x moved {to_before:?} -> {to_after:?}"
+    );
+    assert_eq!(
+        to_after[1], to_before[1],
+        "{name}: only x moves when dragging the x handle"
+    );
+    assert_eq!(to_after[2], to_before[2]);
+    let force = |s: &Value| s["cases"][1]["peak_force_n"].as_f64().unwrap();
+    assert!(
+        (force(&after) - force(&before)).abs() > 1e-6,
+        "{name}: the charts' peaks did not change"
+    );
+    assert_peaks_match_cli(&after);
+    let drag_frame_ms = after["frame_ms"].as_f64().unwrap();
+    assert_no_console_errors(&session, name);
+    BackendRun {
+        name,
+        screenshot,
+        first_frame_ms: before["first_frame_ms"].as_f64().unwrap_or(f64::NAN),
+        drag_frame_ms,
+        solve_ms: after["solve_ms"].as_f64().unwrap(),
+    }
+}
+
+fn tempdir(name: &str) -> PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("orthoglide-chromium-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn the_app_in_headless_chromium() {
+    let dist = dist();
+    let server = Server::start(&dist);
+    let driver = Driver::start();
+    let runs = [
+        run_backend(&driver, &server, "webgpu", WEBGPU_FLAGS),
+        run_backend(&driver, &server, "webgl2", WEBGL_FLAGS),
+    ];
+
+    // sRGB handled alike: the same UI and scene pixels on both backends.
+    for (x, y, what) in [
+        (20, 600, "controls panel"),
+        (1250, 120, "viewport background"),
+        (700, 20, "top bar"),
+    ] {
+        let (a, b) = (
+            runs[0].screenshot.get_pixel(x, y).0,
+            runs[1].screenshot.get_pixel(x, y).0,
+        );
+        let gap = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap();
+        assert!(
+            gap <= 3,
+            "{what} at ({x}, {y}): webgpu {a:?} vs webgl2 {b:?}"
+        );
+    }
+    let background = orthoglide::scene::palette::BACKGROUND;
+    let pixel = runs[1].screenshot.get_pixel(1250, 120).0;
+    let gap = [background.r, background.g, background.b]
+        .iter()
+        .zip(pixel)
+        .map(|(a, b)| a.abs_diff(b))
+        .max()
+        .unwrap();
+    assert!(
+        gap <= 3,
+        "viewport background {pixel:?} is not the palette's {background:?}"
+    );
+
+    let profile = tempdir("state");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    // A shared link sets the state.
+    let shared = "?backend=webgl&from=0.02,0.01,-0.03&to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3";
+    session.navigate(&format!("{}{shared}", server.url));
+    let state = wait_until_running(&session);
+    assert_eq!(vec3(&state["from"]), [0.02, 0.01, -0.03]);
+    assert_eq!(vec3(&state["to"]), [0.05, -0.06, 0.04]);
+    assert_eq!(state["duration_s"], 0.8);
+    assert_eq!(state["cases"][1]["name"], "com-line/s-curve:0.3");
+    assert!(state["message"].is_null(), "{}", state["message"]);
+    assert_peaks_match_cli(&state);
+    assert_no_console_errors(&session, "shared link");
+
+    // Garbage in the URL: the app runs with the defaults and says what it ignored.
+    let huge = "9".repeat(20_000);
+    let garbage =
+        format!("?backend=webgl&to=abc&duration=NaN&from=1e400,0,0&case1={huge}&leg_kg=-1&t=%zz");
+    session.navigate(&format!("{}{garbage}", server.url));
+    let state = wait_until_running(&session);
+    assert_eq!(vec3(&state["to"]), [-0.1, 0.07, -0.11]);
+    let message = state["message"].as_str().unwrap_or_default();
+    assert!(
+        message.contains("'to'") && message.contains("'duration'"),
+        "{message}"
+    );
+    // An unreachable target in the URL is refused the same way.
+    session.navigate(&format!("{}?backend=webgl&to=0.3,0.3,0.3", server.url));
+    let state = wait_until_running(&session);
+    assert_eq!(vec3(&state["to"]), [-0.1, 0.07, -0.11]);
+    assert!(
+        state["message"]
+            .as_str()
+            .unwrap_or_default()
+            .contains("refused")
+    );
+    let frames = state["frames"].as_u64().unwrap();
+    session.wait_for(
+        &format!("return window.orthoglide.summary().frames > {frames};"),
+        Duration::from_secs(10),
+    );
+    assert_no_console_errors(&session, "bad URLs");
+
+    let figures: Vec<Value> = runs
+        .iter()
+        .map(|run| {
+            serde_json::json!({
+                "backend": run.name,
+                "first_frame_ms": run.first_frame_ms,
+                "frame_ms_while_dragging": run.drag_frame_ms,
+                "solve_ms_both_cases": run.solve_ms,
+            })
+        })
+        .collect();
+    let text = serde_json::to_string_pretty(&figures).unwrap();
+    std::fs::write(artifacts().join("figures.json"), &text).unwrap();
+    eprintln!("e2e figures: {text}");
+}
