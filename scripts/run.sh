@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The README's run command: installs what is missing, then runs the main job,
-# `simulate` on the paper's example.
+# The README's run command: installs what is missing, builds the static site (web/build.sh)
+# and serves it on 127.0.0.1, printing the URL. PORT=... picks another port.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
 
-step "cargo build --release"
-cargo build --release --locked
-step "orthoglide simulate --to -0.1,0.07,-0.11 (the paper's example)"
-./target/release/orthoglide simulate --to -0.1,0.07,-0.11 "$@"
+./web/build.sh
+step "cargo build --release (the server)"
+cargo build --release --locked --bin orthoglide
+step "serving the app; open the URL below in a browser (Ctrl-C stops)"
+exec ./target/release/orthoglide serve dist --port "${PORT:-8080}"

@@ -67,8 +67,12 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
         js_sys::JSON::parse(&sink.borrow()).unwrap_or(JsValue::NULL)
     });
     js_sys::Reflect::set(&api, &"summary".into(), summary.as_ref())?;
-    // The page lives as long as the app: the closure is never freed.
+    // The page lives as long as the app: the closures are never freed.
     summary.forget();
+    // Lets the end-to-end test check that a panic reaches the page instead of freezing it.
+    let panic = Closure::<dyn Fn()>::new(|| panic!("panic requested through window.orthoglide.panicForTests()"));
+    js_sys::Reflect::set(&api, &"panicForTests".into(), panic.as_ref())?;
+    panic.forget();
     js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;
     Ok(())
 }

@@ -370,6 +370,14 @@ fn the_app_in_headless_chromium() {
     );
     assert_no_console_errors(&session, "bad URLs");
 
+    // A panic is shown on the page, not left as a frozen canvas.
+    session.execute("try { window.orthoglide.panicForTests(); } catch (e) {} return null;");
+    let status = session.wait_for(
+        "const s = document.getElementById('status'); return s.className == 'error' ? s.textContent : null;",
+        Duration::from_secs(10),
+    );
+    assert!(status.as_str().unwrap_or_default().contains("The app stopped"), "{status}");
+
     let figures: Vec<Value> = runs
         .iter()
         .map(|run| {

@@ -8,6 +8,11 @@ use crate::scene::palette;
 use crate::ui::charts::{self, CaseSeries, ChartKind};
 use crate::ui::colour32;
 
+/// Charts take a share of the window's height.
+fn chart_height(ui: &egui::Ui) -> f32 {
+    (ui.ctx().content_rect().height() * 0.26).clamp(120.0, 320.0)
+}
+
 impl OrthoglideApp {
     pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
@@ -65,6 +70,41 @@ impl OrthoglideApp {
         }
     }
 
+    fn case_series<'a>(&'a self, names: &'a [String]) -> Vec<CaseSeries<'a>> {
+        self.solution
+            .cases
+            .iter()
+            .zip(names)
+            .enumerate()
+            .map(|(index, (case, name))| CaseSeries {
+                name,
+                colour: palette::case_colour(index),
+                samples: &case.samples,
+                summary: &case.summary,
+            })
+            .collect()
+    }
+
+    /// The one chart a projector audience needs: |F|(t) of both cases, with the cursor.
+    pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui) {
+        let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
+        let cases = self.case_series(&names);
+        let height = chart_height(ui);
+        let scrubbed = charts::chart(
+            ui,
+            "presentation force",
+            ChartKind::ForceMagnitude,
+            &cases,
+            Some(self.view.time_s),
+            height,
+            false,
+        );
+        drop(cases);
+        if let Some(t) = scrubbed {
+            self.view.time_s = t.clamp(0.0, self.settings.duration_s);
+        }
+    }
+
     fn charts(&mut self, ui: &mut egui::Ui) {
         self.reductions(ui, 26.0);
         ui.horizontal_wrapped(|ui| {
@@ -84,19 +124,7 @@ impl OrthoglideApp {
             }
         });
         let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
-        let cases: Vec<CaseSeries> = self
-            .solution
-            .cases
-            .iter()
-            .zip(&names)
-            .enumerate()
-            .map(|(index, (case, name))| CaseSeries {
-                name,
-                colour: palette::case_colour(index),
-                samples: &case.samples,
-                summary: &case.summary,
-            })
-            .collect();
+        let cases = self.case_series(&names);
         let kinds: Vec<ChartKind> = ChartKind::ALL
             .into_iter()
             .filter(|kind| self.chart_kinds.contains(kind))
@@ -104,10 +132,10 @@ impl OrthoglideApp {
         if kinds.is_empty() {
             return;
         }
-        // Side by side, sharing the time axis and cursor.
+        // Side by side, sharing the time axis and cursor. The height follows the window, not the
+        // panel: a panel sized by charts sized by the panel would feed back on itself.
         let width = ui.available_width() / kinds.len() as f32 - 8.0;
-        // Less than all of it: content that fills the panel exactly would grow it every frame.
-        let height = (ui.available_height() - 3.0 * ui.spacing().item_spacing.y - 6.0).max(80.0);
+        let height = chart_height(ui);
         let mut scrubbed = None;
         ui.horizontal(|ui| {
             for kind in kinds {
@@ -122,6 +150,7 @@ impl OrthoglideApp {
                 });
             }
         });
+        drop(cases);
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
             self.view.playing = false;
@@ -141,7 +170,8 @@ impl OrthoglideApp {
         };
         let baseline = self.solution.cases.first().map(|c| c.summary.peak_force_n);
         ui.label("Every profile in both planning modes, for this motion and robot, by peak force:");
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        let height = chart_height(ui);
+        egui::ScrollArea::vertical().max_height(height).show(ui, |ui| {
             egui::Grid::new("ranking")
                 .striped(true)
                 .num_columns(5)

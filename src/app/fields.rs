@@ -5,10 +5,11 @@ use std::collections::HashMap;
 
 use crate::parse::parse_number;
 
-/// The text being edited in each field, by field id.
+/// The text of each field, by field id, and whether the user has typed in it since its last
+/// commit (so that a commit happens once, however many frames report the lost focus).
 #[derive(Default)]
 pub struct FieldTexts {
-    texts: HashMap<&'static str, String>,
+    texts: HashMap<&'static str, (String, bool)>,
 }
 
 fn shown(value: f64) -> String {
@@ -29,29 +30,21 @@ impl FieldTexts {
         width: f32,
         tooltip: &str,
     ) -> Option<Result<f64, String>> {
-        let text = self.texts.entry(id).or_insert_with(|| shown(value));
+        let (text, edited) = self.texts.entry(id).or_insert_with(|| (shown(value), false));
         let response = ui
-            .add(
-                egui::TextEdit::singleline(text)
-                    .desired_width(width)
-                    .id_salt(id),
-            )
+            .add(egui::TextEdit::singleline(text).desired_width(width).id_salt(id))
             .on_hover_text(tooltip);
+        if response.changed() {
+            *edited = true;
+        }
         if response.has_focus() {
             return None;
         }
-        if response.lost_focus() {
-            let committed = text.clone();
-            // Show the accepted value again; the caller decides whether the new one sticks.
-            *text = shown(value);
-            if committed.trim() == shown(value) {
-                return None;
-            }
-            return Some(parse_number(&committed));
-        }
-        // Not being edited: follow the value (it may change by dragging or from the URL).
+        let committed = std::mem::take(edited).then(|| text.clone());
+        // Not being edited: show the value (the caller decides whether a commit sticks, and the
+        // value may also change by dragging or from the URL).
         *text = shown(value);
-        None
+        committed.map(|typed| parse_number(&typed))
     }
 }
 

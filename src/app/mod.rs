@@ -447,7 +447,10 @@ impl eframe::App for OrthoglideApp {
         }
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         if self.view.presentation {
-            egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
+            egui::Panel::bottom("playback").show(ui, |ui| {
+                self.playback_bar(ui);
+                self.presentation_chart(ui);
+            });
         } else {
             egui::Panel::left("controls")
                 .resizable(true)
@@ -462,11 +465,7 @@ impl eframe::App for OrthoglideApp {
                         egui::ScrollArea::vertical().show(ui, teaching::show)
                     });
             }
-            egui::Panel::bottom("charts")
-                .resizable(true)
-                .default_size(360.0)
-                .min_size(200.0)
-                .show(ui, |ui| self.bottom(ui));
+            egui::Panel::bottom("charts").show(ui, |ui| self.bottom(ui));
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         self.publish(started);

@@ -98,6 +98,12 @@ pub fn chart(
     height: f32,
     interactive: bool,
 ) -> Option<f64> {
+    // Headroom above the highest peak, so the legend and peak labels sit clear of the curves.
+    let headroom = cases
+        .iter()
+        .filter_map(|case| kind.peak(case.summary).map(|(_, peak, _)| peak))
+        .fold(0.0, f64::max)
+        * 1.45;
     let response = Plot::new(id)
         .height(height)
         .legend(Legend::default())
@@ -110,6 +116,7 @@ pub fn chart(
         .allow_scroll(interactive)
         .allow_boxed_zoom(interactive)
         .include_y(0.0)
+        .include_y(headroom)
         .show(ui, |plot| {
             for case in cases {
                 let colour = colour32(case.colour);
