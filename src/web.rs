@@ -70,7 +70,9 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     // The page lives as long as the app: the closures are never freed.
     summary.forget();
     // Lets the end-to-end test check that a panic reaches the page instead of freezing it.
-    let panic = Closure::<dyn Fn()>::new(|| panic!("panic requested through window.orthoglide.panicForTests()"));
+    let panic = Closure::<dyn Fn()>::new(|| {
+        panic!("panic requested through window.orthoglide.panicForTests()")
+    });
     js_sys::Reflect::set(&api, &"panicForTests".into(), panic.as_ref())?;
     panic.forget();
     js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;

@@ -35,7 +35,9 @@ fn default_state_snapshot() {
 
 #[test]
 fn shared_state_and_presentation_snapshot() {
-    let mut harness = harness("to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3&present=1&t=0.2&az=120");
+    let mut harness = harness(
+        "to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3&present=1&t=0.2&az=120",
+    );
     harness.run_steps(6);
     let settings = harness.state().settings();
     assert_eq!(settings.to_m, Vec3::new(0.05, -0.06, 0.04));
@@ -74,17 +76,37 @@ fn bad_field_input_is_refused_with_a_message() {
     ] {
         retype(&mut harness, "-0.1", typed);
         let message = harness.state().message().unwrap_or_default().to_string();
-        assert!(message.contains(mentions), "typed {:.20}: message {message:?}", typed);
+        assert!(
+            message.contains(mentions),
+            "typed {:.20}: message {message:?}",
+            typed
+        );
         assert!(message.len() < 400, "the message quotes the input in full");
-        assert_eq!(harness.state().settings(), &Settings::default(), "typed {:.20}", typed);
+        assert_eq!(
+            harness.state().settings(),
+            &Settings::default(),
+            "typed {:.20}",
+            typed
+        );
         // The field shows the accepted value again.
         harness.get(field("-0.1"));
     }
     // A good value goes through and clears the message.
     retype(&mut harness, "-0.1", "-0.05");
-    assert_eq!(harness.state().settings().to_m.x, -0.05, "{:?} {:?}", harness.state().message(), harness.state().settings());
+    assert_eq!(
+        harness.state().settings().to_m.x,
+        -0.05,
+        "{:?} {:?}",
+        harness.state().message(),
+        harness.state().settings()
+    );
     assert!(harness.state().message().is_none());
-    assert!(!harness.get_all_by_role(Role::TextInput).collect::<Vec<_>>().is_empty());
+    assert!(
+        !harness
+            .get_all_by_role(Role::TextInput)
+            .collect::<Vec<_>>()
+            .is_empty()
+    );
 }
 
 #[test]
@@ -101,5 +123,11 @@ fn a_mangled_url_still_opens_with_a_message() {
     let mut harness = self::harness("to=0.3,0.3,0.3");
     harness.run_steps(4);
     assert_eq!(harness.state().settings(), &Settings::default());
-    assert!(harness.state().message().unwrap_or_default().contains("refused"));
+    assert!(
+        harness
+            .state()
+            .message()
+            .unwrap_or_default()
+            .contains("refused")
+    );
 }

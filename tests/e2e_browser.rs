@@ -203,6 +203,7 @@ struct BackendRun {
     first_frame_ms: f64,
     drag_frame_ms: f64,
     solve_ms: f64,
+    charts_ms: f64,
 }
 
 fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&str]) -> BackendRun {
@@ -277,6 +278,7 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         first_frame_ms: before["first_frame_ms"].as_f64().unwrap_or(f64::NAN),
         drag_frame_ms,
         solve_ms: after["solve_ms"].as_f64().unwrap(),
+        charts_ms: after["charts_ms"].as_f64().unwrap(),
     }
 }
 
@@ -376,7 +378,13 @@ fn the_app_in_headless_chromium() {
         "const s = document.getElementById('status'); return s.className == 'error' ? s.textContent : null;",
         Duration::from_secs(10),
     );
-    assert!(status.as_str().unwrap_or_default().contains("The app stopped"), "{status}");
+    assert!(
+        status
+            .as_str()
+            .unwrap_or_default()
+            .contains("The app stopped"),
+        "{status}"
+    );
 
     let figures: Vec<Value> = runs
         .iter()
@@ -386,6 +394,7 @@ fn the_app_in_headless_chromium() {
                 "first_frame_ms": run.first_frame_ms,
                 "frame_ms_while_dragging": run.drag_frame_ms,
                 "solve_ms_both_cases": run.solve_ms,
+                "charts_ms": run.charts_ms,
             })
         })
         .collect();

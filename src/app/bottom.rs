@@ -137,6 +137,7 @@ impl OrthoglideApp {
         let width = ui.available_width() / kinds.len() as f32 - 8.0;
         let height = chart_height(ui);
         let mut scrubbed = None;
+        let started = web_time::Instant::now();
         ui.horizontal(|ui| {
             for kind in kinds {
                 ui.vertical(|ui| {
@@ -151,6 +152,7 @@ impl OrthoglideApp {
             }
         });
         drop(cases);
+        self.charts_ms = started.elapsed().as_secs_f64() * 1e3;
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
             self.view.playing = false;
@@ -171,39 +173,42 @@ impl OrthoglideApp {
         let baseline = self.solution.cases.first().map(|c| c.summary.peak_force_n);
         ui.label("Every profile in both planning modes, for this motion and robot, by peak force:");
         let height = chart_height(ui);
-        egui::ScrollArea::vertical().max_height(height).show(ui, |ui| {
-            egui::Grid::new("ranking")
-                .striped(true)
-                .num_columns(5)
-                .show(ui, |ui| {
-                    for header in ["#", "case", "peak |F| [N]", "peak |M| [N m]", "F vs case 1"] {
-                        ui.label(RichText::new(header).strong());
-                    }
-                    ui.end_row();
-                    for (rank, row) in rows.iter().enumerate() {
-                        ui.label(format!("{}", rank + 1));
-                        ui.label(row.case.to_string());
-                        match &row.peaks {
-                            Ok((force, moment)) => {
-                                ui.label(format!("{force:.4}"));
-                                ui.label(format!("{moment:.5}"));
-                                let versus = baseline
-                                    .and_then(|b| {
-                                        crate::physics::summary::reduction_percent(b, *force)
-                                    })
-                                    .map_or("-".to_string(), |r| format!("{:+.1} %", -r));
-                                ui.label(versus);
-                            }
-                            Err(reason) => {
-                                ui.label("-").on_hover_text(reason);
-                                ui.label("-");
-                                ui.label("not plannable").on_hover_text(reason);
-                            }
+        egui::ScrollArea::vertical()
+            .max_height(height)
+            .show(ui, |ui| {
+                egui::Grid::new("ranking")
+                    .striped(true)
+                    .num_columns(5)
+                    .show(ui, |ui| {
+                        for header in ["#", "case", "peak |F| [N]", "peak |M| [N m]", "F vs case 1"]
+                        {
+                            ui.label(RichText::new(header).strong());
                         }
                         ui.end_row();
-                    }
-                });
-        });
+                        for (rank, row) in rows.iter().enumerate() {
+                            ui.label(format!("{}", rank + 1));
+                            ui.label(row.case.to_string());
+                            match &row.peaks {
+                                Ok((force, moment)) => {
+                                    ui.label(format!("{force:.4}"));
+                                    ui.label(format!("{moment:.5}"));
+                                    let versus = baseline
+                                        .and_then(|b| {
+                                            crate::physics::summary::reduction_percent(b, *force)
+                                        })
+                                        .map_or("-".to_string(), |r| format!("{:+.1} %", -r));
+                                    ui.label(versus);
+                                }
+                                Err(reason) => {
+                                    ui.label("-").on_hover_text(reason);
+                                    ui.label("-");
+                                    ui.label("not plannable").on_hover_text(reason);
+                                }
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
     }
 
     pub(super) fn bottom(&mut self, ui: &mut egui::Ui) {

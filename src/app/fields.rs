@@ -30,9 +30,16 @@ impl FieldTexts {
         width: f32,
         tooltip: &str,
     ) -> Option<Result<f64, String>> {
-        let (text, edited) = self.texts.entry(id).or_insert_with(|| (shown(value), false));
+        let (text, edited) = self
+            .texts
+            .entry(id)
+            .or_insert_with(|| (shown(value), false));
         let response = ui
-            .add(egui::TextEdit::singleline(text).desired_width(width).id_salt(id))
+            .add(
+                egui::TextEdit::singleline(text)
+                    .desired_width(width)
+                    .id_salt(id),
+            )
             .on_hover_text(tooltip);
         if response.changed() {
             *edited = true;

@@ -10,6 +10,7 @@ pub mod settings;
 mod solver;
 pub mod summary;
 mod teaching;
+mod top_bar;
 pub mod url;
 mod viewport;
 
@@ -18,7 +19,6 @@ use std::collections::VecDeque;
 use egui::RichText;
 use web_time::Instant;
 
-use crate::export;
 use crate::physics::workspace::{self, WorkspaceBox};
 use crate::physics::{Comparison, kinematics};
 use crate::scene::{self, CaseView, RobotLook, SceneOptions, palette};
@@ -27,7 +27,7 @@ use fields::FieldTexts;
 use ranking::RankRow;
 use settings::{Settings, View};
 use solver::LiveSolver;
-use summary::{HandlePositions, Summary};
+use summary::HandlePositions;
 use viewport::Viewport;
 pub use viewport::ViewportResources;
 
@@ -60,7 +60,9 @@ pub struct OrthoglideApp {
     backend: String,
     has_renderer: bool,
     frame_ms: VecDeque<f64>,
-    solve_ms: f64,
+    /// The most recent re-solves, for a mean that one slow frame does not swing.
+    solve_ms: VecDeque<f64>,
+    charts_ms: f64,
     frames: u64,
     summary_sink: Option<SummarySink>,
     workspace: Option<(f64, WorkspaceBox)>,
@@ -139,7 +141,8 @@ impl OrthoglideApp {
             backend,
             has_renderer: render_state.is_some(),
             frame_ms: VecDeque::with_capacity(FRAME_WINDOW),
-            solve_ms: 0.0,
+            solve_ms: VecDeque::with_capacity(FRAME_WINDOW),
+            charts_ms: 0.0,
             frames: 0,
             summary_sink,
             workspace: None,
@@ -168,7 +171,11 @@ impl OrthoglideApp {
         }
         let started = Instant::now();
         let result = self.solver.solve(&candidate);
-        self.solve_ms = started.elapsed().as_secs_f64() * 1e3;
+        if self.solve_ms.len() == FRAME_WINDOW {
+            self.solve_ms.pop_front();
+        }
+        self.solve_ms
+            .push_back(started.elapsed().as_secs_f64() * 1e3);
         match result {
             Ok(solution) => {
                 let old = std::mem::replace(&mut self.solution, solution);
@@ -255,74 +262,6 @@ impl OrthoglideApp {
         scene::build_scene(&self.settings.params, &views, &options)
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0));
-            ui.label(RichText::new(format!("renderer: {}", self.backend)).small())
-                .on_hover_text("The graphics backend this page runs on");
-            ui.separator();
-            let presenting = self.view.presentation;
-            if ui
-                .selectable_label(presenting, "Presentation")
-                .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
-                .clicked()
-            {
-                self.view.presentation = !presenting;
-                self.view.playing = self.view.presentation || self.view.playing;
-                self.fullscreen = self.view.presentation;
-                platform::set_fullscreen(ui.ctx(), self.fullscreen);
-            }
-            if ui
-                .button("Reset view")
-                .on_hover_text("Back to the default camera")
-                .clicked()
-            {
-                self.view.camera = Default::default();
-            }
-            if !presenting {
-                ui.toggle_value(&mut self.show_teaching, "Explain")
-                    .on_hover_text("The method in five sentences and its equations");
-                if ui
-                    .button("Copy link")
-                    .on_hover_text("Copy a link that opens exactly this state")
-                    .clicked()
-                {
-                    let link = platform::share_link(&url::to_query(&self.settings, &self.view));
-                    ui.ctx().copy_text(link);
-                    self.message = Some("link copied".into());
-                }
-                if ui
-                    .button("CSV")
-                    .on_hover_text("Download both cases' samples as CSV")
-                    .clicked()
-                {
-                    let mut bytes = Vec::new();
-                    self.message = Some(match export::csv::write(&self.solution, &mut bytes) {
-                        Ok(()) => platform::download("orthoglide.csv", "text/csv", &bytes)
-                            .unwrap_or_else(|e| e),
-                        Err(err) => format!("CSV export failed: {err}"),
-                    });
-                }
-                if ui
-                    .button("JSON")
-                    .on_hover_text("Download the summary and samples as JSON")
-                    .clicked()
-                {
-                    let mut bytes = Vec::new();
-                    self.message = Some(
-                        match export::json::write(&self.solution, true, &mut bytes) {
-                            Ok(()) => {
-                                platform::download("orthoglide.json", "application/json", &bytes)
-                                    .unwrap_or_else(|e| e)
-                            }
-                            Err(err) => format!("JSON export failed: {err}"),
-                        },
-                    );
-                }
-            }
-        });
-    }
-
     fn central(&mut self, ui: &mut egui::Ui) {
         if let Some(message) = &self.message {
             let colour = if self.refused {
@@ -371,50 +310,6 @@ impl OrthoglideApp {
                 Ok(_) => self.propose("target", |s| s.to_m = proposed),
                 Err(err) => self.refuse(format!("target refused: {err}")),
             }
-        }
-    }
-
-    fn publish(&mut self, started: Instant) {
-        self.frames += 1;
-        if self.first_frame_ms.is_none() {
-            self.first_frame_ms = platform::page_time_ms();
-        }
-        if self.frame_ms.len() == FRAME_WINDOW {
-            self.frame_ms.pop_front();
-        }
-        self.frame_ms
-            .push_back(started.elapsed().as_secs_f64() * 1e3);
-        let query = url::to_query(&self.settings, &self.view);
-        // The address bar follows the state, but not every animation frame.
-        if !self.view.playing && query != self.published_query {
-            platform::replace_query(&query);
-            self.published_query = query.clone();
-        }
-        let Some(sink) = &self.summary_sink else {
-            return;
-        };
-        let request = &self.solution.request;
-        let summary = Summary {
-            from: [request.from_m.x, request.from_m.y, request.from_m.z],
-            to: [request.to_m.x, request.to_m.y, request.to_m.z],
-            duration_s: request.duration_s,
-            backend: self.backend.clone(),
-            cases: Summary::cases_of(&self.solution),
-            force_reduction_percent: self.solution.force_reduction_percent(1),
-            moment_reduction_percent: self.solution.moment_reduction_percent(1),
-            frame_ms: self.frame_ms.iter().sum::<f64>() / self.frame_ms.len().max(1) as f64,
-            solve_ms: self.solve_ms,
-            frames: self.frames,
-            time_s: self.view.time_s,
-            playing: self.view.playing,
-            presentation: self.view.presentation,
-            message: self.message.clone(),
-            handles: self.handles.clone(),
-            first_frame_ms: self.first_frame_ms,
-            query,
-        };
-        if let Ok(json) = serde_json::to_string(&summary) {
-            *sink.borrow_mut() = json;
         }
     }
 }

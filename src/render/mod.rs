@@ -3,18 +3,22 @@
 //! It knows wgpu, glam and the scene layer, nothing of any UI: the egui app composites its
 //! output with `Compositor`, the headless CLI reads it back with `headless`.
 
+mod buffer;
 pub mod composite;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod mesh;
+mod pipelines;
 mod target;
 
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
+use buffer::DynamicBuffer;
 pub use composite::Compositor;
-use mesh::{MeshSet, MeshVertex};
+use mesh::MeshSet;
+use pipelines::PipelineBuilder;
 use target::RenderTarget;
 
 use crate::scene::{Layer, OrbitCamera, Scene, Shape, Solid};
@@ -34,7 +38,7 @@ struct Globals {
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct InstanceData {
+pub(crate) struct InstanceData {
     model: [[f32; 4]; 4],
     colour: [f32; 4],
     params: [f32; 4],
@@ -42,14 +46,14 @@ struct InstanceData {
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct LineVertex {
+pub(crate) struct LineVertex {
     position: [f32; 3],
     colour: [f32; 4],
 }
 
 /// Which pipeline a run of instances uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Pass {
+pub(crate) enum Pass {
     Opaque,
     Translucent,
     Overlay,
@@ -73,47 +77,6 @@ pub struct RendererSettings {
 impl Default for RendererSettings {
     fn default() -> Self {
         Self { sample_count: 4 }
-    }
-}
-
-/// A growable GPU buffer for per-frame data.
-struct DynamicBuffer {
-    buffer: wgpu::Buffer,
-    capacity: u64,
-    usage: wgpu::BufferUsages,
-    label: &'static str,
-}
-
-impl DynamicBuffer {
-    fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
-        let capacity = 4096;
-        Self {
-            buffer: device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size: capacity,
-                usage: usage | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }),
-            capacity,
-            usage,
-            label,
-        }
-    }
-
-    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
-        let needed = bytes.len() as u64;
-        if needed > self.capacity {
-            self.capacity = needed.next_power_of_two();
-            self.buffer = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(self.label),
-                size: self.capacity,
-                usage: self.usage | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-        }
-        if !bytes.is_empty() {
-            queue.write_buffer(&self.buffer, 0, bytes);
-        }
     }
 }
 
@@ -408,144 +371,5 @@ impl SceneRenderer {
     /// The resolved frame (sRGB, single-sampled), valid after `prepare`.
     pub fn output(&self) -> Option<(&wgpu::Texture, &wgpu::TextureView)> {
         self.target.as_ref().map(|t| (&t.output, &t.output_view))
-    }
-}
-
-/// Creates the four pipelines that share one shader and layout.
-struct PipelineBuilder<'a> {
-    device: &'a wgpu::Device,
-    shader: &'a wgpu::ShaderModule,
-    layout: &'a wgpu::PipelineLayout,
-    sample_count: u32,
-}
-
-const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
-    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4
-];
-const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
-
-/// What differs between the pipelines.
-struct PipelineSpec<'a> {
-    label: &'a str,
-    entry_points: (&'a str, &'a str),
-    topology: wgpu::PrimitiveTopology,
-    cull_mode: Option<wgpu::Face>,
-    depth_write: bool,
-    depth_compare: wgpu::CompareFunction,
-    blend: wgpu::BlendState,
-}
-
-impl PipelineBuilder<'_> {
-    fn pipeline(
-        &self,
-        spec: PipelineSpec<'_>,
-        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
-    ) -> wgpu::RenderPipeline {
-        self.device
-            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(spec.label),
-                layout: Some(self.layout),
-                vertex: wgpu::VertexState {
-                    module: self.shader,
-                    entry_point: Some(spec.entry_points.0),
-                    compilation_options: Default::default(),
-                    buffers,
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: spec.topology,
-                    cull_mode: spec.cull_mode,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(spec.depth_write),
-                    depth_compare: Some(spec.depth_compare),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: self.sample_count,
-                    ..Default::default()
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: self.shader,
-                    entry_point: Some(spec.entry_points.1),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: OUTPUT_FORMAT,
-                        blend: Some(spec.blend),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-    }
-
-    fn mesh(&self, pass: Pass) -> wgpu::RenderPipeline {
-        let buffers = [
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<MeshVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &MESH_ATTRIBUTES,
-            }),
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<InstanceData>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &INSTANCE_ATTRIBUTES,
-            }),
-        ];
-        let (label, depth_write, depth_compare, blend) = match pass {
-            Pass::Opaque => (
-                "orthoglide opaque",
-                true,
-                wgpu::CompareFunction::Less,
-                wgpu::BlendState::REPLACE,
-            ),
-            Pass::Translucent => (
-                "orthoglide translucent",
-                false,
-                wgpu::CompareFunction::LessEqual,
-                wgpu::BlendState::ALPHA_BLENDING,
-            ),
-            // Drawn over everything: markers that must read through the robot.
-            Pass::Overlay => (
-                "orthoglide overlay",
-                false,
-                wgpu::CompareFunction::Always,
-                wgpu::BlendState::ALPHA_BLENDING,
-            ),
-        };
-        let spec = PipelineSpec {
-            label,
-            entry_points: ("vs_mesh", "fs_mesh"),
-            topology: wgpu::PrimitiveTopology::TriangleList,
-            cull_mode: Some(wgpu::Face::Back),
-            depth_write,
-            depth_compare,
-            blend,
-        };
-        self.pipeline(spec, &buffers)
-    }
-
-    fn lines(&self) -> wgpu::RenderPipeline {
-        let buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<LineVertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &LINE_ATTRIBUTES,
-        })];
-        let spec = PipelineSpec {
-            label: "orthoglide lines",
-            entry_points: ("vs_line", "fs_line"),
-            topology: wgpu::PrimitiveTopology::LineList,
-            cull_mode: None,
-            depth_write: false,
-            depth_compare: wgpu::CompareFunction::LessEqual,
-            blend: wgpu::BlendState::ALPHA_BLENDING,
-        };
-        self.pipeline(spec, &buffers)
     }
 }

@@ -81,6 +81,19 @@ impl ChartKind {
     }
 }
 
+/// Points drawn per line: more than a chart is pixels wide buys nothing but frame time.
+const MAX_POINTS_PER_LINE: usize = 500;
+
+/// Every k-th sample and the last one, so a line never has more than `MAX_POINTS_PER_LINE`.
+fn thinned(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
+    let stride = samples.len().div_ceil(MAX_POINTS_PER_LINE).max(1);
+    let last = samples.len().checked_sub(1).filter(|&i| i % stride != 0);
+    samples
+        .iter()
+        .step_by(stride)
+        .chain(last.and_then(|i| samples.get(i)))
+}
+
 const COMPONENT_STYLES: [(LineStyle, &str); 3] = [
     (LineStyle::Solid, "x"),
     (LineStyle::Dashed { length: 8.0 }, "y"),
@@ -131,9 +144,7 @@ pub fn chart(
                     }
                     _ => {
                         for (axis, (style, suffix)) in COMPONENT_STYLES.iter().enumerate() {
-                            let points: PlotPoints = case
-                                .samples
-                                .iter()
+                            let points: PlotPoints = thinned(case.samples)
                                 .filter_map(|s| kind.components(s).map(|v| [s.t_s, v[axis]]))
                                 .collect();
                             plot.line(
@@ -179,4 +190,28 @@ pub fn chart(
                 .map(|point| point.x)
         });
     if interactive { response.inner } else { None }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thinning_keeps_both_ends_and_bounds_the_count() {
+        for n in [0usize, 1, 2, 499, 500, 501, 1001, 100_000] {
+            let samples: Vec<Sample> = (0..n)
+                .map(|k| Sample {
+                    t_s: k as f64,
+                    ..Sample::default()
+                })
+                .collect();
+            let kept: Vec<f64> = thinned(&samples).map(|s| s.t_s).collect();
+            assert!(kept.len() <= MAX_POINTS_PER_LINE + 1, "{n}: {}", kept.len());
+            if n > 0 {
+                assert_eq!(kept.first(), Some(&0.0));
+                assert_eq!(kept.last(), Some(&((n - 1) as f64)));
+                assert!(kept.windows(2).all(|w| w[0] < w[1]));
+            }
+        }
+    }
 }

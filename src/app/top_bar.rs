@@ -1,0 +1,76 @@
+//! The top bar: title, backend, presentation mode, camera reset, explanation, share and export.
+
+use egui::RichText;
+
+use super::{OrthoglideApp, platform, url};
+use crate::export;
+
+impl OrthoglideApp {
+    pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0));
+            ui.label(RichText::new(format!("renderer: {}", self.backend)).small())
+                .on_hover_text("The graphics backend this page runs on");
+            ui.separator();
+            let presenting = self.view.presentation;
+            if ui
+                .selectable_label(presenting, "Presentation")
+                .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
+                .clicked()
+            {
+                self.view.presentation = !presenting;
+                self.view.playing = self.view.presentation || self.view.playing;
+                self.fullscreen = self.view.presentation;
+                platform::set_fullscreen(ui.ctx(), self.fullscreen);
+            }
+            if ui
+                .button("Reset view")
+                .on_hover_text("Back to the default camera")
+                .clicked()
+            {
+                self.view.camera = Default::default();
+            }
+            if !presenting {
+                ui.toggle_value(&mut self.show_teaching, "Explain")
+                    .on_hover_text("The method in five sentences and its equations");
+                if ui
+                    .button("Copy link")
+                    .on_hover_text("Copy a link that opens exactly this state")
+                    .clicked()
+                {
+                    let link = platform::share_link(&url::to_query(&self.settings, &self.view));
+                    ui.ctx().copy_text(link);
+                    self.message = Some("link copied".into());
+                }
+                if ui
+                    .button("CSV")
+                    .on_hover_text("Download both cases' samples as CSV")
+                    .clicked()
+                {
+                    let mut bytes = Vec::new();
+                    self.message = Some(match export::csv::write(&self.solution, &mut bytes) {
+                        Ok(()) => platform::download("orthoglide.csv", "text/csv", &bytes)
+                            .unwrap_or_else(|e| e),
+                        Err(err) => format!("CSV export failed: {err}"),
+                    });
+                }
+                if ui
+                    .button("JSON")
+                    .on_hover_text("Download the summary and samples as JSON")
+                    .clicked()
+                {
+                    let mut bytes = Vec::new();
+                    self.message = Some(
+                        match export::json::write(&self.solution, true, &mut bytes) {
+                            Ok(()) => {
+                                platform::download("orthoglide.json", "application/json", &bytes)
+                                    .unwrap_or_else(|e| e)
+                            }
+                            Err(err) => format!("JSON export failed: {err}"),
+                        },
+                    );
+                }
+            }
+        });
+    }
+}
