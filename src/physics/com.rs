@@ -32,6 +32,7 @@ impl ComModel {
     }
 
     /// Eq. (7) in general form, from actuators and platform (no kinematics involved).
+    #[inline]
     pub fn com_of_state(&self, actuators_m: &Vec3, platform_m: &Vec3) -> Vec3 {
         (self.actuator_weight_kg * actuators_m
             + self.platform_weight_kg * platform_m
@@ -46,6 +47,7 @@ impl ComModel {
     }
 
     /// dS/dp at an evaluated pose.
+    #[inline]
     pub fn jacobian(&self, ik: &IkPoint) -> Mat3 {
         (self.actuator_weight_kg * ik.jacobian
             + Mat3::from_diagonal_element(self.platform_weight_kg))

@@ -64,6 +64,7 @@ impl DynamicsModel {
     /// B_i x B_i'' vanishes, sum_i B_i is the vector rho, a leg's spin is
     /// I/L^2 (P - B_i) x (P'' - B_i''), and sum_i (A_i - B_i) x B_i'' = l (rho_z'', rho_x'', rho_y'').
     /// tests/shaking.rs checks it against the link-by-link angular momentum.
+    #[inline]
     pub fn shaking_moment_nm(&self, motion: &LinkMotion) -> Vec3 {
         let p = &motion.platform_m;
         let p_acc = &motion.platform_accel_mps2;

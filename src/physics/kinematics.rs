@@ -29,6 +29,7 @@ pub struct IkPoint {
 }
 
 /// The square-root arguments L^2 - sum_{j != i} p_j^2 of eq. (1)-(3), per axis.
+#[inline]
 pub fn sqrt_args_m2(geometry: &Geometry, platform_m: &Vec3) -> Vec3 {
     let l2 = geometry.leg_length_m * geometry.leg_length_m;
     let sq = platform_m.component_mul(platform_m);
@@ -64,6 +65,7 @@ fn refusal(platform_m: &Vec3, args: &Vec3) -> KinematicsError {
 }
 
 /// Inverse kinematics with its Jacobian, refusing poses outside the working mode.
+#[inline]
 pub fn evaluate(geometry: &Geometry, platform_m: &Vec3) -> Result<IkPoint, KinematicsError> {
     let args = sqrt_args_m2(geometry, platform_m);
     // A NaN coordinate fails this test too.
@@ -119,6 +121,7 @@ pub fn inverse_kinematics(geometry: &Geometry, platform_m: &Vec3) -> Result<Vec3
 
 impl IkPoint {
     /// The part of rho'' that does not depend on p'': rho'' = J p'' + this.
+    #[inline]
     pub fn velocity_term(
         &self,
         geometry: &Geometry,
@@ -138,6 +141,7 @@ impl IkPoint {
     }
 
     /// rho' and rho'' from the platform's velocity and acceleration.
+    #[inline]
     pub fn actuator_rates(
         &self,
         geometry: &Geometry,

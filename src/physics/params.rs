@@ -115,7 +115,9 @@ fn require(
 }
 
 impl RobotParams {
-    /// Parses and validates a TOML parameter file's text.
+    /// Parses and validates a TOML parameter file's text (not in the web build, which has no
+    /// files to read and is size-bound).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
         let params: RobotParams = toml::from_str(text).map_err(|err| {
             // toml's messages span several lines; the CLI promises one.

@@ -105,6 +105,7 @@ impl Profile {
     }
 
     /// s, s', s'' at tau, clamped to [0, 1].
+    #[inline]
     pub fn eval(&self, tau: f64) -> ProfilePoint {
         let tau = tau.clamp(0.0, 1.0);
         match *self {

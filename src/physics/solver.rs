@@ -34,6 +34,7 @@ pub struct ComSolution {
 const SINGULAR_DETERMINANT: f64 = 1e-14;
 
 /// (dS/dp)^-1 by cofactors, refusing a (near-)singular map.
+#[inline]
 pub fn invert_com_jacobian(jacobian: &Mat3) -> Result<Mat3, SolveFailure> {
     let m = jacobian;
     let cofactor = |r0: usize, r1: usize, c0: usize, c1: usize| {
