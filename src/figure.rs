@@ -10,7 +10,7 @@ use crate::physics::Comparison;
 use crate::render::headless::{GpuError, HeadlessGpu};
 use crate::render::{RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
-use crate::ui::charts::{self, CaseSeries, ChartKind};
+use crate::ui::charts::{self, ChartKind};
 use crate::ui::{colour32, overlay};
 
 /// egui blends in gamma space (its text is tuned for it), so figures are finished on a plain
@@ -35,22 +35,6 @@ pub fn encode_png(image: &RgbaImage, out: impl std::io::Write) -> image::ImageRe
         image.height(),
         image::ExtendedColorType::Rgba8,
     )
-}
-
-/// The comparison's cases paired with their palette colours.
-pub fn case_series<'a>(comparison: &'a Comparison, names: &'a [String]) -> Vec<CaseSeries<'a>> {
-    comparison
-        .cases
-        .iter()
-        .zip(names)
-        .enumerate()
-        .map(|(index, (case, name))| CaseSeries {
-            name: name.as_str(),
-            colour: palette::case_colour(index),
-            samples: &case.samples,
-            summary: &case.summary,
-        })
-        .collect()
 }
 
 /// Text sizes scale with the frame so a 4K slide reads like a 720p one.
@@ -173,7 +157,7 @@ impl Figures {
         );
         let request = comparison.request;
         self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
-            let cases = case_series(comparison, &names);
+            let cases = charts::case_series(comparison, &names);
             egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
                 ui.label(
                     RichText::new("Shaking force balancing of the Orthoglide")

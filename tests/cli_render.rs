@@ -1,21 +1,11 @@
 //! `orthoglide render` and `orthoglide chart` through the binary, on the software adapter.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn orthoglide(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orthoglide"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use std::path::Path;
+use std::process::Command;
 
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("orthoglide-render-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{orthoglide, scratch_dir};
 
 fn succeed(args: &[&str]) {
     let output = orthoglide(args);

@@ -2,25 +2,10 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-use common::assert_close;
+use common::{assert_close, orthoglide, scratch_dir};
 use orthoglide::physics::Vec3;
-
-fn orthoglide(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orthoglide"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("orthoglide-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 fn json(args: &[&str]) -> serde_json::Value {
     let output = orthoglide(args);

@@ -2,6 +2,7 @@
 //! WebGPU and on WebGL2, driven over WebDriver. Screenshots and the measured figures go to
 //! target/e2e/.
 
+mod common;
 mod support;
 
 use std::io::{BufRead, BufReader};
@@ -207,7 +208,7 @@ struct BackendRun {
 }
 
 fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&str]) -> BackendRun {
-    let profile = tempdir(name);
+    let profile = common::scratch_dir(name);
     let session = driver.session(flags, &profile);
     let param = if name == "webgpu" { "webgpu" } else { "webgl" };
     session.navigate(&format!("{}?backend={param}", server.url));
@@ -282,14 +283,6 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     }
 }
 
-fn tempdir(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("orthoglide-chromium-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 #[test]
 fn the_app_in_headless_chromium() {
     let dist = dist();
@@ -329,7 +322,7 @@ fn the_app_in_headless_chromium() {
         "viewport background {pixel:?} is not the palette's {background:?}"
     );
 
-    let profile = tempdir("state");
+    let profile = common::scratch_dir("state");
     let session = driver.session(WEBGL_FLAGS, &profile);
     // A shared link sets the state.
     let shared = "?backend=webgl&from=0.02,0.01,-0.03&to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3";

@@ -5,7 +5,7 @@ use egui::RichText;
 use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp, ranking};
 use crate::scene::palette;
-use crate::ui::charts::{self, CaseSeries, ChartKind};
+use crate::ui::charts::{self, ChartKind};
 use crate::ui::colour32;
 
 /// Charts take a share of the window's height.
@@ -70,25 +70,10 @@ impl OrthoglideApp {
         }
     }
 
-    fn case_series<'a>(&'a self, names: &'a [String]) -> Vec<CaseSeries<'a>> {
-        self.solution
-            .cases
-            .iter()
-            .zip(names)
-            .enumerate()
-            .map(|(index, (case, name))| CaseSeries {
-                name,
-                colour: palette::case_colour(index),
-                samples: &case.samples,
-                summary: &case.summary,
-            })
-            .collect()
-    }
-
     /// The one chart a projector audience needs: |F|(t) of both cases, with the cursor.
     pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui) {
         let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
-        let cases = self.case_series(&names);
+        let cases = charts::case_series(&self.solution, &names);
         let height = chart_height(ui);
         let scrubbed = charts::chart(
             ui,
@@ -124,7 +109,7 @@ impl OrthoglideApp {
             }
         });
         let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
-        let cases = self.case_series(&names);
+        let cases = charts::case_series(&self.solution, &names);
         let kinds: Vec<ChartKind> = ChartKind::ALL
             .into_iter()
             .filter(|kind| self.chart_kinds.contains(kind))

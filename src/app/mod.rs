@@ -21,7 +21,7 @@ use web_time::Instant;
 
 use crate::physics::workspace::{self, WorkspaceBox};
 use crate::physics::{Comparison, kinematics};
-use crate::scene::{self, CaseView, RobotLook, SceneOptions, palette};
+use crate::scene::{self, RobotLook, SceneOptions, palette};
 use crate::ui::charts::ChartKind;
 use fields::FieldTexts;
 use ranking::RankRow;
@@ -65,7 +65,7 @@ pub struct OrthoglideApp {
     charts_ms: f64,
     frames: u64,
     summary_sink: Option<SummarySink>,
-    workspace: Option<(f64, WorkspaceBox)>,
+    workspace: Option<(crate::physics::params::Geometry, WorkspaceBox)>,
     published_query: String,
     show_teaching: bool,
     handles: HandlePositions,
@@ -189,6 +189,12 @@ impl OrthoglideApp {
         }
     }
 
+    /// A neutral message (an export done, a link copied); clears the red of a refusal.
+    fn inform(&mut self, message: String) {
+        self.message = Some(message);
+        self.refused = false;
+    }
+
     fn refuse(&mut self, message: String) {
         self.message = Some(message);
         self.refused = true;
@@ -219,16 +225,17 @@ impl OrthoglideApp {
         ctx.request_repaint();
     }
 
+    /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
     fn workspace_box(&mut self) -> WorkspaceBox {
-        let leg = self.settings.params.geometry.leg_length_m;
+        let geometry = self.settings.params.geometry;
         match self.workspace {
-            Some((cached_leg, cube)) if cached_leg == leg => cube,
+            Some((cached, cube)) if cached == geometry => cube,
             _ => {
                 let cube = workspace::conditioned_cube(
-                    &self.settings.params.geometry,
+                    &geometry,
                     workspace::DEFAULT_MIN_INVERSE_CONDITION,
                 );
-                self.workspace = Some((leg, cube));
+                self.workspace = Some((geometry, cube));
                 cube
             }
         }
@@ -236,19 +243,6 @@ impl OrthoglideApp {
 
     fn scene(&mut self) -> scene::Scene {
         let workspace = self.view.show_workspace.then(|| self.workspace_box());
-        let names: Vec<String> = self.solution.cases.iter().map(|c| c.name()).collect();
-        let views: Vec<CaseView> = self
-            .solution
-            .cases
-            .iter()
-            .zip(&names)
-            .enumerate()
-            .map(|(index, (case, name))| CaseView {
-                name,
-                samples: &case.samples,
-                colour: palette::case_colour(index),
-            })
-            .collect();
         let robots = if self.view.show_both {
             vec![(0, RobotLook::Ghost), (1, RobotLook::Solid)]
         } else {
@@ -257,9 +251,9 @@ impl OrthoglideApp {
         let options = SceneOptions {
             robots,
             workspace,
-            ..SceneOptions::for_cases(views.len(), self.view.time_s)
+            ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
         };
-        scene::build_scene(&self.settings.params, &views, &options)
+        scene::comparison_scene_with(&self.settings.params, &self.solution, &options)
     }
 
     fn central(&mut self, ui: &mut egui::Ui) {

@@ -40,7 +40,7 @@ impl OrthoglideApp {
                 {
                     let link = platform::share_link(&url::to_query(&self.settings, &self.view));
                     ui.ctx().copy_text(link);
-                    self.message = Some("link copied".into());
+                    self.inform("link copied".into());
                 }
                 if ui
                     .button("CSV")
@@ -48,7 +48,7 @@ impl OrthoglideApp {
                     .clicked()
                 {
                     let mut bytes = Vec::new();
-                    self.message = Some(match export::csv::write(&self.solution, &mut bytes) {
+                    self.inform(match export::csv::write(&self.solution, &mut bytes) {
                         Ok(()) => platform::download("orthoglide.csv", "text/csv", &bytes)
                             .unwrap_or_else(|e| e),
                         Err(err) => format!("CSV export failed: {err}"),
@@ -60,7 +60,7 @@ impl OrthoglideApp {
                     .clicked()
                 {
                     let mut bytes = Vec::new();
-                    self.message = Some(
+                    self.inform(
                         match export::json::write(&self.solution, true, &mut bytes) {
                             Ok(()) => {
                                 platform::download("orthoglide.json", "application/json", &bytes)

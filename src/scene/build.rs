@@ -329,13 +329,11 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     scene
 }
 
-/// The usual frame of a comparison: every case's paths, the last case's robot solid and the
-/// others as ghosts, coloured by the palette in case order.
-pub fn comparison_scene(
+/// A frame of a comparison with the given options, the cases coloured by the palette in order.
+pub fn comparison_scene_with(
     params: &RobotParams,
     comparison: &Comparison,
-    time_s: f64,
-    workspace: Option<WorkspaceBox>,
+    options: &SceneOptions,
 ) -> Scene {
     let names: Vec<String> = comparison.cases.iter().map(|case| case.name()).collect();
     let views: Vec<CaseView> = comparison
@@ -349,9 +347,20 @@ pub fn comparison_scene(
             colour: palette::case_colour(index),
         })
         .collect();
+    build_scene(params, &views, options)
+}
+
+/// The usual frame of a comparison: every case's paths, the last case's robot solid and the
+/// others as ghosts.
+pub fn comparison_scene(
+    params: &RobotParams,
+    comparison: &Comparison,
+    time_s: f64,
+    workspace: Option<WorkspaceBox>,
+) -> Scene {
     let options = SceneOptions {
         workspace,
-        ..SceneOptions::for_cases(views.len(), time_s)
+        ..SceneOptions::for_cases(comparison.cases.len(), time_s)
     };
-    build_scene(params, &views, &options)
+    comparison_scene_with(params, comparison, &options)
 }

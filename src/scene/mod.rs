@@ -7,7 +7,9 @@ pub mod robot;
 
 use glam::{Mat3, Mat4, Quat, Vec3};
 
-pub use build::{CaseView, RobotLook, SceneOptions, build_scene, comparison_scene};
+pub use build::{
+    CaseView, RobotLook, SceneOptions, build_scene, comparison_scene, comparison_scene_with,
+};
 pub use camera::OrbitCamera;
 pub use palette::Colour;
 

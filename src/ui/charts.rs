@@ -18,6 +18,25 @@ pub struct CaseSeries<'a> {
     pub summary: &'a CaseSummary,
 }
 
+/// A comparison's cases paired with their names and palette colours, in case order.
+pub fn case_series<'a>(
+    comparison: &'a crate::physics::Comparison,
+    names: &'a [String],
+) -> Vec<CaseSeries<'a>> {
+    comparison
+        .cases
+        .iter()
+        .zip(names)
+        .enumerate()
+        .map(|(index, (case, name))| CaseSeries {
+            name: name.as_str(),
+            colour: crate::scene::palette::case_colour(index),
+            samples: &case.samples,
+            summary: &case.summary,
+        })
+        .collect()
+}
+
 /// What a chart plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ChartKind {

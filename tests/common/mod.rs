@@ -1,5 +1,9 @@
-//! Independent reference formulas for the tests, written from the paper and model.md.
+//! Independent reference formulas for the tests, written from the paper and model.md, and
+//! the helpers that run the binary.
 #![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
 
 use orthoglide::physics::{RobotParams, Vec3};
 
@@ -73,4 +77,20 @@ pub fn assert_vec_close(actual: &Vec3, expected: &Vec3, tolerance: f64, what: &s
         gap <= tolerance,
         "{what}: {actual:?} vs {expected:?}, gap {gap:e} > {tolerance:e}"
     );
+}
+
+/// Runs the `orthoglide` binary built for these tests.
+pub fn orthoglide(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// An empty folder of this test process's own.
+pub fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("orthoglide-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
 }
