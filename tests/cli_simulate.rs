@@ -187,6 +187,7 @@ fn bad_inputs_exit_2_with_one_line_and_no_output_file() {
     let zero_mass = write("zero.toml", "[masses]\nleg_kg = 0\n");
     let negative_slider = write("negative.toml", "[masses]\nslider_kg = -0.2\n");
     let fraction = write("fraction.toml", "[mass_centres]\nslider_fraction = 1.2\n");
+    let huge_leg = write("huge.toml", "[geometry]\nleg_length_m = 1e300\n");
     let malformed = write("malformed.toml", "[geometry\nleg_length_m = 0.31\n");
     let missing = dir.join("absent.toml");
     let paper_to = "-0.1,0.07,-0.11";
@@ -203,6 +204,18 @@ fn bad_inputs_exit_2_with_one_line_and_no_output_file() {
         (vec!["--to", paper_to, "--duration", "-1"], "--duration"),
         (vec!["--to", paper_to, "--duration", "nan"], "--duration"),
         (vec!["--to", paper_to, "--samples", "1"], "--samples"),
+        (
+            vec!["--to", paper_to, "--samples", "100000000000"],
+            "--samples",
+        ),
+        (
+            vec!["--to", paper_to, "--duration", "1e-300"],
+            "--duration 1e-300",
+        ),
+        (
+            vec!["--to", paper_to, "--config", &huge_leg],
+            "geometry.leg_length_m = 1e300",
+        ),
         (vec!["--to", paper_to, "--samples", "-3"], "--samples"),
         (
             vec!["--to", paper_to, "--config", &zero_mass],

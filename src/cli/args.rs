@@ -85,11 +85,13 @@ pub fn flag_error(err: PhysicsError) -> CliError {
             which: "end",
             source,
         } => format!("--to: {source}"),
-        PhysicsError::Param(param) if param.field == "duration" => {
-            format!("--duration {}: must be a finite time > 0 s", param.value)
-        }
-        PhysicsError::Param(param) if param.field == "samples" => {
-            format!("--samples {}: must be at least 2", param.value)
+        PhysicsError::Param(param) if matches!(param.field, "duration" | "samples") => {
+            format!(
+                "--{} {}: {}",
+                param.field,
+                crate::physics::error::shown_number(param.value),
+                param.requirement
+            )
         }
         _ => err.to_string(),
     };

@@ -45,9 +45,18 @@ impl fmt::Display for Axis {
     }
 }
 
+/// A number as a message shows it: plain where that is short, scientific otherwise.
+pub fn shown_number(value: f64) -> String {
+    if value == 0.0 || (1e-4..1e9).contains(&value.abs()) || !value.is_finite() {
+        value.to_string()
+    } else {
+        format!("{value:e}")
+    }
+}
+
 /// A parameter that is out of its physical range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{field} = {value} is invalid: {requirement}")]
+#[error("{field} = {} is invalid: {requirement}", shown_number(*value))]
 pub struct ParamError {
     /// The parameter's name as the user spells it (TOML key or CLI flag).
     pub field: &'static str,

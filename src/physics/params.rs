@@ -97,6 +97,10 @@ pub enum ConfigError {
     Invalid(#[from] ParamError),
 }
 
+/// Upper bounds that keep every square and product of the model finite.
+const MAX_LENGTH_M: f64 = 100.0;
+const MAX_MASS_KG: f64 = 1e6;
+
 fn require(
     field: &'static str,
     value: f64,
@@ -134,14 +138,14 @@ impl RobotParams {
         require(
             "geometry.leg_length_m",
             g.leg_length_m,
-            g.leg_length_m > 0.0,
-            "must be a finite length > 0",
+            g.leg_length_m > 0.0 && g.leg_length_m <= MAX_LENGTH_M,
+            "must be a length in (0, 100] m",
         )?;
         require(
             "geometry.slider_offset_m",
             g.slider_offset_m,
-            g.slider_offset_m >= 0.0,
-            "must be a finite length >= 0",
+            g.slider_offset_m >= 0.0 && g.slider_offset_m <= MAX_LENGTH_M,
+            "must be a length in [0, 100] m",
         )?;
         for sign in g.configuration_signs {
             require(
@@ -155,26 +159,26 @@ impl RobotParams {
         require(
             "masses.leg_kg",
             m.leg_kg,
-            m.leg_kg > 0.0,
-            "must be a finite mass > 0",
+            m.leg_kg > 0.0 && m.leg_kg <= MAX_MASS_KG,
+            "must be a mass in (0, 1e6] kg",
         )?;
         require(
             "masses.slider_kg",
             m.slider_kg,
-            m.slider_kg > 0.0,
-            "must be a finite mass > 0",
+            m.slider_kg > 0.0 && m.slider_kg <= MAX_MASS_KG,
+            "must be a mass in (0, 1e6] kg",
         )?;
         require(
             "masses.platform_kg",
             m.platform_kg,
-            m.platform_kg > 0.0,
-            "must be a finite mass > 0",
+            m.platform_kg > 0.0 && m.platform_kg <= MAX_MASS_KG,
+            "must be a mass in (0, 1e6] kg",
         )?;
         require(
             "masses.payload_kg",
             m.payload_kg,
-            m.payload_kg >= 0.0,
-            "must be a finite mass >= 0",
+            m.payload_kg >= 0.0 && m.payload_kg <= MAX_MASS_KG,
+            "must be a mass in [0, 1e6] kg",
         )?;
         let c = &self.mass_centres;
         require(

@@ -85,6 +85,12 @@ impl FromStr for CaseSpec {
     }
 }
 
+/// Below a millisecond the accelerations of a robot this size stop being physical numbers.
+pub const MIN_DURATION_S: f64 = 1e-3;
+pub const MAX_DURATION_S: f64 = 1e4;
+/// Two cases of this many samples take about 1.3 GB; more is a typo, not a study.
+pub const MAX_SAMPLES: usize = 2_000_000;
+
 /// Where from, where to, how long, how finely.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionRequest {
@@ -107,19 +113,19 @@ impl MotionRequest {
 
     pub fn validate(&self, params: &RobotParams) -> Result<(), PhysicsError> {
         params.validate()?;
-        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+        if !(MIN_DURATION_S..=MAX_DURATION_S).contains(&self.duration_s) {
             return Err(ParamError {
                 field: "duration",
                 value: self.duration_s,
-                requirement: "must be a finite time > 0 s",
+                requirement: "must lie in [0.001, 10000] s",
             }
             .into());
         }
-        if self.samples < 2 {
+        if !(2..=MAX_SAMPLES).contains(&self.samples) {
             return Err(ParamError {
                 field: "samples",
                 value: self.samples as f64,
-                requirement: "must be at least 2",
+                requirement: "must lie in 2..=2000000",
             }
             .into());
         }
