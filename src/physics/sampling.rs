@@ -69,8 +69,13 @@ pub fn simulate_into(
     case: &CaseSpec,
     samples: &mut Vec<Sample>,
 ) -> Result<(), PhysicsError> {
-    request.validate(params)?;
-    case.profile.validate()?;
+    let checked = request
+        .validate(params)
+        .and_then(|()| Ok(case.profile.validate()?));
+    if let Err(err) = checked {
+        samples.clear();
+        return Err(err);
+    }
     // Every field of every sample is overwritten below, so a reused buffer is only resized.
     samples.resize(request.samples, Sample::default());
     let com = ComModel::new(params);
