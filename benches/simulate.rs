@@ -33,7 +33,7 @@ fn writers(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(2 * request.samples as u64));
     group.bench_function("json", |b| {
-        b.iter(|| export::json::write(&comparison, true, std::io::sink()).unwrap())
+        b.iter(|| export::json::write(&comparison, std::io::sink()).unwrap())
     });
     group.bench_function("csv", |b| {
         b.iter(|| export::csv::write(&comparison, std::io::sink()).unwrap())

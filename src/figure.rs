@@ -3,15 +3,15 @@
 //! The 3D part comes from the shared scene renderer; text and charts are painted by egui into
 //! the same texture, so slides and the app show the same thing.
 
-use egui::{Color32, FontId, RichText};
+use egui::{FontId, RichText};
 use image::RgbaImage;
 
 use crate::physics::Comparison;
 use crate::render::headless::{GpuError, HeadlessGpu};
 use crate::render::{RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
-use crate::ui::charts::{self, ChartKind};
-use crate::ui::{colour32, overlay};
+use crate::ui::charts::{self, Chart, ChartKind};
+use crate::ui::{colour32, overlay, wording};
 
 /// egui blends in gamma space (its text is tuned for it), so figures are finished on a plain
 /// 8-bit canvas holding sRGB-encoded bytes; the scene's sRGB output is copied in bit for bit.
@@ -43,6 +43,7 @@ fn points_per_pixel(size_px: [u32; 2]) -> f32 {
 }
 
 impl Figures {
+    /// A windowless device (lavapipe without a GPU) and the renderers that draw on it.
     pub fn new() -> Result<Self, GpuError> {
         let gpu = HeadlessGpu::new()?;
         let scene_renderer = SceneRenderer::new(&gpu.device, RendererSettings::default());
@@ -62,10 +63,12 @@ impl Figures {
         })
     }
 
+    /// Which adapter draws the figures.
     pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
         &self.gpu.adapter_info
     }
 
+    /// Refuses a frame size the device cannot render.
     pub fn check_size(&self, size_px: [u32; 2]) -> Result<(), GpuError> {
         self.gpu.check_size(size_px[0], size_px[1])
     }
@@ -141,7 +144,8 @@ impl Figures {
         })
     }
 
-    /// The comparison charts: the reductions in large type, then |F|(t) and |M|(t).
+    /// The comparison charts: the reductions in large type, |F|(t) and |M|(t), then the actuator
+    /// forces and powers.
     pub fn chart_frame(
         &mut self,
         comparison: &Comparison,
@@ -150,14 +154,13 @@ impl Figures {
         self.check_size(size_px)?;
         let texture = self.canvas(size_px);
         let view = texture.create_view(&Default::default());
-        let names: Vec<String> = comparison.cases.iter().map(|c| c.name()).collect();
         let reductions = (
             comparison.force_reduction_percent(1),
             comparison.moment_reduction_percent(1),
         );
         let request = comparison.request;
         self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
-            let cases = charts::case_series(comparison, &names);
+            let cases = charts::case_series(comparison);
             egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
                 ui.label(
                     RichText::new("Shaking force balancing of the Orthoglide")
@@ -176,25 +179,41 @@ impl Figures {
                     .font(FontId::proportional(14.0)),
                 );
                 if let (Some(force), Some(moment)) = reductions {
+                    ui.horizontal_wrapped(|ui| {
+                        for (what, reduction) in [
+                            ("peak shaking force", force),
+                            ("peak shaking moment", moment),
+                        ] {
+                            let (text, colour) = wording::reduction(what, reduction);
+                            ui.label(
+                                RichText::new(format!("{text}   "))
+                                    .font(FontId::proportional(30.0))
+                                    .strong()
+                                    .color(colour32(colour)),
+                            );
+                        }
+                    });
                     ui.label(
                         RichText::new(format!(
-                            "peak shaking force {}{force:.1} %   peak shaking moment {}{moment:.1} %",
-                            if force >= 0.0 { "\u{2212}" } else { "+" },
-                            if moment >= 0.0 { "\u{2212}" } else { "+" },
+                            "{} relative to {}",
+                            comparison.cases[1].name, comparison.cases[0].name
                         ))
-                        .font(FontId::proportional(30.0))
-                        .strong()
-                        .color(Color32::from_rgb(0x1a, 0x1a, 0x1a)),
-                    );
-                    ui.label(
-                        RichText::new(format!("{} relative to {}", names[1], names[0]))
-                            .font(FontId::proportional(14.0)),
+                        .font(FontId::proportional(14.0)),
                     );
                 }
                 ui.add_space(8.0);
+                // Shaking above, what it costs the actuators below.
                 let height = ((ui.available_height() - 24.0) / 2.0).max(60.0);
-                charts::chart(ui, "force", ChartKind::ForceMagnitude, &cases, None, height, false);
-                charts::chart(ui, "moment", ChartKind::MomentMagnitude, &cases, None, height, false);
+                for row in [
+                    [ChartKind::ForceMagnitude, ChartKind::MomentMagnitude],
+                    [ChartKind::ActuatorForces, ChartKind::ActuatorPowers],
+                ] {
+                    ui.columns(2, |columns| {
+                        for (column, kind) in columns.iter_mut().zip(row) {
+                            Chart::new(kind).height(height).show(column, &cases);
+                        }
+                    });
+                }
             });
         })?;
         self.read(&texture)

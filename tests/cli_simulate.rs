@@ -105,6 +105,76 @@ fn json_contract_keys_and_values() {
 }
 
 #[test]
+fn json_carries_the_actuator_effort_per_sample_and_case() {
+    let dir = scratch_dir("effort");
+    let config = dir.join("sideways.toml");
+    std::fs::write(&config, "[environment]\ngravity_mps2 = [0.0, -9.81, 0.0]\n").unwrap();
+    let doc = json(&[
+        "simulate",
+        "--to",
+        "-0.1,0.07,-0.11",
+        "--format",
+        "json",
+        "--samples",
+        "301",
+        "--config",
+        config.to_str().unwrap(),
+    ]);
+    assert_eq!(doc["parameters"]["environment"]["gravity_mps2"][1], -9.81);
+    let cases = doc["cases"].as_array().unwrap();
+    let axis_peak = |case: &serde_json::Value| {
+        (0..3)
+            .map(|i| case["peak_actuator_force_n"][i].as_f64().unwrap())
+            .fold(0.0, f64::max)
+    };
+    for case in cases {
+        let forces = case["samples"]["actuator_forces_n"].as_array().unwrap();
+        let powers = case["samples"]["actuator_powers_w"].as_array().unwrap();
+        let speeds = case["samples"]["actuator_speeds_mps"].as_array().unwrap();
+        assert_eq!(forces.len(), 301);
+        for axis in 0..3 {
+            let peak = forces
+                .iter()
+                .map(|f| f[axis].as_f64().unwrap().abs())
+                .fold(0.0, f64::max);
+            assert_eq!(case["peak_actuator_force_n"][axis].as_f64().unwrap(), peak);
+            assert!(case["rms_actuator_force_n"][axis].as_f64().unwrap() <= peak);
+        }
+        // P = f rho', sample by sample.
+        for ((f, p), v) in forces.iter().zip(powers).zip(speeds) {
+            for axis in 0..3 {
+                let expected = f[axis].as_f64().unwrap() * v[axis].as_f64().unwrap();
+                assert_close(p[axis].as_f64().unwrap(), expected, 1e-12, "power");
+            }
+        }
+        for key in ["peak_actuator_power_w", "positive_work_j"] {
+            assert!(case[key].as_f64().unwrap() > 0.0, "{key}");
+        }
+    }
+    // With gravity along -y the y actuator carries the weight.
+    let peaks: Vec<f64> = (0..3)
+        .map(|i| cases[0]["peak_actuator_force_n"][i].as_f64().unwrap())
+        .collect();
+    assert!(peaks[1] > peaks[0] && peaks[1] > peaks[2], "{peaks:?}");
+    let expected = 100.0 * (axis_peak(&cases[0]) - axis_peak(&cases[1])) / axis_peak(&cases[0]);
+    assert_close(
+        cases[1]["actuator_force_reduction_percent"]
+            .as_f64()
+            .unwrap(),
+        expected,
+        1e-9,
+        "actuator force reduction",
+    );
+    assert!(
+        cases[0]["actuator_force_reduction_percent"]
+            .as_f64()
+            .unwrap()
+            .abs()
+            < 1e-12
+    );
+}
+
+#[test]
 fn csv_has_a_unit_header_and_a_row_per_sample_and_case() {
     let dir = scratch_dir("csv");
     let out = dir.join("motion.csv");
@@ -143,6 +213,8 @@ fn csv_has_a_unit_header_and_a_row_per_sample_and_case() {
         "force_x_n",
         "moment_z_nm",
         "actuator_speed_x_mps",
+        "actuator_force_z_n",
+        "actuator_power_y_w",
     ] {
         assert!(header.contains(&column), "{column}");
     }
@@ -174,96 +246,68 @@ fn expect_refusal(args: &[&str], mentions: &str, out: &Path) {
     assert!(!out.exists(), "{args:?} left {}", out.display());
 }
 
-#[test]
-fn bad_inputs_exit_2_with_one_line_and_no_output_file() {
-    let dir = scratch_dir("bad");
-    let out = dir.join("never.json");
+/// Runs `simulate` with each set of extra arguments and expects its refusal.
+fn expect_refusals(out: &Path, cases: Vec<(Vec<&str>, &str)>) {
     let out_arg = out.to_str().unwrap();
-    let write = |name: &str, text: &str| {
-        let path = dir.join(name);
-        std::fs::write(&path, text).unwrap();
-        path.to_str().unwrap().to_string()
-    };
-    let zero_mass = write("zero.toml", "[masses]\nleg_kg = 0\n");
-    let negative_slider = write("negative.toml", "[masses]\nslider_kg = -0.2\n");
-    let fraction = write("fraction.toml", "[mass_centres]\nslider_fraction = 1.2\n");
-    let huge_leg = write("huge.toml", "[geometry]\nleg_length_m = 1e300\n");
-    let malformed = write("malformed.toml", "[geometry\nleg_length_m = 0.31\n");
-    let missing = dir.join("absent.toml");
-    let paper_to = "-0.1,0.07,-0.11";
-    let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["--to", "0.5,0.5,0.5"], "--to"),
-        (vec!["--from", "0,0.3,0.2", "--to", paper_to], "--from"),
-        (vec!["--to", "0.15,0.15,0.15"], "parallel singularity"),
-        (vec!["--to", "NaN,0,0"], "NaN"),
-        (vec!["--to", "inf,0,0"], "inf"),
-        (vec!["--to", "0,0"], "got 2"),
-        (vec!["--to", "0,0,0,0"], "got 4"),
-        (vec!["--to", "a,b,c"], "'a'"),
-        (vec!["--to", paper_to, "--duration", "0"], "--duration"),
-        (vec!["--to", paper_to, "--duration", "-1"], "--duration"),
-        (vec!["--to", paper_to, "--duration", "nan"], "--duration"),
-        (vec!["--to", paper_to, "--samples", "1"], "--samples"),
-        (
-            vec!["--to", paper_to, "--samples", "100000000000"],
-            "--samples",
-        ),
-        (
-            vec!["--to", paper_to, "--duration", "1e-300"],
-            "--duration 1e-300",
-        ),
-        (
-            vec!["--to", paper_to, "--config", &huge_leg],
-            "geometry.leg_length_m = 1e300",
-        ),
-        (vec!["--to", paper_to, "--samples", "-3"], "--samples"),
-        (
-            vec!["--to", paper_to, "--config", &zero_mass],
-            "masses.leg_kg",
-        ),
-        (
-            vec!["--to", paper_to, "--config", &negative_slider],
-            "masses.slider_kg",
-        ),
-        (
-            vec!["--to", paper_to, "--config", &fraction],
-            "mass_centres.slider_fraction",
-        ),
-        (
-            vec!["--to", paper_to, "--config", &malformed],
-            "malformed TOML",
-        ),
-        (
-            vec!["--to", paper_to, "--config", missing.to_str().unwrap()],
-            "absent.toml",
-        ),
-        (
-            vec!["--to", paper_to, "--case", "com-line/linear"],
-            "linear",
-        ),
-        (
-            vec!["--to", paper_to, "--case", "sideways/quintic"],
-            "sideways",
-        ),
-        (vec!["--to", paper_to, "--format", "yaml"], "yaml"),
-        (
-            vec![
-                "--from",
-                "-0.219,-0.176,-0.215",
-                "--to",
-                "-0.216,0.043,-0.197",
-                "--samples",
-                "101",
-            ],
-            "sample",
-        ),
-        (vec![], "--to"),
-    ];
     for (extra, mentions) in cases {
         let mut args = vec!["simulate", "--out", out_arg];
         args.extend(extra);
-        expect_refusal(&args, mentions, &out);
+        expect_refusal(&args, mentions, out);
     }
+}
+
+#[test]
+fn bad_flags_exit_2_with_one_line_and_no_output_file() {
+    let dir = scratch_dir("bad-flags");
+    let out = dir.join("never.json");
+    let paper_to = "-0.1,0.07,-0.11";
+    expect_refusals(
+        &out,
+        vec![
+            (vec!["--to", "0.5,0.5,0.5"], "--to"),
+            (vec!["--from", "0,0.3,0.2", "--to", paper_to], "--from"),
+            (vec!["--to", "0.15,0.15,0.15"], "parallel singularity"),
+            (vec!["--to", "NaN,0,0"], "NaN"),
+            (vec!["--to", "inf,0,0"], "inf"),
+            (vec!["--to", "0,0"], "got 2"),
+            (vec!["--to", "0,0,0,0"], "got 4"),
+            (vec!["--to", "a,b,c"], "'a'"),
+            (vec!["--to", paper_to, "--duration", "0"], "--duration"),
+            (vec!["--to", paper_to, "--duration", "-1"], "--duration"),
+            (vec!["--to", paper_to, "--duration", "nan"], "--duration"),
+            (vec!["--to", paper_to, "--samples", "1"], "--samples"),
+            (
+                vec!["--to", paper_to, "--samples", "100000000000"],
+                "--samples",
+            ),
+            (
+                vec!["--to", paper_to, "--duration", "1e-300"],
+                "--duration 1e-300: must lie in [0.001, 10000] s",
+            ),
+            (vec!["--to", paper_to, "--samples", "-3"], "--samples"),
+            (
+                vec!["--to", paper_to, "--case", "com-line/linear"],
+                "linear",
+            ),
+            (
+                vec!["--to", paper_to, "--case", "sideways/quintic"],
+                "sideways",
+            ),
+            (vec!["--to", paper_to, "--format", "yaml"], "yaml"),
+            (
+                vec![
+                    "--from",
+                    "-0.219,-0.176,-0.215",
+                    "--to",
+                    "-0.216,0.043,-0.197",
+                    "--samples",
+                    "101",
+                ],
+                "sample",
+            ),
+            (vec![], "--to"),
+        ],
+    );
     // A folder that does not exist: refused, nothing created.
     let nowhere = dir.join("no/such/dir/out.json");
     expect_refusal(
@@ -277,4 +321,72 @@ fn bad_inputs_exit_2_with_one_line_and_no_output_file() {
         "--out",
         &nowhere,
     );
+}
+
+#[test]
+fn bad_configs_exit_2_naming_the_key_and_write_nothing() {
+    let dir = scratch_dir("bad-configs");
+    let out = dir.join("never.json");
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let configs = [
+        ("zero.toml", "[masses]\nleg_kg = 0\n", "masses.leg_kg"),
+        (
+            "negative.toml",
+            "[masses]\nslider_kg = -0.2\n",
+            "masses.slider_kg",
+        ),
+        (
+            "fraction.toml",
+            "[mass_centres]\nslider_fraction = 1.2\n",
+            "mass_centres.slider_fraction",
+        ),
+        (
+            "huge.toml",
+            "[geometry]\nleg_length_m = 1e300\n",
+            "geometry.leg_length_m = 1e300 is invalid: must lie in (0, 100] m",
+        ),
+        (
+            "malformed.toml",
+            "[geometry\nleg_length_m = 0.31\n",
+            "malformed TOML",
+        ),
+        (
+            "gravity.toml",
+            "[environment]\ngravity_mps2 = [0.0, 0.0, -1e4]\n",
+            "environment.gravity_mps2 = -10000 is invalid: must lie in [-100, 100] m/s^2",
+        ),
+        (
+            "nan.toml",
+            "[environment]\ngravity_mps2 = [nan, 0.0, 0.0]\n",
+            "environment.gravity_mps2 = NaN",
+        ),
+    ];
+    let paths: Vec<(String, &str)> = configs
+        .iter()
+        .map(|(name, text, mentions)| (write(name, text), *mentions))
+        .collect();
+    let missing = dir.join("absent.toml");
+    let mut cases: Vec<(Vec<&str>, &str)> = paths
+        .iter()
+        .map(|(path, mentions)| {
+            (
+                vec!["--to", "-0.1,0.07,-0.11", "--config", path.as_str()],
+                *mentions,
+            )
+        })
+        .collect();
+    cases.push((
+        vec![
+            "--to",
+            "-0.1,0.07,-0.11",
+            "--config",
+            missing.to_str().unwrap(),
+        ],
+        "absent.toml",
+    ));
+    expect_refusals(&out, cases);
 }

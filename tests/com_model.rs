@@ -10,7 +10,7 @@ use proptest::prelude::*;
 
 #[test]
 fn home_com_follows_eq8_not_the_printed_figure() {
-    // model.md, errata: eq. (8) gives 0.0574762 on every axis at p = 0.
+    // docs/model.md, "Errata": eq. (8) gives 0.0574762 on every axis at p = 0.
     let s = ComModel::new(&RobotParams::default())
         .com(&Vec3::zeros())
         .unwrap();

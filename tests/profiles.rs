@@ -150,7 +150,7 @@ fn s_curve_tends_to_bang_bang() {
 
 #[test]
 fn bang_bang_switches_at_half_time() {
-    // model.md, errata: the second branch holds for t_f/2 <= t <= t_f.
+    // docs/model.md, "Errata": the second branch holds for t_f/2 <= t <= t_f.
     assert_eq!(Profile::BangBang.eval(0.5).dds, -4.0);
     assert_close(Profile::BangBang.eval(0.5).s, 0.5, 1e-15, "s(1/2)");
 }

@@ -175,9 +175,8 @@ fn a_scene_with_one_leg_moved_fails_its_comparison() {
     let camera = OrbitCamera::default();
     let comparison = paper(&CaseSpec::PAPER[1..]);
     let samples = &comparison.cases[0].samples;
-    let names = [comparison.cases[0].name()];
     let view = scene::CaseView {
-        name: &names[0],
+        name: &comparison.cases[0].name,
         samples,
         colour: palette::case_colour(0),
     };

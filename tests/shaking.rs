@@ -14,7 +14,7 @@ fn unit(i: usize) -> Vec3 {
     e
 }
 
-/// Sum of m a over every link, from the joint accelerations (section 2.2's joints, model.md's centres).
+/// Sum of m a over every link, from the joint accelerations (section 2.2's joints, docs/model.md's centres).
 fn sum_of_link_forces(params: &RobotParams, sample: &Sample) -> Vec3 {
     let lambda = params.mass_centres.leg_fraction;
     let p_acc = sample.platform_accel_mps2;
@@ -101,7 +101,7 @@ fn com_line_bang_bang_peak_is_4_m_d_over_tf_squared() {
 
 #[test]
 fn paper_example_com_with_the_printed_masses() {
-    // D from eq. (8) with the paper's masses (model.md: not the printed COM figures).
+    // D from eq. (8) with the paper's masses (docs/model.md: not the printed COM figures).
     let params = RobotParams::default();
     let to = Vec3::new(-0.1, 0.07, -0.11);
     let d = common::eq8(common::ik(to), to) - common::eq8(common::ik(Vec3::zeros()), Vec3::zeros());

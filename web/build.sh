@@ -26,6 +26,8 @@ step "wasm-opt -Oz"
   --strip-debug --strip-producers \
   "$staging/orthoglide_bg.wasm" -o "$staging/orthoglide_bg.wasm"
 cp index.html web/style.css "$staging/"
+# The model document, linked from the app's Explain panel.
+cp docs/model.md "$staging/model.md"
 rm -rf dist
 mv "$staging" dist
 

@@ -4,6 +4,7 @@ use egui::RichText;
 
 use super::OrthoglideApp;
 use super::settings::Settings;
+use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS};
 use crate::physics::{CaseSpec, PlanningMode, Profile};
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -22,6 +23,8 @@ fn profile_label(profile: &Profile) -> &'static str {
 /// A field's id per axis, for the vector rows.
 const FROM_IDS: [&str; 3] = ["from x", "from y", "from z"];
 const TO_IDS: [&str; 3] = ["to x", "to y", "to z"];
+/// The one vector parameter of the robot table (gravity).
+const VECTOR_IDS: [&str; 3] = ["gravity x", "gravity y", "gravity z"];
 
 impl OrthoglideApp {
     /// Applies one committed field: a parse error or a refused state leaves everything as it was.
@@ -137,69 +140,42 @@ impl OrthoglideApp {
         }
     }
 
+    /// One row per robot parameter, straight from the parameter table.
     fn robot_rows(&mut self, ui: &mut egui::Ui) {
-        type Field = (
-            &'static str,
-            &'static str,
-            fn(&Settings) -> f64,
-            fn(&mut Settings, f64),
-        );
-        let rows: [Field; 8] = [
-            (
-                "L [m]",
-                "Parallelogram leg length L",
-                |s| s.params.geometry.leg_length_m,
-                |s, v| s.params.geometry.leg_length_m = v,
-            ),
-            (
-                "l [m]",
-                "Slider offset l of the joint A from B",
-                |s| s.params.geometry.slider_offset_m,
-                |s, v| s.params.geometry.slider_offset_m = v,
-            ),
-            (
-                "leg mass m1 [kg]",
-                "Mass of one parallelogram leg",
-                |s| s.params.masses.leg_kg,
-                |s, v| s.params.masses.leg_kg = v,
-            ),
-            (
-                "slider mass m2 [kg]",
-                "Mass of one slider",
-                |s| s.params.masses.slider_kg,
-                |s, v| s.params.masses.slider_kg = v,
-            ),
-            (
-                "platform mass m3 [kg]",
-                "Mass of the platform alone",
-                |s| s.params.masses.platform_kg,
-                |s, v| s.params.masses.platform_kg = v,
-            ),
-            (
-                "payload [kg]",
-                "Mass carried at the tool point, added to the platform",
-                |s| s.params.masses.payload_kg,
-                |s, v| s.params.masses.payload_kg = v,
-            ),
-            (
-                "leg fraction lambda",
-                "Leg mass centre at B + lambda (C - B); 0.5 in the paper",
-                |s| s.params.mass_centres.leg_fraction,
-                |s, v| s.params.mass_centres.leg_fraction = v,
-            ),
-            (
-                "slider fraction mu",
-                "Slider mass centre at B + mu (A - B); 0.5 in the paper",
-                |s| s.params.mass_centres.slider_fraction,
-                |s, v| s.params.mass_centres.slider_fraction = v,
-            ),
-        ];
-        for (label, tooltip, get, set) in rows {
-            ui.label(label).on_hover_text(tooltip);
-            let committed =
-                self.fields
-                    .number(ui, label, get(&self.settings), FIELD_WIDTH, tooltip);
-            self.commit_number(label, committed, set);
+        for field in &ROBOT_FIELDS {
+            let spec = &field.spec;
+            let unit = spec.range.unit;
+            let label = if unit.is_empty() {
+                spec.label.to_string()
+            } else {
+                format!("{} [{unit}]", spec.label)
+            };
+            let tooltip = format!("{}; {}", spec.tooltip, spec.requirement());
+            ui.label(&label).on_hover_text(&tooltip);
+            match field.access {
+                Access::Scalar { get, set } => {
+                    let value = get(&self.settings.params);
+                    let committed = self
+                        .fields
+                        .number(ui, spec.key, value, FIELD_WIDTH, &tooltip);
+                    self.commit_number(spec.label, committed, |s, v| set(&mut s.params, v));
+                }
+                Access::Vector { get, set } => {
+                    ui.horizontal(|ui| {
+                        for axis in 0..3 {
+                            let value = get(&self.settings.params)[axis];
+                            let id = VECTOR_IDS[axis];
+                            let committed =
+                                self.fields.number(ui, id, value, FIELD_WIDTH, &tooltip);
+                            self.commit_number(id, committed, |s, v| {
+                                let mut vector = get(&s.params);
+                                vector[axis] = v;
+                                set(&mut s.params, vector);
+                            });
+                        }
+                    });
+                }
+            }
             ui.end_row();
         }
     }
@@ -214,12 +190,13 @@ impl OrthoglideApp {
             });
             egui::Grid::new("duration").num_columns(2).show(ui, |ui| {
                 ui.label("duration [s]");
+                let tooltip = format!("{}; {}", DURATION.tooltip, DURATION.requirement());
                 let committed = self.fields.number(
                     ui,
                     "duration",
                     self.settings.duration_s,
                     FIELD_WIDTH,
-                    "Duration of the motion, > 0 s",
+                    &tooltip,
                 );
                 self.commit_number("duration", committed, |s, v| s.duration_s = v);
                 ui.end_row();

@@ -8,7 +8,7 @@ use crate::parse::parse_number;
 /// The text of each field, by field id, and whether the user has typed in it since its last
 /// commit (so that a commit happens once, however many frames report the lost focus).
 #[derive(Default)]
-pub struct FieldTexts {
+pub(super) struct FieldTexts {
     texts: HashMap<&'static str, (String, bool)>,
 }
 
@@ -22,7 +22,7 @@ fn shown(value: f64) -> String {
 impl FieldTexts {
     /// A one-line field for `value`; returns the parsed number when the user commits a change,
     /// or the reason it cannot be a number.
-    pub fn number(
+    pub(super) fn number(
         &mut self,
         ui: &mut egui::Ui,
         id: &'static str,

@@ -10,11 +10,10 @@ pub mod settings;
 mod solver;
 pub mod summary;
 mod teaching;
+mod telemetry;
 mod top_bar;
 pub mod url;
 mod viewport;
-
-use std::collections::VecDeque;
 
 use egui::RichText;
 use web_time::Instant;
@@ -28,6 +27,7 @@ use ranking::RankRow;
 use settings::{Settings, View};
 use solver::LiveSolver;
 use summary::HandlePositions;
+use telemetry::Telemetry;
 use viewport::Viewport;
 pub use viewport::ViewportResources;
 
@@ -40,9 +40,30 @@ pub(crate) enum BottomTab {
     Ranking,
 }
 
-/// Frames averaged for `frame_ms`.
-const FRAME_WINDOW: usize = 60;
+/// What the bottom panel shows, and the ranking it computed for which settings.
+struct BottomPanel {
+    tab: BottomTab,
+    chart_kinds: Vec<ChartKind>,
+    /// Recomputed only when the settings change: it solves ten cases.
+    ranking: Option<(Settings, Vec<RankRow>)>,
+}
 
+impl Default for BottomPanel {
+    fn default() -> Self {
+        Self {
+            tab: BottomTab::Charts,
+            chart_kinds: vec![
+                ChartKind::ForceMagnitude,
+                ChartKind::MomentMagnitude,
+                ChartKind::ActuatorForces,
+            ],
+            ranking: None,
+        }
+    }
+}
+
+/// The app: what is solved (settings and the last valid solution), how it is shown, and the
+/// parts that draw it.
 pub struct OrthoglideApp {
     settings: Settings,
     view: View,
@@ -51,26 +72,39 @@ pub struct OrthoglideApp {
     solver: LiveSolver,
     fields: FieldTexts,
     viewport: Viewport,
-    ranking: Option<(Settings, Vec<RankRow>)>,
-    chart_kinds: Vec<ChartKind>,
-    bottom_tab: BottomTab,
-    message: Option<String>,
-    /// The target handles show red until an accepted change.
-    refused: bool,
+    bottom: BottomPanel,
+    status: Status,
     backend: String,
     has_renderer: bool,
-    frame_ms: VecDeque<f64>,
-    /// The most recent re-solves, for a mean that one slow frame does not swing.
-    solve_ms: VecDeque<f64>,
-    charts_ms: f64,
-    frames: u64,
+    telemetry: Telemetry,
     summary_sink: Option<SummarySink>,
     workspace: Option<(crate::physics::params::Geometry, WorkspaceBox)>,
     published_query: String,
     show_teaching: bool,
     handles: HandlePositions,
-    fullscreen: bool,
-    first_frame_ms: Option<f64>,
+}
+
+/// The line under the top bar: nothing, a notice, or why the last change was refused.
+#[derive(Debug, Clone, PartialEq)]
+enum Status {
+    Clear,
+    /// An export done, a link copied, a URL value ignored.
+    Info(String),
+    /// The last change was refused; the handles show it until an accepted change.
+    Refused(String),
+}
+
+impl Status {
+    fn message(&self) -> Option<&str> {
+        match self {
+            Status::Clear => None,
+            Status::Info(message) | Status::Refused(message) => Some(message),
+        }
+    }
+
+    fn is_refusal(&self) -> bool {
+        matches!(self, Status::Refused(_))
+    }
 }
 
 /// A short name for the graphics backend, as the summary reports it.
@@ -133,33 +167,31 @@ impl OrthoglideApp {
             solver,
             fields: FieldTexts::default(),
             viewport: Viewport::default(),
-            ranking: None,
-            chart_kinds: vec![ChartKind::ForceMagnitude, ChartKind::MomentMagnitude],
-            bottom_tab: BottomTab::Charts,
-            message: (!warnings.is_empty()).then(|| warnings.join("\n")),
-            refused: false,
+            bottom: BottomPanel::default(),
+            status: if warnings.is_empty() {
+                Status::Clear
+            } else {
+                Status::Info(warnings.join("\n"))
+            },
             backend,
             has_renderer: render_state.is_some(),
-            frame_ms: VecDeque::with_capacity(FRAME_WINDOW),
-            solve_ms: VecDeque::with_capacity(FRAME_WINDOW),
-            charts_ms: 0.0,
-            frames: 0,
+            telemetry: Telemetry::default(),
             summary_sink,
             workspace: None,
             published_query: String::new(),
             show_teaching: false,
             handles: HandlePositions::default(),
-            fullscreen: false,
-            first_frame_ms: None,
         }
     }
 
+    /// What the current solution was solved for.
     pub fn settings(&self) -> &Settings {
         &self.settings
     }
 
+    /// The message on screen, if any (a notice or a refusal).
     pub fn message(&self) -> Option<&str> {
-        self.message.as_deref()
+        self.status.message()
     }
 
     /// Tries a change: it sticks only if both cases solve; otherwise the message says why.
@@ -171,19 +203,16 @@ impl OrthoglideApp {
         }
         let started = Instant::now();
         let result = self.solver.solve(&candidate);
-        if self.solve_ms.len() == FRAME_WINDOW {
-            self.solve_ms.pop_front();
-        }
-        self.solve_ms
-            .push_back(started.elapsed().as_secs_f64() * 1e3);
+        self.telemetry
+            .solve_ms
+            .push(started.elapsed().as_secs_f64() * 1e3);
         match result {
             Ok(solution) => {
                 let old = std::mem::replace(&mut self.solution, solution);
                 self.solver.recycle(old);
                 self.settings = candidate;
                 self.view.time_s = self.view.time_s.min(self.settings.duration_s);
-                self.message = None;
-                self.refused = false;
+                self.status = Status::Clear;
             }
             Err(err) => self.refuse(format!("{what} refused: {err}")),
         }
@@ -191,13 +220,11 @@ impl OrthoglideApp {
 
     /// A neutral message (an export done, a link copied); clears the red of a refusal.
     fn inform(&mut self, message: String) {
-        self.message = Some(message);
-        self.refused = false;
+        self.status = Status::Info(message);
     }
 
     fn refuse(&mut self, message: String) {
-        self.message = Some(message);
-        self.refused = true;
+        self.status = Status::Refused(message);
     }
 
     fn toggle_play(&mut self) {
@@ -257,13 +284,13 @@ impl OrthoglideApp {
     }
 
     fn central(&mut self, ui: &mut egui::Ui) {
-        if let Some(message) = &self.message {
-            let colour = if self.refused {
-                egui::Color32::from_rgb(0xB0, 0x10, 0x10)
+        if let Some(message) = self.status.message() {
+            let colour = if self.status.is_refusal() {
+                palette::REFUSED
             } else {
-                colour32_text()
+                palette::TEXT
             };
-            ui.label(RichText::new(message).color(colour));
+            ui.label(RichText::new(message).color(crate::ui::colour32(colour)));
         }
         if self.view.presentation {
             self.presentation_overlay(ui);
@@ -282,7 +309,7 @@ impl OrthoglideApp {
             scene,
             &mut self.view.camera,
             &target,
-            self.refused,
+            self.status.is_refusal(),
             editable,
         );
         let to_css = |p: [f32; 2]| {
@@ -308,10 +335,6 @@ impl OrthoglideApp {
     }
 }
 
-fn colour32_text() -> egui::Color32 {
-    crate::ui::colour32(palette::TEXT)
-}
-
 impl eframe::App for OrthoglideApp {
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
         visuals.panel_fill.to_normalized_gamma_f32()
@@ -327,7 +350,6 @@ impl eframe::App for OrthoglideApp {
         }
         if self.view.presentation && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
             self.view.presentation = false;
-            self.fullscreen = false;
             platform::set_fullscreen(&ctx, false);
         }
         let zoom = if self.view.presentation { 1.5 } else { 1.0 };

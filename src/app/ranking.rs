@@ -1,14 +1,15 @@
 //! Every profile of the core in both planning modes, ranked by peak force for the current motion.
 
 use super::settings::Settings;
-use crate::physics::{CaseResult, CaseSpec, PlanningMode, Profile};
+use crate::physics::{CaseResult, CaseSpec, CaseSummary, PlanningMode, Profile};
 
 /// One row of the ranking.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RankRow {
+    /// The planning mode and profile.
     pub case: CaseSpec,
-    /// None where this case cannot be planned (its solver failed), with the reason.
-    pub peaks: Result<(f64, f64), String>,
+    /// The case's figures, or why it cannot be planned (its solver failed).
+    pub summary: Result<CaseSummary, String>,
 }
 
 /// Rows sorted by peak force; unplannable cases last.
@@ -19,13 +20,13 @@ pub fn rank(settings: &Settings) -> Vec<RankRow> {
         .flat_map(|&mode| Profile::catalogue().map(move |profile| CaseSpec { mode, profile }))
         .map(|case| RankRow {
             case,
-            peaks: CaseResult::simulate(&settings.params, &request, &case)
-                .map(|result| (result.summary.peak_force_n, result.summary.peak_moment_nm))
+            summary: CaseResult::simulate(&settings.params, &request, &case)
+                .map(|result| result.summary)
                 .map_err(|err| err.to_string()),
         })
         .collect();
-    rows.sort_by(|a, b| match (&a.peaks, &b.peaks) {
-        (Ok((fa, _)), Ok((fb, _))) => fa.total_cmp(fb),
+    rows.sort_by(|a, b| match (&a.summary, &b.summary) {
+        (Ok(sa), Ok(sb)) => sa.peak_force_n.total_cmp(&sb.peak_force_n),
         (Ok(_), Err(_)) => std::cmp::Ordering::Less,
         (Err(_), Ok(_)) => std::cmp::Ordering::Greater,
         (Err(_), Err(_)) => std::cmp::Ordering::Equal,
@@ -43,7 +44,10 @@ mod tests {
         let rows = rank(&Settings::default());
         assert_eq!(rows.len(), 10);
         assert_eq!(rows[0].case.to_string(), "com-line/bang-bang");
-        let forces: Vec<f64> = rows.iter().map(|r| r.peaks.as_ref().unwrap().0).collect();
+        let forces: Vec<f64> = rows
+            .iter()
+            .map(|r| r.summary.as_ref().unwrap().peak_force_n)
+            .collect();
         assert!(forces.windows(2).all(|w| w[0] <= w[1]));
     }
 }

@@ -6,11 +6,15 @@ use crate::scene::OrbitCamera;
 /// Everything the physics depends on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
+    /// The start platform pose.
     pub from_m: Vec3,
+    /// The target platform pose, what the handles drag.
     pub to_m: Vec3,
+    /// The duration of the motion.
     pub duration_s: f64,
     /// The baseline first, the balanced case second (the reductions compare them).
     pub cases: [CaseSpec; 2],
+    /// The robot.
     pub params: RobotParams,
 }
 
@@ -31,6 +35,7 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The motion both cases are solved for.
     pub fn request(&self) -> MotionRequest {
         MotionRequest {
             from_m: self.from_m,
@@ -44,16 +49,23 @@ impl Settings {
 /// How it is shown; never changes the physics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct View {
+    /// The playback time, in [0, duration].
     pub time_s: f64,
+    /// Whether the playback runs.
     pub playing: bool,
+    /// Playback speed relative to real time.
     pub speed: f64,
+    /// Start again at the end.
     pub looping: bool,
     /// Both cases' robots, the baseline translucent; otherwise only the selected one.
     pub show_both: bool,
     /// Which case's robot is animated when only one is shown.
     pub selected_case: usize,
+    /// Draw the conditioned workspace cube.
     pub show_workspace: bool,
+    /// Large type, looping playback, the force chart only, no editing panels.
     pub presentation: bool,
+    /// The 3D view's camera.
     pub camera: OrbitCamera,
 }
 
@@ -73,5 +85,7 @@ impl Default for View {
     }
 }
 
+/// The slowest playback: a twentieth of real time, for a lecture.
 pub const MIN_SPEED: f64 = 0.05;
+/// The fastest playback.
 pub const MAX_SPEED: f64 = 8.0;

@@ -3,16 +3,16 @@
 
 use super::settings::Settings;
 use crate::physics::sampling::simulate_into;
-use crate::physics::{CaseResult, CaseSummary, Comparison, PhysicsError, Sample};
+use crate::physics::{CaseResult, Comparison, PhysicsError, Sample};
 
 #[derive(Default)]
-pub struct LiveSolver {
+pub(super) struct LiveSolver {
     spare: Vec<Vec<Sample>>,
 }
 
 impl LiveSolver {
     /// Solves `settings`; on error nothing the caller holds is touched.
-    pub fn solve(&mut self, settings: &Settings) -> Result<Comparison, PhysicsError> {
+    pub(super) fn solve(&mut self, settings: &Settings) -> Result<Comparison, PhysicsError> {
         let request = settings.request();
         let mut cases = Vec::with_capacity(settings.cases.len());
         for spec in &settings.cases {
@@ -22,12 +22,7 @@ impl LiveSolver {
                 self.recycle_cases(cases);
                 return Err(err);
             }
-            let summary = CaseSummary::of_samples(&samples);
-            cases.push(CaseResult {
-                spec: *spec,
-                samples,
-                summary,
-            });
+            cases.push(CaseResult::from_samples(spec, samples));
         }
         Ok(Comparison {
             params: settings.params,
@@ -37,7 +32,7 @@ impl LiveSolver {
     }
 
     /// Hands a superseded solution's buffers back for the next solve.
-    pub fn recycle(&mut self, old: Comparison) {
+    pub(super) fn recycle(&mut self, old: Comparison) {
         self.recycle_cases(old.cases);
     }
 

@@ -3,34 +3,55 @@
 use serde::Serialize;
 use web_time::Instant;
 
-use super::{FRAME_WINDOW, OrthoglideApp, platform, url};
+use super::{OrthoglideApp, platform, url};
 use crate::physics::Comparison;
 
+/// One case's headline figures, as `simulate`'s JSON names them.
 #[derive(Debug, Clone, Serialize)]
 pub struct CaseFigures {
+    /// `MODE/PROFILE`.
     pub name: String,
+    /// The largest |F| over the motion.
     pub peak_force_n: f64,
+    /// The largest |M| about O over the motion.
     pub peak_moment_nm: f64,
+    /// The root mean square of |F|.
     pub rms_force_n: f64,
+    /// Each actuator's largest |f_i|.
+    pub peak_actuator_force_n: [f64; 3],
+    /// The largest |f_i rho_i'| over actuators and samples.
+    pub peak_actuator_power_w: f64,
 }
 
 /// Handle positions in CSS pixels relative to the canvas, so a test can grab them.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct HandlePositions {
+    /// Where the three handles meet: the target pose.
     pub origin: Option<[f32; 2]>,
+    /// The tip of the x handle; None where it projects off screen.
     pub x: Option<[f32; 2]>,
+    /// The tip of the y handle.
     pub y: Option<[f32; 2]>,
+    /// The tip of the z handle.
     pub z: Option<[f32; 2]>,
 }
 
+/// The app's state and figures, as JSON for `window.orthoglide.summary()`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
+    /// The start pose of the solved motion, in metres.
     pub from: [f64; 3],
+    /// The target pose of the solved motion, in metres.
     pub to: [f64; 3],
+    /// The duration of the solved motion.
     pub duration_s: f64,
+    /// The graphics backend: `webgpu`, `webgl2`, `vulkan`, ... or `none`.
     pub backend: String,
+    /// Both cases, the baseline first.
     pub cases: Vec<CaseFigures>,
+    /// Case 2's peak force against case 1's.
     pub force_reduction_percent: Option<f64>,
+    /// Case 2's peak moment against case 1's.
     pub moment_reduction_percent: Option<f64>,
     /// Mean time to build a frame (solve, scene, charts) over recent frames.
     pub frame_ms: f64,
@@ -38,12 +59,17 @@ pub struct Summary {
     pub solve_ms: f64,
     /// Building the charts in the last frame.
     pub charts_ms: f64,
+    /// Frames drawn since the start.
     pub frames: u64,
+    /// The playback time.
     pub time_s: f64,
+    /// Whether the playback runs.
     pub playing: bool,
+    /// Whether presentation mode is on.
     pub presentation: bool,
     /// The message on screen (a refused input), if any.
     pub message: Option<String>,
+    /// Where the target handles are on the canvas.
     pub handles: HandlePositions,
     /// Milliseconds from the start of page load to the app's first frame (web only).
     pub first_frame_ms: Option<f64>,
@@ -52,36 +78,34 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// The headline figures of every case of a comparison.
     pub fn cases_of(comparison: &Comparison) -> Vec<CaseFigures> {
         comparison
             .cases
             .iter()
             .map(|case| CaseFigures {
-                name: case.name(),
+                name: case.name.clone(),
                 peak_force_n: case.summary.peak_force_n,
                 peak_moment_nm: case.summary.peak_moment_nm,
                 rms_force_n: case.summary.rms_force_n,
+                peak_actuator_force_n: case.summary.peak_actuator_force_n,
+                peak_actuator_power_w: case.summary.peak_actuator_power_w,
             })
             .collect()
     }
 }
 
-fn mean(values: &std::collections::VecDeque<f64>) -> f64 {
-    values.iter().sum::<f64>() / values.len().max(1) as f64
-}
-
 impl OrthoglideApp {
     /// Ends a frame: timing, the address bar, and the summary for `window.orthoglide`.
     pub(super) fn publish(&mut self, started: Instant) {
-        self.frames += 1;
-        if self.first_frame_ms.is_none() {
-            self.first_frame_ms = platform::page_time_ms();
+        let telemetry = &mut self.telemetry;
+        telemetry.frames += 1;
+        if telemetry.first_frame_ms.is_none() {
+            telemetry.first_frame_ms = platform::page_time_ms();
         }
-        if self.frame_ms.len() == FRAME_WINDOW {
-            self.frame_ms.pop_front();
-        }
-        self.frame_ms
-            .push_back(started.elapsed().as_secs_f64() * 1e3);
+        telemetry
+            .frame_ms
+            .push(started.elapsed().as_secs_f64() * 1e3);
         let query = url::to_query(&self.settings, &self.view);
         // The address bar follows the state, but not every animation frame.
         if !self.view.playing && query != self.published_query {
@@ -100,16 +124,16 @@ impl OrthoglideApp {
             cases: Summary::cases_of(&self.solution),
             force_reduction_percent: self.solution.force_reduction_percent(1),
             moment_reduction_percent: self.solution.moment_reduction_percent(1),
-            frame_ms: mean(&self.frame_ms),
-            solve_ms: mean(&self.solve_ms),
-            charts_ms: self.charts_ms,
-            frames: self.frames,
+            frame_ms: self.telemetry.frame_ms.mean(),
+            solve_ms: self.telemetry.solve_ms.mean(),
+            charts_ms: self.telemetry.charts_ms,
+            frames: self.telemetry.frames,
             time_s: self.view.time_s,
             playing: self.view.playing,
             presentation: self.view.presentation,
-            message: self.message.clone(),
+            message: self.status.message().map(str::to_string),
             handles: self.handles.clone(),
-            first_frame_ms: self.first_frame_ms,
+            first_frame_ms: self.telemetry.first_frame_ms,
             query,
         };
         if let Ok(json) = serde_json::to_string(&summary) {

@@ -10,15 +10,24 @@ const METHOD: [&str; 5] = [
     "At every instant a 3x3 nonlinear system (eq. 12) gives the platform pose whose COM lies on that line, and the inverse kinematics gives the actuators.",
 ];
 
-const EQUATIONS: [&str; 5] = [
+const EQUATIONS: [&str; 6] = [
     "F = M s''                       shaking force (eq. 4)",
     "quintic:   |a|max = 10 S / (sqrt(3) t^2) = 5.77 S / t^2",
     "bang-bang: |a|max = 4 S / t^2   (1 - 4 sqrt(3)/10 = 31 % less)",
     "M S = (m1 (1 - lambda) + m2) rho + (3 lambda m1 + m3) p + 2 mu m2 l",
     "rho_x = p_x + s_x sqrt(L^2 - p_y^2 - p_z^2)  (and y, z alike)",
+    "f = q_rho + J^-T q_P            actuator forces by virtual work, gravity included",
 ];
 
-pub fn show(ui: &mut egui::Ui) {
+/// The model document: served beside the app on the web (web/build.sh copies it), in the
+/// repository natively.
+const MODEL_DOCUMENT: &str = if cfg!(target_arch = "wasm32") {
+    "model.md"
+} else {
+    "docs/model.md"
+};
+
+pub(super) fn show(ui: &mut egui::Ui) {
     ui.heading("How it works");
     for (index, sentence) in METHOD.iter().enumerate() {
         ui.label(format!("{}. {sentence}", index + 1));
@@ -31,9 +40,13 @@ pub fn show(ui: &mut egui::Ui) {
     ui.add_space(6.0);
     ui.label(
         RichText::new(
-            "Source: J. Geng, V. Arakelian, D. Chablat, \"Shaking Force Balancing of the Orthoglide\"; \
-             conventions and errata in docs/model.md.",
+            "Source: J. Geng, V. Arakelian, D. Chablat, \"Shaking Force Balancing of the Orthoglide\".",
         )
         .small(),
     );
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("Conventions, equations and the paper's errata:").small());
+        ui.hyperlink_to(RichText::new("the model document").small(), MODEL_DOCUMENT)
+            .on_hover_text(MODEL_DOCUMENT);
+    });
 }

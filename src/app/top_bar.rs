@@ -20,8 +20,7 @@ impl OrthoglideApp {
             {
                 self.view.presentation = !presenting;
                 self.view.playing = self.view.presentation || self.view.playing;
-                self.fullscreen = self.view.presentation;
-                platform::set_fullscreen(ui.ctx(), self.fullscreen);
+                platform::set_fullscreen(ui.ctx(), self.view.presentation);
             }
             if ui
                 .button("Reset view")
@@ -60,15 +59,11 @@ impl OrthoglideApp {
                     .clicked()
                 {
                     let mut bytes = Vec::new();
-                    self.inform(
-                        match export::json::write(&self.solution, true, &mut bytes) {
-                            Ok(()) => {
-                                platform::download("orthoglide.json", "application/json", &bytes)
-                                    .unwrap_or_else(|e| e)
-                            }
-                            Err(err) => format!("JSON export failed: {err}"),
-                        },
-                    );
+                    self.inform(match export::json::write(&self.solution, &mut bytes) {
+                        Ok(()) => platform::download("orthoglide.json", "application/json", &bytes)
+                            .unwrap_or_else(|e| e),
+                        Err(err) => format!("JSON export failed: {err}"),
+                    });
                 }
             }
         });

@@ -5,7 +5,10 @@
 
 use super::settings::{MAX_SPEED, MIN_SPEED, Settings, View};
 use crate::parse::{parse_number, parse_vector, quote};
-use crate::physics::{CaseSpec, Vec3};
+use crate::physics::error::shown_number;
+use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS, RobotField};
+use crate::physics::params::check;
+use crate::physics::{CaseSpec, RobotParams, Vec3};
 use crate::scene::OrbitCamera;
 
 fn vector(v: &Vec3) -> String {
@@ -18,24 +21,21 @@ fn flag(on: bool) -> &'static str {
 
 /// The query string, without the leading `?`.
 pub fn to_query(settings: &Settings, view: &View) -> String {
-    let p = &settings.params;
-    let pairs = [
+    let mut pairs = vec![
         ("from", vector(&settings.from_m)),
         ("to", vector(&settings.to_m)),
-        ("duration", settings.duration_s.to_string()),
+        (DURATION.url_key, settings.duration_s.to_string()),
         ("case1", settings.cases[0].to_string()),
         ("case2", settings.cases[1].to_string()),
-        ("leg_length", p.geometry.leg_length_m.to_string()),
-        ("slider_offset", p.geometry.slider_offset_m.to_string()),
-        ("leg_kg", p.masses.leg_kg.to_string()),
-        ("slider_kg", p.masses.slider_kg.to_string()),
-        ("platform_kg", p.masses.platform_kg.to_string()),
-        ("payload_kg", p.masses.payload_kg.to_string()),
-        ("leg_fraction", p.mass_centres.leg_fraction.to_string()),
-        (
-            "slider_fraction",
-            p.mass_centres.slider_fraction.to_string(),
-        ),
+    ];
+    pairs.extend(ROBOT_FIELDS.iter().map(|field| {
+        let value = match field.access {
+            Access::Scalar { get, .. } => get(&settings.params).to_string(),
+            Access::Vector { get, .. } => vector(&Vec3::from(get(&settings.params))),
+        };
+        (field.spec.url_key, value)
+    }));
+    pairs.extend([
         ("t", format!("{:.4}", view.time_s)),
         ("speed", view.speed.to_string()),
         ("loop", flag(view.looping).into()),
@@ -45,7 +45,7 @@ pub fn to_query(settings: &Settings, view: &View) -> String {
         ("az", format!("{:.1}", view.camera.azimuth_deg)),
         ("el", format!("{:.1}", view.camera.elevation_deg)),
         ("dist", format!("{:.3}", view.camera.distance_m)),
-    ];
+    ]);
     pairs
         .iter()
         .map(|(key, value)| format!("{key}={}", encode(value)))
@@ -114,6 +114,37 @@ fn boolean(text: &str) -> Result<bool, String> {
     }
 }
 
+fn robot_field(url_key: &str) -> Option<&'static RobotField> {
+    ROBOT_FIELDS
+        .iter()
+        .find(|field| field.spec.url_key == url_key)
+}
+
+/// Parses one robot parameter and applies it only if it lies in its declared range.
+fn apply_robot_field(
+    field: &RobotField,
+    text: &str,
+    params: &mut RobotParams,
+) -> Result<(), String> {
+    let refuse = |value: f64| {
+        check(&field.spec, value)
+            .map_err(|_| format!("{} {}", shown_number(value), field.spec.requirement()))
+    };
+    match field.access {
+        Access::Scalar { set, .. } => {
+            let value = parse_number(text)?;
+            refuse(value)?;
+            set(params, value);
+        }
+        Access::Vector { set, .. } => {
+            let value = parse_vector(text)?;
+            value.iter().try_for_each(|&c| refuse(c))?;
+            set(params, [value.x, value.y, value.z]);
+        }
+    }
+    Ok(())
+}
+
 /// Applies a query (with or without `?`) to the state; returns one message per refused key.
 /// The physics it leaves may still be unsolvable: the caller solves and falls back.
 pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec<String> {
@@ -122,33 +153,26 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
     for pair in query.split('&').filter(|p| !p.is_empty()) {
         let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
         let value = decode(raw);
-        let p = &mut settings.params;
         let result: Result<(), String> = (|| {
             if value.len() > MAX_VALUE_BYTES {
                 return Err(format!("a value of {} bytes is too long", value.len()));
+            }
+            if let Some(field) = robot_field(key) {
+                return apply_robot_field(field, &value, &mut settings.params);
             }
             match key {
                 "from" => settings.from_m = parse_vector(&value)?,
                 "to" => settings.to_m = parse_vector(&value)?,
                 "duration" => {
                     let duration = parse_number(&value)?;
-                    if duration <= 0.0 {
-                        return Err(format!("{} must be > 0 s", quote(&value)));
-                    }
+                    check(&DURATION, duration)
+                        .map_err(|_| format!("{} {}", quote(&value), DURATION.requirement()))?;
                     settings.duration_s = duration;
                 }
                 "case1" | "case2" => {
                     let case: CaseSpec = value.parse().map_err(|err| format!("{err}"))?;
                     settings.cases[usize::from(key == "case2")] = case;
                 }
-                "leg_length" => p.geometry.leg_length_m = parse_number(&value)?,
-                "slider_offset" => p.geometry.slider_offset_m = parse_number(&value)?,
-                "leg_kg" => p.masses.leg_kg = parse_number(&value)?,
-                "slider_kg" => p.masses.slider_kg = parse_number(&value)?,
-                "platform_kg" => p.masses.platform_kg = parse_number(&value)?,
-                "payload_kg" => p.masses.payload_kg = parse_number(&value)?,
-                "leg_fraction" => p.mass_centres.leg_fraction = parse_number(&value)?,
-                "slider_fraction" => p.mass_centres.slider_fraction = parse_number(&value)?,
                 "t" => view.time_s = parse_number(&value)?.max(0.0),
                 "speed" => view.speed = parse_number(&value)?.clamp(MIN_SPEED, MAX_SPEED),
                 "loop" => view.looping = boolean(&value)?,
@@ -175,6 +199,7 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
             warnings.push(format!("URL: {}: {reason}; ignored", quote(key)));
         }
     }
+    // Each value was in range alone; this catches what only the whole set can refuse.
     if let Err(err) = settings.params.validate() {
         warnings.push(format!("URL: {err}; using the prototype's parameters"));
         settings.params = Default::default();
@@ -195,6 +220,7 @@ mod tests {
         };
         settings.cases[1] = "com-line/s-curve:0.4".parse().unwrap();
         settings.params.masses.payload_kg = 0.25;
+        settings.params.environment.gravity_mps2 = [0.0, -9.81, 0.0];
         let mut view = View {
             speed: 0.5,
             presentation: true,

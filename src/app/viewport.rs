@@ -77,7 +77,12 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
 }
 
 /// Length of a target handle.
-pub const HANDLE_LENGTH_M: f32 = 0.08;
+pub(super) const HANDLE_LENGTH_M: f32 = 0.08;
+const HANDLE_RADIUS_M: f32 = 0.0035;
+/// The arrow heads: long and wide enough to read as arrows at the default zoom.
+const HANDLE_TIP_LENGTH_M: f32 = 0.022;
+const HANDLE_TIP_RADIUS_M: f32 = 0.009;
+const HANDLE_ORIGIN_RADIUS_M: f32 = 0.008;
 /// How close the pointer must come to a handle to grab it.
 const GRAB_DISTANCE_PT: f32 = 12.0;
 const ORBIT_DEG_PER_PT: f32 = 0.4;
@@ -97,17 +102,16 @@ enum Drag {
 
 /// Interaction state that outlives a frame.
 #[derive(Default)]
-pub struct Viewport {
+pub(super) struct Viewport {
     drag: Option<Drag>,
     hovered_axis: Option<usize>,
 }
 
 /// What a frame of the viewport reports.
 #[derive(Debug, Clone, Default)]
-pub struct ViewportOutput {
+pub(super) struct ViewportOutput {
     /// The axis and the coordinate the user is dragging the target to this frame, not yet checked.
     pub proposed_coordinate_m: Option<(usize, f64)>,
-    pub dragging_handle: bool,
     /// Screen positions (points, canvas-relative) of the handle origin and tips.
     pub handle_origin_pt: Option<[f32; 2]>,
     pub handle_tips_pt: [Option<[f32; 2]>; 3],
@@ -126,26 +130,79 @@ fn distance_to_segment(point: Pos2, a: Pos2, b: Pos2) -> f32 {
     (a + ab * t - point).length()
 }
 
+/// Where the handles are on screen this frame.
+#[derive(Debug, Clone, Copy)]
+struct HandlesOnScreen {
+    origin: Option<Pos2>,
+    tips: [Option<Pos2>; 3],
+}
+
+impl HandlesOnScreen {
+    fn project(camera: &OrbitCamera, rect: Rect, target_m: Vec3) -> Self {
+        Self {
+            origin: project(camera, rect, target_m),
+            tips: std::array::from_fn(|axis| {
+                project(camera, rect, target_m + Vec3::AXES[axis] * HANDLE_LENGTH_M)
+            }),
+        }
+    }
+
+    /// The handle nearest a point, if the point is close enough to grab it.
+    fn at(&self, point: Pos2) -> Option<usize> {
+        let origin = self.origin?;
+        (0..3)
+            .filter_map(|axis| {
+                self.tips[axis].map(|tip| (axis, distance_to_segment(point, origin, tip)))
+            })
+            .filter(|(_, distance)| *distance < GRAB_DISTANCE_PT)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(axis, _)| axis)
+    }
+
+    /// The screen direction and length of a handle, origin to tip.
+    fn screen_axis(&self, axis: usize) -> Option<Vec2> {
+        Some(self.tips[axis]? - self.origin?)
+    }
+}
+
+/// The coordinate a handle drag asks for: the pointer's travel along the handle's screen
+/// direction, in handle lengths, added to where the drag started, in millimetre steps (readable
+/// numbers, and links that stay short). None while the handle is too short on screen to tell.
+fn dragged_coordinate_m(
+    start_coordinate_m: f64,
+    start_pointer: Pos2,
+    pointer: Pos2,
+    screen_axis: Vec2,
+) -> Option<f64> {
+    let length = screen_axis.length();
+    if length <= 1.0 {
+        return None;
+    }
+    let along = (pointer - start_pointer).dot(screen_axis) / (length * length);
+    let moved_m = f64::from(along * HANDLE_LENGTH_M);
+    Some(((start_coordinate_m + moved_m) * 1000.0).round() / 1000.0)
+}
+
 const AXIS_COLOURS: [palette::Colour; 3] = [palette::AXIS_X, palette::AXIS_Y, palette::AXIS_Z];
 
 /// The handles as solids, drawn over everything so they can always be grabbed.
 fn add_handles(scene: &mut Scene, origin: Vec3, highlighted: Option<usize>, refused: bool) {
     for (axis, colour) in AXIS_COLOURS.iter().enumerate() {
         let colour = if refused {
-            palette::Colour::srgb(0xD0, 0x20, 0x20)
+            palette::REFUSED
         } else if highlighted == Some(axis) {
-            palette::Colour::srgb(0xFF, 0xC8, 0x00)
+            palette::HIGHLIGHT
         } else {
             *colour
         };
         let tip = origin + Vec3::AXES[axis] * HANDLE_LENGTH_M;
         for solid in [
-            Solid::segment(Shape::Cylinder, origin, tip, 0.0035, colour),
+            Solid::segment(Shape::Cylinder, origin, tip, HANDLE_RADIUS_M, colour),
             Solid::segment(
                 Shape::Cone,
                 tip,
-                tip + Vec3::AXES[axis] * 0.022,
-                0.009,
+                tip + Vec3::AXES[axis] * HANDLE_TIP_LENGTH_M,
+                HANDLE_TIP_RADIUS_M,
                 colour,
             ),
         ] {
@@ -155,7 +212,7 @@ fn add_handles(scene: &mut Scene, origin: Vec3, highlighted: Option<usize>, refu
         }
     }
     scene.solids.push(
-        Solid::sphere(origin, 0.008, palette::COM_OUTLINE)
+        Solid::sphere(origin, HANDLE_ORIGIN_RADIUS_M, palette::COM_OUTLINE)
             .with_layer(Layer::Overlay)
             .with_emissive(1.0),
     );
@@ -163,7 +220,7 @@ fn add_handles(scene: &mut Scene, origin: Vec3, highlighted: Option<usize>, refu
 
 impl Viewport {
     /// Draws `scene` with the target handles at `target_m`; orbit/pan/zoom update `camera`.
-    pub fn show(
+    pub(super) fn show(
         &mut self,
         ui: &mut egui::Ui,
         mut scene: Scene,
@@ -174,101 +231,31 @@ impl Viewport {
     ) -> ViewportOutput {
         let target_m = Vec3::new(target.x as f32, target.y as f32, target.z as f32);
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
+        let handles = HandlesOnScreen::project(camera, rect, target_m);
+        let relative = |p: Pos2| [p.x - rect.min.x, p.y - rect.min.y];
         let mut output = ViewportOutput {
             rect: Some(rect),
+            handle_origin_pt: handles.origin.map(relative),
+            handle_tips_pt: handles.tips.map(|tip| tip.map(relative)),
             ..Default::default()
-        };
-        let origin = project(camera, rect, target_m);
-        let tips: [Option<Pos2>; 3] = std::array::from_fn(|axis| {
-            project(camera, rect, target_m + Vec3::AXES[axis] * HANDLE_LENGTH_M)
-        });
-        output.handle_origin_pt = origin.map(|p| [p.x - rect.min.x, p.y - rect.min.y]);
-        output.handle_tips_pt = tips.map(|tip| tip.map(|p| [p.x - rect.min.x, p.y - rect.min.y]));
-        // The handle nearest a point, if the point is close enough to grab it.
-        let handle_at = |point: Pos2| -> Option<usize> {
-            let origin = origin?;
-            (0..3)
-                .filter_map(|axis| {
-                    tips[axis].map(|tip| (axis, distance_to_segment(point, origin, tip)))
-                })
-                .filter(|(_, distance)| *distance < GRAB_DISTANCE_PT)
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(axis, _)| axis)
         };
         if self.drag.is_none() {
             self.hovered_axis = response
                 .hover_pos()
                 .filter(|_| editable)
-                .and_then(handle_at);
+                .and_then(|p| handles.at(p));
         }
         if response.drag_started() {
-            // Decide from where the button went down, not from the hover of an earlier frame.
-            let press = ui
-                .input(|i| i.pointer.press_origin())
-                .or(response.interact_pointer_pos());
-            let pan = response.dragged_by(egui::PointerButton::Secondary)
-                || response.dragged_by(egui::PointerButton::Middle)
-                || ui.input(|i| i.modifiers.shift);
-            let grabbed = press
-                .filter(|_| editable && !pan)
-                .and_then(|p| handle_at(p).map(|axis| (axis, p)));
-            self.drag = match (grabbed, origin) {
-                (Some((axis, start_pointer)), Some(origin)) => tips[axis].map(|tip| Drag::Handle {
-                    axis,
-                    start_pointer,
-                    start_coordinate_m: target[axis],
-                    screen_axis: tip - origin,
-                }),
-                _ if pan => Some(Drag::Pan),
-                _ => Some(Drag::Orbit),
-            };
+            self.drag = Some(start_drag(ui, &response, &handles, target, editable));
         }
         if response.dragged() {
-            let delta = response.drag_delta();
-            match &self.drag {
-                Some(Drag::Handle {
-                    axis,
-                    start_pointer,
-                    start_coordinate_m,
-                    screen_axis,
-                }) => {
-                    let length = screen_axis.length();
-                    if let (Some(pointer), true) = (response.interact_pointer_pos(), length > 1.0) {
-                        // Pointer travel along the handle's screen direction, in handle lengths.
-                        let along =
-                            (pointer - *start_pointer).dot(*screen_axis) / (length * length);
-                        let moved_m = f64::from(along * HANDLE_LENGTH_M);
-                        // Millimetre steps: readable numbers, and links that stay short.
-                        let coordinate = ((start_coordinate_m + moved_m) * 1000.0).round() / 1000.0;
-                        output.proposed_coordinate_m = Some((*axis, coordinate));
-                    }
-                    output.dragging_handle = true;
-                }
-                Some(Drag::Orbit) => {
-                    camera.orbit(-delta.x * ORBIT_DEG_PER_PT, delta.y * ORBIT_DEG_PER_PT)
-                }
-                Some(Drag::Pan) => camera.pan(delta.x / rect.height(), delta.y / rect.height()),
-                None => {}
-            }
+            output.proposed_coordinate_m = self.follow_drag(&response, camera, rect);
         }
         if response.drag_stopped() {
             self.drag = None;
         }
         if response.hovered() {
-            let (scroll, zoom, touch) =
-                ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta(), i.multi_touch()));
-            if scroll != 0.0 {
-                camera.zoom((-scroll * 0.0025).exp());
-            }
-            if zoom != 1.0 && zoom > 0.0 {
-                camera.zoom(1.0 / zoom);
-            }
-            if let Some(touch) = touch {
-                camera.pan(
-                    touch.translation_delta.x / rect.height(),
-                    touch.translation_delta.y / rect.height(),
-                );
-            }
+            zoom_and_pan(ui, camera, rect);
         }
         let highlighted = match &self.drag {
             Some(Drag::Handle { axis, .. }) => Some(*axis),
@@ -280,21 +267,144 @@ impl Viewport {
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
-        let pixels_per_point = ui.ctx().pixels_per_point();
-        let size_px = [
-            (rect.width() * pixels_per_point).round().max(1.0) as u32,
-            (rect.height() * pixels_per_point).round().max(1.0) as u32,
-        ];
-        let scene = Arc::new(scene);
-        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-            rect,
-            SceneCallback {
-                scene: scene.clone(),
-                camera: *camera,
-                size_px,
-            },
-        ));
-        overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
+        paint(ui, rect, scene, camera);
         output
+    }
+
+    /// Moves the camera or the target as the current drag says; returns a proposed coordinate.
+    fn follow_drag(
+        &self,
+        response: &egui::Response,
+        camera: &mut OrbitCamera,
+        rect: Rect,
+    ) -> Option<(usize, f64)> {
+        let delta = response.drag_delta();
+        match &self.drag {
+            Some(Drag::Handle {
+                axis,
+                start_pointer,
+                start_coordinate_m,
+                screen_axis,
+            }) => response.interact_pointer_pos().and_then(|pointer| {
+                dragged_coordinate_m(*start_coordinate_m, *start_pointer, pointer, *screen_axis)
+                    .map(|coordinate| (*axis, coordinate))
+            }),
+            Some(Drag::Orbit) => {
+                camera.orbit(-delta.x * ORBIT_DEG_PER_PT, delta.y * ORBIT_DEG_PER_PT);
+                None
+            }
+            Some(Drag::Pan) => {
+                camera.pan(delta.x / rect.height(), delta.y / rect.height());
+                None
+            }
+            None => None,
+        }
+    }
+}
+
+/// What a new drag does, decided from where the button went down, not from an earlier hover.
+fn start_drag(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    handles: &HandlesOnScreen,
+    target: &crate::physics::Vec3,
+    editable: bool,
+) -> Drag {
+    let press = ui
+        .input(|i| i.pointer.press_origin())
+        .or(response.interact_pointer_pos());
+    let pan = response.dragged_by(egui::PointerButton::Secondary)
+        || response.dragged_by(egui::PointerButton::Middle)
+        || ui.input(|i| i.modifiers.shift);
+    let grabbed = press
+        .filter(|_| editable && !pan)
+        .and_then(|p| handles.at(p).map(|axis| (axis, p)));
+    let handle = grabbed.and_then(|(axis, start_pointer)| {
+        handles.screen_axis(axis).map(|screen_axis| Drag::Handle {
+            axis,
+            start_pointer,
+            start_coordinate_m: target[axis],
+            screen_axis,
+        })
+    });
+    match handle {
+        Some(drag) => drag,
+        None if pan => Drag::Pan,
+        None => Drag::Orbit,
+    }
+}
+
+/// The wheel and pinch zoom; two fingers pan.
+fn zoom_and_pan(ui: &egui::Ui, camera: &mut OrbitCamera, rect: Rect) {
+    let (scroll, zoom, touch) =
+        ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta(), i.multi_touch()));
+    if scroll != 0.0 {
+        camera.zoom((-scroll * 0.0025).exp());
+    }
+    if zoom != 1.0 && zoom > 0.0 {
+        camera.zoom(1.0 / zoom);
+    }
+    if let Some(touch) = touch {
+        camera.pan(
+            touch.translation_delta.x / rect.height(),
+            touch.translation_delta.y / rect.height(),
+        );
+    }
+}
+
+/// Hands the scene to the renderer through a paint callback, then labels it.
+fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera) {
+    let pixels_per_point = ui.ctx().pixels_per_point();
+    let size_px = [
+        (rect.width() * pixels_per_point).round().max(1.0) as u32,
+        (rect.height() * pixels_per_point).round().max(1.0) as u32,
+    ];
+    let scene = Arc::new(scene);
+    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SceneCallback {
+            scene: scene.clone(),
+            camera: *camera,
+            size_px,
+        },
+    ));
+    overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_drag_along_the_handle_moves_the_coordinate_by_handle_lengths() {
+        let axis = Vec2::new(40.0, -30.0); // 50 px long on screen
+        let start = Pos2::new(100.0, 100.0);
+        // Half the handle's screen length along it: half of HANDLE_LENGTH_M, in mm steps.
+        let half = dragged_coordinate_m(0.1, start, start + axis * 0.5, axis).unwrap();
+        assert!((half - (0.1 + 0.5 * f64::from(HANDLE_LENGTH_M))).abs() < 5e-4);
+        assert_eq!((half * 1000.0).round() / 1000.0, half);
+        // Across the handle: no movement.
+        let across = dragged_coordinate_m(0.1, start, start + Vec2::new(30.0, 40.0), axis);
+        assert_eq!(across, Some(0.1));
+        // A handle seen end-on cannot be dragged.
+        assert_eq!(
+            dragged_coordinate_m(0.1, start, start, Vec2::new(0.5, 0.0)),
+            None
+        );
+    }
+
+    #[test]
+    fn the_nearest_handle_within_reach_is_grabbed() {
+        let handles = HandlesOnScreen {
+            origin: Some(Pos2::new(0.0, 0.0)),
+            tips: [
+                Some(Pos2::new(100.0, 0.0)),
+                Some(Pos2::new(0.0, 100.0)),
+                None,
+            ],
+        };
+        assert_eq!(handles.at(Pos2::new(60.0, 5.0)), Some(0));
+        assert_eq!(handles.at(Pos2::new(4.0, 70.0)), Some(1));
+        assert_eq!(handles.at(Pos2::new(60.0, 60.0)), None);
     }
 }

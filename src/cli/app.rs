@@ -6,7 +6,7 @@ use super::CliError;
 use crate::app::OrthoglideApp;
 
 #[derive(Args, Default)]
-pub struct AppArgs {
+pub(super) struct AppArgs {
     /// Start from a shared state: the query part of a link, e.g. "to=-0.1,0.07,-0.11&duration=1".
     #[arg(long, value_name = "QUERY", default_value = "")]
     state: String,
@@ -23,7 +23,7 @@ fn missing_display() -> Option<&'static str> {
     )
 }
 
-pub fn run(args: &AppArgs) -> Result<(), CliError> {
+pub(super) fn run(args: &AppArgs) -> Result<(), CliError> {
     if let Some(reason) = missing_display() {
         return Err(CliError(reason.into()));
     }

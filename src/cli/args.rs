@@ -4,14 +4,18 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::physics::{CaseSpec, Comparison, MotionRequest, PhysicsError, RobotParams, Vec3};
+use crate::physics::error::shown_number;
+use crate::physics::{
+    CaseSpec, Comparison, ConfigError, Endpoint, MotionRequest, ParamError, ParamId, PhysicsError,
+    RobotParams, Vec3,
+};
 
 use super::CliError;
 
 /// The motion and robot every subcommand needs; the end pose is declared by each subcommand,
 /// since `simulate` requires it and the renderers default to the paper's.
 #[derive(Args)]
-pub struct MotionArgs {
+pub(super) struct MotionArgs {
     /// Start platform pose X,Y,Z in metres.
     #[arg(long, value_name = "X,Y,Z", default_value = "0,0,0", value_parser = parse_vector, allow_hyphen_values = true)]
     pub from: Vec3,
@@ -43,7 +47,7 @@ pub struct MotionArgs {
 
 impl MotionArgs {
     /// Loads the robot and solves every case, or names what was wrong.
-    pub fn solve(&self, to: Vec3) -> Result<(RobotParams, Comparison), CliError> {
+    pub(super) fn solve(&self, to: Vec3) -> Result<(RobotParams, Comparison), CliError> {
         let params = load_params(self.config.as_deref())?;
         let request = MotionRequest {
             from_m: self.from,
@@ -61,39 +65,49 @@ impl MotionArgs {
     }
 }
 
-pub use crate::parse::parse_vector;
+pub(super) use crate::parse::parse_vector;
 
 /// Loads `--config` or the prototype's defaults.
-pub fn load_params(path: Option<&std::path::Path>) -> Result<RobotParams, CliError> {
+pub(super) fn load_params(path: Option<&std::path::Path>) -> Result<RobotParams, CliError> {
     let Some(path) = path else {
         return Ok(RobotParams::default());
     };
     let text = std::fs::read_to_string(path)
         .map_err(|err| CliError(format!("--config {}: {err}", path.display())))?;
-    RobotParams::from_toml_str(&text)
-        .map_err(|err| CliError(format!("--config {}: {err}", path.display())))
+    RobotParams::from_toml_str(&text).map_err(|err| {
+        let reason = match &err {
+            ConfigError::Invalid(param) => param_message(param),
+            ConfigError::Syntax(_) => err.to_string(),
+        };
+        CliError(format!("--config {}: {reason}", path.display()))
+    })
+}
+
+/// A parameter error in the command line's terms: the flag for the motion, the TOML key for the
+/// robot.
+pub(super) fn param_message(err: &ParamError) -> String {
+    let spec = err.spec();
+    let value = shown_number(err.value);
+    match err.id {
+        ParamId::Duration | ParamId::Samples => {
+            format!("--{} {value}: {}", spec.key, spec.requirement())
+        }
+        _ => format!("{} = {value} is invalid: {}", spec.key, spec.requirement()),
+    }
 }
 
 /// Names the flag behind a physics error, so the message points at what to change.
-pub fn flag_error(err: PhysicsError) -> CliError {
-    let message = match &err {
+pub(super) fn flag_error(err: PhysicsError) -> CliError {
+    CliError(match &err {
         PhysicsError::Pose {
-            which: "start",
+            which: Endpoint::Start,
             source,
         } => format!("--from: {source}"),
         PhysicsError::Pose {
-            which: "end",
+            which: Endpoint::End,
             source,
         } => format!("--to: {source}"),
-        PhysicsError::Param(param) if matches!(param.field, "duration" | "samples") => {
-            format!(
-                "--{} {}: {}",
-                param.field,
-                crate::physics::error::shown_number(param.value),
-                param.requirement
-            )
-        }
+        PhysicsError::Param(param) => param_message(param),
         _ => err.to_string(),
-    };
-    CliError(message)
+    })
 }

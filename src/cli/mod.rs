@@ -11,13 +11,33 @@ mod simulate;
 
 use clap::{Parser, Subcommand};
 
-/// A user-facing failure: one line, exit status 2.
+/// A user-facing failure, already worded in the command line's terms: one line, exit status 2.
 #[derive(Debug)]
 pub struct CliError(pub String);
 
-impl<E: std::fmt::Display> From<E> for CliError {
-    fn from(err: E) -> Self {
+/// A graphics failure says what to install or change on its own.
+impl From<crate::render::headless::GpuError> for CliError {
+    fn from(err: crate::render::headless::GpuError) -> Self {
         CliError(err.to_string())
+    }
+}
+
+/// Writing an output failed (a full disk, a closed pipe, a serialiser error).
+impl From<std::io::Error> for CliError {
+    fn from(err: std::io::Error) -> Self {
+        CliError(format!("writing the output: {err}"))
+    }
+}
+
+impl From<serde_json::Error> for CliError {
+    fn from(err: serde_json::Error) -> Self {
+        CliError(format!("writing the JSON output: {err}"))
+    }
+}
+
+impl From<csv::Error> for CliError {
+    fn from(err: csv::Error) -> Self {
+        CliError(format!("writing the CSV output: {err}"))
     }
 }
 

@@ -8,7 +8,7 @@ use super::CliError;
 
 /// Writes through `body` to `path` via a temporary sibling, renamed on success, removed on failure,
 /// so that a failed run never leaves a partial or empty file behind.
-pub fn write_atomically<F>(path: &Path, body: F) -> Result<(), CliError>
+pub(super) fn write_atomically<F>(path: &Path, body: F) -> Result<(), CliError>
 where
     F: FnOnce(&mut dyn Write) -> Result<(), CliError>,
 {
@@ -40,7 +40,7 @@ where
 }
 
 /// Writes through `body` to stdout, or atomically to `--out` when given.
-pub fn emit<F>(out: Option<&Path>, body: F) -> Result<(), CliError>
+pub(super) fn emit<F>(out: Option<&Path>, body: F) -> Result<(), CliError>
 where
     F: FnOnce(&mut dyn Write) -> Result<(), CliError>,
 {

@@ -13,13 +13,13 @@ use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
 
 /// The paper's end pose, the default target of the renderers.
-pub const PAPER_TARGET: &str = "-0.1,0.07,-0.11";
+pub(super) const PAPER_TARGET: &str = "-0.1,0.07,-0.11";
 const MAX_FRAMES: usize = 10_000;
 /// Checked before a device exists; the device may allow less.
 const MAX_SIDE_PX: u32 = 8192;
 
 #[derive(Args)]
-pub struct FrameSize {
+pub(super) struct FrameSize {
     /// Image width in pixels.
     #[arg(
         long,
@@ -52,7 +52,7 @@ impl FrameSize {
 }
 
 #[derive(Args)]
-pub struct RenderArgs {
+pub(super) struct RenderArgs {
     /// End platform pose X,Y,Z in metres.
     #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
     to: Vec3,
@@ -90,7 +90,7 @@ pub struct RenderArgs {
 }
 
 #[derive(Args)]
-pub struct ChartArgs {
+pub(super) struct ChartArgs {
     /// End platform pose X,Y,Z in metres.
     #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
     to: Vec3,
@@ -131,22 +131,21 @@ fn camera(args: &RenderArgs) -> Result<OrbitCamera, CliError> {
 }
 
 /// Writes a PNG so that it appears whole or not at all.
-pub fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
+pub(super) fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
     output::write_atomically(path, |out| {
         crate::figure::encode_png(image, out)
             .map_err(|err| CliError(format!("PNG encoding failed: {err}")))
     })
 }
 
-fn caption(comparison: &Comparison, names: &[String], time_s: f64) -> Vec<String> {
+fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
     let mut lines = vec![format!(
         "t = {time_s:.3} s of {} s; peak |F|: {}",
         comparison.request.duration_s,
         comparison
             .cases
             .iter()
-            .zip(names)
-            .map(|(case, name)| format!("{name} {:.3} N", case.summary.peak_force_n))
+            .map(|case| format!("{} {:.3} N", case.name, case.summary.peak_force_n))
             .collect::<Vec<_>>()
             .join(", ")
     )];
@@ -156,7 +155,7 @@ fn caption(comparison: &Comparison, names: &[String], time_s: f64) -> Vec<String
     lines
 }
 
-pub fn run_render(args: &RenderArgs) -> Result<(), CliError> {
+pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
     let (params, comparison) = args.motion.solve(args.to)?;
     let duration = comparison.request.duration_s;
     let times: Vec<f64> = match args.frames {
@@ -186,7 +185,7 @@ pub fn run_render(args: &RenderArgs) -> Result<(), CliError> {
         check_png_path("--chart", path)?;
     }
     let size = args.size.checked()?;
-    let mut figures = Figures::new().map_err(|err| CliError(err.to_string()))?;
+    let mut figures = Figures::new()?;
     figures
         .check_size(size)
         .map_err(|err| CliError(format!("--width/--height: {err}")))?;
@@ -194,15 +193,12 @@ pub fn run_render(args: &RenderArgs) -> Result<(), CliError> {
         std::fs::create_dir_all(dir)
             .map_err(|err| CliError(format!("--out-dir {}: {err}", dir.display())))?;
     }
-    let names: Vec<String> = comparison.cases.iter().map(|c| c.name()).collect();
     let workspace = (!args.no_workspace).then(|| {
         workspace::conditioned_cube(&params.geometry, workspace::DEFAULT_MIN_INVERSE_CONDITION)
     });
     for (index, &time_s) in times.iter().enumerate() {
         let scene = scene::comparison_scene(&params, &comparison, time_s, workspace);
-        let image = figures
-            .scene_frame(&scene, &camera, size, &caption(&comparison, &names, time_s))
-            .map_err(|err| CliError(err.to_string()))?;
+        let image = figures.scene_frame(&scene, &camera, size, &caption(&comparison, time_s))?;
         let path = match (&args.out_dir, args.frames) {
             (Some(dir), Some(_)) => dir.join(format!("frame_{index:04}.png")),
             _ => args
@@ -213,24 +209,20 @@ pub fn run_render(args: &RenderArgs) -> Result<(), CliError> {
         save_png(&path, &image)?;
     }
     if let Some(path) = &args.chart {
-        let image = figures
-            .chart_frame(&comparison, size)
-            .map_err(|err| CliError(err.to_string()))?;
+        let image = figures.chart_frame(&comparison, size)?;
         save_png(path, &image)?;
     }
     Ok(())
 }
 
-pub fn run_chart(args: &ChartArgs) -> Result<(), CliError> {
+pub(super) fn run_chart(args: &ChartArgs) -> Result<(), CliError> {
     check_png_path("--out", &args.out)?;
     let size = args.size.checked()?;
     let (_, comparison) = args.motion.solve(args.to)?;
-    let mut figures = Figures::new().map_err(|err| CliError(err.to_string()))?;
+    let mut figures = Figures::new()?;
     figures
         .check_size(size)
         .map_err(|err| CliError(format!("--width/--height: {err}")))?;
-    let image = figures
-        .chart_frame(&comparison, size)
-        .map_err(|err| CliError(err.to_string()))?;
+    let image = figures.chart_frame(&comparison, size)?;
     save_png(&args.out, &image)
 }

@@ -9,7 +9,7 @@ use clap::Args;
 use super::CliError;
 
 #[derive(Args)]
-pub struct ServeArgs {
+pub(super) struct ServeArgs {
     /// The folder to serve (web/build.sh writes dist/).
     #[arg(default_value = "dist")]
     dir: PathBuf,
@@ -28,6 +28,7 @@ fn content_type(path: &Path) -> &'static str {
         "wasm" => "application/wasm",
         "css" => "text/css; charset=utf-8",
         "json" => "application/json",
+        "md" => "text/markdown; charset=utf-8",
         "png" => "image/png",
         "svg" => "image/svg+xml",
         "ico" => "image/x-icon",
@@ -52,7 +53,7 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
-pub fn run(args: &ServeArgs) -> Result<(), CliError> {
+pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
     if !args.dir.join("index.html").is_file() {
         return Err(CliError(format!(
             "{}: no index.html; build the site first with web/build.sh",

@@ -20,7 +20,7 @@ enum OutputFormat {
 }
 
 #[derive(Args)]
-pub struct SimulateArgs {
+pub(super) struct SimulateArgs {
     /// End platform pose X,Y,Z in metres (the paper: -0.1,0.07,-0.11).
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vector, allow_hyphen_values = true)]
     to: Vec3,
@@ -33,11 +33,11 @@ pub struct SimulateArgs {
     out: Option<PathBuf>,
 }
 
-pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let (_, comparison) = args.motion.solve(args.to)?;
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),
-        OutputFormat::Json => Ok(export::json::write(&comparison, true, out)?),
+        OutputFormat::Json => Ok(export::json::write(&comparison, out)?),
         OutputFormat::Csv => Ok(export::csv::write(&comparison, out)?),
     })
 }

@@ -32,6 +32,12 @@ struct Row<'a> {
     moment_x_nm: f64,
     moment_y_nm: f64,
     moment_z_nm: f64,
+    actuator_force_x_n: f64,
+    actuator_force_y_n: f64,
+    actuator_force_z_n: f64,
+    actuator_power_x_w: f64,
+    actuator_power_y_w: f64,
+    actuator_power_z_w: f64,
 }
 
 impl<'a> Row<'a> {
@@ -63,6 +69,12 @@ impl<'a> Row<'a> {
             moment_x_nm: s.moment_nm.x,
             moment_y_nm: s.moment_nm.y,
             moment_z_nm: s.moment_nm.z,
+            actuator_force_x_n: s.actuator_forces_n.x,
+            actuator_force_y_n: s.actuator_forces_n.y,
+            actuator_force_z_n: s.actuator_forces_n.z,
+            actuator_power_x_w: s.actuator_powers_w.x,
+            actuator_power_y_w: s.actuator_powers_w.y,
+            actuator_power_z_w: s.actuator_powers_w.z,
         }
     }
 }
@@ -71,9 +83,8 @@ impl<'a> Row<'a> {
 pub fn write(comparison: &Comparison, out: impl Write) -> csv::Result<()> {
     let mut writer = csv::Writer::from_writer(out);
     for case in &comparison.cases {
-        let name = case.name();
         for sample in &case.samples {
-            writer.serialize(Row::new(&name, sample))?;
+            writer.serialize(Row::new(&case.name, sample))?;
         }
     }
     writer.flush()?;

@@ -5,7 +5,8 @@ use std::io::Write;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 use super::triple;
-use crate::physics::{CaseResult, Comparison, RobotParams, Sample};
+use crate::physics::summary::Figure;
+use crate::physics::{CaseResult, Comparison, RobotParams, Sample, Vec3};
 
 #[derive(serde::Serialize)]
 struct Document<'a> {
@@ -49,12 +50,21 @@ struct CaseDocument<'a> {
     peak_actuator_speed_mps: f64,
     peak_actuator_accel_mps2: f64,
     max_solver_residual_m: f64,
+    peak_actuator_force_n: [f64; 3],
+    rms_actuator_force_n: [f64; 3],
+    peak_actuator_power_w: f64,
+    positive_work_j: f64,
     force_reduction_percent: Option<f64>,
     moment_reduction_percent: Option<f64>,
+    /// Of the most loaded actuator's peak force.
+    actuator_force_reduction_percent: Option<f64>,
+    /// Of the most loaded actuator's RMS force.
+    rms_actuator_force_reduction_percent: Option<f64>,
+    actuator_power_reduction_percent: Option<f64>,
+    positive_work_reduction_percent: Option<f64>,
     start: Endpoint,
     end: Endpoint,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    samples: Option<Columns<'a>>,
+    samples: Columns<'a>,
 }
 
 /// The samples, one array per quantity, so a reader can plot a column without reshaping.
@@ -68,31 +78,31 @@ impl<T: Serialize, F: Fn(&Sample) -> T> Serialize for Column<'_, F> {
     }
 }
 
+/// Which vector of a sample a column holds.
+type VectorOf = fn(&Sample) -> &Vec3;
+
+/// The vector columns, in the order a reader sees them.
+const VECTOR_COLUMNS: [(&str, VectorOf); 10] = [
+    ("platform_m", |x| &x.platform_m),
+    ("actuators_m", |x| &x.actuators_m),
+    ("actuator_speeds_mps", |x| &x.actuator_speed_mps),
+    ("actuator_accels_mps2", |x| &x.actuator_accel_mps2),
+    ("com_m", |x| &x.com_m),
+    ("com_accel_mps2", |x| &x.com_accel_mps2),
+    ("force_n", |x| &x.force_n),
+    ("moment_nm", |x| &x.moment_nm),
+    ("actuator_forces_n", |x| &x.actuator_forces_n),
+    ("actuator_powers_w", |x| &x.actuator_powers_w),
+];
+
 impl Serialize for Columns<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let s = self.0;
-        let mut doc = serializer.serialize_struct("samples", 11)?;
+        let mut doc = serializer.serialize_struct("samples", VECTOR_COLUMNS.len() + 2)?;
         doc.serialize_field("t_s", &Column(s, |x: &Sample| x.t_s))?;
-        doc.serialize_field("platform_m", &Column(s, |x: &Sample| triple(&x.platform_m)))?;
-        doc.serialize_field(
-            "actuators_m",
-            &Column(s, |x: &Sample| triple(&x.actuators_m)),
-        )?;
-        doc.serialize_field(
-            "actuator_speeds_mps",
-            &Column(s, |x: &Sample| triple(&x.actuator_speed_mps)),
-        )?;
-        doc.serialize_field(
-            "actuator_accels_mps2",
-            &Column(s, |x: &Sample| triple(&x.actuator_accel_mps2)),
-        )?;
-        doc.serialize_field("com_m", &Column(s, |x: &Sample| triple(&x.com_m)))?;
-        doc.serialize_field(
-            "com_accel_mps2",
-            &Column(s, |x: &Sample| triple(&x.com_accel_mps2)),
-        )?;
-        doc.serialize_field("force_n", &Column(s, |x: &Sample| triple(&x.force_n)))?;
-        doc.serialize_field("moment_nm", &Column(s, |x: &Sample| triple(&x.moment_nm)))?;
+        for (name, column) in VECTOR_COLUMNS {
+            doc.serialize_field(name, &Column(s, |x: &Sample| triple(column(x))))?;
+        }
         doc.serialize_field(
             "solver_residual_m",
             &Column(s, |x: &Sample| x.solver_residual_m),
@@ -105,11 +115,11 @@ fn case_document<'a>(
     comparison: &Comparison,
     index: usize,
     case: &'a CaseResult,
-    with_samples: bool,
 ) -> CaseDocument<'a> {
     let summary = &case.summary;
+    let reduction = |figure| comparison.reduction_percent(index, figure);
     CaseDocument {
-        name: case.name(),
+        name: case.name.clone(),
         peak_force_n: summary.peak_force_n,
         peak_force_time_s: summary.peak_force_time_s,
         peak_moment_nm: summary.peak_moment_nm,
@@ -118,20 +128,24 @@ fn case_document<'a>(
         peak_actuator_speed_mps: summary.peak_actuator_speed_mps,
         peak_actuator_accel_mps2: summary.peak_actuator_accel_mps2,
         max_solver_residual_m: summary.max_solver_residual_m,
-        force_reduction_percent: comparison.force_reduction_percent(index),
-        moment_reduction_percent: comparison.moment_reduction_percent(index),
+        peak_actuator_force_n: summary.peak_actuator_force_n,
+        rms_actuator_force_n: summary.rms_actuator_force_n,
+        peak_actuator_power_w: summary.peak_actuator_power_w,
+        positive_work_j: summary.positive_work_j,
+        force_reduction_percent: reduction(Figure::PeakForce),
+        moment_reduction_percent: reduction(Figure::PeakMoment),
+        actuator_force_reduction_percent: reduction(Figure::PeakActuatorForce),
+        rms_actuator_force_reduction_percent: reduction(Figure::RmsActuatorForce),
+        actuator_power_reduction_percent: reduction(Figure::PeakActuatorPower),
+        positive_work_reduction_percent: reduction(Figure::PositiveWork),
         start: Endpoint::of(case.samples.first()),
         end: Endpoint::of(case.samples.last()),
-        samples: with_samples.then_some(Columns(&case.samples)),
+        samples: Columns(&case.samples),
     }
 }
 
-/// Writes the comparison; `with_samples = false` keeps only the summary figures.
-pub fn write(
-    comparison: &Comparison,
-    with_samples: bool,
-    out: impl Write,
-) -> serde_json::Result<()> {
+/// Writes the comparison: parameters, per-case figures and every sample.
+pub fn write(comparison: &Comparison, out: impl Write) -> serde_json::Result<()> {
     let document = Document {
         parameters: &comparison.params,
         from_m: triple(&comparison.request.from_m),
@@ -142,7 +156,7 @@ pub fn write(
             .cases
             .iter()
             .enumerate()
-            .map(|(index, case)| case_document(comparison, index, case, with_samples))
+            .map(|(index, case)| case_document(comparison, index, case))
             .collect(),
         force_reduction_percent: comparison.force_reduction_percent(1),
         moment_reduction_percent: comparison.moment_reduction_percent(1),

@@ -2,6 +2,7 @@
 
 use std::fmt::Write as _;
 
+use crate::physics::summary::Figure;
 use crate::physics::{Comparison, Sample, Vec3};
 
 fn vector(v: &Vec3) -> String {
@@ -57,27 +58,61 @@ pub fn render(comparison: &Comparison) -> String {
         "F reduced",
         "M reduced"
     );
+    let reduction = |index: usize, figure| {
+        percent(
+            (index > 0)
+                .then(|| comparison.reduction_percent(index, figure))
+                .flatten(),
+        )
+    };
     for (index, case) in comparison.cases.iter().enumerate() {
         let s = &case.summary;
         let _ = writeln!(
             out,
             "{:<26} {:>12.4} {:>14.5} {:>11.4} {:>15.4} {:>18.4} {:>11} {:>11}",
-            case.name(),
+            case.name,
             s.peak_force_n,
             s.peak_moment_nm,
             s.rms_force_n,
             s.peak_actuator_speed_mps,
             s.peak_actuator_accel_mps2,
-            percent(
-                (index > 0)
-                    .then(|| comparison.force_reduction_percent(index))
-                    .flatten()
-            ),
-            percent(
-                (index > 0)
-                    .then(|| comparison.moment_reduction_percent(index))
-                    .flatten()
-            ),
+            reduction(index, Figure::PeakForce),
+            reduction(index, Figure::PeakMoment),
+        );
+    }
+    let g = &params.environment.gravity_mps2;
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "actuator effort, gravity ({}, {}, {}) m/s2, no friction",
+        g[0], g[1], g[2]
+    );
+    let _ = writeln!(
+        out,
+        "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
+        "case",
+        "peak|f| x, y, z [N]",
+        "RMS f [N]",
+        "peak power [W]",
+        "work+ [J]",
+        "f reduced",
+        "P reduced",
+        "W reduced"
+    );
+    for (index, case) in comparison.cases.iter().enumerate() {
+        let s = &case.summary;
+        let [fx, fy, fz] = s.peak_actuator_force_n;
+        let _ = writeln!(
+            out,
+            "{:<26} {:>26} {:>12.4} {:>15.4} {:>10.4} {:>11} {:>11} {:>11}",
+            case.name,
+            format!("{fx:.3}, {fy:.3}, {fz:.3}"),
+            s.max_rms_actuator_force_n(),
+            s.peak_actuator_power_w,
+            s.positive_work_j,
+            reduction(index, Figure::PeakActuatorForce),
+            reduction(index, Figure::PeakActuatorPower),
+            reduction(index, Figure::PositiveWork),
         );
     }
     out

@@ -4,10 +4,12 @@ use super::error::KinematicsError;
 use super::kinematics::{self, IkPoint, Mat3, Vec3};
 use super::params::{Geometry, RobotParams};
 
-/// S(p) = (a rho(p) + b p + c (1, 1, 1)) / M, with the general mass model of model.md.
+/// S(p) = (a rho(p) + b p + c (1, 1, 1)) / M, with the general mass model of docs/model.md.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ComModel {
+    /// The geometry the inverse kinematics needs to turn p into rho.
     pub geometry: Geometry,
+    /// M = 3 (m1 + m2) + m3, in kilograms.
     pub total_mass_kg: f64,
     /// a = m1 (1 - lambda) + m2: what moves with the slider.
     pub actuator_weight_kg: f64,
@@ -18,6 +20,7 @@ pub struct ComModel {
 }
 
 impl ComModel {
+    /// Folds the robot's masses and mass-centre fractions into a, b, c and M.
     pub fn new(params: &RobotParams) -> Self {
         let m = &params.masses;
         let lambda = params.mass_centres.leg_fraction;

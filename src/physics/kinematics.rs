@@ -12,7 +12,9 @@ use nalgebra::{Matrix3, Vector3};
 use super::error::{Axis, KinematicsError};
 use super::params::Geometry;
 
+/// A point, velocity, acceleration or force in the robot frame, in SI units.
 pub type Vec3 = Vector3<f64>;
+/// A 3 x 3 matrix in the robot frame, such as J = d rho / d p.
 pub type Mat3 = Matrix3<f64>;
 
 /// The inverse kinematics evaluated at one platform pose.

@@ -6,6 +6,7 @@ pub mod com;
 pub mod dynamics;
 pub mod error;
 pub mod kinematics;
+pub mod param_table;
 pub mod params;
 pub mod plan;
 pub mod profile;
@@ -15,8 +16,11 @@ pub mod summary;
 pub mod workspace;
 
 pub use com::ComModel;
-pub use error::{Axis, KinematicsError, ParamError, PhysicsError, SolveError, SolveFailure};
+pub use error::{
+    Axis, Endpoint, KinematicsError, ParamError, PhysicsError, SolveError, SolveFailure,
+};
 pub use kinematics::{Mat3, Vec3};
+pub use param_table::{ParamId, ParamSpec};
 pub use params::{ConfigError, RobotParams};
 pub use plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
 pub use profile::Profile;

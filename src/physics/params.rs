@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::ParamError;
+use super::param_table::{Access, CONFIGURATION_SIGN, LEG_INERTIA, ParamSpec, ROBOT_FIELDS};
 
 /// Leg length, slider offset and the configuration signs of eq. (1)-(3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -51,7 +52,7 @@ impl Default for Masses {
     }
 }
 
-/// Where the mass centres sit, as fractions along the links (model.md, "general form").
+/// Where the mass centres sit, as fractions along the links (docs/model.md, "Mass model").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MassCentres {
@@ -78,43 +79,55 @@ pub struct Inertia {
     pub leg_transverse_kgm2: Option<f64>,
 }
 
+/// What acts on the robot from outside: gravity, in the robot frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Environment {
+    /// z is up in the robot frame (the scene's convention), so the default points down it.
+    pub gravity_mps2: [f64; 3],
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self {
+            gravity_mps2: [0.0, 0.0, -9.81],
+        }
+    }
+}
+
 /// Everything that defines one Orthoglide. Defaults are the LS2N prototype of the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotParams {
+    /// Leg length, slider offset and configuration signs.
     pub geometry: Geometry,
+    /// The link masses m1 and m2, and the platform with its payload.
     pub masses: Masses,
+    /// The fractions lambda and mu that place the leg and slider mass centres.
     pub mass_centres: MassCentres,
+    /// The legs' transverse moment of inertia, when it is not the slender rod's.
     pub inertia: Inertia,
+    /// Gravity, which loads the actuators but not the shaking force.
+    pub environment: Environment,
 }
 
 /// Why a parameter file could not be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ConfigError {
+    /// The text is not valid TOML or names an unknown key; holds the parser's message on one line.
     #[error("malformed TOML: {0}")]
     Syntax(String),
+    /// The file parses but one of its values is out of range.
     #[error(transparent)]
     Invalid(#[from] ParamError),
 }
 
-/// Upper bounds that keep every square and product of the model finite.
-const MAX_LENGTH_M: f64 = 100.0;
-const MAX_MASS_KG: f64 = 1e6;
-
-fn require(
-    field: &'static str,
-    value: f64,
-    ok: bool,
-    requirement: &'static str,
-) -> Result<(), ParamError> {
-    if value.is_finite() && ok {
+/// Checks one value against its declaration.
+pub fn check(spec: &ParamSpec, value: f64) -> Result<(), ParamError> {
+    if spec.accepts(value) {
         Ok(())
     } else {
-        Err(ParamError {
-            field,
-            value,
-            requirement,
-        })
+        Err(ParamError { id: spec.id, value })
     }
 }
 
@@ -132,74 +145,23 @@ impl RobotParams {
         Ok(params)
     }
 
-    /// Checks every parameter against its physical range.
+    /// Checks every parameter against its declared range (param_table.rs).
     pub fn validate(&self) -> Result<(), ParamError> {
-        let g = &self.geometry;
-        require(
-            "geometry.leg_length_m",
-            g.leg_length_m,
-            g.leg_length_m > 0.0 && g.leg_length_m <= MAX_LENGTH_M,
-            "must be a length in (0, 100] m",
-        )?;
-        require(
-            "geometry.slider_offset_m",
-            g.slider_offset_m,
-            g.slider_offset_m >= 0.0 && g.slider_offset_m <= MAX_LENGTH_M,
-            "must be a length in [0, 100] m",
-        )?;
-        for sign in g.configuration_signs {
-            require(
-                "geometry.configuration_signs",
-                sign,
-                sign == 1.0 || sign == -1.0,
-                "each sign must be +1 or -1",
-            )?;
+        for field in &ROBOT_FIELDS {
+            match field.access {
+                Access::Scalar { get, .. } => check(&field.spec, get(self))?,
+                Access::Vector { get, .. } => {
+                    for component in get(self) {
+                        check(&field.spec, component)?;
+                    }
+                }
+            }
         }
-        let m = &self.masses;
-        require(
-            "masses.leg_kg",
-            m.leg_kg,
-            m.leg_kg > 0.0 && m.leg_kg <= MAX_MASS_KG,
-            "must be a mass in (0, 1e6] kg",
-        )?;
-        require(
-            "masses.slider_kg",
-            m.slider_kg,
-            m.slider_kg > 0.0 && m.slider_kg <= MAX_MASS_KG,
-            "must be a mass in (0, 1e6] kg",
-        )?;
-        require(
-            "masses.platform_kg",
-            m.platform_kg,
-            m.platform_kg > 0.0 && m.platform_kg <= MAX_MASS_KG,
-            "must be a mass in (0, 1e6] kg",
-        )?;
-        require(
-            "masses.payload_kg",
-            m.payload_kg,
-            m.payload_kg >= 0.0 && m.payload_kg <= MAX_MASS_KG,
-            "must be a mass in [0, 1e6] kg",
-        )?;
-        let c = &self.mass_centres;
-        require(
-            "mass_centres.leg_fraction",
-            c.leg_fraction,
-            (0.0..=1.0).contains(&c.leg_fraction),
-            "must lie in [0, 1]",
-        )?;
-        require(
-            "mass_centres.slider_fraction",
-            c.slider_fraction,
-            (0.0..=1.0).contains(&c.slider_fraction),
-            "must lie in [0, 1]",
-        )?;
+        for sign in self.geometry.configuration_signs {
+            check(&CONFIGURATION_SIGN, sign)?;
+        }
         if let Some(inertia) = self.inertia.leg_transverse_kgm2 {
-            require(
-                "inertia.leg_transverse_kgm2",
-                inertia,
-                inertia >= 0.0,
-                "must be a finite moment of inertia >= 0",
-            )?;
+            check(&LEG_INERTIA, inertia)?;
         }
         Ok(())
     }
@@ -249,7 +211,7 @@ mod tests {
 
     #[test]
     fn out_of_range_values_name_their_field() {
-        for (text, field) in [
+        for (text, key) in [
             ("[masses]\nleg_kg = 0.0\n", "masses.leg_kg"),
             ("[masses]\nslider_kg = -1.0\n", "masses.slider_kg"),
             (
@@ -261,10 +223,18 @@ mod tests {
                 "[geometry]\nconfiguration_signs = [1.0, 0.5, 1.0]\n",
                 "geometry.configuration_signs",
             ),
+            (
+                "[environment]\ngravity_mps2 = [0.0, 0.0, -1e5]\n",
+                "environment.gravity_mps2",
+            ),
+            (
+                "[environment]\ngravity_mps2 = [0.0, inf, 0.0]\n",
+                "environment.gravity_mps2",
+            ),
         ] {
             match RobotParams::from_toml_str(text) {
-                Err(ConfigError::Invalid(err)) => assert_eq!(err.field, field, "{text}"),
-                other => panic!("{text}: expected an invalid {field}, got {other:?}"),
+                Err(ConfigError::Invalid(err)) => assert_eq!(err.spec().key, key, "{text}"),
+                other => panic!("{text}: expected an invalid {key}, got {other:?}"),
             }
         }
     }

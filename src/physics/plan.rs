@@ -3,9 +3,10 @@
 use std::fmt;
 use std::str::FromStr;
 
-use super::error::{ParamError, PhysicsError};
+use super::error::{Endpoint, PhysicsError};
 use super::kinematics::{self, Vec3};
-use super::params::RobotParams;
+use super::param_table::{DURATION, SAMPLES};
+use super::params::{self, RobotParams};
 use super::profile::{Profile, ProfileError};
 
 /// What moves on a straight line.
@@ -18,8 +19,10 @@ pub enum PlanningMode {
 }
 
 impl PlanningMode {
+    /// Both modes, the paper's baseline (platform-line) first.
     pub const ALL: [PlanningMode; 2] = [PlanningMode::PlatformLine, PlanningMode::ComLine];
 
+    /// The mode's name in case names and on the command line, e.g. `com-line`.
     pub fn name(self) -> &'static str {
         match self {
             PlanningMode::PlatformLine => "platform-line",
@@ -31,7 +34,9 @@ impl PlanningMode {
 /// `MODE/PROFILE`, e.g. `com-line/bang-bang`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CaseSpec {
+    /// What moves on a straight line.
     pub mode: PlanningMode,
+    /// The timing law s(tau) along that line.
     pub profile: Profile,
 }
 
@@ -58,12 +63,20 @@ impl fmt::Display for CaseSpec {
 /// Why a case name could not be parsed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CaseParseError {
+    /// The text has no `/` between mode and profile; holds the text.
     #[error("case '{0}' is not MODE/PROFILE (e.g. com-line/bang-bang)")]
     Shape(String),
+    /// The part before the `/` is not a known mode; holds the whole case text.
     #[error("case '{0}': unknown mode (expected platform-line or com-line)")]
     Mode(String),
+    /// The part after the `/` is not a valid profile.
     #[error("case '{case}': {source}")]
-    Profile { case: String, source: ProfileError },
+    Profile {
+        /// The whole case text.
+        case: String,
+        /// Why the profile was refused.
+        source: ProfileError,
+    },
 }
 
 impl FromStr for CaseSpec {
@@ -85,18 +98,16 @@ impl FromStr for CaseSpec {
     }
 }
 
-/// Below a millisecond the accelerations of a robot this size stop being physical numbers.
-pub const MIN_DURATION_S: f64 = 1e-3;
-pub const MAX_DURATION_S: f64 = 1e4;
-/// Two cases of this many samples take about 1.3 GB; more is a typo, not a study.
-pub const MAX_SAMPLES: usize = 2_000_000;
-
 /// Where from, where to, how long, how finely.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionRequest {
+    /// The platform's start pose P_0, in metres.
     pub from_m: Vec3,
+    /// The platform's end pose P_f, in metres.
     pub to_m: Vec3,
+    /// The duration t_f, in seconds.
     pub duration_s: f64,
+    /// The number of samples N, both ends included.
     pub samples: usize,
 }
 
@@ -111,25 +122,12 @@ impl MotionRequest {
         }
     }
 
+    /// Checks the robot, the duration, the sample count, and that both end poses are reachable.
     pub fn validate(&self, params: &RobotParams) -> Result<(), PhysicsError> {
         params.validate()?;
-        if !(MIN_DURATION_S..=MAX_DURATION_S).contains(&self.duration_s) {
-            return Err(ParamError {
-                field: "duration",
-                value: self.duration_s,
-                requirement: "must lie in [0.001, 10000] s",
-            }
-            .into());
-        }
-        if !(2..=MAX_SAMPLES).contains(&self.samples) {
-            return Err(ParamError {
-                field: "samples",
-                value: self.samples as f64,
-                requirement: "must lie in 2..=2000000",
-            }
-            .into());
-        }
-        for (which, pose) in [("start", &self.from_m), ("end", &self.to_m)] {
+        params::check(&DURATION, self.duration_s)?;
+        params::check(&SAMPLES, self.samples as f64)?;
+        for (which, pose) in [(Endpoint::Start, &self.from_m), (Endpoint::End, &self.to_m)] {
             kinematics::evaluate(&params.geometry, pose)
                 .map_err(|source| PhysicsError::Pose { which, source })?;
         }
@@ -145,20 +143,34 @@ impl MotionRequest {
 /// Everything known about one instant of a case.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
+    /// Time from the start of the motion, in seconds.
     pub t_s: f64,
+    /// The platform tool point p, in metres.
     pub platform_m: Vec3,
+    /// The platform's velocity p', in m/s.
     pub platform_velocity_mps: Vec3,
+    /// The platform's acceleration p'', in m/s^2.
     pub platform_accel_mps2: Vec3,
+    /// The slider positions rho along the x, y, z axes, in metres.
     pub actuators_m: Vec3,
+    /// The slider speeds rho', in m/s.
     pub actuator_speed_mps: Vec3,
+    /// The slider accelerations rho'', in m/s^2.
     pub actuator_accel_mps2: Vec3,
+    /// The common centre of mass S, in metres.
     pub com_m: Vec3,
+    /// The COM's velocity S', in m/s.
     pub com_velocity_mps: Vec3,
+    /// The COM's acceleration S'', in m/s^2.
     pub com_accel_mps2: Vec3,
     /// F = M s'' (the frame receives -F).
     pub force_n: Vec3,
     /// About O, exerted by the moving links on the frame.
     pub moment_nm: Vec3,
+    /// What each actuator exerts on its slider along its axis, gravity included.
+    pub actuator_forces_n: Vec3,
+    /// f_i rho_i': positive where the actuator delivers work.
+    pub actuator_powers_w: Vec3,
     /// |S(p) - S_target| of the COM solver; zero where the platform is commanded directly.
     pub solver_residual_m: f64,
 }

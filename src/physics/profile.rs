@@ -7,8 +7,11 @@ use std::str::FromStr;
 /// s, ds/dtau and d^2s/dtau^2 at one tau.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProfilePoint {
+    /// The normalised position s(tau), from 0 at rest to 1 at the end.
     pub s: f64,
+    /// ds/dtau; divided by t_f it is a rate per second.
     pub ds: f64,
+    /// d^2s/dtau^2; divided by t_f^2 it is a rate per second squared.
     pub dds: f64,
 }
 
@@ -20,30 +23,43 @@ pub enum Profile {
     /// Constant +4 then -4 (eq. 6 with its erratum); peak |s''| = 4, the least possible.
     BangBang,
     /// Trapezoidal velocity: accelerate for `accel_fraction` of the time, cruise, decelerate.
-    Trapezoidal { accel_fraction: f64 },
+    Trapezoidal {
+        /// The share F of the duration spent accelerating (and again decelerating), in (0, 0.5].
+        accel_fraction: f64,
+    },
     /// tau - sin(2 pi tau) / (2 pi); peak |s''| = 2 pi.
     Cycloidal,
     /// Bang-bang with jerk-limited ramps taking `jerk_fraction` of each half; -> bang-bang as it -> 0.
-    SCurve { jerk_fraction: f64 },
+    SCurve {
+        /// The share F of each half spent ramping the acceleration up or down, in (0, 1].
+        jerk_fraction: f64,
+    },
 }
 
 /// Why a profile name could not be parsed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ProfileError {
+    /// The name is none of the known profiles; holds the whole text.
     #[error(
         "unknown profile '{0}' (expected quintic, bang-bang, trapezoidal[:F], cycloidal or s-curve[:F])"
     )]
     Unknown(String),
+    /// A profile's `:F` is not a number, is out of range, or is given to one that takes none.
     #[error("profile '{name}': parameter '{value}' {requirement}")]
     BadParameter {
+        /// The profile's name, e.g. `trapezoidal`.
         name: &'static str,
+        /// The parameter as it was written.
         value: String,
+        /// The rule it breaks, e.g. "must lie in (0, 0.5]".
         requirement: &'static str,
     },
 }
 
 impl Profile {
+    /// The trapezoid's default: a third of the time each accelerating, cruising and decelerating.
     pub const DEFAULT_ACCEL_FRACTION: f64 = 1.0 / 3.0;
+    /// The S-curve's default share of each half spent ramping the acceleration.
     pub const DEFAULT_JERK_FRACTION: f64 = 0.25;
 
     /// One of each kind, with default parameters: what the comparison views rank.
@@ -119,7 +135,7 @@ impl Profile {
                 }
             }
             Profile::BangBang => {
-                // The second branch starts at tau = 1/2 (model.md, errata).
+                // The second branch starts at tau = 1/2 (docs/model.md, "Errata").
                 if tau < 0.5 {
                     ProfilePoint {
                         s: 2.0 * tau * tau,

@@ -2,7 +2,7 @@
 
 use super::com::ComModel;
 use super::dynamics::{DynamicsModel, LinkMotion};
-use super::error::{PhysicsError, SolveError};
+use super::error::{Endpoint, PhysicsError, SolveError};
 use super::kinematics::{self, IkPoint, Vec3};
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
@@ -52,12 +52,15 @@ fn fill(
     out.com_velocity_mps = com_velocity;
     out.com_accel_mps2 = com_accel;
     out.force_n = com.total_mass_kg * com_accel;
-    out.moment_nm = dynamics.shaking_moment_nm(&LinkMotion {
+    let motion = LinkMotion {
         platform_m: *p,
         platform_accel_mps2: *a,
         actuators_m: ik.actuators_m,
         actuator_accel_mps2: actuator_accel,
-    });
+    };
+    out.moment_nm = dynamics.shaking_moment_nm(&motion);
+    out.actuator_forces_n = dynamics.actuator_forces_n(&motion, &ik.jacobian);
+    out.actuator_powers_w = out.actuator_forces_n.component_mul(&actuator_speed);
     out.solver_residual_m = 0.0;
 }
 
@@ -133,8 +136,10 @@ fn com_line(
     samples: &mut [Sample],
 ) -> Result<(), PhysicsError> {
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
-    let start_com = com.com(&request.from_m).map_err(pose_error("start"))?;
-    let end_com = com.com(&request.to_m).map_err(pose_error("end"))?;
+    let start_com = com
+        .com(&request.from_m)
+        .map_err(pose_error(Endpoint::Start))?;
+    let end_com = com.com(&request.to_m).map_err(pose_error(Endpoint::End))?;
     let displacement = end_com - start_com;
     let duration = request.duration_s;
     let settings = SolverSettings::default();

@@ -9,6 +9,7 @@ use super::kinematics::{self, IkPoint, Mat3, Vec3};
 pub struct SolverSettings {
     /// |S(p) - S_target| below this ends the iteration.
     pub tolerance_m: f64,
+    /// Newton steps allowed before the solver reports `NotConverged`.
     pub max_iterations: usize,
 }
 
@@ -24,9 +25,13 @@ impl Default for SolverSettings {
 /// A converged platform pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ComSolution {
+    /// The platform pose p whose COM is the target, in metres.
     pub platform_m: Vec3,
+    /// The inverse kinematics at that pose, so the caller need not evaluate it again.
     pub ik: IkPoint,
+    /// |S(p) - S_target| at that pose, in metres; below the tolerance.
     pub residual_m: f64,
+    /// The Newton steps taken; 0 when the guess already met the target.
     pub iterations: usize,
 }
 

@@ -6,11 +6,14 @@ use super::params::Geometry;
 /// An axis-aligned box of platform poses.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorkspaceBox {
+    /// The corner with the smallest coordinates, in metres.
     pub min_m: Vec3,
+    /// The corner with the largest coordinates, in metres.
     pub max_m: Vec3,
 }
 
 impl WorkspaceBox {
+    /// Whether a pose lies inside the box, faces included.
     pub fn contains(&self, pose_m: &Vec3) -> bool {
         (0..3).all(|i| pose_m[i] >= self.min_m[i] && pose_m[i] <= self.max_m[i])
     }

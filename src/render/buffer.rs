@@ -9,7 +9,11 @@ pub(super) struct DynamicBuffer {
 }
 
 impl DynamicBuffer {
-    pub fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
+    pub(super) fn new(
+        device: &wgpu::Device,
+        label: &'static str,
+        usage: wgpu::BufferUsages,
+    ) -> Self {
         let capacity = 4096;
         Self {
             buffer: device.create_buffer(&wgpu::BufferDescriptor {
@@ -24,7 +28,7 @@ impl DynamicBuffer {
         }
     }
 
-    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+    pub(super) fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
         let needed = bytes.len() as u64;
         if needed > self.capacity {
             self.capacity = needed.next_power_of_two();

@@ -1,5 +1,6 @@
 //! Draws the renderer's output into someone else's render pass (egui's paint callback).
 
+/// The WGSL source that draws the scene texture into a host's render pass.
 pub const COMPOSITE_SHADER: &str = include_str!("../../shaders/composite.wgsl");
 
 /// A pipeline for one target format; rebind when the scene texture is recreated.

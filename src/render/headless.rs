@@ -3,23 +3,37 @@
 /// What can go wrong without a window.
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
+    /// No backend offered an adapter, not even a software one; holds the last error.
     #[error(
         "no graphics adapter found ({0}); on Debian install the software Vulkan driver: \
          apt-get install mesa-vulkan-drivers libvulkan1"
     )]
     NoAdapter(String),
+    /// The adapter refused to create a device; holds its message.
     #[error("the graphics device could not be created: {0}")]
     Device(String),
+    /// Copying the frame to the CPU or mapping that copy failed; holds the reason.
     #[error("reading the frame back failed: {0}")]
     Readback(String),
+    /// A frame side is zero or longer than the adapter's largest texture.
     #[error("a frame of {width} x {height} px is outside 1..={max} px on this adapter")]
-    Size { width: u32, height: u32, max: u32 },
+    Size {
+        /// The width asked for, in pixels.
+        width: u32,
+        /// The height asked for, in pixels.
+        height: u32,
+        /// The adapter's longest texture side, in pixels.
+        max: u32,
+    },
 }
 
 /// A device and queue for offscreen rendering; a CPU adapter (lavapipe) is fine.
 pub struct HeadlessGpu {
+    /// The device every resource is created on.
     pub device: wgpu::Device,
+    /// The queue that uploads and command buffers are submitted to.
     pub queue: wgpu::Queue,
+    /// Which adapter and backend were chosen, for logs and reports.
     pub adapter_info: wgpu::AdapterInfo,
 }
 
@@ -68,6 +82,7 @@ impl HeadlessGpu {
         })
     }
 
+    /// The longest frame side this device renders, in pixels.
     pub fn max_texture_side_px(&self) -> u32 {
         self.device.limits().max_texture_dimension_2d
     }

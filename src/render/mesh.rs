@@ -7,10 +7,13 @@ use glam::Vec3;
 
 use crate::scene::Shape;
 
+/// One vertex of a unit mesh, as the vertex shader reads it.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub struct MeshVertex {
+    /// The position in the mesh's unit coordinates.
     pub position: [f32; 3],
+    /// The unit outward normal; zero where none is defined.
     pub normal: [f32; 3],
 }
 
@@ -18,7 +21,9 @@ pub struct MeshVertex {
 /// because WebGL2 has no base vertex.
 #[derive(Debug, Default)]
 pub struct MeshSet {
+    /// The vertices of every shape, one shape after another.
     pub vertices: Vec<MeshVertex>,
+    /// Triangle-list indices into `vertices`, three per triangle.
     pub indices: Vec<u32>,
     /// Index range per shape, in `Shape::ALL` order.
     pub ranges: Vec<std::ops::Range<u32>>,
@@ -28,6 +33,7 @@ const SEGMENTS: u32 = 24;
 const RINGS: u32 = 14;
 
 impl MeshSet {
+    /// Builds every unit mesh, in `Shape::ALL` order.
     pub fn build() -> Self {
         let mut set = MeshSet::default();
         for shape in Shape::ALL {
@@ -43,6 +49,7 @@ impl MeshSet {
         set
     }
 
+    /// The index range that draws one shape.
     pub fn range(&self, shape: Shape) -> std::ops::Range<u32> {
         let index = Shape::ALL.iter().position(|s| *s == shape).unwrap_or(0);
         self.ranges[index].clone()

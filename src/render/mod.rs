@@ -8,6 +8,7 @@ pub mod composite;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod mesh;
+mod order;
 mod pipelines;
 mod target;
 
@@ -21,11 +22,12 @@ use mesh::MeshSet;
 use pipelines::PipelineBuilder;
 use target::RenderTarget;
 
-use crate::scene::{Layer, OrbitCamera, Scene, Shape, Solid};
+use crate::scene::{Layer, OrbitCamera, Scene, Solid};
 
 /// The format of the texture the renderer hands out: 8-bit sRGB, so it reads back as PNG bytes.
 pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The WGSL source of the scene's solid and line pipelines.
 pub const SCENE_SHADER: &str = include_str!("../../shaders/scene.wgsl");
 
 #[repr(C)]
@@ -49,22 +51,6 @@ pub(crate) struct InstanceData {
 pub(crate) struct LineVertex {
     position: [f32; 3],
     colour: [f32; 4],
-}
-
-/// Which pipeline a run of instances uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Pass {
-    Opaque,
-    Translucent,
-    Overlay,
-}
-
-/// One draw call: a run of consecutive instances of one shape.
-#[derive(Debug, Clone)]
-struct DrawRun {
-    pass: Pass,
-    shape: Shape,
-    instances: std::ops::Range<u32>,
 }
 
 /// Settings fixed when the renderer is created.
@@ -94,7 +80,7 @@ pub struct SceneRenderer {
     line_pipeline: wgpu::RenderPipeline,
     instances: DynamicBuffer,
     lines: DynamicBuffer,
-    runs: Vec<DrawRun>,
+    runs: Vec<order::DrawRun>,
     line_vertex_count: u32,
     clear_colour: wgpu::Color,
     target: Option<RenderTarget>,
@@ -109,6 +95,7 @@ fn to_instance(solid: &Solid) -> InstanceData {
 }
 
 impl SceneRenderer {
+    /// Creates the meshes, buffers and pipelines; the output texture waits for `prepare`.
     pub fn new(device: &wgpu::Device, settings: RendererSettings) -> Self {
         let meshes = MeshSet::build();
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -165,9 +152,9 @@ impl SceneRenderer {
         };
         Self {
             settings,
-            opaque_pipeline: builder.mesh(Pass::Opaque),
-            translucent_pipeline: builder.mesh(Pass::Translucent),
-            overlay_pipeline: builder.mesh(Pass::Overlay),
+            opaque_pipeline: builder.mesh(Layer::Opaque),
+            translucent_pipeline: builder.mesh(Layer::Translucent),
+            overlay_pipeline: builder.mesh(Layer::Overlay),
             line_pipeline: builder.lines(),
             meshes,
             vertex_buffer,
@@ -187,6 +174,7 @@ impl SceneRenderer {
         }
     }
 
+    /// The settings the renderer was created with.
     pub fn settings(&self) -> RendererSettings {
         self.settings
     }
@@ -219,57 +207,9 @@ impl SceneRenderer {
         };
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
 
-        let mut ordered: Vec<(Pass, &Solid)> = Vec::with_capacity(scene.solids.len());
-        for shape in Shape::ALL {
-            ordered.extend(
-                scene
-                    .solids
-                    .iter()
-                    .filter(|s| s.layer == Layer::Opaque && s.shape == shape)
-                    .map(|s| (Pass::Opaque, s)),
-            );
-        }
-        // Back to front, so blending composes in the right order.
-        let mut translucent: Vec<&Solid> = scene
-            .solids
-            .iter()
-            .filter(|s| s.layer == Layer::Translucent)
-            .collect();
-        translucent.sort_by(|a, b| {
-            let da = a
-                .transform
-                .transform_point3(Vec3::ZERO)
-                .distance_squared(eye);
-            let db = b
-                .transform
-                .transform_point3(Vec3::ZERO)
-                .distance_squared(eye);
-            db.total_cmp(&da)
-        });
-        ordered.extend(translucent.into_iter().map(|s| (Pass::Translucent, s)));
-        ordered.extend(
-            scene
-                .solids
-                .iter()
-                .filter(|s| s.layer == Layer::Overlay)
-                .map(|s| (Pass::Overlay, s)),
-        );
-        self.runs.clear();
-        for (index, (pass, solid)) in ordered.iter().enumerate() {
-            let index = index as u32;
-            match self.runs.last_mut() {
-                Some(run) if run.pass == *pass && run.shape == solid.shape => {
-                    run.instances.end = index + 1
-                }
-                _ => self.runs.push(DrawRun {
-                    pass: *pass,
-                    shape: solid.shape,
-                    instances: index..index + 1,
-                }),
-            }
-        }
-        let instance_data: Vec<InstanceData> =
-            ordered.iter().map(|(_, s)| to_instance(s)).collect();
+        let ordered = order::draw_order(&scene.solids, eye);
+        self.runs = order::draw_runs(&ordered);
+        let instance_data: Vec<InstanceData> = ordered.iter().map(|s| to_instance(s)).collect();
         self.instances
             .write(device, queue, bytemuck::cast_slice(&instance_data));
 
@@ -337,21 +277,21 @@ impl SceneRenderer {
         pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
         pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
         let draw_runs =
-            |wanted: Pass, pipeline: &wgpu::RenderPipeline, pass: &mut wgpu::RenderPass<'_>| {
+            |wanted: Layer, pipeline: &wgpu::RenderPipeline, pass: &mut wgpu::RenderPass<'_>| {
                 pass.set_pipeline(pipeline);
-                for run in self.runs.iter().filter(|r| r.pass == wanted) {
+                for run in self.runs.iter().filter(|r| r.layer == wanted) {
                     pass.draw_indexed(self.meshes.range(run.shape), 0, run.instances.clone());
                 }
             };
-        draw_runs(Pass::Opaque, &self.opaque_pipeline, &mut pass);
+        draw_runs(Layer::Opaque, &self.opaque_pipeline, &mut pass);
         if self.line_vertex_count > 0 {
             pass.set_pipeline(&self.line_pipeline);
             pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
             pass.draw(0..self.line_vertex_count, 0..1);
             pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         }
-        draw_runs(Pass::Translucent, &self.translucent_pipeline, &mut pass);
-        draw_runs(Pass::Overlay, &self.overlay_pipeline, &mut pass);
+        draw_runs(Layer::Translucent, &self.translucent_pipeline, &mut pass);
+        draw_runs(Layer::Overlay, &self.overlay_pipeline, &mut pass);
     }
 
     /// Prepares and records a frame in one go.

@@ -1,7 +1,8 @@
 //! The render pipelines of the scene renderer: one shader and layout, four blend/depth setups.
 
 use super::mesh::MeshVertex;
-use super::{DEPTH_FORMAT, InstanceData, LineVertex, OUTPUT_FORMAT, Pass};
+use super::{DEPTH_FORMAT, InstanceData, LineVertex, OUTPUT_FORMAT};
+use crate::scene::Layer;
 
 /// Creates the four pipelines that share one shader and layout.
 pub(super) struct PipelineBuilder<'a> {
@@ -77,7 +78,7 @@ impl PipelineBuilder<'_> {
             })
     }
 
-    pub fn mesh(&self, pass: Pass) -> wgpu::RenderPipeline {
+    pub(super) fn mesh(&self, layer: Layer) -> wgpu::RenderPipeline {
         let buffers = [
             Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<MeshVertex>() as u64,
@@ -90,21 +91,21 @@ impl PipelineBuilder<'_> {
                 attributes: &INSTANCE_ATTRIBUTES,
             }),
         ];
-        let (label, depth_write, depth_compare, blend) = match pass {
-            Pass::Opaque => (
+        let (label, depth_write, depth_compare, blend) = match layer {
+            Layer::Opaque => (
                 "orthoglide opaque",
                 true,
                 wgpu::CompareFunction::Less,
                 wgpu::BlendState::REPLACE,
             ),
-            Pass::Translucent => (
+            Layer::Translucent => (
                 "orthoglide translucent",
                 false,
                 wgpu::CompareFunction::LessEqual,
                 wgpu::BlendState::ALPHA_BLENDING,
             ),
             // Drawn over everything: markers that must read through the robot.
-            Pass::Overlay => (
+            Layer::Overlay => (
                 "orthoglide overlay",
                 false,
                 wgpu::CompareFunction::Always,
@@ -123,7 +124,7 @@ impl PipelineBuilder<'_> {
         self.pipeline(spec, &buffers)
     }
 
-    pub fn lines(&self) -> wgpu::RenderPipeline {
+    pub(super) fn lines(&self) -> wgpu::RenderPipeline {
         let buffers = [Some(wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<LineVertex>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,

@@ -2,7 +2,7 @@
 
 use super::{DEPTH_FORMAT, OUTPUT_FORMAT};
 
-pub struct RenderTarget {
+pub(super) struct RenderTarget {
     pub size_px: [u32; 2],
     pub output: wgpu::Texture,
     pub output_view: wgpu::TextureView,
@@ -35,7 +35,7 @@ fn texture(
 }
 
 impl RenderTarget {
-    pub fn new(device: &wgpu::Device, size_px: [u32; 2], sample_count: u32) -> Self {
+    pub(super) fn new(device: &wgpu::Device, size_px: [u32; 2], sample_count: u32) -> Self {
         let output = texture(
             device,
             "orthoglide output",

@@ -12,21 +12,31 @@ use crate::physics::{ComModel, Comparison, RobotParams, Sample, kinematics};
 /// One solved case as the scene sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct CaseView<'a> {
+    /// The case's name, `MODE/PROFILE`.
     pub name: &'a str,
+    /// Its solved samples, in time order.
     pub samples: &'a [Sample],
+    /// The colour of its paths, its legend rows and its robot's accent.
     pub colour: Colour,
 }
 
 /// What to draw and when.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SceneOptions {
+    /// The instant the robots are shown at, in seconds from the start of the motion.
     pub time_s: f64,
     /// Which cases get a robot, and how it looks.
     pub robots: Vec<(usize, RobotLook)>,
+    /// The workspace box to outline, if any.
     pub workspace: Option<WorkspaceBox>,
+    /// Whether to draw each case's platform and COM paths.
     pub show_paths: bool,
+    /// Whether to outline and label the first case's start and end poses.
     pub show_endpoints: bool,
+    /// Whether to draw the ground grid.
     pub show_grid: bool,
+    /// Whether to draw each robot's shaking force as an arrow at its COM.
+    pub show_force_arrows: bool,
 }
 
 impl SceneOptions {
@@ -50,10 +60,12 @@ impl SceneOptions {
             show_paths: true,
             show_endpoints: true,
             show_grid: true,
+            show_force_arrows: true,
         }
     }
 }
 
+/// The height of the ground grid and of the COM's shadow, in metres (below the robot at home).
 pub const GROUND_Z_M: f32 = -0.26;
 const RAIL_START_M: f32 = 0.08;
 const RAIL_END_M: f32 = 0.5;
@@ -140,6 +152,8 @@ fn add_grid(scene: &mut Scene) {
     }
 }
 
+/// The frame's axes as thin lines with their letters: unlike the target handles (arrows with
+/// heads), nothing here invites a grab.
 fn add_triad(scene: &mut Scene) {
     let length = 0.07;
     for (axis, (colour, name)) in [
@@ -151,21 +165,75 @@ fn add_triad(scene: &mut Scene) {
     .enumerate()
     {
         let dir = Vec3::AXES[axis];
-        scene.solids.push(Solid::segment(
-            Shape::Cylinder,
-            Vec3::ZERO,
-            dir * length,
-            0.0028,
-            colour,
-        ));
-        scene.solids.push(Solid::segment(
+        scene.line(Vec3::ZERO, dir * length, colour);
+        scene.label(dir * (length + 0.015), name, colour);
+    }
+}
+
+/// The longest force arrow in a frame; every arrow in it shares the scale.
+const FORCE_ARROW_MAX_M: f32 = 0.12;
+const FORCE_ARROW_RADIUS_M: f32 = 0.0045;
+const FORCE_ARROW_HEAD_M: f32 = 0.022;
+
+/// Metres of arrow per newton: the largest peak |F| of the drawn cases gets the longest arrow,
+/// so the cases compare at a glance and the arrows stay readable for any motion.
+fn force_arrow_scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Option<f32> {
+    let peak = robots
+        .iter()
+        .filter_map(|&(index, _)| cases.get(index))
+        .flat_map(|case| case.samples.iter())
+        .map(|s| s.force_n.norm())
+        .fold(0.0, f64::max);
+    (peak > 0.0).then(|| FORCE_ARROW_MAX_M / peak as f32)
+}
+
+/// The shaking force at time t, interpolated between samples.
+pub fn force_at(samples: &[Sample], time_s: f64) -> Option<Vec3> {
+    let (first, last) = (samples.first()?, samples.last()?);
+    let span = last.t_s - first.t_s;
+    let position = if span > 0.0 {
+        ((time_s - first.t_s) / span).clamp(0.0, 1.0) * (samples.len() - 1) as f64
+    } else {
+        0.0
+    };
+    let index = (position.floor() as usize).min(samples.len() - 1);
+    let next = (index + 1).min(samples.len() - 1);
+    let force = samples[index]
+        .force_n
+        .lerp(&samples[next].force_n, position - index as f64);
+    Some(to_scene(&force))
+}
+
+/// F as an arrow from the COM, drawn through the robot like the COM marker.
+fn add_force_arrow(
+    scene: &mut Scene,
+    com: Vec3,
+    force_n: Vec3,
+    scale_m_per_n: f32,
+    colour: Colour,
+) {
+    let length = force_n.length() * scale_m_per_n;
+    if length < 1e-4 {
+        return;
+    }
+    let direction = force_n / force_n.length();
+    // From the marker's rim, so the arrow never covers the COM itself.
+    let base = com + direction * robot::COM_OUTLINE_RADIUS_M;
+    let head = FORCE_ARROW_HEAD_M.min(0.5 * length);
+    let neck = base + direction * (length - head);
+    for solid in [
+        Solid::segment(Shape::Cylinder, base, neck, FORCE_ARROW_RADIUS_M, colour),
+        Solid::segment(
             Shape::Cone,
-            dir * length,
-            dir * (length + 0.02),
-            0.007,
+            neck,
+            base + direction * length,
+            2.2 * FORCE_ARROW_RADIUS_M,
             colour,
-        ));
-        scene.label(dir * (length + 0.035), name, colour);
+        ),
+    ] {
+        scene
+            .solids
+            .push(solid.with_layer(Layer::Overlay).with_emissive(0.35));
     }
 }
 
@@ -262,7 +330,6 @@ fn add_com_depth_cue(scene: &mut Scene, com: Vec3) {
 pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOptions) -> Scene {
     let mut scene = Scene {
         background: palette::BACKGROUND,
-        focus: Vec3::new(0.08, 0.08, 0.02),
         ..Scene::default()
     };
     if options.show_grid {
@@ -293,6 +360,10 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             add_paths(&mut scene, case, 1.0 + 0.7 * (1.0 - index as f32 / last));
         }
     }
+    let arrow_scale = options
+        .show_force_arrows
+        .then(|| force_arrow_scale_m_per_n(cases, &options.robots))
+        .flatten();
     for &(index, look) in &options.robots {
         let Some(case) = cases.get(index) else {
             continue;
@@ -301,6 +372,16 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             robot::add_robot(&mut scene, &pose, case.colour, look);
             if look == RobotLook::Solid {
                 add_com_depth_cue(&mut scene, pose.com);
+                scene.label(
+                    pose.com + Vec3::new(0.0, 0.0, 0.035),
+                    "COM",
+                    palette::COM_OUTLINE,
+                );
+            }
+            if let (Some(scale), Some(force)) =
+                (arrow_scale, force_at(case.samples, options.time_s))
+            {
+                add_force_arrow(&mut scene, pose.com, force, scale, case.colour);
             }
         }
     }
@@ -309,6 +390,16 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         colour: palette::COM,
         swatch: Swatch::Marker,
     });
+    if let Some(scale) = arrow_scale {
+        scene.legend.push(LegendEntry {
+            text: format!(
+                "arrow at the COM: shaking force F ({:.0} mm per N)",
+                1000.0 * scale
+            ),
+            colour: palette::TEXT,
+            swatch: Swatch::Line,
+        });
+    }
     for (index, case) in cases.iter().enumerate() {
         let ghost = options
             .robots
@@ -335,14 +426,12 @@ pub fn comparison_scene_with(
     comparison: &Comparison,
     options: &SceneOptions,
 ) -> Scene {
-    let names: Vec<String> = comparison.cases.iter().map(|case| case.name()).collect();
     let views: Vec<CaseView> = comparison
         .cases
         .iter()
-        .zip(&names)
         .enumerate()
-        .map(|(index, (case, name))| CaseView {
-            name,
+        .map(|(index, case)| CaseView {
+            name: &case.name,
             samples: &case.samples,
             colour: palette::case_colour(index),
         })

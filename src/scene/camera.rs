@@ -5,10 +5,15 @@ use glam::{Mat4, Vec3, Vec4Swizzles};
 /// Looks at `target` from `distance_m`, at `azimuth_deg` about +z (from +x) and `elevation_deg`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OrbitCamera {
+    /// The point the camera looks at and orbits about, in world metres.
     pub target: Vec3,
+    /// The eye's angle about +z, measured from +x, in degrees.
     pub azimuth_deg: f32,
+    /// The eye's angle above the xy plane, in degrees.
     pub elevation_deg: f32,
+    /// The distance from the target to the eye, in metres.
     pub distance_m: f32,
+    /// The vertical field of view, in degrees.
     pub fov_y_deg: f32,
 }
 
@@ -26,10 +31,13 @@ impl Default for OrbitCamera {
 
 /// Elevation stays short of the poles, where the up vector would be undefined.
 pub const MAX_ELEVATION_DEG: f32 = 89.0;
+/// The closest the eye may come to the target, in metres.
 pub const MIN_DISTANCE_M: f32 = 0.1;
+/// The farthest the eye may go from the target, in metres.
 pub const MAX_DISTANCE_M: f32 = 20.0;
 
 impl OrbitCamera {
+    /// The eye's position in the world, in metres.
     pub fn eye(&self) -> Vec3 {
         let (az, el) = (
             self.azimuth_deg.to_radians(),
@@ -39,6 +47,7 @@ impl OrbitCamera {
             + self.distance_m * Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin())
     }
 
+    /// The world-to-camera matrix, right-handed with z up.
     pub fn view(&self) -> Mat4 {
         Mat4::look_at_rh(self.eye(), self.target, Vec3::Z)
     }
@@ -50,6 +59,7 @@ impl OrbitCamera {
         Mat4::perspective_rh(self.fov_y_deg.to_radians(), aspect.max(1e-3), near, far)
     }
 
+    /// World to clip coordinates, for an `aspect` of width over height.
     pub fn view_projection(&self, aspect: f32) -> Mat4 {
         self.projection(aspect) * self.view()
     }
@@ -90,16 +100,6 @@ impl OrbitCamera {
         self.target += (-dx_fraction * right + dy_fraction * up) * visible_height;
     }
 
-    /// A world-space ray (origin, unit direction) through a pixel, for picking.
-    pub fn ray(&self, pixel: [f32; 2], width_px: f32, height_px: f32) -> (Vec3, Vec3) {
-        let inverse = self.view_projection(width_px / height_px).inverse();
-        let ndc_x = pixel[0] / width_px * 2.0 - 1.0;
-        let ndc_y = 1.0 - pixel[1] / height_px * 2.0;
-        let near = inverse.project_point3(Vec3::new(ndc_x, ndc_y, 0.0));
-        let far = inverse.project_point3(Vec3::new(ndc_x, ndc_y, 1.0));
-        (near, (far - near).normalize())
-    }
-
     /// Accepts camera settings from a user, refusing non-finite or out-of-range values.
     pub fn validated(self) -> Result<Self, String> {
         let finite = [
@@ -135,13 +135,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn target_projects_to_the_centre_and_rays_go_back_through_it() {
+    fn target_projects_to_the_centre() {
         let camera = OrbitCamera::default();
         let [x, y] = camera.project(camera.target, 1280.0, 720.0).unwrap();
         assert!((x - 640.0).abs() < 1e-3 && (y - 360.0).abs() < 1e-3);
-        let (origin, direction) = camera.ray([640.0, 360.0], 1280.0, 720.0);
-        let to_target = (camera.target - origin).normalize();
-        assert!(direction.dot(to_target) > 0.99999);
     }
 
     #[test]

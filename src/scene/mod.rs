@@ -27,12 +27,14 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// Every shape, in the order the mesh buffers store them.
     pub const ALL: [Shape; 4] = [Shape::Cube, Shape::Cylinder, Shape::Sphere, Shape::Cone];
 }
 
 /// When a solid is drawn, and how it meets the depth buffer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Layer {
+    /// Drawn first, depth-tested and writing depth.
     Opaque,
     /// Alpha-blended after the opaque pass, sorted back to front.
     Translucent,
@@ -43,11 +45,15 @@ pub enum Layer {
 /// One instance of a unit mesh.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solid {
+    /// Which unit mesh this is an instance of.
     pub shape: Shape,
+    /// Takes the unit mesh to world coordinates, in metres.
     pub transform: Mat4,
+    /// Its colour; an alpha below 255 makes it translucent.
     pub colour: Colour,
     /// 0: fully lit; 1: flat colour, for markers whose colour must not change with the light.
     pub emissive: f32,
+    /// The pass that draws it.
     pub layer: Layer,
 }
 
@@ -67,6 +73,7 @@ impl Solid {
         }
     }
 
+    /// A sphere of `radius` metres about `centre`.
     pub fn sphere(centre: Vec3, radius: f32, colour: Colour) -> Self {
         Self::new(
             Shape::Sphere,
@@ -105,11 +112,13 @@ impl Solid {
         )
     }
 
+    /// The same solid, drawn in another pass.
     pub fn with_layer(mut self, layer: Layer) -> Self {
         self.layer = layer;
         self
     }
 
+    /// The same solid with another share of flat colour (0 lit, 1 flat).
     pub fn with_emissive(mut self, emissive: f32) -> Self {
         self.emissive = emissive;
         self
@@ -124,16 +133,22 @@ impl Solid {
 /// A one-pixel line (grid, wireframes, drop lines).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LineSegment {
+    /// The start point, in world metres.
     pub from: Vec3,
+    /// The end point, in world metres.
     pub to: Vec3,
+    /// The colour of the whole line.
     pub colour: Colour,
 }
 
 /// Text anchored at a world point; front ends project and draw it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Label {
+    /// The world point the text is attached to, in metres.
     pub anchor: Vec3,
+    /// What the label says.
     pub text: String,
+    /// The text's colour.
     pub colour: Colour,
 }
 
@@ -151,30 +166,36 @@ pub enum Swatch {
 /// One row of the legend.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LegendEntry {
+    /// What the row says, usually a case name.
     pub text: String,
+    /// The swatch's colour, as the thing it stands for is drawn.
     pub colour: Colour,
+    /// How the swatch is drawn.
     pub swatch: Swatch,
 }
 
 /// Everything a frame shows.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Scene {
+    /// Every mesh instance, whatever its layer.
     pub solids: Vec<Solid>,
+    /// One-pixel lines: grid, wireframes, drop lines.
     pub lines: Vec<LineSegment>,
+    /// Text for the front end to draw over the picture.
     pub labels: Vec<Label>,
+    /// The legend's rows, top to bottom.
     pub legend: Vec<LegendEntry>,
+    /// The clear colour behind everything.
     pub background: Colour,
-    /// Where a camera should look by default.
-    pub focus: Vec3,
-    /// The COM marker centres, one per drawn robot (for tests and front ends).
-    pub com_markers: Vec<Vec3>,
 }
 
 impl Scene {
+    /// Adds a one-pixel line from `from` to `to`.
     pub fn line(&mut self, from: Vec3, to: Vec3, colour: Colour) {
         self.lines.push(LineSegment { from, to, colour });
     }
 
+    /// Adds text anchored at a world point.
     pub fn label(&mut self, anchor: Vec3, text: impl Into<String>, colour: Colour) {
         self.labels.push(Label {
             anchor,

@@ -3,17 +3,23 @@
 /// An sRGB colour with straight alpha, 8 bits a channel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Colour {
+    /// Red, sRGB-encoded.
     pub r: u8,
+    /// Green, sRGB-encoded.
     pub g: u8,
+    /// Blue, sRGB-encoded.
     pub b: u8,
+    /// Opacity: 0 transparent, 255 opaque.
     pub a: u8,
 }
 
 impl Colour {
+    /// An opaque colour from its sRGB channels.
     pub const fn srgb(r: u8, g: u8, b: u8) -> Self {
         Self { r, g, b, a: 255 }
     }
 
+    /// The same colour with opacity `a` (0 transparent, 255 opaque).
     pub const fn with_alpha(self, a: u8) -> Self {
         Self { a, ..self }
     }
@@ -43,21 +49,40 @@ impl Colour {
     }
 }
 
+/// The warm off-white behind the scene.
 pub const BACKGROUND: Colour = Colour::srgb(0xF5, 0xF4, 0xF0);
+/// The ground grid's minor lines.
 pub const GRID: Colour = Colour::srgb(0xC9, 0xC8, 0xC2);
+/// The ground grid's major lines.
 pub const GRID_MAJOR: Colour = Colour::srgb(0xA3, 0xA2, 0x9C);
+/// The fixed rails the sliders run along.
 pub const RAIL: Colour = Colour::srgb(0x3A, 0x3F, 0x47);
+/// The sliders (the actuated input links).
 pub const SLIDER: Colour = Colour::srgb(0x9C, 0xA6, 0xB0);
+/// The parallelogram legs.
 pub const LEG: Colour = Colour::srgb(0x5F, 0x6B, 0x78);
+/// The joints at either end of the legs.
 pub const JOINT: Colour = Colour::srgb(0x2B, 0x2F, 0x35);
+/// The common centre of mass: its marker and its path.
 pub const COM: Colour = Colour::srgb(0xE0, 0x1A, 0x84);
+/// The dark ring around the COM marker and its dashed drop line.
 pub const COM_OUTLINE: Colour = Colour::srgb(0x14, 0x14, 0x18);
+/// The translucent disc under the COM on the ground.
 pub const SHADOW: Colour = Colour::srgb(0x20, 0x20, 0x24).with_alpha(70);
+/// The outline of the workspace box.
 pub const WORKSPACE: Colour = Colour::srgb(0x6E, 0x9E, 0x7A);
+/// The x axis wherever axes are colour-coded (the triad, per-axis curves).
 pub const AXIS_X: Colour = Colour::srgb(0xC8, 0x3C, 0x3C);
+/// The y axis wherever axes are colour-coded.
 pub const AXIS_Y: Colour = Colour::srgb(0x3C, 0x9A, 0x48);
+/// The z axis wherever axes are colour-coded.
 pub const AXIS_Z: Colour = Colour::srgb(0x3C, 0x64, 0xC8);
+/// Labels and legend text.
 pub const TEXT: Colour = Colour::srgb(0x22, 0x24, 0x28);
+/// A refused input: its message and the handles while the refusal stands.
+pub const REFUSED: Colour = Colour::srgb(0xB0, 0x10, 0x10);
+/// The handle under the pointer.
+pub const HIGHLIGHT: Colour = Colour::srgb(0xFF, 0xC8, 0x00);
 
 /// One colour per case: dark blue for the first (the baseline), light orange for the second;
 /// they differ in luminance as well as hue.
@@ -68,6 +93,7 @@ pub const CASES: [Colour; 4] = [
     Colour::srgb(0x8E, 0x44, 0xAD),
 ];
 
+/// The colour of case `index`, cycling through `CASES`.
 pub fn case_colour(index: usize) -> Colour {
     CASES[index % CASES.len()]
 }

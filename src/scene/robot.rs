@@ -8,6 +8,7 @@ use super::{Layer, Scene, Shape, Solid};
 /// How a robot is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RobotLook {
+    /// Opaque and with every joint: the case the picture is about.
     Solid,
     /// Translucent and without joints: a second case, or a start/end pose.
     Ghost,
@@ -16,19 +17,23 @@ pub enum RobotLook {
 /// A robot's joint positions, already in scene (f32) coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RobotPose {
+    /// The platform tool point P, in metres.
     pub platform: Vec3,
+    /// The slider positions rho along the x, y, z axes, in metres.
     pub actuators: Vec3,
+    /// The common centre of mass S, in metres.
     pub com: Vec3,
 }
 
 const SLIDER_HALF_EXTENTS: Vec3 = Vec3::new(0.034, 0.026, 0.026);
-const PARALLELOGRAM_HALF_WIDTH: f32 = 0.022;
-const BAR_RADIUS: f32 = 0.0045;
-const CROSSBAR_RADIUS: f32 = 0.004;
-const JOINT_RADIUS: f32 = 0.0068;
-const PLATFORM_HALF_SIDE: f32 = 0.024;
-pub const COM_RADIUS: f32 = 0.017;
-const COM_OUTLINE_RADIUS: f32 = 0.0215;
+const PARALLELOGRAM_HALF_WIDTH_M: f32 = 0.022;
+const BAR_RADIUS_M: f32 = 0.0045;
+const CROSSBAR_RADIUS_M: f32 = 0.004;
+const JOINT_RADIUS_M: f32 = 0.0068;
+const PLATFORM_HALF_SIDE_M: f32 = 0.024;
+/// The radius of the COM marker's disc, in metres.
+pub const COM_RADIUS_M: f32 = 0.017;
+pub(crate) const COM_OUTLINE_RADIUS_M: f32 = 0.0215;
 const GHOST_ALPHA: u8 = 110;
 
 fn unit(axis: usize) -> Vec3 {
@@ -58,13 +63,13 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
             swizzle_half_extents(axis),
             tint(palette::SLIDER, look),
         ));
-        let w = crossbar_direction(axis) * PARALLELOGRAM_HALF_WIDTH;
+        let w = crossbar_direction(axis) * PARALLELOGRAM_HALF_WIDTH_M;
         for side in [-1.0, 1.0] {
             scene.solids.push(Solid::segment(
                 Shape::Cylinder,
                 b + side * w,
                 p + side * w,
-                BAR_RADIUS,
+                BAR_RADIUS_M,
                 tint(palette::LEG, look),
             ));
         }
@@ -73,14 +78,16 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
                 Shape::Cylinder,
                 end - w,
                 end + w,
-                CROSSBAR_RADIUS,
+                CROSSBAR_RADIUS_M,
                 tint(palette::LEG, look),
             ));
             if look == RobotLook::Solid {
                 for side in [-1.0, 1.0] {
-                    scene
-                        .solids
-                        .push(Solid::sphere(end + side * w, JOINT_RADIUS, palette::JOINT));
+                    scene.solids.push(Solid::sphere(
+                        end + side * w,
+                        JOINT_RADIUS_M,
+                        palette::JOINT,
+                    ));
                 }
             }
         }
@@ -88,7 +95,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
     scene.solids.push(Solid::cuboid(
         p,
         Mat3::IDENTITY,
-        Vec3::splat(PLATFORM_HALF_SIDE),
+        Vec3::splat(PLATFORM_HALF_SIDE_M),
         tint(accent, look),
     ));
     add_com_marker(scene, pose.com, look);
@@ -108,12 +115,12 @@ fn add_com_marker(scene: &mut Scene, com: Vec3, look: RobotLook) {
     match look {
         RobotLook::Solid => {
             scene.solids.push(
-                Solid::sphere(com, COM_OUTLINE_RADIUS, palette::COM_OUTLINE)
+                Solid::sphere(com, COM_OUTLINE_RADIUS_M, palette::COM_OUTLINE)
                     .with_layer(Layer::Overlay)
                     .with_emissive(1.0),
             );
             scene.solids.push(
-                Solid::sphere(com, COM_RADIUS, palette::COM)
+                Solid::sphere(com, COM_RADIUS_M, palette::COM)
                     .with_layer(Layer::Overlay)
                     .with_emissive(0.45),
             );
@@ -121,12 +128,11 @@ fn add_com_marker(scene: &mut Scene, com: Vec3, look: RobotLook) {
         RobotLook::Ghost => {
             scene.solids.push(Solid::sphere(
                 com,
-                COM_RADIUS * 0.8,
+                COM_RADIUS_M * 0.8,
                 palette::COM.with_alpha(120),
             ));
         }
     }
-    scene.com_markers.push(com);
 }
 
 /// Thin lines for a start or end pose: legs and a platform outline, no clutter.
@@ -138,7 +144,7 @@ pub fn add_pose_outline(scene: &mut Scene, pose: &RobotPose, colour: Colour) {
     scene.solids.push(Solid::cuboid(
         p,
         Mat3::IDENTITY,
-        Vec3::splat(PLATFORM_HALF_SIDE),
+        Vec3::splat(PLATFORM_HALF_SIDE_M),
         colour.with_alpha(GHOST_ALPHA),
     ));
 }

@@ -2,11 +2,13 @@
 
 pub mod charts;
 pub mod overlay;
+pub mod wording;
 
 use std::sync::Arc;
 
 use crate::scene::Colour;
 
+/// A palette colour as egui's type (egui takes sRGB bytes, as the palette holds them).
 pub fn colour32(colour: Colour) -> egui::Color32 {
     egui::Color32::from_rgba_unmultiplied(colour.r, colour.g, colour.b, colour.a)
 }

@@ -1,6 +1,6 @@
-//! Independent reference formulas for the tests, written from the paper and model.md, and
+//! Independent reference formulas for the tests, written from the paper and docs/model.md, and
 //! the helpers that run the binary.
-#![allow(dead_code)]
+#![allow(dead_code, missing_docs, unreachable_pub)]
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

@@ -1,0 +1,32 @@
+//! The native window's side: files in the working directory, no address bar.
+
+/// Saves bytes for the user as a file in the working directory.
+pub fn download(file_name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
+    let path = std::path::Path::new(file_name);
+    std::fs::write(path, bytes).map_err(|err| format!("{file_name}: {err}"))?;
+    let shown = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    Ok(format!("saved {}", shown.display()))
+}
+
+/// A window has no query string.
+pub fn initial_query() -> String {
+    String::new()
+}
+
+/// A window has no address bar to keep in step.
+pub fn replace_query(_query: &str) {}
+
+/// A link that opens this state elsewhere: the query alone (`orthoglide app --state` takes it).
+pub fn share_link(query: &str) -> String {
+    format!("?{query}")
+}
+
+/// A window has no page load to time from.
+pub fn page_time_ms() -> Option<f64> {
+    None
+}
+
+/// Full screen for presentation mode.
+pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
+    ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
+}

@@ -1,0 +1,75 @@
+//! What the app measures of itself for `summary()`: frame, re-solve and chart times.
+
+use std::collections::VecDeque;
+
+/// The mean of the most recent values, so that one slow frame does not swing a figure.
+#[derive(Debug, Clone)]
+pub(super) struct RollingMean {
+    values: VecDeque<f64>,
+    window: usize,
+}
+
+impl RollingMean {
+    pub(super) fn new(window: usize) -> Self {
+        Self {
+            values: VecDeque::with_capacity(window),
+            window: window.max(1),
+        }
+    }
+
+    pub(super) fn push(&mut self, value: f64) {
+        if self.values.len() == self.window {
+            self.values.pop_front();
+        }
+        self.values.push_back(value);
+    }
+
+    /// Zero before the first value.
+    pub(super) fn mean(&self) -> f64 {
+        self.values.iter().sum::<f64>() / self.values.len().max(1) as f64
+    }
+}
+
+/// Values averaged for the frame and re-solve means.
+const WINDOW: usize = 60;
+
+/// The app's timings.
+#[derive(Debug, Clone)]
+pub(super) struct Telemetry {
+    /// Whole app frames: solve, scene, charts and egui layout.
+    pub frame_ms: RollingMean,
+    /// Re-solves of both cases.
+    pub solve_ms: RollingMean,
+    /// The last build of the charts.
+    pub charts_ms: f64,
+    pub frames: u64,
+    /// From the start of the page load to the end of the first frame (browser only).
+    pub first_frame_ms: Option<f64>,
+}
+
+impl Default for Telemetry {
+    fn default() -> Self {
+        Self {
+            frame_ms: RollingMean::new(WINDOW),
+            solve_ms: RollingMean::new(WINDOW),
+            charts_ms: 0.0,
+            frames: 0,
+            first_frame_ms: None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_mean_covers_the_last_window_only() {
+        let mut mean = RollingMean::new(3);
+        assert_eq!(mean.mean(), 0.0);
+        for value in [100.0, 1.0, 2.0, 3.0] {
+            mean.push(value);
+        }
+        assert_eq!(mean.mean(), 2.0);
+    }
+}
