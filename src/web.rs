@@ -79,6 +79,7 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     Ok(())
 }
 
+/// Starts the app on the page's canvas (called once by the entry point).
 pub fn start() {
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();

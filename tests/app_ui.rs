@@ -6,18 +6,36 @@
 use egui::accesskit::Role;
 use egui_kittest::kittest::{By, Queryable};
 use egui_kittest::{Harness, SnapshotOptions};
-use orthoglide::app::OrthoglideApp;
 use orthoglide::app::settings::Settings;
+use orthoglide::app::{OrthoglideApp, SummarySink};
 use orthoglide::physics::Vec3;
 
 const SIZE: (f32, f32) = (1400.0, 900.0);
 
 fn harness(query: &str) -> Harness<'static, OrthoglideApp> {
+    sized_harness(query, SIZE, None)
+}
+
+fn sized_harness(
+    query: &str,
+    size: (f32, f32),
+    sink: Option<SummarySink>,
+) -> Harness<'static, OrthoglideApp> {
     let query = query.to_string();
     Harness::builder()
-        .with_size(egui::vec2(SIZE.0, SIZE.1))
+        .with_size(egui::vec2(size.0, size.1))
         .wgpu()
-        .build_eframe(move |cc| OrthoglideApp::new(cc, &query, None))
+        .build_eframe(move |cc| OrthoglideApp::new(cc, &query, sink))
+}
+
+/// The app's `summary()` JSON as the page would publish it.
+fn summary(sink: &SummarySink) -> serde_json::Value {
+    serde_json::from_str(&sink.borrow()).expect("the summary is JSON")
+}
+
+fn rect(value: &serde_json::Value) -> [f64; 4] {
+    let a = value.as_array().expect("a rectangle");
+    std::array::from_fn(|i| a[i].as_f64().unwrap())
 }
 
 fn options() -> SnapshotOptions {
@@ -72,7 +90,7 @@ fn bad_field_input_is_refused_with_a_message() {
         ("NaN", "not a finite number"),
         (huge.as_str(), "not a finite number"),
         // (0.3, 0.07, -0.11): x^2 + z^2 > L^2, beyond the y leg's reach.
-        ("0.3", "refused"),
+        ("0.3", "too far: the y leg cannot reach it"),
     ] {
         retype(&mut harness, "-0.1", typed);
         let message = harness.state().message().unwrap_or_default().to_string();
@@ -130,4 +148,92 @@ fn a_mangled_url_still_opens_with_a_message() {
             .unwrap_or_default()
             .contains("refused")
     );
+}
+
+#[test]
+fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
+    let sink = SummarySink::default();
+    let (width, height) = (390.0, 844.0);
+    let mut harness = sized_harness("", (width, height), Some(sink.clone()));
+    harness.run_steps(6);
+    let summary = summary(&sink);
+    let [x, y, w, h] = rect(&summary["viewport_px"]);
+    assert!(
+        w * h >= 0.35 * f64::from(width * height),
+        "the 3D view covers {:.0} % of the screen",
+        100.0 * w * h / f64::from(width * height)
+    );
+    for handle in ["origin", "x", "y", "z"] {
+        let point = summary["handles"][handle].as_array().unwrap();
+        let (px, py) = (point[0].as_f64().unwrap(), point[1].as_f64().unwrap());
+        assert!(
+            px >= x && px <= x + w && py >= y && py <= y + h,
+            "handle {handle} at ({px}, {py}) is outside the view {x} {y} {w} {h}"
+        );
+    }
+    let [_, charts_y, _, _] = rect(&summary["charts_px"]);
+    assert!(charts_y >= y + h - 1.0, "the charts sit below the view");
+    harness.snapshot_options("app_narrow", &options());
+}
+
+#[test]
+fn a_projector_sees_the_robot_fill_the_view() {
+    for (width, height) in [(1280.0, 720.0), (1920.0, 1080.0)] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("present=1", (width, height), Some(sink.clone()));
+        harness.run_steps(6);
+        let summary = summary(&sink);
+        let [_, _, _, view_height] = rect(&summary["viewport_px"]);
+        let [_, _, _, robot_height] = rect(&summary["robot_px"]);
+        assert!(
+            robot_height >= 0.5 * view_height,
+            "{width}x{height}: the robot is {robot_height:.0} px of a {view_height:.0} px view"
+        );
+        if width == 1280.0 {
+            harness.snapshot_options("app_presentation_720p", &options());
+        }
+    }
+}
+
+#[test]
+fn arrow_keys_nudge_the_target() {
+    let mut harness = harness("");
+    harness.run_steps(4);
+    let before = harness.state().settings().to_m;
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(2);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowUp);
+    harness.run_steps(2);
+    let after = harness.state().settings().to_m;
+    assert!((after.x - (before.x + 0.001)).abs() < 1e-12, "{after:?}");
+    assert!((after.y - (before.y + 0.01)).abs() < 1e-12, "{after:?}");
+    assert_eq!(after.z, before.z);
+}
+
+#[test]
+fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
+    let mut harness = harness("");
+    harness.run_steps(4);
+    retype(&mut harness, "1", "0");
+    let message = harness.state().message().unwrap_or_default().to_string();
+    assert_eq!(message, "duration must lie in [0.001, 10000] s");
+    assert_eq!(harness.state().settings(), &Settings::default());
+    // The words stand beside the field as well as in the status line.
+    assert!(harness.get_all_by_label(&message).count() >= 1);
+    harness.snapshot_options("app_refusal", &options());
+}
+
+#[test]
+fn a_click_in_the_ranking_loads_that_case_as_case_2() {
+    let mut harness = harness("");
+    harness.run_steps(4);
+    harness.get_by_label("Compare all profiles").click();
+    harness.run_steps(4);
+    harness.get_by_label("platform-line/bang-bang").click();
+    harness.run_steps(4);
+    assert_eq!(
+        harness.state().settings().cases[1].to_string(),
+        "platform-line/bang-bang"
+    );
+    harness.snapshot_options("app_ranking", &options());
 }

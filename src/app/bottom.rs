@@ -2,26 +2,16 @@
 
 use egui::RichText;
 
+use super::layout::{Layout, css_rect};
 use super::settings::{MAX_SPEED, MIN_SPEED};
-use super::{BottomTab, OrthoglideApp, ranking};
-use crate::physics::CaseSummary;
-use crate::physics::summary::{Figure, reduction_percent};
+use super::{BottomTab, OrthoglideApp};
+use crate::scene::build::force_at;
+use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind};
 use crate::ui::{colour32, wording};
 
-const RANKING_HEADERS: [&str; 8] = [
-    "#",
-    "case",
-    "peak |F| [N]",
-    "peak |M| [N m]",
-    "peak actuator |f| [N]",
-    "peak actuator power [W]",
-    "F vs case 1",
-    "actuator |f| vs case 1",
-];
-
 /// Charts take a share of the window's height.
-fn chart_height(ui: &egui::Ui) -> f32 {
+pub(super) fn chart_height(ui: &egui::Ui) -> f32 {
     (ui.ctx().content_rect().height() * 0.26).clamp(120.0, 320.0)
 }
 
@@ -45,21 +35,31 @@ impl OrthoglideApp {
                     .suffix("x"),
             )
             .on_hover_text("Playback speed relative to real time");
-            ui.label("t");
-            let duration = self.settings.duration_s;
-            let width = (ui.available_width() - 60.0).max(80.0);
-            ui.spacing_mut().slider_width = width;
-            let scrub = ui
-                .add(
-                    egui::Slider::new(&mut self.view.time_s, 0.0..=duration)
-                        .suffix(" s")
-                        .max_decimals(3),
-                )
-                .on_hover_text("Scrub through the motion");
-            if scrub.dragged() {
-                self.view.playing = false;
+            // On a phone the time slider gets a row of its own.
+            if self.layout != Layout::Narrow {
+                self.time_slider(ui);
             }
         });
+        if self.layout == Layout::Narrow {
+            ui.horizontal(|ui| self.time_slider(ui));
+        }
+    }
+
+    /// The scrubber, as wide as what is left of its row.
+    fn time_slider(&mut self, ui: &mut egui::Ui) {
+        ui.label("t");
+        let duration = self.settings.duration_s;
+        ui.spacing_mut().slider_width = (ui.available_width() - 70.0).max(80.0);
+        let scrub = ui
+            .add(
+                egui::Slider::new(&mut self.view.time_s, 0.0..=duration)
+                    .suffix(" s")
+                    .max_decimals(3),
+            )
+            .on_hover_text("Scrub through the motion");
+        if scrub.dragged() {
+            self.view.playing = false;
+        }
     }
 
     fn reductions(&self, ui: &mut egui::Ui, size: f32) {
@@ -92,11 +92,14 @@ impl OrthoglideApp {
     pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui) {
         let cases = charts::case_series(&self.solution);
         let height = chart_height(ui);
+        let top = ui.cursor().min;
         let scrubbed = Chart::new(ChartKind::ForceMagnitude)
             .cursor(self.view.time_s)
             .height(height)
             .scrubbable()
             .show(ui, &cases);
+        let area = egui::Rect::from_min_max(top, ui.min_rect().max);
+        self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
         drop(cases);
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
@@ -104,7 +107,12 @@ impl OrthoglideApp {
     }
 
     fn charts(&mut self, ui: &mut egui::Ui) {
-        self.reductions(ui, 26.0);
+        let headline = if self.layout == Layout::Narrow {
+            18.0
+        } else {
+            26.0
+        };
+        self.reductions(ui, headline);
         let mut reset = false;
         ui.horizontal_wrapped(|ui| {
             for kind in ChartKind::ALL {
@@ -136,89 +144,56 @@ impl OrthoglideApp {
         if kinds.is_empty() {
             return;
         }
-        // Side by side, sharing the time axis and cursor. The height follows the window, not the
-        // panel: a panel sized by charts sized by the panel would feed back on itself.
-        let width = ui.available_width() / kinds.len() as f32 - 8.0;
-        let height = chart_height(ui);
+        // Side by side (stacked on a phone), sharing the time axis and cursor. The height follows
+        // the window, not the panel: a panel sized by charts sized by the panel would feed back
+        // on itself.
+        let narrow = self.layout == Layout::Narrow;
+        let width = if narrow {
+            ui.available_width()
+        } else {
+            ui.available_width() / kinds.len() as f32 - 8.0
+        };
+        let height = if narrow {
+            (ui.ctx().content_rect().height() * 0.2).max(110.0)
+        } else {
+            chart_height(ui)
+        };
         let mut scrubbed = None;
         let started = web_time::Instant::now();
-        ui.horizontal(|ui| {
-            for kind in kinds {
-                ui.vertical(|ui| {
-                    ui.set_width(width);
-                    let chart = Chart::new(kind)
-                        .cursor(self.view.time_s)
-                        .height(height)
-                        .scrubbable()
-                        .reset_bounds(reset);
-                    if let Some(t) = chart.show(ui, &cases) {
-                        scrubbed = Some(t);
+        let show = |ui: &mut egui::Ui, kind: ChartKind| {
+            ui.set_width(width);
+            Chart::new(kind)
+                .cursor(self.view.time_s)
+                .height(height)
+                .scrubbable()
+                .reset_bounds(reset)
+                .show(ui, &cases)
+        };
+        let area = if narrow {
+            egui::ScrollArea::vertical()
+                .max_height(height * 1.6)
+                .show(ui, |ui| {
+                    for kind in kinds {
+                        scrubbed = show(ui, kind).or(scrubbed);
                     }
-                });
-            }
-        });
+                })
+                .inner_rect
+        } else {
+            ui.horizontal(|ui| {
+                for kind in kinds {
+                    ui.vertical(|ui| scrubbed = show(ui, kind).or(scrubbed));
+                }
+            })
+            .response
+            .rect
+        };
+        self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
         drop(cases);
         self.telemetry.charts_ms = started.elapsed().as_secs_f64() * 1e3;
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
             self.view.playing = false;
         }
-    }
-
-    fn ranking(&mut self, ui: &mut egui::Ui) {
-        let stale = self
-            .bottom
-            .ranking
-            .as_ref()
-            .is_none_or(|(settings, _)| *settings != self.settings);
-        if stale {
-            self.bottom.ranking = Some((self.settings.clone(), ranking::rank(&self.settings)));
-        }
-        let Some((_, rows)) = &self.bottom.ranking else {
-            return;
-        };
-        let baseline = self.solution.cases.first().map(|c| c.summary);
-        ui.label("Every profile in both planning modes, for this motion and robot, by peak force:");
-        let height = chart_height(ui);
-        let versus = |figure: Figure, summary: &CaseSummary| {
-            baseline
-                .and_then(|b| reduction_percent(figure.of(&b), figure.of(summary)))
-                .map_or("-".to_string(), |r| wording::signed_change(-r))
-        };
-        egui::ScrollArea::vertical()
-            .max_height(height)
-            .show(ui, |ui| {
-                egui::Grid::new("ranking")
-                    .striped(true)
-                    .num_columns(RANKING_HEADERS.len())
-                    .show(ui, |ui| {
-                        for header in RANKING_HEADERS {
-                            ui.label(RichText::new(header).strong());
-                        }
-                        ui.end_row();
-                        for (rank, row) in rows.iter().enumerate() {
-                            ui.label(format!("{}", rank + 1));
-                            ui.label(row.case.to_string());
-                            match &row.summary {
-                                Ok(summary) => {
-                                    ui.label(format!("{:.4}", summary.peak_force_n));
-                                    ui.label(format!("{:.5}", summary.peak_moment_nm));
-                                    ui.label(format!("{:.3}", summary.max_peak_actuator_force_n()));
-                                    ui.label(format!("{:.3}", summary.peak_actuator_power_w));
-                                    ui.label(versus(Figure::PeakForce, summary));
-                                    ui.label(versus(Figure::PeakActuatorForce, summary));
-                                }
-                                Err(reason) => {
-                                    for _ in 0..RANKING_HEADERS.len() - 3 {
-                                        ui.label("-").on_hover_text(reason);
-                                    }
-                                    ui.label("not plannable").on_hover_text(reason);
-                                }
-                            }
-                            ui.end_row();
-                        }
-                    });
-            });
     }
 
     pub(super) fn bottom(&mut self, ui: &mut egui::Ui) {
@@ -235,11 +210,24 @@ impl OrthoglideApp {
         });
         match self.bottom.tab {
             BottomTab::Charts => self.charts(ui),
-            BottomTab::Ranking => self.ranking(ui),
+            BottomTab::Ranking => self.ranking_view(ui),
         }
     }
 
+    /// The headline and a live readout of |F| of each case at the playback time.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
-        self.reductions(ui, 40.0);
+        self.reductions(ui, 30.0);
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("|F| now:").size(20.0));
+            for (index, case) in self.solution.cases.iter().enumerate() {
+                let force = force_at(&case.samples, self.view.time_s).map_or(0.0, |f| f.length());
+                ui.label(
+                    RichText::new(format!("{} {force:.2} N   ", case.name))
+                        .size(20.0)
+                        .strong()
+                        .color(colour32(palette::case_colour(index))),
+                );
+            }
+        });
     }
 }

@@ -3,9 +3,11 @@
 use egui::RichText;
 
 use super::OrthoglideApp;
+use super::refusal::{Cause, Refusal};
 use super::settings::Settings;
 use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS};
 use crate::physics::{CaseSpec, PlanningMode, Profile};
+use crate::scene::palette;
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 const FIELD_WIDTH: f32 = 64.0;
@@ -27,17 +29,41 @@ const TO_IDS: [&str; 3] = ["to x", "to y", "to z"];
 const VECTOR_IDS: [&str; 3] = ["gravity x", "gravity y", "gravity z"];
 
 impl OrthoglideApp {
+    /// Whether the current refusal is about the field `id`.
+    fn marked(&self, id: &str) -> bool {
+        self.status
+            .refusal()
+            .is_some_and(|r| matches!(r.cause, Cause::Field(field) if field == id))
+    }
+
+    /// Under a row whose field was refused: the refusal in plain words, the formula on hover.
+    fn refusal_row(&self, ui: &mut egui::Ui, ids: &[&str]) {
+        let Some(refusal) = self.status.refusal() else {
+            return;
+        };
+        if ids.iter().any(|id| self.marked(id)) {
+            ui.label("");
+            ui.label(
+                RichText::new(&refusal.plain)
+                    .small()
+                    .color(crate::ui::colour32(palette::REFUSED)),
+            )
+            .on_hover_text(&refusal.detail);
+            ui.end_row();
+        }
+    }
+
     /// Applies one committed field: a parse error or a refused state leaves everything as it was.
     fn commit_number(
         &mut self,
-        what: &str,
+        id: &'static str,
         committed: Option<Result<f64, String>>,
         apply: impl FnOnce(&mut Settings, f64),
     ) {
         match committed {
             None => {}
-            Some(Err(reason)) => self.refuse(format!("{what}: {reason}")),
-            Some(Ok(value)) => self.propose(&format!("{what} = {value}"), |s| apply(s, value)),
+            Some(Err(reason)) => self.refuse(Refusal::of_field(id, reason)),
+            Some(Ok(value)) => self.propose(Cause::Field(id), |s| apply(s, value)),
         }
     }
 
@@ -54,9 +80,10 @@ impl OrthoglideApp {
                 if end { "Target" } else { "Start" },
                 AXES[axis]
             );
+            let marked = self.marked(ids[axis]);
             let committed = self
                 .fields
-                .number(ui, ids[axis], value, FIELD_WIDTH, &tooltip);
+                .number(ui, ids[axis], value, FIELD_WIDTH, &tooltip, marked);
             self.commit_number(ids[axis], committed, |s, v| {
                 if end {
                     s.to_m[axis] = v;
@@ -66,6 +93,7 @@ impl OrthoglideApp {
             });
         }
         ui.end_row();
+        self.refusal_row(ui, &ids);
     }
 
     fn case_row(&mut self, ui: &mut egui::Ui, index: usize) {
@@ -123,7 +151,10 @@ impl OrthoglideApp {
                     "Share of each half spent ramping the acceleration, in (0, 1]; towards 0 it becomes bang-bang"
                 }
             };
-            let committed = self.fields.number(ui, id, value, FIELD_WIDTH, tooltip);
+            let marked = self.marked(id);
+            let committed = self
+                .fields
+                .number(ui, id, value, FIELD_WIDTH, tooltip, marked);
             self.commit_number(id, committed, move |s, v| {
                 s.cases[index].profile = match s.cases[index].profile {
                     Profile::Trapezoidal { .. } => Profile::Trapezoidal { accel_fraction: v },
@@ -134,9 +165,7 @@ impl OrthoglideApp {
         }
         let chosen = CaseSpec { mode, profile };
         if chosen != case {
-            self.propose(&format!("case {} = {chosen}", index + 1), |s| {
-                s.cases[index] = chosen
-            });
+            self.propose(Cause::Other, |s| s.cases[index] = chosen);
         }
     }
 
@@ -155,18 +184,23 @@ impl OrthoglideApp {
             match field.access {
                 Access::Scalar { get, set } => {
                     let value = get(&self.settings.params);
-                    let committed = self
-                        .fields
-                        .number(ui, spec.key, value, FIELD_WIDTH, &tooltip);
-                    self.commit_number(spec.label, committed, |s, v| set(&mut s.params, v));
+                    let marked = self.marked(spec.key);
+                    let committed =
+                        self.fields
+                            .number(ui, spec.key, value, FIELD_WIDTH, &tooltip, marked);
+                    self.commit_number(spec.key, committed, |s, v| set(&mut s.params, v));
+                    ui.end_row();
+                    self.refusal_row(ui, &[spec.key]);
                 }
                 Access::Vector { get, set } => {
                     ui.horizontal(|ui| {
                         for axis in 0..3 {
                             let value = get(&self.settings.params)[axis];
                             let id = VECTOR_IDS[axis];
+                            let marked = self.marked(id);
                             let committed =
-                                self.fields.number(ui, id, value, FIELD_WIDTH, &tooltip);
+                                self.fields
+                                    .number(ui, id, value, FIELD_WIDTH, &tooltip, marked);
                             self.commit_number(id, committed, |s, v| {
                                 let mut vector = get(&s.params);
                                 vector[axis] = v;
@@ -174,9 +208,10 @@ impl OrthoglideApp {
                             });
                         }
                     });
+                    ui.end_row();
+                    self.refusal_row(ui, &VECTOR_IDS);
                 }
             }
-            ui.end_row();
         }
     }
 
@@ -191,15 +226,18 @@ impl OrthoglideApp {
             egui::Grid::new("duration").num_columns(2).show(ui, |ui| {
                 ui.label("duration [s]");
                 let tooltip = format!("{}; {}", DURATION.tooltip, DURATION.requirement());
+                let marked = self.marked("duration");
                 let committed = self.fields.number(
                     ui,
                     "duration",
                     self.settings.duration_s,
                     FIELD_WIDTH,
                     &tooltip,
+                    marked,
                 );
                 self.commit_number("duration", committed, |s, v| s.duration_s = v);
                 ui.end_row();
+                self.refusal_row(ui, &["duration"]);
             });
             ui.separator();
             ui.label(RichText::new("Cases").strong());
@@ -217,7 +255,7 @@ impl OrthoglideApp {
                 .on_hover_text("Back to the LS2N prototype of the paper")
                 .clicked()
             {
-                self.propose("prototype parameters", |s| s.params = Default::default());
+                self.propose(Cause::Other, |s| s.params = Default::default());
             }
             ui.separator();
             ui.label(RichText::new("View").strong());

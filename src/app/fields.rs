@@ -5,6 +5,9 @@ use std::collections::HashMap;
 
 use crate::parse::parse_number;
 
+/// A refused field's background: light enough to read the text on it.
+const REFUSED_FILL: egui::Color32 = egui::Color32::from_rgb(0xF6, 0xD5, 0xD5);
+
 /// The text of each field, by field id, and whether the user has typed in it since its last
 /// commit (so that a commit happens once, however many frames report the lost focus).
 #[derive(Default)]
@@ -29,6 +32,7 @@ impl FieldTexts {
         value: f64,
         width: f32,
         tooltip: &str,
+        refused: bool,
     ) -> Option<Result<f64, String>> {
         let (text, edited) = self
             .texts
@@ -38,7 +42,13 @@ impl FieldTexts {
             .add(
                 egui::TextEdit::singleline(text)
                     .desired_width(width)
-                    .id_salt(id),
+                    .id_salt(id)
+                    // Only the field at fault is marked.
+                    .background_color(if refused {
+                        REFUSED_FILL
+                    } else {
+                        ui.visuals().text_edit_bg_color()
+                    }),
             )
             .on_hover_text(tooltip);
         if response.changed() {

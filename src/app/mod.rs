@@ -2,10 +2,15 @@
 //! live solver, linked charts, playback, shareable state.
 
 mod bottom;
+mod central;
 mod controls;
 mod fields;
+mod layout;
 pub mod platform;
+mod playback;
 pub mod ranking;
+mod ranking_view;
+mod refusal;
 pub mod settings;
 mod solver;
 pub mod summary;
@@ -15,15 +20,15 @@ mod top_bar;
 pub mod url;
 mod viewport;
 
-use egui::RichText;
 use web_time::Instant;
 
-use crate::physics::workspace::{self, WorkspaceBox};
+use crate::physics::workspace::WorkspaceBox;
 use crate::physics::{Comparison, kinematics};
-use crate::scene::{self, RobotLook, SceneOptions, palette};
 use crate::ui::charts::ChartKind;
 use fields::FieldTexts;
+use layout::{Layout, LayoutReport};
 use ranking::RankRow;
+use refusal::{Cause, Refusal};
 use settings::{Settings, View};
 use solver::LiveSolver;
 use summary::HandlePositions;
@@ -82,6 +87,20 @@ pub struct OrthoglideApp {
     published_query: String,
     show_teaching: bool,
     handles: HandlePositions,
+    /// The arrangement this frame, chosen from the window's width and presentation mode.
+    layout: Layout,
+    /// The layout the camera was last framed for (phones are framed once, on arrival).
+    framed_layout: Option<Layout>,
+    /// Where the view and charts are, for `summary()`.
+    layout_report: LayoutReport,
+    /// The first-look hint over the 3D view, until dismissed.
+    show_hint: bool,
+    /// The parameters drawer of the narrow layout.
+    drawer_open: bool,
+    /// What the page's live region last said, so a screen reader hears each change once.
+    announced: String,
+    /// egui's input time at the last frame: playback follows the wall clock, not frame counts.
+    last_input_time_s: Option<f64>,
 }
 
 /// The line under the top bar: nothing, a notice, or why the last change was refused.
@@ -90,22 +109,29 @@ enum Status {
     Clear,
     /// An export done, a link copied, a URL value ignored.
     Info(String),
-    /// The last change was refused; the handles show it until an accepted change.
-    Refused(String),
+    /// The last change was refused.
+    Refused(Refusal),
 }
 
 impl Status {
     fn message(&self) -> Option<&str> {
         match self {
             Status::Clear => None,
-            Status::Info(message) | Status::Refused(message) => Some(message),
+            Status::Info(message) => Some(message),
+            Status::Refused(refusal) => Some(&refusal.plain),
         }
     }
 
-    fn is_refusal(&self) -> bool {
-        matches!(self, Status::Refused(_))
+    fn refusal(&self) -> Option<&Refusal> {
+        match self {
+            Status::Refused(refusal) => Some(refusal),
+            _ => None,
+        }
     }
 }
+
+/// The share of a phone's height the playback and charts take below the 3D view.
+const NARROW_CHARTS_SHARE: f32 = 0.45;
 
 /// A short name for the graphics backend, as the summary reports it.
 pub fn backend_name(backend: wgpu::Backend) -> &'static str {
@@ -181,6 +207,13 @@ impl OrthoglideApp {
             published_query: String::new(),
             show_teaching: false,
             handles: HandlePositions::default(),
+            last_input_time_s: None,
+            announced: String::new(),
+            layout: Layout::Wide,
+            framed_layout: None,
+            layout_report: LayoutReport::default(),
+            show_hint: true,
+            drawer_open: false,
         }
     }
 
@@ -194,8 +227,9 @@ impl OrthoglideApp {
         self.status.message()
     }
 
-    /// Tries a change: it sticks only if both cases solve; otherwise the message says why.
-    fn propose(&mut self, what: &str, change: impl FnOnce(&mut Settings)) {
+    /// Tries a change: it sticks only if both cases solve; otherwise the refusal says why,
+    /// beside `cause`.
+    fn propose(&mut self, cause: Cause, change: impl FnOnce(&mut Settings)) {
         let mut candidate = self.settings.clone();
         change(&mut candidate);
         if candidate == self.settings {
@@ -214,7 +248,7 @@ impl OrthoglideApp {
                 self.view.time_s = self.view.time_s.min(self.settings.duration_s);
                 self.status = Status::Clear;
             }
-            Err(err) => self.refuse(format!("{what} refused: {err}")),
+            Err(err) => self.refuse(Refusal::of_physics(cause, &err)),
         }
     }
 
@@ -223,114 +257,15 @@ impl OrthoglideApp {
         self.status = Status::Info(message);
     }
 
-    fn refuse(&mut self, message: String) {
-        self.status = Status::Refused(message);
+    fn refuse(&mut self, refusal: Refusal) {
+        self.status = Status::Refused(refusal);
     }
 
-    fn toggle_play(&mut self) {
-        if !self.view.playing && self.view.time_s >= self.settings.duration_s {
-            self.view.time_s = 0.0;
-        }
-        self.view.playing = !self.view.playing;
-    }
-
-    fn advance_time(&mut self, ctx: &egui::Context) {
-        if !self.view.playing {
-            return;
-        }
-        let dt = ctx.input(|i| i.stable_dt).min(0.1) as f64;
-        let duration = self.settings.duration_s;
-        self.view.time_s += dt * self.view.speed;
-        if self.view.time_s > duration {
-            if self.view.looping || self.view.presentation {
-                self.view.time_s %= duration;
-            } else {
-                self.view.time_s = duration;
-                self.view.playing = false;
-            }
-        }
-        ctx.request_repaint();
-    }
-
-    /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
-    fn workspace_box(&mut self) -> WorkspaceBox {
-        let geometry = self.settings.params.geometry;
-        match self.workspace {
-            Some((cached, cube)) if cached == geometry => cube,
-            _ => {
-                let cube = workspace::conditioned_cube(
-                    &geometry,
-                    workspace::DEFAULT_MIN_INVERSE_CONDITION,
-                );
-                self.workspace = Some((geometry, cube));
-                cube
-            }
-        }
-    }
-
-    fn scene(&mut self) -> scene::Scene {
-        let workspace = self.view.show_workspace.then(|| self.workspace_box());
-        let robots = if self.view.show_both {
-            vec![(0, RobotLook::Ghost), (1, RobotLook::Solid)]
-        } else {
-            vec![(self.view.selected_case.min(1), RobotLook::Solid)]
-        };
-        let options = SceneOptions {
-            robots,
-            workspace,
-            ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
-        };
-        scene::comparison_scene_with(&self.settings.params, &self.solution, &options)
-    }
-
-    fn central(&mut self, ui: &mut egui::Ui) {
-        if let Some(message) = self.status.message() {
-            let colour = if self.status.is_refusal() {
-                palette::REFUSED
-            } else {
-                palette::TEXT
-            };
-            ui.label(RichText::new(message).color(crate::ui::colour32(colour)));
-        }
-        if self.view.presentation {
-            self.presentation_overlay(ui);
-        }
-        if !self.has_renderer {
-            ui.label(
-                "No wgpu renderer is available here, so the 3D view is off; the charts still work.",
-            );
-            return;
-        }
-        let scene = self.scene();
-        let target = self.settings.to_m;
-        let editable = !self.view.presentation;
-        let output = self.viewport.show(
-            ui,
-            scene,
-            &mut self.view.camera,
-            &target,
-            self.status.is_refusal(),
-            editable,
-        );
-        let to_css = |p: [f32; 2]| {
-            [
-                p[0] + output.rect.map_or(0.0, |r| r.min.x),
-                p[1] + output.rect.map_or(0.0, |r| r.min.y),
-            ]
-        };
-        self.handles = HandlePositions {
-            origin: output.handle_origin_pt.map(to_css),
-            x: output.handle_tips_pt[0].map(to_css),
-            y: output.handle_tips_pt[1].map(to_css),
-            z: output.handle_tips_pt[2].map(to_css),
-        };
-        if let Some((axis, coordinate)) = output.proposed_coordinate_m {
-            let mut proposed = target;
-            proposed[axis] = coordinate;
-            match kinematics::evaluate(&self.settings.params.geometry, &proposed) {
-                Ok(_) => self.propose("target", |s| s.to_m = proposed),
-                Err(err) => self.refuse(format!("target refused: {err}")),
-            }
+    /// Moves the target if the robot reaches it and both cases solve.
+    fn propose_target(&mut self, target: crate::physics::Vec3) {
+        match kinematics::evaluate(&self.settings.params.geometry, &target) {
+            Ok(_) => self.propose(Cause::Target, |s| s.to_m = target),
+            Err(err) => self.refuse(Refusal::of_target(&err)),
         }
     }
 }
@@ -344,39 +279,64 @@ impl eframe::App for OrthoglideApp {
         let started = Instant::now();
         let ctx = ui.ctx().clone();
         self.advance_time(&ctx);
-        let typing = ctx.memory(|m| m.focused().is_some());
-        if !typing && ctx.input(|i| i.key_pressed(egui::Key::Space)) {
-            self.toggle_play();
-        }
-        if self.view.presentation && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
-            self.view.presentation = false;
-            platform::set_fullscreen(&ctx, false);
-        }
-        let zoom = if self.view.presentation { 1.5 } else { 1.0 };
-        if ctx.zoom_factor() != zoom {
+        self.keyboard(&ctx);
+        // The window in CSS pixels: a point is `zoom` of them.
+        let window = ctx.content_rect();
+        let css_zoom = ctx.zoom_factor();
+        self.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
+        let zoom = self.layout.zoom_factor(window.height() * css_zoom);
+        if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
+        self.layout_report.charts_px = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
-        if self.view.presentation {
-            egui::Panel::bottom("playback").show(ui, |ui| {
-                self.playback_bar(ui);
-                self.presentation_chart(ui);
-            });
-        } else {
-            egui::Panel::left("controls")
-                .resizable(true)
-                .default_size(330.0)
-                .min_size(330.0)
-                .show(ui, |ui| self.controls(ui));
-            if self.show_teaching {
-                egui::Panel::right("teaching")
+        match self.layout {
+            Layout::Presentation => {
+                egui::Panel::bottom("playback").show(ui, |ui| {
+                    self.playback_bar(ui);
+                    self.presentation_chart(ui);
+                });
+            }
+            Layout::Wide => {
+                egui::Panel::left("controls")
                     .resizable(true)
-                    .default_size(320.0)
+                    .default_size(330.0)
+                    .min_size(330.0)
+                    .show(ui, |ui| self.controls(ui));
+                if self.show_teaching {
+                    egui::Panel::right("teaching")
+                        .resizable(true)
+                        .default_size(320.0)
+                        .show(ui, |ui| {
+                            egui::ScrollArea::vertical().show(ui, teaching::show)
+                        });
+                }
+                egui::Panel::bottom("charts").show(ui, |ui| self.bottom(ui));
+            }
+            Layout::Narrow if self.drawer_open || self.show_teaching => {
+                // The drawer takes the screen; the view waits behind it.
+                egui::CentralPanel::default().show(ui, |ui| {
+                    if ui.button("Close").clicked() {
+                        self.drawer_open = false;
+                        self.show_teaching = false;
+                    }
+                    if self.drawer_open {
+                        self.controls(ui);
+                    } else {
+                        egui::ScrollArea::vertical().show(ui, teaching::show);
+                    }
+                });
+                self.publish(started);
+                return;
+            }
+            Layout::Narrow => {
+                // Half the screen, scrolling inside: the view keeps the other half.
+                egui::Panel::bottom("charts")
+                    .exact_size(window.height() * NARROW_CHARTS_SHARE)
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, teaching::show)
+                        egui::ScrollArea::vertical().show(ui, |ui| self.bottom(ui));
                     });
             }
-            egui::Panel::bottom("charts").show(ui, |ui| self.bottom(ui));
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         self.publish(started);

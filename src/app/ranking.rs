@@ -1,6 +1,7 @@
 //! Every profile of the core in both planning modes, ranked by peak force for the current motion.
 
 use super::settings::Settings;
+use crate::physics::summary::reduction_percent;
 use crate::physics::{CaseResult, CaseSpec, CaseSummary, PlanningMode, Profile};
 
 /// One row of the ranking.
@@ -34,6 +35,39 @@ pub fn rank(settings: &Settings) -> Vec<RankRow> {
     rows
 }
 
+/// How much of a com-line/bang-bang reduction the profile alone gives, and how much planning in
+/// COM space adds, both against the same baseline, in %.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lesson {
+    /// platform-line/bang-bang against the baseline.
+    pub profile_percent: f64,
+    /// com-line/bang-bang against the baseline.
+    pub total_percent: f64,
+}
+
+impl Lesson {
+    /// What planning in COM space adds to the bang-bang profile, in percentage points.
+    pub fn planning_points(&self) -> f64 {
+        self.total_percent - self.profile_percent
+    }
+}
+
+/// The lesson the ranking holds, against `baseline_peak_force_n`; None where either bang-bang
+/// case cannot be planned.
+pub fn lesson(rows: &[RankRow], baseline_peak_force_n: f64) -> Option<Lesson> {
+    let peak = |mode: PlanningMode| {
+        rows.iter()
+            .find(|row| row.case.mode == mode && row.case.profile == Profile::BangBang)
+            .and_then(|row| row.summary.as_ref().ok())
+            .map(|summary| summary.peak_force_n)
+    };
+    let reduction = |peak: f64| reduction_percent(baseline_peak_force_n, peak);
+    Some(Lesson {
+        profile_percent: reduction(peak(PlanningMode::PlatformLine)?)?,
+        total_percent: reduction(peak(PlanningMode::ComLine)?)?,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +83,21 @@ mod tests {
             .map(|r| r.summary.as_ref().unwrap().peak_force_n)
             .collect();
         assert!(forces.windows(2).all(|w| w[0] <= w[1]));
+    }
+
+    #[test]
+    fn the_lesson_splits_the_reduction_into_profile_and_planning() {
+        let settings = Settings::default();
+        let rows = rank(&settings);
+        let baseline =
+            CaseResult::simulate(&settings.params, &settings.request(), &CaseSpec::PAPER[0])
+                .unwrap()
+                .summary
+                .peak_force_n;
+        let lesson = lesson(&rows, baseline).unwrap();
+        // The paper's motion: 27.5 % from the profile, 32.1 % in all (the CLI's table).
+        assert!((lesson.profile_percent - 27.5).abs() < 0.05, "{lesson:?}");
+        assert!((lesson.total_percent - 32.1).abs() < 0.05, "{lesson:?}");
+        assert!((lesson.planning_points() - 4.6).abs() < 0.1);
     }
 }

@@ -75,6 +75,14 @@ pub struct Summary {
     pub first_frame_ms: Option<f64>,
     /// The query that reproduces this state.
     pub query: String,
+    /// The 3D view, `[x, y, width, height]` in CSS pixels.
+    pub viewport_px: Option<[f32; 4]>,
+    /// The charts, where shown.
+    pub charts_px: Option<[f32; 4]>,
+    /// The moving robot's screen bounding box.
+    pub robot_px: Option<[f32; 4]>,
+    /// Frames per second over the recent frames, wall clock.
+    pub frames_per_second: f64,
 }
 
 impl Summary {
@@ -96,6 +104,32 @@ impl Summary {
 }
 
 impl OrthoglideApp {
+    /// The state in one sentence, for the page's live region (screen readers).
+    fn announcement(&self) -> String {
+        let t = &self.settings.to_m;
+        let mut text = format!("Target {:.3}, {:.3}, {:.3} metres.", t.x, t.y, t.z);
+        for (what, reduction) in [
+            (
+                "peak shaking force",
+                self.solution.force_reduction_percent(1),
+            ),
+            (
+                "peak shaking moment",
+                self.solution.moment_reduction_percent(1),
+            ),
+        ] {
+            if let Some(reduction) = reduction {
+                text.push(' ');
+                text.push_str(&crate::ui::wording::reduction(what, reduction).0);
+                text.push('.');
+            }
+        }
+        if let Some(refusal) = self.status.refusal() {
+            text.push_str(&format!(" Refused: {}.", refusal.plain));
+        }
+        text
+    }
+
     /// Ends a frame: timing, the address bar, and the summary for `window.orthoglide`.
     pub(super) fn publish(&mut self, started: Instant) {
         let telemetry = &mut self.telemetry;
@@ -111,6 +145,11 @@ impl OrthoglideApp {
         if !self.view.playing && query != self.published_query {
             platform::replace_query(&query);
             self.published_query = query.clone();
+        }
+        let announcement = self.announcement();
+        if announcement != self.announced {
+            platform::announce(&announcement);
+            self.announced = announcement;
         }
         let Some(sink) = &self.summary_sink else {
             return;
@@ -135,6 +174,10 @@ impl OrthoglideApp {
             handles: self.handles.clone(),
             first_frame_ms: self.telemetry.first_frame_ms,
             query,
+            viewport_px: self.layout_report.viewport_px,
+            charts_px: self.layout_report.charts_px,
+            robot_px: self.layout_report.robot_px,
+            frames_per_second: self.telemetry.frames_per_second(),
         };
         if let Ok(json) = serde_json::to_string(&summary) {
             *sink.borrow_mut() = json;

@@ -42,6 +42,8 @@ pub(super) struct Telemetry {
     pub solve_ms: RollingMean,
     /// The last build of the charts.
     pub charts_ms: f64,
+    /// Wall-clock time between frames.
+    pub frame_interval_s: RollingMean,
     pub frames: u64,
     /// From the start of the page load to the end of the first frame (browser only).
     pub first_frame_ms: Option<f64>,
@@ -53,9 +55,18 @@ impl Default for Telemetry {
             frame_ms: RollingMean::new(WINDOW),
             solve_ms: RollingMean::new(WINDOW),
             charts_ms: 0.0,
+            frame_interval_s: RollingMean::new(WINDOW),
             frames: 0,
             first_frame_ms: None,
         }
+    }
+}
+
+impl Telemetry {
+    /// Frames per second over the recent frames; zero before two frames.
+    pub(super) fn frames_per_second(&self) -> f64 {
+        let interval = self.frame_interval_s.mean();
+        if interval > 0.0 { 1.0 / interval } else { 0.0 }
     }
 }
 

@@ -2,6 +2,7 @@
 
 use egui::RichText;
 
+use super::layout::Layout;
 use super::{OrthoglideApp, platform, url};
 use crate::export;
 
@@ -28,6 +29,10 @@ impl OrthoglideApp {
                 .clicked()
             {
                 self.view.camera = Default::default();
+            }
+            if self.layout == Layout::Narrow {
+                ui.toggle_value(&mut self.drawer_open, "Parameters")
+                    .on_hover_text("Start, target, duration, cases and the robot");
             }
             if !presenting {
                 ui.toggle_value(&mut self.show_teaching, "Explain")

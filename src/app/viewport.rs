@@ -226,7 +226,7 @@ impl Viewport {
         mut scene: Scene,
         camera: &mut OrbitCamera,
         target: &crate::physics::Vec3,
-        refused: bool,
+        refusal: Option<&str>,
         editable: bool,
     ) -> ViewportOutput {
         let target_m = Vec3::new(target.x as f32, target.y as f32, target.z as f32);
@@ -261,13 +261,24 @@ impl Viewport {
             Some(Drag::Handle { axis, .. }) => Some(*axis),
             _ => self.hovered_axis,
         };
+        // Red only while the drag that is being refused goes on: once released, the handles
+        // stand at the last valid target again.
+        let dragging_handle = matches!(self.drag, Some(Drag::Handle { .. }));
         if editable {
-            add_handles(&mut scene, target_m, highlighted, refused);
+            add_handles(
+                &mut scene,
+                target_m,
+                highlighted,
+                refusal.is_some() && dragging_handle,
+            );
         }
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
         paint(ui, rect, scene, camera);
+        if let (Some(text), Some(origin)) = (refusal, handles.origin) {
+            paint_refusal_beside(ui, rect, origin, text);
+        }
         output
     }
 
@@ -350,6 +361,29 @@ fn zoom_and_pan(ui: &egui::Ui, camera: &mut OrbitCamera, rect: Rect) {
             touch.translation_delta.y / rect.height(),
         );
     }
+}
+
+/// The refusal next to the target handles, on a plate so it reads over the scene.
+fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
+    let painter = ui.painter_at(rect);
+    let galley = painter.layout(
+        text.to_string(),
+        egui::FontId::proportional(15.0),
+        crate::ui::colour32(palette::REFUSED),
+        (rect.width() * 0.45).max(120.0),
+    );
+    let size = galley.size() + Vec2::splat(12.0);
+    // Right of and below the handles, kept inside the view.
+    let mut corner = origin + Vec2::new(18.0, 18.0);
+    corner.x = corner.x.min(rect.right() - size.x).max(rect.left());
+    corner.y = corner.y.min(rect.bottom() - size.y).max(rect.top());
+    let plate = Rect::from_min_size(corner, size);
+    painter.rect_filled(plate, 6.0, egui::Color32::from_white_alpha(235));
+    painter.galley(
+        plate.min + Vec2::splat(6.0),
+        galley,
+        egui::Color32::PLACEHOLDER,
+    );
 }
 
 /// Hands the scene to the renderer through a paint callback, then labels it.

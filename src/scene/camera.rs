@@ -77,6 +77,52 @@ impl OrbitCamera {
         ])
     }
 
+    /// The same view direction, aimed at the middle of `points` and as close as it can come
+    /// while every point stays within the central `fill` share (0 to 1) of an `aspect` view.
+    pub fn framing(self, points: &[Vec3], aspect: f32, fill: f32) -> Self {
+        let Some(first) = points.first() else {
+            return self;
+        };
+        let (lo, hi) = points
+            .iter()
+            .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let aimed = Self {
+            target: 0.5 * (lo + hi),
+            ..self
+        };
+        let fits = |distance_m: f32| {
+            let camera = Self {
+                distance_m,
+                ..aimed
+            };
+            let view_projection = camera.view_projection(aspect);
+            points.iter().all(|p| {
+                let clip = view_projection * p.extend(1.0);
+                clip.w > 0.0 && {
+                    let ndc = clip.xyz() / clip.w;
+                    ndc.x.abs() <= fill && ndc.y.abs() <= fill
+                }
+            })
+        };
+        // Whether the points fit only grows with the distance, so bisect on it.
+        let (mut near, mut far) = (MIN_DISTANCE_M, MAX_DISTANCE_M);
+        if fits(near) {
+            far = near;
+        }
+        for _ in 0..40 {
+            let middle = 0.5 * (near + far);
+            if fits(middle) {
+                far = middle;
+            } else {
+                near = middle;
+            }
+        }
+        Self {
+            distance_m: far,
+            ..aimed
+        }
+    }
+
     /// Turns about the target; elevation is clamped short of the poles.
     pub fn orbit(&mut self, d_azimuth_deg: f32, d_elevation_deg: f32) {
         self.azimuth_deg = (self.azimuth_deg + d_azimuth_deg).rem_euclid(360.0);
@@ -139,6 +185,36 @@ mod tests {
         let camera = OrbitCamera::default();
         let [x, y] = camera.project(camera.target, 1280.0, 720.0).unwrap();
         assert!((x - 640.0).abs() < 1e-3 && (y - 360.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn framing_fills_the_view_with_the_points_and_no_more() {
+        let points = [
+            Vec3::new(0.31, 0.0, 0.0),
+            Vec3::new(0.0, 0.31, 0.0),
+            Vec3::new(0.0, 0.0, 0.31),
+            Vec3::new(-0.1, 0.07, -0.11),
+        ];
+        for aspect in [0.46, 16.0 / 9.0] {
+            let camera = OrbitCamera::default().framing(&points, aspect, 0.8);
+            let (width, height) = (1000.0 * aspect, 1000.0);
+            let projected: Vec<[f32; 2]> = points
+                .iter()
+                .map(|p| camera.project(*p, width, height).unwrap())
+                .collect();
+            let within = |v: f32, size: f32| v >= 0.1 * size - 0.5 && v <= 0.9 * size + 0.5;
+            assert!(
+                projected
+                    .iter()
+                    .all(|[x, y]| within(*x, width) && within(*y, height))
+            );
+            // Some point touches the 80 % frame: nothing is wasted.
+            let reach = projected
+                .iter()
+                .map(|[x, y]| ((x / width - 0.5).abs() * 2.0).max((y / height - 0.5).abs() * 2.0))
+                .fold(0.0, f32::max);
+            assert!((reach - 0.8).abs() < 0.01, "{aspect}: {reach}");
+        }
     }
 
     #[test]

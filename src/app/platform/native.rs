@@ -21,6 +21,9 @@ pub fn share_link(query: &str) -> String {
     format!("?{query}")
 }
 
+/// A window has no live region; the screen reader reads egui's own widgets.
+pub fn announce(_text: &str) {}
+
 /// A window has no page load to time from.
 pub fn page_time_ms() -> Option<f64> {
     None

@@ -85,3 +85,13 @@ pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<String, Str
 pub fn page_time_ms() -> Option<f64> {
     window().and_then(|w| w.performance()).map(|p| p.now())
 }
+
+/// Tells screen readers the state through the page's polite live region.
+pub fn announce(text: &str) {
+    if let Some(region) = window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("announcer"))
+    {
+        region.set_text_content(Some(text));
+    }
+}

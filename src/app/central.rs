@@ -1,0 +1,238 @@
+//! The central area: the status line, the 3D view with its handles, hint and legend, and what
+//! the view reports of itself.
+
+use egui::{Align2, RichText, Vec2};
+
+use super::layout::{Layout, css_rect};
+use super::refusal::Cause;
+use super::summary::HandlePositions;
+use super::{OrthoglideApp, Status};
+use crate::physics::workspace::{self, WorkspaceBox};
+use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
+use crate::ui::{colour32, overlay};
+
+/// The first look: what can be dragged.
+const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the target. \
+    Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
+    keys nudge the target.";
+
+/// The share of the view the robot's motion fills when the camera frames it.
+const FRAME_FILL: f32 = 0.8;
+
+impl OrthoglideApp {
+    /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
+    fn workspace_box(&mut self) -> WorkspaceBox {
+        let geometry = self.settings.params.geometry;
+        match self.workspace {
+            Some((cached, cube)) if cached == geometry => cube,
+            _ => {
+                let cube = workspace::conditioned_cube(
+                    &geometry,
+                    workspace::DEFAULT_MIN_INVERSE_CONDITION,
+                );
+                self.workspace = Some((geometry, cube));
+                cube
+            }
+        }
+    }
+
+    fn scene(&mut self) -> scene::Scene {
+        let workspace = self.view.show_workspace.then(|| self.workspace_box());
+        let options = SceneOptions {
+            robots: self.robots(),
+            workspace,
+            ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
+        };
+        scene::comparison_scene_with(&self.settings.params, &self.solution, &options)
+    }
+
+    fn robots(&self) -> Vec<(usize, RobotLook)> {
+        if self.view.show_both {
+            vec![(0, RobotLook::Ghost), (1, RobotLook::Solid)]
+        } else {
+            vec![(self.view.selected_case.min(1), RobotLook::Solid)]
+        }
+    }
+
+    /// The moving parts' key points (slider points, platform, COM) at `time_s` for every drawn
+    /// robot.
+    fn robot_points(&self, time_s: f64) -> Vec<glam::Vec3> {
+        self.robots()
+            .iter()
+            .filter_map(|&(index, _)| self.solution.cases.get(index))
+            .filter_map(|case| scene::build::pose_at(&self.settings.params, &case.samples, time_s))
+            .flat_map(|pose| {
+                let a = pose.actuators;
+                [
+                    glam::Vec3::new(a.x, 0.0, 0.0),
+                    glam::Vec3::new(0.0, a.y, 0.0),
+                    glam::Vec3::new(0.0, 0.0, a.z),
+                    pose.platform,
+                    pose.com,
+                ]
+            })
+            .collect()
+    }
+
+    /// A camera that fits the whole motion into the view, keeping the user's angles.
+    fn framed_camera(&self, aspect: f32) -> OrbitCamera {
+        let duration = self.settings.duration_s;
+        let points: Vec<glam::Vec3> = (0..=4)
+            .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
+            .collect();
+        self.view.camera.framing(&points, aspect, FRAME_FILL)
+    }
+
+    fn status_line(&self, ui: &mut egui::Ui) {
+        match &self.status {
+            Status::Clear => {}
+            Status::Info(message) => {
+                ui.label(RichText::new(message).color(colour32(palette::TEXT)));
+            }
+            Status::Refused(refusal) => {
+                ui.label(
+                    RichText::new(format!("refused: {}", refusal.plain))
+                        .color(colour32(palette::REFUSED)),
+                )
+                .on_hover_text(&refusal.detail);
+            }
+        }
+    }
+
+    pub(super) fn central(&mut self, ui: &mut egui::Ui) {
+        self.status_line(ui);
+        if self.layout == Layout::Presentation {
+            self.presentation_overlay(ui);
+        }
+        if !self.has_renderer {
+            ui.label(
+                "No wgpu renderer is available here, so the 3D view is off; the charts still work.",
+            );
+            return;
+        }
+        let available = ui.available_rect_before_wrap();
+        let aspect = available.width() / available.height().max(1.0);
+        // A projector always sees the whole motion; a phone is framed once, when it gets the
+        // narrow layout, and may zoom from there.
+        let reframe = match self.layout {
+            Layout::Presentation => true,
+            Layout::Narrow => self.framed_layout != Some(Layout::Narrow),
+            Layout::Wide => false,
+        };
+        if reframe {
+            self.view.camera = self.framed_camera(aspect);
+        }
+        self.framed_layout = Some(self.layout);
+        let scene = self.scene();
+        let legend = scene.clone();
+        let target = self.settings.to_m;
+        let editable = self.layout != Layout::Presentation;
+        let output = self.viewport.show(
+            ui,
+            scene,
+            &mut self.view.camera,
+            &target,
+            self.status
+                .refusal()
+                .filter(|r| r.cause == Cause::Target)
+                .map(|r| r.plain.as_str()),
+            editable,
+        );
+        let zoom = ui.ctx().zoom_factor();
+        let rect = output.rect.unwrap_or(available);
+        let to_css = |p: [f32; 2]| [(p[0] + rect.min.x) * zoom, (p[1] + rect.min.y) * zoom];
+        self.handles = HandlePositions {
+            origin: output.handle_origin_pt.map(to_css),
+            x: output.handle_tips_pt[0].map(to_css),
+            y: output.handle_tips_pt[1].map(to_css),
+            z: output.handle_tips_pt[2].map(to_css),
+        };
+        self.layout_report.viewport_px = Some(css_rect(rect, zoom));
+        self.layout_report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
+        self.view_overlays(ui, rect, &legend);
+        if let Some((axis, coordinate)) = output.proposed_coordinate_m {
+            let mut proposed = target;
+            proposed[axis] = coordinate;
+            self.propose_target(proposed);
+        }
+    }
+
+    /// The robot's screen bounding box now, in points.
+    fn robot_box(&self, rect: egui::Rect) -> Option<egui::Rect> {
+        let camera = &self.view.camera;
+        let projected: Vec<egui::Pos2> = self
+            .robot_points(self.view.time_s)
+            .iter()
+            .filter_map(|p| camera.project(*p, rect.width(), rect.height()))
+            .map(|[x, y]| rect.min + Vec2::new(x, y))
+            .collect();
+        let first = projected.first()?;
+        Some(
+            projected
+                .iter()
+                .fold(egui::Rect::from_min_max(*first, *first), |r, p| {
+                    r.union(egui::Rect::from_min_max(*p, *p))
+                }),
+        )
+    }
+
+    /// The projector's one-line key to the picture.
+    fn presentation_key(&self) -> String {
+        let names: Vec<&str> = self
+            .solution
+            .cases
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect();
+        match (self.view.show_both, names.as_slice()) {
+            (true, [baseline, balanced, ..]) => format!(
+                "solid: {balanced}   translucent: {baseline}   magenta ball: the COM   \
+                 arrows: the shaking force"
+            ),
+            _ => "magenta ball: the COM   arrow: the shaking force".to_string(),
+        }
+    }
+
+    /// The dismissable hint at the top left and the legend at the bottom left of the view.
+    fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
+        let ctx = ui.ctx().clone();
+        let presenting = self.layout == Layout::Presentation;
+        if self.show_hint && !presenting {
+            egui::Area::new(egui::Id::unique("first look hint"))
+                .fixed_pos(rect.left_top() + Vec2::splat(8.0))
+                .order(egui::Order::Foreground)
+                .show(&ctx, |ui| {
+                    egui::Frame::popup(ui.style()).show(ui, |ui| {
+                        ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
+                        ui.label(HINT);
+                        if ui.button("Got it").clicked() {
+                            self.show_hint = false;
+                        }
+                    });
+                });
+        }
+        // On a phone the legend would cover the robot; its colours are in the charts' legends.
+        // On a projector one line says which robot is which, under the view.
+        match self.layout {
+            Layout::Narrow => {}
+            Layout::Presentation => {
+                let text = self.presentation_key();
+                ui.painter_at(rect).text(
+                    rect.left_bottom() + Vec2::new(8.0, -6.0),
+                    Align2::LEFT_BOTTOM,
+                    text,
+                    egui::FontId::proportional(11.0),
+                    colour32(palette::TEXT),
+                );
+            }
+            Layout::Wide => {
+                egui::Area::new(egui::Id::unique("3d legend"))
+                    .pivot(Align2::LEFT_BOTTOM)
+                    .fixed_pos(rect.left_bottom() + Vec2::new(8.0, -8.0))
+                    .order(egui::Order::Middle)
+                    .interactable(false)
+                    .show(&ctx, |ui| overlay::legend(ui, scene, 11.0));
+            }
+        }
+    }
+}

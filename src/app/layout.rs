@@ -1,0 +1,76 @@
+//! Which arrangement of panels the window gets, and where things ended up on screen.
+
+/// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack.
+pub(super) const NARROW_BELOW_CSS_PX: f32 = 700.0;
+
+/// The arrangement of the window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Layout {
+    /// Parameters left, 3D view in the middle, charts below.
+    Wide,
+    /// A phone: the 3D view above the charts, the parameters in a drawer.
+    Narrow,
+    /// A projector: large type, the 3D view and the force chart only.
+    Presentation,
+}
+
+impl Layout {
+    /// The layout for a window `width_css_px` wide.
+    pub(super) fn choose(width_css_px: f32, presentation: bool) -> Self {
+        if presentation {
+            Layout::Presentation
+        } else if width_css_px < NARROW_BELOW_CSS_PX {
+            Layout::Narrow
+        } else {
+            Layout::Wide
+        }
+    }
+
+    /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets
+    /// the type a 720p one does, scaled (body text about 28 px there, nothing under 24 px).
+    pub(super) fn zoom_factor(self, height_css_px: f32) -> f32 {
+        match self {
+            Layout::Presentation => (1.5 * height_css_px / 720.0).clamp(1.0, 4.0),
+            Layout::Wide | Layout::Narrow => 1.0,
+        }
+    }
+}
+
+/// `[x, y, width, height]` in CSS pixels, as `summary()` reports rectangles.
+pub(super) type CssRect = [f32; 4];
+
+/// Converts an egui rectangle (points) to CSS pixels: a point is `zoom` CSS pixels.
+pub(super) fn css_rect(rect: egui::Rect, zoom: f32) -> CssRect {
+    [
+        rect.min.x * zoom,
+        rect.min.y * zoom,
+        rect.width() * zoom,
+        rect.height() * zoom,
+    ]
+}
+
+/// Where the parts of the app are on screen, for tests and tools.
+#[derive(Debug, Clone, Default)]
+pub(super) struct LayoutReport {
+    /// The 3D view.
+    pub(super) viewport_px: Option<CssRect>,
+    /// The charts (all of them), where shown.
+    pub(super) charts_px: Option<CssRect>,
+    /// The screen bounding box of the moving robot (sliders, legs, platform).
+    pub(super) robot_px: Option<CssRect>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn phones_get_the_narrow_layout_and_projectors_large_type() {
+        assert_eq!(Layout::choose(390.0, false), Layout::Narrow);
+        assert_eq!(Layout::choose(1024.0, false), Layout::Wide);
+        assert_eq!(Layout::choose(390.0, true), Layout::Presentation);
+        assert_eq!(Layout::Presentation.zoom_factor(720.0), 1.5);
+        assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);
+        assert_eq!(Layout::Wide.zoom_factor(1080.0), 1.0);
+    }
+}

@@ -1,0 +1,148 @@
+//! *Compare all profiles*: the ranking as a scrollable table with bars, the lesson it holds, and
+//! a click on a row that loads that case as case 2.
+
+use egui::RichText;
+
+use super::OrthoglideApp;
+use super::bottom::chart_height;
+use super::ranking::{self, RankRow};
+use super::refusal::Cause;
+use crate::physics::summary::{Figure, reduction_percent};
+use crate::physics::{CaseSpec, CaseSummary};
+use crate::scene::palette;
+use crate::ui::{colour32, wording};
+
+const HEADERS: [&str; 8] = [
+    "#",
+    "case (click: use as case 2)",
+    "peak |F| [N]",
+    "peak |M| [N m]",
+    "peak actuator |f| [N]",
+    "peak actuator power [W]",
+    "F vs case 1",
+    "M vs case 1",
+];
+
+/// The width of a full bar: the worst row's peak force.
+const BAR_WIDTH_PT: f32 = 90.0;
+
+impl OrthoglideApp {
+    pub(super) fn ranking_view(&mut self, ui: &mut egui::Ui) {
+        let stale = self
+            .bottom
+            .ranking
+            .as_ref()
+            .is_none_or(|(settings, _)| *settings != self.settings);
+        if stale {
+            self.bottom.ranking = Some((self.settings.clone(), ranking::rank(&self.settings)));
+        }
+        let Some((_, rows)) = &self.bottom.ranking else {
+            return;
+        };
+        let Some(baseline) = self.solution.cases.first().map(|c| c.summary) else {
+            return;
+        };
+        ui.label(format!(
+            "Every profile in both planning modes, for this motion and robot, by peak force; \
+             percentages against case 1 ({}).",
+            self.settings.cases[0]
+        ));
+        if let Some(lesson) = ranking::lesson(rows, baseline.peak_force_n) {
+            ui.label(
+                RichText::new(format!(
+                    "Of com-line/bang-bang's {} peak force, the bang-bang profile alone \
+                     (platform-line/bang-bang) gives {}; planning in COM space adds {:.1} points.",
+                    wording::signed_change(-lesson.total_percent),
+                    wording::signed_change(-lesson.profile_percent),
+                    lesson.planning_points(),
+                ))
+                .strong(),
+            );
+        }
+        let chosen = ranking_table(ui, rows, &baseline, chart_height(ui));
+        if let Some(case) = chosen {
+            self.propose(Cause::Other, |s| s.cases[1] = case);
+        }
+    }
+}
+
+/// The table; returns the case of a clicked row.
+fn ranking_table(
+    ui: &mut egui::Ui,
+    rows: &[RankRow],
+    baseline: &CaseSummary,
+    height: f32,
+) -> Option<CaseSpec> {
+    let versus = |figure: Figure, summary: &CaseSummary| {
+        reduction_percent(figure.of(baseline), figure.of(summary))
+            .map_or("-".to_string(), |r| wording::signed_change(-r))
+    };
+    let worst = rows
+        .iter()
+        .filter_map(|row| row.summary.as_ref().ok())
+        .map(|s| s.peak_force_n)
+        .fold(0.0, f64::max);
+    let mut chosen = None;
+    egui::ScrollArea::vertical()
+        .max_height(height)
+        .auto_shrink([false, true])
+        .show(ui, |ui| {
+            egui::Grid::new("ranking")
+                .striped(true)
+                .num_columns(HEADERS.len())
+                .show(ui, |ui| {
+                    for header in HEADERS {
+                        ui.label(RichText::new(header).strong());
+                    }
+                    ui.end_row();
+                    for (rank, row) in rows.iter().enumerate() {
+                        ui.label(format!("{}", rank + 1));
+                        if ui
+                            .selectable_label(false, row.case.to_string())
+                            .on_hover_text("Load this case as case 2")
+                            .clicked()
+                        {
+                            chosen = Some(row.case);
+                        }
+                        match &row.summary {
+                            Ok(summary) => {
+                                ui.horizontal(|ui| {
+                                    force_bar(ui, summary.peak_force_n / worst.max(1e-300));
+                                    ui.label(format!("{:.4}", summary.peak_force_n));
+                                });
+                                ui.label(format!("{:.5}", summary.peak_moment_nm));
+                                ui.label(format!("{:.3}", summary.max_peak_actuator_force_n()));
+                                ui.label(format!("{:.3}", summary.peak_actuator_power_w));
+                                ui.label(versus(Figure::PeakForce, summary));
+                                ui.label(versus(Figure::PeakMoment, summary));
+                            }
+                            Err(reason) => {
+                                for _ in 0..HEADERS.len() - 3 {
+                                    ui.label("-").on_hover_text(reason);
+                                }
+                                ui.label("not plannable").on_hover_text(reason);
+                            }
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+    chosen
+}
+
+/// A bar as long as `share` of the full width.
+fn force_bar(ui: &mut egui::Ui, share: f64) {
+    let (rect, _) = ui.allocate_exact_size(
+        egui::vec2(
+            BAR_WIDTH_PT,
+            ui.text_style_height(&egui::TextStyle::Body) * 0.7,
+        ),
+        egui::Sense::hover(),
+    );
+    let filled = egui::Rect::from_min_size(
+        rect.min,
+        egui::vec2(rect.width() * share.clamp(0.0, 1.0) as f32, rect.height()),
+    );
+    ui.painter()
+        .rect_filled(filled, 2.0, colour32(palette::case_colour(1)));
+}
