@@ -237,3 +237,42 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
     );
     harness.snapshot_options("app_ranking", &options());
 }
+
+#[test]
+fn a_shared_link_gives_the_cli_the_apps_state_and_peaks() {
+    let query = "from=0.02,0.01,-0.03&to=0.05,-0.06,0.04&duration=0.8&case1=platform-line/cycloidal&case2=com-line/s-curve:0.3&payload_kg=0.4&gravity=0,-9.81,0";
+    let sink = SummarySink::default();
+    let mut harness = sized_harness(query, SIZE, Some(sink.clone()));
+    harness.run_steps(4);
+    let app = summary(&sink);
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+        .args(["simulate", "--state", query, "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let cli: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(cli["to_m"], app["to"]);
+    assert_eq!(cli["from_m"], app["from"]);
+    assert_eq!(cli["duration_s"], app["duration_s"]);
+    assert_eq!(cli["parameters"]["masses"]["payload_kg"], 0.4);
+    for (cli_case, app_case) in cli["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(app["cases"].as_array().unwrap())
+    {
+        for key in [
+            "name",
+            "peak_force_n",
+            "peak_moment_nm",
+            "peak_actuator_force_n",
+            "peak_actuator_power_w",
+        ] {
+            assert_eq!(cli_case[key], app_case[key], "{key}");
+        }
+    }
+}

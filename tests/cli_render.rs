@@ -118,6 +118,8 @@ fn bad_inputs_exit_2_and_write_nothing() {
         frames_dir.to_str().unwrap(),
         txt.to_str().unwrap(),
     );
+    let gif_path = dir.join("x.gif");
+    let gif = gif_path.to_str().unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["render", "--time", "5", "--out", out_arg], "--time"),
         (vec!["render", "--time", "nan", "--out", out_arg], "--time"),
@@ -151,6 +153,38 @@ fn bad_inputs_exit_2_and_write_nothing() {
         ),
         (vec!["render"], "--out"),
         (vec!["chart", "--out", txt], ".png"),
+        (vec!["render", "--frames", "3"], "--out-dir DIR or --gif"),
+        (
+            vec!["render", "--frames", "3", "--gif", out_arg],
+            "must end in .gif",
+        ),
+        (
+            vec!["render", "--frames", "3", "--gif", gif, "--speed", "0"],
+            "--speed 0",
+        ),
+        (vec!["render", "--gif", gif], "--frames"),
+        (
+            vec!["render", "--state", "to=abc&duration=1", "--out", out_arg],
+            "--state: 'to'",
+        ),
+        (
+            vec!["render", "--state", "zzz=1", "--out", out_arg],
+            "--state: 'zzz': unknown key",
+        ),
+        (
+            vec!["render", "--state", "to=0.3,0.3,0.3", "--out", out_arg],
+            "--to",
+        ),
+        (
+            vec!["chart", "--state", "duration=0", "--out", out_arg],
+            "--state: 'duration'",
+        ),
+        (
+            vec![
+                "render", "--state", "to=0,0,0", "--to", "0,0,0", "--out", out_arg,
+            ],
+            "cannot be used with",
+        ),
     ];
     for (args, mentions) in cases {
         let output = orthoglide(&args);
@@ -162,10 +196,117 @@ fn bad_inputs_exit_2_and_write_nothing() {
             "{args:?}: '{mentions}' not in {stderr}"
         );
         assert!(
-            !out.exists() && !dir.join("x.jpg").exists() && !dir.join("f").exists(),
+            !out.exists()
+                && !dir.join("x.jpg").exists()
+                && !dir.join("f").exists()
+                && !gif_path.exists(),
             "{args:?} wrote output"
         );
     }
+}
+
+#[test]
+fn a_gif_has_the_frames_asked_for_timed_to_the_motion() {
+    use image::AnimationDecoder;
+    let dir = scratch_dir("gif");
+    let gif = dir.join("motion.gif");
+    succeed(&[
+        "render",
+        "--frames",
+        "7",
+        "--gif",
+        gif.to_str().unwrap(),
+        "--speed",
+        "0.5",
+        "--duration",
+        "0.8",
+        "--width",
+        "160",
+        "--height",
+        "90",
+    ]);
+    let file = std::io::BufReader::new(std::fs::File::open(&gif).unwrap());
+    let frames = image::codecs::gif::GifDecoder::new(file)
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(frames.len(), 7);
+    let total_ms: f64 = frames
+        .iter()
+        .map(|f| {
+            let (numerator, denominator) = f.delay().numer_denom_ms();
+            f64::from(numerator) / f64::from(denominator)
+        })
+        .sum();
+    // 0.8 s of motion at half speed plays for 1.6 s.
+    assert!((total_ms - 1600.0).abs() <= 10.0, "{total_ms} ms");
+    assert_eq!(frames[0].buffer().dimensions(), (160, 90));
+    // Only the GIF was asked for.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+#[test]
+fn a_shared_link_renders_its_state() {
+    let dir = scratch_dir("state");
+    let (frame, chart) = (dir.join("link.png"), dir.join("link_chart.png"));
+    let link = "http://127.0.0.1:8080/?to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3&t=0.2&az=120&el=35&dist=0.9&workspace=0";
+    succeed(&[
+        "render",
+        "--state",
+        link,
+        "--out",
+        frame.to_str().unwrap(),
+        "--width",
+        "320",
+        "--height",
+        "180",
+    ]);
+    succeed(&[
+        "chart",
+        "--state",
+        link,
+        "--out",
+        chart.to_str().unwrap(),
+        "--width",
+        "320",
+        "--height",
+        "180",
+    ]);
+    assert_eq!(load(&frame).dimensions(), (320, 180));
+    // The same frame as the flags that spell the link out.
+    let spelled = dir.join("spelled.png");
+    succeed(&[
+        "render",
+        "--to",
+        "0.05,-0.06,0.04",
+        "--duration",
+        "0.8",
+        "--case",
+        "platform-line/quintic",
+        "--case",
+        "com-line/s-curve:0.3",
+        "--time",
+        "0.2",
+        "--azimuth",
+        "120",
+        "--elevation",
+        "35",
+        "--distance",
+        "0.9",
+        "--no-workspace",
+        "--out",
+        spelled.to_str().unwrap(),
+        "--width",
+        "320",
+        "--height",
+        "180",
+    ]);
+    assert_eq!(
+        load(&frame),
+        load(&spelled),
+        "the link and its flags draw the same frame"
+    );
 }
 
 #[test]

@@ -5,115 +5,15 @@
 mod common;
 mod support;
 
-use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::Command;
 use std::time::Duration;
 
 use serde_json::Value;
-use support::webdriver::{Driver, Session};
-
-const WEBGPU_FLAGS: &[&str] = &[
-    "--enable-unsafe-webgpu",
-    "--enable-features=Vulkan",
-    "--use-vulkan=swiftshader",
-    "--use-webgpu-adapter=swiftshader",
-    // The compositor needs a GL to show the WebGPU canvas in a headless screenshot.
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-];
-const WEBGL_FLAGS: &[&str] = &["--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
-const LOAD_TIMEOUT: Duration = Duration::from_secs(60);
-
-fn dist() -> PathBuf {
-    let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist");
-    assert!(
-        dist.join("index.html").is_file() && dist.join("orthoglide_bg.wasm").is_file(),
-        "dist/ is not built: run web/build.sh (scripts/test.sh does)"
-    );
-    dist
-}
-
-fn artifacts() -> PathBuf {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/e2e");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// `orthoglide serve` on a free port, stopped on drop.
-struct Server {
-    process: Child,
-    url: String,
-}
-
-impl Server {
-    fn start(dist: &Path) -> Self {
-        let mut process = Command::new(env!("CARGO_BIN_EXE_orthoglide"))
-            .args(["serve", dist.to_str().unwrap(), "--port", "0"])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("the server starts");
-        let mut line = String::new();
-        BufReader::new(process.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        let url = line
-            .split_whitespace()
-            .last()
-            .filter(|u| u.starts_with("http://127.0.0.1:"))
-            .unwrap_or_else(|| panic!("unexpected server banner: {line}"))
-            .to_string();
-        Self { process, url }
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.process.kill();
-        let _ = self.process.wait();
-    }
-}
-
-/// Waits until the app has drawn a few frames and returns its summary.
-fn wait_until_running(session: &Session) -> Value {
-    session.wait_for(
-        "const s = window.orthoglide && window.orthoglide.summary(); return s && s.frames >= 1 ? s : null;",
-        LOAD_TIMEOUT,
-    )
-}
-
-/// The summary once the handles stop moving between frames (the first frames lay out panels).
-fn settled_summary(session: &Session) -> Value {
-    let mut previous = session.execute("return window.orthoglide.summary();");
-    for _ in 0..20 {
-        std::thread::sleep(Duration::from_millis(1100));
-        let current = session.execute("return window.orthoglide.summary();");
-        if current["handles"] == previous["handles"] && current["frames"] != previous["frames"] {
-            return current;
-        }
-        previous = current;
-    }
-    panic!("the handles never settled: {}", previous["handles"]);
-}
-
-fn vec3(value: &Value) -> [f64; 3] {
-    let a = value
-        .as_array()
-        .unwrap_or_else(|| panic!("not a vector: {value}"));
-    [
-        a[0].as_f64().unwrap(),
-        a[1].as_f64().unwrap(),
-        a[2].as_f64().unwrap(),
-    ]
-}
-
-fn point(value: &Value) -> [f64; 2] {
-    let a = value
-        .as_array()
-        .unwrap_or_else(|| panic!("not a point: {value}"));
-    [a[0].as_f64().unwrap(), a[1].as_f64().unwrap()]
-}
+use support::browser::{
+    Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, dist, point,
+    settled_summary, vec3, wait_until_running,
+};
+use support::webdriver::Driver;
 
 /// The peaks `orthoglide simulate` reports for the state in a summary.
 fn cli_peaks(summary: &Value) -> Vec<(String, f64, f64)> {
@@ -176,15 +76,6 @@ fn assert_peaks_match_cli(summary: &Value) {
             "{name}: app {app_moment}, CLI {moment}"
         );
     }
-}
-
-fn assert_no_console_errors(session: &Session, context: &str) {
-    let errors: Vec<Value> = session
-        .console()
-        .into_iter()
-        .filter(|entry| entry["level"] == "SEVERE")
-        .collect();
-    assert!(errors.is_empty(), "{context}: console errors: {errors:#?}");
 }
 
 fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> usize {

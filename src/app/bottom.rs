@@ -7,8 +7,18 @@ use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp};
 use crate::scene::build::force_at;
 use crate::scene::palette;
-use crate::ui::charts::{self, Chart, ChartKind};
+use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
 use crate::ui::{colour32, wording};
+
+/// A chart's time axis in CSS pixels: a point is `zoom` of them.
+fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
+    TimeAxis {
+        left_x: axis.left_x * zoom,
+        right_x: axis.right_x * zoom,
+        middle_y: axis.middle_y * zoom,
+        ..axis
+    }
+}
 
 /// Charts take a share of the window's height.
 pub(super) fn chart_height(ui: &egui::Ui) -> f32 {
@@ -93,11 +103,13 @@ impl OrthoglideApp {
         let cases = charts::case_series(&self.solution);
         let height = chart_height(ui);
         let top = ui.cursor().min;
-        let scrubbed = Chart::new(ChartKind::ForceMagnitude)
+        let chart = Chart::new(ChartKind::ForceMagnitude)
             .cursor(self.view.time_s)
             .height(height)
             .scrubbable()
             .show(ui, &cases);
+        self.force_time_axis = Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
+        let scrubbed = chart.scrubbed_s;
         let area = egui::Rect::from_min_max(top, ui.min_rect().max);
         self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
         drop(cases);
@@ -160,14 +172,19 @@ impl OrthoglideApp {
         };
         let mut scrubbed = None;
         let started = web_time::Instant::now();
-        let show = |ui: &mut egui::Ui, kind: ChartKind| {
+        let mut force_axis = None;
+        let mut show = |ui: &mut egui::Ui, kind: ChartKind| {
             ui.set_width(width);
-            Chart::new(kind)
+            let chart = Chart::new(kind)
                 .cursor(self.view.time_s)
                 .height(height)
                 .scrubbable()
                 .reset_bounds(reset)
-                .show(ui, &cases)
+                .show(ui, &cases);
+            if kind == ChartKind::ForceMagnitude {
+                force_axis = Some(chart.time_axis);
+            }
+            chart.scrubbed_s
         };
         let area = if narrow {
             egui::ScrollArea::vertical()
@@ -188,6 +205,7 @@ impl OrthoglideApp {
             .rect
         };
         self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
+        self.force_time_axis = force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         drop(cases);
         self.telemetry.charts_ms = started.elapsed().as_secs_f64() * 1e3;
         if let Some(t) = scrubbed {

@@ -123,6 +123,9 @@ impl OrthoglideApp {
             self.view.camera = self.framed_camera(aspect);
         }
         self.framed_layout = Some(self.layout);
+        let interval_s = self.telemetry.frame_interval_s.last();
+        let moving = self.view.playing || self.viewport.is_dragging();
+        self.viewport.render_scale = self.render_scale.update(interval_s, moving);
         let scene = self.scene();
         let legend = scene.clone();
         let target = self.settings.to_m;
@@ -216,14 +219,16 @@ impl OrthoglideApp {
         match self.layout {
             Layout::Narrow => {}
             Layout::Presentation => {
-                let text = self.presentation_key();
-                ui.painter_at(rect).text(
-                    rect.left_bottom() + Vec2::new(8.0, -6.0),
-                    Align2::LEFT_BOTTOM,
-                    text,
+                let painter = ui.painter_at(rect);
+                let galley = painter.layout_no_wrap(
+                    self.presentation_key(),
                     egui::FontId::proportional(11.0),
                     colour32(palette::TEXT),
                 );
+                let corner = rect.left_bottom() + Vec2::new(6.0, -6.0 - galley.size().y);
+                let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
+                painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
+                painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
             }
             Layout::Wide => {
                 egui::Area::new(egui::Id::unique("3d legend"))

@@ -8,6 +8,7 @@ mod fields;
 mod layout;
 pub mod platform;
 mod playback;
+mod quality;
 pub mod ranking;
 mod ranking_view;
 mod refusal;
@@ -93,6 +94,10 @@ pub struct OrthoglideApp {
     framed_layout: Option<Layout>,
     /// Where the view and charts are, for `summary()`.
     layout_report: LayoutReport,
+    /// The |F| chart's time axis this frame, for `summary()`.
+    force_time_axis: Option<crate::ui::charts::TimeAxis>,
+    /// Lowers the 3D view's resolution while slow frames move, restores it when still.
+    render_scale: quality::RenderScale,
     /// The first-look hint over the 3D view, until dismissed.
     show_hint: bool,
     /// The parameters drawer of the narrow layout.
@@ -212,6 +217,8 @@ impl OrthoglideApp {
             layout: Layout::Wide,
             framed_layout: None,
             layout_report: LayoutReport::default(),
+            force_time_axis: None,
+            render_scale: quality::RenderScale::default(),
             show_hint: true,
             drawer_open: false,
         }
@@ -289,6 +296,7 @@ impl eframe::App for OrthoglideApp {
             ctx.set_zoom_factor(zoom);
         }
         self.layout_report.charts_px = None;
+        self.force_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         match self.layout {
             Layout::Presentation => {

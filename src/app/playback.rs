@@ -5,7 +5,7 @@ use super::{OrthoglideApp, platform};
 
 /// A frame later than this after the last one (a hidden tab, a debugger) does not jump the
 /// playback ahead by the whole gap.
-const MAX_STEP_S: f64 = 0.5;
+const MAX_STEP_S: f64 = 2.0;
 
 /// One arrow-key press moves the target by a millimetre; with Shift, by a centimetre.
 const NUDGE_M: f64 = 0.001;

@@ -5,6 +5,7 @@ use web_time::Instant;
 
 use super::{OrthoglideApp, platform, url};
 use crate::physics::Comparison;
+use crate::ui::charts::TimeAxis;
 
 /// One case's headline figures, as `simulate`'s JSON names them.
 #[derive(Debug, Clone, Serialize)]
@@ -83,6 +84,10 @@ pub struct Summary {
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
     pub frames_per_second: f64,
+    /// The 3D view's render scale this frame (below 1 while slow frames move).
+    pub render_scale: f32,
+    /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
+    pub force_chart_time_axis: Option<TimeAxis>,
 }
 
 impl Summary {
@@ -178,6 +183,8 @@ impl OrthoglideApp {
             charts_px: self.layout_report.charts_px,
             robot_px: self.layout_report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
+            force_chart_time_axis: self.force_time_axis,
+            render_scale: self.viewport.render_scale,
         };
         if let Ok(json) = serde_json::to_string(&summary) {
             *sink.borrow_mut() = json;

@@ -24,6 +24,11 @@ impl RollingMean {
         self.values.push_back(value);
     }
 
+    /// The most recent value; zero before the first.
+    pub(super) fn last(&self) -> f64 {
+        self.values.back().copied().unwrap_or(0.0)
+    }
+
     /// Zero before the first value.
     pub(super) fn mean(&self) -> f64 {
         self.values.iter().sum::<f64>() / self.values.len().max(1) as f64

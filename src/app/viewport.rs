@@ -101,10 +101,28 @@ enum Drag {
 }
 
 /// Interaction state that outlives a frame.
-#[derive(Default)]
 pub(super) struct Viewport {
     drag: Option<Drag>,
     hovered_axis: Option<usize>,
+    /// The share of the view's pixels the scene is rendered at (quality.rs sets it).
+    pub(super) render_scale: f32,
+}
+
+impl Default for Viewport {
+    fn default() -> Self {
+        Self {
+            drag: None,
+            hovered_axis: None,
+            render_scale: 1.0,
+        }
+    }
+}
+
+impl Viewport {
+    /// Whether the user is dragging anything in the view.
+    pub(super) fn is_dragging(&self) -> bool {
+        self.drag.is_some()
+    }
 }
 
 /// What a frame of the viewport reports.
@@ -275,7 +293,7 @@ impl Viewport {
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
-        paint(ui, rect, scene, camera);
+        paint(ui, rect, scene, camera, self.render_scale);
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
             paint_refusal_beside(ui, rect, origin, text);
         }
@@ -387,8 +405,9 @@ fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
 }
 
 /// Hands the scene to the renderer through a paint callback, then labels it.
-fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera) {
-    let pixels_per_point = ui.ctx().pixels_per_point();
+fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, render_scale: f32) {
+    // The compositor stretches the texture over the view, so a lower scale only softens it.
+    let pixels_per_point = ui.ctx().pixels_per_point() * render_scale;
     let size_px = [
         (rect.width() * pixels_per_point).round().max(1.0) as u32,
         (rect.height() * pixels_per_point).round().max(1.0) as u32,

@@ -11,6 +11,8 @@ use crate::physics::{
 };
 
 use super::CliError;
+use crate::app::settings::{Settings, View};
+use crate::app::url;
 
 /// The motion and robot every subcommand needs; the end pose is declared by each subcommand,
 /// since `simulate` requires it and the renderers default to the paper's.
@@ -43,25 +45,79 @@ pub(super) struct MotionArgs {
     /// Robot parameters (TOML); default: the LS2N prototype.
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
+    /// A shared link, or its query (what the app's *Copy link* gives): start, target, duration,
+    /// cases, robot and, for the renderers, camera and time, read exactly as the app reads them.
+    #[arg(
+        long,
+        value_name = "QUERY",
+        conflicts_with_all = ["from", "duration", "cases", "config"]
+    )]
+    pub state: Option<String>,
+}
+
+/// What a subcommand solved: the robot, the cases, and the view a shared link asked for.
+pub(super) struct Solved {
+    pub params: RobotParams,
+    pub comparison: Comparison,
+    /// The link's camera, time and toggles, where `--state` gave one.
+    pub view: Option<View>,
+}
+
+/// Reads `--state` as the app reads its URL; the first refused key is the error.
+fn read_state(text: &str) -> Result<(Settings, View), CliError> {
+    // A whole link works as well as its query.
+    let query = text.split_once('?').map_or(text, |(_, query)| query);
+    let (mut settings, mut view) = (Settings::default(), View::default());
+    let warnings = url::apply_query(query, &mut settings, &mut view);
+    match warnings.first() {
+        None => Ok((settings, view)),
+        Some(warning) => {
+            let reason = warning.trim_start_matches("URL: ");
+            let reason = reason.strip_suffix("; ignored").unwrap_or(reason);
+            Err(CliError(format!("--state: {reason}")))
+        }
+    }
 }
 
 impl MotionArgs {
-    /// Loads the robot and solves every case, or names what was wrong.
-    pub(super) fn solve(&self, to: Vec3) -> Result<(RobotParams, Comparison), CliError> {
-        let params = load_params(self.config.as_deref())?;
-        let request = MotionRequest {
-            from_m: self.from,
-            to_m: to,
-            duration_s: self.duration,
-            samples: self.samples,
-        };
-        let cases = if self.cases.is_empty() {
-            CaseSpec::PAPER.to_vec()
-        } else {
-            self.cases.clone()
+    /// Loads the robot and solves every case for the target `to` (or `--state`'s), or names
+    /// what was wrong.
+    pub(super) fn solve(&self, to: Vec3) -> Result<Solved, CliError> {
+        let (params, request, cases, view) = match &self.state {
+            Some(state) => {
+                let (settings, view) = read_state(state)?;
+                let request = MotionRequest {
+                    samples: self.samples,
+                    ..settings.request()
+                };
+                (
+                    settings.params,
+                    request,
+                    settings.cases.to_vec(),
+                    Some(view),
+                )
+            }
+            None => {
+                let request = MotionRequest {
+                    from_m: self.from,
+                    to_m: to,
+                    duration_s: self.duration,
+                    samples: self.samples,
+                };
+                let cases = if self.cases.is_empty() {
+                    CaseSpec::PAPER.to_vec()
+                } else {
+                    self.cases.clone()
+                };
+                (load_params(self.config.as_deref())?, request, cases, None)
+            }
         };
         let comparison = Comparison::run(&params, &request, &cases).map_err(flag_error)?;
-        Ok((params, comparison))
+        Ok(Solved {
+            params,
+            comparison,
+            view,
+        })
     }
 }
 

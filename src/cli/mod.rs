@@ -2,6 +2,7 @@
 //!
 //! Every user error exits with status 2 and one line on stderr naming the bad value.
 
+mod animation;
 mod app;
 mod args;
 mod output;

@@ -6,15 +6,20 @@ use clap::Args;
 use image::RgbaImage;
 
 use super::args::{MotionArgs, parse_vector};
-use super::{CliError, output};
+use super::{CliError, animation, output};
 use crate::figure::Figures;
 use crate::physics::workspace;
 use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
 
 /// The paper's end pose, the default target of the renderers.
-pub(super) const PAPER_TARGET: &str = "-0.1,0.07,-0.11";
+fn paper_target() -> Vec3 {
+    crate::physics::MotionRequest::paper().to_m
+}
 const MAX_FRAMES: usize = 10_000;
+/// A GIF slower than a twentieth of real time, or faster than 20 times, is a typo.
+const MIN_GIF_SPEED: f64 = 0.05;
+const MAX_GIF_SPEED: f64 = 20.0;
 /// Checked before a device exists; the device may allow less.
 const MAX_SIDE_PX: u32 = 8192;
 
@@ -53,9 +58,9 @@ impl FrameSize {
 
 #[derive(Args)]
 pub(super) struct RenderArgs {
-    /// End platform pose X,Y,Z in metres.
-    #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
-    to: Vec3,
+    /// End platform pose X,Y,Z in metres (default: the paper's, -0.1,0.07,-0.11).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vector, allow_hyphen_values = true, conflicts_with = "state")]
+    to: Option<Vec3>,
     #[command(flatten)]
     motion: MotionArgs,
     /// The instant drawn, in seconds (default: mid-motion).
@@ -78,9 +83,22 @@ pub(super) struct RenderArgs {
     /// The PNG to write (one frame).
     #[arg(long, value_name = "FILE.png", required_unless_present = "frames")]
     out: Option<PathBuf>,
-    /// Render an animation of N frames evenly spaced over the motion into --out-dir.
-    #[arg(long, value_name = "N", requires = "out_dir", conflicts_with = "time")]
+    /// Render an animation of N frames evenly spaced over the motion, into --out-dir as PNGs
+    /// and/or into --gif.
+    #[arg(long, value_name = "N", conflicts_with = "time")]
     frames: Option<usize>,
+    /// Write the --frames as one looping GIF whose frame delays add up to the motion's duration
+    /// at --speed.
+    #[arg(long, value_name = "FILE.gif", requires = "frames")]
+    gif: Option<PathBuf>,
+    /// Playback speed of the GIF relative to real time.
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 1.0,
+        allow_hyphen_values = true
+    )]
+    speed: f64,
     /// Where the frames go, as frame_0000.png, frame_0001.png, ...
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
@@ -91,9 +109,9 @@ pub(super) struct RenderArgs {
 
 #[derive(Args)]
 pub(super) struct ChartArgs {
-    /// End platform pose X,Y,Z in metres.
-    #[arg(long, value_name = "X,Y,Z", default_value = PAPER_TARGET, value_parser = parse_vector, allow_hyphen_values = true)]
-    to: Vec3,
+    /// End platform pose X,Y,Z in metres (default: the paper's, -0.1,0.07,-0.11).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vector, allow_hyphen_values = true, conflicts_with = "state")]
+    to: Option<Vec3>,
     #[command(flatten)]
     motion: MotionArgs,
     #[command(flatten)]
@@ -118,8 +136,9 @@ fn check_png_path(flag: &str, path: &Path) -> Result<(), CliError> {
     }
 }
 
-fn camera(args: &RenderArgs) -> Result<OrbitCamera, CliError> {
-    let default = OrbitCamera::default();
+/// The camera: the flags over the link's camera over the default.
+fn camera(args: &RenderArgs, link: Option<OrbitCamera>) -> Result<OrbitCamera, CliError> {
+    let default = link.unwrap_or_default();
     OrbitCamera {
         azimuth_deg: args.azimuth.unwrap_or(default.azimuth_deg),
         elevation_deg: args.elevation.unwrap_or(default.elevation_deg),
@@ -155,35 +174,72 @@ fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
     lines
 }
 
-pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
-    let (params, comparison) = args.motion.solve(args.to)?;
-    let duration = comparison.request.duration_s;
-    let times: Vec<f64> = match args.frames {
-        Some(0) => return Err(CliError("--frames 0: must be at least 1".into())),
-        Some(n) if n > MAX_FRAMES => {
-            return Err(CliError(format!("--frames {n}: at most {MAX_FRAMES}")));
-        }
-        Some(1) => vec![0.5 * duration],
-        Some(n) => (0..n)
+/// The instants drawn: one (`--time`, the link's time, or mid-motion) or `--frames` of them.
+fn frame_times(
+    args: &RenderArgs,
+    duration: f64,
+    link_time_s: Option<f64>,
+) -> Result<Vec<f64>, CliError> {
+    match args.frames {
+        Some(0) => Err(CliError("--frames 0: must be at least 1".into())),
+        Some(n) if n > MAX_FRAMES => Err(CliError(format!("--frames {n}: at most {MAX_FRAMES}"))),
+        Some(_) if args.out_dir.is_none() && args.gif.is_none() => Err(CliError(
+            "--frames: say where they go with --out-dir DIR or --gif FILE.gif".into(),
+        )),
+        Some(1) => Ok(vec![0.5 * duration]),
+        Some(n) => Ok((0..n)
             .map(|k| duration * k as f64 / (n - 1) as f64)
-            .collect(),
+            .collect()),
         None => {
-            let time = args.time.unwrap_or(0.5 * duration);
+            let time = args
+                .time
+                .or(link_time_s.map(|t| t.min(duration)))
+                .unwrap_or(0.5 * duration);
             if !(time.is_finite() && (0.0..=duration).contains(&time)) {
                 return Err(CliError(format!(
                     "--time {time}: must lie in [0, {duration}] s"
                 )));
             }
-            vec![time]
+            Ok(vec![time])
         }
-    };
-    let camera = camera(args)?;
+    }
+}
+
+fn check_outputs(args: &RenderArgs) -> Result<(), CliError> {
     if let Some(path) = &args.out {
         check_png_path("--out", path)?;
     }
     if let Some(path) = &args.chart {
         check_png_path("--chart", path)?;
     }
+    if let Some(path) = &args.gif {
+        let is_gif = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("gif"));
+        if !is_gif {
+            return Err(CliError(format!(
+                "--gif {}: the file name must end in .gif",
+                path.display()
+            )));
+        }
+        if !(args.speed.is_finite() && (MIN_GIF_SPEED..=MAX_GIF_SPEED).contains(&args.speed)) {
+            return Err(CliError(format!(
+                "--speed {}: must lie in [{MIN_GIF_SPEED}, {MAX_GIF_SPEED}]",
+                args.speed
+            )));
+        }
+    }
+    Ok(())
+}
+
+pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
+    let solved = args.motion.solve(args.to.unwrap_or_else(paper_target))?;
+    let (params, comparison) = (&solved.params, &solved.comparison);
+    let duration = comparison.request.duration_s;
+    let times = frame_times(args, duration, solved.view.as_ref().map(|v| v.time_s))?;
+    let camera = camera(args, solved.view.as_ref().map(|v| v.camera))?;
+    check_outputs(args)?;
     let size = args.size.checked()?;
     let mut figures = Figures::new()?;
     figures
@@ -193,23 +249,33 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
         std::fs::create_dir_all(dir)
             .map_err(|err| CliError(format!("--out-dir {}: {err}", dir.display())))?;
     }
-    let workspace = (!args.no_workspace).then(|| {
+    let show_workspace =
+        !args.no_workspace && solved.view.as_ref().is_none_or(|v| v.show_workspace);
+    let workspace = show_workspace.then(|| {
         workspace::conditioned_cube(&params.geometry, workspace::DEFAULT_MIN_INVERSE_CONDITION)
     });
+    let mut animation = Vec::new();
     for (index, &time_s) in times.iter().enumerate() {
-        let scene = scene::comparison_scene(&params, &comparison, time_s, workspace);
-        let image = figures.scene_frame(&scene, &camera, size, &caption(&comparison, time_s))?;
-        let path = match (&args.out_dir, args.frames) {
-            (Some(dir), Some(_)) => dir.join(format!("frame_{index:04}.png")),
-            _ => args
-                .out
-                .clone()
-                .unwrap_or_else(|| PathBuf::from("frame.png")),
-        };
-        save_png(&path, &image)?;
+        let scene = scene::comparison_scene(params, comparison, time_s, workspace);
+        let image = figures.scene_frame(&scene, &camera, size, &caption(comparison, time_s))?;
+        match (&args.out_dir, args.frames) {
+            (Some(dir), Some(_)) => save_png(&dir.join(format!("frame_{index:04}.png")), &image)?,
+            (None, Some(_)) => {}
+            _ => save_png(
+                args.out.as_deref().unwrap_or(Path::new("frame.png")),
+                &image,
+            )?,
+        }
+        if args.gif.is_some() {
+            animation.push(image);
+        }
+    }
+    if let Some(path) = &args.gif {
+        let delays = animation::frame_delays_ms(duration, args.speed, animation.len());
+        animation::save_gif(path, animation, &delays)?;
     }
     if let Some(path) = &args.chart {
-        let image = figures.chart_frame(&comparison, size)?;
+        let image = figures.chart_frame(comparison, size)?;
         save_png(path, &image)?;
     }
     Ok(())
@@ -218,7 +284,10 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
 pub(super) fn run_chart(args: &ChartArgs) -> Result<(), CliError> {
     check_png_path("--out", &args.out)?;
     let size = args.size.checked()?;
-    let (_, comparison) = args.motion.solve(args.to)?;
+    let comparison = args
+        .motion
+        .solve(args.to.unwrap_or_else(paper_target))?
+        .comparison;
     let mut figures = Figures::new()?;
     figures
         .check_size(size)

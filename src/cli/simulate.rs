@@ -22,8 +22,15 @@ enum OutputFormat {
 #[derive(Args)]
 pub(super) struct SimulateArgs {
     /// End platform pose X,Y,Z in metres (the paper: -0.1,0.07,-0.11).
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vector, allow_hyphen_values = true)]
-    to: Vec3,
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        value_parser = parse_vector,
+        allow_hyphen_values = true,
+        required_unless_present = "state",
+        conflicts_with = "state"
+    )]
+    to: Option<Vec3>,
     #[command(flatten)]
     motion: MotionArgs,
     #[arg(long, value_enum, default_value = "table")]
@@ -34,7 +41,10 @@ pub(super) struct SimulateArgs {
 }
 
 pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
-    let (_, comparison) = args.motion.solve(args.to)?;
+    let comparison = args
+        .motion
+        .solve(args.to.unwrap_or_else(Vec3::zeros))?
+        .comparison;
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),
         OutputFormat::Json => Ok(export::json::write(&comparison, out)?),

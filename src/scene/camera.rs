@@ -86,28 +86,64 @@ impl OrbitCamera {
         let (lo, hi) = points
             .iter()
             .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
-        let aimed = Self {
+        let mut camera = Self {
             target: 0.5 * (lo + hi),
             ..self
         };
-        let fits = |distance_m: f32| {
-            let camera = Self {
-                distance_m,
-                ..aimed
+        // Perspective makes the picture of the box's middle off-centre: fit, re-centre on what
+        // the picture shows, and fit again.
+        for _ in 0..3 {
+            camera.distance_m = camera.fitting_distance_m(points, aspect, fill);
+            let Some((centre_x, centre_y)) = camera.picture_centre(points, aspect) else {
+                break;
             };
-            let view_projection = camera.view_projection(aspect);
-            points.iter().all(|p| {
+            let view = camera.view();
+            let (right, up) = (view.row(0).xyz(), view.row(1).xyz());
+            let half_height_m = camera.distance_m * (camera.fov_y_deg.to_radians() * 0.5).tan();
+            camera.target +=
+                right * centre_x * half_height_m * aspect + up * centre_y * half_height_m;
+        }
+        camera.distance_m = camera.fitting_distance_m(points, aspect, fill);
+        camera
+    }
+
+    /// The points in normalised device coordinates, or None if one is behind the eye.
+    fn ndc(&self, points: &[Vec3], aspect: f32) -> Option<Vec<[f32; 2]>> {
+        let view_projection = self.view_projection(aspect);
+        points
+            .iter()
+            .map(|p| {
                 let clip = view_projection * p.extend(1.0);
-                clip.w > 0.0 && {
-                    let ndc = clip.xyz() / clip.w;
-                    ndc.x.abs() <= fill && ndc.y.abs() <= fill
-                }
+                (clip.w > 0.0).then(|| [clip.x / clip.w, clip.y / clip.w])
             })
+            .collect()
+    }
+
+    /// The middle of the points' picture, in normalised device coordinates.
+    fn picture_centre(&self, points: &[Vec3], aspect: f32) -> Option<(f32, f32)> {
+        let ndc = self.ndc(points, aspect)?;
+        let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+        for [x, y] in ndc {
+            lo = [lo[0].min(x), lo[1].min(y)];
+            hi = [hi[0].max(x), hi[1].max(y)];
+        }
+        Some((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])))
+    }
+
+    /// The least distance at which every point lies within the central `fill` of the view.
+    fn fitting_distance_m(&self, points: &[Vec3], aspect: f32, fill: f32) -> f32 {
+        let fits = |distance_m: f32| {
+            Self {
+                distance_m,
+                ..*self
+            }
+            .ndc(points, aspect)
+            .is_some_and(|ndc| ndc.iter().all(|[x, y]| x.abs() <= fill && y.abs() <= fill))
         };
         // Whether the points fit only grows with the distance, so bisect on it.
         let (mut near, mut far) = (MIN_DISTANCE_M, MAX_DISTANCE_M);
         if fits(near) {
-            far = near;
+            return near;
         }
         for _ in 0..40 {
             let middle = 0.5 * (near + far);
@@ -117,10 +153,7 @@ impl OrbitCamera {
                 near = middle;
             }
         }
-        Self {
-            distance_m: far,
-            ..aimed
-        }
+        far
     }
 
     /// Turns about the target; elevation is clamped short of the poles.
@@ -214,6 +247,16 @@ mod tests {
                 .map(|[x, y]| ((x / width - 0.5).abs() * 2.0).max((y / height - 0.5).abs() * 2.0))
                 .fold(0.0, f32::max);
             assert!((reach - 0.8).abs() < 0.01, "{aspect}: {reach}");
+            // And centred: the picture reaches about as far up as down.
+            let (top, bottom) = projected
+                .iter()
+                .fold((f32::INFINITY, 0.0_f32), |(t, b), [_, y]| {
+                    (t.min(*y), b.max(*y))
+                });
+            assert!(
+                (top - (height - bottom)).abs() < 0.05 * height,
+                "{top} {bottom}"
+            );
         }
     }
 

@@ -153,7 +153,7 @@ const CONSTANT_SPREAD: f64 = 1e-6;
 
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
 /// the curves.
-const HEADROOM: f64 = 0.45;
+const HEADROOM: f64 = 0.8;
 
 /// How a magnitude curve is labelled: its peak, or its value when it does not vary (bang-bang
 /// in COM space has |F| constant, and marking its "peak" at t = 0 would mislead).
@@ -267,8 +267,8 @@ impl Chart {
             })
     }
 
-    /// Draws the chart; returns the time under a click or drag when it is scrubbable.
-    pub fn show(self, ui: &mut egui::Ui, cases: &[CaseSeries]) -> Option<f64> {
+    /// Draws the chart; reports the time under a click or drag when it is scrubbable.
+    pub fn show(self, ui: &mut egui::Ui, cases: &[CaseSeries]) -> ChartResponse {
         let kind = self.kind;
         let (low, high) = self.data_range(cases);
         let duration_s = cases
@@ -303,13 +303,55 @@ impl Chart {
             if let Some(t_s) = self.cursor_s {
                 draw_cursor(plot, kind, cases, t_s, duration_s);
             }
-            let pressed = plot.response().is_pointer_button_down_on();
+            // The release counts too: on a slow frame the last move and the release arrive
+            // together, and the time must land where the pointer let go.
+            let response = plot.response();
+            let active = response.is_pointer_button_down_on()
+                || response.drag_stopped()
+                || response.clicked();
             plot.pointer_coordinate()
-                .filter(|_| pressed)
+                .filter(|_| active)
                 .map(|point| point.x)
         });
-        if self.scrub { response.inner } else { None }
+        let transform = &response.transform;
+        let frame = *transform.frame();
+        let bounds = transform.bounds();
+        ChartResponse {
+            scrubbed_s: if self.scrub { response.inner } else { None },
+            time_axis: TimeAxis {
+                left_x: transform.position_from_point_x(bounds.min()[0]),
+                right_x: transform.position_from_point_x(bounds.max()[0]),
+                middle_y: frame.center().y,
+                start_s: bounds.min()[0],
+                end_s: bounds.max()[0],
+            },
+        }
     }
+}
+
+/// Where a chart's time axis lies on screen: enough for a test to click at a given time.
+/// Positions are in egui points here, in CSS pixels in the app's `summary()`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TimeAxis {
+    /// The screen x of `start_s`.
+    pub left_x: f32,
+    /// The screen x of `end_s`.
+    pub right_x: f32,
+    /// A screen y inside the plot.
+    pub middle_y: f32,
+    /// The time at the plot's left edge.
+    pub start_s: f64,
+    /// The time at the plot's right edge.
+    pub end_s: f64,
+}
+
+/// What a drawn chart reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartResponse {
+    /// The time under a click or drag, for a scrubbable chart.
+    pub scrubbed_s: Option<f64>,
+    /// The chart's time axis on screen.
+    pub time_axis: TimeAxis,
 }
 
 /// A case's curves and its peak (or constant) label.
@@ -387,10 +429,15 @@ fn draw_cursor(
     if kind.has_components() {
         return;
     }
-    for case in cases {
-        let Some(value) = value_at(case.samples, kind, t_s) else {
-            continue;
-        };
+    let values: Vec<(&CaseSeries, f64)> = cases
+        .iter()
+        .filter_map(|case| value_at(case.samples, kind, t_s).map(|v| (case, v)))
+        .collect();
+    let highest = values
+        .iter()
+        .map(|(_, v)| *v)
+        .fold(f64::NEG_INFINITY, f64::max);
+    for &(case, value) in &values {
         let colour = colour32(case.colour);
         plot.points(
             Points::new("", vec![[t_s, value]])
@@ -399,12 +446,6 @@ fn draw_cursor(
                 .color(colour),
         );
         let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
-        // Left of the cursor in the second half of the motion, right of it in the first.
-        let anchor = if t_s > 0.5 * duration_s {
-            egui::Align2::RIGHT_TOP
-        } else {
-            egui::Align2::LEFT_TOP
-        };
         plot.text(
             Text::new(
                 "",
@@ -412,9 +453,21 @@ fn draw_cursor(
                 egui::RichText::new(format!(" {value:.3} {unit} ")).strong(),
             )
             .id(("cursor label", case.name))
-            .anchor(anchor)
+            .anchor(cursor_label_anchor(t_s, duration_s, value >= highest))
             .color(colour),
         );
+    }
+}
+
+/// A cursor value's label: beside the cursor on the side with room (right of it in the first
+/// half of the motion), the highest value's label above its point and the others below, so two
+/// close values never write over each other.
+fn cursor_label_anchor(t_s: f64, duration_s: f64, highest: bool) -> egui::Align2 {
+    match (t_s > 0.5 * duration_s, highest) {
+        (false, true) => egui::Align2::LEFT_BOTTOM,
+        (false, false) => egui::Align2::LEFT_TOP,
+        (true, true) => egui::Align2::RIGHT_BOTTOM,
+        (true, false) => egui::Align2::RIGHT_TOP,
     }
 }
 
@@ -468,6 +521,20 @@ mod tests {
                 time_s: 0.2,
                 value: 1.9
             }
+        );
+    }
+
+    #[test]
+    fn close_cursor_values_are_labelled_apart() {
+        let (high, low) = (
+            cursor_label_anchor(0.3, 1.0, true),
+            cursor_label_anchor(0.3, 1.0, false),
+        );
+        assert_eq!(high, egui::Align2::LEFT_BOTTOM);
+        assert_eq!(low, egui::Align2::LEFT_TOP);
+        assert_eq!(
+            cursor_label_anchor(0.7, 1.0, true),
+            egui::Align2::RIGHT_BOTTOM
         );
     }
 

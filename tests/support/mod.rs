@@ -1,4 +1,5 @@
 //! Helpers shared by the end-to-end tests.
-#![allow(missing_docs, unreachable_pub)]
+#![allow(dead_code, missing_docs, unreachable_pub)]
 
+pub mod browser;
 pub mod webdriver;

@@ -192,6 +192,22 @@ impl Session<'_> {
         );
     }
 
+    /// Resizes the window (CSS pixels; headless Chromium has no frame around the page).
+    pub fn set_window_size(&self, width: u32, height: u32) {
+        self.command("window/rect", json!({ "width": width, "height": height }));
+    }
+
+    /// Presses and releases one key, given as a WebDriver key code (e.g. "\u{E014}", right).
+    pub fn press_key(&self, key: &str) {
+        self.command(
+            "actions",
+            json!({"actions": [{"type": "key", "id": "keyboard", "actions": [
+                {"type": "keyDown", "value": key},
+                {"type": "keyUp", "value": key},
+            ]}]}),
+        );
+    }
+
     /// Browser console entries since the last call (chromedriver's log endpoint).
     pub fn console(&self) -> Vec<Value> {
         let response = self

@@ -1,0 +1,212 @@
+//! End to end, the sizes people use: a phone (390x844), a laptop (1024x768), a projector in
+//! presentation mode (1280x720, 1920x1080); scrubbing in the force chart; keyboard nudges; the
+//! live region. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
+//! Screenshots go to target/e2e/.
+
+mod common;
+mod support;
+
+use std::time::Duration;
+
+use serde_json::Value;
+use support::browser::{
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, point, settled_summary, vec3,
+    wait_until_running,
+};
+use support::webdriver::{Driver, Session};
+
+fn rect(value: &Value) -> [f64; 4] {
+    let a = value
+        .as_array()
+        .unwrap_or_else(|| panic!("not a rectangle: {value}"));
+    std::array::from_fn(|i| a[i].as_f64().unwrap())
+}
+
+fn inside(p: [f64; 2], r: [f64; 4]) -> bool {
+    p[0] >= r[0] && p[0] <= r[0] + r[2] && p[1] >= r[1] && p[1] <= r[1] + r[3]
+}
+
+/// Opens `query` with a page of `width` x `height` CSS pixels, waits for the layout to settle,
+/// keeps a screenshot.
+fn open(session: &Session, server: &Server, query: &str, size: (u32, u32), name: &str) -> Value {
+    // The window's size includes what the browser keeps for itself: grow it by that much.
+    session.set_window_size(size.0, size.1);
+    let (inner_width, inner_height) = page_size(session);
+    session.set_window_size(
+        2 * size.0 - inner_width as u32,
+        2 * size.1 - inner_height as u32,
+    );
+    session.navigate(&format!("{}?backend=webgl{query}", server.url));
+    wait_until_running(session);
+    let summary = settled_summary(session);
+    std::fs::write(
+        artifacts().join(format!("{name}.png")),
+        session.screenshot(),
+    )
+    .unwrap();
+    summary
+}
+
+/// One browser at a time: the machine has two cores, and frame rates are measured here.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn page_size(session: &Session) -> (f64, f64) {
+    let size = session.execute("return [window.innerWidth, window.innerHeight];");
+    (size[0].as_f64().unwrap(), size[1].as_f64().unwrap())
+}
+
+#[test]
+fn the_app_at_the_sizes_people_use() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("layouts");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+
+    // A phone held upright: the 3D view above the charts, every handle on it.
+    let phone = open(&session, &server, "", (390, 844), "phone_390x844");
+    let (width, height) = page_size(&session);
+    assert_eq!((width, height), (390.0, 844.0), "the page is a phone's");
+    let view = rect(&phone["viewport_px"]);
+    let share = view[2] * view[3] / (width * height);
+    assert!(share >= 0.35, "the 3D view covers {:.0} %", 100.0 * share);
+    for handle in ["origin", "x", "y", "z"] {
+        let p = point(&phone["handles"][handle]);
+        assert!(inside(p, view), "handle {handle} {p:?} outside {view:?}");
+    }
+    assert!(rect(&phone["charts_px"])[1] >= view[1] + view[3] - 1.0);
+
+    // A laptop: the charts' legends and labels stay inside their charts.
+    let laptop = open(&session, &server, "", (1024, 768), "laptop_1024x768");
+    assert!(laptop["charts_px"].is_array() && laptop["viewport_px"].is_array());
+
+    // A projector: the robot fills the view.
+    for (w, h) in [(1280, 720), (1920, 1080)] {
+        let name = format!("presentation_{w}x{h}");
+        let projector = open(&session, &server, "&present=1", (w, h), &name);
+        let view = rect(&projector["viewport_px"]);
+        let robot = rect(&projector["robot_px"]);
+        assert!(
+            robot[3] >= 0.5 * view[3],
+            "{name}: the robot is {:.0} px of a {:.0} px view",
+            robot[3],
+            view[3]
+        );
+        assert_eq!(projector["presentation"], true);
+    }
+    assert_no_console_errors(&session, "layouts");
+}
+
+#[test]
+fn scrubbing_the_force_chart_and_nudging_the_target() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("scrub");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let before = open(&session, &server, "", (1400, 900), "scrub_before");
+    let axis = &before["force_chart_time_axis"];
+    let x_at = |t: f64| {
+        let (left, right) = (
+            axis["left_x"].as_f64().unwrap(),
+            axis["right_x"].as_f64().unwrap(),
+        );
+        let (start, end) = (
+            axis["start_s"].as_f64().unwrap(),
+            axis["end_s"].as_f64().unwrap(),
+        );
+        left + (t - start) / (end - start) * (right - left)
+    };
+    let y = axis["middle_y"].as_f64().unwrap();
+    session.drag([x_at(0.2), y], [x_at(0.7), y], 20);
+    let after = session.wait_for(
+        "const s = window.orthoglide.summary(); return Math.abs(s.time_s - 0.7) < 0.02 ? s : null;",
+        Duration::from_secs(20),
+    );
+    assert_eq!(after["playing"], false, "scrubbing pauses the playback");
+    // The plot did not pan: the same times at the same places.
+    for key in ["start_s", "end_s", "left_x", "right_x"] {
+        let (a, b) = (
+            before["force_chart_time_axis"][key].as_f64().unwrap(),
+            after["force_chart_time_axis"][key].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() < 1e-6, "{key}: {a} -> {b}");
+    }
+    // The arrow keys nudge the target by a millimetre, and the live region says so.
+    let to = vec3(&after["to"]);
+    session.press_key("\u{E014}");
+    let nudged = session.wait_for(
+        &format!(
+            "const s = window.orthoglide.summary(); return s.to[0] > {} ? s : null;",
+            to[0]
+        ),
+        Duration::from_secs(20),
+    );
+    let moved = vec3(&nudged["to"]);
+    assert!((moved[0] - (to[0] + 0.001)).abs() < 1e-9, "{moved:?}");
+    assert_eq!([moved[1], moved[2]], [to[1], to[2]]);
+    let spoken = session.wait_for(
+        &format!(
+            "const t = document.getElementById('announcer').textContent; \
+             return t.includes('{:.3}') ? t : null;",
+            moved[0]
+        ),
+        Duration::from_secs(10),
+    );
+    assert!(
+        spoken
+            .as_str()
+            .unwrap_or_default()
+            .contains("peak shaking force"),
+        "{spoken}"
+    );
+    assert_no_console_errors(&session, "scrub and nudge");
+}
+
+/// The app's playback time and the page's clock, in seconds.
+fn clocks(session: &Session) -> (f64, f64) {
+    let both =
+        session.execute("return [window.orthoglide.summary().time_s, performance.now() / 1000];");
+    (both[0].as_f64().unwrap(), both[1].as_f64().unwrap())
+}
+
+#[test]
+fn presentation_playback_follows_the_wall_clock() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("playback");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let mut figures = Vec::new();
+    for (w, h) in [(640, 360), (1280, 720)] {
+        // A 20 s motion does not wrap around during the measurement.
+        let name = format!("playback_{w}x{h}");
+        open(
+            &session,
+            &server,
+            "&present=1&duration=20&t=0",
+            (w, h),
+            &name,
+        );
+        let (app_start, wall_start) = clocks(&session);
+        std::thread::sleep(Duration::from_secs(5));
+        let (app_end, wall_end) = clocks(&session);
+        let ratio = (app_end - app_start) / (wall_end - wall_start);
+        let summary = session.execute("return window.orthoglide.summary();");
+        assert!(
+            (ratio - 1.0).abs() <= 0.05,
+            "{name}: playback ran at {ratio:.3} of real time"
+        );
+        figures.push(serde_json::json!({
+            "size": format!("{w}x{h}"),
+            "playback_over_wall_clock": ratio,
+            "frames_per_second": summary["frames_per_second"],
+            "frame_ms": summary["frame_ms"],
+            "render_scale": summary["render_scale"],
+        }));
+    }
+    assert_no_console_errors(&session, "playback");
+    let text = serde_json::to_string_pretty(&figures).unwrap();
+    std::fs::write(artifacts().join("playback_figures.json"), &text).unwrap();
+    eprintln!("playback figures: {text}");
+}
