@@ -25,12 +25,50 @@ step "wasm-opt -Oz"
   --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
   --strip-debug --strip-producers \
   "$staging/orthoglide_bg.wasm" -o "$staging/orthoglide_bg.wasm"
-cp index.html web/style.css "$staging/"
+cp index.html web/style.css web/manifest.webmanifest web/icon.svg "$staging/"
+# The service worker's cache is named after the build, so an update never serves old files.
+build=$(sha256sum "$staging/orthoglide_bg.wasm" "$staging/orthoglide.js" index.html web/style.css | sha256sum | cut -c1-16)
+sed "s/@BUILD@/$build/" web/sw.js > "$staging/sw.js"
 # The model document, linked from the app's Explain panel.
 cp docs/model.md "$staging/model.md"
+
+step "orthoglide-offline.html (one file: style, glue and wasm inside)"
+# index.html with the style sheet inlined and the module's import replaced by the glue itself,
+# which then instantiates the wasm from bytes embedded as base64: no fetch, so file:// works.
+offline="$staging/orthoglide-offline.html"
+while IFS= read -r line; do
+  case "$line" in
+    # A file opened from disk has no manifest or service worker to offer.
+    *'<link rel="manifest"'*) ;;
+    *'<link rel="stylesheet" href="style.css">'*)
+      printf '  <style>\n'; cat web/style.css; printf '  </style>\n' ;;
+    *'import init from "./orthoglide.js";'*)
+      # The glue's closing export would make nothing importable from an inline module anyway.
+      grep -v '^export { initSync, __wbg_init as default };$' "$staging/orthoglide.js"
+      printf 'const WASM_BASE64 = "'
+      base64 -w0 "$staging/orthoglide_bg.wasm"
+      printf '";\n'
+      cat <<'JS'
+const init = () => {
+  const text = atob(WASM_BASE64);
+  const bytes = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) {
+    bytes[i] = text.charCodeAt(i);
+  }
+  // Compiled asynchronously from the bytes: nothing is fetched.
+  return __wbg_init({ module_or_path: bytes });
+};
+JS
+      ;;
+    *) printf '%s\n' "$line" ;;
+  esac
+done < index.html > "$offline"
+grep -q 'const WASM_BASE64' "$offline" || { echo "index.html no longer has the lines the offline file replaces" >&2; exit 1; }
 rm -rf dist
 mv "$staging" dist
 
 raw=$(stat -c %s dist/orthoglide_bg.wasm)
 gz=$(gzip -9 -c dist/orthoglide_bg.wasm | wc -c)
-step "dist/ ready: orthoglide_bg.wasm $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped"
+offline_size=$(stat -c %s dist/orthoglide-offline.html)
+offline_gz=$(gzip -9 -c dist/orthoglide-offline.html | wc -c)
+step "dist/ ready: orthoglide_bg.wasm $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped; orthoglide-offline.html $((offline_size / 1024)) KiB ($((offline_gz / 1024)) KiB gzipped)"

@@ -6,39 +6,62 @@ fn window() -> Option<web_sys::Window> {
     web_sys::window()
 }
 
-/// The page's query string (with `?`).
+/// The page's state: its query string, or (in the offline file, where the state lives in the
+/// fragment) its fragment as a query.
 pub fn initial_query() -> String {
-    window()
-        .and_then(|w| w.location().search().ok())
-        .unwrap_or_default()
+    let location = window().map(|w| w.location());
+    let search = location
+        .as_ref()
+        .and_then(|l| l.search().ok())
+        .unwrap_or_default();
+    let hash = location
+        .as_ref()
+        .and_then(|l| l.hash().ok())
+        .unwrap_or_default();
+    match hash.strip_prefix('#') {
+        Some(fragment) if !fragment.is_empty() => format!("{search}&{fragment}"),
+        _ => search,
+    }
 }
 
-fn base() -> String {
+/// A page opened from disk: its address cannot take a new query, so the state goes into the
+/// fragment.
+fn from_disk() -> bool {
     window()
-        .and_then(|w| {
-            let location = w.location();
-            Some(format!(
-                "{}{}",
-                location.origin().ok()?,
-                location.pathname().ok()?
-            ))
-        })
+        .and_then(|w| w.location().protocol().ok())
+        .is_some_and(|protocol| protocol == "file:")
+}
+
+/// The page's own address without its query or fragment (works for `file:` pages too, whose
+/// origin is opaque).
+fn base() -> String {
+    let href = window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    href.split(['?', '#'])
+        .next()
         .unwrap_or_default()
+        .to_string()
 }
 
 /// A link that opens this state: the page's own address with the query.
 pub fn share_link(query: &str) -> String {
-    format!("{}?{query}", base())
+    if from_disk() {
+        format!("{}#{query}", base())
+    } else {
+        format!("{}?{query}", base())
+    }
 }
 
 /// Keeps the address bar in step with the state, without adding history entries.
 pub fn replace_query(query: &str) {
     if let Some(history) = window().and_then(|w| w.history().ok()) {
-        let _ = history.replace_state_with_url(
-            &wasm_bindgen::JsValue::NULL,
-            "",
-            Some(&format!("?{query}")),
-        );
+        let address = if from_disk() {
+            format!("#{query}")
+        } else {
+            format!("?{query}")
+        };
+        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&address));
     }
 }
 

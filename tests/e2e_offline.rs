@@ -1,0 +1,84 @@
+//! End to end, without a network: the one-file build opened from disk (file://), and the served
+//! site reloaded by its service worker after the server has stopped. Headless Chromium, WebGL2.
+
+mod common;
+mod support;
+
+use std::time::Duration;
+
+use support::browser::{
+    Server, WEBGL_FLAGS, assert_no_console_errors, dist, vec3, wait_until_running,
+};
+use support::webdriver::Driver;
+
+/// One browser at a time on two cores.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+#[test]
+fn the_offline_file_runs_from_disk_like_the_served_app() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let dist = dist();
+    let offline = dist.join("orthoglide-offline.html");
+    assert!(
+        offline.is_file(),
+        "web/build.sh writes {}",
+        offline.display()
+    );
+    let server = Server::start(&dist);
+    let driver = Driver::start();
+    let profile = common::scratch_dir("offline");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let state = "to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3";
+
+    session.navigate(&format!("{}?backend=webgl&{state}", server.url));
+    let served = wait_until_running(&session);
+    drop(server);
+
+    let file_url = format!("file://{}", offline.display());
+    session.navigate(&format!("{file_url}?backend=webgl&{state}"));
+    let from_disk = wait_until_running(&session);
+    for key in [
+        "from",
+        "to",
+        "duration_s",
+        "cases",
+        "force_reduction_percent",
+    ] {
+        assert_eq!(from_disk[key], served[key], "{key}");
+    }
+    assert!(from_disk["message"].is_null(), "{}", from_disk["message"]);
+    // The state may also come in the fragment, as the offline file's shared links carry it.
+    session.navigate(&format!("{file_url}?backend=webgl#to=0.02,0.03,-0.04"));
+    let fragment = wait_until_running(&session);
+    assert_eq!(vec3(&fragment["to"]), [0.02, 0.03, -0.04]);
+    let frames = fragment["frames"].as_u64().unwrap();
+    session.wait_for(
+        &format!("return window.orthoglide.summary().frames > {frames};"),
+        Duration::from_secs(20),
+    );
+    assert_no_console_errors(&session, "offline file");
+}
+
+#[test]
+fn a_site_opened_once_keeps_working_with_the_server_stopped() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("service-worker");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let url = format!("{}?backend=webgl", server.url);
+    session.navigate(&url);
+    wait_until_running(&session);
+    // The worker has installed its build's cache and controls the page.
+    let cache = session.wait_for(
+        "caches.keys().then((keys) => { window.cacheKeys = keys; }); \
+         return navigator.serviceWorker.controller && window.cacheKeys && \
+                window.cacheKeys.find((k) => k.startsWith('orthoglide-')) || null;",
+        Duration::from_secs(30),
+    );
+    assert!(cache.as_str().unwrap_or_default().len() > "orthoglide-".len());
+    drop(server);
+    session.navigate(&format!("{url}&to=0.05,-0.06,0.04"));
+    let offline = wait_until_running(&session);
+    assert_eq!(vec3(&offline["to"]), [0.05, -0.06, 0.04]);
+}
