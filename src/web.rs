@@ -75,6 +75,18 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     });
     js_sys::Reflect::set(&api, &"panicForTests".into(), panic.as_ref())?;
     panic.forget();
+    // The soak test watches the wasm memory: it must stop growing once warm.
+    let memory = Closure::<dyn Fn() -> JsValue>::new(|| {
+        wasm_bindgen::memory()
+            .dyn_into::<js_sys::WebAssembly::Memory>()
+            .map(|memory| {
+                let buffer: js_sys::ArrayBuffer = memory.buffer().unchecked_into();
+                JsValue::from(buffer.byte_length())
+            })
+            .unwrap_or(JsValue::NULL)
+    });
+    js_sys::Reflect::set(&api, &"wasmMemoryBytes".into(), memory.as_ref())?;
+    memory.forget();
     js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;
     Ok(())
 }

@@ -252,8 +252,8 @@ fn at_rest_the_actuators_hold_the_weight_only() {
                     assert_eq!(sample.actuator_powers_w, Vec3::zeros());
                 }
             }
-            // At home J = I: the z actuator carries everything the z rail does not, the
-            // others nothing, written out from the link masses.
+            // At home J = I: the z actuator carries everything but what the x and y rails hold
+            // (their sliders and their legs' slider-side shares); the others carry nothing.
             if pose == Vec3::zeros() && params == RobotParams::default() {
                 let m = &params.masses;
                 let lifted = 3.0 * m.leg_kg * 0.5 + m.leg_kg * 0.5 + m.slider_kg + m.platform_kg;
@@ -287,36 +287,43 @@ fn without_gravity_a_robot_at_rest_needs_no_force() {
 }
 
 #[test]
-fn summary_figures_follow_from_the_samples() {
-    let params = unusual_robot();
-    let request = motion(501);
-    let dt = request.duration_s / (request.samples - 1) as f64;
-    for spec in cases() {
-        let case = CaseResult::simulate(&params, &request, &spec).expect("solves");
-        let s = &case.summary;
-        for axis in 0..3 {
-            let forces: Vec<f64> = case
-                .samples
-                .iter()
-                .map(|x| x.actuator_forces_n[axis])
-                .collect();
-            let peak = forces.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
-            let rms = (forces.iter().map(|f| f * f).sum::<f64>() / forces.len() as f64).sqrt();
-            assert_close(s.peak_actuator_force_n[axis], peak, 1e-12, "peak force");
-            assert_close(s.rms_actuator_force_n[axis], rms, 1e-12, "RMS force");
-        }
-        let delivered = |x: &Sample| x.actuator_powers_w.map(|p| p.max(0.0)).sum();
-        let work: f64 = case
-            .samples
-            .windows(2)
-            .map(|w| 0.5 * dt * (delivered(&w[0]) + delivered(&w[1])))
-            .sum();
-        assert_close(s.positive_work_j, work, 1e-12, "positive work");
-        let peak_power = case
-            .samples
-            .iter()
-            .flat_map(|x| x.actuator_powers_w.iter().copied())
-            .fold(0.0_f64, |m, p| m.max(p.abs()));
-        assert_close(s.peak_actuator_power_w, peak_power, 1e-12, "peak power");
-    }
+fn summary_figures_match_closed_forms_on_made_up_samples() {
+    use orthoglide::physics::CaseSummary;
+    // Two periods of a sine over 2 s, sampled every millisecond.
+    let omega = 2.0 * std::f64::consts::PI;
+    let samples: Vec<Sample> = (0..=2000)
+        .map(|k| {
+            let t_s = k as f64 * 1e-3;
+            Sample {
+                t_s,
+                actuator_forces_n: Vec3::new(3.0 * (omega * t_s).sin() + 1.0, -2.0, 0.0),
+                actuator_powers_w: Vec3::new((omega * t_s).sin(), -1.5, 0.0),
+                ..Sample::default()
+            }
+        })
+        .collect();
+    let s = CaseSummary::of_samples(&samples);
+    assert_close(s.peak_actuator_force_n[0], 4.0, 1e-9, "peak f_x = 3 + 1");
+    assert_close(s.peak_actuator_force_n[1], 2.0, 1e-12, "peak |f_y|");
+    assert_eq!(s.peak_actuator_force_n[2], 0.0);
+    // The mean of (3 sin + 1)^2 over whole periods is 9/2 + 1.
+    assert_close(s.rms_actuator_force_n[0], 5.5_f64.sqrt(), 2e-3, "RMS f_x");
+    assert_close(s.rms_actuator_force_n[1], 2.0, 1e-12, "RMS f_y");
+    assert_close(
+        s.peak_actuator_power_w,
+        1.5,
+        1e-12,
+        "the largest |P| is the y actuator's",
+    );
+    // Only the positive half-periods of the x power count: two of them, 1/pi each; the y
+    // actuator only ever absorbs. The straight lines between samples fall short of the sine by
+    // the trapezoidal rule's dt^2 omega^2 / 12 of the area, 2.1e-6 J here.
+    let exact = 2.0 / std::f64::consts::PI;
+    let trapezoid_error = 1e-6 * omega * omega / 12.0 * exact;
+    assert_close(
+        s.positive_work_j,
+        exact - trapezoid_error,
+        1e-8,
+        "positive work",
+    );
 }

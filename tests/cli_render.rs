@@ -107,6 +107,94 @@ fn chart_subcommand_writes_the_comparison() {
     assert_eq!(load(&out).dimensions(), (640, 360));
 }
 
+/// Each command exits 2 with one line that mentions its text, and writes nothing into `dir`.
+fn expect_refusals(dir: &Path, cases: Vec<(Vec<&str>, &str)>) {
+    for (args, mentions) in cases {
+        let output = orthoglide(&args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(mentions),
+            "{args:?}: '{mentions}' not in {stderr}"
+        );
+        let written: Vec<_> = std::fs::read_dir(dir).unwrap().collect();
+        assert!(written.is_empty(), "{args:?} wrote {written:?}");
+    }
+}
+
+#[test]
+fn bad_gif_and_state_inputs_exit_2_and_write_nothing() {
+    let dir = scratch_dir("bad-gif-state");
+    let out_path = dir.join("x.png");
+    let out_arg = out_path.to_str().unwrap();
+    let gif_path = dir.join("x.gif");
+    let gif = gif_path.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["render", "--frames", "3"], "--out-dir DIR or --gif"),
+        (
+            vec!["render", "--frames", "3", "--gif", out_arg],
+            "must end in .gif",
+        ),
+        (
+            vec!["render", "--frames", "3", "--gif", gif, "--speed", "0"],
+            "--speed 0",
+        ),
+        (vec!["render", "--gif", gif], "--frames"),
+        (
+            vec![
+                "render",
+                "--frames",
+                "500",
+                "--gif",
+                gif,
+                "--duration",
+                "0.1",
+            ],
+            "at most 10 frames",
+        ),
+        (
+            vec![
+                "render",
+                "--frames",
+                "2000",
+                "--gif",
+                gif,
+                "--duration",
+                "100",
+                "--width",
+                "4000",
+                "--height",
+                "4000",
+            ],
+            "GB",
+        ),
+        (
+            vec!["render", "--state", "to=abc&duration=1", "--out", out_arg],
+            "--state: 'to'",
+        ),
+        (
+            vec!["render", "--state", "zzz=1", "--out", out_arg],
+            "--state: 'zzz': unknown key",
+        ),
+        (
+            vec!["render", "--state", "to=0.3,0.3,0.3", "--out", out_arg],
+            "--to",
+        ),
+        (
+            vec!["chart", "--state", "duration=0", "--out", out_arg],
+            "--state: 'duration'",
+        ),
+        (
+            vec![
+                "render", "--state", "to=0,0,0", "--to", "0,0,0", "--out", out_arg,
+            ],
+            "cannot be used with",
+        ),
+    ];
+    expect_refusals(&dir, cases);
+}
+
 #[test]
 fn bad_inputs_exit_2_and_write_nothing() {
     let dir = scratch_dir("bad");
@@ -118,8 +206,6 @@ fn bad_inputs_exit_2_and_write_nothing() {
         frames_dir.to_str().unwrap(),
         txt.to_str().unwrap(),
     );
-    let gif_path = dir.join("x.gif");
-    let gif = gif_path.to_str().unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["render", "--time", "5", "--out", out_arg], "--time"),
         (vec!["render", "--time", "nan", "--out", out_arg], "--time"),
@@ -153,56 +239,8 @@ fn bad_inputs_exit_2_and_write_nothing() {
         ),
         (vec!["render"], "--out"),
         (vec!["chart", "--out", txt], ".png"),
-        (vec!["render", "--frames", "3"], "--out-dir DIR or --gif"),
-        (
-            vec!["render", "--frames", "3", "--gif", out_arg],
-            "must end in .gif",
-        ),
-        (
-            vec!["render", "--frames", "3", "--gif", gif, "--speed", "0"],
-            "--speed 0",
-        ),
-        (vec!["render", "--gif", gif], "--frames"),
-        (
-            vec!["render", "--state", "to=abc&duration=1", "--out", out_arg],
-            "--state: 'to'",
-        ),
-        (
-            vec!["render", "--state", "zzz=1", "--out", out_arg],
-            "--state: 'zzz': unknown key",
-        ),
-        (
-            vec!["render", "--state", "to=0.3,0.3,0.3", "--out", out_arg],
-            "--to",
-        ),
-        (
-            vec!["chart", "--state", "duration=0", "--out", out_arg],
-            "--state: 'duration'",
-        ),
-        (
-            vec![
-                "render", "--state", "to=0,0,0", "--to", "0,0,0", "--out", out_arg,
-            ],
-            "cannot be used with",
-        ),
     ];
-    for (args, mentions) in cases {
-        let output = orthoglide(&args);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-        assert!(
-            stderr.contains(mentions),
-            "{args:?}: '{mentions}' not in {stderr}"
-        );
-        assert!(
-            !out.exists()
-                && !dir.join("x.jpg").exists()
-                && !dir.join("f").exists()
-                && !gif_path.exists(),
-            "{args:?} wrote output"
-        );
-    }
+    expect_refusals(&dir, cases);
 }
 
 #[test]

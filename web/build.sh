@@ -27,7 +27,8 @@ step "wasm-opt -Oz"
   "$staging/orthoglide_bg.wasm" -o "$staging/orthoglide_bg.wasm"
 cp index.html web/style.css web/manifest.webmanifest web/icon.svg "$staging/"
 # The service worker's cache is named after the build, so an update never serves old files.
-build=$(sha256sum "$staging/orthoglide_bg.wasm" "$staging/orthoglide.js" index.html web/style.css | sha256sum | cut -c1-16)
+build=$(sha256sum "$staging/orthoglide_bg.wasm" "$staging/orthoglide.js" index.html web/style.css \
+  docs/model.md web/manifest.webmanifest web/icon.svg | sha256sum | cut -c1-16)
 sed "s/@BUILD@/$build/" web/sw.js > "$staging/sw.js"
 # The model document, linked from the app's Explain panel.
 cp docs/model.md "$staging/model.md"
@@ -63,7 +64,12 @@ JS
     *) printf '%s\n' "$line" ;;
   esac
 done < index.html > "$offline"
-grep -q 'const WASM_BASE64' "$offline" || { echo "index.html no longer has the lines the offline file replaces" >&2; exit 1; }
+# Every reference to another file must be gone, or the file would fail from disk.
+if ! grep -q 'const WASM_BASE64' "$offline" \
+  || grep -qE 'href="style.css"|rel="manifest"|from "./orthoglide.js"|^export \{' "$offline"; then
+  echo "index.html or the glue no longer has the lines the offline file replaces" >&2
+  exit 1
+fi
 rm -rf dist
 mv "$staging" dist
 

@@ -5,7 +5,7 @@ use egui::RichText;
 use super::layout::{Layout, css_rect};
 use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp};
-use crate::scene::build::force_at;
+use crate::scene::force_at;
 use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
 use crate::ui::{colour32, wording};
@@ -46,11 +46,11 @@ impl OrthoglideApp {
             )
             .on_hover_text("Playback speed relative to real time");
             // On a phone the time slider gets a row of its own.
-            if self.layout != Layout::Narrow {
+            if self.screen.layout != Layout::Narrow {
                 self.time_slider(ui);
             }
         });
-        if self.layout == Layout::Narrow {
+        if self.screen.layout == Layout::Narrow {
             ui.horizontal(|ui| self.time_slider(ui));
         }
     }
@@ -94,6 +94,15 @@ impl OrthoglideApp {
                         .color(colour32(moment_colour)),
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
+                if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
+                    ui.label(
+                        RichText::new(format!(
+                            "{} against the baseline {}",
+                            balanced.name, baseline.name
+                        ))
+                        .size((size * 0.45).max(11.0)),
+                    );
+                }
             });
         }
     }
@@ -108,10 +117,11 @@ impl OrthoglideApp {
             .height(height)
             .scrubbable()
             .show(ui, &cases);
-        self.force_time_axis = Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
+        self.screen.report.force_time_axis =
+            Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
         let scrubbed = chart.scrubbed_s;
         let area = egui::Rect::from_min_max(top, ui.min_rect().max);
-        self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
+        self.screen.report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
         drop(cases);
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
@@ -119,7 +129,7 @@ impl OrthoglideApp {
     }
 
     fn charts(&mut self, ui: &mut egui::Ui) {
-        let headline = if self.layout == Layout::Narrow {
+        let headline = if self.screen.layout == Layout::Narrow {
             18.0
         } else {
             26.0
@@ -159,7 +169,7 @@ impl OrthoglideApp {
         // Side by side (stacked on a phone), sharing the time axis and cursor. The height follows
         // the window, not the panel: a panel sized by charts sized by the panel would feed back
         // on itself.
-        let narrow = self.layout == Layout::Narrow;
+        let narrow = self.screen.layout == Layout::Narrow;
         let width = if narrow {
             ui.available_width()
         } else {
@@ -204,8 +214,9 @@ impl OrthoglideApp {
             .response
             .rect
         };
-        self.layout_report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
-        self.force_time_axis = force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
+        self.screen.report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
+        self.screen.report.force_time_axis =
+            force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         drop(cases);
         self.telemetry.charts_ms = started.elapsed().as_secs_f64() * 1e3;
         if let Some(t) = scrubbed {

@@ -101,7 +101,7 @@ impl OrthoglideApp {
 
     pub(super) fn central(&mut self, ui: &mut egui::Ui) {
         self.status_line(ui);
-        if self.layout == Layout::Presentation {
+        if self.screen.layout == Layout::Presentation {
             self.presentation_overlay(ui);
         }
         if !self.has_renderer {
@@ -114,22 +114,22 @@ impl OrthoglideApp {
         let aspect = available.width() / available.height().max(1.0);
         // A projector always sees the whole motion; a phone is framed once, when it gets the
         // narrow layout, and may zoom from there.
-        let reframe = match self.layout {
+        let reframe = match self.screen.layout {
             Layout::Presentation => true,
-            Layout::Narrow => self.framed_layout != Some(Layout::Narrow),
+            Layout::Narrow => self.screen.framed_layout != Some(Layout::Narrow),
             Layout::Wide => false,
         };
         if reframe {
             self.view.camera = self.framed_camera(aspect);
         }
-        self.framed_layout = Some(self.layout);
+        self.screen.framed_layout = Some(self.screen.layout);
         let interval_s = self.telemetry.frame_interval_s.last();
         let moving = self.view.playing || self.viewport.is_dragging();
-        self.viewport.render_scale = self.render_scale.update(interval_s, moving);
+        self.viewport.update_quality(interval_s, moving);
         let scene = self.scene();
         let legend = scene.clone();
         let target = self.settings.to_m;
-        let editable = self.layout != Layout::Presentation;
+        let editable = self.screen.layout != Layout::Presentation;
         let output = self.viewport.show(
             ui,
             scene,
@@ -144,14 +144,14 @@ impl OrthoglideApp {
         let zoom = ui.ctx().zoom_factor();
         let rect = output.rect.unwrap_or(available);
         let to_css = |p: [f32; 2]| [(p[0] + rect.min.x) * zoom, (p[1] + rect.min.y) * zoom];
-        self.handles = HandlePositions {
+        self.screen.report.handles = HandlePositions {
             origin: output.handle_origin_pt.map(to_css),
             x: output.handle_tips_pt[0].map(to_css),
             y: output.handle_tips_pt[1].map(to_css),
             z: output.handle_tips_pt[2].map(to_css),
         };
-        self.layout_report.viewport_px = Some(css_rect(rect, zoom));
-        self.layout_report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
+        self.screen.report.viewport_px = Some(css_rect(rect, zoom));
+        self.screen.report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
         self.view_overlays(ui, rect, &legend);
         if let Some((axis, coordinate)) = output.proposed_coordinate_m {
             let mut proposed = target;
@@ -199,8 +199,8 @@ impl OrthoglideApp {
     /// The dismissable hint at the top left and the legend at the bottom left of the view.
     fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
         let ctx = ui.ctx().clone();
-        let presenting = self.layout == Layout::Presentation;
-        if self.show_hint && !presenting {
+        let presenting = self.screen.layout == Layout::Presentation;
+        if self.screen.show_hint && !presenting {
             egui::Area::new(egui::Id::unique("first look hint"))
                 .fixed_pos(rect.left_top() + Vec2::splat(8.0))
                 .order(egui::Order::Foreground)
@@ -209,14 +209,14 @@ impl OrthoglideApp {
                         ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
                         ui.label(HINT);
                         if ui.button("Got it").clicked() {
-                            self.show_hint = false;
+                            self.screen.show_hint = false;
                         }
                     });
                 });
         }
         // On a phone the legend would cover the robot; its colours are in the charts' legends.
         // On a projector one line says which robot is which, under the view.
-        match self.layout {
+        match self.screen.layout {
             Layout::Narrow => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);

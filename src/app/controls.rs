@@ -2,9 +2,10 @@
 
 use egui::RichText;
 
-use super::OrthoglideApp;
+use super::fields::shown;
 use super::refusal::{Cause, Refusal};
 use super::settings::Settings;
+use super::{OrthoglideApp, Status};
 use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS};
 use crate::physics::{CaseSpec, PlanningMode, Profile};
 use crate::scene::palette;
@@ -63,7 +64,15 @@ impl OrthoglideApp {
         match committed {
             None => {}
             Some(Err(reason)) => self.refuse(Refusal::of_field(id, reason)),
-            Some(Ok(value)) => self.propose(Cause::Field(id), |s| apply(s, value)),
+            Some(Ok(value)) => {
+                self.propose(Cause::Field(id), |s| apply(s, value));
+                // The field shows the last valid value again: say which value was refused.
+                if let Status::Refused(refusal) = &mut self.status
+                    && refusal.cause == Cause::Field(id)
+                {
+                    refusal.plain = format!("{} refused: {}", shown(value), refusal.plain);
+                }
+            }
         }
     }
 

@@ -15,7 +15,8 @@ pub(super) struct FieldTexts {
     texts: HashMap<&'static str, (String, bool)>,
 }
 
-fn shown(value: f64) -> String {
+/// A number as a field shows it.
+pub(super) fn shown(value: f64) -> String {
     // Enough digits for the paper's figures, none of the float noise.
     let text = format!("{value:.6}");
     let text = text.trim_end_matches('0');

@@ -1,5 +1,8 @@
 //! Which arrangement of panels the window gets, and where things ended up on screen.
 
+use super::summary::HandlePositions;
+use crate::ui::charts::TimeAxis;
+
 /// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack.
 pub(super) const NARROW_BELOW_CSS_PX: f32 = 700.0;
 
@@ -49,6 +52,36 @@ pub(super) fn css_rect(rect: egui::Rect, zoom: f32) -> CssRect {
     ]
 }
 
+/// The window's arrangement, the panels that are open, and where things ended up.
+#[derive(Debug, Clone)]
+pub(super) struct Screen {
+    /// The arrangement this frame, chosen from the window's width and presentation mode.
+    pub(super) layout: Layout,
+    /// The layout the camera was last framed for (phones are framed once, on arrival).
+    pub(super) framed_layout: Option<Layout>,
+    /// Where the parts are, for `summary()`.
+    pub(super) report: LayoutReport,
+    /// The first-look hint over the 3D view, until dismissed.
+    pub(super) show_hint: bool,
+    /// The parameters drawer of the narrow layout.
+    pub(super) drawer_open: bool,
+    /// The explanation panel.
+    pub(super) show_teaching: bool,
+}
+
+impl Default for Screen {
+    fn default() -> Self {
+        Self {
+            layout: Layout::Wide,
+            framed_layout: None,
+            report: LayoutReport::default(),
+            show_hint: true,
+            drawer_open: false,
+            show_teaching: false,
+        }
+    }
+}
+
 /// Where the parts of the app are on screen, for tests and tools.
 #[derive(Debug, Clone, Default)]
 pub(super) struct LayoutReport {
@@ -58,6 +91,10 @@ pub(super) struct LayoutReport {
     pub(super) charts_px: Option<CssRect>,
     /// The screen bounding box of the moving robot (sliders, legs, platform).
     pub(super) robot_px: Option<CssRect>,
+    /// The target handles, in CSS pixels.
+    pub(super) handles: HandlePositions,
+    /// The |F| chart's time axis, in CSS pixels.
+    pub(super) force_time_axis: Option<TimeAxis>,
 }
 
 #[cfg(test)]

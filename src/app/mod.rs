@@ -5,6 +5,8 @@ mod bottom;
 mod central;
 mod controls;
 mod fields;
+mod handles;
+mod kiosk;
 mod layout;
 pub mod platform;
 mod playback;
@@ -27,12 +29,11 @@ use crate::physics::workspace::WorkspaceBox;
 use crate::physics::{Comparison, kinematics};
 use crate::ui::charts::ChartKind;
 use fields::FieldTexts;
-use layout::{Layout, LayoutReport};
+use layout::{Layout, Screen};
 use ranking::RankRow;
 use refusal::{Cause, Refusal};
 use settings::{Settings, View};
 use solver::LiveSolver;
-use summary::HandlePositions;
 use telemetry::Telemetry;
 use viewport::Viewport;
 pub use viewport::ViewportResources;
@@ -86,26 +87,13 @@ pub struct OrthoglideApp {
     summary_sink: Option<SummarySink>,
     workspace: Option<(crate::physics::params::Geometry, WorkspaceBox)>,
     published_query: String,
-    show_teaching: bool,
-    handles: HandlePositions,
-    /// The arrangement this frame, chosen from the window's width and presentation mode.
-    layout: Layout,
-    /// The layout the camera was last framed for (phones are framed once, on arrival).
-    framed_layout: Option<Layout>,
-    /// Where the view and charts are, for `summary()`.
-    layout_report: LayoutReport,
-    /// The |F| chart's time axis this frame, for `summary()`.
-    force_time_axis: Option<crate::ui::charts::TimeAxis>,
-    /// Lowers the 3D view's resolution while slow frames move, restores it when still.
-    render_scale: quality::RenderScale,
-    /// The first-look hint over the 3D view, until dismissed.
-    show_hint: bool,
-    /// The parameters drawer of the narrow layout.
-    drawer_open: bool,
-    /// What the page's live region last said, so a screen reader hears each change once.
-    announced: String,
-    /// egui's input time at the last frame: playback follows the wall clock, not frame counts.
-    last_input_time_s: Option<f64>,
+    /// The arrangement of the window and where things are on it.
+    screen: Screen,
+    /// The tour of kiosk mode, once it has started.
+    kiosk: Option<kiosk::Kiosk>,
+    /// The live region's sentence, since when it has held, and whether it has been said: a
+    /// screen reader hears each settled change once.
+    announced: (String, Instant, bool),
 }
 
 /// The line under the top bar: nothing, a notice, or why the last change was refused.
@@ -188,6 +176,8 @@ impl OrthoglideApp {
             }
         };
         view.time_s = view.time_s.min(settings.duration_s);
+        // A kiosk is a presentation that drives itself.
+        view.presentation |= view.kiosk;
         if view.presentation {
             view.playing = true;
         }
@@ -210,17 +200,9 @@ impl OrthoglideApp {
             summary_sink,
             workspace: None,
             published_query: String::new(),
-            show_teaching: false,
-            handles: HandlePositions::default(),
-            last_input_time_s: None,
-            announced: String::new(),
-            layout: Layout::Wide,
-            framed_layout: None,
-            layout_report: LayoutReport::default(),
-            force_time_axis: None,
-            render_scale: quality::RenderScale::default(),
-            show_hint: true,
-            drawer_open: false,
+            announced: (String::new(), Instant::now(), true),
+            screen: Screen::default(),
+            kiosk: None,
         }
     }
 
@@ -287,18 +269,19 @@ impl eframe::App for OrthoglideApp {
         let ctx = ui.ctx().clone();
         self.advance_time(&ctx);
         self.keyboard(&ctx);
+        self.run_kiosk(&ctx);
         // The window in CSS pixels: a point is `zoom` of them.
         let window = ctx.content_rect();
         let css_zoom = ctx.zoom_factor();
-        self.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
-        let zoom = self.layout.zoom_factor(window.height() * css_zoom);
+        self.screen.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
+        let zoom = self.screen.layout.zoom_factor(window.height() * css_zoom);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
-        self.layout_report.charts_px = None;
-        self.force_time_axis = None;
+        self.screen.report.charts_px = None;
+        self.screen.report.force_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
-        match self.layout {
+        match self.screen.layout {
             Layout::Presentation => {
                 egui::Panel::bottom("playback").show(ui, |ui| {
                     self.playback_bar(ui);
@@ -311,7 +294,7 @@ impl eframe::App for OrthoglideApp {
                     .default_size(330.0)
                     .min_size(330.0)
                     .show(ui, |ui| self.controls(ui));
-                if self.show_teaching {
+                if self.screen.show_teaching {
                     egui::Panel::right("teaching")
                         .resizable(true)
                         .default_size(320.0)
@@ -321,14 +304,14 @@ impl eframe::App for OrthoglideApp {
                 }
                 egui::Panel::bottom("charts").show(ui, |ui| self.bottom(ui));
             }
-            Layout::Narrow if self.drawer_open || self.show_teaching => {
+            Layout::Narrow if self.screen.drawer_open || self.screen.show_teaching => {
                 // The drawer takes the screen; the view waits behind it.
                 egui::CentralPanel::default().show(ui, |ui| {
                     if ui.button("Close").clicked() {
-                        self.drawer_open = false;
-                        self.show_teaching = false;
+                        self.screen.drawer_open = false;
+                        self.screen.show_teaching = false;
                     }
-                    if self.drawer_open {
+                    if self.screen.drawer_open {
                         self.controls(ui);
                     } else {
                         egui::ScrollArea::vertical().show(ui, teaching::show);

@@ -1,11 +1,12 @@
 //! Playback on the wall clock, and the keyboard: Space plays, Esc leaves presentation, the
 //! arrow keys nudge the target.
 
+use super::settings::to_millimetres;
 use super::{OrthoglideApp, platform};
 
 /// A frame later than this after the last one (a hidden tab, a debugger) does not jump the
 /// playback ahead by the whole gap.
-const MAX_STEP_S: f64 = 2.0;
+const MAX_STEP_S: f64 = 5.0;
 
 /// One arrow-key press moves the target by a millimetre; with Shift, by a centimetre.
 const NUDGE_M: f64 = 0.001;
@@ -24,7 +25,8 @@ impl OrthoglideApp {
     pub(super) fn advance_time(&mut self, ctx: &egui::Context) {
         let now_s = ctx.input(|i| i.time);
         let since_last_s = self
-            .last_input_time_s
+            .telemetry
+            .last_frame_time_s
             .replace(now_s)
             .map(|last| now_s - last);
         if let Some(interval) = since_last_s {
@@ -79,8 +81,7 @@ impl OrthoglideApp {
         for (key, axis, delta) in nudges {
             if ctx.input(|i| i.key_pressed(key)) {
                 let mut target = self.settings.to_m;
-                // Millimetre steps keep the numbers readable.
-                target[axis] = ((target[axis] + delta) * 1000.0).round() / 1000.0;
+                target[axis] = to_millimetres(target[axis] + delta);
                 self.propose_target(target);
             }
         }

@@ -65,6 +65,8 @@ pub struct View {
     pub show_workspace: bool,
     /// Large type, looping playback, the force chart only, no editing panels.
     pub presentation: bool,
+    /// A stand's tour of the workspace (presentation, driven by itself; kiosk.rs).
+    pub kiosk: bool,
     /// The 3D view's camera.
     pub camera: OrbitCamera,
 }
@@ -80,6 +82,7 @@ impl Default for View {
             selected_case: 1,
             show_workspace: true,
             presentation: false,
+            kiosk: false,
             camera: OrbitCamera::default(),
         }
     }
@@ -87,5 +90,11 @@ impl Default for View {
 
 /// The slowest playback: a twentieth of real time, for a lecture.
 pub const MIN_SPEED: f64 = 0.05;
+
+/// A coordinate rounded to the millimetre: what drags, nudges and the kiosk's glide produce, so
+/// that the panel and the links show short, readable numbers.
+pub(crate) fn to_millimetres(coordinate_m: f64) -> f64 {
+    (coordinate_m * 1000.0).round() / 1000.0
+}
 /// The fastest playback.
 pub const MAX_SPEED: f64 = 8.0;

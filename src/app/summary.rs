@@ -84,6 +84,8 @@ pub struct Summary {
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
     pub frames_per_second: f64,
+    /// In kiosk mode: whether a visitor has the app (the tour waits); None outside kiosk mode.
+    pub kiosk_visitor: Option<bool>,
     /// The 3D view's render scale this frame (below 1 while slow frames move).
     pub render_scale: f32,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
@@ -107,6 +109,9 @@ impl Summary {
             .collect()
     }
 }
+
+/// How long the state must hold before the live region says it.
+const ANNOUNCE_AFTER: std::time::Duration = std::time::Duration::from_millis(700);
 
 impl OrthoglideApp {
     /// The state in one sentence, for the page's live region (screen readers).
@@ -151,10 +156,14 @@ impl OrthoglideApp {
             platform::replace_query(&query);
             self.published_query = query.clone();
         }
+        // Said once the state has held for a moment: a glide or a drag would otherwise rewrite
+        // the live region every frame.
         let announcement = self.announcement();
-        if announcement != self.announced {
-            platform::announce(&announcement);
-            self.announced = announcement;
+        if announcement != self.announced.0 {
+            self.announced = (announcement, Instant::now(), false);
+        } else if !self.announced.2 && self.announced.1.elapsed() >= ANNOUNCE_AFTER {
+            platform::announce(&self.announced.0);
+            self.announced.2 = true;
         }
         let Some(sink) = &self.summary_sink else {
             return;
@@ -176,15 +185,16 @@ impl OrthoglideApp {
             playing: self.view.playing,
             presentation: self.view.presentation,
             message: self.status.message().map(str::to_string),
-            handles: self.handles.clone(),
+            handles: self.screen.report.handles.clone(),
             first_frame_ms: self.telemetry.first_frame_ms,
             query,
-            viewport_px: self.layout_report.viewport_px,
-            charts_px: self.layout_report.charts_px,
-            robot_px: self.layout_report.robot_px,
+            viewport_px: self.screen.report.viewport_px,
+            charts_px: self.screen.report.charts_px,
+            robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
-            force_chart_time_axis: self.force_time_axis,
+            force_chart_time_axis: self.screen.report.force_time_axis,
             render_scale: self.viewport.render_scale,
+            kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
         };
         if let Ok(json) = serde_json::to_string(&summary) {
             *sink.borrow_mut() = json;

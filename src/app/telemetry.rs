@@ -49,6 +49,8 @@ pub(super) struct Telemetry {
     pub charts_ms: f64,
     /// Wall-clock time between frames.
     pub frame_interval_s: RollingMean,
+    /// egui's input time at the last frame: playback follows the wall clock, not frame counts.
+    pub last_frame_time_s: Option<f64>,
     pub frames: u64,
     /// From the start of the page load to the end of the first frame (browser only).
     pub first_frame_ms: Option<f64>,
@@ -61,6 +63,7 @@ impl Default for Telemetry {
             solve_ms: RollingMean::new(WINDOW),
             charts_ms: 0.0,
             frame_interval_s: RollingMean::new(WINDOW),
+            last_frame_time_s: None,
             frames: 0,
             first_frame_ms: None,
         }

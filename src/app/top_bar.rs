@@ -30,12 +30,12 @@ impl OrthoglideApp {
             {
                 self.view.camera = Default::default();
             }
-            if self.layout == Layout::Narrow {
-                ui.toggle_value(&mut self.drawer_open, "Parameters")
+            if self.screen.layout == Layout::Narrow {
+                ui.toggle_value(&mut self.screen.drawer_open, "Parameters")
                     .on_hover_text("Start, target, duration, cases and the robot");
             }
             if !presenting {
-                ui.toggle_value(&mut self.show_teaching, "Explain")
+                ui.toggle_value(&mut self.screen.show_teaching, "Explain")
                     .on_hover_text("The method in five sentences and its equations");
                 if ui
                     .button("Copy link")

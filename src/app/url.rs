@@ -179,6 +179,8 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
                 "both" => view.show_both = boolean(&value)?,
                 "workspace" => view.show_workspace = boolean(&value)?,
                 "present" => view.presentation = boolean(&value)?,
+                // Read, never written: a link copied at a stand opens the app, not the tour.
+                "kiosk" => view.kiosk = boolean(&value)?,
                 "az" | "el" | "dist" => {
                     let number = parse_number(&value)? as f32;
                     let mut camera = view.camera;

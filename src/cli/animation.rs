@@ -12,6 +12,35 @@ const TICK_MS: u32 = 10;
 /// The encoder's quantiser speed: 1 is best, 30 fastest; 10 keeps a 60-frame slide quick.
 const QUANTISER_SPEED: i32 = 10;
 
+/// The frames wait in memory until the GIF is encoded; past this a typo would exhaust it.
+const MAX_FRAME_BYTES: u64 = 2 << 30;
+
+/// Refuses a GIF that would need frames shorter than a centisecond or too much memory.
+pub(super) fn check(
+    frames: usize,
+    duration_s: f64,
+    speed: f64,
+    size_px: [u32; 2],
+) -> Result<(), CliError> {
+    let ticks = (duration_s / speed * 1000.0 / f64::from(TICK_MS)).round();
+    if frames as f64 > ticks {
+        return Err(CliError(format!(
+            "--frames {frames}: a GIF playing {:.2} s holds at most {ticks} frames (one a centisecond)",
+            duration_s / speed
+        )));
+    }
+    let bytes = frames as u64 * u64::from(size_px[0]) * u64::from(size_px[1]) * 4;
+    if bytes > MAX_FRAME_BYTES {
+        return Err(CliError(format!(
+            "--frames {frames} at {}x{}: the GIF's frames would take {:.1} GB; use fewer frames or a smaller --width/--height",
+            size_px[0],
+            size_px[1],
+            bytes as f64 / 1e9
+        )));
+    }
+    Ok(())
+}
+
 /// Each frame's delay in milliseconds, whole centiseconds that add up to `duration_s / speed`
 /// (rounded to a centisecond), so the animation plays the motion in real time at `speed`.
 pub(super) fn frame_delays_ms(duration_s: f64, speed: f64, frames: usize) -> Vec<u32> {

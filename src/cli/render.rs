@@ -241,6 +241,9 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
     let camera = camera(args, solved.view.as_ref().map(|v| v.camera))?;
     check_outputs(args)?;
     let size = args.size.checked()?;
+    if args.gif.is_some() {
+        animation::check(times.len(), duration, args.speed, size)?;
+    }
     let mut figures = Figures::new()?;
     figures
         .check_size(size)

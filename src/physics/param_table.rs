@@ -359,16 +359,22 @@ pub const SAMPLES: ParamSpec = ParamSpec {
 
 /// The declaration of any parameter.
 pub fn spec(id: ParamId) -> &'static ParamSpec {
+    let robot = |index: usize| &ROBOT_FIELDS[index].spec;
+    // Exhaustive, so a new parameter cannot be worded as another; the test checks the indices.
     match id {
+        ParamId::LegLength => robot(0),
+        ParamId::SliderOffset => robot(1),
+        ParamId::LegMass => robot(2),
+        ParamId::SliderMass => robot(3),
+        ParamId::PlatformMass => robot(4),
+        ParamId::Payload => robot(5),
+        ParamId::LegFraction => robot(6),
+        ParamId::SliderFraction => robot(7),
+        ParamId::Gravity => robot(8),
         ParamId::LegInertia => &LEG_INERTIA,
         ParamId::ConfigurationSign => &CONFIGURATION_SIGN,
         ParamId::Duration => &DURATION,
         ParamId::Samples => &SAMPLES,
-        _ => ROBOT_FIELDS
-            .iter()
-            .map(|field| &field.spec)
-            .find(|spec| spec.id == id)
-            .unwrap_or(&DURATION),
     }
 }
 
@@ -390,7 +396,7 @@ mod tests {
     #[test]
     fn every_id_finds_its_own_declaration_and_keys_are_unique() {
         for field in &ROBOT_FIELDS {
-            assert_eq!(spec(field.spec.id).key, field.spec.key);
+            assert_eq!(spec(field.spec.id).id, field.spec.id, "{}", field.spec.key);
         }
         let mut url_keys: Vec<&str> = ROBOT_FIELDS.iter().map(|f| f.spec.url_key).collect();
         url_keys.push(DURATION.url_key);

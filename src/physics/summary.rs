@@ -32,7 +32,8 @@ pub struct CaseSummary {
     /// The largest |f_i rho_i'| over actuators and samples.
     pub peak_actuator_power_w: f64,
     /// The work the actuators deliver, counting only what they put in (no regeneration):
-    /// the sum over actuators of the integral of max(f_i rho_i', 0), by the trapezoidal rule.
+    /// the sum over actuators of the integral of max(f_i rho_i', 0), the power taken as linear
+    /// between samples (exact at its zero crossings).
     pub positive_work_j: f64,
 }
 
@@ -59,14 +60,14 @@ impl CaseSummary {
             for (peak, force) in summary.peak_actuator_force_n.iter_mut().zip(forces.iter()) {
                 *peak = peak.max(force.abs());
             }
-            let delivered = sample.actuator_powers_w.map(|power| power.max(0.0));
-            summary.peak_actuator_power_w = summary
-                .peak_actuator_power_w
-                .max(sample.actuator_powers_w.amax());
+            let powers = sample.actuator_powers_w;
+            summary.peak_actuator_power_w = summary.peak_actuator_power_w.max(powers.amax());
             if let Some((t_s, previous)) = previous_power {
-                summary.positive_work_j += 0.5 * (sample.t_s - t_s) * (previous + delivered).sum();
+                summary.positive_work_j += (0..3)
+                    .map(|axis| positive_area(previous[axis], powers[axis], sample.t_s - t_s))
+                    .sum::<f64>();
             }
-            previous_power = Some((sample.t_s, delivered));
+            previous_power = Some((sample.t_s, powers));
             let force = sample.force_n.norm();
             if force > summary.peak_force_n {
                 summary.peak_force_n = force;
@@ -94,6 +95,17 @@ impl CaseSummary {
             summary.rms_actuator_force_n = [rms.x, rms.y, rms.z];
         }
         summary
+    }
+}
+
+/// The positive part of the area under a straight line from `from` to `to` over `span`: where
+/// the power changes sign inside a step, only the stretch above zero counts.
+fn positive_area(from: f64, to: f64, span: f64) -> f64 {
+    match (from >= 0.0, to >= 0.0) {
+        (true, true) => 0.5 * span * (from + to),
+        (false, false) => 0.0,
+        (true, false) => 0.5 * span * from * from / (from - to),
+        (false, true) => 0.5 * span * to * to / (to - from),
     }
 }
 

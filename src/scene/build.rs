@@ -2,6 +2,7 @@
 
 use glam::Vec3;
 
+use super::arrows;
 use super::palette::{self, Colour};
 pub use super::robot::RobotLook;
 use super::robot::{self, RobotPose};
@@ -75,13 +76,13 @@ const BEAD_RADIUS_M: f32 = 0.0042;
 const PATH_SEGMENTS: usize = 160;
 const COM_BEADS: usize = 21;
 
-fn to_scene(v: &nalgebra::Vector3<f64>) -> Vec3 {
+pub(crate) fn to_scene(v: &nalgebra::Vector3<f64>) -> Vec3 {
     Vec3::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
-/// The robot at time t: the platform interpolated between samples, the rest recomputed from it
-/// so the legs keep length L exactly.
-pub fn pose_at(params: &RobotParams, samples: &[Sample], time_s: f64) -> Option<RobotPose> {
+/// Where time t falls among evenly spaced samples: the sample before, the one after, and the
+/// fraction of the way between them (clamped to the motion).
+pub(crate) fn locate(samples: &[Sample], time_s: f64) -> Option<(usize, usize, f64)> {
     let (first, last) = (samples.first()?, samples.last()?);
     let span = last.t_s - first.t_s;
     let position = if span > 0.0 {
@@ -90,8 +91,17 @@ pub fn pose_at(params: &RobotParams, samples: &[Sample], time_s: f64) -> Option<
         0.0
     };
     let index = (position.floor() as usize).min(samples.len() - 1);
-    let next = (index + 1).min(samples.len() - 1);
-    let fraction = position - index as f64;
+    Some((
+        index,
+        (index + 1).min(samples.len() - 1),
+        position - index as f64,
+    ))
+}
+
+/// The robot at time t: the platform interpolated between samples, the rest recomputed from it
+/// so the legs keep length L exactly.
+pub fn pose_at(params: &RobotParams, samples: &[Sample], time_s: f64) -> Option<RobotPose> {
+    let (index, next, fraction) = locate(samples, time_s)?;
     let platform = samples[index]
         .platform_m
         .lerp(&samples[next].platform_m, fraction);
@@ -167,73 +177,6 @@ fn add_triad(scene: &mut Scene) {
         let dir = Vec3::AXES[axis];
         scene.line(Vec3::ZERO, dir * length, colour);
         scene.label(dir * (length + 0.015), name, colour);
-    }
-}
-
-/// The longest force arrow in a frame; every arrow in it shares the scale.
-const FORCE_ARROW_MAX_M: f32 = 0.12;
-const FORCE_ARROW_RADIUS_M: f32 = 0.0045;
-const FORCE_ARROW_HEAD_M: f32 = 0.022;
-
-/// Metres of arrow per newton: the largest peak |F| of the drawn cases gets the longest arrow,
-/// so the cases compare at a glance and the arrows stay readable for any motion.
-fn force_arrow_scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Option<f32> {
-    let peak = robots
-        .iter()
-        .filter_map(|&(index, _)| cases.get(index))
-        .flat_map(|case| case.samples.iter())
-        .map(|s| s.force_n.norm())
-        .fold(0.0, f64::max);
-    (peak > 0.0).then(|| FORCE_ARROW_MAX_M / peak as f32)
-}
-
-/// The shaking force at time t, interpolated between samples.
-pub fn force_at(samples: &[Sample], time_s: f64) -> Option<Vec3> {
-    let (first, last) = (samples.first()?, samples.last()?);
-    let span = last.t_s - first.t_s;
-    let position = if span > 0.0 {
-        ((time_s - first.t_s) / span).clamp(0.0, 1.0) * (samples.len() - 1) as f64
-    } else {
-        0.0
-    };
-    let index = (position.floor() as usize).min(samples.len() - 1);
-    let next = (index + 1).min(samples.len() - 1);
-    let force = samples[index]
-        .force_n
-        .lerp(&samples[next].force_n, position - index as f64);
-    Some(to_scene(&force))
-}
-
-/// F as an arrow from the COM, drawn through the robot like the COM marker.
-fn add_force_arrow(
-    scene: &mut Scene,
-    com: Vec3,
-    force_n: Vec3,
-    scale_m_per_n: f32,
-    colour: Colour,
-) {
-    let length = force_n.length() * scale_m_per_n;
-    if length < 1e-4 {
-        return;
-    }
-    let direction = force_n / force_n.length();
-    // From the marker's rim, so the arrow never covers the COM itself.
-    let base = com + direction * robot::COM_OUTLINE_RADIUS_M;
-    let head = FORCE_ARROW_HEAD_M.min(0.5 * length);
-    let neck = base + direction * (length - head);
-    for solid in [
-        Solid::segment(Shape::Cylinder, base, neck, FORCE_ARROW_RADIUS_M, colour),
-        Solid::segment(
-            Shape::Cone,
-            neck,
-            base + direction * length,
-            2.2 * FORCE_ARROW_RADIUS_M,
-            colour,
-        ),
-    ] {
-        scene
-            .solids
-            .push(solid.with_layer(Layer::Overlay).with_emissive(0.35));
     }
 }
 
@@ -362,7 +305,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     }
     let arrow_scale = options
         .show_force_arrows
-        .then(|| force_arrow_scale_m_per_n(cases, &options.robots))
+        .then(|| arrows::scale_m_per_n(cases, &options.robots))
         .flatten();
     for &(index, look) in &options.robots {
         let Some(case) = cases.get(index) else {
@@ -379,9 +322,9 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
                 );
             }
             if let (Some(scale), Some(force)) =
-                (arrow_scale, force_at(case.samples, options.time_s))
+                (arrow_scale, arrows::force_at(case.samples, options.time_s))
             {
-                add_force_arrow(&mut scene, pose.com, force, scale, case.colour);
+                arrows::add(&mut scene, pose.com, force, scale, case.colour);
             }
         }
     }
@@ -393,7 +336,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     if let Some(scale) = arrow_scale {
         scene.legend.push(LegendEntry {
             text: format!(
-                "arrow at the COM: shaking force F ({:.0} mm per N)",
+                "arrows at each COM, in the case's colour: shaking force F ({:.0} mm per N)",
                 1000.0 * scale
             ),
             colour: palette::TEXT,

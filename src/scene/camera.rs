@@ -66,7 +66,7 @@ impl OrbitCamera {
 
     /// Pixel position (origin top left, y down) of a world point, or None behind the camera.
     pub fn project(&self, world: Vec3, width_px: f32, height_px: f32) -> Option<[f32; 2]> {
-        let clip = self.view_projection(width_px / height_px) * world.extend(1.0);
+        let clip = self.view_projection(width_px / height_px.max(1.0)) * world.extend(1.0);
         if clip.w <= 0.0 {
             return None;
         }

@@ -1,5 +1,6 @@
 //! The scene layer: plain data (shapes, lines, labels) built from a solved case, no GPU types.
 
+mod arrows;
 pub mod build;
 pub mod camera;
 pub mod palette;
@@ -7,6 +8,7 @@ pub mod robot;
 
 use glam::{Mat3, Mat4, Quat, Vec3};
 
+pub use arrows::force_at;
 pub use build::{
     CaseView, RobotLook, SceneOptions, build_scene, comparison_scene, comparison_scene_with,
 };

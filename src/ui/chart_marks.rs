@@ -1,0 +1,285 @@
+//! What is drawn inside a chart: the curves, the peak or "constant" labels, and the time cursor
+//! with each case's value, placed so that nothing writes over anything else.
+
+use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, Text, VLine};
+
+use super::charts::{CaseSeries, ChartKind};
+use super::colour32;
+use crate::physics::Sample;
+
+/// Points drawn per line: more than a chart is pixels wide buys nothing but frame time.
+const MAX_POINTS_PER_LINE: usize = 500;
+
+/// Every k-th sample and the last one, so a line never has more than `MAX_POINTS_PER_LINE`.
+fn thinned(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
+    let stride = samples.len().div_ceil(MAX_POINTS_PER_LINE).max(1);
+    let last = samples.len().checked_sub(1).filter(|&i| i % stride != 0);
+    samples
+        .iter()
+        .step_by(stride)
+        .chain(last.and_then(|i| samples.get(i)))
+}
+
+const COMPONENT_STYLES: [(LineStyle, &str); 3] = [
+    (LineStyle::Solid, "x"),
+    (LineStyle::Dashed { length: 8.0 }, "y"),
+    (LineStyle::Dotted { spacing: 5.0 }, "z"),
+];
+
+/// A magnitude whose spread is below this share of its size is drawn as "constant".
+const CONSTANT_SPREAD: f64 = 1e-6;
+
+/// How a magnitude curve is labelled: its peak, or its value when it does not vary (bang-bang
+/// in COM space has |F| constant, and marking its "peak" at t = 0 would mislead).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Extreme {
+    Peak { time_s: f64, value: f64 },
+    Constant { value: f64 },
+}
+
+impl Extreme {
+    fn of(samples: &[Sample], kind: ChartKind, peak: (f64, f64)) -> Self {
+        let (least, most) = samples
+            .iter()
+            .map(|s| kind.magnitude(s))
+            .fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        let (time_s, value) = peak;
+        if samples.len() > 1 && most - least <= CONSTANT_SPREAD * most.max(f64::MIN_POSITIVE) {
+            Extreme::Constant { value }
+        } else {
+            Extreme::Peak { time_s, value }
+        }
+    }
+}
+
+/// Where a label goes so that it stays inside the plot: anchored on its left near the start,
+/// on its right near the end.
+fn label_anchor(time_s: f64, duration_s: f64) -> egui::Align2 {
+    let share = if duration_s > 0.0 {
+        time_s / duration_s
+    } else {
+        0.5
+    };
+    if share < 0.2 {
+        egui::Align2::LEFT_BOTTOM
+    } else if share > 0.8 {
+        egui::Align2::RIGHT_BOTTOM
+    } else {
+        egui::Align2::CENTER_BOTTOM
+    }
+}
+
+/// The value a magnitude chart shows at time `t_s` (the sample at or just before it).
+fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
+    let index = samples.partition_point(|s| s.t_s <= t_s).checked_sub(1)?;
+    samples.get(index).map(|s| kind.magnitude(s))
+}
+
+/// A case's curves and its peak (or constant) label.
+pub(super) fn draw_case(
+    plot: &mut egui_plot::PlotUi,
+    kind: ChartKind,
+    case: &CaseSeries,
+    duration_s: f64,
+) {
+    let colour = colour32(case.colour);
+    if kind.has_components() {
+        for (axis, (style, suffix)) in COMPONENT_STYLES.iter().enumerate() {
+            let points: PlotPoints = thinned(case.samples)
+                .filter_map(|s| kind.components(s).map(|v| [s.t_s, v[axis]]))
+                .collect();
+            // One legend entry per case: lines of the same name share it, and the axis label says
+            // which style is which axis.
+            plot.line(
+                Line::new(case.name, points)
+                    .id((case.name, *suffix))
+                    .color(colour)
+                    .style(*style)
+                    .width(2.0),
+            );
+        }
+        return;
+    }
+    let points: PlotPoints = case
+        .samples
+        .iter()
+        .map(|s| [s.t_s, kind.magnitude(s)])
+        .collect();
+    plot.line(Line::new(case.name, points).color(colour).width(2.5));
+    let Some((time_s, value, unit)) = kind.peak(case.summary) else {
+        return;
+    };
+    let (marker_s, text) = match Extreme::of(case.samples, kind, (time_s, value)) {
+        Extreme::Peak { time_s, value } => {
+            plot.points(
+                // Unnamed items stay out of the legend.
+                Points::new("", vec![[time_s, value]])
+                    .id(("peak", case.name))
+                    .shape(MarkerShape::Diamond)
+                    .radius(6.0)
+                    .color(colour),
+            );
+            (time_s, format!("peak {value:.3} {unit}"))
+        }
+        // No point is the peak of a flat curve: the label sits near the start, out of the way
+        // of the cursor.
+        Extreme::Constant { value } => (0.03 * duration_s, format!("constant {value:.3} {unit}")),
+    };
+    plot.text(
+        Text::new(
+            "",
+            PlotPoint::new(marker_s, value * 1.04),
+            egui::RichText::new(text).strong(),
+        )
+        .id(("peak label", case.name))
+        .anchor(label_anchor(marker_s, duration_s))
+        .color(colour),
+    );
+}
+
+/// The time cursor: thick and dark, so it does not read as a grid line, with each case's value
+/// at the cursor on magnitude charts.
+pub(super) fn draw_cursor(
+    plot: &mut egui_plot::PlotUi,
+    kind: ChartKind,
+    cases: &[CaseSeries],
+    t_s: f64,
+    duration_s: f64,
+) {
+    plot.vline(
+        VLine::new("", t_s)
+            .id("time cursor")
+            .color(colour32(crate::scene::palette::TEXT))
+            .width(3.0),
+    );
+    if kind.has_components() {
+        return;
+    }
+    let values: Vec<(&CaseSeries, f64)> = cases
+        .iter()
+        .filter_map(|case| value_at(case.samples, kind, t_s).map(|v| (case, v)))
+        .collect();
+    let highest = values
+        .iter()
+        .map(|(_, v)| *v)
+        .fold(f64::NEG_INFINITY, f64::max);
+    for &(case, value) in &values {
+        let colour = colour32(case.colour);
+        plot.points(
+            Points::new("", vec![[t_s, value]])
+                .id(("cursor value", case.name))
+                .radius(5.0)
+                .color(colour),
+        );
+        let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
+        plot.text(
+            Text::new(
+                "",
+                PlotPoint::new(t_s, value),
+                egui::RichText::new(format!(" {value:.3} {unit} ")).strong(),
+            )
+            .id(("cursor label", case.name))
+            .anchor(cursor_label_anchor(t_s, duration_s, value >= highest))
+            .color(colour),
+        );
+    }
+}
+
+/// A cursor value's label: beside the cursor on the side with room (right of it in the first
+/// half of the motion), the highest value's label above its point and the others below, so two
+/// close values never write over each other.
+fn cursor_label_anchor(t_s: f64, duration_s: f64, highest: bool) -> egui::Align2 {
+    match (t_s > 0.5 * duration_s, highest) {
+        (false, true) => egui::Align2::LEFT_BOTTOM,
+        (false, false) => egui::Align2::LEFT_TOP,
+        (true, true) => egui::Align2::RIGHT_BOTTOM,
+        (true, false) => egui::Align2::RIGHT_TOP,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Vec3;
+
+    #[test]
+    fn thinning_keeps_both_ends_and_bounds_the_count() {
+        for n in [0usize, 1, 2, 499, 500, 501, 1001, 100_000] {
+            let samples: Vec<Sample> = (0..n)
+                .map(|k| Sample {
+                    t_s: k as f64,
+                    ..Sample::default()
+                })
+                .collect();
+            let kept: Vec<f64> = thinned(&samples).map(|s| s.t_s).collect();
+            assert!(kept.len() <= MAX_POINTS_PER_LINE + 1, "{n}: {}", kept.len());
+            if n > 0 {
+                assert_eq!(kept.first(), Some(&0.0));
+                assert_eq!(kept.last(), Some(&((n - 1) as f64)));
+                assert!(kept.windows(2).all(|w| w[0] < w[1]));
+            }
+        }
+    }
+
+    fn flat_samples(values: &[f64]) -> Vec<Sample> {
+        values
+            .iter()
+            .enumerate()
+            .map(|(k, &v)| Sample {
+                t_s: k as f64 * 0.1,
+                force_n: Vec3::new(v, 0.0, 0.0),
+                ..Sample::default()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_flat_curve_is_constant_and_a_varying_one_has_a_peak() {
+        let kind = ChartKind::ForceMagnitude;
+        let flat = flat_samples(&[1.314; 11]);
+        assert_eq!(
+            Extreme::of(&flat, kind, (0.0, 1.314)),
+            Extreme::Constant { value: 1.314 }
+        );
+        let varying = flat_samples(&[0.0, 1.0, 1.9, 1.0, 0.0]);
+        assert_eq!(
+            Extreme::of(&varying, kind, (0.2, 1.9)),
+            Extreme::Peak {
+                time_s: 0.2,
+                value: 1.9
+            }
+        );
+    }
+
+    #[test]
+    fn close_cursor_values_are_labelled_apart() {
+        let (high, low) = (
+            cursor_label_anchor(0.3, 1.0, true),
+            cursor_label_anchor(0.3, 1.0, false),
+        );
+        assert_eq!(high, egui::Align2::LEFT_BOTTOM);
+        assert_eq!(low, egui::Align2::LEFT_TOP);
+        assert_eq!(
+            cursor_label_anchor(0.7, 1.0, true),
+            egui::Align2::RIGHT_BOTTOM
+        );
+    }
+
+    #[test]
+    fn labels_near_the_ends_grow_inwards() {
+        assert_eq!(label_anchor(0.0, 1.0), egui::Align2::LEFT_BOTTOM);
+        assert_eq!(label_anchor(0.5, 1.0), egui::Align2::CENTER_BOTTOM);
+        assert_eq!(label_anchor(0.97, 1.0), egui::Align2::RIGHT_BOTTOM);
+    }
+
+    #[test]
+    fn the_cursor_reads_the_sample_at_or_before_it() {
+        let samples = flat_samples(&[0.0, 1.0, 2.0, 3.0]);
+        let kind = ChartKind::ForceMagnitude;
+        assert_eq!(value_at(&samples, kind, 0.15), Some(1.0));
+        assert_eq!(value_at(&samples, kind, 0.35), Some(3.0));
+        assert_eq!(value_at(&samples, kind, -1.0), None);
+    }
+}
