@@ -91,8 +91,11 @@ impl OrthoglideApp {
             }
             Status::Refused(refusal) => {
                 ui.label(
-                    RichText::new(format!("refused: {}", refusal.plain))
-                        .color(colour32(palette::REFUSED)),
+                    RichText::new(match refusal.typed {
+                        Some(_) => refusal.shown(),
+                        None => format!("refused: {}", refusal.plain),
+                    })
+                    .color(colour32(palette::REFUSED)),
                 )
                 .on_hover_text(&refusal.detail);
             }

@@ -45,7 +45,7 @@ impl OrthoglideApp {
         if ids.iter().any(|id| self.marked(id)) {
             ui.label("");
             ui.label(
-                RichText::new(&refusal.plain)
+                RichText::new(refusal.shown())
                     .small()
                     .color(crate::ui::colour32(palette::REFUSED)),
             )
@@ -70,7 +70,7 @@ impl OrthoglideApp {
                 if let Status::Refused(refusal) = &mut self.status
                     && refusal.cause == Cause::Field(id)
                 {
-                    refusal.plain = format!("{} refused: {}", shown(value), refusal.plain);
+                    refusal.typed = Some(shown(value));
                 }
             }
         }

@@ -107,11 +107,11 @@ enum Status {
 }
 
 impl Status {
-    fn message(&self) -> Option<&str> {
+    fn message(&self) -> Option<String> {
         match self {
             Status::Clear => None,
-            Status::Info(message) => Some(message),
-            Status::Refused(refusal) => Some(&refusal.plain),
+            Status::Info(message) => Some(message.clone()),
+            Status::Refused(refusal) => Some(refusal.shown()),
         }
     }
 
@@ -212,7 +212,7 @@ impl OrthoglideApp {
     }
 
     /// The message on screen, if any (a notice or a refusal).
-    pub fn message(&self) -> Option<&str> {
+    pub fn message(&self) -> Option<String> {
         self.status.message()
     }
 

@@ -22,6 +22,8 @@ pub(crate) struct Refusal {
     pub(crate) plain: String,
     /// The physics' own message, with its formula and numbers.
     pub(crate) detail: String,
+    /// The value typed into a field, where the field shows the last valid one again.
+    pub(crate) typed: Option<String>,
 }
 
 impl Refusal {
@@ -31,6 +33,7 @@ impl Refusal {
             cause,
             plain: plain_physics(err),
             detail: err.to_string(),
+            typed: None,
         }
     }
 
@@ -40,6 +43,7 @@ impl Refusal {
             cause: Cause::Target,
             plain: format!("target {}", plain_kinematics(err)),
             detail: err.to_string(),
+            typed: None,
         }
     }
 
@@ -49,6 +53,15 @@ impl Refusal {
             cause: Cause::Field(id),
             plain: reason.clone(),
             detail: reason,
+            typed: None,
+        }
+    }
+
+    /// The words on screen: with the typed value where the field no longer shows it.
+    pub(crate) fn shown(&self) -> String {
+        match &self.typed {
+            Some(typed) => format!("{typed} refused: {}", self.plain),
+            None => self.plain.clone(),
         }
     }
 }

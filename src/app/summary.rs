@@ -135,7 +135,7 @@ impl OrthoglideApp {
             }
         }
         if let Some(refusal) = self.status.refusal() {
-            text.push_str(&format!(" Refused: {}.", refusal.plain));
+            text.push_str(&format!(" Refused: {}.", refusal.shown()));
         }
         text
     }
@@ -184,7 +184,7 @@ impl OrthoglideApp {
             time_s: self.view.time_s,
             playing: self.view.playing,
             presentation: self.view.presentation,
-            message: self.status.message().map(str::to_string),
+            message: self.status.message(),
             handles: self.screen.report.handles.clone(),
             first_frame_ms: self.telemetry.first_frame_ms,
             query,

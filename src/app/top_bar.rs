@@ -6,6 +6,15 @@ use super::layout::Layout;
 use super::{OrthoglideApp, platform, url};
 use crate::export;
 
+/// A download button: label, tooltip, file name, MIME type, and the writer of its bytes.
+type Download = (
+    &'static str,
+    &'static str,
+    &'static str,
+    &'static str,
+    fn(&crate::physics::Comparison, &mut Vec<u8>) -> Result<(), String>,
+);
+
 impl OrthoglideApp {
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
@@ -46,29 +55,32 @@ impl OrthoglideApp {
                     ui.ctx().copy_text(link);
                     self.inform("link copied".into());
                 }
-                if ui
-                    .button("CSV")
-                    .on_hover_text("Download both cases' samples as CSV")
-                    .clicked()
-                {
-                    let mut bytes = Vec::new();
-                    self.inform(match export::csv::write(&self.solution, &mut bytes) {
-                        Ok(()) => platform::download("orthoglide.csv", "text/csv", &bytes)
-                            .unwrap_or_else(|e| e),
-                        Err(err) => format!("CSV export failed: {err}"),
-                    });
-                }
-                if ui
-                    .button("JSON")
-                    .on_hover_text("Download the summary and samples as JSON")
-                    .clicked()
-                {
-                    let mut bytes = Vec::new();
-                    self.inform(match export::json::write(&self.solution, &mut bytes) {
-                        Ok(()) => platform::download("orthoglide.json", "application/json", &bytes)
-                            .unwrap_or_else(|e| e),
-                        Err(err) => format!("JSON export failed: {err}"),
-                    });
+                let downloads: [Download; 2] = [
+                    (
+                        "CSV",
+                        "Download both cases' samples as CSV",
+                        "orthoglide.csv",
+                        "text/csv",
+                        |c, out| export::csv::write(c, out).map_err(|e| e.to_string()),
+                    ),
+                    (
+                        "JSON",
+                        "Download the summary and samples as JSON",
+                        "orthoglide.json",
+                        "application/json",
+                        |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
+                    ),
+                ];
+                for (label, tooltip, file_name, mime, write) in downloads {
+                    if ui.button(label).on_hover_text(tooltip).clicked() {
+                        let mut bytes = Vec::new();
+                        self.inform(match write(&self.solution, &mut bytes) {
+                            Ok(()) => {
+                                platform::download(file_name, mime, &bytes).unwrap_or_else(|e| e)
+                            }
+                            Err(err) => format!("{label} export failed: {err}"),
+                        });
+                    }
                 }
             }
         });
