@@ -98,9 +98,7 @@ pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
             .map(|h| h.value.as_str().to_string());
         let found = resolve(&args.dir, request.url()).and_then(|file| {
             let (sent, encoding) = encoded(&file, accept_encoding.as_deref());
-            std::fs::read(&sent)
-                .ok()
-                .map(|bytes| (file, encoding, bytes))
+            std::fs::read(&sent).ok().map(|bytes| (file, encoding, bytes))
         });
         let response = match found {
             Some((file, encoding, bytes)) => {
