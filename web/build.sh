@@ -70,8 +70,6 @@ if ! grep -q 'const WASM_BASE64' "$offline" \
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
-# Precompressed copies for `orthoglide serve` (and any server that serves .gz siblings).
-gzip -9 -k -f "$staging/orthoglide_bg.wasm" "$staging/orthoglide.js" "$staging/orthoglide-offline.html"
 rm -rf dist
 mv "$staging" dist
 

@@ -54,27 +54,6 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
-/// Whether an `Accept-Encoding` value admits gzip (and does not refuse it with `q=0`).
-fn accepts_gzip(accept_encoding: &str) -> bool {
-    accept_encoding.split(',').any(|entry| {
-        let mut parts = entry.split(';').map(str::trim);
-        parts.next() == Some("gzip") && !parts.any(|p| p == "q=0" || p == "q=0.0")
-    })
-}
-
-/// The file to send for `file`: its precompressed `.gz` sibling (web/build.sh writes them) where
-/// the browser takes gzip, with the encoding to declare; otherwise the file itself.
-fn encoded(file: &Path, accept_encoding: Option<&str>) -> (PathBuf, Option<&'static str>) {
-    let mut gz = file.as_os_str().to_owned();
-    gz.push(".gz");
-    let gz = PathBuf::from(gz);
-    if accept_encoding.is_some_and(accepts_gzip) && gz.is_file() {
-        (gz, Some("gzip"))
-    } else {
-        (file.to_path_buf(), None)
-    }
-}
-
 pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
     if !args.dir.join("index.html").is_file() {
         return Err(CliError(format!(
@@ -91,27 +70,15 @@ pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
     println!("serving {} at http://{address}/", args.dir.display());
     let _ = std::io::stdout().flush();
     for request in server.incoming_requests() {
-        let accept_encoding = request
-            .headers()
-            .iter()
-            .find(|h| h.field.equiv("Accept-Encoding"))
-            .map(|h| h.value.as_str().to_string());
-        let found = resolve(&args.dir, request.url()).and_then(|file| {
-            let (sent, encoding) = encoded(&file, accept_encoding.as_deref());
-            std::fs::read(&sent).ok().map(|bytes| (file, encoding, bytes))
-        });
-        let response = match found {
-            Some((file, encoding, bytes)) => {
+        let response = match resolve(&args.dir, request.url())
+            .and_then(|file| std::fs::read(&file).ok().map(|b| (file, b)))
+        {
+            Some((file, bytes)) => {
                 let mut response = tiny_http::Response::from_data(bytes);
-                // The type is the original file's: a browser compiles wasm as it streams in
-                // only when it is declared application/wasm.
-                let mut headers = vec![
+                for (name, value) in [
                     ("Content-Type", content_type(&file)),
                     ("Cache-Control", "no-cache"),
-                    ("Vary", "Accept-Encoding"),
-                ];
-                headers.extend(encoding.map(|e| ("Content-Encoding", e)));
-                for (name, value) in headers {
+                ] {
                     if let Ok(header) = tiny_http::Header::from_bytes(name, value) {
                         response.add_header(header);
                     }
@@ -144,19 +111,5 @@ mod tests {
         assert_eq!(resolve(&root, "/../etc/passwd"), None);
         assert_eq!(resolve(&root, "/sub/../../x"), None);
         assert_eq!(resolve(&root, "/missing"), None);
-        // A precompressed sibling goes to browsers that take gzip, and only to them.
-        std::fs::write(root.join("sub/a.js.gz"), "z").unwrap();
-        let plain = root.join("sub/a.js");
-        assert_eq!(
-            encoded(&plain, Some("gzip, deflate, br")),
-            (root.join("sub/a.js.gz"), Some("gzip"))
-        );
-        assert_eq!(encoded(&plain, Some("br")), (plain.clone(), None));
-        assert_eq!(encoded(&plain, Some("gzip;q=0")), (plain.clone(), None));
-        assert_eq!(encoded(&plain, None), (plain.clone(), None));
-        assert_eq!(
-            encoded(&root.join("index.html"), Some("gzip")),
-            (root.join("index.html"), None)
-        );
     }
 }
