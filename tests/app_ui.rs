@@ -3,6 +3,8 @@
 //!
 //! Regenerate the snapshots with `UPDATE_SNAPSHOTS=1 cargo test --test app_ui`.
 
+mod common;
+
 use egui::accesskit::Role;
 use egui_kittest::kittest::{By, Queryable};
 use egui_kittest::{Harness, SnapshotOptions};
@@ -245,10 +247,7 @@ fn a_shared_link_gives_the_cli_the_apps_state_and_peaks() {
     let mut harness = sized_harness(query, SIZE, Some(sink.clone()));
     harness.run_steps(4);
     let app = summary(&sink);
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_orthoglide"))
-        .args(["simulate", "--state", query, "--format", "json"])
-        .output()
-        .unwrap();
+    let output = common::orthoglide(&["simulate", "--state", query, "--format", "json"]);
     assert!(
         output.status.success(),
         "{}",
