@@ -2,7 +2,9 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use orthoglide::export;
+use orthoglide::physics::map::{MapSpec, Plane, map_plane};
 use orthoglide::physics::sampling::simulate_into;
+use orthoglide::physics::sweep::case_peaks;
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
 
 fn cases(c: &mut Criterion) {
@@ -44,5 +46,36 @@ fn writers(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, cases, writers);
+/// The sweep path: peaks only, no stored samples, no actuator forces; and the map.
+fn sweeps(c: &mut Criterion) {
+    let params = RobotParams::default();
+    let request = MotionRequest::paper();
+    let mut group = c.benchmark_group("peaks");
+    group.throughput(Throughput::Elements(request.samples as u64));
+    for spec in CaseSpec::PAPER {
+        group.bench_function(spec.to_string(), |b| {
+            b.iter(|| case_peaks(&params, &params, &request, &spec).unwrap())
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("map");
+    group.sample_size(10);
+    let spec = MapSpec {
+        plane: Plane::Xy,
+        at_m: 0.0,
+        extent_m: 0.12,
+        resolution: 41,
+    };
+    let request = MotionRequest {
+        samples: 201,
+        ..MotionRequest::paper()
+    };
+    group.throughput(Throughput::Elements((41 * 41 * 2 * 201) as u64));
+    group.bench_function("41x41 x 2 cases x 201 samples", |b| {
+        b.iter(|| map_plane(&params, &params, &request, &CaseSpec::PAPER, &spec).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, cases, writers, sweeps);
 criterion_main!(benches);

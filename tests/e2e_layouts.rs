@@ -163,11 +163,20 @@ fn scrubbing_the_force_chart_and_nudging_the_target() {
     assert_no_console_errors(&session, "scrub and nudge");
 }
 
-/// The app's playback time and the page's clock, in seconds.
-fn clocks(session: &Session) -> (f64, f64) {
-    let both =
-        session.execute("return [window.orthoglide.summary().time_s, performance.now() / 1000];");
-    (both[0].as_f64().unwrap(), both[1].as_f64().unwrap())
+/// The app's playback time, the clock of the frame that set it, and the page's clock now, in
+/// seconds. Reading the playback time between frames lags the page clock by up to a frame
+/// (half a second on a slow software renderer), so the ratio uses the frame's own clock.
+fn clocks(session: &Session) -> (f64, f64, f64) {
+    let all = session.execute(
+        "const s = window.orthoglide.summary(); \
+         return [s.time_s, s.frame_clock_s, performance.now() / 1000];",
+    );
+    let read = |i: usize| {
+        all[i]
+            .as_f64()
+            .unwrap_or_else(|| panic!("clock {i} missing: {all}"))
+    };
+    (read(0), read(1), read(2))
 }
 
 #[test]
@@ -188,14 +197,20 @@ fn presentation_playback_follows_the_wall_clock() {
             (w, h),
             &name,
         );
-        let (app_start, wall_start) = clocks(&session);
+        let (app_start, frame_start, _) = clocks(&session);
         std::thread::sleep(Duration::from_secs(5));
-        let (app_end, wall_end) = clocks(&session);
-        let ratio = (app_end - app_start) / (wall_end - wall_start);
+        let (app_end, frame_end, page_now) = clocks(&session);
+        let ratio = (app_end - app_start) / (frame_end - frame_start);
         let summary = session.execute("return window.orthoglide.summary();");
         assert!(
-            (ratio - 1.0).abs() <= 0.05,
+            (ratio - 1.0).abs() <= 0.02,
             "{name}: playback ran at {ratio:.3} of real time"
+        );
+        // The frame clock is the page's clock, at most a couple of slow frames behind it.
+        let behind_s = page_now - frame_end;
+        assert!(
+            (0.0..=2.0).contains(&behind_s),
+            "{name}: the last frame's clock is {behind_s:.3} s behind the page's"
         );
         figures.push(serde_json::json!({
             "size": format!("{w}x{h}"),

@@ -64,6 +64,10 @@ pub struct Summary {
     pub frames: u64,
     /// The playback time.
     pub time_s: f64,
+    /// The clock of the frame that set `time_s` (egui's input time; on the web the page's
+    /// `performance.now()` in seconds), so a test can compare playback with the wall clock
+    /// without the up-to-one-frame lag of reading it between frames.
+    pub frame_clock_s: Option<f64>,
     /// Whether the playback runs.
     pub playing: bool,
     /// Whether presentation mode is on.
@@ -182,6 +186,7 @@ impl OrthoglideApp {
             charts_ms: self.telemetry.charts_ms,
             frames: self.telemetry.frames,
             time_s: self.view.time_s,
+            frame_clock_s: self.telemetry.last_frame_time_s,
             playing: self.view.playing,
             presentation: self.view.presentation,
             message: self.status.message(),

@@ -6,7 +6,7 @@ use clap::Args;
 
 use crate::physics::error::shown_number;
 use crate::physics::{
-    CaseSpec, Comparison, ConfigError, Endpoint, MotionRequest, ParamError, ParamId, PhysicsError,
+    CaseSpec, Comparison, Keep, ConfigError, Endpoint, MotionRequest, ParamError, ParamId, PhysicsError,
     RobotParams, Vec3,
 };
 
@@ -45,6 +45,11 @@ pub(super) struct MotionArgs {
     /// Robot parameters (TOML); default: the LS2N prototype.
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
+    /// The robot the COM line is planned for (TOML), e.g. one without the payload: the motion
+    /// is planned with its masses and run on `--config`'s robot, whose COM then strays from
+    /// the line. Default: the robot itself. Its geometry must match.
+    #[arg(long, value_name = "FILE")]
+    pub plan_config: Option<PathBuf>,
     /// A shared link, or its query (what the app's *Copy link* gives): start, target, duration,
     /// cases, robot and, for the renderers, camera and time, read exactly as the app reads them.
     #[arg(
@@ -83,6 +88,11 @@ impl MotionArgs {
     /// Loads the robot and solves every case for the target `to` (or `--state`'s), or names
     /// what was wrong.
     pub(super) fn solve(&self, to: Vec3) -> Result<Solved, CliError> {
+        self.solve_keeping(to, Keep::Samples)
+    }
+
+    /// As [`Self::solve`], keeping only the summaries where `keep` says so.
+    pub(super) fn solve_keeping(&self, to: Vec3, keep: Keep) -> Result<Solved, CliError> {
         let (params, request, cases, view) = match &self.state {
             Some(state) => {
                 let (settings, view) = read_state(state)?;
@@ -112,7 +122,12 @@ impl MotionArgs {
                 (load_params(self.config.as_deref())?, request, cases, None)
             }
         };
-        let comparison = Comparison::run(&params, &request, &cases).map_err(flag_error)?;
+        let planner = match &self.plan_config {
+            Some(path) => load_params_from("--plan-config", path)?,
+            None => params,
+        };
+        let comparison = Comparison::run_planned(&params, &planner, &request, &cases, keep)
+            .map_err(flag_error)?;
         Ok(Solved {
             params,
             comparison,
@@ -125,17 +140,22 @@ pub(super) use crate::parse::parse_vector;
 
 /// Loads `--config` or the prototype's defaults.
 pub(super) fn load_params(path: Option<&std::path::Path>) -> Result<RobotParams, CliError> {
-    let Some(path) = path else {
-        return Ok(RobotParams::default());
-    };
+    match path {
+        Some(path) => load_params_from("--config", path),
+        None => Ok(RobotParams::default()),
+    }
+}
+
+/// Reads a robot file given with `flag`; the message names the flag and the file.
+fn load_params_from(flag: &str, path: &std::path::Path) -> Result<RobotParams, CliError> {
     let text = std::fs::read_to_string(path)
-        .map_err(|err| CliError(format!("--config {}: {err}", path.display())))?;
+        .map_err(|err| CliError(format!("{flag} {}: {err}", path.display())))?;
     RobotParams::from_toml_str(&text).map_err(|err| {
         let reason = match &err {
             ConfigError::Invalid(param) => param_message(param),
             ConfigError::Syntax(_) => err.to_string(),
         };
-        CliError(format!("--config {}: {reason}", path.display()))
+        CliError(format!("{flag} {}: {reason}", path.display()))
     })
 }
 
@@ -164,6 +184,7 @@ pub(super) fn flag_error(err: PhysicsError) -> CliError {
             source,
         } => format!("--to: {source}"),
         PhysicsError::Param(param) => param_message(param),
+        PhysicsError::PlanGeometry => format!("--plan-config: {err}"),
         _ => err.to_string(),
     })
 }

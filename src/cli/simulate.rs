@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use super::args::{MotionArgs, parse_vector};
 use super::{CliError, output};
 use crate::export;
-use crate::physics::Vec3;
+use crate::physics::{Keep, Vec3};
 
 #[derive(Clone, Copy, ValueEnum)]
 enum OutputFormat {
@@ -41,9 +41,14 @@ pub(super) struct SimulateArgs {
 }
 
 pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    // The table prints figures only: nothing is stored, so two million samples fit in a few MB.
+    let keep = match args.format {
+        OutputFormat::Table => Keep::Summary,
+        OutputFormat::Json | OutputFormat::Csv => Keep::Samples,
+    };
     let comparison = args
         .motion
-        .solve(args.to.unwrap_or_else(Vec3::zeros))?
+        .solve_keeping(args.to.unwrap_or_else(Vec3::zeros), keep)?
         .comparison;
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),

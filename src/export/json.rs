@@ -29,8 +29,7 @@ struct Endpoint {
 }
 
 impl Endpoint {
-    fn of(sample: Option<&Sample>) -> Self {
-        let sample = sample.copied().unwrap_or_default();
+    fn of(sample: &Sample) -> Self {
         Self {
             platform_m: triple(&sample.platform_m),
             actuators_m: triple(&sample.actuators_m),
@@ -54,6 +53,7 @@ struct CaseDocument<'a> {
     rms_actuator_force_n: [f64; 3],
     peak_actuator_power_w: f64,
     positive_work_j: f64,
+    max_com_deviation_m: f64,
     force_reduction_percent: Option<f64>,
     moment_reduction_percent: Option<f64>,
     /// Of the most loaded actuator's peak force.
@@ -132,14 +132,15 @@ fn case_document<'a>(
         rms_actuator_force_n: summary.rms_actuator_force_n,
         peak_actuator_power_w: summary.peak_actuator_power_w,
         positive_work_j: summary.positive_work_j,
+        max_com_deviation_m: summary.max_com_deviation_m,
         force_reduction_percent: reduction(Figure::PeakForce),
         moment_reduction_percent: reduction(Figure::PeakMoment),
         actuator_force_reduction_percent: reduction(Figure::PeakActuatorForce),
         rms_actuator_force_reduction_percent: reduction(Figure::RmsActuatorForce),
         actuator_power_reduction_percent: reduction(Figure::PeakActuatorPower),
         positive_work_reduction_percent: reduction(Figure::PositiveWork),
-        start: Endpoint::of(case.samples.first()),
-        end: Endpoint::of(case.samples.last()),
+        start: Endpoint::of(&case.start),
+        end: Endpoint::of(&case.end),
         samples: Columns(&case.samples),
     }
 }

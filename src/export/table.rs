@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use crate::physics::summary::Figure;
-use crate::physics::{Comparison, Sample, Vec3};
+use crate::physics::{Comparison, Vec3};
 
 fn vector(v: &Vec3) -> String {
     format!("({:>10.6}, {:>10.6}, {:>10.6})", v.x, v.y, v.z)
@@ -28,15 +28,11 @@ pub fn render(comparison: &Comparison) -> String {
         params.geometry.leg_length_m,
         params.geometry.slider_offset_m
     );
-    let endpoints = |pick: fn(&[Sample]) -> Option<&Sample>| {
-        comparison
-            .cases
-            .first()
-            .and_then(|case| pick(&case.samples))
-            .copied()
-            .unwrap_or_default()
-    };
-    let (start, end) = (endpoints(<[Sample]>::first), endpoints(<[Sample]>::last));
+    let (start, end) = comparison
+        .cases
+        .first()
+        .map(|case| (case.start, case.end))
+        .unwrap_or_default();
     let _ = writeln!(out, "{:<18} {:<38} end", "", "start");
     for (label, a, b) in [
         ("platform p [m]", start.platform_m, end.platform_m),

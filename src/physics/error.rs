@@ -219,6 +219,13 @@ pub enum PhysicsError {
         /// Which sample failed, and why.
         source: SolveError,
     },
+    /// A plan made for a robot of another geometry: a plan may get the masses wrong, not the
+    /// legs, or the platform would not follow it.
+    #[error(
+        "the planner's geometry (leg length, slider offset, assembly mode) differs from the robot's; \
+         a plan may differ in its masses only"
+    )]
+    PlanGeometry,
     /// A platform-line sample's pose leaves the reachable set between the two end poses.
     #[error("case {case}: sample {sample_index}: {source}")]
     Sample {

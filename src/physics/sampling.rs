@@ -20,13 +20,12 @@ struct Instant {
 /// where it was commanded, so that the exact profile values are kept rather than their image.
 fn fill(
     out: &mut Sample,
-    params: &RobotParams,
-    com: &ComModel,
-    dynamics: &DynamicsModel,
+    robot: &Robot,
     ik: &IkPoint,
     instant: &Instant,
     com_motion: Option<(Vec3, Vec3, Vec3)>,
 ) {
+    let (params, com, dynamics) = (robot.params, &robot.com, &robot.dynamics);
     let (p, v, a) = (
         &instant.platform_m,
         &instant.velocity_mps,
@@ -59,9 +58,40 @@ fn fill(
         actuator_accel_mps2: actuator_accel,
     };
     out.moment_nm = dynamics.shaking_moment_nm(&motion);
-    out.actuator_forces_n = dynamics.actuator_forces_n(&motion, &ik.jacobian);
-    out.actuator_powers_w = out.actuator_forces_n.component_mul(&actuator_speed);
+    if robot.detail == Detail::Full {
+        out.actuator_forces_n = dynamics.actuator_forces_n(&motion, &ik.jacobian);
+        out.actuator_powers_w = out.actuator_forces_n.component_mul(&actuator_speed);
+    }
     out.solver_residual_m = 0.0;
+}
+
+/// How much of each sample the sampler works out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Detail {
+    /// Everything, the actuator forces and powers included.
+    Full,
+    /// The motion and the shaking force and moment only (maps and sweeps need no more); the
+    /// actuator forces and powers are left at zero.
+    Loads,
+}
+
+/// The robot a motion runs on, with the models derived from it once per case.
+struct Robot<'a> {
+    params: &'a RobotParams,
+    com: ComModel,
+    dynamics: DynamicsModel,
+    detail: Detail,
+}
+
+impl<'a> Robot<'a> {
+    fn new(params: &'a RobotParams, detail: Detail) -> Self {
+        Self {
+            params,
+            com: ComModel::new(params),
+            dynamics: DynamicsModel::new(params),
+            detail,
+        }
+    }
 }
 
 /// Fills `samples` with one case; reuses its allocation so live re-solves do not allocate.
@@ -72,28 +102,55 @@ pub fn simulate_into(
     case: &CaseSpec,
     samples: &mut Vec<Sample>,
 ) -> Result<(), PhysicsError> {
-    let checked = request
-        .validate(params)
-        .and_then(|()| Ok(case.profile.validate()?));
-    if let Err(err) = checked {
+    samples.clear();
+    let result = for_each_sample(params, params, request, case, Detail::Full, |sample| {
+        samples.push(*sample);
+    });
+    if result.is_err() {
+        // Never hand out a half-filled buffer as if it were a motion.
         samples.clear();
-        return Err(err);
     }
-    // Every field of every sample is overwritten below, so a reused buffer is only resized.
-    samples.resize(request.samples, Sample::default());
-    let com = ComModel::new(params);
-    let dynamics = DynamicsModel::new(params);
+    result
+}
+
+/// Runs one case sample by sample and hands each to `visit` in time order, storing none: the
+/// table of a two-million-sample motion needs no more memory than that of a short one.
+///
+/// The motion is planned with `planner` (the COM line is the planner's COM) and then run on
+/// `robot`: the platform follows the planned trajectory, and every sample reports what the
+/// actual robot does there. With `planner == robot` this is the ordinary simulation. Their
+/// geometry must agree: only the mass model of a plan may be wrong. On error `visit` may have
+/// seen the samples before the failing one.
+pub fn for_each_sample(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    detail: Detail,
+    mut visit: impl FnMut(&Sample),
+) -> Result<(), PhysicsError> {
+    request.validate(robot)?;
+    case.profile.validate()?;
+    let mismatched = planner != robot;
+    if mismatched {
+        planner.validate()?;
+        if planner.geometry != robot.geometry {
+            return Err(PhysicsError::PlanGeometry);
+        }
+    }
+    let actual = Robot::new(robot, detail);
     let duration = request.duration_s;
-    let result = match case.mode {
+    let mut sample = Sample::default();
+    match case.mode {
         PlanningMode::PlatformLine => {
             let displacement = request.to_m - request.from_m;
-            (0..request.samples).try_for_each(|k| {
+            for k in 0..request.samples {
                 let t_s = request.time_s(k);
                 let point = case.profile.eval(t_s / duration);
                 let platform = request.from_m + point.s * displacement;
                 // The three cylinders' intersection is convex, but the working-mode region need
                 // not be: every sample is checked.
-                let ik = kinematics::evaluate(&params.geometry, &platform).map_err(|source| {
+                let ik = kinematics::evaluate(&robot.geometry, &platform).map_err(|source| {
                     PhysicsError::Sample {
                         case: case.to_string(),
                         sample_index: k,
@@ -106,34 +163,28 @@ pub fn simulate_into(
                     velocity_mps: displacement * (point.ds / duration),
                     accel_mps2: displacement * (point.dds / (duration * duration)),
                 };
-                fill(
-                    &mut samples[k],
-                    params,
-                    &com,
-                    &dynamics,
-                    &ik,
-                    &instant,
-                    None,
-                );
-                Ok(())
-            })
+                fill(&mut sample, &actual, &ik, &instant, None);
+                visit(&sample);
+            }
+            Ok(())
         }
-        PlanningMode::ComLine => com_line(params, request, case, &com, &dynamics, samples),
-    };
-    if result.is_err() {
-        // Never hand out a half-filled buffer as if it were a motion.
-        samples.clear();
+        PlanningMode::ComLine => {
+            let plan = ComModel::new(planner);
+            com_line(request, case, &plan, &actual, mismatched, &mut sample, visit)
+        }
     }
-    result
 }
 
+/// The COM line of the planner's model, solved sample by sample; `sample` holds the previous
+/// sample between steps, for the warm start.
 fn com_line(
-    params: &RobotParams,
     request: &MotionRequest,
     case: &CaseSpec,
     com: &ComModel,
-    dynamics: &DynamicsModel,
-    samples: &mut [Sample],
+    actual: &Robot,
+    mismatched: bool,
+    sample: &mut Sample,
+    mut visit: impl FnMut(&Sample),
 ) -> Result<(), PhysicsError> {
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
     let start_com = com
@@ -166,7 +217,7 @@ fn com_line(
         let solution = if k == 0 {
             solver::solve_platform(com, &target, &request.from_m, &settings)
         } else {
-            let prev = &samples[k - 1];
+            let prev = &*sample;
             let predicted = prev.platform_m
                 + prev.platform_velocity_mps * dt
                 + prev.platform_accel_mps2 * (0.5 * dt * dt);
@@ -179,24 +230,19 @@ fn com_line(
         // dS/dp p' = S'; dS/dp p'' = S'' - (a / M) h(p, p').
         let inverse = solver::invert_com_jacobian(&com.jacobian(&ik)).map_err(fail)?;
         let velocity = inverse * target_velocity;
-        let velocity_term = ik.velocity_term(&params.geometry, &platform, &velocity);
+        let velocity_term = ik.velocity_term(&com.geometry, &platform, &velocity);
         let instant = Instant {
             t_s,
             platform_m: platform,
             velocity_mps: velocity,
             accel_mps2: inverse * (target_accel - velocity_term * mass_ratio),
         };
-        let sample = &mut samples[k];
-        fill(
-            sample,
-            params,
-            com,
-            dynamics,
-            &ik,
-            &instant,
-            Some((target, target_velocity, target_accel)),
-        );
+        // On the planner's own robot the commanded COM motion is kept exactly; on another
+        // robot the COM is whatever that robot's masses make of the planned platform motion.
+        let commanded = (!mismatched).then_some((target, target_velocity, target_accel));
+        fill(sample, actual, &ik, &instant, commanded);
         sample.solver_residual_m = solution.residual_m;
+        visit(sample);
     }
     Ok(())
 }

@@ -1,10 +1,11 @@
 //! Per-case figures (peaks, RMS) and the comparison of several cases on one motion.
 
-use super::error::PhysicsError;
+use super::com::ComModel;
+use super::error::{Endpoint, PhysicsError};
 use super::kinematics::Vec3;
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, Sample};
-use super::sampling;
+use super::sampling::{self, Detail};
 
 /// The figures a case is judged by.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -35,6 +36,10 @@ pub struct CaseSummary {
     /// the sum over actuators of the integral of max(f_i rho_i', 0), the power taken as linear
     /// between samples (exact at its zero crossings).
     pub positive_work_j: f64,
+    /// The largest distance of the COM from the straight line through its start and end, in
+    /// metres: zero up to the solver's tolerance where the COM line was planned for this very
+    /// robot, the price of a wrong mass model where it was not.
+    pub max_com_deviation_m: f64,
 }
 
 impl CaseSummary {
@@ -49,49 +54,97 @@ impl CaseSummary {
     }
 
     /// Peaks, RMS values and positive work over a case's samples; all zero for no samples.
+    /// The COM line is taken through the first and last samples' COM.
     pub fn of_samples(samples: &[Sample]) -> Self {
-        let mut summary = CaseSummary::default();
-        let mut sum_force_sq = 0.0;
-        let mut sum_actuator_force_sq = Vec3::zeros();
-        let mut previous_power: Option<(f64, Vec3)> = None;
-        for sample in samples {
-            let forces = &sample.actuator_forces_n;
-            sum_actuator_force_sq += forces.component_mul(forces);
-            for (peak, force) in summary.peak_actuator_force_n.iter_mut().zip(forces.iter()) {
-                *peak = peak.max(force.abs());
-            }
-            let powers = sample.actuator_powers_w;
-            summary.peak_actuator_power_w = summary.peak_actuator_power_w.max(powers.amax());
-            if let Some((t_s, previous)) = previous_power {
-                summary.positive_work_j += (0..3)
-                    .map(|axis| positive_area(previous[axis], powers[axis], sample.t_s - t_s))
-                    .sum::<f64>();
-            }
-            previous_power = Some((sample.t_s, powers));
-            let force = sample.force_n.norm();
-            if force > summary.peak_force_n {
-                summary.peak_force_n = force;
-                summary.peak_force_time_s = sample.t_s;
-            }
-            let moment = sample.moment_nm.norm();
-            if moment > summary.peak_moment_nm {
-                summary.peak_moment_nm = moment;
-                summary.peak_moment_time_s = sample.t_s;
-            }
-            sum_force_sq += force * force;
-            summary.peak_actuator_speed_mps = summary
-                .peak_actuator_speed_mps
-                .max(sample.actuator_speed_mps.amax());
-            summary.peak_actuator_accel_mps2 = summary
-                .peak_actuator_accel_mps2
-                .max(sample.actuator_accel_mps2.amax());
-            summary.max_solver_residual_m =
-                summary.max_solver_residual_m.max(sample.solver_residual_m);
+        let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+            return Self::default();
+        };
+        let mut accumulator = SummaryAccumulator::new(first.com_m, last.com_m);
+        samples.iter().for_each(|sample| accumulator.push(sample));
+        accumulator.finish()
+    }
+}
+
+/// Builds a [`CaseSummary`] one sample at a time, so a long motion need not be stored.
+#[derive(Debug, Clone)]
+pub struct SummaryAccumulator {
+    summary: CaseSummary,
+    count: usize,
+    sum_force_sq: f64,
+    sum_actuator_force_sq: Vec3,
+    previous_power: Option<(f64, Vec3)>,
+    line_start_m: Vec3,
+    /// The unit direction of the COM line; zero for a motion that goes nowhere.
+    line_direction: Vec3,
+}
+
+impl SummaryAccumulator {
+    /// Starts a summary whose COM deviation is measured from the line through these points.
+    pub fn new(com_start_m: Vec3, com_end_m: Vec3) -> Self {
+        let chord = com_end_m - com_start_m;
+        let length = chord.norm();
+        Self {
+            summary: CaseSummary::default(),
+            count: 0,
+            sum_force_sq: 0.0,
+            sum_actuator_force_sq: Vec3::zeros(),
+            previous_power: None,
+            line_start_m: com_start_m,
+            line_direction: if length > 0.0 {
+                chord / length
+            } else {
+                Vec3::zeros()
+            },
         }
-        if !samples.is_empty() {
-            let count = samples.len() as f64;
-            summary.rms_force_n = (sum_force_sq / count).sqrt();
-            let rms = (sum_actuator_force_sq / count).map(f64::sqrt);
+    }
+
+    /// Takes the next sample, in time order.
+    pub fn push(&mut self, sample: &Sample) {
+        let summary = &mut self.summary;
+        self.count += 1;
+        let forces = &sample.actuator_forces_n;
+        self.sum_actuator_force_sq += forces.component_mul(forces);
+        for (peak, force) in summary.peak_actuator_force_n.iter_mut().zip(forces.iter()) {
+            *peak = peak.max(force.abs());
+        }
+        let powers = sample.actuator_powers_w;
+        summary.peak_actuator_power_w = summary.peak_actuator_power_w.max(powers.amax());
+        if let Some((t_s, previous)) = self.previous_power {
+            summary.positive_work_j += (0..3)
+                .map(|axis| positive_area(previous[axis], powers[axis], sample.t_s - t_s))
+                .sum::<f64>();
+        }
+        self.previous_power = Some((sample.t_s, powers));
+        let force = sample.force_n.norm();
+        if force > summary.peak_force_n {
+            summary.peak_force_n = force;
+            summary.peak_force_time_s = sample.t_s;
+        }
+        let moment = sample.moment_nm.norm();
+        if moment > summary.peak_moment_nm {
+            summary.peak_moment_nm = moment;
+            summary.peak_moment_time_s = sample.t_s;
+        }
+        self.sum_force_sq += force * force;
+        summary.peak_actuator_speed_mps = summary
+            .peak_actuator_speed_mps
+            .max(sample.actuator_speed_mps.amax());
+        summary.peak_actuator_accel_mps2 = summary
+            .peak_actuator_accel_mps2
+            .max(sample.actuator_accel_mps2.amax());
+        summary.max_solver_residual_m = summary.max_solver_residual_m.max(sample.solver_residual_m);
+        let offset = sample.com_m - self.line_start_m;
+        let across = offset - self.line_direction * offset.dot(&self.line_direction);
+        summary.max_com_deviation_m = summary.max_com_deviation_m.max(across.norm());
+    }
+
+    /// The figures over every sample pushed; all zero for none.
+    pub fn finish(self) -> CaseSummary {
+        let mut summary = self.summary;
+        if self.count > 0 {
+            let count = self.count as f64;
+            summary.rms_force_n = (self.sum_force_sq / count).sqrt();
+            let rms = (self.sum_actuator_force_sq / count).map(f64::sqrt);
             summary.rms_actuator_force_n = [rms.x, rms.y, rms.z];
         }
         summary
@@ -109,6 +162,15 @@ fn positive_area(from: f64, to: f64, span: f64) -> f64 {
     }
 }
 
+/// Whether a simulation keeps every sample or only the figures (and the two end instants).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Keep {
+    /// Every sample, for charts, JSON and CSV.
+    Samples,
+    /// The summary and the first and last instants: a table of a long motion in little memory.
+    Summary,
+}
+
 /// One simulated case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CaseResult {
@@ -116,8 +178,12 @@ pub struct CaseResult {
     pub spec: CaseSpec,
     /// `MODE/PROFILE`, as every front end shows it; formatted once here.
     pub name: String,
-    /// Every instant of the motion, in time order.
+    /// Every instant of the motion, in time order; empty when only the summary was kept.
     pub samples: Vec<Sample>,
+    /// The first instant (kept even when the samples are not).
+    pub start: Sample,
+    /// The last instant.
+    pub end: Sample,
     /// The figures computed from those samples.
     pub summary: CaseSummary,
 }
@@ -134,12 +200,62 @@ impl CaseResult {
         Ok(Self::from_samples(spec, samples))
     }
 
+    /// One case planned with `planner`'s model and run on `robot` (see
+    /// [`sampling::for_each_sample`]), keeping what `keep` says.
+    pub fn run(
+        robot: &RobotParams,
+        planner: &RobotParams,
+        request: &MotionRequest,
+        spec: &CaseSpec,
+        keep: Keep,
+    ) -> Result<Self, PhysicsError> {
+        if keep == Keep::Samples && planner == robot {
+            return Self::simulate(robot, request, spec);
+        }
+        // The COM deviation needs the line before the last sample is seen: the actual
+        // robot's COM at the two end poses, which the first and last samples reproduce.
+        let com = ComModel::new(robot);
+        let pose = |which, pose_m| {
+            com.com(pose_m)
+                .map_err(|source| PhysicsError::Pose { which, source })
+        };
+        let (line_start, line_end) = match (
+            pose(Endpoint::Start, &request.from_m),
+            pose(Endpoint::End, &request.to_m),
+        ) {
+            (Ok(a), Ok(b)) => (a, b),
+            // Let the sampler report the refusal with its full validation order.
+            _ => (Vec3::zeros(), Vec3::zeros()),
+        };
+        let mut accumulator = SummaryAccumulator::new(line_start, line_end);
+        let mut samples = Vec::new();
+        let mut ends: Option<(Sample, Sample)> = None;
+        sampling::for_each_sample(robot, planner, request, spec, Detail::Full, |sample| {
+            accumulator.push(sample);
+            ends = Some(ends.map_or((*sample, *sample), |(first, _)| (first, *sample)));
+            if keep == Keep::Samples {
+                samples.push(*sample);
+            }
+        })?;
+        let (start, end) = ends.unwrap_or_default();
+        Ok(Self {
+            spec: *spec,
+            name: spec.to_string(),
+            samples,
+            start,
+            end,
+            summary: accumulator.finish(),
+        })
+    }
+
     /// A case from samples already solved (the live solver reuses its buffers).
     pub fn from_samples(spec: &CaseSpec, samples: Vec<Sample>) -> Self {
         Self {
             spec: *spec,
             name: spec.to_string(),
             summary: CaseSummary::of_samples(&samples),
+            start: samples.first().copied().unwrap_or_default(),
+            end: samples.last().copied().unwrap_or_default(),
             samples,
         }
     }
@@ -168,12 +284,23 @@ impl Comparison {
         request: &MotionRequest,
         specs: &[CaseSpec],
     ) -> Result<Self, PhysicsError> {
+        Self::run_planned(params, params, request, specs, Keep::Samples)
+    }
+
+    /// Every case planned with `planner`'s mass model and run on `robot`.
+    pub fn run_planned(
+        robot: &RobotParams,
+        planner: &RobotParams,
+        request: &MotionRequest,
+        specs: &[CaseSpec],
+        keep: Keep,
+    ) -> Result<Self, PhysicsError> {
         let cases = specs
             .iter()
-            .map(|spec| CaseResult::simulate(params, request, spec))
+            .map(|spec| CaseResult::run(robot, planner, request, spec, keep))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
-            params: *params,
+            params: *robot,
             request: *request,
             cases,
         })
