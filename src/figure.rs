@@ -13,6 +13,8 @@ use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::charts::{self, Chart, ChartKind};
 use crate::ui::{colour32, overlay, wording};
 
+mod sweeps;
+
 /// egui blends in gamma space (its text is tuned for it), so figures are finished on a plain
 /// 8-bit canvas holding sRGB-encoded bytes; the scene's sRGB output is copied in bit for bit.
 const CANVAS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;

@@ -275,3 +275,33 @@ fn a_shared_link_gives_the_cli_the_apps_state_and_peaks() {
         }
     }
 }
+
+#[test]
+fn a_click_on_the_map_moves_the_target_to_that_cell() {
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("", SIZE, Some(sink.clone()));
+    harness.run_steps(4);
+    harness.get_by_label("Map").click();
+    harness.run_steps(4);
+    let summary_now = summary(&sink);
+    let [x, y, w, h] = rect(&summary_now["map_plot_px"]);
+    assert!(w > 150.0 && (w - h).abs() < 1.0, "a square plot: {w} x {h}");
+    // The live map is 25 x 25 over [-0.15, 0.15] m on the xy slice through the target (the
+    // paper's, z = -0.11). A click a quarter of the way across and up from the bottom-left
+    // corner falls in column floor(25 / 4) = 6 and row 6: (-0.15 + 0.3 * 6 / 24) on both axes.
+    let click = egui::pos2((x + 0.26 * w) as f32, (y + 0.74 * h) as f32);
+    harness.hover_at(click);
+    harness.run_steps(1);
+    harness.drag_at(click);
+    harness.run_steps(1);
+    harness.drop_at(click);
+    harness.run_steps(4);
+    let expected = -0.15 + 0.3 * 6.0 / 24.0;
+    let to = harness.state().settings().to_m;
+    assert!(
+        (to - Vec3::new(expected, expected, -0.11)).amax() < 1e-12,
+        "{to:?}"
+    );
+    assert!(summary(&sink)["map_ms"].as_f64().is_some());
+    harness.snapshot_options("app_map", &options());
+}

@@ -6,8 +6,8 @@ use std::collections::HashMap;
 use orthoglide::physics::map::{MapSpec, Plane, map_plane};
 use orthoglide::physics::sweep::{self, Status, SweepAxis};
 use orthoglide::physics::{
-    CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest,
-    RobotParams, Vec3, kinematics,
+    CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest, RobotParams,
+    Vec3, kinematics,
 };
 
 fn request(samples: usize) -> MotionRequest {
@@ -80,7 +80,10 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
     }
     // This far out the map meets targets out of reach and paths that fail on the way.
     let count = |status| seen.get(&status).copied().unwrap_or(0);
-    assert!(count(Status::Ok) > 0 && count(Status::Unreachable) > 0, "{seen:?}");
+    assert!(
+        count(Status::Ok) > 0 && count(Status::Unreachable) > 0,
+        "{seen:?}"
+    );
     assert!(
         count(Status::LeavesReachableSet) + count(Status::Singular) > 0,
         "{seen:?}"

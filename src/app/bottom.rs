@@ -236,10 +236,15 @@ impl OrthoglideApp {
                 "Compare all profiles",
             )
             .on_hover_text("Rank every profile in both planning modes by peak force and moment");
+            ui.selectable_value(&mut self.bottom.tab, BottomTab::Map, "Map")
+                .on_hover_text(
+                    "Where in the workspace balancing pays off, and what an unplanned payload costs",
+                );
         });
         match self.bottom.tab {
             BottomTab::Charts => self.charts(ui),
             BottomTab::Ranking => self.ranking_view(ui),
+            BottomTab::Map => self.map_view(ui),
         }
     }
 

@@ -89,6 +89,8 @@ pub(super) struct LayoutReport {
     pub(super) viewport_px: Option<CssRect>,
     /// The charts (all of them), where shown.
     pub(super) charts_px: Option<CssRect>,
+    /// The *Map* tab's plot square, when shown.
+    pub(super) map_plot_px: Option<CssRect>,
     /// The screen bounding box of the moving robot (sliders, legs, platform).
     pub(super) robot_px: Option<CssRect>,
     /// The target handles, in CSS pixels.

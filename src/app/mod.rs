@@ -8,6 +8,7 @@ mod fields;
 mod handles;
 mod kiosk;
 mod layout;
+mod map_view;
 pub mod platform;
 mod playback;
 mod quality;
@@ -45,6 +46,7 @@ pub type SummarySink = std::rc::Rc<std::cell::RefCell<String>>;
 pub(crate) enum BottomTab {
     Charts,
     Ranking,
+    Map,
 }
 
 /// What the bottom panel shows, and the ranking it computed for which settings.
@@ -80,6 +82,7 @@ pub struct OrthoglideApp {
     fields: FieldTexts,
     viewport: Viewport,
     bottom: BottomPanel,
+    map: map_view::MapPanel,
     status: Status,
     backend: String,
     has_renderer: bool,
@@ -189,6 +192,7 @@ impl OrthoglideApp {
             fields: FieldTexts::default(),
             viewport: Viewport::default(),
             bottom: BottomPanel::default(),
+            map: map_view::MapPanel::default(),
             status: if warnings.is_empty() {
                 Status::Clear
             } else {
@@ -279,6 +283,7 @@ impl eframe::App for OrthoglideApp {
             ctx.set_zoom_factor(zoom);
         }
         self.screen.report.charts_px = None;
+        self.screen.report.map_plot_px = None;
         self.screen.report.force_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         match self.screen.layout {

@@ -102,9 +102,7 @@ fn plain_physics(err: &PhysicsError) -> String {
             "{case}: the straight platform path leaves the workspace ({})",
             plain_kinematics(source)
         ),
-        PhysicsError::PlanGeometry => {
-            "the plan was made for a robot with other legs".to_string()
-        }
+        PhysicsError::PlanGeometry => "the plan was made for a robot with other legs".to_string(),
     }
 }
 

@@ -64,6 +64,8 @@ pub struct Summary {
     pub frames: u64,
     /// The playback time.
     pub time_s: f64,
+    /// Building the last reduction map of the *Map* tab, in milliseconds.
+    pub map_ms: Option<f64>,
     /// The clock of the frame that set `time_s` (egui's input time; on the web the page's
     /// `performance.now()` in seconds), so a test can compare playback with the wall clock
     /// without the up-to-one-frame lag of reading it between frames.
@@ -84,6 +86,8 @@ pub struct Summary {
     pub viewport_px: Option<[f32; 4]>,
     /// The charts, where shown.
     pub charts_px: Option<[f32; 4]>,
+    /// The *Map* tab's plot square, `[x, y, width, height]` in CSS pixels, when shown.
+    pub map_plot_px: Option<[f32; 4]>,
     /// The moving robot's screen bounding box.
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
@@ -186,6 +190,7 @@ impl OrthoglideApp {
             charts_ms: self.telemetry.charts_ms,
             frames: self.telemetry.frames,
             time_s: self.view.time_s,
+            map_ms: self.map.last_map_ms,
             frame_clock_s: self.telemetry.last_frame_time_s,
             playing: self.view.playing,
             presentation: self.view.presentation,
@@ -195,6 +200,7 @@ impl OrthoglideApp {
             query,
             viewport_px: self.screen.report.viewport_px,
             charts_px: self.screen.report.charts_px,
+            map_plot_px: self.screen.report.map_plot_px,
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
             force_chart_time_axis: self.screen.report.force_time_axis,

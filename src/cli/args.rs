@@ -6,8 +6,8 @@ use clap::Args;
 
 use crate::physics::error::shown_number;
 use crate::physics::{
-    CaseSpec, Comparison, Keep, ConfigError, Endpoint, MotionRequest, ParamError, ParamId, PhysicsError,
-    RobotParams, Vec3,
+    CaseSpec, Comparison, ConfigError, Endpoint, Keep, MotionRequest, ParamError, ParamId,
+    PhysicsError, RobotParams, Vec3,
 };
 
 use super::CliError;
@@ -93,6 +93,24 @@ impl MotionArgs {
 
     /// As [`Self::solve`], keeping only the summaries where `keep` says so.
     pub(super) fn solve_keeping(&self, to: Vec3, keep: Keep) -> Result<Solved, CliError> {
+        let setup = self.setup(to)?;
+        let comparison = Comparison::run_planned(
+            &setup.params,
+            &setup.planner,
+            &setup.request,
+            &setup.cases,
+            keep,
+        )
+        .map_err(flag_error)?;
+        Ok(Solved {
+            params: setup.params,
+            comparison,
+            view: setup.view,
+        })
+    }
+
+    /// The robot, the plan's robot, the motion to `to` and the cases, read and not yet run.
+    pub(super) fn setup(&self, to: Vec3) -> Result<Setup, CliError> {
         let (params, request, cases, view) = match &self.state {
             Some(state) => {
                 let (settings, view) = read_state(state)?;
@@ -126,14 +144,23 @@ impl MotionArgs {
             Some(path) => load_params_from("--plan-config", path)?,
             None => params,
         };
-        let comparison = Comparison::run_planned(&params, &planner, &request, &cases, keep)
-            .map_err(flag_error)?;
-        Ok(Solved {
+        Ok(Setup {
             params,
-            comparison,
+            planner,
+            request,
+            cases,
             view,
         })
     }
+}
+
+/// What the flags describe, before anything is run.
+pub(super) struct Setup {
+    pub params: RobotParams,
+    pub planner: RobotParams,
+    pub request: MotionRequest,
+    pub cases: Vec<CaseSpec>,
+    pub view: Option<View>,
 }
 
 pub(super) use crate::parse::parse_vector;

@@ -9,6 +9,7 @@ mod output;
 mod render;
 mod serve;
 mod simulate;
+mod sweeps;
 
 use clap::{Parser, Subcommand};
 
@@ -62,6 +63,10 @@ enum Command {
     Render(Box<render::RenderArgs>),
     /// Draw the shaking-force and moment comparison charts to PNG.
     Chart(render::ChartArgs),
+    /// The reduction for every target on a slice of the workspace, as JSON, CSV or a heatmap.
+    Map(Box<sweeps::MapArgs>),
+    /// The comparison over a range of payloads or durations, as JSON, CSV or a chart.
+    Sweep(Box<sweeps::SweepArgs>),
     /// Open the interactive app in a native window (the default).
     App(app::AppArgs),
     /// Serve the built web app (dist/) on 127.0.0.1.
@@ -105,6 +110,8 @@ where
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Render(args)) => render::run_render(&args),
         Some(Command::Chart(args)) => render::run_chart(&args),
+        Some(Command::Map(args)) => sweeps::run_map(&args),
+        Some(Command::Sweep(args)) => sweeps::run_sweep(&args),
         Some(Command::App(args)) => app::run(&args),
         Some(Command::Serve(args)) => serve::run(&args),
         None => app::run(&app::AppArgs::default()),

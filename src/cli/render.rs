@@ -13,7 +13,7 @@ use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
 
 /// The paper's end pose, the default target of the renderers.
-fn paper_target() -> Vec3 {
+pub(super) fn paper_target() -> Vec3 {
     crate::physics::MotionRequest::paper().to_m
 }
 const MAX_FRAMES: usize = 10_000;
@@ -44,7 +44,7 @@ pub(super) struct FrameSize {
 }
 
 impl FrameSize {
-    fn checked(&self) -> Result<[u32; 2], CliError> {
+    pub(super) fn checked(&self) -> Result<[u32; 2], CliError> {
         for (flag, value) in [("--width", self.width), ("--height", self.height)] {
             if !(16..=MAX_SIDE_PX).contains(&value) {
                 return Err(CliError(format!(
@@ -121,7 +121,7 @@ pub(super) struct ChartArgs {
     out: PathBuf,
 }
 
-fn check_png_path(flag: &str, path: &Path) -> Result<(), CliError> {
+pub(super) fn check_png_path(flag: &str, path: &Path) -> Result<(), CliError> {
     let is_png = path
         .extension()
         .and_then(|e| e.to_str())

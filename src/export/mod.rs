@@ -2,6 +2,7 @@
 
 pub mod csv;
 pub mod json;
+pub mod sweeps;
 pub mod table;
 
 fn triple(v: &crate::physics::Vec3) -> [f64; 3] {

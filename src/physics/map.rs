@@ -105,7 +105,8 @@ impl MapSpec {
         if !(2..=MAX_RESOLUTION).contains(&self.resolution) {
             return Err(MapError::Resolution(self.resolution));
         }
-        if !(self.at_m.abs() <= leg_length_m) {
+        // NaN fails this test too.
+        if self.at_m.is_nan() || self.at_m.abs() > leg_length_m {
             return Err(MapError::Offset {
                 at_m: self.at_m,
                 leg_length_m,

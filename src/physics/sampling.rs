@@ -170,7 +170,15 @@ pub fn for_each_sample(
         }
         PlanningMode::ComLine => {
             let plan = ComModel::new(planner);
-            com_line(request, case, &plan, &actual, mismatched, &mut sample, visit)
+            com_line(
+                request,
+                case,
+                &plan,
+                &actual,
+                mismatched,
+                &mut sample,
+                visit,
+            )
         }
     }
 }

@@ -238,4 +238,3 @@ pub fn sweep(
         point(&robot, fixed_plan.unwrap_or(&robot), &request, cases)
     }))
 }
-

@@ -2,6 +2,7 @@
 
 mod chart_marks;
 pub mod charts;
+pub mod heatmap;
 pub mod overlay;
 pub mod wording;
 

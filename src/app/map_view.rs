@@ -1,0 +1,203 @@
+//! The *Map* tab: the reduction over the slice through the current target (a click on a cell
+//! moves the target there), and what a plan that ignores the payload loses.
+
+use egui::RichText;
+
+use super::OrthoglideApp;
+use super::refusal::Cause;
+use super::settings::Settings;
+use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
+use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
+use crate::ui::heatmap::{self, MapQuantity};
+use crate::ui::wording;
+
+/// Grid points per side in the app: fine enough to see the pattern, coarse enough to redo
+/// live on a software-rendered browser (25^2 cells x 2 cases x 101 samples).
+const LIVE_RESOLUTION: usize = 25;
+/// Samples per motion in the live map; the peaks move by well under 1 % against 1001.
+const LIVE_SAMPLES: usize = 101;
+/// The slice covers the conditioned workspace and a little more.
+const LIVE_EXTENT_M: f64 = 0.15;
+
+/// What the *Map* tab shows and what it last computed, for which inputs.
+#[derive(Default)]
+pub(crate) struct MapPanel {
+    plane: PlaneChoice,
+    quantity: MapQuantity,
+    /// The settings (target excluded but for the slice's offset) and the map made of them.
+    computed: Option<(MapKey, ReductionMap)>,
+    /// The payload the plan assumes, in kg; 0 at first: a plan that ignores the payload.
+    planned_payload_kg: f64,
+    /// The settings and planned payload of the last payload comparison, and its result.
+    payload_run: Option<(Settings, f64, Option<Comparison>)>,
+    /// Building the last map, in milliseconds.
+    pub(crate) last_map_ms: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+struct PlaneChoice(usize);
+
+impl PlaneChoice {
+    fn plane(self) -> Plane {
+        Plane::ALL[self.0 % Plane::ALL.len()]
+    }
+}
+
+/// The inputs a map depends on; a target moved within the slice keeps the map.
+#[derive(Debug, Clone, PartialEq)]
+struct MapKey {
+    settings: Settings,
+    plane: Plane,
+    at_m: f64,
+}
+
+impl MapKey {
+    fn of(settings: &Settings, plane: Plane) -> Self {
+        let (_, _, normal) = plane.axes();
+        let mut settings = settings.clone();
+        let at_m = settings.to_m[normal];
+        settings.to_m = Vec3::zeros();
+        Self {
+            settings,
+            plane,
+            at_m,
+        }
+    }
+}
+
+impl OrthoglideApp {
+    pub(super) fn map_view(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Slice:");
+            for (index, plane) in Plane::ALL.into_iter().enumerate() {
+                ui.selectable_value(&mut self.map.plane, PlaneChoice(index), plane.name());
+            }
+            ui.separator();
+            ui.label("Colour:");
+            ui.selectable_value(&mut self.map.quantity, MapQuantity::Force, "force");
+            ui.selectable_value(&mut self.map.quantity, MapQuantity::Moment, "moment");
+            ui.separator();
+            ui.label(format!(
+                "every target of the slice through the current target, from the start; \
+                 {LIVE_RESOLUTION}\u{d7}{LIVE_RESOLUTION} targets, {LIVE_SAMPLES} samples each"
+            ));
+        });
+        let key = MapKey::of(&self.settings, self.map.plane.plane());
+        if self.map.computed.as_ref().is_none_or(|(k, _)| *k != key) {
+            let started = web_time::Instant::now();
+            let spec = MapSpec {
+                plane: key.plane,
+                at_m: key.at_m,
+                extent_m: LIVE_EXTENT_M.min(self.settings.params.geometry.leg_length_m),
+                resolution: LIVE_RESOLUTION,
+            };
+            let request = MotionRequest {
+                samples: LIVE_SAMPLES,
+                ..self.settings.request()
+            };
+            let params = &self.settings.params;
+            // The settings were solved already, so only a cell can fail, and that is its status.
+            self.map.computed = map_plane(params, params, &request, &self.settings.cases, &spec)
+                .ok()
+                .map(|map| (key, map));
+            self.map.last_map_ms = Some(started.elapsed().as_secs_f64() * 1e3);
+        }
+        ui.columns(2, |columns| {
+            if let Some((_, map)) = &self.map.computed {
+                let font_px = (columns[0].available_height() / 28.0).clamp(12.0, 22.0);
+                let response = heatmap::show(
+                    &mut columns[0],
+                    map,
+                    self.map.quantity,
+                    Some(self.settings.to_m),
+                    font_px,
+                );
+                self.screen.report.map_plot_px = Some(super::layout::css_rect(
+                    response.plot_rect,
+                    columns[0].ctx().zoom_factor(),
+                ));
+                if let Some(target) = response.clicked_target_m {
+                    self.propose_target(target);
+                }
+            }
+            self.payload_panel(&mut columns[1]);
+        });
+    }
+
+    /// The plan made for one payload, run with the payload carried.
+    fn payload_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Payload");
+        let mut carried_kg = self.settings.params.masses.payload_kg;
+        ui.horizontal(|ui| {
+            ui.label("carried:");
+            let changed = ui
+                .add(
+                    egui::DragValue::new(&mut carried_kg)
+                        .range(0.0..=100.0)
+                        .speed(0.01)
+                        .suffix(" kg"),
+                )
+                .on_hover_text("The payload the robot carries (the Robot panel's payload)")
+                .changed();
+            if changed {
+                self.propose(Cause::Field("payload"), |s| {
+                    s.params.masses.payload_kg = carried_kg;
+                });
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("planned for:");
+            ui.add(
+                egui::DragValue::new(&mut self.map.planned_payload_kg)
+                    .range(0.0..=100.0)
+                    .speed(0.01)
+                    .suffix(" kg"),
+            );
+        });
+        let planned_kg = self.map.planned_payload_kg;
+        let fresh = self
+            .map
+            .payload_run
+            .as_ref()
+            .is_some_and(|(settings, kg, _)| *settings == self.settings && *kg == planned_kg);
+        if !fresh {
+            let mut planner = self.settings.params;
+            planner.masses.payload_kg = planned_kg;
+            let run = Comparison::run_planned(
+                &self.settings.params,
+                &planner,
+                &self.settings.request(),
+                &self.settings.cases,
+                Keep::Summary,
+            )
+            .ok();
+            self.map.payload_run = Some((self.settings.clone(), planned_kg, run));
+        }
+        let run = self
+            .map
+            .payload_run
+            .as_ref()
+            .and_then(|(_, _, run)| run.as_ref());
+        let Some(run) = run else {
+            ui.label("the plan for that payload does not solve on this motion");
+            return;
+        };
+        let informed = self.solution.force_reduction_percent(1);
+        let actual = run.force_reduction_percent(1);
+        if let (Some(informed), Some(actual)) = (informed, actual) {
+            ui.label(RichText::new(wording::reduction("peak force", actual).0).strong());
+            ui.label(format!(
+                "with the plan made for {:.3} kg; a plan that knows the payload: {}",
+                self.map.planned_payload_kg,
+                wording::reduction("", informed).0.trim()
+            ));
+        }
+        if let Some(case) = run.cases.last() {
+            ui.label(format!(
+                "{}: the COM strays up to {:.2} mm from its line",
+                case.name,
+                case.summary.max_com_deviation_m * 1e3
+            ));
+        }
+    }
+}

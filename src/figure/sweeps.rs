@@ -1,0 +1,99 @@
+//! Headless figures of sweeps: the reduction map as a heatmap, a 1D sweep as line charts.
+
+use egui::{FontId, RichText};
+use egui_plot::{Legend, Line, Plot, PlotPoints};
+use image::RgbaImage;
+
+use super::Figures;
+use crate::physics::map::ReductionMap;
+use crate::physics::sweep::{Status, SweepPoint};
+use crate::render::headless::GpuError;
+use crate::scene::palette;
+use crate::ui::colour32;
+use crate::ui::heatmap::{self, MapQuantity};
+
+impl Figures {
+    /// The reduction map of `quantity`, with its colour bar, the start and the status legend.
+    pub fn map_frame(
+        &mut self,
+        map: &ReductionMap,
+        quantity: MapQuantity,
+        size_px: [u32; 2],
+    ) -> Result<RgbaImage, GpuError> {
+        self.check_size(size_px)?;
+        let texture = self.canvas(size_px);
+        let view = texture.create_view(&Default::default());
+        self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
+            egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
+                heatmap::show(ui, map, quantity, None, 16.0);
+            });
+        })?;
+        self.read(&texture)
+    }
+
+    /// A 1D sweep: each case's peak force and moment against the swept value (`label` with its
+    /// unit), failed points left out of the lines and listed under them.
+    pub fn sweep_frame(
+        &mut self,
+        label: &str,
+        case_names: &[String],
+        values: &[f64],
+        points: &[SweepPoint],
+        size_px: [u32; 2],
+    ) -> Result<RgbaImage, GpuError> {
+        self.check_size(size_px)?;
+        let texture = self.canvas(size_px);
+        let view = texture.create_view(&Default::default());
+        self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
+            egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
+                ui.label(
+                    RichText::new(format!("Peak shaking force and moment against {label}"))
+                        .font(FontId::proportional(20.0))
+                        .color(colour32(palette::TEXT)),
+                );
+                let failed: Vec<String> = values
+                    .iter()
+                    .zip(points)
+                    .filter(|(_, p)| p.status != Status::Ok)
+                    .map(|(v, p)| format!("{v}: {}", p.status.name()))
+                    .collect();
+                if !failed.is_empty() {
+                    ui.label(format!("not run through: {}", failed.join(", ")));
+                }
+                let height = (ui.available_height() - 16.0) / 2.0;
+                for (title, pick) in [
+                    (
+                        "peak |F| [N]",
+                        (|p: &crate::physics::sweep::CasePeaks| p.peak_force_n)
+                            as fn(&crate::physics::sweep::CasePeaks) -> f64,
+                    ),
+                    ("peak |M| [N m]", |p| p.peak_moment_nm),
+                ] {
+                    ui.label(title);
+                    Plot::new(title)
+                        .height(height - 20.0)
+                        .legend(Legend::default())
+                        .x_axis_label(label)
+                        .allow_drag(false)
+                        .allow_scroll(false)
+                        .show(ui, |plot| {
+                            for (case, name) in case_names.iter().enumerate() {
+                                let line: PlotPoints = values
+                                    .iter()
+                                    .zip(points)
+                                    .filter_map(|(v, p)| p.peaks.get(case).map(|k| [*v, pick(k)]))
+                                    .collect();
+                                let colour = palette::CASES[case % palette::CASES.len()];
+                                plot.line(
+                                    Line::new(name.clone(), line)
+                                        .color(colour32(colour))
+                                        .width(2.0),
+                                );
+                            }
+                        });
+                }
+            });
+        })?;
+        self.read(&texture)
+    }
+}

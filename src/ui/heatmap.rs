@@ -1,0 +1,417 @@
+//! The reduction map as a heatmap with a colour bar, shared by the app's *Map* view and the
+//! headless `orthoglide map --format png`.
+
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2, pos2, vec2};
+
+use super::colour32;
+use crate::physics::Vec3;
+use crate::physics::map::ReductionMap;
+use crate::physics::sweep::{Status, SweepPoint};
+use crate::scene::palette;
+
+/// Which reduction the colours show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MapQuantity {
+    /// Of the peak shaking force.
+    #[default]
+    Force,
+    /// Of the peak shaking moment.
+    Moment,
+}
+
+impl MapQuantity {
+    /// "force" or "moment", as the title and the toggle say.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapQuantity::Force => "force",
+            MapQuantity::Moment => "moment",
+        }
+    }
+
+    /// This quantity's reduction at a point, in %.
+    pub fn of(self, point: &SweepPoint) -> Option<f64> {
+        match self {
+            MapQuantity::Force => point.force_reduction_percent(),
+            MapQuantity::Moment => point.moment_reduction_percent(),
+        }
+    }
+}
+
+/// The colour of a failed cell; each status keeps its own so none hides behind another.
+pub fn status_colour(status: Status) -> Color32 {
+    match status {
+        Status::Ok => Color32::WHITE,
+        Status::Unreachable => Color32::from_rgb(0x4A, 0x4D, 0x52),
+        Status::LeavesReachableSet => Color32::from_rgb(0xA8, 0xA6, 0xA0),
+        Status::Singular => Color32::from_rgb(0x7B, 0x3F, 0x98),
+    }
+}
+
+/// White (no change) towards blue (lower peaks: balancing pays) or red (higher peaks), for
+/// `value` in [-1, 1]; the two ends differ in lightness too, so greyscale keeps the order.
+pub fn diverging(value: f64) -> Color32 {
+    let v = value.clamp(-1.0, 1.0) as f32;
+    let (end, t) = if v >= 0.0 {
+        ([0x08, 0x30, 0x6B], v)
+    } else {
+        ([0x8C, 0x10, 0x20], -v)
+    };
+    let mix = |a: u8, b: u8| (f32::from(a) + (f32::from(b) - f32::from(a)) * t).round() as u8;
+    Color32::from_rgb(mix(0xF7, end[0]), mix(0xF7, end[1]), mix(0xF7, end[2]))
+}
+
+/// The colour bar's range, in % of reduction: the map's own range, so that a map where the
+/// method pays off everywhere by 31 to 33 % still shows where it pays most. Zero stays white
+/// whenever the range holds it; a range of one sign runs from a pale to a deep shade.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColourScale {
+    /// The lowest reduction on the bar (at its bottom).
+    pub low_percent: f64,
+    /// The highest reduction on the bar (at its top).
+    pub high_percent: f64,
+}
+
+impl ColourScale {
+    /// The range of the map's reductions, rounded outwards to whole percent.
+    pub fn of(map: &ReductionMap, quantity: MapQuantity) -> Self {
+        let (low, high) = map
+            .cells
+            .iter()
+            .filter_map(|cell| quantity.of(&cell.point))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(r), hi.max(r))
+            });
+        if !(low.is_finite() && high.is_finite()) {
+            return Self {
+                low_percent: -10.0,
+                high_percent: 10.0,
+            };
+        }
+        let (low, high) = (low.floor(), high.ceil());
+        Self {
+            low_percent: low,
+            high_percent: if high > low { high } else { low + 1.0 },
+        }
+    }
+
+    /// The colour of a reduction on this scale.
+    pub fn colour(&self, reduction_percent: f64) -> Color32 {
+        let (lo, hi) = (self.low_percent, self.high_percent);
+        if lo >= 0.0 {
+            // All better: from a pale blue at the bottom of the range to the deepest at its top.
+            diverging(0.15 + 0.85 * (reduction_percent - lo) / (hi - lo))
+        } else if hi <= 0.0 {
+            diverging(-0.15 - 0.85 * (hi - reduction_percent) / (hi - lo))
+        } else {
+            diverging(reduction_percent / lo.abs().max(hi))
+        }
+    }
+
+    /// The reduction at a fraction of the bar's height, 0 at the bottom.
+    pub fn at(&self, fraction: f64) -> f64 {
+        self.low_percent + fraction * (self.high_percent - self.low_percent)
+    }
+}
+
+/// What the user did on the map this frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeatmapResponse {
+    /// The target of the cell clicked, if any.
+    pub clicked_target_m: Option<Vec3>,
+    /// The cell under the pointer, by index into `map.cells`.
+    pub hovered_cell: Option<usize>,
+    /// Where the plot square was drawn.
+    pub plot_rect: Rect,
+}
+
+/// Draws the map into the available width, square plot plus colour bar and legend, with text
+/// sized from `font_px`; `target_m` is marked where it lies on the slice.
+pub fn show(
+    ui: &mut egui::Ui,
+    map: &ReductionMap,
+    quantity: MapQuantity,
+    target_m: Option<Vec3>,
+    font_px: f32,
+) -> HeatmapResponse {
+    let (u, v, normal) = map.spec.plane.axes();
+    let bar_width = font_px * 5.5;
+    let margin = font_px * 2.6;
+    let available = ui.available_size();
+    let legend_height = font_px * 1.8;
+    let side = (available.x - bar_width - margin * 1.5)
+        .min(available.y - margin * 2.0 - legend_height)
+        .max(60.0);
+    let (rect, response) = ui.allocate_exact_size(
+        vec2(
+            side + bar_width + margin * 1.5,
+            side + margin * 2.0 + legend_height,
+        ),
+        Sense::click(),
+    );
+    let canvas = Canvas {
+        painter: ui.painter_at(rect),
+        plot: Rect::from_min_size(rect.min + vec2(margin, margin), Vec2::splat(side)),
+        side,
+        margin,
+        font_px,
+        text: colour32(palette::TEXT),
+        cell_size: side / map.spec.resolution as f32,
+        extent_m: map.spec.extent_m,
+        axes: (u, v),
+    };
+    let title = format!(
+        "peak {} reduction, {} slice at {} = {:.3} m",
+        quantity.name(),
+        map.spec.plane.name(),
+        AXIS_NAMES[normal],
+        map.spec.at_m
+    );
+    canvas.painter.text(
+        rect.left_top(),
+        Align2::LEFT_TOP,
+        title,
+        FontId::proportional(font_px),
+        canvas.text,
+    );
+    let scale = ColourScale::of(map, quantity);
+    canvas.cells(map, quantity, &scale);
+    canvas.axes();
+    canvas.markers(map, target_m);
+    canvas.colour_bar(&scale);
+    canvas.legend();
+    let plot = canvas.plot;
+    let hovered_cell = response.hover_pos().and_then(|pos| cell_at(map, plot, pos));
+    if let Some(index) = hovered_cell {
+        let cell = &map.cells[index];
+        let what = match quantity.of(&cell.point) {
+            Some(r) if cell.point.status == Status::Ok => {
+                super::wording::reduction(&format!("peak {}", quantity.name()), r).0
+            }
+            _ => cell.point.status.name().replace('-', " "),
+        };
+        let t = &cell.target_m;
+        response.clone().on_hover_text(format!(
+            "target ({:.3}, {:.3}, {:.3}) m: {what}; click to move the target here",
+            t.x, t.y, t.z
+        ));
+    }
+    HeatmapResponse {
+        clicked_target_m: response
+            .clicked()
+            .then(|| response.interact_pointer_pos())
+            .flatten()
+            .and_then(|pos| cell_at(map, plot, pos))
+            .map(|index| map.cells[index].target_m),
+        hovered_cell,
+        plot_rect: plot,
+    }
+}
+
+const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
+
+/// Where and how the heatmap draws: the plot square and the sizes derived from the font.
+struct Canvas {
+    painter: egui::Painter,
+    plot: Rect,
+    side: f32,
+    margin: f32,
+    font_px: f32,
+    text: Color32,
+    cell_size: f32,
+    extent_m: f64,
+    /// The in-plane axes (across, up), as indices 0..3.
+    axes: (usize, usize),
+}
+
+impl Canvas {
+    fn small(&self) -> FontId {
+        FontId::proportional(self.font_px * 0.85)
+    }
+
+    /// Metres in the plane to screen: the first axis across, the second up; cell centres at
+    /// the grid points.
+    fn to_screen(&self, pu: f64, pv: f64) -> Pos2 {
+        let span = 2.0 * self.extent_m;
+        let fu = ((pu + self.extent_m) / span) as f32;
+        let fv = ((pv + self.extent_m) / span) as f32;
+        let inner = self.side - self.cell_size;
+        pos2(
+            self.plot.left() + self.cell_size * 0.5 + fu * inner,
+            self.plot.bottom() - self.cell_size * 0.5 - fv * inner,
+        )
+    }
+
+    fn cells(&self, map: &ReductionMap, quantity: MapQuantity, scale: &ColourScale) {
+        let (u, v) = self.axes;
+        for cell in &map.cells {
+            let centre = self.to_screen(cell.target_m[u], cell.target_m[v]);
+            let colour = match (cell.point.status, quantity.of(&cell.point)) {
+                (Status::Ok, Some(reduction)) => scale.colour(reduction),
+                // The start itself: no motion, nothing to reduce.
+                (Status::Ok, None) => Color32::from_rgb(0xF7, 0xF7, 0xF7),
+                (status, _) => status_colour(status),
+            };
+            let cell_rect = Rect::from_center_size(centre, Vec2::splat(self.cell_size + 0.5));
+            self.painter.rect_filled(cell_rect, 0.0, colour);
+            if cell.point.status == Status::LeavesReachableSet && self.cell_size >= 6.0 {
+                // Hatched, so that it reads as "no value" and not as a pale reduction.
+                self.painter.line_segment(
+                    [cell_rect.left_bottom(), cell_rect.right_top()],
+                    Stroke::new(1.0, Color32::from_rgb(0x70, 0x6E, 0x68)),
+                );
+            }
+        }
+    }
+
+    fn label(&self, at: Pos2, align: Align2, text: impl ToString) -> Rect {
+        self.painter
+            .text(at, align, text.to_string(), self.small(), self.text)
+    }
+
+    /// The frame, ticks at both edges and zero, and the axis names.
+    fn axes(&self) {
+        let plot = self.plot;
+        self.painter.rect_stroke(
+            plot,
+            0.0,
+            Stroke::new(1.0, self.text),
+            egui::StrokeKind::Outside,
+        );
+        let extent = self.extent_m;
+        for value in [-extent, 0.0, extent] {
+            let x = self.to_screen(value, 0.0).x;
+            let y = self.to_screen(0.0, value).y;
+            let tick = format!("{value:.2}");
+            self.label(pos2(x, plot.bottom() + 2.0), Align2::CENTER_TOP, &tick);
+            self.label(pos2(plot.left() - 3.0, y), Align2::RIGHT_CENTER, &tick);
+        }
+        let (u, v) = self.axes;
+        self.label(
+            pos2(plot.center().x, plot.bottom() + self.font_px * 1.1),
+            Align2::CENTER_TOP,
+            format!("{} [m]", AXIS_NAMES[u]),
+        );
+        self.label(
+            pos2(plot.left() - 3.0, plot.top() - 2.0),
+            Align2::RIGHT_BOTTOM,
+            format!("{} [m]", AXIS_NAMES[v]),
+        );
+    }
+
+    /// The start (a ring) and the current target (a cross), where they lie in the square.
+    fn markers(&self, map: &ReductionMap, target_m: Option<Vec3>) {
+        let (u, v) = self.axes;
+        let extent = self.extent_m;
+        let inside = |p: &Vec3| p[u].abs() <= extent && p[v].abs() <= extent;
+        let font_px = self.font_px;
+        if inside(&map.from_m) {
+            let at = self.to_screen(map.from_m[u], map.from_m[v]);
+            self.painter
+                .circle_stroke(at, font_px * 0.45, Stroke::new(2.5, Color32::BLACK));
+            self.painter
+                .circle_stroke(at, font_px * 0.45, Stroke::new(1.0, Color32::WHITE));
+            self.label(at + vec2(font_px * 0.6, 0.0), Align2::LEFT_CENTER, "start");
+        }
+        if let Some(target) = target_m.filter(|t| inside(t)) {
+            let at = self.to_screen(target[u], target[v]);
+            let arm = font_px * 0.5;
+            for stroke in [
+                Stroke::new(3.0, Color32::WHITE),
+                Stroke::new(1.5, Color32::BLACK),
+            ] {
+                self.painter
+                    .line_segment([at - vec2(arm, 0.0), at + vec2(arm, 0.0)], stroke);
+                self.painter
+                    .line_segment([at - vec2(0.0, arm), at + vec2(0.0, arm)], stroke);
+            }
+        }
+    }
+
+    /// The colour bar: the largest reduction (the deepest blue, the lowest peaks) on top.
+    fn colour_bar(&self, scale: &ColourScale) {
+        let side = self.side;
+        let bar = Rect::from_min_size(
+            pos2(self.plot.right() + self.margin * 0.5, self.plot.top()),
+            vec2(self.font_px * 0.9, side),
+        );
+        let steps = 48;
+        for k in 0..steps {
+            let f = k as f32 / steps as f32;
+            let value = scale.at(1.0 - (f64::from(f) + 0.5 / f64::from(steps)));
+            let y0 = bar.top() + f * side;
+            self.painter.rect_filled(
+                Rect::from_min_max(
+                    pos2(bar.left(), y0),
+                    pos2(bar.right(), y0 + side / steps as f32 + 0.5),
+                ),
+                0.0,
+                scale.colour(value),
+            );
+        }
+        // A reduction is a fall of the peak: shown with a minus, as in the headline.
+        let signed = |v: f64| {
+            if v > 0.0 {
+                format!("\u{2212}{v:.0} %")
+            } else if v < 0.0 {
+                format!("+{:.0} %", -v)
+            } else {
+                "0 %".to_string()
+            }
+        };
+        let x = bar.right() + 4.0;
+        for fraction in [0.0, 0.5, 1.0] {
+            self.label(
+                pos2(x, bar.bottom() - fraction as f32 * side),
+                Align2::LEFT_CENTER,
+                signed(scale.at(fraction)),
+            );
+        }
+        self.label(
+            pos2(x, bar.top() + self.font_px * 1.2),
+            Align2::LEFT_TOP,
+            "lower\npeak",
+        );
+        let bottom = if scale.low_percent >= 0.0 {
+            "smaller\ngain"
+        } else {
+            "higher\npeak"
+        };
+        self.label(
+            pos2(x, bar.bottom() - self.font_px * 1.2),
+            Align2::LEFT_BOTTOM,
+            bottom,
+        );
+    }
+
+    /// The swatches of the statuses that carry no value.
+    fn legend(&self) {
+        let mut x = self.plot.left();
+        let y = self.plot.bottom() + self.font_px * 2.6;
+        for status in [
+            Status::Unreachable,
+            Status::LeavesReachableSet,
+            Status::Singular,
+        ] {
+            let swatch = Rect::from_min_size(pos2(x, y), Vec2::splat(self.font_px * 0.9));
+            self.painter.rect_filled(swatch, 0.0, status_colour(status));
+            let label = self.label(
+                pos2(swatch.right() + 4.0, swatch.center().y),
+                Align2::LEFT_CENTER,
+                status.name().replace('-', " "),
+            );
+            x = label.right() + self.font_px;
+        }
+    }
+}
+
+/// The cell under a screen point of the plot square.
+fn cell_at(map: &ReductionMap, plot: Rect, pos: Pos2) -> Option<usize> {
+    if !plot.contains(pos) {
+        return None;
+    }
+    let n = map.spec.resolution;
+    let column = (((pos.x - plot.left()) / plot.width()) * n as f32).floor() as usize;
+    let row_from_top = (((pos.y - plot.top()) / plot.height()) * n as f32).floor() as usize;
+    let row = n - 1 - row_from_top.min(n - 1);
+    Some(row * n + column.min(n - 1))
+}
