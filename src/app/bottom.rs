@@ -228,20 +228,20 @@ impl OrthoglideApp {
     pub(super) fn bottom(&mut self, ui: &mut egui::Ui) {
         self.playback_bar(ui);
         ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.bottom.tab, BottomTab::Charts, "Charts")
+            ui.selectable_value(&mut self.view.tab, BottomTab::Charts, "Charts")
                 .on_hover_text("Shaking force, moment and actuators over time");
             ui.selectable_value(
-                &mut self.bottom.tab,
+                &mut self.view.tab,
                 BottomTab::Ranking,
                 "Compare all profiles",
             )
             .on_hover_text("Rank every profile in both planning modes by peak force and moment");
-            ui.selectable_value(&mut self.bottom.tab, BottomTab::Map, "Map")
+            ui.selectable_value(&mut self.view.tab, BottomTab::Map, "Map")
                 .on_hover_text(
                     "Where in the workspace balancing pays off, and what an unplanned payload costs",
                 );
         });
-        match self.bottom.tab {
+        match self.view.tab {
             BottomTab::Charts => self.charts(ui),
             BottomTab::Ranking => self.ranking_view(ui),
             BottomTab::Map => self.map_view(ui),

@@ -1,13 +1,20 @@
 //! The central area: the status line, the 3D view with its handles, hint and legend, and what
 //! the view reports of itself.
 
+use std::sync::Arc;
+
 use egui::{Align2, RichText, Vec2};
 
 use super::layout::{Layout, css_rect};
 use super::refusal::Cause;
 use super::summary::HandlePositions;
 use super::{OrthoglideApp, Status};
+use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace::{self, WorkspaceBox};
+
+/// The reachable set's wire surface: rings from pole to pole, and meridians.
+const REACHABLE_ROWS: usize = 17;
+const REACHABLE_COLUMNS: usize = 32;
 use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
 use crate::ui::{colour32, overlay};
 
@@ -36,11 +43,31 @@ impl OrthoglideApp {
         }
     }
 
+    /// The exact reachable set, recomputed only when the geometry changes (tens of ms).
+    fn reachable_surface(&mut self) -> Arc<RadialSurface> {
+        let geometry = self.settings.params.geometry;
+        match &self.reachable {
+            Some((cached, surface)) if *cached == geometry => surface.clone(),
+            _ => {
+                let surface = Arc::new(RadialSurface::of(
+                    &geometry,
+                    Region::Reachable,
+                    REACHABLE_ROWS,
+                    REACHABLE_COLUMNS,
+                ));
+                self.reachable = Some((geometry, surface.clone()));
+                surface
+            }
+        }
+    }
+
     fn scene(&mut self) -> scene::Scene {
         let workspace = self.view.show_workspace.then(|| self.workspace_box());
+        let reachable = self.view.show_reachable.then(|| self.reachable_surface());
         let options = SceneOptions {
             robots: self.robots(),
             workspace,
+            reachable,
             ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
         };
         scene::comparison_scene_with(&self.settings.params, &self.solution, &options)

@@ -287,6 +287,11 @@ impl OrthoglideApp {
                 .on_hover_text(
                     "The largest cube about home whose inverse condition number stays above 0.1",
                 );
+            ui.checkbox(&mut self.view.show_reachable, "reachable set")
+                .on_hover_text(
+                    "Every pose the robot reaches in its working mode: all legs reach, short of \
+                     the parallel singularity",
+                );
         });
     }
 }

@@ -42,16 +42,31 @@ pub use viewport::ViewportResources;
 /// Where the app publishes its summary for `window.orthoglide.summary()`.
 pub type SummarySink = std::rc::Rc<std::cell::RefCell<String>>;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum BottomTab {
+/// What the bottom panel shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BottomTab {
+    /// Force, moment and actuators over time.
+    #[default]
     Charts,
+    /// Every profile in both modes, ranked.
     Ranking,
+    /// The reduction over a slice of targets, and the payload panel.
     Map,
+}
+
+impl BottomTab {
+    /// The tab's name in a link (`tab=map`).
+    pub fn name(self) -> &'static str {
+        match self {
+            BottomTab::Charts => "charts",
+            BottomTab::Ranking => "ranking",
+            BottomTab::Map => "map",
+        }
+    }
 }
 
 /// What the bottom panel shows, and the ranking it computed for which settings.
 struct BottomPanel {
-    tab: BottomTab,
     chart_kinds: Vec<ChartKind>,
     /// Recomputed only when the settings change: it solves ten cases.
     ranking: Option<(Settings, Vec<RankRow>)>,
@@ -60,7 +75,6 @@ struct BottomPanel {
 impl Default for BottomPanel {
     fn default() -> Self {
         Self {
-            tab: BottomTab::Charts,
             chart_kinds: vec![
                 ChartKind::ForceMagnitude,
                 ChartKind::MomentMagnitude,
@@ -89,6 +103,11 @@ pub struct OrthoglideApp {
     telemetry: Telemetry,
     summary_sink: Option<SummarySink>,
     workspace: Option<(crate::physics::params::Geometry, WorkspaceBox)>,
+    /// The exact reachable set for the geometry it was computed for.
+    reachable: Option<(
+        crate::physics::params::Geometry,
+        std::sync::Arc<crate::physics::reachable::RadialSurface>,
+    )>,
     published_query: String,
     /// The arrangement of the window and where things are on it.
     screen: Screen,
@@ -203,6 +222,7 @@ impl OrthoglideApp {
             telemetry: Telemetry::default(),
             summary_sink,
             workspace: None,
+            reachable: None,
             published_query: String::new(),
             announced: (String::new(), Instant::now(), true),
             screen: Screen::default(),

@@ -63,6 +63,10 @@ pub struct View {
     pub selected_case: usize,
     /// Draw the conditioned workspace cube.
     pub show_workspace: bool,
+    /// Draw the exact reachable set of the working mode, as a wire surface.
+    pub show_reachable: bool,
+    /// What the bottom panel shows.
+    pub tab: super::BottomTab,
     /// Large type, looping playback, the force chart only, no editing panels.
     pub presentation: bool,
     /// A stand's tour of the workspace (presentation, driven by itself; kiosk.rs).
@@ -81,6 +85,8 @@ impl Default for View {
             show_both: true,
             selected_case: 1,
             show_workspace: true,
+            show_reachable: false,
+            tab: super::BottomTab::Charts,
             presentation: false,
             kiosk: false,
             camera: OrbitCamera::default(),

@@ -46,6 +46,13 @@ pub fn to_query(settings: &Settings, view: &View) -> String {
         ("el", format!("{:.1}", view.camera.elevation_deg)),
         ("dist", format!("{:.3}", view.camera.distance_m)),
     ]);
+    // Written only when they differ from the default, so older links read the same.
+    if view.show_reachable {
+        pairs.push(("reachable", "1".into()));
+    }
+    if view.tab != super::BottomTab::Charts {
+        pairs.push(("tab", view.tab.name().into()));
+    }
     pairs
         .iter()
         .map(|(key, value)| format!("{key}={}", encode(value)))
@@ -178,6 +185,14 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
                 "loop" => view.looping = boolean(&value)?,
                 "both" => view.show_both = boolean(&value)?,
                 "workspace" => view.show_workspace = boolean(&value)?,
+                "reachable" => view.show_reachable = boolean(&value)?,
+                "tab" => {
+                    use super::BottomTab;
+                    view.tab = [BottomTab::Charts, BottomTab::Ranking, BottomTab::Map]
+                        .into_iter()
+                        .find(|tab| tab.name() == value)
+                        .ok_or_else(|| format!("tab '{value}' is not charts, ranking or map"))?;
+                }
                 "present" => view.presentation = boolean(&value)?,
                 // Read, never written: a link copied at a stand opens the app, not the tour.
                 "kiosk" => view.kiosk = boolean(&value)?,

@@ -8,6 +8,7 @@ use image::RgbaImage;
 use super::args::{MotionArgs, parse_vector};
 use super::{CliError, animation, output};
 use crate::figure::Figures;
+use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace;
 use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
@@ -80,6 +81,9 @@ pub(super) struct RenderArgs {
     /// Leave out the workspace box.
     #[arg(long)]
     no_workspace: bool,
+    /// Draw the exact reachable set of the working mode as a wire surface.
+    #[arg(long)]
+    reachable: bool,
     /// The PNG to write (one frame).
     #[arg(long, value_name = "FILE.png", required_unless_present = "frames")]
     out: Option<PathBuf>,
@@ -257,9 +261,23 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
     let workspace = show_workspace.then(|| {
         workspace::conditioned_cube(&params.geometry, workspace::DEFAULT_MIN_INVERSE_CONDITION)
     });
+    let show_reachable = args.reachable || solved.view.as_ref().is_some_and(|v| v.show_reachable);
+    let reachable = show_reachable.then(|| {
+        std::sync::Arc::new(RadialSurface::of(
+            &params.geometry,
+            Region::Reachable,
+            17,
+            32,
+        ))
+    });
     let mut animation = Vec::new();
     for (index, &time_s) in times.iter().enumerate() {
-        let scene = scene::comparison_scene(params, comparison, time_s, workspace);
+        let options = scene::SceneOptions {
+            workspace,
+            reachable: reachable.clone(),
+            ..scene::SceneOptions::for_cases(comparison.cases.len(), time_s)
+        };
+        let scene = scene::comparison_scene_with(params, comparison, &options);
         let image = figures.scene_frame(&scene, &camera, size, &caption(comparison, time_s))?;
         match (&args.out_dir, args.frames) {
             (Some(dir), Some(_)) => save_png(&dir.join(format!("frame_{index:04}.png")), &image)?,

@@ -11,6 +11,7 @@ pub mod param_table;
 pub mod params;
 pub mod plan;
 pub mod profile;
+pub mod reachable;
 pub mod sampling;
 pub mod solver;
 pub mod summary;

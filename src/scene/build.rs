@@ -1,5 +1,7 @@
 //! Builds a scene from solved cases: robots at a time, paths, ghosts, grid, triad, workspace.
 
+use std::sync::Arc;
+
 use glam::Vec3;
 
 use super::arrows;
@@ -7,6 +9,7 @@ use super::palette::{self, Colour};
 pub use super::robot::RobotLook;
 use super::robot::{self, RobotPose};
 use super::{Layer, LegendEntry, Scene, Shape, Solid, Swatch};
+use crate::physics::reachable::RadialSurface;
 use crate::physics::workspace::WorkspaceBox;
 use crate::physics::{ComModel, Comparison, RobotParams, Sample, kinematics};
 
@@ -30,6 +33,9 @@ pub struct SceneOptions {
     pub robots: Vec<(usize, RobotLook)>,
     /// The workspace box to outline, if any.
     pub workspace: Option<WorkspaceBox>,
+    /// The exact reachable set to draw as a wire surface, if any (shared: it is computed once
+    /// per geometry and drawn every frame).
+    pub reachable: Option<Arc<RadialSurface>>,
     /// Whether to draw each case's platform and COM paths.
     pub show_paths: bool,
     /// Whether to outline and label the first case's start and end poses.
@@ -58,6 +64,7 @@ impl SceneOptions {
             time_s,
             robots,
             workspace: None,
+            reachable: None,
             show_paths: true,
             show_endpoints: true,
             show_grid: true,
@@ -180,6 +187,19 @@ fn add_triad(scene: &mut Scene) {
     }
 }
 
+/// The reachable set's boundary as rings and meridians, labelled at its top.
+fn add_reachable(scene: &mut Scene, surface: &RadialSurface) {
+    for [from, to] in surface.edges() {
+        scene.line(to_scene(&from), to_scene(&to), palette::REACHABLE);
+    }
+    let top = to_scene(&surface.point(0, 0));
+    scene.label(
+        top + Vec3::new(0.0, 0.0, 0.015),
+        "reachable set",
+        palette::REACHABLE,
+    );
+}
+
 fn add_workspace(scene: &mut Scene, workspace: &WorkspaceBox) {
     let (lo, hi) = (to_scene(&workspace.min_m), to_scene(&workspace.max_m));
     let corner = |i: usize| {
@@ -282,6 +302,9 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     add_rails(&mut scene);
     if let Some(workspace) = &options.workspace {
         add_workspace(&mut scene, workspace);
+    }
+    if let Some(surface) = &options.reachable {
+        add_reachable(&mut scene, surface);
     }
     if options.show_endpoints
         && let Some(case) = cases.first()

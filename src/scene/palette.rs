@@ -71,6 +71,8 @@ pub const COM_OUTLINE: Colour = Colour::srgb(0x14, 0x14, 0x18);
 pub const SHADOW: Colour = Colour::srgb(0x20, 0x20, 0x24).with_alpha(70);
 /// The outline of the workspace box.
 pub const WORKSPACE: Colour = Colour::srgb(0x6E, 0x9E, 0x7A);
+/// The exact reachable set's wire surface: a muted blue-grey, apart from the cube's green.
+pub const REACHABLE: Colour = Colour::srgb(0x8A, 0x9B, 0xB8);
 /// The x axis wherever axes are colour-coded (the triad, per-axis curves).
 pub const AXIS_X: Colour = Colour::srgb(0xC8, 0x3C, 0x3C);
 /// The y axis wherever axes are colour-coded.
