@@ -87,8 +87,36 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     });
     js_sys::Reflect::set(&api, &"wasmMemoryBytes".into(), memory.as_ref())?;
     memory.forget();
+    // The end-to-end run measures the map's cost in this very browser: the paper's motion from
+    // home to every target of an N x N xy slice, both paper cases, `samples` samples each.
+    let time_map = Closure::<dyn Fn(u32, u32) -> JsValue>::new(|resolution: u32, samples: u32| {
+        time_paper_map(resolution as usize, samples as usize).map_or(JsValue::NULL, JsValue::from)
+    });
+    js_sys::Reflect::set(&api, &"timeMap".into(), time_map.as_ref())?;
+    time_map.forget();
     js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;
     Ok(())
+}
+
+/// Milliseconds for one map of the paper's robot and cases; `None` if it was refused.
+fn time_paper_map(resolution: usize, samples: usize) -> Option<f64> {
+    use crate::physics::map::{MapSpec, Plane, map_plane};
+    use crate::physics::{CaseSpec, MotionRequest, RobotParams};
+    let params = RobotParams::default();
+    let request = MotionRequest {
+        samples,
+        ..MotionRequest::paper()
+    };
+    let spec = MapSpec {
+        plane: Plane::Xy,
+        at_m: 0.0,
+        extent_m: 0.12,
+        resolution,
+    };
+    let performance = web_sys::window()?.performance()?;
+    let started = performance.now();
+    map_plane(&params, &params, &request, &CaseSpec::PAPER, &spec).ok()?;
+    Some(performance.now() - started)
 }
 
 /// Starts the app on the page's canvas (called once by the entry point).

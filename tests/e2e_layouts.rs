@@ -225,3 +225,48 @@ fn presentation_playback_follows_the_wall_clock() {
     std::fs::write(artifacts().join("playback_figures.json"), &text).unwrap();
     eprintln!("playback figures: {text}");
 }
+
+#[test]
+fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("map-tab");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let summary = open(&session, &server, "&tab=map", (1280, 800), "map_1280x800");
+    let plot = rect(&summary["map_plot_px"]);
+    assert!(plot[2] > 150.0, "the map is readable: {plot:?}");
+    let live_map_ms = summary["map_ms"].as_f64().expect("the map was built");
+    // The 25 x 25 live map spans [-0.15, 0.15] m: a click at three quarters across and a quarter
+    // up lands in column 18 and row 6, the target (-0.15 + 0.3 * 18 / 24, -0.15 + 0.3 * 6 / 24).
+    let click = [plot[0] + 0.74 * plot[2], plot[1] + 0.74 * plot[3]];
+    session.drag(click, click, 1);
+    let moved = session.wait_for(
+        "const s = window.orthoglide.summary(); return s.to[0] > 0.05 ? s : null;",
+        Duration::from_secs(20),
+    );
+    let to = vec3(&moved["to"]);
+    let expected = [-0.15 + 0.3 * 18.0 / 24.0, -0.15 + 0.3 * 6.0 / 24.0, -0.11];
+    for axis in 0..3 {
+        assert!(
+            (to[axis] - expected[axis]).abs() < 1e-9,
+            "{to:?} vs {expected:?}"
+        );
+    }
+    // The issue's workload, timed in this browser's wasm: 41 x 41 targets x 2 cases x 201.
+    let issue_map_ms: Vec<f64> = (0..3)
+        .map(|_| {
+            session
+                .execute("return window.orthoglide.timeMap(41, 201);")
+                .as_f64()
+                .expect("the map ran")
+        })
+        .collect();
+    assert_no_console_errors(&session, "map tab");
+    let figures = serde_json::json!({
+        "live_map_25x25x2x101_ms": live_map_ms,
+        "map_41x41x2x201_ms": issue_map_ms,
+    });
+    std::fs::write(artifacts().join("map_figures.json"), figures.to_string()).unwrap();
+    eprintln!("map figures: {figures}");
+}
