@@ -3,7 +3,7 @@
 
 use std::collections::HashMap;
 
-use orthoglide::physics::map::{MapSpec, Plane, map_plane};
+use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_volume};
 use orthoglide::physics::sweep::{self, Status, SweepAxis};
 use orthoglide::physics::{
     CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest, RobotParams,
@@ -305,4 +305,34 @@ fn a_payload_sweep_runs_each_payload_as_simulate_would() {
         )
         .is_err()
     );
+}
+
+#[test]
+fn a_3d_grid_is_the_stack_of_its_slices() {
+    let robot = RobotParams::default();
+    let motion = request(51);
+    let spec = MapSpec {
+        plane: Plane::Xy,
+        at_m: 0.0,
+        extent_m: 0.2,
+        resolution: 5,
+    };
+    let offsets = [-0.2, 0.0, 0.15];
+    let volume = map_volume(&robot, &robot, &motion, &CaseSpec::PAPER, &spec, &offsets).unwrap();
+    assert_eq!(volume.len(), 3);
+    for (slice, at_m) in volume.iter().zip(offsets) {
+        let alone = map_plane(
+            &robot,
+            &robot,
+            &motion,
+            &CaseSpec::PAPER,
+            &MapSpec {
+                at_m,
+                ..spec.clone()
+            },
+        )
+        .unwrap();
+        assert_eq!(slice, &alone);
+        assert!(slice.cells.iter().all(|c| c.target_m.z == at_m));
+    }
 }

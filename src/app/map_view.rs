@@ -102,6 +102,13 @@ impl OrthoglideApp {
                 .map(|map| (key, map));
             self.map.last_map_ms = Some(started.elapsed().as_secs_f64() * 1e3);
         }
+        // The bottom panel sizes itself to its content: give the map a share of the window.
+        let height = (ui.ctx().content_rect().height() * 0.42).clamp(220.0, 640.0);
+        let size = egui::vec2(ui.available_width(), height);
+        ui.allocate_ui(size, |ui| self.map_and_payload(ui));
+    }
+
+    fn map_and_payload(&mut self, ui: &mut egui::Ui) {
         ui.columns(2, |columns| {
             if let Some((_, map)) = &self.map.computed {
                 let font_px = (columns[0].available_height() / 28.0).clamp(12.0, 22.0);

@@ -151,6 +151,57 @@ pub fn map_plane(
     })
 }
 
+/// A 3D grid: the same square grid on each slice at `offsets_m` along the plane's normal, all
+/// cells run in one parallel pass; one map per offset, in order.
+pub fn map_volume(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    cases: &[CaseSpec],
+    spec: &MapSpec,
+    offsets_m: &[f64],
+) -> Result<Vec<ReductionMap>, MapError> {
+    robot.validate().map_err(PhysicsError::from)?;
+    let slices: Vec<MapSpec> = offsets_m
+        .iter()
+        .map(|&at_m| MapSpec {
+            at_m,
+            ..spec.clone()
+        })
+        .collect();
+    for slice in &slices {
+        slice.check(robot)?;
+    }
+    if cases.is_empty() {
+        return Err(MapError::NoCases);
+    }
+    sweep::check_common(robot, planner, request, cases)?;
+    let targets: Vec<Vec3> = slices.iter().flat_map(MapSpec::targets).collect();
+    let mut points = sweep::run_all(&targets, |target| {
+        let to_target = MotionRequest {
+            to_m: *target,
+            ..*request
+        };
+        sweep::point(robot, planner, &to_target, cases)
+    })
+    .into_iter();
+    let mut targets = targets.into_iter();
+    let per_slice = spec.resolution * spec.resolution;
+    Ok(slices
+        .into_iter()
+        .map(|slice| ReductionMap {
+            spec: slice,
+            from_m: request.from_m,
+            cells: targets
+                .by_ref()
+                .take(per_slice)
+                .zip(points.by_ref())
+                .map(|(target_m, point)| MapCell { target_m, point })
+                .collect(),
+        })
+        .collect())
+}
+
 /// A target on the map grid of `plane` at offset `at_m`: lattice coordinates (u, v) in the
 /// plane's first and second axes.
 pub fn plane_point(plane: Plane, u_m: f64, v_m: f64, at_m: f64) -> Vec3 {

@@ -102,10 +102,24 @@ pub fn simulate_into(
     case: &CaseSpec,
     samples: &mut Vec<Sample>,
 ) -> Result<(), PhysicsError> {
-    samples.clear();
-    let result = for_each_sample(params, params, request, case, Detail::Full, |sample| {
-        samples.push(*sample);
-    });
+    // Checked before the buffer grows to the requested size.
+    let checked = request
+        .validate(params)
+        .and_then(|()| Ok(case.profile.validate()?));
+    if let Err(err) = checked {
+        samples.clear();
+        return Err(err);
+    }
+    // Written in place: a copy per sample through a visitor costs a fifth of the sampler.
+    samples.resize(request.samples, Sample::default());
+    let result = run(
+        params,
+        params,
+        request,
+        case,
+        Detail::Full,
+        &mut Buffer(samples),
+    );
     if result.is_err() {
         // Never hand out a half-filled buffer as if it were a motion.
         samples.clear();
@@ -127,7 +141,62 @@ pub fn for_each_sample(
     request: &MotionRequest,
     case: &CaseSpec,
     detail: Detail,
-    mut visit: impl FnMut(&Sample),
+    visit: impl FnMut(&Sample),
+) -> Result<(), PhysicsError> {
+    let mut visitor = Visitor {
+        sample: Sample::default(),
+        visit,
+    };
+    run(robot, planner, request, case, detail, &mut visitor)
+}
+
+/// Where the sampler writes sample k, and what happens once it is filled.
+trait Slots {
+    fn slot(&mut self, k: usize) -> &mut Sample;
+    fn filled(&mut self, k: usize);
+}
+
+/// Into a buffer the caller keeps, one slot per sample.
+struct Buffer<'a>(&'a mut Vec<Sample>);
+
+impl Slots for Buffer<'_> {
+    #[inline]
+    fn slot(&mut self, k: usize) -> &mut Sample {
+        if k >= self.0.len() {
+            self.0.resize(k + 1, Sample::default());
+        }
+        &mut self.0[k]
+    }
+
+    #[inline]
+    fn filled(&mut self, _k: usize) {}
+}
+
+/// Into one reused sample, handed to a visitor.
+struct Visitor<F> {
+    sample: Sample,
+    visit: F,
+}
+
+impl<F: FnMut(&Sample)> Slots for Visitor<F> {
+    #[inline]
+    fn slot(&mut self, _k: usize) -> &mut Sample {
+        &mut self.sample
+    }
+
+    #[inline]
+    fn filled(&mut self, _k: usize) {
+        (self.visit)(&self.sample);
+    }
+}
+
+fn run(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    detail: Detail,
+    slots: &mut impl Slots,
 ) -> Result<(), PhysicsError> {
     request.validate(robot)?;
     case.profile.validate()?;
@@ -140,7 +209,6 @@ pub fn for_each_sample(
     }
     let actual = Robot::new(robot, detail);
     let duration = request.duration_s;
-    let mut sample = Sample::default();
     match case.mode {
         PlanningMode::PlatformLine => {
             let displacement = request.to_m - request.from_m;
@@ -163,37 +231,29 @@ pub fn for_each_sample(
                     velocity_mps: displacement * (point.ds / duration),
                     accel_mps2: displacement * (point.dds / (duration * duration)),
                 };
-                fill(&mut sample, &actual, &ik, &instant, None);
-                visit(&sample);
+                fill(slots.slot(k), &actual, &ik, &instant, None);
+                slots.filled(k);
             }
             Ok(())
         }
         PlanningMode::ComLine => {
             let plan = ComModel::new(planner);
-            com_line(
-                request,
-                case,
-                &plan,
-                &actual,
-                mismatched,
-                &mut sample,
-                visit,
-            )
+            com_line(request, case, &plan, &actual, mismatched, slots)
         }
     }
 }
 
-/// The COM line of the planner's model, solved sample by sample; `sample` holds the previous
-/// sample between steps, for the warm start.
+/// The COM line of the planner's model, solved sample by sample.
 fn com_line(
     request: &MotionRequest,
     case: &CaseSpec,
     com: &ComModel,
     actual: &Robot,
     mismatched: bool,
-    sample: &mut Sample,
-    mut visit: impl FnMut(&Sample),
+    slots: &mut impl Slots,
 ) -> Result<(), PhysicsError> {
+    // The previous sample's platform pose, velocity and acceleration, for the warm start.
+    let mut previous = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
     let start_com = com
         .com(&request.from_m)
@@ -225,12 +285,10 @@ fn com_line(
         let solution = if k == 0 {
             solver::solve_platform(com, &target, &request.from_m, &settings)
         } else {
-            let prev = &*sample;
-            let predicted = prev.platform_m
-                + prev.platform_velocity_mps * dt
-                + prev.platform_accel_mps2 * (0.5 * dt * dt);
+            let (pose, velocity, accel) = previous;
+            let predicted = pose + velocity * dt + accel * (0.5 * dt * dt);
             solver::solve_platform(com, &target, &predicted, &settings)
-                .or_else(|_| solver::solve_platform(com, &target, &prev.platform_m, &settings))
+                .or_else(|_| solver::solve_platform(com, &target, &pose, &settings))
         }
         .map_err(fail)?;
         let ik = solution.ik;
@@ -248,9 +306,11 @@ fn com_line(
         // On the planner's own robot the commanded COM motion is kept exactly; on another
         // robot the COM is whatever that robot's masses make of the planned platform motion.
         let commanded = (!mismatched).then_some((target, target_velocity, target_accel));
+        previous = (instant.platform_m, instant.velocity_mps, instant.accel_mps2);
+        let sample = slots.slot(k);
         fill(sample, actual, &ik, &instant, commanded);
         sample.solver_residual_m = solution.residual_m;
-        visit(sample);
+        slots.filled(k);
     }
     Ok(())
 }

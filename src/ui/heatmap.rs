@@ -134,23 +134,36 @@ pub fn show(
     font_px: f32,
 ) -> HeatmapResponse {
     let (u, v, normal) = map.spec.plane.axes();
+    let title = format!(
+        "peak {} reduction, {} slice at {} = {:.3} m",
+        quantity.name(),
+        map.spec.plane.name(),
+        AXIS_NAMES[normal],
+        map.spec.at_m
+    );
+    // A label, so that a narrow column wraps the title instead of cutting it.
+    ui.label(
+        egui::RichText::new(title)
+            .size(font_px)
+            .color(colour32(palette::TEXT)),
+    );
     let bar_width = font_px * 5.5;
     let margin = font_px * 2.6;
     let available = ui.available_size();
     let legend_height = font_px * 1.8;
     let side = (available.x - bar_width - margin * 1.5)
-        .min(available.y - margin * 2.0 - legend_height)
+        .min(available.y - margin * 1.5 - legend_height)
         .max(60.0);
     let (rect, response) = ui.allocate_exact_size(
         vec2(
             side + bar_width + margin * 1.5,
-            side + margin * 2.0 + legend_height,
+            side + margin * 1.5 + legend_height,
         ),
         Sense::click(),
     );
     let canvas = Canvas {
         painter: ui.painter_at(rect),
-        plot: Rect::from_min_size(rect.min + vec2(margin, margin), Vec2::splat(side)),
+        plot: Rect::from_min_size(rect.min + vec2(margin, margin * 0.5), Vec2::splat(side)),
         side,
         margin,
         font_px,
@@ -159,20 +172,6 @@ pub fn show(
         extent_m: map.spec.extent_m,
         axes: (u, v),
     };
-    let title = format!(
-        "peak {} reduction, {} slice at {} = {:.3} m",
-        quantity.name(),
-        map.spec.plane.name(),
-        AXIS_NAMES[normal],
-        map.spec.at_m
-    );
-    canvas.painter.text(
-        rect.left_top(),
-        Align2::LEFT_TOP,
-        title,
-        FontId::proportional(font_px),
-        canvas.text,
-    );
     let scale = ColourScale::of(map, quantity);
     canvas.cells(map, quantity, &scale);
     canvas.axes();
@@ -365,6 +364,10 @@ impl Canvas {
                 Align2::LEFT_CENTER,
                 signed(scale.at(fraction)),
             );
+        }
+        if side < self.font_px * 9.0 {
+            // Too short for words between the numbers.
+            return;
         }
         self.label(
             pos2(x, bar.top() + self.font_px * 1.2),
