@@ -70,6 +70,13 @@ pub(super) struct MapArgs {
     /// What the PNG's colours show.
     #[arg(long, value_enum, default_value = "force")]
     quantity: Quantity,
+    #[command(flatten)]
+    output: SweepOutput,
+}
+
+/// Where a map or sweep goes, and in which form.
+#[derive(Args)]
+struct SweepOutput {
     #[arg(long, value_enum, default_value = "json")]
     format: SweepFormat,
     /// Write here instead of stdout; the file appears only if the run succeeds.
@@ -77,6 +84,29 @@ pub(super) struct MapArgs {
     out: Option<PathBuf>,
     #[command(flatten)]
     size: FrameSize,
+}
+
+impl SweepOutput {
+    /// The figure's size, once a PNG is known to have a file to go to.
+    fn checked(&self) -> Result<[u32; 2], CliError> {
+        match (self.format, &self.out) {
+            (SweepFormat::Png, None) => {
+                return Err(CliError("--format png: needs --out FILE.png".into()));
+            }
+            (SweepFormat::Png, Some(path)) => check_png_path("--out", path)?,
+            _ => {}
+        }
+        self.size.checked()
+    }
+
+    /// Writes a PNG figure to `--out`.
+    fn save_figure(&self, image: &image::RgbaImage) -> Result<(), CliError> {
+        let path = self
+            .out
+            .as_deref()
+            .ok_or_else(|| CliError("--format png: needs --out FILE.png".into()))?;
+        save_png(path, image)
+    }
 }
 
 /// `A:B:N`: N evenly spaced values from A to B.
@@ -128,13 +158,8 @@ pub(super) struct SweepArgs {
     to: Option<Vec3>,
     #[command(flatten)]
     motion: MotionArgs,
-    #[arg(long, value_enum, default_value = "json")]
-    format: SweepFormat,
-    /// Write here instead of stdout; the file appears only if the run succeeds.
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
     #[command(flatten)]
-    size: FrameSize,
+    output: SweepOutput,
 }
 
 fn map_error(err: MapError, args: &MapArgs) -> CliError {
@@ -147,22 +172,12 @@ fn map_error(err: MapError, args: &MapArgs) -> CliError {
     })
 }
 
-/// A PNG needs a file; text formats may go to stdout.
-fn png_target(format: SweepFormat, out: Option<&PathBuf>) -> Result<(), CliError> {
-    match (format, out) {
-        (SweepFormat::Png, None) => Err(CliError("--format png: needs --out FILE.png".into())),
-        (SweepFormat::Png, Some(path)) => check_png_path("--out", path),
-        _ => Ok(()),
-    }
-}
-
 fn names(setup: &Setup) -> Vec<String> {
     setup.cases.iter().map(ToString::to_string).collect()
 }
 
 pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
-    png_target(args.format, args.out.as_ref())?;
-    let size = args.size.checked()?;
+    let size = args.output.checked()?;
     let setup = args.motion.setup(Vec3::zeros())?;
     let spec = MapSpec {
         plane: args.plane,
@@ -185,11 +200,11 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
         request: &setup.request,
         cases: &cases,
     };
-    match args.format {
-        SweepFormat::Json => output::emit(args.out.as_deref(), |out| {
+    match args.output.format {
+        SweepFormat::Json => output::emit(args.output.out.as_deref(), |out| {
             Ok(export::write_map_json(&context, &map, out)?)
         }),
-        SweepFormat::Csv => output::emit(args.out.as_deref(), |out| {
+        SweepFormat::Csv => output::emit(args.output.out.as_deref(), |out| {
             let rows = map.cells.iter().map(|c| {
                 (
                     vec![c.target_m.x, c.target_m.y, c.target_m.z],
@@ -209,19 +224,13 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
                 Quantity::Moment => MapQuantity::Moment,
             };
             let image = Figures::new()?.map_frame(&map, quantity, size)?;
-            save_png(
-                args.out
-                    .as_deref()
-                    .unwrap_or(std::path::Path::new("map.png")),
-                &image,
-            )
+            args.output.save_figure(&image)
         }
     }
 }
 
 pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
-    png_target(args.format, args.out.as_ref())?;
-    let size = args.size.checked()?;
+    let size = args.output.checked()?;
     let setup = args.motion.setup(args.to.unwrap_or_else(paper_target))?;
     let (axis, range, flag, swept) = match (args.payload, args.durations) {
         (Some(range), _) => (SweepAxis::Payload, range, "--payload", "payload_kg"),
@@ -255,13 +264,13 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         request: &setup.request,
         cases: &cases,
     };
-    match args.format {
-        SweepFormat::Json => output::emit(args.out.as_deref(), |out| {
+    match args.output.format {
+        SweepFormat::Json => output::emit(args.output.out.as_deref(), |out| {
             Ok(export::write_sweep_json(
                 &context, swept, &values, &points, out,
             )?)
         }),
-        SweepFormat::Csv => output::emit(args.out.as_deref(), |out| {
+        SweepFormat::Csv => output::emit(args.output.out.as_deref(), |out| {
             let rows = values
                 .iter()
                 .zip(&points)
@@ -274,12 +283,7 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                 SweepAxis::Duration => "duration [s]",
             };
             let image = Figures::new()?.sweep_frame(label, &cases, &values, &points, size)?;
-            save_png(
-                args.out
-                    .as_deref()
-                    .unwrap_or(std::path::Path::new("sweep.png")),
-                &image,
-            )
+            args.output.save_figure(&image)
         }
     }
 }

@@ -20,13 +20,24 @@ impl Figures {
         quantity: MapQuantity,
         size_px: [u32; 2],
     ) -> Result<RgbaImage, GpuError> {
+        self.egui_figure(size_px, |ui| {
+            heatmap::show(ui, map, quantity, None, 16.0);
+        })
+    }
+
+    /// An egui-only figure on the background colour, with a margin.
+    fn egui_figure(
+        &mut self,
+        size_px: [u32; 2],
+        mut build: impl FnMut(&mut egui::Ui),
+    ) -> Result<RgbaImage, GpuError> {
         self.check_size(size_px)?;
         let texture = self.canvas(size_px);
         let view = texture.create_view(&Default::default());
         self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
-            egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
-                heatmap::show(ui, map, quantity, None, 16.0);
-            });
+            egui::Frame::new()
+                .inner_margin(16.0)
+                .show(ui, |ui| build(ui));
         })?;
         self.read(&texture)
     }
@@ -41,59 +52,60 @@ impl Figures {
         points: &[SweepPoint],
         size_px: [u32; 2],
     ) -> Result<RgbaImage, GpuError> {
-        self.check_size(size_px)?;
-        let texture = self.canvas(size_px);
-        let view = texture.create_view(&Default::default());
-        self.paint_egui(&view, size_px, Some(palette::BACKGROUND), |ui| {
-            egui::Frame::new().inner_margin(16.0).show(ui, |ui| {
-                ui.label(
-                    RichText::new(format!("Peak shaking force and moment against {label}"))
-                        .font(FontId::proportional(20.0))
-                        .color(colour32(palette::TEXT)),
-                );
-                let failed: Vec<String> = values
+        self.egui_figure(size_px, |ui| {
+            ui.label(
+                RichText::new(format!("Peak shaking force and moment against {label}"))
+                    .font(FontId::proportional(20.0))
+                    .color(colour32(palette::TEXT)),
+            );
+            let failed: Vec<String> = values
+                .iter()
+                .zip(points)
+                .filter(|(_, p)| p.status != Status::Ok)
+                .map(|(v, p)| format!("{v}: {}", p.status.name()))
+                .collect();
+            if !failed.is_empty() {
+                ui.label(format!("not run through: {}", failed.join(", ")));
+            }
+            let height = (ui.available_height() - 16.0) / 2.0;
+            for (title, pick) in [
+                (
+                    "peak |F| [N]",
+                    (|p: &crate::physics::sweep::CasePeaks| p.peak_force_n)
+                        as fn(&crate::physics::sweep::CasePeaks) -> f64,
+                ),
+                ("peak |M| [N m]", |p| p.peak_moment_nm),
+            ] {
+                ui.label(title);
+                let largest = points
                     .iter()
-                    .zip(points)
-                    .filter(|(_, p)| p.status != Status::Ok)
-                    .map(|(v, p)| format!("{v}: {}", p.status.name()))
-                    .collect();
-                if !failed.is_empty() {
-                    ui.label(format!("not run through: {}", failed.join(", ")));
-                }
-                let height = (ui.available_height() - 16.0) / 2.0;
-                for (title, pick) in [
-                    (
-                        "peak |F| [N]",
-                        (|p: &crate::physics::sweep::CasePeaks| p.peak_force_n)
-                            as fn(&crate::physics::sweep::CasePeaks) -> f64,
-                    ),
-                    ("peak |M| [N m]", |p| p.peak_moment_nm),
-                ] {
-                    ui.label(title);
-                    Plot::new(title)
-                        .height(height - 20.0)
-                        .legend(Legend::default())
-                        .x_axis_label(label)
-                        .allow_drag(false)
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            for (case, name) in case_names.iter().enumerate() {
-                                let line: PlotPoints = values
-                                    .iter()
-                                    .zip(points)
-                                    .filter_map(|(v, p)| p.peaks.get(case).map(|k| [*v, pick(k)]))
-                                    .collect();
-                                let colour = palette::CASES[case % palette::CASES.len()];
-                                plot.line(
-                                    Line::new(name.clone(), line)
-                                        .color(colour32(colour))
-                                        .width(2.0),
-                                );
-                            }
-                        });
-                }
-            });
-        })?;
-        self.read(&texture)
+                    .flat_map(|p| p.peaks.iter().map(pick))
+                    .fold(0.0, f64::max);
+                // From zero, with headroom above the curves for the legend.
+                Plot::new(title)
+                    .height(height - 20.0)
+                    .include_y(0.0)
+                    .include_y(largest * 1.35)
+                    .legend(Legend::default())
+                    .x_axis_label(label)
+                    .allow_drag(false)
+                    .allow_scroll(false)
+                    .show(ui, |plot| {
+                        for (case, name) in case_names.iter().enumerate() {
+                            let line: PlotPoints = values
+                                .iter()
+                                .zip(points)
+                                .filter_map(|(v, p)| p.peaks.get(case).map(|k| [*v, pick(k)]))
+                                .collect();
+                            let colour = palette::CASES[case % palette::CASES.len()];
+                            plot.line(
+                                Line::new(name.clone(), line)
+                                    .color(colour32(colour))
+                                    .width(2.0),
+                            );
+                        }
+                    });
+            }
+        })
     }
 }
