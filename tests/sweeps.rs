@@ -336,3 +336,20 @@ fn a_3d_grid_is_the_stack_of_its_slices() {
         assert!(slice.cells.iter().all(|c| c.target_m.z == at_m));
     }
 }
+
+#[test]
+fn the_streamed_csv_is_the_stored_one_byte_for_byte() {
+    let robot = RobotParams::default();
+    let motion = request(301);
+    let cases = [CaseSpec::PAPER[0], CaseSpec::PAPER[1]];
+    let stored = Comparison::run(&robot, &motion, &cases).unwrap();
+    let mut expected = Vec::new();
+    orthoglide::export::csv::write(&stored, &mut expected).unwrap();
+    let mut streamed = Vec::new();
+    orthoglide::export::csv::write_streaming(&robot, &robot, &motion, &cases, &mut streamed)
+        .unwrap();
+    assert_eq!(
+        String::from_utf8(streamed).unwrap(),
+        String::from_utf8(expected).unwrap()
+    );
+}

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use super::args::{MotionArgs, parse_vector};
+use super::args::{MotionArgs, flag_error, parse_vector};
 use super::{CliError, output};
 use crate::export;
 use crate::physics::{Keep, Vec3};
@@ -41,18 +41,31 @@ pub(super) struct SimulateArgs {
 }
 
 pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
-    // The table prints figures only: nothing is stored, so two million samples fit in a few MB.
+    // The table and CSV keep no samples: the run is checked (every case solved, its figures
+    // kept), then the CSV rows are written while the cases are sampled again, so a failure can
+    // never leave half a file and two million samples need a few MB.
     let keep = match args.format {
-        OutputFormat::Table => Keep::Summary,
-        OutputFormat::Json | OutputFormat::Csv => Keep::Samples,
+        OutputFormat::Table | OutputFormat::Csv => Keep::Summary,
+        OutputFormat::Json => Keep::Samples,
     };
-    let comparison = args
-        .motion
-        .solve_keeping(args.to.unwrap_or_else(Vec3::zeros), keep)?
-        .comparison;
+    let to = args.to.unwrap_or_else(Vec3::zeros);
+    let comparison = args.motion.solve_keeping(to, keep)?.comparison;
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),
         OutputFormat::Json => Ok(export::json::write(&comparison, out)?),
-        OutputFormat::Csv => Ok(export::csv::write(&comparison, out)?),
+        OutputFormat::Csv => {
+            let setup = args.motion.setup(to)?;
+            export::csv::write_streaming(
+                &setup.params,
+                &setup.planner,
+                &setup.request,
+                &setup.cases,
+                out,
+            )
+            .map_err(|err| match err {
+                export::csv::StreamError::Physics(physics) => flag_error(physics),
+                export::csv::StreamError::Csv(csv) => csv.into(),
+            })
+        }
     })
 }

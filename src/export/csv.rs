@@ -2,7 +2,8 @@
 
 use std::io::Write;
 
-use crate::physics::{Comparison, Sample};
+use crate::physics::sampling::{Detail, for_each_sample};
+use crate::physics::{CaseSpec, Comparison, MotionRequest, PhysicsError, RobotParams, Sample};
 
 #[derive(serde::Serialize)]
 struct Row<'a> {
@@ -88,5 +89,43 @@ pub fn write(comparison: &Comparison, out: impl Write) -> csv::Result<()> {
         }
     }
     writer.flush()?;
+    Ok(())
+}
+
+/// Why writing a run as it is sampled stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum StreamError {
+    /// A case failed to solve (checking the run first avoids this).
+    #[error(transparent)]
+    Physics(#[from] PhysicsError),
+    /// The output could not be written.
+    #[error(transparent)]
+    Csv(#[from] csv::Error),
+}
+
+/// The same rows as [`write`], written while each case is sampled, so that no sample is kept:
+/// a two-million-sample motion needs the memory of one row. The motion is planned with
+/// `planner` and run on `robot` (see [`for_each_sample`]).
+pub fn write_streaming(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    specs: &[CaseSpec],
+    out: impl Write,
+) -> Result<(), StreamError> {
+    let mut writer = csv::Writer::from_writer(out);
+    for spec in specs {
+        let name = spec.to_string();
+        let mut failed: Option<csv::Error> = None;
+        for_each_sample(robot, planner, request, spec, Detail::Full, |sample| {
+            if failed.is_none() {
+                failed = writer.serialize(Row::new(&name, sample)).err();
+            }
+        })?;
+        if let Some(err) = failed {
+            return Err(err.into());
+        }
+    }
+    writer.flush().map_err(csv::Error::from)?;
     Ok(())
 }
