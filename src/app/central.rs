@@ -26,6 +26,9 @@ const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} t
 /// The share of the view the robot's motion fills when the camera frames it.
 const FRAME_FILL: f32 = 0.8;
 
+/// Below this 3D-view height (points) the key starts folded: it would cover the robot.
+const LEGEND_MIN_VIEW_PT: f32 = 480.0;
+
 impl OrthoglideApp {
     /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
     fn workspace_box(&mut self) -> WorkspaceBox {
@@ -261,12 +264,33 @@ impl OrthoglideApp {
                 painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
             }
             Layout::Wide => {
+                // Open by default where the view is tall enough to keep the robot clear of it.
+                let open = self
+                    .screen
+                    .legend_open
+                    .unwrap_or(rect.height() >= LEGEND_MIN_VIEW_PT);
+                let mut toggled = false;
                 egui::Area::new(egui::Id::unique("3d legend"))
                     .pivot(Align2::LEFT_BOTTOM)
                     .fixed_pos(rect.left_bottom() + Vec2::new(8.0, -8.0))
                     .order(egui::Order::Middle)
-                    .interactable(false)
-                    .show(&ctx, |ui| overlay::legend(ui, scene, 11.0));
+                    .show(&ctx, |ui| {
+                        if open {
+                            overlay::legend(ui, scene, 11.0);
+                        }
+                        let label = if open {
+                            "Hide key"
+                        } else {
+                            "Key: what the colours mean"
+                        };
+                        toggled = ui
+                            .small_button(label)
+                            .on_hover_text("Show or hide what the colours, beads and tube are")
+                            .clicked();
+                    });
+                if toggled {
+                    self.screen.legend_open = Some(!open);
+                }
             }
         }
     }

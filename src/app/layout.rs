@@ -63,6 +63,8 @@ pub(super) struct Screen {
     pub(super) report: LayoutReport,
     /// The first-look hint over the 3D view, until dismissed.
     pub(super) show_hint: bool,
+    /// The 3D key folded or open by the user's choice; `None` follows the view's height.
+    pub(super) legend_open: Option<bool>,
     /// The parameters drawer of the narrow layout.
     pub(super) drawer_open: bool,
     /// The explanation panel.
@@ -76,6 +78,7 @@ impl Default for Screen {
             framed_layout: None,
             report: LayoutReport::default(),
             show_hint: true,
+            legend_open: None,
             drawer_open: false,
             show_teaching: false,
         }
