@@ -1,6 +1,6 @@
 //! End to end, the sizes people use: a phone (390x844), a laptop (1024x768), a projector in
 //! presentation mode (1280x720, 1920x1080); scrubbing in the force chart; keyboard nudges; the
-//! live region. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
+//! live region; the *Map* tab; *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
 //! Screenshots go to target/e2e/.
 
 mod common;
@@ -269,4 +269,58 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
     });
     std::fs::write(artifacts().join("map_figures.json"), figures.to_string()).unwrap();
     eprintln!("map figures: {figures}");
+}
+
+#[test]
+fn record_downloads_a_webm_named_after_the_state() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("record");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let summary = open(
+        &session,
+        &server,
+        "&duration=1.5",
+        (1280, 720),
+        "record_1280x720",
+    );
+    // Keep what the app downloads: the blob's name, size and first bytes.
+    session.execute(
+        "window.__downloads = []; \
+         URL.revokeObjectURL = () => {}; \
+         HTMLAnchorElement.prototype.click = function () { \
+           const name = this.download; \
+           fetch(this.href).then(r => r.arrayBuffer()).then(b => window.__downloads.push({ \
+             name, size: b.byteLength, head: Array.from(new Uint8Array(b.slice(0, 4))) })); \
+         }; return true;",
+    );
+    let button = rect(&summary["record_button_px"]);
+    let centre = [button[0] + button[2] / 2.0, button[1] + button[3] / 2.0];
+    session.drag(centre, centre, 1);
+    session.wait_for(
+        "return window.orthoglide.summary().recording ? true : null;",
+        Duration::from_secs(10),
+    );
+    // One loop of 1.5 s at 1.00x, then the browser encodes and hands over the file.
+    let download = session.wait_for(
+        "return window.__downloads.length > 0 ? window.__downloads[0] : null;",
+        Duration::from_secs(30),
+    );
+    let name = download["name"].as_str().unwrap();
+    assert_eq!(
+        name,
+        "orthoglide_platform-line-quintic_vs_com-line-bang-bang_to_-100_70_-110mm_1.5s.webm"
+    );
+    assert!(download["size"].as_u64().unwrap() > 2000, "{download}");
+    // WebM is Matroska: an EBML header.
+    assert_eq!(
+        download["head"],
+        serde_json::json!([0x1A, 0x45, 0xDF, 0xA3])
+    );
+    assert_eq!(
+        session.execute("return window.orthoglide.summary().recording;"),
+        false
+    );
+    assert_no_console_errors(&session, "record");
 }

@@ -94,6 +94,8 @@ pub(super) struct LayoutReport {
     pub(super) charts_px: Option<CssRect>,
     /// The *Map* tab's plot square, when shown.
     pub(super) map_plot_px: Option<CssRect>,
+    /// The *Record* button, when shown.
+    pub(super) record_button_px: Option<CssRect>,
     /// The screen bounding box of the moving robot (sliders, legs, platform).
     pub(super) robot_px: Option<CssRect>,
     /// The target handles, in CSS pixels.

@@ -14,6 +14,7 @@ mod playback;
 mod quality;
 pub mod ranking;
 mod ranking_view;
+pub mod recording;
 mod refusal;
 pub mod settings;
 mod solver;
@@ -97,6 +98,7 @@ pub struct OrthoglideApp {
     viewport: Viewport,
     bottom: BottomPanel,
     map: map_view::MapPanel,
+    record: recording::RecordPanel,
     status: Status,
     backend: String,
     has_renderer: bool,
@@ -212,6 +214,7 @@ impl OrthoglideApp {
             viewport: Viewport::default(),
             bottom: BottomPanel::default(),
             map: map_view::MapPanel::default(),
+            record: recording::RecordPanel::default(),
             status: if warnings.is_empty() {
                 Status::Clear
             } else {
@@ -292,6 +295,7 @@ impl eframe::App for OrthoglideApp {
         let started = Instant::now();
         let ctx = ui.ctx().clone();
         self.advance_time(&ctx);
+        self.update_recording(&ctx);
         self.keyboard(&ctx);
         self.run_kiosk(&ctx);
         // The window in CSS pixels: a point is `zoom` of them.
@@ -304,6 +308,7 @@ impl eframe::App for OrthoglideApp {
         }
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;
+        self.screen.report.record_button_px = None;
         self.screen.report.force_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         match self.screen.layout {

@@ -74,6 +74,8 @@ pub struct Summary {
     pub playing: bool,
     /// Whether presentation mode is on.
     pub presentation: bool,
+    /// Whether *Record* is recording.
+    pub recording: bool,
     /// The message on screen (a refused input), if any.
     pub message: Option<String>,
     /// Where the target handles are on the canvas.
@@ -88,6 +90,8 @@ pub struct Summary {
     pub charts_px: Option<[f32; 4]>,
     /// The *Map* tab's plot square, `[x, y, width, height]` in CSS pixels, when shown.
     pub map_plot_px: Option<[f32; 4]>,
+    /// The *Record* button, `[x, y, width, height]` in CSS pixels, when shown.
+    pub record_button_px: Option<[f32; 4]>,
     /// The moving robot's screen bounding box.
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
@@ -194,6 +198,7 @@ impl OrthoglideApp {
             frame_clock_s: self.telemetry.last_frame_time_s,
             playing: self.view.playing,
             presentation: self.view.presentation,
+            recording: self.record.is_recording(),
             message: self.status.message(),
             handles: self.screen.report.handles.clone(),
             first_frame_ms: self.telemetry.first_frame_ms,
@@ -201,6 +206,7 @@ impl OrthoglideApp {
             viewport_px: self.screen.report.viewport_px,
             charts_px: self.screen.report.charts_px,
             map_plot_px: self.screen.report.map_plot_px,
+            record_button_px: self.screen.report.record_button_px,
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
             force_chart_time_axis: self.screen.report.force_time_axis,

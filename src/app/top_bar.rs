@@ -32,6 +32,7 @@ impl OrthoglideApp {
                 self.view.playing = self.view.presentation || self.view.playing;
                 platform::set_fullscreen(ui.ctx(), self.view.presentation);
             }
+            self.record_control(ui);
             if ui
                 .button("Reset view")
                 .on_hover_text("Back to the default camera")

@@ -33,3 +33,20 @@ pub fn page_time_ms() -> Option<f64> {
 pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
     ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
 }
+
+/// Recording the view is the browser's (MediaRecorder); natively `orthoglide render --gif`
+/// writes the same frames.
+pub struct Recorder;
+
+impl Recorder {
+    /// Always refused natively, with what to use instead.
+    pub fn start(_file_name: &str) -> Result<Self, String> {
+        Err(
+            "recording is done in the browser; here use `orthoglide render --frames N --gif FILE`"
+                .to_string(),
+        )
+    }
+
+    /// Nothing to stop.
+    pub fn stop(self) {}
+}

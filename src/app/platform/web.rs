@@ -2,6 +2,9 @@
 
 use wasm_bindgen::JsCast;
 
+mod recorder;
+pub use recorder::Recorder;
+
 fn window() -> Option<web_sys::Window> {
     web_sys::window()
 }
@@ -82,16 +85,22 @@ pub fn set_fullscreen(_ctx: &egui::Context, on: bool) {
 /// Saves bytes for the user as a browser download.
 pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
     let fail = |what: &str| format!("download of {file_name} failed: {what}");
-    let document = window()
-        .and_then(|w| w.document())
-        .ok_or_else(|| fail("no document"))?;
     let array = js_sys::Uint8Array::from(bytes);
     let parts = js_sys::Array::of1(&array);
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|_| fail("blob"))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
+    download_blob(file_name, &blob)
+}
+
+/// Saves a blob for the user as a browser download.
+fn download_blob(file_name: &str, blob: &web_sys::Blob) -> Result<String, String> {
+    let fail = |what: &str| format!("download of {file_name} failed: {what}");
+    let document = window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no document"))?;
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|_| fail("object URL"))?;
     let anchor: web_sys::HtmlAnchorElement = document
         .create_element("a")
         .map_err(|_| fail("element"))?

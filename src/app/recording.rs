@@ -1,0 +1,157 @@
+//! *Record*: what is on screen as WebM, for a number of loops of the motion from its start,
+//! downloaded under a name that says the state.
+
+use super::platform::Recorder;
+use super::settings::Settings;
+use super::{OrthoglideApp, platform};
+
+/// A recording in progress and when it ends, on egui's clock (seconds).
+pub(crate) struct Recording {
+    recorder: Recorder,
+    ends_at_s: f64,
+}
+
+/// The *Record* control's state.
+pub(crate) struct RecordPanel {
+    /// The recording under way, if any.
+    active: Option<Recording>,
+    /// How many loops of the motion a recording holds.
+    loops: u32,
+}
+
+impl Default for RecordPanel {
+    fn default() -> Self {
+        Self {
+            active: None,
+            loops: 1,
+        }
+    }
+}
+
+impl RecordPanel {
+    /// Whether a recording is under way.
+    pub(crate) fn is_recording(&self) -> bool {
+        self.active.is_some()
+    }
+}
+
+/// `orthoglide_<case 1>_vs_<case 2>_to_<x>_<y>_<z>mm_<duration>s.webm`, from the start when it is
+/// not home: what a slide's file needs to say to be found again.
+pub fn recording_file_name(settings: &Settings) -> String {
+    let case = |i: usize| settings.cases[i].to_string().replace(['/', ':'], "-");
+    let mm = |v: &crate::physics::Vec3| {
+        format!(
+            "{}_{}_{}mm",
+            (v.x * 1e3).round(),
+            (v.y * 1e3).round(),
+            (v.z * 1e3).round()
+        )
+    };
+    let from = if settings.from_m == crate::physics::Vec3::zeros() {
+        String::new()
+    } else {
+        format!("_from_{}", mm(&settings.from_m))
+    };
+    format!(
+        "orthoglide_{}_vs_{}{from}_to_{}_{}s.webm",
+        case(0),
+        case(1),
+        mm(&settings.to_m),
+        settings.duration_s
+    )
+}
+
+impl OrthoglideApp {
+    /// The *Record* button (and the loop count beside it), or *Stop* while recording.
+    pub(super) fn record_control(&mut self, ui: &mut egui::Ui) {
+        let now_s = ui.input(|i| i.time);
+        if let Some(recording) = &self.record.active {
+            let left_s = (recording.ends_at_s - now_s).max(0.0);
+            if ui
+                .button(format!("Stop recording ({left_s:.0} s left)"))
+                .on_hover_text("End the recording now and download what it holds")
+                .clicked()
+            {
+                self.stop_recording();
+            }
+            return;
+        }
+        let button = ui.button("Record").on_hover_text(
+            "Record the screen as WebM from the start of the motion, for the loops set beside; \
+             the file is named after the state",
+        );
+        self.screen.report.record_button_px =
+            Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
+        let clicked = button.clicked();
+        ui.add(
+            egui::DragValue::new(&mut self.record.loops)
+                .range(1..=20)
+                .suffix(" loop(s)"),
+        )
+        .on_hover_text("How many loops of the motion a recording holds");
+        if clicked {
+            self.start_recording(now_s);
+        }
+    }
+
+    fn start_recording(&mut self, now_s: f64) {
+        let name = recording_file_name(&self.settings);
+        match Recorder::start(&name) {
+            Ok(recorder) => {
+                self.view.time_s = 0.0;
+                self.view.playing = true;
+                self.view.looping = true;
+                // Playback follows the wall clock, so the loops take this long on any machine.
+                let length_s =
+                    f64::from(self.record.loops) * self.settings.duration_s / self.view.speed;
+                self.record.active = Some(Recording {
+                    recorder,
+                    ends_at_s: now_s + length_s,
+                });
+                self.inform(format!("recording {name}"));
+            }
+            Err(reason) => self.inform(reason),
+        }
+    }
+
+    fn stop_recording(&mut self) {
+        if let Some(recording) = self.record.active.take() {
+            recording.recorder.stop();
+            self.inform(format!("recorded {}", recording_file_name(&self.settings)));
+            platform::announce("recording finished");
+        }
+    }
+
+    /// Ends a recording once its loops have played.
+    pub(super) fn update_recording(&mut self, ctx: &egui::Context) {
+        let Some(recording) = &self.record.active else {
+            return;
+        };
+        if ctx.input(|i| i.time) >= recording.ends_at_s {
+            self.stop_recording();
+        } else {
+            ctx.request_repaint();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_file_name_says_the_cases_target_and_duration() {
+        let mut settings = Settings {
+            to_m: crate::physics::Vec3::new(-0.1, 0.07, -0.11),
+            duration_s: 0.8,
+            ..Settings::default()
+        };
+        settings.cases[1] = "com-line/s-curve:0.3".parse().unwrap();
+        assert_eq!(
+            recording_file_name(&settings),
+            "orthoglide_platform-line-quintic_vs_com-line-s-curve-0.3_to_-100_70_-110mm_0.8s.webm"
+        );
+        settings.from_m = crate::physics::Vec3::new(0.02, 0.0, 0.0);
+        assert!(recording_file_name(&settings).contains("_from_20_0_0mm_to_"));
+    }
+}
