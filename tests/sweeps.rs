@@ -353,3 +353,23 @@ fn the_streamed_csv_is_the_stored_one_byte_for_byte() {
         String::from_utf8(expected).unwrap()
     );
 }
+
+#[test]
+fn the_replayed_json_is_the_stored_one_byte_for_byte() {
+    let mut robot = RobotParams::default();
+    robot.masses.payload_kg = 0.3;
+    let planner = RobotParams::default();
+    let motion = request(301);
+    let cases = [CaseSpec::PAPER[0], CaseSpec::PAPER[1]];
+    let stored = Comparison::run_planned(&robot, &planner, &motion, &cases, Keep::Samples).unwrap();
+    let summary =
+        Comparison::run_planned(&robot, &planner, &motion, &cases, Keep::Summary).unwrap();
+    let mut expected = Vec::new();
+    orthoglide::export::json::write(&stored, &mut expected).unwrap();
+    let mut replayed = Vec::new();
+    orthoglide::export::json::write_replayed(&summary, &planner, &mut replayed).unwrap();
+    assert_eq!(
+        String::from_utf8(replayed).unwrap(),
+        String::from_utf8(expected).unwrap()
+    );
+}

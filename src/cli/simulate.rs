@@ -41,18 +41,21 @@ pub(super) struct SimulateArgs {
 }
 
 pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
-    // The table and CSV keep no samples: the run is checked (every case solved, its figures
-    // kept), then the CSV rows are written while the cases are sampled again, so a failure can
-    // never leave half a file and two million samples need a few MB.
-    let keep = match args.format {
-        OutputFormat::Table | OutputFormat::Csv => Keep::Summary,
-        OutputFormat::Json => Keep::Samples,
-    };
+    // No format keeps the samples: the run is checked (every case solved, its figures kept),
+    // then JSON and CSV sample the cases again as they write, so a failure can never leave half
+    // a file and two million samples need a few MB.
     let to = args.to.unwrap_or_else(Vec3::zeros);
-    let comparison = args.motion.solve_keeping(to, keep)?.comparison;
+    let comparison = args.motion.solve_keeping(to, Keep::Summary)?.comparison;
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),
-        OutputFormat::Json => Ok(export::json::write(&comparison, out)?),
+        OutputFormat::Json => {
+            let setup = args.motion.setup(to)?;
+            Ok(export::json::write_replayed(
+                &comparison,
+                &setup.planner,
+                out,
+            )?)
+        }
         OutputFormat::Csv => {
             let setup = args.motion.setup(to)?;
             export::csv::write_streaming(

@@ -5,8 +5,9 @@ use std::io::Write;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 use super::triple;
+use crate::physics::sampling::{Detail, for_each_sample};
 use crate::physics::summary::Figure;
-use crate::physics::{CaseResult, Comparison, RobotParams, Sample, Vec3};
+use crate::physics::{CaseResult, CaseSpec, Comparison, MotionRequest, RobotParams, Sample, Vec3};
 
 #[derive(serde::Serialize)]
 struct Document<'a> {
@@ -67,14 +68,50 @@ struct CaseDocument<'a> {
     samples: Columns<'a>,
 }
 
-/// The samples, one array per quantity, so a reader can plot a column without reshaping.
-struct Columns<'a>(&'a [Sample]);
+/// Where a case's samples come from: kept in memory, or sampled again for each column, so that
+/// a two-million-sample document needs the memory of one sample (at twelve times the solving,
+/// which is still cheaper than formatting the numbers).
+#[derive(Clone, Copy)]
+enum Samples<'a> {
+    Stored(&'a [Sample]),
+    Replayed {
+        robot: &'a RobotParams,
+        planner: &'a RobotParams,
+        request: &'a MotionRequest,
+        spec: &'a CaseSpec,
+    },
+}
 
-struct Column<'a, F>(&'a [Sample], F);
+/// The samples, one array per quantity, so a reader can plot a column without reshaping.
+struct Columns<'a>(Samples<'a>);
+
+struct Column<'a, F>(Samples<'a>, F);
 
 impl<T: Serialize, F: Fn(&Sample) -> T> Serialize for Column<'_, F> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.collect_seq(self.0.iter().map(&self.1))
+        match self.0 {
+            Samples::Stored(samples) => serializer.collect_seq(samples.iter().map(&self.1)),
+            Samples::Replayed {
+                robot,
+                planner,
+                request,
+                spec,
+            } => {
+                use serde::ser::{Error, SerializeSeq};
+                let mut seq = serializer.serialize_seq(Some(request.samples))?;
+                let mut failed = None;
+                for_each_sample(robot, planner, request, spec, Detail::Full, |sample| {
+                    if failed.is_none() {
+                        failed = seq.serialize_element(&(self.1)(sample)).err();
+                    }
+                })
+                .map_err(S::Error::custom)?;
+                if let Some(err) = failed {
+                    return Err(err);
+                }
+                seq.end()
+            }
+        }
     }
 }
 
@@ -115,6 +152,7 @@ fn case_document<'a>(
     comparison: &Comparison,
     index: usize,
     case: &'a CaseResult,
+    samples: Samples<'a>,
 ) -> CaseDocument<'a> {
     let summary = &case.summary;
     let reduction = |figure| comparison.reduction_percent(index, figure);
@@ -141,12 +179,40 @@ fn case_document<'a>(
         positive_work_reduction_percent: reduction(Figure::PositiveWork),
         start: Endpoint::of(&case.start),
         end: Endpoint::of(&case.end),
-        samples: Columns(&case.samples),
+        samples: Columns(samples),
     }
 }
 
 /// Writes the comparison: parameters, per-case figures and every sample.
 pub fn write(comparison: &Comparison, out: impl Write) -> serde_json::Result<()> {
+    write_with(comparison, |case| Samples::Stored(&case.samples), out)
+}
+
+/// The same document as [`write`] for a comparison whose samples were not kept
+/// ([`crate::physics::Keep::Summary`]): each column samples its case again, planned with
+/// `planner` and run on the comparison's robot, so nothing but one sample is held.
+pub fn write_replayed(
+    comparison: &Comparison,
+    planner: &RobotParams,
+    out: impl Write,
+) -> serde_json::Result<()> {
+    write_with(
+        comparison,
+        |case| Samples::Replayed {
+            robot: &comparison.params,
+            planner,
+            request: &comparison.request,
+            spec: &case.spec,
+        },
+        out,
+    )
+}
+
+fn write_with<'a>(
+    comparison: &'a Comparison,
+    samples_of: impl Fn(&'a CaseResult) -> Samples<'a>,
+    out: impl Write,
+) -> serde_json::Result<()> {
     let document = Document {
         parameters: &comparison.params,
         from_m: triple(&comparison.request.from_m),
@@ -157,7 +223,7 @@ pub fn write(comparison: &Comparison, out: impl Write) -> serde_json::Result<()>
             .cases
             .iter()
             .enumerate()
-            .map(|(index, case)| case_document(comparison, index, case))
+            .map(|(index, case)| case_document(comparison, index, case, samples_of(case)))
             .collect(),
         force_reduction_percent: comparison.force_reduction_percent(1),
         moment_reduction_percent: comparison.moment_reduction_percent(1),
