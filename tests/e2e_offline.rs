@@ -74,7 +74,8 @@ fn a_site_opened_once_keeps_working_with_the_server_stopped() {
         "caches.keys().then((keys) => { window.cacheKeys = keys; }); \
          return navigator.serviceWorker.controller && window.cacheKeys && \
                 window.cacheKeys.find((k) => k.startsWith('orthoglide-')) || null;",
-        Duration::from_secs(30),
+        // The worker fetches the whole site, 5 MB of wasm included, past the HTTP cache.
+        Duration::from_secs(90),
     );
     assert!(cache.as_str().unwrap_or_default().len() > "orthoglide-".len());
     drop(server);

@@ -54,6 +54,34 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
+/// Requests answered at once.
+const WORKERS: usize = 4;
+
+/// Answers one request with the file it names, or 404.
+fn respond(root: &Path, request: tiny_http::Request) {
+    let response = match resolve(root, request.url())
+        .and_then(|file| std::fs::read(&file).ok().map(|b| (file, b)))
+    {
+        Some((file, bytes)) => {
+            let mut response = tiny_http::Response::from_data(bytes);
+            for (name, value) in [
+                ("Content-Type", content_type(&file)),
+                ("Cache-Control", "no-cache"),
+            ] {
+                if let Ok(header) = tiny_http::Header::from_bytes(name, value) {
+                    response.add_header(header);
+                }
+            }
+            request.respond(response)
+        }
+        None => {
+            request.respond(tiny_http::Response::from_string("not found").with_status_code(404))
+        }
+    };
+    // A client that hung up mid-response is no reason to stop serving.
+    let _ = response;
+}
+
 pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
     if !args.dir.join("index.html").is_file() {
         return Err(CliError(format!(
@@ -69,28 +97,22 @@ pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
         .ok_or_else(|| CliError("the server has no IP address".into()))?;
     println!("serving {} at http://{address}/", args.dir.display());
     let _ = std::io::stdout().flush();
-    for request in server.incoming_requests() {
-        let response = match resolve(&args.dir, request.url())
-            .and_then(|file| std::fs::read(&file).ok().map(|b| (file, b)))
-        {
-            Some((file, bytes)) => {
-                let mut response = tiny_http::Response::from_data(bytes);
-                for (name, value) in [
-                    ("Content-Type", content_type(&file)),
-                    ("Cache-Control", "no-cache"),
-                ] {
-                    if let Ok(header) = tiny_http::Header::from_bytes(name, value) {
-                        response.add_header(header);
-                    }
+    // A few workers, so that one slow client (a page compiling the wasm as it streams in)
+    // does not hold up the others (the service worker filling its cache at the same time).
+    let server = std::sync::Arc::new(server);
+    let workers: Vec<_> = (0..WORKERS)
+        .map(|_| {
+            let server = server.clone();
+            let root = args.dir.clone();
+            std::thread::spawn(move || {
+                for request in server.incoming_requests() {
+                    respond(&root, request);
                 }
-                request.respond(response)
-            }
-            None => {
-                request.respond(tiny_http::Response::from_string("not found").with_status_code(404))
-            }
-        };
-        // A client that hung up mid-response is no reason to stop serving.
-        let _ = response;
+            })
+        })
+        .collect();
+    for worker in workers {
+        let _ = worker.join();
     }
     Ok(())
 }
