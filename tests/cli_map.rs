@@ -265,6 +265,10 @@ fn bad_map_and_sweep_input_exits_2_with_one_line_and_no_file() {
             "--durations",
         ),
         (vec!["sweep", "--out", o], "--payload"),
+        (
+            vec!["sweep", "--payload", "0:1:3", "--samples", "1", "--out", o],
+            "--samples 1",
+        ),
     ] {
         expect_refusal(&args, mentions, &out);
     }

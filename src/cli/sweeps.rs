@@ -10,9 +10,9 @@ use super::render::{FrameSize, check_png_path, paper_target, save_png};
 use super::{CliError, output};
 use crate::export::sweeps::{self as export, SweepContext};
 use crate::figure::Figures;
-use crate::physics::Vec3;
 use crate::physics::map::{MapError, MapSpec, Plane, map_plane};
 use crate::physics::sweep::{self, SweepAxis};
+use crate::physics::{ParamId, Vec3};
 use crate::ui::heatmap::MapQuantity;
 
 /// The most values a sweep accepts.
@@ -232,9 +232,21 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
 pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
     let size = args.output.checked()?;
     let setup = args.motion.setup(args.to.unwrap_or_else(paper_target))?;
-    let (axis, range, flag, swept) = match (args.payload, args.durations) {
-        (Some(range), _) => (SweepAxis::Payload, range, "--payload", "payload_kg"),
-        (None, Some(range)) => (SweepAxis::Duration, range, "--durations", "duration_s"),
+    let (axis, range, flag, swept, swept_id) = match (args.payload, args.durations) {
+        (Some(range), _) => (
+            SweepAxis::Payload,
+            range,
+            "--payload",
+            "payload_kg",
+            ParamId::Payload,
+        ),
+        (None, Some(range)) => (
+            SweepAxis::Duration,
+            range,
+            "--durations",
+            "duration_s",
+            ParamId::Duration,
+        ),
         (None, None) => return Err(CliError("give --payload A:B:N or --durations A:B:N".into())),
     };
     let values = sweep::linspace(range.first, range.last, range.count);
@@ -248,13 +260,16 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         &values,
     )
     .map_err(|err| match err {
-        crate::physics::PhysicsError::Param(ref param) => CliError(format!(
-            "{flag} {}:{}:{}: {}",
-            range.first,
-            range.last,
-            range.count,
-            super::args::param_message(param)
-        )),
+        // Only the swept quantity's refusal names the range; any other names its own flag.
+        crate::physics::PhysicsError::Param(ref param) if param.id == swept_id => {
+            CliError(format!(
+                "{flag} {}:{}:{}: {}",
+                range.first,
+                range.last,
+                range.count,
+                super::args::param_message(param)
+            ))
+        }
         other => flag_error(other),
     })?;
     let cases = names(&setup);
