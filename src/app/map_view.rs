@@ -25,7 +25,7 @@ pub(crate) struct MapPanel {
     plane: PlaneChoice,
     quantity: MapQuantity,
     /// The settings (target excluded but for the slice's offset) and the map made of them.
-    computed: Option<(MapKey, ReductionMap)>,
+    computed: Option<(MapKey, Option<ReductionMap>)>,
     /// The payload the plan assumes, in kg; 0 at first: a plan that ignores the payload.
     planned_payload_kg: f64,
     /// The settings and planned payload of the last payload comparison, and its result.
@@ -97,9 +97,9 @@ impl OrthoglideApp {
             };
             let params = &self.settings.params;
             // The settings were solved already, so only a cell can fail, and that is its status.
-            self.map.computed = map_plane(params, params, &request, &self.settings.cases, &spec)
-                .ok()
-                .map(|map| (key, map));
+            // Kept with its key even when refused, so a refusal is not recomputed every frame.
+            let map = map_plane(params, params, &request, &self.settings.cases, &spec).ok();
+            self.map.computed = Some((key, map));
             self.map.last_map_ms = Some(started.elapsed().as_secs_f64() * 1e3);
         }
         // The bottom panel sizes itself to its content: give the map a share of the window.
@@ -110,7 +110,7 @@ impl OrthoglideApp {
 
     fn map_and_payload(&mut self, ui: &mut egui::Ui) {
         ui.columns(2, |columns| {
-            if let Some((_, map)) = &self.map.computed {
+            if let Some((_, Some(map))) = &self.map.computed {
                 let font_px = (columns[0].available_height() / 28.0).clamp(12.0, 22.0);
                 let response = heatmap::show(
                     &mut columns[0],
