@@ -281,7 +281,7 @@ fn record_downloads_a_webm_named_after_the_state() {
     let summary = open(
         &session,
         &server,
-        "&duration=1.5",
+        "&duration=3",
         (1280, 720),
         "record_1280x720",
     );
@@ -302,15 +302,17 @@ fn record_downloads_a_webm_named_after_the_state() {
         "return window.orthoglide.summary().recording ? true : null;",
         Duration::from_secs(10),
     );
-    // One loop of 1.5 s at 1.00x, then the browser encodes and hands over the file.
+    // One loop of 3 s at 1.00x (enough frames however slowly SwiftShader draws), then the
+    // browser encodes and hands over the file.
     let download = session.wait_for(
         "return window.__downloads.length > 0 ? window.__downloads[0] : null;",
-        Duration::from_secs(30),
+        // A loaded machine can take seconds to begin recording and to encode.
+        Duration::from_secs(90),
     );
     let name = download["name"].as_str().unwrap();
     assert_eq!(
         name,
-        "orthoglide_platform-line-quintic_vs_com-line-bang-bang_to_-100_70_-110mm_1.5s.webm"
+        "orthoglide_platform-line-quintic_vs_com-line-bang-bang_to_-100_70_-110mm_3s.webm"
     );
     assert!(download["size"].as_u64().unwrap() > 2000, "{download}");
     // WebM is Matroska: an EBML header.

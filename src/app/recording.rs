@@ -8,8 +8,16 @@ use super::{OrthoglideApp, platform};
 /// A recording in progress and when it ends, on egui's clock (seconds).
 pub(crate) struct Recording {
     recorder: Recorder,
-    ends_at_s: f64,
+    /// How long the loops last, counted from when the browser has begun recording.
+    length_s: f64,
+    /// When the recording ends; `None` until the browser has begun.
+    ends_at_s: Option<f64>,
+    /// Past this without the browser beginning, the recording is given up.
+    give_up_at_s: f64,
 }
+
+/// How long the browser may take to begin recording.
+const START_TIMEOUT_S: f64 = 30.0;
 
 /// The *Record* control's state.
 pub(crate) struct RecordPanel {
@@ -66,7 +74,9 @@ impl OrthoglideApp {
     pub(super) fn record_control(&mut self, ui: &mut egui::Ui) {
         let now_s = ui.input(|i| i.time);
         if let Some(recording) = &self.record.active {
-            let left_s = (recording.ends_at_s - now_s).max(0.0);
+            let left_s = recording
+                .ends_at_s
+                .map_or(recording.length_s, |end| (end - now_s).max(0.0));
             if ui
                 .button(format!("Stop recording ({left_s:.0} s left)"))
                 .on_hover_text("End the recording now and download what it holds")
@@ -106,7 +116,9 @@ impl OrthoglideApp {
                     f64::from(self.record.loops) * self.settings.duration_s / self.view.speed;
                 self.record.active = Some(Recording {
                     recorder,
-                    ends_at_s: now_s + length_s,
+                    length_s,
+                    ends_at_s: None,
+                    give_up_at_s: now_s + START_TIMEOUT_S,
                 });
                 self.inform(format!("recording {name}"));
             }
@@ -122,16 +134,32 @@ impl OrthoglideApp {
         }
     }
 
-    /// Ends a recording once its loops have played.
+    /// Starts the loops' clock when the browser has begun recording (from the motion's start),
+    /// and ends the recording once they have played.
     pub(super) fn update_recording(&mut self, ctx: &egui::Context) {
-        let Some(recording) = &self.record.active else {
+        let now_s = ctx.input(|i| i.time);
+        let Some(recording) = &mut self.record.active else {
             return;
         };
-        if ctx.input(|i| i.time) >= recording.ends_at_s {
-            self.stop_recording();
-        } else {
-            ctx.request_repaint();
+        match recording.ends_at_s {
+            None if recording.recorder.has_started() => {
+                recording.ends_at_s = Some(now_s + recording.length_s);
+                self.view.time_s = 0.0;
+            }
+            None if now_s >= recording.give_up_at_s => {
+                if let Some(recording) = self.record.active.take() {
+                    recording.recorder.stop();
+                }
+                self.inform("the browser did not begin recording".into());
+                return;
+            }
+            Some(end) if now_s >= end => {
+                self.stop_recording();
+                return;
+            }
+            _ => {}
         }
+        ctx.request_repaint();
     }
 }
 

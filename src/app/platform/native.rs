@@ -47,6 +47,11 @@ impl Recorder {
         )
     }
 
+    /// Never: nothing records natively.
+    pub fn has_started(&self) -> bool {
+        false
+    }
+
     /// Nothing to stop.
     pub fn stop(self) {}
 }

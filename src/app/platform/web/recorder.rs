@@ -6,14 +6,21 @@ use wasm_bindgen::prelude::Closure;
 /// A recording in progress; `stop` ends it and the browser downloads the file.
 pub struct Recorder {
     recorder: web_sys::MediaRecorder,
+    /// Set when the browser reports that recording has begun, which on a loaded machine can
+    /// be seconds after `start`: the recorded loops are counted from then.
+    started: std::rc::Rc<std::cell::Cell<bool>>,
 }
 
-/// The WebM flavours to try, best first; the browser picks what it can encode.
+/// The WebM flavours to try, in order. VP8 first: a machine without a GPU encodes it in
+/// software fast enough to keep up with the frames, where VP9 can fall behind and lose them.
 const MIME_TYPES: [&str; 3] = [
-    "video/webm;codecs=vp9",
     "video/webm;codecs=vp8",
+    "video/webm;codecs=vp9",
     "video/webm",
 ];
+
+/// The recorder hands over what it has encoded this often, so that stopping loses little.
+const TIME_SLICE_MS: i32 = 250;
 
 impl Recorder {
     /// Starts recording the app's canvas at 30 frames per second; `file_name` is what the
@@ -56,14 +63,26 @@ impl Recorder {
             }
         });
         recorder.set_onstop(Some(save.as_ref().unchecked_ref()));
+        let started = std::rc::Rc::new(std::cell::Cell::new(false));
+        let mark = {
+            let started = started.clone();
+            Closure::<dyn FnMut()>::new(move || started.set(true))
+        };
+        recorder.set_onstart(Some(mark.as_ref().unchecked_ref()));
+        mark.forget();
         // The recorder calls them after `stop` returns, when the Rust side has moved on: they
         // live as long as the page (two small closures per recording).
         collect.forget();
         save.forget();
         recorder
-            .start()
+            .start_with_time_slice(TIME_SLICE_MS)
             .map_err(|_| "the recording did not start")?;
-        Ok(Self { recorder })
+        Ok(Self { recorder, started })
+    }
+
+    /// Whether the browser has begun recording.
+    pub fn has_started(&self) -> bool {
+        self.started.get()
     }
 
     /// Ends the recording; the file is downloaded once the browser has encoded the last frame.
