@@ -4,19 +4,8 @@
 mod common;
 
 use std::collections::BTreeSet;
-use std::path::Path;
 
-use common::{orthoglide, scratch_dir};
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let output = orthoglide(args);
-    assert!(
-        output.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("valid JSON")
-}
+use common::{expect_refusal, json_of as json, orthoglide, scratch_dir};
 
 fn coordinates(value: &serde_json::Value) -> String {
     let a = value.as_array().expect("a vector");
@@ -209,24 +198,6 @@ fn sweep_and_plan_config_keep_their_contracts() {
             > 1e-4
     );
     assert!(plain["cases"][1]["max_com_deviation_m"].as_f64().unwrap() < 1e-9);
-}
-
-fn expect_refusal(args: &[&str], mentions: &str, out: &Path) {
-    let output = orthoglide(args);
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-    let lines: Vec<&str> = stderr
-        .lines()
-        // The Vulkan loader's own complaint about a missing XDG runtime dir is not ours.
-        .filter(|line| !line.contains("XDG_RUNTIME_DIR"))
-        .collect();
-    assert_eq!(lines.len(), 1, "{args:?}: one line, got\n{stderr}");
-    assert!(
-        stderr.contains(mentions),
-        "{args:?}: '{mentions}' not in {stderr}"
-    );
-    assert!(!stderr.contains("panicked"), "{args:?}");
-    assert!(!out.exists(), "{args:?} left {}", out.display());
 }
 
 #[test]

@@ -4,18 +4,8 @@ mod common;
 
 use std::path::Path;
 
-use common::{assert_close, orthoglide, scratch_dir};
+use common::{assert_close, expect_refusal, json_of as json, orthoglide, scratch_dir};
 use orthoglide::physics::Vec3;
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let output = orthoglide(args);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("valid JSON")
-}
 
 fn vec3(value: &serde_json::Value) -> Vec3 {
     let a = value.as_array().expect("an array");
@@ -227,23 +217,6 @@ fn csv_has_a_unit_header_and_a_row_per_sample_and_case() {
     assert_eq!(rows[10][t].parse::<f64>().unwrap(), 1.0);
     // Nothing but the output is left in the folder.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
-}
-
-fn expect_refusal(args: &[&str], mentions: &str, out: &Path) {
-    let output = orthoglide(args);
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-    assert_eq!(
-        stderr.trim_end().lines().count(),
-        1,
-        "{args:?}: one line, got\n{stderr}"
-    );
-    assert!(
-        stderr.contains(mentions),
-        "{args:?}: '{mentions}' not in {stderr}"
-    );
-    assert!(!stderr.contains("panicked"), "{args:?}");
-    assert!(!out.exists(), "{args:?} left {}", out.display());
 }
 
 /// Runs `simulate` with each set of extra arguments and expects its refusal.

@@ -63,6 +63,8 @@ pub(super) struct MotionArgs {
 /// What a subcommand solved: the robot, the cases, and the view a shared link asked for.
 pub(super) struct Solved {
     pub params: RobotParams,
+    /// The robot the plan was made for (`params` unless `--plan-config` gave another).
+    pub planner: RobotParams,
     pub comparison: Comparison,
     /// The link's camera, time and toggles, where `--state` gave one.
     pub view: Option<View>,
@@ -104,6 +106,7 @@ impl MotionArgs {
         .map_err(flag_error)?;
         Ok(Solved {
             params: setup.params,
+            planner: setup.planner,
             comparison,
             view: setup.view,
         })

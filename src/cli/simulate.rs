@@ -45,24 +45,18 @@ pub(super) fn run(args: &SimulateArgs) -> Result<(), CliError> {
     // then JSON and CSV sample the cases again as they write, so a failure can never leave half
     // a file and two million samples need a few MB.
     let to = args.to.unwrap_or_else(Vec3::zeros);
-    let comparison = args.motion.solve_keeping(to, Keep::Summary)?.comparison;
+    let solved = args.motion.solve_keeping(to, Keep::Summary)?;
+    let (comparison, planner) = (solved.comparison, solved.planner);
     output::emit(args.out.as_deref(), |out| match args.format {
         OutputFormat::Table => Ok(out.write_all(export::table::render(&comparison).as_bytes())?),
-        OutputFormat::Json => {
-            let setup = args.motion.setup(to)?;
-            Ok(export::json::write_replayed(
-                &comparison,
-                &setup.planner,
-                out,
-            )?)
-        }
+        OutputFormat::Json => Ok(export::json::write_replayed(&comparison, &planner, out)?),
         OutputFormat::Csv => {
-            let setup = args.motion.setup(to)?;
+            let specs: Vec<_> = comparison.cases.iter().map(|case| case.spec).collect();
             export::csv::write_streaming(
-                &setup.params,
-                &setup.planner,
-                &setup.request,
-                &setup.cases,
+                &comparison.params,
+                &planner,
+                &comparison.request,
+                &specs,
                 out,
             )
             .map_err(|err| match err {

@@ -1,7 +1,7 @@
 //! Per-case figures (peaks, RMS) and the comparison of several cases on one motion.
 
 use super::com::ComModel;
-use super::error::{Endpoint, PhysicsError};
+use super::error::PhysicsError;
 use super::kinematics::Vec3;
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, Sample};
@@ -215,16 +215,9 @@ impl CaseResult {
         // The COM deviation needs the line before the last sample is seen: the actual
         // robot's COM at the two end poses, which the first and last samples reproduce.
         let com = ComModel::new(robot);
-        let pose = |which, pose_m| {
-            com.com(pose_m)
-                .map_err(|source| PhysicsError::Pose { which, source })
-        };
-        let (line_start, line_end) = match (
-            pose(Endpoint::Start, &request.from_m),
-            pose(Endpoint::End, &request.to_m),
-        ) {
+        let (line_start, line_end) = match (com.com(&request.from_m), com.com(&request.to_m)) {
             (Ok(a), Ok(b)) => (a, b),
-            // Let the sampler report the refusal with its full validation order.
+            // An unreachable end pose is refused by the sampler, in its own words.
             _ => (Vec3::zeros(), Vec3::zeros()),
         };
         let mut accumulator = SummaryAccumulator::new(line_start, line_end);

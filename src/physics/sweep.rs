@@ -231,7 +231,6 @@ pub fn sweep(
     for &value in values {
         let (robot, request) = variant(value);
         check_common(&robot, fixed_plan.unwrap_or(&robot), &request, cases)?;
-        super::params::check(&super::param_table::DURATION, request.duration_s)?;
     }
     Ok(run_all(values, |&value| {
         let (robot, request) = variant(value);

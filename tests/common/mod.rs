@@ -2,7 +2,7 @@
 //! the helpers that run the binary.
 #![allow(dead_code, missing_docs, unreachable_pub)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use orthoglide::physics::{RobotParams, Vec3};
@@ -93,4 +93,35 @@ pub fn scratch_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+/// Runs the binary and parses its stdout as JSON, failing with its stderr if it did not succeed.
+pub fn json_of(args: &[&str]) -> serde_json::Value {
+    let output = orthoglide(args);
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("valid JSON")
+}
+
+/// The bad-input contract: exit status 2, one line on stderr naming `mentions`, no panic, and
+/// no `out` file left behind. The Vulkan loader's complaint about a missing XDG runtime
+/// directory is not ours and is not counted.
+pub fn expect_refusal(args: &[&str], mentions: &str, out: &Path) {
+    let output = orthoglide(args);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+    let lines: Vec<&str> = stderr
+        .lines()
+        .filter(|line| !line.contains("XDG_RUNTIME_DIR"))
+        .collect();
+    assert_eq!(lines.len(), 1, "{args:?}: one line, got\n{stderr}");
+    assert!(
+        stderr.contains(mentions),
+        "{args:?}: '{mentions}' not in {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{args:?}");
+    assert!(!out.exists(), "{args:?} left {}", out.display());
 }
