@@ -60,8 +60,6 @@ fn the_offline_file_runs_from_disk_like_the_served_app() {
 }
 
 #[test]
-#[ignore = "intermittent: the service worker's cache is sometimes never seen within 90 s, even on an \
-            idle machine; under investigation (run with `cargo test --test e2e_offline -- --ignored`)"]
 fn a_site_opened_once_keeps_working_with_the_server_stopped() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let server = Server::start(&dist());

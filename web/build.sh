@@ -70,11 +70,19 @@ if ! grep -q 'const WASM_BASE64' "$offline" \
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
+# Precompressed twins: `orthoglide serve` sends them to browsers that take gzip (the wasm
+# travels as 2 MB instead of 5). gzip keeps the original's mtime, which the server compares.
+step "gzip -9 twins"
+for file in "$staging"/*; do
+  case "$file" in
+    *.wasm | *.js | *.html | *.css | *.md | *.webmanifest | *.svg) gzip -9 -k -f "$file" ;;
+  esac
+done
 rm -rf dist
 mv "$staging" dist
 
 raw=$(stat -c %s dist/orthoglide_bg.wasm)
-gz=$(gzip -9 -c dist/orthoglide_bg.wasm | wc -c)
+gz=$(stat -c %s dist/orthoglide_bg.wasm.gz)
 offline_size=$(stat -c %s dist/orthoglide-offline.html)
-offline_gz=$(gzip -9 -c dist/orthoglide-offline.html | wc -c)
+offline_gz=$(stat -c %s dist/orthoglide-offline.html.gz)
 step "dist/ ready: orthoglide_bg.wasm $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped; orthoglide-offline.html $((offline_size / 1024)) KiB ($((offline_gz / 1024)) KiB gzipped)"

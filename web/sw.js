@@ -18,7 +18,7 @@ self.addEventListener("install", (event) => {
     caches
       .open(CACHE)
       // Past the HTTP cache: an update must not store an old file under the new build's name.
-      .then((cache) => cache.addAll(FILES.map((file) => new Request(file, { cache: "reload" }))))
+      .then((cache) => cache.addAll(FILES.map((file) => new Request(file, { cache: "no-store" }))))
       .then(() => self.skipWaiting()),
   );
 });

@@ -1,8 +1,15 @@
 //! `orthoglide serve`: a static file server for the built web app, on loopback by default.
+//!
+//! One thread per connection and one response per connection (`Connection: close`). A server
+//! that keeps connections alive must keep reading each of them; tiny_http did that with a small
+//! pool, and under load a browser's request on a fresh connection then waited some 30 s for a
+//! thread, which left the service worker's install hanging. A static site of eight files gains
+//! nothing from keep-alive on loopback.
 
-use std::io::Write;
-use std::net::IpAddr;
+use std::io::{Read, Write};
+use std::net::{IpAddr, TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
+use std::time::Duration;
 
 use clap::Args;
 
@@ -54,32 +61,144 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
-/// Requests answered at once.
-const WORKERS: usize = 4;
+/// The head of a request: at most this many bytes (a browser's GET is well under 2 KiB).
+const MAX_HEAD_BYTES: usize = 16 * 1024;
 
-/// Answers one request with the file it names, or 404.
-fn respond(root: &Path, request: tiny_http::Request) {
-    let response = match resolve(root, request.url())
-        .and_then(|file| std::fs::read(&file).ok().map(|b| (file, b)))
-    {
-        Some((file, bytes)) => {
-            let mut response = tiny_http::Response::from_data(bytes);
-            for (name, value) in [
-                ("Content-Type", content_type(&file)),
-                ("Cache-Control", "no-cache"),
-            ] {
-                if let Ok(header) = tiny_http::Header::from_bytes(name, value) {
-                    response.add_header(header);
-                }
-            }
-            request.respond(response)
+/// A client that sends nothing for this long is dropped, so it cannot hold a thread forever.
+const READ_TIMEOUT: Duration = Duration::from_secs(20);
+
+/// What a request asked for, as far as a static server cares.
+#[derive(Debug, PartialEq)]
+struct Asked {
+    head_only: bool,
+    path: String,
+    accepts_gzip: bool,
+}
+
+/// Why a request gets no file.
+#[derive(Debug, PartialEq)]
+enum Refusal {
+    /// 400: not a request line and headers we can parse.
+    Malformed,
+    /// 405: a method other than GET or HEAD.
+    Method,
+}
+
+/// Parses a complete request head with httparse.
+fn parse_head(head: &[u8]) -> Result<Asked, Refusal> {
+    let mut headers = [httparse::EMPTY_HEADER; 64];
+    let mut request = httparse::Request::new(&mut headers);
+    match request.parse(head) {
+        Ok(httparse::Status::Complete(_)) => {}
+        _ => return Err(Refusal::Malformed),
+    }
+    let head_only = match request.method {
+        Some("GET") => false,
+        Some("HEAD") => true,
+        _ => return Err(Refusal::Method),
+    };
+    let path = request.path.ok_or(Refusal::Malformed)?.to_string();
+    let accepts_gzip = request.headers.iter().any(|header| {
+        header.name.eq_ignore_ascii_case("accept-encoding")
+            && String::from_utf8_lossy(header.value)
+                .split(',')
+                .any(|coding| accepts(coding, "gzip"))
+    });
+    Ok(Asked {
+        head_only,
+        path,
+        accepts_gzip,
+    })
+}
+
+/// Whether one entry of Accept-Encoding (e.g. `gzip;q=0.5`) accepts `coding`; `q=0` refuses it.
+fn accepts(entry: &str, coding: &str) -> bool {
+    let mut parts = entry.split(';').map(str::trim);
+    if parts.next() != Some(coding) {
+        return false;
+    }
+    parts
+        .filter_map(|p| p.strip_prefix("q="))
+        .all(|q| q.parse::<f64>().is_ok_and(|q| q > 0.0))
+}
+
+/// The response to a request: the file, its gzip twin built beside it where the client takes
+/// gzip, or an error page.
+fn response_for(root: &Path, asked: &Result<Asked, Refusal>) -> (Vec<u8>, Vec<u8>) {
+    let asked = match asked {
+        Ok(asked) => asked,
+        Err(Refusal::Malformed) => return plain(400, "Bad Request", "bad request"),
+        Err(Refusal::Method) => return plain(405, "Method Not Allowed", "GET or HEAD only"),
+    };
+    let Some(file) = resolve(root, &asked.path) else {
+        return plain(404, "Not Found", "not found");
+    };
+    let gzipped = asked
+        .accepts_gzip
+        .then(|| {
+            let mut name = file.clone().into_os_string();
+            name.push(".gz");
+            PathBuf::from(name)
+        })
+        .filter(|twin| is_current_twin(&file, twin));
+    let body = match std::fs::read(gzipped.as_ref().unwrap_or(&file)) {
+        Ok(body) => body,
+        Err(_) => return plain(404, "Not Found", "not found"),
+    };
+    let mut head = format!(
+        "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n\
+         Vary: Accept-Encoding\r\nConnection: close\r\n",
+        content_type(&file),
+        body.len()
+    );
+    if gzipped.is_some() {
+        head.push_str("Content-Encoding: gzip\r\n");
+    }
+    head.push_str("\r\n");
+    let body = if asked.head_only { Vec::new() } else { body };
+    (head.into_bytes(), body)
+}
+
+/// A `.gz` file is served for its original only when it is at least as new, so a file edited
+/// after the build is never answered with its stale compressed copy.
+fn is_current_twin(file: &Path, twin: &Path) -> bool {
+    let modified = |path: &Path| std::fs::metadata(path).and_then(|m| m.modified()).ok();
+    matches!((modified(file), modified(twin)), (Some(f), Some(t)) if t >= f)
+}
+
+fn plain(status: u16, reason: &str, text: &str) -> (Vec<u8>, Vec<u8>) {
+    let head = format!(
+        "HTTP/1.1 {status} {reason}\r\nContent-Type: text/plain; charset=utf-8\r\n\
+         Content-Length: {}\r\nConnection: close\r\n\r\n",
+        text.len()
+    );
+    (head.into_bytes(), text.as_bytes().to_vec())
+}
+
+/// Reads the request head, answers it and closes the connection.
+fn serve_connection(root: &Path, mut stream: TcpStream) {
+    let _ = stream.set_read_timeout(Some(READ_TIMEOUT));
+    let mut head = Vec::with_capacity(1024);
+    let mut chunk = [0_u8; 2048];
+    let asked = loop {
+        match stream.read(&mut chunk) {
+            Ok(0) | Err(_) => return,
+            Ok(n) => head.extend_from_slice(&chunk[..n]),
         }
-        None => {
-            request.respond(tiny_http::Response::from_string("not found").with_status_code(404))
+        if head.windows(4).any(|w| w == b"\r\n\r\n") {
+            break parse_head(&head);
+        }
+        if head.len() > MAX_HEAD_BYTES {
+            break Err(Refusal::Malformed);
         }
     };
+    let (response_head, body) = response_for(root, &asked);
     // A client that hung up mid-response is no reason to stop serving.
-    let _ = response;
+    let _ = stream
+        .write_all(&response_head)
+        .and_then(|()| stream.write_all(&body))
+        .and_then(|()| stream.flush());
+    let _ = stream.shutdown(std::net::Shutdown::Write);
 }
 
 pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
@@ -89,30 +208,18 @@ pub(super) fn run(args: &ServeArgs) -> Result<(), CliError> {
             args.dir.display()
         )));
     }
-    let server = tiny_http::Server::http((args.host, args.port))
+    let listener = TcpListener::bind((args.host, args.port))
         .map_err(|err| CliError(format!("--port {}: cannot listen: {err}", args.port)))?;
-    let address = server
-        .server_addr()
-        .to_ip()
-        .ok_or_else(|| CliError("the server has no IP address".into()))?;
+    let address = listener
+        .local_addr()
+        .map_err(|err| CliError(format!("the server has no address: {err}")))?;
     println!("serving {} at http://{address}/", args.dir.display());
     let _ = std::io::stdout().flush();
-    // A few workers, so that one slow client (a page compiling the wasm as it streams in)
-    // does not hold up the others (the service worker filling its cache at the same time).
-    let server = std::sync::Arc::new(server);
-    let workers: Vec<_> = (0..WORKERS)
-        .map(|_| {
-            let server = server.clone();
-            let root = args.dir.clone();
-            std::thread::spawn(move || {
-                for request in server.incoming_requests() {
-                    respond(&root, request);
-                }
-            })
-        })
-        .collect();
-    for worker in workers {
-        let _ = worker.join();
+    for stream in listener.incoming() {
+        // A connection reset before it was accepted concerns that client alone.
+        let Ok(stream) = stream else { continue };
+        let root = args.dir.clone();
+        std::thread::spawn(move || serve_connection(&root, stream));
     }
     Ok(())
 }
@@ -133,5 +240,28 @@ mod tests {
         assert_eq!(resolve(&root, "/../etc/passwd"), None);
         assert_eq!(resolve(&root, "/sub/../../x"), None);
         assert_eq!(resolve(&root, "/missing"), None);
+    }
+
+    #[test]
+    fn accept_encoding_is_read_with_its_weights() {
+        assert!(accepts("gzip", "gzip"));
+        assert!(accepts(" gzip;q=0.5", "gzip"));
+        assert!(!accepts("gzip;q=0", "gzip"));
+        assert!(!accepts("x-gzip", "gzip"));
+        let head = b"GET /a.js HTTP/1.1\r\nHost: x\r\nAccept-Encoding: br, gzip;q=0.8\r\n\r\n";
+        assert_eq!(
+            parse_head(head),
+            Ok(Asked {
+                head_only: false,
+                path: "/a.js".into(),
+                accepts_gzip: true
+            })
+        );
+        let post = b"POST / HTTP/1.1\r\nHost: x\r\n\r\n";
+        assert_eq!(parse_head(post), Err(Refusal::Method));
+        assert_eq!(
+            parse_head(b"\x00\x01garbage\r\n\r\n"),
+            Err(Refusal::Malformed)
+        );
     }
 }
