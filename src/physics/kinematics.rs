@@ -67,7 +67,8 @@ fn refusal(platform_m: &Vec3, args: &Vec3) -> KinematicsError {
 }
 
 /// Inverse kinematics with its Jacobian, refusing poses outside the working mode.
-#[inline]
+// Always inlined: returned through memory, the IK point cost more than its square roots.
+#[inline(always)]
 pub fn evaluate(geometry: &Geometry, platform_m: &Vec3) -> Result<IkPoint, KinematicsError> {
     let args = sqrt_args_m2(geometry, platform_m);
     // A NaN coordinate fails this test too.

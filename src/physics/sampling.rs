@@ -18,6 +18,9 @@ struct Instant {
 
 /// Fills one sample in place from the platform motion; `com_motion` (S, S', S'') is given
 /// where it was commanded, so that the exact profile values are kept rather than their image.
+// Inlined into each case's loop: as a call, with the IK point passed through memory, it cost a
+// fifth of a platform-line sample.
+#[inline(always)]
 fn fill(
     out: &mut Sample,
     robot: &Robot,
