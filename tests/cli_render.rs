@@ -131,7 +131,38 @@ fn bad_gif_and_state_inputs_exit_2_and_write_nothing() {
     let gif_path = dir.join("x.gif");
     let gif = gif_path.to_str().unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["render", "--frames", "3"], "--out-dir DIR or --gif"),
+        (
+            vec!["render", "--frames", "3"],
+            "--out-dir DIR, --gif FILE.gif or --apng FILE.png",
+        ),
+        (vec!["render", "--frames", "3", "--apng", gif], "--apng"),
+        (vec!["render", "--apng", out_arg], "--frames"),
+        (
+            vec![
+                "render",
+                "--frames",
+                "500",
+                "--apng",
+                out_arg,
+                "--duration",
+                "0.1",
+            ],
+            "at most 100 frames",
+        ),
+        (
+            vec![
+                "render",
+                "--frames",
+                "1",
+                "--apng",
+                out_arg,
+                "--duration",
+                "8",
+                "--speed",
+                "0.1",
+            ],
+            "80.0 s",
+        ),
         (
             vec!["render", "--frames", "3", "--gif", out_arg],
             "must end in .gif",
@@ -282,6 +313,51 @@ fn a_gif_has_the_frames_asked_for_timed_to_the_motion() {
     assert_eq!(frames[0].buffer().dimensions(), (160, 90));
     // Only the GIF was asked for.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+#[test]
+fn an_apng_holds_the_still_frames_timed_to_the_motion() {
+    let dir = scratch_dir("apng");
+    let (apng, stills) = (dir.join("motion.png"), dir.join("frames"));
+    succeed(&[
+        "render",
+        "--frames",
+        "7",
+        "--apng",
+        apng.to_str().unwrap(),
+        "--out-dir",
+        stills.to_str().unwrap(),
+        "--speed",
+        "0.5",
+        "--duration",
+        "0.8",
+        "--width",
+        "160",
+        "--height",
+        "90",
+    ]);
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&apng).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let control = reader.info().animation_control.expect("an acTL chunk");
+    assert_eq!((control.num_frames, control.num_plays), (7, 0));
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    let mut total_ms = 0.0;
+    for index in 0..7 {
+        let frame = reader.next_frame(&mut buffer).unwrap();
+        assert_eq!((frame.width, frame.height), (160, 90));
+        let timing = reader.info().frame_control.expect("an fcTL chunk");
+        total_ms += 1000.0 * f64::from(timing.delay_num) / f64::from(timing.delay_den);
+        // Every frame is the still PNG of the same instant, pixel for pixel.
+        let still = image::open(stills.join(format!("frame_{index:04}.png")))
+            .unwrap()
+            .to_rgba8();
+        assert!(
+            buffer[..frame.buffer_size()] == *still.as_raw(),
+            "frame {index}"
+        );
+    }
+    // 0.8 s of motion at half speed plays for 1.6 s, to the millisecond.
+    assert!((total_ms - 1600.0).abs() < 1e-9, "{total_ms} ms");
 }
 
 #[test]

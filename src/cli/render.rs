@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use image::RgbaImage;
 
+use super::animation::Format;
 use super::args::{MotionArgs, parse_vector};
 use super::{CliError, animation, output};
 use crate::figure::Figures;
@@ -19,8 +20,8 @@ pub(super) fn paper_target() -> Vec3 {
 }
 const MAX_FRAMES: usize = 10_000;
 /// A GIF slower than a twentieth of real time, or faster than 20 times, is a typo.
-const MIN_GIF_SPEED: f64 = 0.05;
-const MAX_GIF_SPEED: f64 = 20.0;
+const MIN_SPEED: f64 = 0.05;
+const MAX_SPEED: f64 = 20.0;
 /// Checked before a device exists; the device may allow less.
 const MAX_SIDE_PX: u32 = 8192;
 
@@ -95,7 +96,11 @@ pub(super) struct RenderArgs {
     /// at --speed.
     #[arg(long, value_name = "FILE.gif", requires = "frames")]
     gif: Option<PathBuf>,
-    /// Playback speed of the GIF relative to real time.
+    /// Write the --frames as one looping APNG (full colour, delays in milliseconds) that plays
+    /// the motion at --speed.
+    #[arg(long, value_name = "FILE.png", requires = "frames")]
+    apng: Option<PathBuf>,
+    /// Playback speed of the GIF or APNG relative to real time.
     #[arg(
         long,
         value_name = "X",
@@ -187,9 +192,12 @@ fn frame_times(
     match args.frames {
         Some(0) => Err(CliError("--frames 0: must be at least 1".into())),
         Some(n) if n > MAX_FRAMES => Err(CliError(format!("--frames {n}: at most {MAX_FRAMES}"))),
-        Some(_) if args.out_dir.is_none() && args.gif.is_none() => Err(CliError(
-            "--frames: say where they go with --out-dir DIR or --gif FILE.gif".into(),
-        )),
+        Some(_) if args.out_dir.is_none() && args.gif.is_none() && args.apng.is_none() => {
+            Err(CliError(
+                "--frames: say where they go with --out-dir DIR, --gif FILE.gif or --apng FILE.png"
+                    .into(),
+            ))
+        }
         Some(1) => Ok(vec![0.5 * duration]),
         Some(n) => Ok((0..n)
             .map(|k| duration * k as f64 / (n - 1) as f64)
@@ -227,12 +235,16 @@ fn check_outputs(args: &RenderArgs) -> Result<(), CliError> {
                 path.display()
             )));
         }
-        if !(args.speed.is_finite() && (MIN_GIF_SPEED..=MAX_GIF_SPEED).contains(&args.speed)) {
-            return Err(CliError(format!(
-                "--speed {}: must lie in [{MIN_GIF_SPEED}, {MAX_GIF_SPEED}]",
-                args.speed
-            )));
-        }
+    }
+    if let Some(path) = &args.apng {
+        check_png_path("--apng", path)?;
+    }
+    let animated = args.gif.is_some() || args.apng.is_some();
+    if animated && !(args.speed.is_finite() && (MIN_SPEED..=MAX_SPEED).contains(&args.speed)) {
+        return Err(CliError(format!(
+            "--speed {}: must lie in [{MIN_SPEED}, {MAX_SPEED}]",
+            args.speed
+        )));
     }
     Ok(())
 }
@@ -245,8 +257,12 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
     let camera = camera(args, solved.view.as_ref().map(|v| v.camera))?;
     check_outputs(args)?;
     let size = args.size.checked()?;
-    if args.gif.is_some() {
-        animation::check(times.len(), duration, args.speed, size)?;
+    let formats: Vec<(Format, &PathBuf)> = [(Format::Gif, &args.gif), (Format::Apng, &args.apng)]
+        .into_iter()
+        .filter_map(|(format, path)| Some((format, path.as_ref()?)))
+        .collect();
+    for (format, _) in &formats {
+        animation::check(*format, times.len(), duration, args.speed, size)?;
     }
     let mut figures = Figures::new()?;
     figures
@@ -287,13 +303,16 @@ pub(super) fn run_render(args: &RenderArgs) -> Result<(), CliError> {
                 &image,
             )?,
         }
-        if args.gif.is_some() {
+        if !formats.is_empty() {
             animation.push(image);
         }
     }
-    if let Some(path) = &args.gif {
-        let delays = animation::frame_delays_ms(duration, args.speed, animation.len());
-        animation::save_gif(path, animation, &delays)?;
+    for (format, path) in formats {
+        let delays = animation::frame_delays_ms(format, duration, args.speed, animation.len());
+        match format {
+            Format::Gif => animation::save_gif(path, &animation, &delays)?,
+            Format::Apng => animation::save_apng(path, &animation, &delays)?,
+        }
     }
     if let Some(path) = &args.chart {
         let image = figures.chart_frame(comparison, size)?;
