@@ -62,3 +62,13 @@ ensure_wasm_toolchain() {
       || cargo install wasm-bindgen-cli --version "$version"
   fi
 }
+
+# geckodriver from the crate registry, for the end-to-end test of the offline file in Firefox.
+GECKODRIVER_VERSION=0.37.1
+ensure_geckodriver() {
+  if [ "$(geckodriver --version 2>/dev/null | head -1)" != "geckodriver $GECKODRIVER_VERSION" ]; then
+    step "cargo install geckodriver --version $GECKODRIVER_VERSION"
+    cargo install geckodriver --version "$GECKODRIVER_VERSION" --locked \
+      || cargo install geckodriver --version "$GECKODRIVER_VERSION"
+  fi
+}

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then runs every check: fmt, clippy
 # (native and wasm32), unit, property, CLI, snapshot (lavapipe), UI (egui_kittest) and
-# end-to-end tests in headless Chromium on WebGPU and WebGL2.
+# end-to-end tests in headless Chromium on WebGPU and WebGL2 (and the offline file in Firefox ESR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
 
 ensure_rust_components
-# Headless rendering without a GPU (Mesa's lavapipe), and the browser for the end-to-end test.
-ensure_apt_packages mesa-vulkan-drivers libvulkan1 chromium chromium-driver
+# Headless rendering without a GPU (Mesa's lavapipe), and the browsers for the end-to-end test:
+# Firefox draws WebGL only with a display, hence Xvfb.
+ensure_apt_packages mesa-vulkan-drivers libvulkan1 chromium chromium-driver firefox-esr xvfb
 ensure_wasm_toolchain
+ensure_geckodriver
 
 step "cargo fmt --check"
 cargo fmt --all -- --check

@@ -101,6 +101,12 @@ fn refusals_and_head_requests() {
     assert!(head.contains("Content-Length: 21"), "{head}");
     assert!(body.is_empty());
 
+    // A shared link's long query is read whole.
+    let long = format!("/?case1={}", "9".repeat(20_000));
+    let (head, body) = exchange(&server, &get(&long, ""));
+    assert!(head.starts_with("HTTP/1.1 200"), "{head}");
+    assert_eq!(body, b"<p>index</p>");
+
     for (request, status) in [
         (get("/missing.js", ""), "404"),
         (get("/../index.html", ""), "404"),

@@ -5,78 +5,14 @@
 mod common;
 mod support;
 
-use std::process::Command;
 use std::time::Duration;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, dist, point,
-    settled_summary, vec3, wait_until_running,
+    Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, assert_peaks_match_cli,
+    dist, point, settled_summary, vec3, wait_until_running,
 };
 use support::webdriver::Driver;
-
-/// The peaks `orthoglide simulate` reports for the state in a summary.
-fn cli_peaks(summary: &Value) -> Vec<(String, f64, f64)> {
-    let coords = |v: [f64; 3]| format!("{},{},{}", v[0], v[1], v[2]);
-    let mut args = vec![
-        "simulate".to_string(),
-        "--format".into(),
-        "json".into(),
-        "--from".into(),
-        coords(vec3(&summary["from"])),
-        "--to".into(),
-        coords(vec3(&summary["to"])),
-        "--duration".into(),
-        summary["duration_s"].to_string(),
-    ];
-    for case in summary["cases"].as_array().unwrap() {
-        args.push("--case".into());
-        args.push(case["name"].as_str().unwrap().to_string());
-    }
-    let output = Command::new(env!("CARGO_BIN_EXE_orthoglide"))
-        .args(&args)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let doc: Value = serde_json::from_slice(&output.stdout).unwrap();
-    doc["cases"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| {
-            (
-                c["name"].as_str().unwrap().to_string(),
-                c["peak_force_n"].as_f64().unwrap(),
-                c["peak_moment_nm"].as_f64().unwrap(),
-            )
-        })
-        .collect()
-}
-
-fn assert_peaks_match_cli(summary: &Value) {
-    let expected = cli_peaks(summary);
-    let cases = summary["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), expected.len());
-    for (case, (name, force, moment)) in cases.iter().zip(&expected) {
-        assert_eq!(case["name"].as_str().unwrap(), name);
-        let (app_force, app_moment) = (
-            case["peak_force_n"].as_f64().unwrap(),
-            case["peak_moment_nm"].as_f64().unwrap(),
-        );
-        assert!(
-            (app_force - force).abs() <= 1e-9 * force,
-            "{name}: app {app_force} N, CLI {force} N"
-        );
-        assert!(
-            (app_moment - moment).abs() <= 1e-9 * moment,
-            "{name}: app {app_moment}, CLI {moment}"
-        );
-    }
-}
 
 fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> usize {
     let (x0, y0, w, h) = region;

@@ -1,5 +1,6 @@
-//! End to end, without a network: the one-file build opened from disk (file://), and the served
-//! site reloaded by its service worker after the server has stopped. Headless Chromium, WebGL2.
+//! End to end, without a network: the one-file build opened from disk (file://) in headless
+//! Chromium and in Firefox ESR, and the served site reloaded by its service worker after the
+//! server has stopped. WebGL2 throughout.
 
 mod common;
 mod support;
@@ -7,7 +8,8 @@ mod support;
 use std::time::Duration;
 
 use support::browser::{
-    Server, WEBGL_FLAGS, assert_no_console_errors, dist, vec3, wait_until_running,
+    Server, VirtualDisplay, WEBGL_FLAGS, assert_no_console_errors, assert_peaks_match_cli, dist,
+    vec3, wait_until_running,
 };
 use support::webdriver::Driver;
 
@@ -82,4 +84,33 @@ fn a_site_opened_once_keeps_working_with_the_server_stopped() {
     session.navigate(&format!("{url}&to=0.05,-0.06,0.04"));
     let offline = wait_until_running(&session);
     assert_eq!(vec3(&offline["to"]), [0.05, -0.06, 0.04]);
+}
+
+#[test]
+fn the_offline_file_runs_from_disk_in_firefox() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let offline = dist().join("orthoglide-offline.html");
+    let display = VirtualDisplay::start();
+    let driver = Driver::start_gecko(&display.name);
+    let session = driver.firefox_session();
+    let file_url = format!("file://{}", offline.display());
+    session.navigate(&format!(
+        "{file_url}?backend=webgl&to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3"
+    ));
+    let summary = wait_until_running(&session);
+    assert_eq!(summary["backend"], "webgl2", "{summary}");
+    assert_eq!(vec3(&summary["to"]), [0.05, -0.06, 0.04]);
+    assert_eq!(summary["duration_s"], 0.8);
+    assert!(summary["message"].is_null(), "{}", summary["message"]);
+    // Firefox's arithmetic gives the CLI's peaks, as Chromium's does.
+    assert_peaks_match_cli(&summary);
+    session.navigate(&format!("{file_url}?backend=webgl#to=0.02,0.03,-0.04"));
+    let fragment = wait_until_running(&session);
+    assert_eq!(vec3(&fragment["to"]), [0.02, 0.03, -0.04]);
+    // geckodriver has no console log; the page shows any load failure in its status line.
+    let status = session.execute("const s = document.getElementById('status'); return s ? s.className + ': ' + s.textContent : '';");
+    assert!(
+        !status.as_str().unwrap_or_default().starts_with("error"),
+        "{status}"
+    );
 }

@@ -61,8 +61,9 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
-/// The head of a request: at most this many bytes (a browser's GET is well under 2 KiB).
-const MAX_HEAD_BYTES: usize = 16 * 1024;
+/// The head of a request: at most this many bytes. A shared link's query can be long (the app
+/// reads and refuses a 20 000-character value), so the limit is far above a usual GET.
+const MAX_HEAD_BYTES: usize = 256 * 1024;
 
 /// A client that sends nothing for this long is dropped, so it cannot hold a thread forever.
 const READ_TIMEOUT: Duration = Duration::from_secs(20);
@@ -181,11 +182,13 @@ fn serve_connection(root: &Path, mut stream: TcpStream) {
     let mut head = Vec::with_capacity(1024);
     let mut chunk = [0_u8; 2048];
     let asked = loop {
+        // Only the new bytes (and the three before them) can complete the blank line.
+        let searched_from = head.len().saturating_sub(3);
         match stream.read(&mut chunk) {
             Ok(0) | Err(_) => return,
             Ok(n) => head.extend_from_slice(&chunk[..n]),
         }
-        if head.windows(4).any(|w| w == b"\r\n\r\n") {
+        if head[searched_from..].windows(4).any(|w| w == b"\r\n\r\n") {
             break parse_head(&head);
         }
         if head.len() > MAX_HEAD_BYTES {

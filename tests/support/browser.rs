@@ -120,3 +120,112 @@ pub fn assert_no_console_errors(session: &Session, context: &str) {
         .collect();
     assert!(errors.is_empty(), "{context}: console errors: {errors:#?}");
 }
+
+/// The peaks `orthoglide simulate` reports for the state in a summary.
+pub fn cli_peaks(summary: &Value) -> Vec<(String, f64, f64)> {
+    let coords = |v: [f64; 3]| format!("{},{},{}", v[0], v[1], v[2]);
+    let mut args = vec![
+        "simulate".to_string(),
+        "--format".into(),
+        "json".into(),
+        "--from".into(),
+        coords(vec3(&summary["from"])),
+        "--to".into(),
+        coords(vec3(&summary["to"])),
+        "--duration".into(),
+        summary["duration_s"].to_string(),
+    ];
+    for case in summary["cases"].as_array().unwrap() {
+        args.push("--case".into());
+        args.push(case["name"].as_str().unwrap().to_string());
+    }
+    let output = Command::new(env!("CARGO_BIN_EXE_orthoglide"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let doc: Value = serde_json::from_slice(&output.stdout).unwrap();
+    doc["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            (
+                c["name"].as_str().unwrap().to_string(),
+                c["peak_force_n"].as_f64().unwrap(),
+                c["peak_moment_nm"].as_f64().unwrap(),
+            )
+        })
+        .collect()
+}
+
+pub fn assert_peaks_match_cli(summary: &Value) {
+    let expected = cli_peaks(summary);
+    let cases = summary["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), expected.len());
+    for (case, (name, force, moment)) in cases.iter().zip(&expected) {
+        assert_eq!(case["name"].as_str().unwrap(), name);
+        let (app_force, app_moment) = (
+            case["peak_force_n"].as_f64().unwrap(),
+            case["peak_moment_nm"].as_f64().unwrap(),
+        );
+        assert!(
+            (app_force - force).abs() <= 1e-9 * force,
+            "{name}: app {app_force} N, CLI {force} N"
+        );
+        assert!(
+            (app_moment - moment).abs() <= 1e-9 * moment,
+            "{name}: app {app_moment}, CLI {moment}"
+        );
+    }
+}
+
+/// An X server without a screen (Xvfb) for a browser that needs a display, stopped on drop.
+pub struct VirtualDisplay {
+    process: Child,
+    /// The display's name, e.g. `:99`, for `DISPLAY`.
+    pub name: String,
+}
+
+impl VirtualDisplay {
+    pub fn start() -> Self {
+        // -displayfd: Xvfb picks a free display and writes its number once it accepts clients.
+        let mut process = Command::new("Xvfb")
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1400x900x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb (Debian package xvfb) runs");
+        let mut line = String::new();
+        BufReader::new(process.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let number: u32 = line
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| panic!("Xvfb did not say its display: {line:?}"));
+        Self {
+            process,
+            name: format!(":{number}"),
+        }
+    }
+}
+
+impl Drop for VirtualDisplay {
+    fn drop(&mut self) {
+        let _ = self.process.kill();
+        let _ = self.process.wait();
+    }
+}

@@ -1,4 +1,5 @@
-//! A minimal W3C WebDriver client over plain HTTP, enough to drive chromedriver in tests.
+//! A minimal W3C WebDriver client over plain HTTP, enough to drive chromedriver and geckodriver
+//! in tests.
 
 use std::net::TcpListener;
 use std::process::{Child, Command, Stdio};
@@ -21,7 +22,7 @@ fn free_port() -> u16 {
         .expect("a free port")
 }
 
-/// A running chromedriver, stopped on drop.
+/// A running chromedriver or geckodriver, stopped on drop.
 pub struct Driver {
     process: Child,
     base: String,
@@ -29,14 +30,34 @@ pub struct Driver {
 }
 
 impl Driver {
+    /// chromedriver, for `session`.
     pub fn start() -> Self {
         let port = free_port();
-        let process = Command::new("chromedriver")
-            .arg(format!("--port={port}"))
+        let mut command = Command::new("chromedriver");
+        command.arg(format!("--port={port}"));
+        Self::launch(
+            command,
+            port,
+            "chromedriver (Debian package chromium-driver)",
+        )
+    }
+
+    /// geckodriver drawing on the X display `display` (e.g. `:99`), for `firefox_session`.
+    pub fn start_gecko(display: &str) -> Self {
+        let port = free_port();
+        let mut command = Command::new("geckodriver");
+        command
+            .args(["--port", &port.to_string()])
+            .env("DISPLAY", display);
+        Self::launch(command, port, "geckodriver (cargo install geckodriver)")
+    }
+
+    fn launch(mut command: Command, port: u16, what: &str) -> Self {
+        let process = command
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
-            .expect("chromedriver (Debian package chromium-driver) runs");
+            .unwrap_or_else(|err| panic!("{what} runs: {err}"));
         let driver = Self {
             process,
             base: format!("http://127.0.0.1:{port}"),
@@ -56,7 +77,41 @@ impl Driver {
             }
             std::thread::sleep(Duration::from_millis(100));
         }
-        panic!("chromedriver did not become ready");
+        panic!("{what} did not become ready");
+    }
+
+    /// Firefox ESR in a window of the driver's display (headless Firefox has no WebGL here),
+    /// with geckodriver's fresh profile.
+    pub fn firefox_session(&self) -> Session<'_> {
+        let capabilities = json!({
+            "capabilities": {
+                "alwaysMatch": {
+                    "browserName": "firefox",
+                    "moz:firefoxOptions": {
+                        "binary": "/usr/bin/firefox-esr",
+                        "args": ["--width=1400", "--height=900"],
+                        // Mesa's llvmpipe is a software GL that Firefox would otherwise refuse.
+                        "prefs": {
+                            "webgl.force-enabled": true,
+                            "webgl.disable-fail-if-major-performance-caveat": true,
+                        },
+                    },
+                }
+            }
+        });
+        self.new_session(&capabilities)
+    }
+
+    fn new_session(&self, capabilities: &Value) -> Session<'_> {
+        let response = self.post_json(&format!("{}/session", self.base), capabilities);
+        let id = response["value"]["sessionId"]
+            .as_str()
+            .unwrap_or_else(|| panic!("no session: {response}"))
+            .to_string();
+        Session {
+            driver: self,
+            url: format!("{}/session/{id}", self.base),
+        }
     }
 
     /// A headless Chromium with the given extra flags and a fresh profile.
@@ -83,15 +138,7 @@ impl Driver {
                 }
             }
         });
-        let response = self.post_json(&format!("{}/session", self.base), &capabilities);
-        let id = response["value"]["sessionId"]
-            .as_str()
-            .unwrap_or_else(|| panic!("no session: {response}"))
-            .to_string();
-        Session {
-            driver: self,
-            url: format!("{}/session/{id}", self.base),
-        }
+        self.new_session(&capabilities)
     }
 
     fn post_json(&self, url: &str, body: &Value) -> Value {
