@@ -71,18 +71,61 @@ fn label_anchor(time_s: f64, duration_s: f64) -> egui::Align2 {
     }
 }
 
+/// A peak this close to the cursor (as a share of the duration) would have its label written over
+/// by the cursor's value.
+const NEAR_CURSOR_SHARE: f64 = 0.15;
+/// The room left between the cursor and a peak label moved out of its way.
+const CURSOR_GAP_SHARE: f64 = 0.01;
+
+/// Whether the cursor's value labels extend to the right of it (the first half of the motion)
+/// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
+fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
+    t_s <= 0.5 * duration_s
+}
+
+/// The share of the plot's width a label is assumed to need (as `label_anchor` does).
+const LABEL_WIDTH_SHARE: f64 = 0.2;
+
+/// Whether the cursor at `cursor_s` is close enough to `marker_s` to cover a label there.
+fn near_cursor(marker_s: f64, cursor_s: Option<f64>, duration_s: f64) -> bool {
+    cursor_s.is_some_and(|t| (marker_s - t).abs() < NEAR_CURSOR_SHARE * duration_s)
+}
+
+/// Where a peak label goes: above its marker and inside the plot, or, with the cursor near, on
+/// the cursor's other side so the cursor's value label cannot cover it. `None` when that side
+/// has no room inside the plot: the cursor's own label then shows about the same value.
+fn peak_label_place(
+    marker_s: f64,
+    cursor_s: Option<f64>,
+    duration_s: f64,
+) -> Option<(f64, egui::Align2)> {
+    let Some(t_s) = cursor_s.filter(|_| near_cursor(marker_s, cursor_s, duration_s)) else {
+        return Some((marker_s, label_anchor(marker_s, duration_s)));
+    };
+    let gap = CURSOR_GAP_SHARE * duration_s;
+    let room = LABEL_WIDTH_SHARE * duration_s;
+    if cursor_labels_extend_right(t_s, duration_s) {
+        let x = marker_s.min(t_s - gap);
+        (x >= room).then_some((x, egui::Align2::RIGHT_BOTTOM))
+    } else {
+        let x = marker_s.max(t_s + gap);
+        (x <= duration_s - room).then_some((x, egui::Align2::LEFT_BOTTOM))
+    }
+}
+
 /// The value a magnitude chart shows at time `t_s` (the sample at or just before it).
 fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
     let index = samples.partition_point(|s| s.t_s <= t_s).checked_sub(1)?;
     samples.get(index).map(|s| kind.magnitude(s))
 }
 
-/// A case's curves and its peak (or constant) label.
+/// A case's curves and its peak (or constant) label, kept clear of the cursor at `cursor_s`.
 pub(super) fn draw_case(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
     case: &CaseSeries,
     duration_s: f64,
+    cursor_s: Option<f64>,
 ) {
     let colour = colour32(case.colour);
     if kind.has_components() {
@@ -123,18 +166,29 @@ pub(super) fn draw_case(
             );
             (time_s, format!("peak {value:.3} {unit}"))
         }
-        // No point is the peak of a flat curve: the label sits near the start, out of the way
-        // of the cursor.
-        Extreme::Constant { value } => (0.03 * duration_s, format!("constant {value:.3} {unit}")),
+        // No point is the peak of a flat curve: the label sits near the start, or near the end
+        // while the cursor is at the start.
+        Extreme::Constant { value } => {
+            let start = 0.03 * duration_s;
+            let place = if near_cursor(start, cursor_s, duration_s) {
+                duration_s - start
+            } else {
+                start
+            };
+            (place, format!("constant {value:.3} {unit}"))
+        }
+    };
+    let Some((label_s, anchor)) = peak_label_place(marker_s, cursor_s, duration_s) else {
+        return;
     };
     plot.text(
         Text::new(
             "",
-            PlotPoint::new(marker_s, value * 1.04),
+            PlotPoint::new(label_s, value * 1.04),
             egui::RichText::new(text).strong(),
         )
         .id(("peak label", case.name))
-        .anchor(label_anchor(marker_s, duration_s))
+        .anchor(anchor)
         .color(colour),
     );
 }
@@ -191,7 +245,7 @@ pub(super) fn draw_cursor(
 /// half of the motion), the highest value's label above its point and the others below, so two
 /// close values never write over each other.
 fn cursor_label_anchor(t_s: f64, duration_s: f64, highest: bool) -> egui::Align2 {
-    match (t_s > 0.5 * duration_s, highest) {
+    match (!cursor_labels_extend_right(t_s, duration_s), highest) {
         (false, true) => egui::Align2::LEFT_BOTTOM,
         (false, false) => egui::Align2::LEFT_TOP,
         (true, true) => egui::Align2::RIGHT_BOTTOM,
@@ -220,6 +274,40 @@ mod tests {
                 assert_eq!(kept.last(), Some(&((n - 1) as f64)));
                 assert!(kept.windows(2).all(|w| w[0] < w[1]));
             }
+        }
+    }
+
+    #[test]
+    fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() {
+        let duration = 2.0;
+        for cursor in [0.2, 0.7, 1.0, 1.3, 1.8] {
+            let cursor_right = cursor_label_anchor(cursor, duration, true).x() == egui::Align::Min;
+            for offset in [-0.25, -0.1, -0.02, 0.0, 0.02, 0.1, 0.25] {
+                let marker = cursor + offset;
+                let Some((x, anchor)) = peak_label_place(marker, Some(cursor), duration) else {
+                    // Left out only where the free side has no room for a label in the plot.
+                    let free_side = if cursor_right { cursor } else { duration - cursor };
+                    assert!(free_side < 0.2 * duration + 0.15 * duration, "{cursor} {marker}");
+                    continue;
+                };
+                // Left-anchored text runs to the right of x, right-anchored text to its left.
+                let label_runs_right = anchor.x() == egui::Align::Min;
+                let near = (marker - cursor).abs() < 0.15 * duration;
+                if near && cursor_right {
+                    assert!(!label_runs_right && x < cursor, "{cursor} {marker}: {x} {anchor:?}");
+                    assert!(x >= 0.2 * duration, "inside the plot");
+                } else if near {
+                    assert!(label_runs_right && x > cursor, "{cursor} {marker}: {x} {anchor:?}");
+                    assert!(x <= 0.8 * duration, "inside the plot");
+                } else {
+                    assert_eq!(x, marker);
+                }
+            }
+        }
+        // Far from the cursor, or with none, a label stays over its marker.
+        for cursor in [None, Some(1.9)] {
+            let place = peak_label_place(1.0, cursor, duration);
+            assert_eq!(place, Some((1.0, egui::Align2::CENTER_BOTTOM)));
         }
     }
 
