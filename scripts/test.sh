@@ -25,6 +25,9 @@ cargo clippy --locked --target wasm32-unknown-unknown --lib --bins -- -D warning
 step "web/build.sh (the site the end-to-end test serves)"
 ./web/build.sh
 
+step "scripts/build-minimal.sh (the bare eframe app the frame rate is measured against)"
+./scripts/build-minimal.sh
+
 step "cargo test"
 cargo test --locked
 

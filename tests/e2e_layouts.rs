@@ -10,8 +10,8 @@ use std::time::Duration;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, point, settled_summary, vec3,
-    wait_until_running,
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point,
+    set_page_size, settled_summary, vec3, wait_until_running,
 };
 use support::webdriver::{Driver, Session};
 
@@ -29,13 +29,7 @@ fn inside(p: [f64; 2], r: [f64; 4]) -> bool {
 /// Opens `query` with a page of `width` x `height` CSS pixels, waits for the layout to settle,
 /// keeps a screenshot.
 fn open(session: &Session, server: &Server, query: &str, size: (u32, u32), name: &str) -> Value {
-    // The window's size includes what the browser keeps for itself: grow it by that much.
-    session.set_window_size(size.0, size.1);
-    let (inner_width, inner_height) = page_size(session);
-    session.set_window_size(
-        2 * size.0 - inner_width as u32,
-        2 * size.1 - inner_height as u32,
-    );
+    set_page_size(session, size);
     session.navigate(&format!("{}?backend=webgl{query}", server.url));
     wait_until_running(session);
     let summary = settled_summary(session);
@@ -49,11 +43,6 @@ fn open(session: &Session, server: &Server, query: &str, size: (u32, u32), name:
 
 /// One browser at a time: the machine has two cores, and frame rates are measured here.
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn page_size(session: &Session) -> (f64, f64) {
-    let size = session.execute("return [window.innerWidth, window.innerHeight];");
-    (size[0].as_f64().unwrap(), size[1].as_f64().unwrap())
-}
 
 #[test]
 fn the_app_at_the_sizes_people_use() {

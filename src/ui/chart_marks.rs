@@ -286,18 +286,31 @@ mod tests {
                 let marker = cursor + offset;
                 let Some((x, anchor)) = peak_label_place(marker, Some(cursor), duration) else {
                     // Left out only where the free side has no room for a label in the plot.
-                    let free_side = if cursor_right { cursor } else { duration - cursor };
-                    assert!(free_side < 0.2 * duration + 0.15 * duration, "{cursor} {marker}");
+                    let free_side = if cursor_right {
+                        cursor
+                    } else {
+                        duration - cursor
+                    };
+                    assert!(
+                        free_side < 0.2 * duration + 0.15 * duration,
+                        "{cursor} {marker}"
+                    );
                     continue;
                 };
                 // Left-anchored text runs to the right of x, right-anchored text to its left.
                 let label_runs_right = anchor.x() == egui::Align::Min;
                 let near = (marker - cursor).abs() < 0.15 * duration;
                 if near && cursor_right {
-                    assert!(!label_runs_right && x < cursor, "{cursor} {marker}: {x} {anchor:?}");
+                    assert!(
+                        !label_runs_right && x < cursor,
+                        "{cursor} {marker}: {x} {anchor:?}"
+                    );
                     assert!(x >= 0.2 * duration, "inside the plot");
                 } else if near {
-                    assert!(label_runs_right && x > cursor, "{cursor} {marker}: {x} {anchor:?}");
+                    assert!(
+                        label_runs_right && x > cursor,
+                        "{cursor} {marker}: {x} {anchor:?}"
+                    );
                     assert!(x <= 0.8 * duration, "inside the plot");
                 } else {
                     assert_eq!(x, marker);

@@ -229,3 +229,20 @@ impl Drop for VirtualDisplay {
         let _ = self.process.wait();
     }
 }
+
+/// The page's inner size in CSS pixels.
+pub fn page_size(session: &Session) -> (f64, f64) {
+    let size = session.execute("return [window.innerWidth, window.innerHeight];");
+    (size[0].as_f64().unwrap(), size[1].as_f64().unwrap())
+}
+
+/// Sizes the window so that the page gets `size` CSS pixels: the window's size includes what the
+/// browser keeps for itself, so it grows by that much.
+pub fn set_page_size(session: &Session, size: (u32, u32)) {
+    session.set_window_size(size.0, size.1);
+    let (inner_width, inner_height) = page_size(session);
+    session.set_window_size(
+        2 * size.0 - inner_width as u32,
+        2 * size.1 - inner_height as u32,
+    );
+}
