@@ -207,6 +207,7 @@ fn presentation_playback_follows_the_wall_clock() {
             "frames_per_second": summary["frames_per_second"],
             "frame_ms": summary["frame_ms"],
             "render_scale": summary["render_scale"],
+            "msaa_samples": summary["msaa_samples"],
         }));
     }
     assert_no_console_errors(&session, "playback");

@@ -69,7 +69,8 @@ fn the_app_against_a_bare_eframe_app() {
             app_server.url
         ));
         wait_until_running(&session);
-        std::thread::sleep(Duration::from_secs(2));
+        // Long enough for the adaptive quality to settle (a step per four slow frames).
+        std::thread::sleep(Duration::from_secs(6));
         let app_fps = frames_per_second(&session, 5.0);
         let summary = session.execute("return window.orthoglide.summary();");
         assert_no_console_errors(&session, "the app in presentation playback");
@@ -83,6 +84,7 @@ fn the_app_against_a_bare_eframe_app() {
             "app_presentation_playback_fps": app_fps,
             "app_over_bare": app_fps / minimal_fps,
             "app_render_scale": summary["render_scale"],
+            "app_msaa_samples": summary["msaa_samples"],
             "app_frame_ms": summary["frame_ms"],
         }));
     }

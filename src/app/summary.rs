@@ -100,6 +100,8 @@ pub struct Summary {
     pub kiosk_visitor: Option<bool>,
     /// The 3D view's render scale this frame (below 1 while slow frames move).
     pub render_scale: f32,
+    /// The 3D view's samples per pixel this frame: 4, or 1 while slow frames move.
+    pub msaa_samples: u32,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,
 }
@@ -210,7 +212,8 @@ impl OrthoglideApp {
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
             force_chart_time_axis: self.screen.report.force_time_axis,
-            render_scale: self.viewport.render_scale,
+            render_scale: self.viewport.quality.render_scale,
+            msaa_samples: if self.viewport.quality.multisampled { 4 } else { 1 },
             kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
         };
         if let Ok(json) = serde_json::to_string(&summary) {

@@ -7,14 +7,17 @@ use egui::{Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 
 use super::handles::{HandlesOnScreen, add_handles, dragged_coordinate_m};
-use super::quality::RenderScale;
+use super::quality::{Quality, RenderScale};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::overlay;
 
 /// Renderer state that lives in egui-wgpu's callback resources, as the paint callback needs it.
 pub struct ViewportResources {
+    /// With 4x multisampling: the full-quality picture.
     renderer: SceneRenderer,
+    /// With one sample per pixel, made the first time frames are slow enough to need it.
+    single_sample: Option<SceneRenderer>,
     compositor: Compositor,
 }
 
@@ -24,6 +27,7 @@ impl ViewportResources {
         let device = &render_state.device;
         let resources = Self {
             renderer: SceneRenderer::new(device, RendererSettings::default()),
+            single_sample: None,
             // eframe draws egui without multisampling on the web and by default natively.
             compositor: Compositor::new(device, render_state.target_format, 1),
         };
@@ -39,6 +43,7 @@ struct SceneCallback {
     scene: Arc<Scene>,
     camera: OrbitCamera,
     size_px: [u32; 2],
+    multisampled: bool,
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -51,7 +56,14 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(resources) = resources.get_mut::<ViewportResources>() {
-            resources.renderer.render(
+            let renderer = if self.multisampled {
+                &mut resources.renderer
+            } else {
+                resources.single_sample.get_or_insert_with(|| {
+                    SceneRenderer::new(device, RendererSettings { sample_count: 1 })
+                })
+            };
+            renderer.render(
                 device,
                 queue,
                 encoder,
@@ -59,7 +71,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 &self.camera,
                 self.size_px,
             );
-            if let Some((_, view)) = resources.renderer.output() {
+            if let Some((_, view)) = renderer.output() {
                 resources.compositor.bind(device, view);
             }
         }
@@ -97,10 +109,10 @@ enum Drag {
 pub(super) struct Viewport {
     drag: Option<Drag>,
     hovered_axis: Option<usize>,
-    /// Lowers the resolution while slow frames move, restores it when still.
-    quality: RenderScale,
-    /// The share of the view's pixels the scene is rendered at this frame.
-    pub(super) render_scale: f32,
+    /// Lowers the quality while slow frames move, restores it when still.
+    control: RenderScale,
+    /// How the scene is drawn this frame.
+    pub(super) quality: Quality,
 }
 
 impl Default for Viewport {
@@ -108,16 +120,19 @@ impl Default for Viewport {
         Self {
             drag: None,
             hovered_axis: None,
-            quality: RenderScale::default(),
-            render_scale: 1.0,
+            control: RenderScale::default(),
+            quality: Quality {
+                render_scale: 1.0,
+                multisampled: true,
+            },
         }
     }
 }
 
 impl Viewport {
-    /// Chooses this frame's render scale from the last frame's interval.
+    /// Chooses this frame's quality from the last frame's interval.
     pub(super) fn update_quality(&mut self, interval_s: f64, moving: bool) {
-        self.render_scale = self.quality.update(interval_s, moving);
+        self.quality = self.control.update(interval_s, moving);
     }
 
     /// Whether the user is dragging anything in the view.
@@ -194,7 +209,7 @@ impl Viewport {
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
-        paint(ui, rect, scene, camera, self.render_scale);
+        paint(ui, rect, scene, camera, self.quality);
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
             paint_refusal_beside(ui, rect, origin, text);
         }
@@ -306,9 +321,9 @@ fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
 }
 
 /// Hands the scene to the renderer through a paint callback, then labels it.
-fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, render_scale: f32) {
+fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, quality: Quality) {
     // The compositor stretches the texture over the view, so a lower scale only softens it.
-    let pixels_per_point = ui.ctx().pixels_per_point() * render_scale;
+    let pixels_per_point = ui.ctx().pixels_per_point() * quality.render_scale;
     let size_px = [
         (rect.width() * pixels_per_point).round().max(1.0) as u32,
         (rect.height() * pixels_per_point).round().max(1.0) as u32,
@@ -320,6 +335,7 @@ fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, render_s
             scene: scene.clone(),
             camera: *camera,
             size_px,
+            multisampled: quality.multisampled,
         },
     ));
     overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);

@@ -101,7 +101,8 @@ pub(super) fn frame_delays_ms(
         .collect()
 }
 
-/// Writes the frames as a looping APNG (sRGB, like the still frames), whole or not at all.
+/// Writes the frames as a looping APNG, marked as sRGB (which the frames are), whole or not at
+/// all.
 pub(super) fn save_apng(
     path: &Path,
     frames: &[RgbaImage],
