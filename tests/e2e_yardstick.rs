@@ -73,6 +73,12 @@ fn the_app_against_a_bare_eframe_app() {
         std::thread::sleep(Duration::from_secs(6));
         let app_fps = frames_per_second(&session, 5.0);
         let summary = session.execute("return window.orthoglide.summary();");
+        // What the lowered quality looks like, to be judged by eye.
+        std::fs::write(
+            artifacts().join(format!("yardstick_app_{w}x{h}.png")),
+            session.screenshot(),
+        )
+        .unwrap();
         assert_no_console_errors(&session, "the app in presentation playback");
         assert!(
             minimal_fps > 0.0 && app_fps > 0.0,
