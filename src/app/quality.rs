@@ -36,12 +36,12 @@ const SLOW_STREAK: u32 = 4;
 
 /// The controller: which step of `STEPS` it is on, and the current streak of slow frames.
 #[derive(Debug, Clone, Default)]
-pub(super) struct RenderScale {
+pub(super) struct QualityControl {
     step: usize,
     slow_frames: u32,
 }
 
-impl RenderScale {
+impl QualityControl {
     /// Takes the last frame's interval and whether anything moves (playback, a drag); returns
     /// how to draw this frame.
     pub(super) fn update(&mut self, interval_s: f64, moving: bool) -> Quality {
@@ -70,7 +70,7 @@ mod tests {
 
     #[test]
     fn slow_motion_drops_multisampling_then_pixels_and_stillness_restores() {
-        let mut control = RenderScale::default();
+        let mut control = QualityControl::default();
         let best = quality(1.0, true);
         assert_eq!(control.update(0.2, true), best);
         let mut seen = vec![best];

@@ -7,7 +7,7 @@ use egui::{Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 
 use super::handles::{HandlesOnScreen, add_handles, dragged_coordinate_m};
-use super::quality::{Quality, RenderScale};
+use super::quality::{Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::overlay;
@@ -110,7 +110,7 @@ pub(super) struct Viewport {
     drag: Option<Drag>,
     hovered_axis: Option<usize>,
     /// Lowers the quality while slow frames move, restores it when still.
-    control: RenderScale,
+    control: QualityControl,
     /// How the scene is drawn this frame.
     pub(super) quality: Quality,
 }
@@ -120,7 +120,7 @@ impl Default for Viewport {
         Self {
             drag: None,
             hovered_axis: None,
-            control: RenderScale::default(),
+            control: QualityControl::default(),
             quality: Quality {
                 render_scale: 1.0,
                 multisampled: true,
