@@ -128,8 +128,28 @@ impl ChartKind {
 }
 
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
-/// the curves.
-const HEADROOM: f64 = 0.6;
+/// the curves: at least this much, more on a short chart (`headroom_share`).
+const MIN_HEADROOM: f64 = 0.6;
+/// A legend row's height and what the legend's frame adds, in points (measured on egui_plot's
+/// legend: two rows take about 41 pt).
+const LEGEND_ROW_PT: f32 = 18.0;
+const LEGEND_FRAME_PT: f32 = 10.0;
+/// A peak label's height above its marker, in points.
+const PEAK_LABEL_PT: f32 = 18.0;
+/// What the time axis, its numbers and its title take of a chart's height, in points.
+const TIME_AXIS_PT: f32 = 34.0;
+
+/// The headroom that keeps the curves and their peak labels below the legend (top right) on a
+/// chart `height_pt` tall with `legend_rows` entries: the data may fill only the height the
+/// legend and a label leave free.
+fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
+    let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
+    let reserved_pt = LEGEND_FRAME_PT + LEGEND_ROW_PT * legend_rows as f32 + PEAK_LABEL_PT;
+    // However short the chart, the data keep half of it: squeezed any flatter, a curve is no
+    // longer read (on a projector's short chart the legend may then touch a curve's right end).
+    let free_pt = (data_pt - reserved_pt).max(0.5 * data_pt);
+    (f64::from(data_pt / free_pt) - 1.0).max(MIN_HEADROOM)
+}
 
 /// One chart: what it plots, where the cursor is, and whether a click or drag scrubs time.
 ///
@@ -220,7 +240,7 @@ impl Chart {
             .allow_boxed_zoom(false)
             .allow_zoom(self.scrub)
             .include_y(low)
-            .include_y(high + HEADROOM * (high - low));
+            .include_y(high + headroom_share(self.height, cases.len()) * (high - low));
         if self.reset {
             plot = plot.reset();
         }
@@ -280,4 +300,27 @@ pub struct ChartResponse {
     pub scrubbed_s: Option<f64>,
     /// The chart's time axis on screen.
     pub time_axis: TimeAxis,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_charts_get_the_headroom_their_legend_needs() {
+        // Tall charts keep the fixed headroom.
+        assert_eq!(headroom_share(400.0, 2), MIN_HEADROOM);
+        for (height_pt, rows) in [(120.0, 2), (160.0, 2), (180.0, 3), (240.0, 2)] {
+            let headroom = headroom_share(height_pt, rows);
+            let data_pt = height_pt - 34.0;
+            // The data's top, from the bottom of the plot, with a label above it...
+            let label_top_pt = data_pt / (1.0 + headroom as f32) + 18.0;
+            // ...stays below the legend's bottom edge.
+            let legend_bottom_pt = data_pt - (10.0 + 18.0 * rows as f32);
+            let fits = label_top_pt <= legend_bottom_pt + 1e-3;
+            let squeezed = headroom_share(height_pt, rows) >= 1.0 - 1e-9;
+            assert!(fits || squeezed, "{height_pt} pt, {rows} rows: {headroom}");
+            assert!((MIN_HEADROOM..=1.0 + 1e-9).contains(&headroom));
+        }
+    }
 }
