@@ -274,26 +274,30 @@ fn bad_inputs_exit_2_and_write_nothing() {
     expect_refusals(&dir, cases);
 }
 
+/// 0.8 s of motion played at half speed (1.6 s), in small frames: what the animation tests time.
+const SHORT_ANIMATION: &[&str] = &[
+    "--speed",
+    "0.5",
+    "--duration",
+    "0.8",
+    "--width",
+    "160",
+    "--height",
+    "90",
+];
+
 #[test]
 fn a_gif_has_the_frames_asked_for_timed_to_the_motion() {
     use image::AnimationDecoder;
     let dir = scratch_dir("gif");
     let gif = dir.join("motion.gif");
-    succeed(&[
-        "render",
-        "--frames",
-        "7",
-        "--gif",
-        gif.to_str().unwrap(),
-        "--speed",
-        "0.5",
-        "--duration",
-        "0.8",
-        "--width",
-        "160",
-        "--height",
-        "90",
-    ]);
+    succeed(
+        &[
+            &["render", "--frames", "7", "--gif", gif.to_str().unwrap()],
+            SHORT_ANIMATION,
+        ]
+        .concat(),
+    );
     let file = std::io::BufReader::new(std::fs::File::open(&gif).unwrap());
     let frames = image::codecs::gif::GifDecoder::new(file)
         .unwrap()
@@ -319,23 +323,17 @@ fn a_gif_has_the_frames_asked_for_timed_to_the_motion() {
 fn an_apng_holds_the_still_frames_timed_to_the_motion() {
     let dir = scratch_dir("apng");
     let (apng, stills) = (dir.join("motion.png"), dir.join("frames"));
-    succeed(&[
+    let (apng_arg, stills_arg) = (apng.to_str().unwrap(), stills.to_str().unwrap());
+    let frames = [
         "render",
         "--frames",
         "7",
         "--apng",
-        apng.to_str().unwrap(),
+        apng_arg,
         "--out-dir",
-        stills.to_str().unwrap(),
-        "--speed",
-        "0.5",
-        "--duration",
-        "0.8",
-        "--width",
-        "160",
-        "--height",
-        "90",
-    ]);
+        stills_arg,
+    ];
+    succeed(&[&frames[..], SHORT_ANIMATION].concat());
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&apng).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let control = reader.info().animation_control.expect("an acTL chunk");

@@ -15,6 +15,17 @@ pub(super) struct Quality {
     pub multisampled: bool,
 }
 
+impl Quality {
+    /// Samples per pixel: the renderer's multisampling, or one.
+    pub(super) fn msaa_samples(self) -> u32 {
+        if self.multisampled {
+            crate::render::RendererSettings::default().sample_count
+        } else {
+            1
+        }
+    }
+}
+
 const fn quality(render_scale: f32, multisampled: bool) -> Quality {
     Quality {
         render_scale,

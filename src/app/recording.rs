@@ -47,13 +47,10 @@ impl RecordPanel {
 /// not home: what a slide's file needs to say to be found again.
 pub fn recording_file_name(settings: &Settings) -> String {
     let case = |i: usize| settings.cases[i].to_string().replace(['/', ':'], "-");
+    // `+ 0.0` turns a rounded -0 into 0, so a coordinate a hair below zero reads "0".
+    let whole_mm = |m: f64| (m * 1e3).round() + 0.0;
     let mm = |v: &crate::physics::Vec3| {
-        format!(
-            "{}_{}_{}mm",
-            (v.x * 1e3).round(),
-            (v.y * 1e3).round(),
-            (v.z * 1e3).round()
-        )
+        format!("{}_{}_{}mm", whole_mm(v.x), whole_mm(v.y), whole_mm(v.z))
     };
     let from = if settings.from_m == crate::physics::Vec3::zeros() {
         String::new()
@@ -179,7 +176,7 @@ mod tests {
             recording_file_name(&settings),
             "orthoglide_platform-line-quintic_vs_com-line-s-curve-0.3_to_-100_70_-110mm_0.8s.webm"
         );
-        settings.from_m = crate::physics::Vec3::new(0.02, 0.0, 0.0);
+        settings.from_m = crate::physics::Vec3::new(0.02, -0.0001, 0.0);
         assert!(recording_file_name(&settings).contains("_from_20_0_0mm_to_"));
     }
 }

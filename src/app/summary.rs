@@ -213,11 +213,7 @@ impl OrthoglideApp {
             frames_per_second: self.telemetry.frames_per_second(),
             force_chart_time_axis: self.screen.report.force_time_axis,
             render_scale: self.viewport.quality.render_scale,
-            msaa_samples: if self.viewport.quality.multisampled {
-                4
-            } else {
-                1
-            },
+            msaa_samples: self.viewport.quality.msaa_samples(),
             kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
         };
         if let Ok(json) = serde_json::to_string(&summary) {

@@ -42,7 +42,7 @@ impl Recorder {
     /// Always refused natively, with what to use instead.
     pub fn start(_file_name: &str) -> Result<Self, String> {
         Err(
-            "recording is done in the browser; here use `orthoglide render --frames N --gif FILE`"
+            "recording is done in the browser; here use `orthoglide render --frames N --gif FILE` (or --apng)"
                 .to_string(),
         )
     }
