@@ -2,7 +2,7 @@
 
 mod common;
 
-use orthoglide::physics::solver::{SolverSettings, solve_platform};
+use orthoglide::physics::solver::{SolverSettings, newton_step_from_close_guess, solve_platform};
 use orthoglide::physics::{
     CaseResult, CaseSpec, ComModel, MotionRequest, PhysicsError, Profile, RobotParams,
     SolveFailure, Vec3,
@@ -128,4 +128,52 @@ fn a_path_whose_com_line_leaves_the_workspace_names_the_sample() {
             other.map(|c| c.summary)
         ),
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// The sampler's inlined step stands in for the full solver only where they agree exactly,
+    /// and declines (so the full solver runs) where one step is not enough.
+    #[test]
+    fn the_one_step_fast_path_agrees_with_the_full_solver_or_declines(
+        answer in pose(),
+        offset in (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64),
+        scale_m in prop_oneof![Just(1e-9), Just(1e-7), Just(1e-5), Just(3e-2)],
+    ) {
+        let params = RobotParams::default();
+        let model = ComModel::new(&params);
+        let target = common::com_of_links(&params, common::ik(answer), answer);
+        let guess = answer + scale_m * Vec3::new(offset.0, offset.1, offset.2);
+        prop_assume!(orthoglide::physics::kinematics::evaluate(&params.geometry, &guess).is_ok());
+        let settings = SolverSettings::default();
+        let full = solve_platform(&model, &target, &guess, &settings);
+        match newton_step_from_close_guess(&model, &target, &guess, &settings) {
+            Some(fast) => {
+                let full = full.expect("the full solver converges where one step does");
+                prop_assert_eq!(fast, full);
+                prop_assert!(fast.iterations <= 1);
+                prop_assert!((fast.platform_m - answer).norm() < 1e-9);
+            }
+            None => {
+                // Declining is right only where the full solver needs more than one step.
+                if let Ok(full) = full {
+                    prop_assert!(full.iterations > 1, "declined a one-step solve: {full:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_guess_a_nanometre_off_is_solved_in_one_step() {
+    let params = RobotParams::default();
+    let model = ComModel::new(&params);
+    let answer = Vec3::new(0.05, -0.03, 0.02);
+    let target = common::com_of_links(&params, common::ik(answer), answer);
+    let guess = answer + Vec3::new(1e-9, -2e-9, 5e-10);
+    let fast = newton_step_from_close_guess(&model, &target, &guess, &SolverSettings::default())
+        .expect("one step from 2 nm away");
+    assert_eq!(fast.iterations, 1);
+    assert!(fast.residual_m < 1e-12);
+    assert!((fast.platform_m - answer).norm() < 1e-12);
 }

@@ -17,6 +17,9 @@ pub struct ComModel {
     pub platform_weight_kg: f64,
     /// c = 2 mu m2 l: the sliders' offset mass centres, the same on every axis.
     pub offset_moment_kgm: f64,
+    /// a / M, b / M and c / M: the sampler multiplies by these on every sample, where dividing
+    /// by M would cost a division per component (a dozen per sample, most of its divisions).
+    shares: (f64, f64, f64),
 }
 
 impl ComModel {
@@ -25,22 +28,41 @@ impl ComModel {
         let m = &params.masses;
         let lambda = params.mass_centres.leg_fraction;
         let mu = params.mass_centres.slider_fraction;
+        let total_mass_kg = params.total_mass_kg();
+        let actuator_weight_kg = m.leg_kg * (1.0 - lambda) + m.slider_kg;
+        let platform_weight_kg = 3.0 * lambda * m.leg_kg + params.platform_total_kg();
+        let offset_moment_kgm = 2.0 * mu * m.slider_kg * params.geometry.slider_offset_m;
         Self {
             geometry: params.geometry,
-            total_mass_kg: params.total_mass_kg(),
-            actuator_weight_kg: m.leg_kg * (1.0 - lambda) + m.slider_kg,
-            platform_weight_kg: 3.0 * lambda * m.leg_kg + params.platform_total_kg(),
-            offset_moment_kgm: 2.0 * mu * m.slider_kg * params.geometry.slider_offset_m,
+            total_mass_kg,
+            actuator_weight_kg,
+            platform_weight_kg,
+            offset_moment_kgm,
+            shares: (
+                actuator_weight_kg / total_mass_kg,
+                platform_weight_kg / total_mass_kg,
+                offset_moment_kgm / total_mass_kg,
+            ),
         }
+    }
+
+    /// a / M: the share of the COM that moves with the sliders.
+    #[inline]
+    pub fn actuator_share(&self) -> f64 {
+        self.shares.0
+    }
+
+    /// b / M: the share of the COM that moves with the platform.
+    #[inline]
+    pub fn platform_share(&self) -> f64 {
+        self.shares.1
     }
 
     /// Eq. (7) in general form, from actuators and platform (no kinematics involved).
     #[inline]
     pub fn com_of_state(&self, actuators_m: &Vec3, platform_m: &Vec3) -> Vec3 {
-        (self.actuator_weight_kg * actuators_m
-            + self.platform_weight_kg * platform_m
-            + Vec3::repeat(self.offset_moment_kgm))
-            / self.total_mass_kg
+        let (actuator_share, platform_share, offset_m) = self.shares;
+        actuator_share * actuators_m + platform_share * platform_m + Vec3::repeat(offset_m)
     }
 
     /// S(p), the general eq. (12).
@@ -52,15 +74,13 @@ impl ComModel {
     /// dS/dp at an evaluated pose.
     #[inline]
     pub fn jacobian(&self, ik: &IkPoint) -> Mat3 {
-        (self.actuator_weight_kg * ik.jacobian
-            + Mat3::from_diagonal_element(self.platform_weight_kg))
-            / self.total_mass_kg
+        self.actuator_share() * ik.jacobian + Mat3::from_diagonal_element(self.platform_share())
     }
 
     /// d^2 S_k / dp dp for k = x, y, z.
     pub fn hessians(&self, platform_m: &Vec3) -> Result<[Mat3; 3], KinematicsError> {
         let ik = kinematics::evaluate(&self.geometry, platform_m)?;
-        let scale = self.actuator_weight_kg / self.total_mass_kg;
+        let scale = self.actuator_share();
         let p = platform_m;
         Ok(std::array::from_fn(|k| {
             // rho_k = p_k + s_k r_k; r_k depends on the two other coordinates only.
@@ -87,7 +107,6 @@ impl ComModel {
     ) -> Vec3 {
         let (_, actuator_accel) =
             ik.actuator_rates(&self.geometry, platform_m, velocity_mps, acceleration_mps2);
-        (self.actuator_weight_kg * actuator_accel + self.platform_weight_kg * acceleration_mps2)
-            / self.total_mass_kg
+        self.actuator_share() * actuator_accel + self.platform_share() * acceleration_mps2
     }
 }

@@ -14,6 +14,9 @@ struct Instant {
     platform_m: Vec3,
     velocity_mps: Vec3,
     accel_mps2: Vec3,
+    /// The part of rho'' that p'' does not make (`IkPoint::velocity_term`): the COM line needs it
+    /// before the acceleration is known, so it is worked out once per sample.
+    velocity_term_mps2: Vec3,
 }
 
 /// Fills one sample in place from the platform motion; `com_motion` (S, S', S'') is given
@@ -28,21 +31,23 @@ fn fill(
     instant: &Instant,
     com_motion: Option<(Vec3, Vec3, Vec3)>,
 ) {
-    let (params, com, dynamics) = (robot.params, &robot.com, &robot.dynamics);
+    let (com, dynamics) = (&robot.com, &robot.dynamics);
     let (p, v, a) = (
         &instant.platform_m,
         &instant.velocity_mps,
         &instant.accel_mps2,
     );
-    let (actuator_speed, actuator_accel) = ik.actuator_rates(&params.geometry, p, v, a);
-    let (com_m, com_velocity, com_accel) = com_motion.unwrap_or_else(|| {
-        let total = com.total_mass_kg;
+    let actuator_speed = ik.jacobian * v;
+    let actuator_accel = ik.jacobian * a + instant.velocity_term_mps2;
+    let com_motion = com_motion.unwrap_or_else(|| {
+        let (actuator_share, platform_share) = (com.actuator_share(), com.platform_share());
         (
             com.com_of_state(&ik.actuators_m, p),
-            (com.actuator_weight_kg * actuator_speed + com.platform_weight_kg * v) / total,
-            (com.actuator_weight_kg * actuator_accel + com.platform_weight_kg * a) / total,
+            actuator_share * actuator_speed + platform_share * v,
+            actuator_share * actuator_accel + platform_share * a,
         )
     });
+    let (com_m, com_velocity, com_accel) = com_motion;
     out.t_s = instant.t_s;
     out.platform_m = *p;
     out.platform_velocity_mps = *v;
@@ -79,17 +84,15 @@ pub enum Detail {
 }
 
 /// The robot a motion runs on, with the models derived from it once per case.
-struct Robot<'a> {
-    params: &'a RobotParams,
+struct Robot {
     com: ComModel,
     dynamics: DynamicsModel,
     detail: Detail,
 }
 
-impl<'a> Robot<'a> {
-    fn new(params: &'a RobotParams, detail: Detail) -> Self {
+impl Robot {
+    fn new(params: &RobotParams, detail: Detail) -> Self {
         Self {
-            params,
             com: ComModel::new(params),
             dynamics: DynamicsModel::new(params),
             detail,
@@ -228,11 +231,13 @@ fn run(
                         source,
                     }
                 })?;
+                let velocity = displacement * (point.ds / duration);
                 let instant = Instant {
                     t_s,
                     platform_m: platform,
-                    velocity_mps: displacement * (point.ds / duration),
+                    velocity_mps: velocity,
                     accel_mps2: displacement * (point.dds / (duration * duration)),
+                    velocity_term_mps2: ik.velocity_term(&robot.geometry, &platform, &velocity),
                 };
                 fill(slots.slot(k), &actual, &ik, &instant, None);
                 slots.filled(k);
@@ -257,6 +262,7 @@ fn com_line(
 ) -> Result<(), PhysicsError> {
     // The previous sample's platform pose, velocity and acceleration, for the warm start.
     let mut previous = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+    let mut history = [Vec3::zeros(); 3];
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
     let start_com = com
         .com(&request.from_m)
@@ -266,7 +272,7 @@ fn com_line(
     let duration = request.duration_s;
     let settings = SolverSettings::default();
     let dt = request.time_s(1);
-    let mass_ratio = com.actuator_weight_kg / com.total_mass_kg;
+    let mass_ratio = com.actuator_share();
     for k in 0..request.samples {
         let t_s = request.time_s(k);
         let point = case.profile.eval(t_s / duration);
@@ -289,9 +295,18 @@ fn com_line(
             solver::solve_platform(com, &target, &request.from_m, &settings)
         } else {
             let (pose, velocity, accel) = previous;
-            let predicted = pose + velocity * dt + accel * (0.5 * dt * dt);
-            solver::solve_platform(com, &target, &predicted, &settings)
-                .or_else(|_| solver::solve_platform(com, &target, &pose, &settings))
+            let predicted = if k >= 3 {
+                3.0 * (history[0] - history[1]) + history[2]
+            } else {
+                pose + velocity * dt + accel * (0.5 * dt * dt)
+            };
+            solver::newton_step_from_close_guess(com, &target, &predicted, &settings).map_or_else(
+                || {
+                    solver::solve_platform(com, &target, &predicted, &settings)
+                        .or_else(|_| solver::solve_platform(com, &target, &pose, &settings))
+                },
+                Ok,
+            )
         }
         .map_err(fail)?;
         let ik = solution.ik;
@@ -305,11 +320,13 @@ fn com_line(
             platform_m: platform,
             velocity_mps: velocity,
             accel_mps2: inverse * (target_accel - velocity_term * mass_ratio),
+            velocity_term_mps2: velocity_term,
         };
         // On the planner's own robot the commanded COM motion is kept exactly; on another
         // robot the COM is whatever that robot's masses make of the planned platform motion.
         let commanded = (!mismatched).then_some((target, target_velocity, target_accel));
         previous = (instant.platform_m, instant.velocity_mps, instant.accel_mps2);
+        history = [platform, history[0], history[1]];
         let sample = slots.slot(k);
         fill(sample, actual, &ik, &instant, commanded);
         sample.solver_residual_m = solution.residual_m;

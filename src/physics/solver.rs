@@ -56,11 +56,50 @@ pub fn invert_com_jacobian(jacobian: &Mat3) -> Result<Mat3, SolveFailure> {
     if determinant.is_nan() || determinant.abs() <= SINGULAR_DETERMINANT {
         return Err(SolveFailure::SingularJacobian { determinant });
     }
-    Ok(adjugate / determinant)
+    // One division and nine products, not nine divisions.
+    Ok(adjugate * (1.0 / determinant))
 }
 
 /// Halvings of a Newton step before it counts as unable to stay reachable or to descend.
 const MAX_HALVINGS: usize = 40;
+
+/// One full Newton step from a guess close to the answer, as `solve_platform` would take it,
+/// or `None` where that step does not meet the tolerance (the caller then runs the full solver).
+///
+/// Inlined into the sampling loop: a warm-started sample needs exactly this step, and the
+/// general solver's call, line search and bookkeeping were half of a COM-line sample's time.
+/// Where it returns a solution, it is bit for bit the one `solve_platform` finds from `guess_m`.
+#[inline(always)]
+pub fn newton_step_from_close_guess(
+    model: &ComModel,
+    target_com_m: &Vec3,
+    guess_m: &Vec3,
+    settings: &SolverSettings,
+) -> Option<ComSolution> {
+    let ik = kinematics::evaluate(&model.geometry, guess_m).ok()?;
+    let residual = model.com_of_state(&ik.actuators_m, guess_m) - target_com_m;
+    // The same test as `solve_platform`'s (the norm, not its square against tolerance^2), so
+    // that both stop at the same step.
+    let residual_m = residual.norm();
+    if residual_m < settings.tolerance_m {
+        return Some(ComSolution {
+            platform_m: *guess_m,
+            ik,
+            residual_m,
+            iterations: 0,
+        });
+    }
+    let inverse = invert_com_jacobian(&model.jacobian(&ik)).ok()?;
+    let platform = guess_m - inverse * residual;
+    let ik = kinematics::evaluate(&model.geometry, &platform).ok()?;
+    let residual_m = (model.com_of_state(&ik.actuators_m, &platform) - target_com_m).norm();
+    (residual_m < settings.tolerance_m).then_some(ComSolution {
+        platform_m: platform,
+        ik,
+        residual_m,
+        iterations: 1,
+    })
+}
 
 /// Newton with the analytic Jacobian and a backtracking line search that never leaves the
 /// working-mode reachable set; `guess` must be reachable.
