@@ -17,10 +17,10 @@ step "cargo fmt --check"
 cargo fmt --all -- --check
 
 step "cargo clippy -D warnings (native)"
-cargo clippy --all-targets --locked -- -D warnings
+cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "cargo clippy -D warnings (wasm32)"
-cargo clippy --locked --target wasm32-unknown-unknown --lib --bins -- -D warnings
+cargo clippy --workspace --locked --target wasm32-unknown-unknown --lib --bins -- -D warnings
 
 step "web/build.sh (the site the end-to-end test serves)"
 ./web/build.sh
@@ -29,6 +29,6 @@ step "scripts/build-minimal.sh (the bare eframe app the frame rate is measured a
 ./scripts/build-minimal.sh
 
 step "cargo test"
-cargo test --locked
+cargo test --workspace --locked
 
 step "all checks passed"

@@ -3,7 +3,7 @@
 pub mod app;
 pub mod export;
 pub mod parse;
-pub mod physics;
+pub use orthoglide_physics as physics;
 pub mod render;
 pub mod scene;
 pub mod ui;
