@@ -121,6 +121,7 @@ fn time_paper_map(resolution: usize, samples: usize) -> Option<f64> {
 
 /// Starts the app on the page's canvas (called once by the entry point).
 pub fn start() {
+    crate::app::platform::mark_entry();
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();
     install_panic_display();

@@ -29,6 +29,8 @@ struct BackendRun {
     name: &'static str,
     screenshot: image::RgbaImage,
     first_frame_ms: f64,
+    /// What the first frame waited for: entry point, app set-up began and ended (page clock).
+    startup_ms: [f64; 3],
     drag_frame_ms: f64,
     solve_ms: f64,
     charts_ms: f64,
@@ -100,10 +102,26 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     assert_peaks_match_cli(&after);
     let drag_frame_ms = after["frame_ms"].as_f64().unwrap();
     assert_no_console_errors(&session, name);
+    let mark = |key: &str| before["startup_ms"][key].as_f64().unwrap_or(f64::NAN);
+    let startup_ms = [mark("entry"), mark("app_new_began"), mark("app_new_ended")];
+    let first_frame_ms = before["first_frame_ms"].as_f64().unwrap_or(f64::NAN);
+    // Each step comes after the one before it, and all of them before the first frame.
+    let steps = [
+        0.0,
+        startup_ms[0],
+        startup_ms[1],
+        startup_ms[2],
+        first_frame_ms,
+    ];
+    assert!(
+        steps.windows(2).all(|pair| pair[0] <= pair[1]),
+        "{name}: start-up steps out of order: {steps:?}"
+    );
     BackendRun {
         name,
         screenshot,
         first_frame_ms: before["first_frame_ms"].as_f64().unwrap_or(f64::NAN),
+        startup_ms,
         drag_frame_ms,
         solve_ms: after["solve_ms"].as_f64().unwrap(),
         charts_ms: after["charts_ms"].as_f64().unwrap(),
@@ -206,12 +224,20 @@ fn the_app_in_headless_chromium() {
         "{status}"
     );
 
+    write_figures(&runs);
+}
+
+/// The timings of each backend's run, for the README.
+fn write_figures(runs: &[BackendRun]) {
     let figures: Vec<Value> = runs
         .iter()
         .map(|run| {
             serde_json::json!({
                 "backend": run.name,
                 "first_frame_ms": run.first_frame_ms,
+                "entry_ms": run.startup_ms[0],
+                "app_new_began_ms": run.startup_ms[1],
+                "app_new_ended_ms": run.startup_ms[2],
                 "frame_ms_while_dragging": run.drag_frame_ms,
                 "solve_ms_both_cases": run.solve_ms,
                 "charts_ms": run.charts_ms,

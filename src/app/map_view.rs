@@ -7,6 +7,7 @@ use super::OrthoglideApp;
 use super::refusal::Cause;
 use super::settings::Settings;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
+use crate::physics::param_table::{self, ParamId};
 use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
 use crate::ui::heatmap::{self, MapQuantity};
 use crate::ui::wording;
@@ -147,7 +148,9 @@ impl OrthoglideApp {
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
                 .changed();
             if changed {
-                self.propose(Cause::Field("payload"), |s| {
+                // The Robot panel's id for the same value, so a refusal marks its row too.
+                let key = param_table::spec(ParamId::Payload).key;
+                self.propose(Cause::Field(key), |s| {
                     s.params.masses.payload_kg = carried_kg;
                 });
             }

@@ -175,6 +175,7 @@ impl OrthoglideApp {
         query: &str,
         summary_sink: Option<SummarySink>,
     ) -> Self {
+        let began_ms = platform::page_time_ms();
         cc.egui_ctx.set_visuals(egui::Visuals::light());
         crate::ui::install_fonts(&cc.egui_ctx);
         let render_state = cc.wgpu_render_state.as_ref();
@@ -222,7 +223,10 @@ impl OrthoglideApp {
             },
             backend,
             has_renderer: render_state.is_some(),
-            telemetry: Telemetry::default(),
+            telemetry: Telemetry {
+                app_created_ms: (began_ms, platform::page_time_ms()),
+                ..Telemetry::default()
+            },
             summary_sink,
             workspace: None,
             reachable: None,

@@ -24,6 +24,18 @@ pub struct CaseFigures {
     pub peak_actuator_power_w: f64,
 }
 
+/// Milliseconds from the start of page load to each step before the first frame (web only).
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct StartupMarks {
+    /// The wasm's entry point ran: the page, the glue and the wasm are loaded and compiled.
+    pub entry: Option<f64>,
+    /// eframe called `OrthoglideApp::new`: the canvas's WebGPU or WebGL2 context and egui's
+    /// painter are ready.
+    pub app_new_began: Option<f64>,
+    /// `OrthoglideApp::new` returned: our renderer's pipelines are made and both cases solved.
+    pub app_new_ended: Option<f64>,
+}
+
 /// Handle positions in CSS pixels relative to the canvas, so a test can grab them.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct HandlePositions {
@@ -82,6 +94,8 @@ pub struct Summary {
     pub handles: HandlePositions,
     /// Milliseconds from the start of page load to the app's first frame (web only).
     pub first_frame_ms: Option<f64>,
+    /// The same clock at the steps before it (web only).
+    pub startup_ms: StartupMarks,
     /// The query that reproduces this state.
     pub query: String,
     /// The 3D view, `[x, y, width, height]` in CSS pixels.
@@ -204,6 +218,11 @@ impl OrthoglideApp {
             message: self.status.message(),
             handles: self.screen.report.handles.clone(),
             first_frame_ms: self.telemetry.first_frame_ms,
+            startup_ms: StartupMarks {
+                entry: platform::entry_time_ms(),
+                app_new_began: self.telemetry.app_created_ms.0,
+                app_new_ended: self.telemetry.app_created_ms.1,
+            },
             query,
             viewport_px: self.screen.report.viewport_px,
             charts_px: self.screen.report.charts_px,

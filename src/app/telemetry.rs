@@ -54,6 +54,9 @@ pub(super) struct Telemetry {
     pub frames: u64,
     /// From the start of the page load to the end of the first frame (browser only).
     pub first_frame_ms: Option<f64>,
+    /// The same clock when `OrthoglideApp::new` began and ended (browser only): what the first
+    /// frame waits for, split into loading, the graphics set-up, our own set-up and the frame.
+    pub app_created_ms: (Option<f64>, Option<f64>),
 }
 
 impl Default for Telemetry {
@@ -66,6 +69,7 @@ impl Default for Telemetry {
             last_frame_time_s: None,
             frames: 0,
             first_frame_ms: None,
+            app_created_ms: (None, None),
         }
     }
 }

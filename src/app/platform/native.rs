@@ -29,6 +29,11 @@ pub fn page_time_ms() -> Option<f64> {
     None
 }
 
+/// Nor an entry point that a page loads.
+pub fn entry_time_ms() -> Option<f64> {
+    None
+}
+
 /// Full screen for presentation mode.
 pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
     ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));

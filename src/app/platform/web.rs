@@ -118,6 +118,21 @@ pub fn page_time_ms() -> Option<f64> {
     window().and_then(|w| w.performance()).map(|p| p.now())
 }
 
+thread_local! {
+    /// `page_time_ms` when the wasm's entry point ran.
+    static ENTRY_MS: std::cell::Cell<Option<f64>> = const { std::cell::Cell::new(None) };
+}
+
+/// Notes the time the wasm's entry point ran (called once, first thing, by `web::start`).
+pub fn mark_entry() {
+    ENTRY_MS.with(|entry| entry.set(page_time_ms()));
+}
+
+/// `page_time_ms` when the wasm's entry point ran, if it has.
+pub fn entry_time_ms() -> Option<f64> {
+    ENTRY_MS.with(std::cell::Cell::get)
+}
+
 /// Tells screen readers the state through the page's polite live region.
 pub fn announce(text: &str) {
     if let Some(region) = window()
