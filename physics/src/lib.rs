@@ -1,6 +1,7 @@
 //! The physics layer: kinematics, the COM model, the COM-space solver, profiles and shaking loads.
 //!
-//! Depends on nalgebra only; the renderer and the apps build on it unchanged.
+//! No graphics: nalgebra for the maths, serde and toml for parameter files, rayon for sweeps
+//! (natively). The renderer and the apps build on it; it knows nothing of them.
 
 pub mod com;
 pub mod dynamics;

@@ -260,7 +260,8 @@ fn com_line(
     mismatched: bool,
     slots: &mut impl Slots,
 ) -> Result<(), PhysicsError> {
-    // The previous sample's platform pose, velocity and acceleration, for the warm start.
+    // The previous sample's platform pose, velocity and acceleration, and the last three poses
+    // (newest first), for the warm start.
     let mut previous = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
     let mut history = [Vec3::zeros(); 3];
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
@@ -288,9 +289,11 @@ fn com_line(
                 reason,
             },
         };
-        // Warm start: a second-order Taylor step from the previous sample lands within O(dt^3)
-        // of the answer, so Newton needs about one step; should that guess fail (off the
-        // reachable set near its edge), the previous pose itself is the fallback.
+        // Warm start: from the fourth sample on, the parabola through the three previous poses
+        // (3 p1 - 3 p2 + p3), before that a second-order Taylor step; either lands within
+        // O(dt^3) of the answer, so one Newton step (inlined) meets the tolerance. The parabola
+        // needs poses only, so this sample need not wait for the last one's rates. Should the
+        // step fall short, the full solver runs from the guess and then from the previous pose.
         let solution = if k == 0 {
             solver::solve_platform(com, &target, &request.from_m, &settings)
         } else {
