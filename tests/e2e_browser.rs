@@ -10,7 +10,7 @@ use std::time::Duration;
 use serde_json::Value;
 use support::browser::{
     Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, assert_peaks_match_cli,
-    dist, point, settled_summary, vec3, wait_until_running,
+    dist, settled_summary, vec3, wait_until_running, x_handle_grip,
 };
 use support::webdriver::Driver;
 
@@ -69,16 +69,8 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     // Drag the x handle of the target 80 px along its screen direction; read where the handles
     // are now, after the layout has settled.
     let settled = settled_summary(&session);
-    let handles = &settled["handles"];
-    let (origin, tip) = (point(&handles["origin"]), point(&handles["x"]));
-    let along = [tip[0] - origin[0], tip[1] - origin[1]];
-    let length = (along[0].powi(2) + along[1].powi(2)).sqrt();
-    assert!(length > 10.0, "{name}: the x handle is {length} px long");
-    let grab = [origin[0] + 0.6 * along[0], origin[1] + 0.6 * along[1]];
-    let drop = [
-        grab[0] + along[0] / length * 80.0,
-        grab[1] + along[1] / length * 80.0,
-    ];
+    let (grab, direction) = x_handle_grip(&settled);
+    let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
     session.drag(grab, drop, 30);
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",

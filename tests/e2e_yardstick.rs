@@ -12,8 +12,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, point, set_page_size,
-    wait_until_running,
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, set_page_size,
+    wait_until_running, x_handle_grip,
 };
 use support::webdriver::{Driver, Session};
 
@@ -30,19 +30,9 @@ fn minimal_site() -> PathBuf {
 /// requestAnimationFrame callback per frame the page draws (both repaint continuously, so a
 /// slow frame delays the next callback).
 fn frames_per_second(session: &Session, window_s: f64) -> f64 {
-    session.execute(
-        "window.rafFrames = 0; \
-         const tick = () => { window.rafFrames += 1; requestAnimationFrame(tick); }; \
-         requestAnimationFrame(tick); return true;",
-    );
-    // One frame in, so the count starts on a frame boundary.
-    session.wait_for("return window.rafFrames >= 1;", Duration::from_secs(20));
-    let read = || session.execute("return [window.rafFrames, performance.now()];");
-    let start = read();
-    std::thread::sleep(Duration::from_secs_f64(window_s));
-    let end = read();
-    let count = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
-    (count(&end, 0) - count(&start, 0)) / ((count(&end, 1) - count(&start, 1)) / 1000.0)
+    raf_fps_during(session, || {
+        std::thread::sleep(Duration::from_secs_f64(window_s));
+    })
 }
 
 /// Pointer moves for a drag there and back along `along` from `grab` (CSS px): long enough to
@@ -53,18 +43,22 @@ fn drag_there_and_back(session: &Session, grab: [f64; 2], along: [f64; 2]) {
     session.drag(drop, grab, 60);
 }
 
-/// Frames per second while `drag` runs, counted as `frames_per_second` counts them (one
-/// requestAnimationFrame callback per frame), and the page clock it took.
-fn raf_fps_during(session: &Session, drag: impl FnOnce()) -> f64 {
+/// Frames per second while `work` runs: requestAnimationFrame callbacks over the page clock.
+fn raf_fps_during(session: &Session, work: impl FnOnce()) -> f64 {
+    // One counting loop per page: a second loop would count every frame twice.
     session.execute(
         "window.rafFrames = 0; \
-         const tick = () => { window.rafFrames += 1; requestAnimationFrame(tick); }; \
-         requestAnimationFrame(tick); return true;",
+         if (!window.rafCounting) { \
+           window.rafCounting = true; \
+           const tick = () => { window.rafFrames += 1; requestAnimationFrame(tick); }; \
+           requestAnimationFrame(tick); \
+         } \
+         return true;",
     );
     session.wait_for("return window.rafFrames >= 1;", Duration::from_secs(20));
     let read = || session.execute("return [window.rafFrames, performance.now()];");
     let start = read();
-    drag();
+    work();
     let end = read();
     let count = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
     (count(&end, 0) - count(&start, 0)) / ((count(&end, 1) - count(&start, 1)) / 1000.0)
@@ -88,13 +82,8 @@ fn app_fps_while_dragging(session: &Session) -> (f64, f64) {
             .execute("const s = window.orthoglide.summary(); s.now = performance.now(); return s;")
     };
     let before = read();
-    let handles = &before["handles"];
-    let (origin, tip) = (point(&handles["origin"]), point(&handles["x"]));
-    let along = [tip[0] - origin[0], tip[1] - origin[1]];
-    let length = (along[0].powi(2) + along[1].powi(2)).sqrt();
-    assert!(length > 10.0, "the x handle is {length} px long");
-    let grab = [origin[0] + 0.6 * along[0], origin[1] + 0.6 * along[1]];
-    let step = [along[0] / length * 60.0, along[1] / length * 60.0];
+    let (grab, direction) = x_handle_grip(&before);
+    let step = [direction[0] * 60.0, direction[1] * 60.0];
     let mut moved = serde_json::Value::Null;
     let raf_fps = raf_fps_during(session, || {
         session.drag(grab, [grab[0] + step[0], grab[1] + step[1]], 60);

@@ -112,6 +112,18 @@ pub fn point(value: &Value) -> [f64; 2] {
     [a[0].as_f64().unwrap(), a[1].as_f64().unwrap()]
 }
 
+/// Where to grab the target's x handle (CSS px, 60 % along it) and its unit screen direction,
+/// from a `summary()`; the handle must be drawn at least 10 px long.
+pub fn x_handle_grip(summary: &Value) -> ([f64; 2], [f64; 2]) {
+    let handles = &summary["handles"];
+    let (origin, tip) = (point(&handles["origin"]), point(&handles["x"]));
+    let along = [tip[0] - origin[0], tip[1] - origin[1]];
+    let length = (along[0].powi(2) + along[1].powi(2)).sqrt();
+    assert!(length > 10.0, "the x handle is {length} px long");
+    let grab = [origin[0] + 0.6 * along[0], origin[1] + 0.6 * along[1]];
+    (grab, [along[0] / length, along[1] / length])
+}
+
 pub fn assert_no_console_errors(session: &Session, context: &str) {
     let errors: Vec<Value> = session
         .console()
