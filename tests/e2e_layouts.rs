@@ -202,6 +202,11 @@ fn presentation_playback_follows_the_wall_clock() {
             (0.0..=2.0).contains(&behind_s),
             "{name}: the last frame's clock is {behind_s:.3} s behind the page's"
         );
+        // The quality ladder lowers the triangles with the samples, before any pixels.
+        if summary["render_scale"].as_f64() < Some(1.0) {
+            assert_eq!(summary["mesh_detail"], "coarse", "{name}: {summary}");
+            assert_eq!(summary["msaa_samples"], 1, "{name}: {summary}");
+        }
         figures.push(serde_json::json!({
             "size": format!("{w}x{h}"),
             "playback_over_wall_clock": ratio,
@@ -209,6 +214,7 @@ fn presentation_playback_follows_the_wall_clock() {
             "frame_ms": summary["frame_ms"],
             "render_scale": summary["render_scale"],
             "msaa_samples": summary["msaa_samples"],
+            "mesh_detail": summary["mesh_detail"],
         }));
     }
     assert_no_console_errors(&session, "playback");

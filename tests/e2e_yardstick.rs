@@ -163,6 +163,7 @@ fn the_app_against_a_bare_eframe_app() {
             "app_own_frames_per_second_while_dragging": app_drag_frames_fps,
             "app_render_scale_after_dragging": dragged["render_scale"],
             "app_msaa_samples_after_dragging": dragged["msaa_samples"],
+            "app_mesh_detail_after_dragging": dragged["mesh_detail"],
             "app_frame_ms_while_dragging": dragged["frame_ms"],
             "size": format!("{w}x{h}"),
             "bare_eframe_fps": minimal_fps,
@@ -170,6 +171,7 @@ fn the_app_against_a_bare_eframe_app() {
             "app_over_bare": app_fps / minimal_fps,
             "app_render_scale": summary["render_scale"],
             "app_msaa_samples": summary["msaa_samples"],
+            "app_mesh_detail": summary["mesh_detail"],
             "app_frame_ms": summary["frame_ms"],
         }));
     }

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use image::RgbaImage;
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams, Vec3};
 use orthoglide::render::headless::HeadlessGpu;
-use orthoglide::render::{RendererSettings, SceneRenderer};
+use orthoglide::render::{MeshDetail, RendererSettings, SceneRenderer};
 use orthoglide::scene::robot::{self, RobotLook};
 use orthoglide::scene::{self, OrbitCamera, Scene, SceneOptions, palette};
 
@@ -164,6 +164,41 @@ fn fixed_scenes_match_their_snapshots() {
         .filter_map(|(name, scene)| matches_snapshot(name, &renderer.render(scene, &camera)).err())
         .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The lowered quality's coarse meshes change silhouettes, not the picture: against the fine
+/// frame only edge pixels differ, far fewer than when a slider moves by 2 cm; and switching back
+/// gives the fine frame exactly.
+#[test]
+fn coarse_meshes_soften_silhouettes_only() {
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        return;
+    }
+    let mut renderer = Renderer::new();
+    let camera = OrbitCamera::default();
+    let both = paper(&CaseSpec::PAPER);
+    let scene = scene_at(&both, 0.5);
+    let fine = renderer.render(&scene, &camera);
+    renderer.scene.set_mesh_detail(MeshDetail::Coarse);
+    let coarse = renderer.render(&scene, &camera);
+    renderer.scene.set_mesh_detail(MeshDetail::Fine);
+    let fine_again = renderer.render(&scene, &camera);
+    let (coarse_fraction, _) = difference(&coarse, &fine);
+    let (moved_fraction, _) = difference(&renderer.render(&scene_at(&both, 0.6), &camera), &fine);
+    assert!(
+        coarse_fraction > 0.0,
+        "the coarse meshes were not drawn: the frame equals the fine one"
+    );
+    assert!(
+        coarse_fraction < 0.25 * moved_fraction,
+        "coarse meshes changed {:.2} % of pixels, 0.1 s of motion {:.2} %",
+        coarse_fraction * 100.0,
+        moved_fraction * 100.0
+    );
+    assert_eq!(
+        fine_again, fine,
+        "back at Fine the frame is not the fine one"
+    );
 }
 
 #[test]

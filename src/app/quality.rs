@@ -1,10 +1,14 @@
 //! The 3D view's quality (multisampling and render scale), lowered while frames are slow and
 //! restored when nothing moves.
 //!
-//! On a software renderer (a blocklisted GPU, SwiftShader) the 3D view's samples are most of its
-//! cost: four per pixel with multisampling, then the resolve. Dropping to one sample first keeps
-//! the full resolution, then fewer pixels keep playback and dragging fluid; a still picture is
-//! drawn at full quality again.
+//! On a software renderer (a blocklisted GPU, SwiftShader) the 3D view costs in two ways: its
+//! triangles (about 120 000 for the paper's scene, with its tube and beads: two thirds of a
+//! 640x360 frame on SwiftShader, measured by leaving the 3D pass out) and its samples (four per
+//! pixel with multisampling, then the resolve). The first step down draws the round shapes with
+//! a quarter of the triangles and one sample per pixel at full resolution; fewer pixels follow. A
+//! still picture is drawn at full quality again.
+
+use crate::render::MeshDetail;
 
 /// How the 3D view is drawn this frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -13,6 +17,8 @@ pub(super) struct Quality {
     pub render_scale: f32,
     /// Edges anti-aliased by 4x multisampling.
     pub multisampled: bool,
+    /// How finely cylinders, spheres and cones are tessellated.
+    pub mesh_detail: MeshDetail,
 }
 
 impl Quality {
@@ -26,30 +32,43 @@ impl Quality {
     }
 }
 
-const fn quality(render_scale: f32, multisampled: bool) -> Quality {
+/// The best quality: what a still picture is drawn with.
+pub(super) const FULL: Quality = Quality {
+    render_scale: 1.0,
+    multisampled: true,
+    mesh_detail: MeshDetail::Fine,
+};
+
+/// A lowered step: one sample per pixel, coarse meshes, `render_scale` of the pixels per axis.
+const fn lowered(render_scale: f32) -> Quality {
     Quality {
         render_scale,
-        multisampled,
+        multisampled: false,
+        mesh_detail: MeshDetail::Coarse,
     }
 }
 
 /// The steps tried, best first.
-const STEPS: [Quality; 4] = [
-    quality(1.0, true),
-    quality(1.0, false),
-    quality(0.75, false),
-    quality(0.5, false),
-];
+const STEPS: [Quality; 4] = [FULL, lowered(1.0), lowered(0.75), lowered(0.5)];
 /// Slower than this between frames (under 24 frames a second) counts as slow.
 const SLOW_INTERVAL_S: f64 = 1.0 / 24.0;
 /// This many slow frames in a row step the quality down (about a second at 4 frames a second).
 const SLOW_STREAK: u32 = 4;
+/// Faster than this (over 48 frames a second) counts as fast: twice the slow rate, so that a step
+/// up that costs up to twice as much does not fall straight back.
+const FAST_INTERVAL_S: f64 = SLOW_INTERVAL_S / 2.0;
+/// This many fast frames in a row step the quality back up.
+const FAST_STREAK: u32 = 8;
 
-/// The controller: which step of `STEPS` it is on, and the current streak of slow frames.
+/// The controller: the step of `STEPS` that motion is drawn at, and the current streaks.
+///
+/// The step outlives a still picture: the machine that needed it for one drag needs it for the
+/// next, which then starts fluid instead of spending a second of slow frames finding it again.
 #[derive(Debug, Clone, Default)]
 pub(super) struct QualityControl {
     step: usize,
     slow_frames: u32,
+    fast_frames: u32,
 }
 
 impl QualityControl {
@@ -57,19 +76,28 @@ impl QualityControl {
     /// how to draw this frame.
     pub(super) fn update(&mut self, interval_s: f64, moving: bool) -> Quality {
         if !moving {
-            // A still picture: full quality, and the next motion starts from there.
-            self.step = 0;
+            // A still picture: full quality; the next motion resumes at the step it needed.
             self.slow_frames = 0;
-            return STEPS[0];
+            self.fast_frames = 0;
+            return FULL;
         }
-        if interval_s > SLOW_INTERVAL_S {
-            self.slow_frames += 1;
+        self.slow_frames = if interval_s > SLOW_INTERVAL_S {
+            self.slow_frames + 1
         } else {
-            self.slow_frames = 0;
-        }
+            0
+        };
+        self.fast_frames = if interval_s < FAST_INTERVAL_S {
+            self.fast_frames + 1
+        } else {
+            0
+        };
         if self.slow_frames >= SLOW_STREAK && self.step + 1 < STEPS.len() {
             self.step += 1;
             self.slow_frames = 0;
+        }
+        if self.fast_frames >= FAST_STREAK && self.step > 0 {
+            self.step -= 1;
+            self.fast_frames = 0;
         }
         STEPS[self.step]
     }
@@ -82,7 +110,7 @@ mod tests {
     #[test]
     fn slow_motion_drops_multisampling_then_pixels_and_stillness_restores() {
         let mut control = QualityControl::default();
-        let best = quality(1.0, true);
+        let best = FULL;
         assert_eq!(control.update(0.2, true), best);
         let mut seen = vec![best];
         for _ in 0..SLOW_STREAK * 4 {
@@ -91,23 +119,37 @@ mod tests {
                 seen.push(now);
             }
         }
-        // One sample per pixel first, at full resolution; then fewer pixels, down to half.
-        assert_eq!(
-            seen,
-            [
-                best,
-                quality(1.0, false),
-                quality(0.75, false),
-                quality(0.5, false)
-            ]
-        );
-        // Fast frames hold the quality where it is.
-        assert_eq!(control.update(0.01, true), quality(0.5, false));
+        // Coarse meshes and one sample per pixel first, at full resolution; then fewer pixels,
+        // down to half.
+        let coarse = |render_scale| Quality {
+            render_scale,
+            multisampled: false,
+            mesh_detail: MeshDetail::Coarse,
+        };
+        assert_eq!(seen, [best, coarse(1.0), coarse(0.75), coarse(0.5)]);
+        assert_eq!(best.mesh_detail, MeshDetail::Fine);
+        assert!(best.multisampled && best.render_scale == 1.0);
+        // Frames at an ordinary rate hold the quality where it is.
+        for _ in 0..FAST_STREAK * 2 {
+            assert_eq!(control.update(0.03, true), coarse(0.5));
+        }
+        // A still picture is drawn at full quality, and the next motion resumes at half scale
+        // at once instead of spending slow frames on the way down.
         assert_eq!(control.update(0.2, false), best);
+        assert_eq!(control.update(0.2, true), coarse(0.5));
+        // A run of fast frames steps back up, one step at a time.
+        for _ in 0..FAST_STREAK - 1 {
+            assert_eq!(control.update(0.01, true), coarse(0.5));
+        }
+        assert_eq!(control.update(0.01, true), coarse(0.75));
+        for _ in 0..FAST_STREAK * 3 {
+            control.update(0.01, true);
+        }
+        assert_eq!(control.update(0.01, true), best);
         // A short hiccup does not step down.
         for _ in 0..SLOW_STREAK - 1 {
             assert_eq!(control.update(0.2, true), best);
         }
-        assert_eq!(control.update(0.01, true), best);
+        assert_eq!(control.update(0.03, true), best);
     }
 }

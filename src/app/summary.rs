@@ -116,6 +116,9 @@ pub struct Summary {
     pub render_scale: f32,
     /// The 3D view's samples per pixel this frame: 4, or 1 while slow frames move.
     pub msaa_samples: u32,
+    /// How finely the 3D view's round shapes are drawn this frame: "fine", or "coarse" while
+    /// slow frames move.
+    pub mesh_detail: &'static str,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,
 }
@@ -233,6 +236,10 @@ impl OrthoglideApp {
             force_chart_time_axis: self.screen.report.force_time_axis,
             render_scale: self.viewport.quality.render_scale,
             msaa_samples: self.viewport.quality.msaa_samples(),
+            mesh_detail: match self.viewport.quality.mesh_detail {
+                crate::render::MeshDetail::Fine => "fine",
+                crate::render::MeshDetail::Coarse => "coarse",
+            },
             kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
         };
         if let Ok(json) = serde_json::to_string(&summary) {

@@ -7,7 +7,7 @@ use egui::{Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 
 use super::handles::{HandlesOnScreen, add_handles, dragged_coordinate_m};
-use super::quality::{Quality, QualityControl};
+use super::quality::{FULL, Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::overlay;
@@ -43,7 +43,7 @@ struct SceneCallback {
     scene: Arc<Scene>,
     camera: OrbitCamera,
     size_px: [u32; 2],
-    multisampled: bool,
+    quality: Quality,
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -56,13 +56,14 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(resources) = resources.get_mut::<ViewportResources>() {
-            let renderer = if self.multisampled {
+            let renderer = if self.quality.multisampled {
                 &mut resources.renderer
             } else {
                 resources.single_sample.get_or_insert_with(|| {
                     SceneRenderer::new(device, RendererSettings { sample_count: 1 })
                 })
             };
+            renderer.set_mesh_detail(self.quality.mesh_detail);
             renderer.render(
                 device,
                 queue,
@@ -121,10 +122,7 @@ impl Default for Viewport {
             drag: None,
             hovered_axis: None,
             control: QualityControl::default(),
-            quality: Quality {
-                render_scale: 1.0,
-                multisampled: true,
-            },
+            quality: FULL,
         }
     }
 }
@@ -335,7 +333,7 @@ fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, quality:
             scene: scene.clone(),
             camera: *camera,
             size_px,
-            multisampled: quality.multisampled,
+            quality,
         },
     ));
     overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);

@@ -18,6 +18,7 @@ use wgpu::util::DeviceExt;
 
 use buffer::DynamicBuffer;
 pub use composite::Compositor;
+pub use mesh::MeshDetail;
 use mesh::MeshSet;
 use pipelines::PipelineBuilder;
 use target::RenderTarget;
@@ -70,6 +71,7 @@ impl Default for RendererSettings {
 pub struct SceneRenderer {
     settings: RendererSettings,
     meshes: MeshSet,
+    detail: MeshDetail,
     vertex_buffer: wgpu::Buffer,
     index_buffer: wgpu::Buffer,
     globals_buffer: wgpu::Buffer,
@@ -157,6 +159,7 @@ impl SceneRenderer {
             overlay_pipeline: builder.mesh(Layer::Overlay),
             line_pipeline: builder.lines(),
             meshes,
+            detail: MeshDetail::Fine,
             vertex_buffer,
             index_buffer,
             globals_buffer,
@@ -172,6 +175,11 @@ impl SceneRenderer {
             clear_colour: wgpu::Color::WHITE,
             target: None,
         }
+    }
+
+    /// How finely the round shapes are drawn from the next frame on (`Fine` at first).
+    pub fn set_mesh_detail(&mut self, detail: MeshDetail) {
+        self.detail = detail;
     }
 
     /// The settings the renderer was created with.
@@ -280,7 +288,11 @@ impl SceneRenderer {
             |wanted: Layer, pipeline: &wgpu::RenderPipeline, pass: &mut wgpu::RenderPass<'_>| {
                 pass.set_pipeline(pipeline);
                 for run in self.runs.iter().filter(|r| r.layer == wanted) {
-                    pass.draw_indexed(self.meshes.range(run.shape), 0, run.instances.clone());
+                    pass.draw_indexed(
+                        self.meshes.range(run.shape, self.detail),
+                        0,
+                        run.instances.clone(),
+                    );
                 }
             };
         draw_runs(Layer::Opaque, &self.opaque_pipeline, &mut pass);
