@@ -150,6 +150,13 @@ fn the_app_against_a_bare_eframe_app() {
         wait_until_running(&session);
         std::thread::sleep(Duration::from_secs(3));
         let (app_drag_fps, app_drag_frames_fps) = app_fps_while_dragging(&session);
+        // Released, the still picture is redrawn at full quality by the next frame, not by the
+        // 1 s heartbeat (the frame that sees the release still draws the drag's quality).
+        session.wait_for(
+            "const s = window.orthoglide.summary(); \
+             return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1;",
+            Duration::from_millis(800),
+        );
         let dragged = session.execute("return window.orthoglide.summary();");
         assert_no_console_errors(&session, "the app while dragging");
         assert!(

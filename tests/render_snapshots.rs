@@ -166,6 +166,55 @@ fn fixed_scenes_match_their_snapshots() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// A cheap frame asks for fewer path pieces: each case's path is cut into
+/// ceil((n - 1) / stride) straight pieces with stride = ceil(n / segments), each a cylinder
+/// drawn twice (solid, and its see-through twin); nothing else in the scene changes. (A piece
+/// shorter than 10 um, at the start of a motion from rest, is left out: one per case and
+/// setting at most.)
+#[test]
+fn fewer_path_segments_cut_each_path_into_fewer_pieces() {
+    use orthoglide::scene::{Layer, Shape};
+    let both = paper(&CaseSpec::PAPER);
+    let samples = both.cases[0].samples.len();
+    let pieces = |segments: usize| (samples - 1).div_ceil(samples.div_ceil(segments));
+    let cylinders = |segments: usize| {
+        let options = SceneOptions {
+            path_segments: segments,
+            ..SceneOptions::for_cases(2, 0.5)
+        };
+        let scene = scene::comparison_scene_with(&both.params, &both, &options);
+        let count = |layer| {
+            scene
+                .solids
+                .iter()
+                .filter(|s| s.shape == Shape::Cylinder && s.layer == layer)
+                .count()
+        };
+        (
+            count(Layer::Opaque),
+            count(Layer::Overlay),
+            scene.solids.len(),
+        )
+    };
+    let (fine_opaque, fine_overlay, fine_all) = cylinders(scene::build::PATH_SEGMENTS);
+    let (coarse_opaque, coarse_overlay, coarse_all) = cylinders(scene::build::PATH_SEGMENTS / 4);
+    let fewer = 2 * (pieces(scene::build::PATH_SEGMENTS) - pieces(scene::build::PATH_SEGMENTS / 4));
+    assert!(fewer > 100, "{fewer}");
+    let about = |removed: usize| (fewer - 2..=fewer + 2).contains(&removed);
+    assert!(
+        about(fine_opaque - coarse_opaque),
+        "{fine_opaque} -> {coarse_opaque}"
+    );
+    assert!(
+        about(fine_overlay - coarse_overlay),
+        "{fine_overlay} -> {coarse_overlay}"
+    );
+    assert_eq!(
+        fine_all - coarse_all,
+        (fine_opaque - coarse_opaque) + (fine_overlay - coarse_overlay)
+    );
+}
+
 /// The lowered quality's coarse meshes change silhouettes, not the picture: against the fine
 /// frame only edge pixels differ, far fewer than when a slider moves by 2 cm; and switching back
 /// gives the fine frame exactly.

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use egui::{Align2, RichText, Vec2};
 
 use super::layout::{Layout, css_rect};
+use super::quality::FULL;
 use super::refusal::Cause;
 use super::summary::HandlePositions;
 use super::{OrthoglideApp, Status};
@@ -71,6 +72,7 @@ impl OrthoglideApp {
             robots: self.robots(),
             workspace,
             reachable,
+            path_segments: self.viewport.quality.path_segments,
             ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
         };
         scene::comparison_scene_with(&self.settings.params, &self.solution, &options)
@@ -157,8 +159,16 @@ impl OrthoglideApp {
         }
         self.screen.framed_layout = Some(self.screen.layout);
         let interval_s = self.telemetry.frame_interval_s.last();
-        let moving = self.view.playing || self.viewport.is_dragging();
+        // A press counts as motion from its first frame: a drag only starts once the pointer
+        // has travelled a few points, and full-quality frames meanwhile would stall it.
+        let pressed = ui.ctx().input(|i| i.pointer.any_down());
+        let moving = self.view.playing || self.viewport.is_dragging() || pressed;
         self.viewport.update_quality(interval_s, moving);
+        if self.viewport.quality != FULL {
+            // The frame after the motion ends must come, to draw the still picture at full
+            // quality: nothing else asks for it once the pointer is released.
+            ui.ctx().request_repaint();
+        }
         let scene = self.scene();
         let legend = scene.clone();
         let target = self.settings.to_m;

@@ -44,6 +44,9 @@ pub struct SceneOptions {
     pub show_grid: bool,
     /// Whether to draw each robot's shaking force as an arrow at its COM.
     pub show_force_arrows: bool,
+    /// Straight pieces per path at most: `PATH_SEGMENTS` for a still picture; a frame that must
+    /// be cheap (each piece is a cylinder, twice with its see-through twin) asks for fewer.
+    pub path_segments: usize,
 }
 
 impl SceneOptions {
@@ -69,6 +72,7 @@ impl SceneOptions {
             show_endpoints: true,
             show_grid: true,
             show_force_arrows: true,
+            path_segments: PATH_SEGMENTS,
         }
     }
 }
@@ -80,7 +84,8 @@ const RAIL_END_M: f32 = 0.5;
 const RAIL_HALF_WIDTH_M: f32 = 0.009;
 const PATH_RADIUS_M: f32 = 0.0032;
 const BEAD_RADIUS_M: f32 = 0.0042;
-const PATH_SEGMENTS: usize = 160;
+/// Straight pieces per path in a still picture.
+pub const PATH_SEGMENTS: usize = 160;
 const COM_BEADS: usize = 21;
 
 pub(crate) fn to_scene(v: &nalgebra::Vector3<f64>) -> Vec3 {
@@ -224,14 +229,14 @@ const XRAY_ALPHA: u8 = 90;
 
 /// `thickness` widens the earlier cases' paths, so that a later case drawn on top of a nearly
 /// identical path leaves a rim of the earlier colour visible.
-fn add_paths(scene: &mut Scene, case: &CaseView, thickness: f32) {
+fn add_paths(scene: &mut Scene, case: &CaseView, thickness: f32, segments: usize) {
     let samples = case.samples;
     let (path_radius, bead_radius) = (PATH_RADIUS_M * thickness, BEAD_RADIUS_M * thickness);
     if samples.len() < 2 {
         return;
     }
     let mut path = Vec::new();
-    let stride = samples.len().div_ceil(PATH_SEGMENTS).max(1);
+    let stride = samples.len().div_ceil(segments.max(1)).max(1);
     let mut previous = to_scene(&samples[0].platform_m);
     for sample in samples.iter().step_by(stride).skip(1).chain(samples.last()) {
         let point = to_scene(&sample.platform_m);
@@ -323,7 +328,12 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     if options.show_paths {
         let last = cases.len().saturating_sub(1).max(1) as f32;
         for (index, case) in cases.iter().enumerate() {
-            add_paths(&mut scene, case, 1.0 + 0.7 * (1.0 - index as f32 / last));
+            add_paths(
+                &mut scene,
+                case,
+                1.0 + 0.7 * (1.0 - index as f32 / last),
+                options.path_segments,
+            );
         }
     }
     let arrow_scale = options
