@@ -164,9 +164,10 @@ impl OrthoglideApp {
         let pressed = ui.ctx().input(|i| i.pointer.any_down());
         let moving = self.view.playing || self.viewport.is_dragging() || pressed;
         self.viewport.update_quality(interval_s, moving);
-        if self.viewport.quality != FULL {
-            // The frame after the motion ends must come, to draw the still picture at full
-            // quality: nothing else asks for it once the pointer is released.
+        if self.viewport.quality != FULL && !pressed {
+            // Released (the drag ends in this very frame, at the drag's quality): the next frame
+            // must come to draw the still picture at full quality, and nothing else asks for it.
+            // Not while pressed: a drag draws when the pointer moves, not every frame.
             ui.ctx().request_repaint();
         }
         let scene = self.scene();
