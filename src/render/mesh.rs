@@ -1,4 +1,5 @@
-//! The unit meshes (cube, cylinder, sphere, cone), counter-clockwise seen from outside.
+//! The unit meshes (cube, cylinder, sphere, cone) at two levels of detail, counter-clockwise seen
+//! from outside.
 
 use std::f32::consts::TAU;
 
