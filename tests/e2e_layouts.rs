@@ -203,7 +203,8 @@ fn presentation_playback_follows_the_wall_clock() {
             "{name}: the last frame's clock is {behind_s:.3} s behind the page's"
         );
         // The quality ladder lowers the triangles with the samples, before any pixels.
-        if summary["render_scale"].as_f64() < Some(1.0) {
+        let render_scale = summary["render_scale"].as_f64().expect("render_scale");
+        if render_scale < 1.0 {
             assert_eq!(summary["mesh_detail"], "coarse", "{name}: {summary}");
             assert_eq!(summary["msaa_samples"], 1, "{name}: {summary}");
         }

@@ -216,8 +216,8 @@ fn fewer_path_segments_cut_each_path_into_fewer_pieces() {
 }
 
 /// The lowered quality's coarse meshes change silhouettes, not the picture: against the fine
-/// frame only edge pixels differ, far fewer than when a slider moves by 2 cm; and switching back
-/// gives the fine frame exactly.
+/// frame only edge pixels differ, under a quarter of what 0.1 s of the motion changes; and
+/// switching back gives the fine frame exactly.
 #[test]
 fn coarse_meshes_soften_silhouettes_only() {
     if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {

@@ -1,5 +1,5 @@
-//! The 3D view's quality (multisampling and render scale), lowered while frames are slow and
-//! restored when nothing moves.
+//! The 3D view's quality (multisampling, mesh detail, path pieces and render scale), lowered
+//! while frames are slow and restored when nothing moves.
 //!
 //! On a software renderer (a blocklisted GPU, SwiftShader) the 3D view costs in two ways: its
 //! triangles (about 120 000 for the paper's scene, with its tube and beads: two thirds of a
