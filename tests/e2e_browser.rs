@@ -71,10 +71,30 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     let settled = settled_summary(&session);
     let (grab, direction) = x_handle_grip(&settled);
     let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
+    // Count the address bar's rewrites during the drag: one per frame made drags a fifth slower.
+    session.execute(
+        "window.addressWrites = 0; const replace = history.replaceState.bind(history); \
+         history.replaceState = (...args) => { window.addressWrites += 1; replace(...args); }; \
+         return true;",
+    );
     session.drag(grab, drop, 30);
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
         Duration::from_secs(20),
+    );
+    // Once released, the address bar holds the new target (as written, to the millimetre).
+    let address_x = session.wait_for(
+        &format!(
+            "const x = Number(new URLSearchParams(location.search).get('to').split(',')[0]); \
+             return Math.abs(x - {}) < 1e-3 ? [x, window.addressWrites] : null;",
+            after["to"][0]
+        ),
+        Duration::from_secs(5),
+    );
+    assert!(
+        address_x[1].as_f64().unwrap() <= 2.0,
+        "{name}: the address bar was rewritten {} times during one drag of 30 moves",
+        address_x[1]
     );
     let (to_before, to_after) = (vec3(&before["to"]), vec3(&after["to"]));
     assert!(

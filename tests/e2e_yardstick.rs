@@ -3,7 +3,8 @@
 //! and wasm profile), in the same headless Chromium on WebGL2 (SwiftShader), at the same sizes.
 //! Also while dragging: the app's target handle, and the bare app's plot (which pans), by the same
 //! pointer moves. The figures go to target/e2e/yardstick_figures.json and the README; the issue's
-//! aim (80 % of the bare app's rate) is reported, not asserted.
+//! aim (80 % of the bare app's rate) is reported, not asserted. And the first frame of each,
+//! from a cold cache, to target/e2e/first_frame_figures.json.
 
 mod common;
 mod support;
@@ -103,8 +104,79 @@ fn app_fps_while_dragging(session: &Session) -> (f64, f64) {
     (raf_fps, app_frames_fps)
 }
 
+/// Held by each measurement: two at once would share the two cores and halve each other.
+static MACHINE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Set before each page's own scripts: the page clock when the page first asks for a WebGL2
+/// context and when it first submits GPU work. wgpu's GL backend fences each queue submission,
+/// so the first `fenceSync` ends the first frame's drawing, on both pages alike.
+const FIRST_SUBMIT_SPY: &str = "
+  window.firstGl = {};
+  const gl = WebGL2RenderingContext.prototype;
+  const fenceSync = gl.fenceSync;
+  gl.fenceSync = function (...args) {
+    if (window.firstGl.submit_ms === undefined) window.firstGl.submit_ms = performance.now();
+    return fenceSync.apply(this, args);
+  };
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (...args) {
+    if (window.firstGl.context_ms === undefined) window.firstGl.context_ms = performance.now();
+    return getContext.apply(this, args);
+  };
+";
+
+/// Page-clock milliseconds to the first WebGL2 context and to the first frame submitted, for a
+/// page opened in a fresh profile (nothing cached), at 1280x720.
+fn first_submit(driver: &Driver, url: &str, label: &str) -> (f64, f64) {
+    let profile = common::scratch_dir(label);
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    set_page_size(&session, (1280, 720));
+    session.run_before_each_page(FIRST_SUBMIT_SPY);
+    session.navigate(url);
+    let marks = session.wait_for(
+        "const m = window.firstGl; return m && m.submit_ms !== undefined ? m : null;",
+        Duration::from_secs(60),
+    );
+    assert_no_console_errors(&session, label);
+    let ms = |key: &str| marks[key].as_f64().unwrap_or(f64::NAN);
+    (ms("context_ms"), ms("submit_ms"))
+}
+
+/// The first frame of each page, three times each, alternating, from a cold cache.
+#[test]
+fn the_first_frame_against_a_bare_eframe_app() {
+    let _alone = MACHINE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    let app_server = Server::start(&dist());
+    let minimal_server = Server::start(&minimal_site());
+    let driver = Driver::start();
+    let app_url = format!("{}?backend=webgl", app_server.url);
+    let mut runs = Vec::new();
+    for run in 0..3 {
+        let bare = first_submit(&driver, &minimal_server.url, &format!("first-bare-{run}"));
+        let app = first_submit(&driver, &app_url, &format!("first-app-{run}"));
+        assert!(
+            bare.0 < bare.1 && app.0 < app.1,
+            "the first frame comes after the context: {bare:?} {app:?}"
+        );
+        runs.push(serde_json::json!({
+            "bare_eframe_context_ms": bare.0,
+            "bare_eframe_first_submit_ms": bare.1,
+            "app_context_ms": app.0,
+            "app_first_submit_ms": app.1,
+        }));
+    }
+    let text = serde_json::to_string_pretty(&runs).unwrap();
+    std::fs::write(artifacts().join("first_frame_figures.json"), &text).unwrap();
+    eprintln!("first frame figures: {text}");
+}
+
 #[test]
 fn the_app_against_a_bare_eframe_app() {
+    let _alone = MACHINE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     let app_server = Server::start(&dist());
     let minimal_server = Server::start(&minimal_site());
     let driver = Driver::start();

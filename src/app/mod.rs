@@ -351,7 +351,7 @@ impl eframe::App for OrthoglideApp {
                         egui::ScrollArea::vertical().show(ui, teaching::show);
                     }
                 });
-                self.publish(started);
+                self.publish(&ctx, started);
                 return;
             }
             Layout::Narrow => {
@@ -364,7 +364,7 @@ impl eframe::App for OrthoglideApp {
             }
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
-        self.publish(started);
+        self.publish(&ctx, started);
         // A slow heartbeat keeps the summary fresh for tools even when nothing moves.
         ctx.request_repaint_after(std::time::Duration::from_secs(1));
     }

@@ -172,18 +172,23 @@ impl OrthoglideApp {
     }
 
     /// Ends a frame: timing, the address bar, and the summary for `window.orthoglide`.
-    pub(super) fn publish(&mut self, started: Instant) {
+    pub(super) fn publish(&mut self, ctx: &egui::Context, started: Instant) {
         let telemetry = &mut self.telemetry;
         telemetry.frames += 1;
         if telemetry.first_frame_ms.is_none() {
             telemetry.first_frame_ms = platform::page_time_ms();
+            platform::first_frame_done();
         }
         telemetry
             .frame_ms
             .push(started.elapsed().as_secs_f64() * 1e3);
         let query = url::to_query(&self.settings, &self.view);
-        // The address bar follows the state, but not every animation frame.
-        if !self.view.playing && query != self.published_query {
+        // The address bar follows the state, but not every animation frame: not while playing,
+        // and not while the pointer is down (a drag or a scrub), where Chromium's
+        // history.replaceState on every frame cost a fifth of the drag's frame rate. The frame
+        // after the release writes it.
+        let pressed = ctx.input(|i| i.pointer.any_down());
+        if !self.view.playing && !pressed && query != self.published_query {
             platform::replace_query(&query);
             self.published_query = query.clone();
         }

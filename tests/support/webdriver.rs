@@ -177,6 +177,15 @@ impl Session<'_> {
         response["value"].clone()
     }
 
+    /// Runs `source` in every page this session opens from now on, before the page's own
+    /// scripts (Chromium only: a DevTools command through chromedriver).
+    pub fn run_before_each_page(&self, source: &str) {
+        self.command(
+            "goog/cdp/execute",
+            json!({"cmd": "Page.addScriptToEvaluateOnNewDocument", "params": {"source": source}}),
+        );
+    }
+
     pub fn navigate(&self, url: &str) {
         self.command("url", json!({ "url": url }));
     }

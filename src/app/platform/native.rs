@@ -29,6 +29,9 @@ pub fn page_time_ms() -> Option<f64> {
     None
 }
 
+/// No page waits for the first frame.
+pub fn first_frame_done() {}
+
 /// Nor an entry point that a page loads.
 pub fn entry_time_ms() -> Option<f64> {
     None

@@ -133,6 +133,16 @@ pub fn entry_time_ms() -> Option<f64> {
     ENTRY_MS.with(std::cell::Cell::get)
 }
 
+/// Tells the page that the first frame is out (`orthoglide-first-frame` on `window`): the page
+/// holds back work that would compete with the start-up, such as the service worker's download
+/// of the whole site.
+pub fn first_frame_done() {
+    let event = web_sys::Event::new("orthoglide-first-frame");
+    if let (Some(window), Ok(event)) = (window(), event) {
+        let _ = window.dispatch_event(&event);
+    }
+}
+
 /// Tells screen readers the state through the page's polite live region.
 pub fn announce(text: &str) {
     if let Some(region) = window()
