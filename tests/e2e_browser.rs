@@ -71,10 +71,18 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     let settled = settled_summary(&session);
     let (grab, direction) = x_handle_grip(&settled);
     let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
-    // Count the address bar's rewrites during the drag: one per frame made drags a fifth slower.
+    // Count the address bar's rewrites during the drag (one per frame made drags a fifth
+    // slower), and the shaders and pipelines built (the lowered quality's renderer, built on
+    // first need, stalled the first drag for half a second on SwiftShader).
     session.execute(
         "window.addressWrites = 0; const replace = history.replaceState.bind(history); \
          history.replaceState = (...args) => { window.addressWrites += 1; replace(...args); }; \
+         window.buildsDuringDrag = 0; \
+         const count = (proto, name) => { if (!proto || !proto[name]) return; const f = proto[name]; \
+           proto[name] = function (...args) { window.buildsDuringDrag += 1; return f.apply(this, args); }; }; \
+         count(window.WebGL2RenderingContext && WebGL2RenderingContext.prototype, 'compileShader'); \
+         count(window.GPUDevice && GPUDevice.prototype, 'createRenderPipeline'); \
+         count(window.GPUDevice && GPUDevice.prototype, 'createShaderModule'); \
          return true;",
     );
     session.drag(grab, drop, 30);
@@ -90,6 +98,11 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
             after["to"][0]
         ),
         Duration::from_secs(5),
+    );
+    let builds = session.execute("return window.buildsDuringDrag;");
+    assert_eq!(
+        builds, 0,
+        "{name}: shaders or pipelines were built during the drag"
     );
     assert!(
         address_x[1].as_f64().unwrap() <= 2.0,

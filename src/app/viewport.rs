@@ -16,7 +16,9 @@ use crate::ui::overlay;
 pub struct ViewportResources {
     /// With 4x multisampling: the full-quality picture.
     renderer: SceneRenderer,
-    /// With one sample per pixel, made the first time frames are slow enough to need it.
+    /// With one sample per pixel, for slow frames in motion: made on a still frame after the
+    /// first (or when first needed), because its shaders take half a second to build on a
+    /// software renderer, which would otherwise stall the first drag.
     single_sample: Option<SceneRenderer>,
     compositor: Compositor,
 }
@@ -44,7 +46,12 @@ struct SceneCallback {
     camera: OrbitCamera,
     size_px: [u32; 2],
     quality: Quality,
+    /// A still frame after the first: the time to make the single-sample renderer ahead of need.
+    make_spare: bool,
 }
+
+/// The size the spare renderer draws its first picture at: only its pipelines need building.
+const SPARE_WARM_UP_PX: [u32; 2] = [16, 16];
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
     fn prepare(
@@ -56,6 +63,19 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(resources) = resources.get_mut::<ViewportResources>() {
+            if self.make_spare && resources.single_sample.is_none() {
+                // Drawn once, out of sight: a driver may build a pipeline only when it first draws.
+                let mut spare = SceneRenderer::new(device, RendererSettings { sample_count: 1 });
+                spare.render(
+                    device,
+                    queue,
+                    encoder,
+                    &self.scene,
+                    &self.camera,
+                    SPARE_WARM_UP_PX,
+                );
+                resources.single_sample = Some(spare);
+            }
             let renderer = if self.quality.multisampled {
                 &mut resources.renderer
             } else {
@@ -114,6 +134,8 @@ pub(super) struct Viewport {
     control: QualityControl,
     /// How the scene is drawn this frame.
     pub(super) quality: Quality,
+    /// Frames the view has drawn, counted up to 2: the spare renderer waits for the second.
+    frames_drawn: u8,
 }
 
 impl Default for Viewport {
@@ -123,6 +145,7 @@ impl Default for Viewport {
             hovered_axis: None,
             control: QualityControl::default(),
             quality: FULL,
+            frames_drawn: 0,
         }
     }
 }
@@ -207,7 +230,9 @@ impl Viewport {
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
-        paint(ui, rect, scene, camera, self.quality);
+        let make_spare = self.frames_drawn >= 1 && self.quality == FULL && self.drag.is_none();
+        self.frames_drawn = self.frames_drawn.saturating_add(1).min(2);
+        paint(ui, rect, scene, camera, self.quality, make_spare);
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
             paint_refusal_beside(ui, rect, origin, text);
         }
@@ -319,7 +344,14 @@ fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
 }
 
 /// Hands the scene to the renderer through a paint callback, then labels it.
-fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, quality: Quality) {
+fn paint(
+    ui: &egui::Ui,
+    rect: Rect,
+    scene: Scene,
+    camera: &OrbitCamera,
+    quality: Quality,
+    make_spare: bool,
+) {
     // The compositor stretches the texture over the view, so a lower scale only softens it.
     let pixels_per_point = ui.ctx().pixels_per_point() * quality.render_scale;
     let size_px = [
@@ -334,6 +366,7 @@ fn paint(ui: &egui::Ui, rect: Rect, scene: Scene, camera: &OrbitCamera, quality:
             camera: *camera,
             size_px,
             quality,
+            make_spare,
         },
     ));
     overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
