@@ -12,7 +12,7 @@ use support::browser::{
     Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, assert_peaks_match_cli,
     dist, settled_summary, vec3, wait_until_running, x_handle_grip,
 };
-use support::webdriver::Driver;
+use support::webdriver::{Driver, Session};
 
 fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> usize {
     let (x0, y0, w, h) = region;
@@ -23,6 +23,55 @@ fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> u
     colours.sort_unstable();
     colours.dedup();
     colours.len()
+}
+
+/// Drags the x handle of the target 80 px along its screen direction (read where the handles
+/// are once the layout has settled) and returns the summary once the target has moved. Checks
+/// that the drag built no shaders or pipelines and rewrote the address bar at most twice, and
+/// that the address bar holds the new target after the release.
+fn drag_the_x_handle(session: &Session, name: &str) -> Value {
+    let settled = settled_summary(session);
+    let (grab, direction) = x_handle_grip(&settled);
+    let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
+    // Count the address bar's rewrites during the drag (one per frame made drags a fifth
+    // slower), and the shaders and pipelines built (the lowered quality's renderer, built on
+    // first need, stalled the first drag for half a second on SwiftShader).
+    session.execute(
+        "window.addressWrites = 0; const replace = history.replaceState.bind(history); \
+         history.replaceState = (...args) => { window.addressWrites += 1; replace(...args); }; \
+         window.buildsDuringDrag = 0; \
+         const count = (proto, name) => { if (!proto || !proto[name]) return; const f = proto[name]; \
+           proto[name] = function (...args) { window.buildsDuringDrag += 1; return f.apply(this, args); }; }; \
+         count(window.WebGL2RenderingContext && WebGL2RenderingContext.prototype, 'compileShader'); \
+         count(window.GPUDevice && GPUDevice.prototype, 'createRenderPipeline'); \
+         count(window.GPUDevice && GPUDevice.prototype, 'createShaderModule'); \
+         return true;",
+    );
+    session.drag(grab, drop, 30);
+    let after = session.wait_for(
+        "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
+        Duration::from_secs(20),
+    );
+    // Once released, the address bar holds the new target (as written, to the millimetre).
+    let address_x = session.wait_for(
+        &format!(
+            "const x = Number(new URLSearchParams(location.search).get('to').split(',')[0]); \
+             return Math.abs(x - {}) < 1e-3 ? [x, window.addressWrites] : null;",
+            after["to"][0]
+        ),
+        Duration::from_secs(5),
+    );
+    let builds = session.execute("return window.buildsDuringDrag;");
+    assert_eq!(
+        builds, 0,
+        "{name}: shaders or pipelines were built during the drag"
+    );
+    assert!(
+        address_x[1].as_f64().unwrap() <= 2.0,
+        "{name}: the address bar was rewritten {} times during one drag of 30 moves",
+        address_x[1]
+    );
+    after
 }
 
 struct BackendRun {
@@ -66,49 +115,7 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         "{name}: the 3D viewport looks blank"
     );
 
-    // Drag the x handle of the target 80 px along its screen direction; read where the handles
-    // are now, after the layout has settled.
-    let settled = settled_summary(&session);
-    let (grab, direction) = x_handle_grip(&settled);
-    let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
-    // Count the address bar's rewrites during the drag (one per frame made drags a fifth
-    // slower), and the shaders and pipelines built (the lowered quality's renderer, built on
-    // first need, stalled the first drag for half a second on SwiftShader).
-    session.execute(
-        "window.addressWrites = 0; const replace = history.replaceState.bind(history); \
-         history.replaceState = (...args) => { window.addressWrites += 1; replace(...args); }; \
-         window.buildsDuringDrag = 0; \
-         const count = (proto, name) => { if (!proto || !proto[name]) return; const f = proto[name]; \
-           proto[name] = function (...args) { window.buildsDuringDrag += 1; return f.apply(this, args); }; }; \
-         count(window.WebGL2RenderingContext && WebGL2RenderingContext.prototype, 'compileShader'); \
-         count(window.GPUDevice && GPUDevice.prototype, 'createRenderPipeline'); \
-         count(window.GPUDevice && GPUDevice.prototype, 'createShaderModule'); \
-         return true;",
-    );
-    session.drag(grab, drop, 30);
-    let after = session.wait_for(
-        "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
-        Duration::from_secs(20),
-    );
-    // Once released, the address bar holds the new target (as written, to the millimetre).
-    let address_x = session.wait_for(
-        &format!(
-            "const x = Number(new URLSearchParams(location.search).get('to').split(',')[0]); \
-             return Math.abs(x - {}) < 1e-3 ? [x, window.addressWrites] : null;",
-            after["to"][0]
-        ),
-        Duration::from_secs(5),
-    );
-    let builds = session.execute("return window.buildsDuringDrag;");
-    assert_eq!(
-        builds, 0,
-        "{name}: shaders or pipelines were built during the drag"
-    );
-    assert!(
-        address_x[1].as_f64().unwrap() <= 2.0,
-        "{name}: the address bar was rewritten {} times during one drag of 30 moves",
-        address_x[1]
-    );
+    let after = drag_the_x_handle(&session, name);
     let (to_before, to_after) = (vec3(&before["to"]), vec3(&after["to"]));
     assert!(
         to_after[0] > to_before[0] + 0.005,
