@@ -103,6 +103,15 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         "the paper's target by default"
     );
     assert_peaks_match_cli(&before);
+    // The page fetches the wasm ahead (a preload) and the glue takes that response: one fetch.
+    let wasm_fetches = session.execute(
+        "return performance.getEntriesByType('resource') \
+           .filter((entry) => entry.name.endsWith('/orthoglide_bg.wasm')).length;",
+    );
+    assert_eq!(
+        wasm_fetches, 1,
+        "{name}: the wasm was fetched more than once"
+    );
     // Let a few more frames land before the screenshot.
     std::thread::sleep(Duration::from_millis(500));
     let png = session.screenshot();

@@ -41,6 +41,8 @@ while IFS= read -r line; do
   case "$line" in
     # A file opened from disk has no manifest or service worker to offer.
     *'<link rel="manifest"'*) ;;
+    # Nor other files to fetch ahead: the glue and the wasm are inside.
+    *'<link rel="modulepreload"'*|*'<link rel="preload"'*) ;;
     *'<link rel="stylesheet" href="style.css">'*)
       printf '  <style>\n'; cat web/style.css; printf '  </style>\n' ;;
     *'import init from "./orthoglide.js";'*)
@@ -66,7 +68,7 @@ JS
 done < index.html > "$offline"
 # Every reference to another file must be gone, or the file would fail from disk.
 if ! grep -q 'const WASM_BASE64' "$offline" \
-  || grep -qE 'href="style.css"|rel="manifest"|from "./orthoglide.js"|^export \{' "$offline"; then
+  || grep -qE 'href="style.css"|rel="manifest"|rel="(module)?preload"|from "./orthoglide.js"|^export \{' "$offline"; then
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
