@@ -260,10 +260,10 @@ fn com_line(
     mismatched: bool,
     slots: &mut impl Slots,
 ) -> Result<(), PhysicsError> {
-    // The previous sample's platform pose, velocity and acceleration, and the last three poses
-    // (newest first), for the warm start.
-    let mut previous = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+    // The last three platform poses (newest first) and the last sample's velocity and
+    // acceleration, for the warm start.
     let mut history = [Vec3::zeros(); 3];
+    let mut previous_rates = (Vec3::zeros(), Vec3::zeros());
     let pose_error = |which| move |source| PhysicsError::Pose { which, source };
     let start_com = com
         .com(&request.from_m)
@@ -297,7 +297,7 @@ fn com_line(
         let solution = if k == 0 {
             solver::solve_platform(com, &target, &request.from_m, &settings)
         } else {
-            let (pose, velocity, accel) = previous;
+            let (pose, (velocity, accel)) = (history[0], previous_rates);
             let predicted = if k >= 3 {
                 3.0 * (history[0] - history[1]) + history[2]
             } else {
@@ -328,7 +328,7 @@ fn com_line(
         // On the planner's own robot the commanded COM motion is kept exactly; on another
         // robot the COM is whatever that robot's masses make of the planned platform motion.
         let commanded = (!mismatched).then_some((target, target_velocity, target_accel));
-        previous = (instant.platform_m, instant.velocity_mps, instant.accel_mps2);
+        previous_rates = (instant.velocity_mps, instant.accel_mps2);
         history = [platform, history[0], history[1]];
         let sample = slots.slot(k);
         fill(sample, actual, &ik, &instant, commanded);
