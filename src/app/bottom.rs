@@ -112,10 +112,12 @@ impl OrthoglideApp {
         let cases = charts::case_series(&self.solution);
         let height = chart_height(ui);
         let top = ui.cursor().min;
+        // The headline above names both cases in their colours.
         let chart = Chart::new(ChartKind::ForceMagnitude)
             .cursor(self.view.time_s)
             .height(height)
             .scrubbable()
+            .without_legend()
             .show(ui, &cases);
         self.screen.report.force_time_axis =
             Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));

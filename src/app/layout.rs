@@ -29,6 +29,16 @@ impl Layout {
         }
     }
 
+    /// egui's small text style, in points: on a projector it is body-sized, since the charts'
+    /// peak and cursor labels and the renderer's name use it (at egui's 9 pt they were 20 px
+    /// at 1080p, 13.5 px at 720p; now 28 px and 19 px).
+    pub(super) fn small_text_pt(self) -> f32 {
+        match self {
+            Layout::Presentation => 12.5,
+            Layout::Wide | Layout::Narrow => 9.0,
+        }
+    }
+
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets
     /// the type a 720p one does, scaled (body text about 28 px there, nothing under 24 px).
     pub(super) fn zoom_factor(self, height_css_px: f32) -> f32 {

@@ -306,6 +306,21 @@ impl eframe::App for OrthoglideApp {
         let window = ctx.content_rect();
         let css_zoom = ctx.zoom_factor();
         self.screen.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
+        let small_pt = self.screen.layout.small_text_pt();
+        let small = egui::TextStyle::Small;
+        if ctx
+            .global_style()
+            .text_styles
+            .get(&small)
+            .map(|font| font.size)
+            != Some(small_pt)
+        {
+            ctx.all_styles_mut(|style| {
+                style
+                    .text_styles
+                    .insert(small.clone(), egui::FontId::proportional(small_pt));
+            });
+        }
         let zoom = self.screen.layout.zoom_factor(window.height() * css_zoom);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);

@@ -26,6 +26,9 @@ const COMPONENT_STYLES: [(LineStyle, &str); 3] = [
     (LineStyle::Dotted { spacing: 5.0 }, "z"),
 ];
 
+/// The peak's diamond, in points.
+const PEAK_MARKER_RADIUS_PT: f64 = 6.0;
+
 /// A magnitude whose spread is below this share of its size is drawn as "constant".
 const CONSTANT_SPREAD: f64 = 1e-6;
 
@@ -161,7 +164,7 @@ pub(super) fn draw_case(
                 Points::new("", vec![[time_s, value]])
                     .id(("peak", case.name))
                     .shape(MarkerShape::Diamond)
-                    .radius(6.0)
+                    .radius(PEAK_MARKER_RADIUS_PT as f32)
                     .color(colour),
             );
             (time_s, format!("peak {value:.3} {unit}"))
@@ -181,10 +184,13 @@ pub(super) fn draw_case(
     let Some((label_s, anchor)) = peak_label_place(marker_s, cursor_s, duration_s) else {
         return;
     };
+    // Clear of the marker by screen points, not by a share of the value: the larger type of a
+    // projector would otherwise sit on the diamond.
+    let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
     plot.text(
         Text::new(
             "",
-            PlotPoint::new(label_s, value * 1.04),
+            PlotPoint::new(label_s, value + lift),
             egui::RichText::new(text).strong(),
         )
         .id(("peak label", case.name))

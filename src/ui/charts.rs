@@ -163,6 +163,7 @@ pub struct Chart {
     height: f32,
     scrub: bool,
     reset: bool,
+    legend: bool,
 }
 
 impl Chart {
@@ -174,6 +175,16 @@ impl Chart {
             height: 200.0,
             scrub: false,
             reset: false,
+            legend: true,
+        }
+    }
+
+    /// No legend: for a chart whose cases are named in their colours beside it (a projector's
+    /// headline does), so that its short plot keeps the top right for the peak labels.
+    pub fn without_legend(self) -> Self {
+        Self {
+            legend: false,
+            ..self
         }
     }
 
@@ -224,9 +235,12 @@ impl Chart {
             .filter_map(|case| case.samples.last())
             .map(|s| s.t_s)
             .fold(0.0, f64::max);
-        let mut plot = Plot::new(kind.title())
-            .height(self.height)
-            .legend(Legend::default())
+        let legend_rows = if self.legend { cases.len() } else { 0 };
+        let mut plot = Plot::new(kind.title()).height(self.height);
+        if self.legend {
+            plot = plot.legend(Legend::default());
+        }
+        let mut plot = plot
             .x_axis_label(if kind.has_components() {
                 "t [s]      lines: x solid, y dashed, z dotted"
             } else {
@@ -240,7 +254,7 @@ impl Chart {
             .allow_boxed_zoom(false)
             .allow_zoom(self.scrub)
             .include_y(low)
-            .include_y(high + headroom_share(self.height, cases.len()) * (high - low));
+            .include_y(high + headroom_share(self.height, legend_rows) * (high - low));
         if self.reset {
             plot = plot.reset();
         }

@@ -55,25 +55,25 @@ impl Recorder {
         };
         recorder.set_ondataavailable(Some(collect.as_ref().unchecked_ref()));
         let name = file_name.to_string();
-        let save = Closure::<dyn FnMut()>::new(move || {
+        let this = recorder.clone();
+        // Called once, after `stop` has returned and the Rust side has moved on; it frees
+        // itself, and the collector with it: the last chunk arrives before the stop event.
+        let save = Closure::once_into_js(move || {
+            this.set_ondataavailable(None);
+            drop(collect);
             let options = web_sys::BlobPropertyBag::new();
             options.set_type("video/webm");
             if let Ok(blob) = web_sys::Blob::new_with_blob_sequence_and_options(&chunks, &options) {
                 let _ = super::download_blob(&name, &blob);
             }
         });
-        recorder.set_onstop(Some(save.as_ref().unchecked_ref()));
+        recorder.set_onstop(Some(save.unchecked_ref()));
         let started = std::rc::Rc::new(std::cell::Cell::new(false));
         let mark = {
             let started = started.clone();
-            Closure::<dyn FnMut()>::new(move || started.set(true))
+            Closure::once_into_js(move || started.set(true))
         };
-        recorder.set_onstart(Some(mark.as_ref().unchecked_ref()));
-        mark.forget();
-        // The recorder calls them after `stop` returns, when the Rust side has moved on: they
-        // live as long as the page (two small closures per recording).
-        collect.forget();
-        save.forget();
+        recorder.set_onstart(Some(mark.unchecked_ref()));
         recorder
             .start_with_time_slice(TIME_SLICE_MS)
             .map_err(|_| "the recording did not start")?;
