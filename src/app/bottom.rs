@@ -5,7 +5,6 @@ use egui::RichText;
 use super::layout::{Layout, css_rect};
 use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp};
-use crate::scene::force_at;
 use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
 use crate::ui::{colour32, wording};
@@ -250,15 +249,19 @@ impl OrthoglideApp {
         }
     }
 
-    /// The headline and a live readout of |F| of each case at the playback time.
+    /// The headline and a live readout of |F| of each case at the playback time: the chart
+    /// cursor's value, to the millinewton like its labels (at t = 0 both cases have 0.003 N,
+    /// which two decimals showed as a bare 0.00).
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0);
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("|F| now:").size(20.0));
             for (index, case) in self.solution.cases.iter().enumerate() {
-                let force = force_at(&case.samples, self.view.time_s).map_or(0.0, |f| f.length());
+                let force =
+                    charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
+                        .unwrap_or(0.0);
                 ui.label(
-                    RichText::new(format!("{} {force:.2} N   ", case.name))
+                    RichText::new(format!("{} {force:.3} N   ", case.name))
                         .size(20.0)
                         .strong()
                         .color(colour32(palette::case_colour(index))),

@@ -116,10 +116,23 @@ fn peak_label_place(
     }
 }
 
-/// The value a magnitude chart shows at time `t_s` (the sample at or just before it).
-fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
-    let index = samples.partition_point(|s| s.t_s <= t_s).checked_sub(1)?;
-    samples.get(index).map(|s| kind.magnitude(s))
+/// The value a magnitude chart shows at time `t_s`: on the drawn line, which joins the samples
+/// straight, so the cursor's dot sits on the curve and the presentation readout says what the
+/// dot marks (None before the first sample; the last sample's value after it).
+pub fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
+    let after = samples.partition_point(|s| s.t_s <= t_s);
+    let before = samples.get(after.checked_sub(1)?)?;
+    let Some(next) = samples.get(after) else {
+        return Some(kind.magnitude(before));
+    };
+    let span_s = next.t_s - before.t_s;
+    let fraction = if span_s > 0.0 {
+        (t_s - before.t_s) / span_s
+    } else {
+        0.0
+    };
+    let (from, to) = (kind.magnitude(before), kind.magnitude(next));
+    Some(from + (to - from) * fraction)
 }
 
 /// A case's curves and its peak (or constant) label, kept clear of the cursor at `cursor_s`.
@@ -382,11 +395,22 @@ mod tests {
     }
 
     #[test]
-    fn the_cursor_reads_the_sample_at_or_before_it() {
-        let samples = flat_samples(&[0.0, 1.0, 2.0, 3.0]);
+    fn the_cursor_reads_the_drawn_line() {
+        // |F| = 0, 1, 4, 9 N at t = 0, 0.1, 0.2, 0.3 s: straight between the samples.
+        let samples = flat_samples(&[0.0, 1.0, 4.0, 9.0]);
         let kind = ChartKind::ForceMagnitude;
-        assert_eq!(value_at(&samples, kind, 0.15), Some(1.0));
-        assert_eq!(value_at(&samples, kind, 0.35), Some(3.0));
+        let near = |t_s: f64, expected: f64| {
+            let value = value_at(&samples, kind, t_s).unwrap();
+            assert!(
+                (value - expected).abs() < 1e-12,
+                "at {t_s} s: {value} != {expected}"
+            );
+        };
+        near(0.0, 0.0);
+        near(0.15, 2.5);
+        near(0.275, 7.75);
+        near(0.3, 9.0);
+        near(0.35, 9.0);
         assert_eq!(value_at(&samples, kind, -1.0), None);
     }
 }

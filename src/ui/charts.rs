@@ -2,6 +2,8 @@
 
 use egui_plot::{Legend, Plot};
 
+pub use super::chart_marks::value_at;
+
 use super::chart_marks;
 use crate::physics::{CaseSummary, Sample, Vec3};
 use crate::scene::Colour;
