@@ -369,15 +369,21 @@ impl Canvas {
             // Too short for words between the numbers.
             return;
         }
+        // One vocabulary at both ends, that of the map's title ("peak force reduction").
+        let top = if scale.high_percent > 0.0 {
+            "largest\nreduction"
+        } else {
+            "smallest\nincrease"
+        };
         self.label(
             pos2(x, bar.top() + self.font_px * 1.2),
             Align2::LEFT_TOP,
-            "lower\npeak",
+            top,
         );
         let bottom = if scale.low_percent >= 0.0 {
-            "smaller\ngain"
+            "smallest\nreduction"
         } else {
-            "higher\npeak"
+            "largest\nincrease"
         };
         self.label(
             pos2(x, bar.bottom() - self.font_px * 1.2),
