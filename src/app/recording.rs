@@ -93,7 +93,8 @@ impl OrthoglideApp {
         ui.add(
             egui::DragValue::new(&mut self.record.loops)
                 .range(1..=20)
-                .suffix(" loop(s)"),
+                .custom_formatter(|loops, _| loops_label(loops))
+                .custom_parser(parse_loops),
         )
         .on_hover_text("How many loops of the motion a recording holds");
         if clicked {
@@ -160,6 +161,24 @@ impl OrthoglideApp {
     }
 }
 
+/// "1 loop", "3 loops": the recording's length beside its button.
+fn loops_label(loops: f64) -> String {
+    if loops == 1.0 {
+        "1 loop".to_string()
+    } else {
+        format!("{loops} loops")
+    }
+}
+
+/// A typed loop count: its number, with or without the word ("3", "3 loops").
+fn parse_loops(text: &str) -> Option<f64> {
+    let number = text
+        .trim()
+        .trim_end_matches("loops")
+        .trim_end_matches("loop");
+    number.trim().parse().ok()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -178,5 +197,16 @@ mod tests {
         );
         settings.from_m = crate::physics::Vec3::new(0.02, -0.0001, 0.0);
         assert!(recording_file_name(&settings).contains("_from_20_0_0mm_to_"));
+    }
+
+    #[test]
+    fn the_loop_count_reads_as_words_and_parses_back() {
+        assert_eq!(loops_label(1.0), "1 loop");
+        assert_eq!(loops_label(3.0), "3 loops");
+        for loops in [1.0, 3.0, 20.0] {
+            assert_eq!(parse_loops(&loops_label(loops)), Some(loops));
+        }
+        assert_eq!(parse_loops(" 4 "), Some(4.0));
+        assert_eq!(parse_loops("four loops"), None);
     }
 }
