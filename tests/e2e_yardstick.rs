@@ -142,15 +142,20 @@ fn first_submit(driver: &Driver, url: &str, label: &str) -> (f64, f64) {
     (ms("context_ms"), ms("submit_ms"))
 }
 
-/// The first frame of each page, three times each, alternating, from a cold cache.
-#[test]
-fn the_first_frame_against_a_bare_eframe_app() {
-    let _alone = MACHINE
+/// The machine to itself, a server for each page, and a browser driver.
+fn both_pages_alone() -> (std::sync::MutexGuard<'static, ()>, Server, Server, Driver) {
+    let alone = MACHINE
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
     let app_server = Server::start(&dist());
     let minimal_server = Server::start(&minimal_site());
-    let driver = Driver::start();
+    (alone, app_server, minimal_server, Driver::start())
+}
+
+/// The first frame of each page, three times each, alternating, from a cold cache.
+#[test]
+fn the_first_frame_against_a_bare_eframe_app() {
+    let (_alone, app_server, minimal_server, driver) = both_pages_alone();
     let app_url = format!("{}?backend=webgl", app_server.url);
     let mut runs = Vec::new();
     for run in 0..3 {
@@ -174,12 +179,7 @@ fn the_first_frame_against_a_bare_eframe_app() {
 
 #[test]
 fn the_app_against_a_bare_eframe_app() {
-    let _alone = MACHINE
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
-    let app_server = Server::start(&dist());
-    let minimal_server = Server::start(&minimal_site());
-    let driver = Driver::start();
+    let (_alone, app_server, minimal_server, driver) = both_pages_alone();
     let profile = common::scratch_dir("yardstick");
     let session = driver.session(WEBGL_FLAGS, &profile);
     let mut figures = Vec::new();
