@@ -34,6 +34,12 @@ fn the_offline_file_runs_from_disk_like_the_served_app() {
 
     session.navigate(&format!("{}?backend=webgl&{state}", server.url));
     let served = wait_until_running(&session);
+    // The served page registers its service worker once idle after its first frame; the server
+    // stays until the worker controls the page, or the worker's own fetches fail in the console.
+    session.wait_for(
+        "return navigator.serviceWorker.controller !== null;",
+        Duration::from_secs(90),
+    );
     drop(server);
 
     let file_url = format!("file://{}", offline.display());

@@ -186,7 +186,7 @@ impl OrthoglideApp {
         // The address bar follows the state, but not every animation frame: not while playing,
         // and not while the pointer is down (a drag or a scrub), where Chromium's
         // history.replaceState on every frame cost a fifth of the drag's frame rate. The frame
-        // after the release writes it.
+        // that sees the release writes it.
         let pressed = ctx.input(|i| i.pointer.any_down());
         if !self.view.playing && !pressed && query != self.published_query {
             platform::replace_query(&query);
