@@ -134,7 +134,7 @@ impl OrthoglideApp {
         }
     }
 
-    pub(super) fn central(&mut self, ui: &mut egui::Ui) {
+    pub(super) fn central(&mut self, ui: &mut egui::Ui, pressed: bool) {
         self.status_line(ui);
         if self.screen.layout == Layout::Presentation {
             self.presentation_overlay(ui);
@@ -161,7 +161,6 @@ impl OrthoglideApp {
         let interval_s = self.telemetry.frame_interval_s.last();
         // A press counts as motion from its first frame: a drag only starts once the pointer
         // has travelled a few points, and full-quality frames meanwhile would stall it.
-        let pressed = ui.ctx().input(|i| i.pointer.any_down());
         let moving = self.view.playing || self.viewport.is_dragging() || pressed;
         self.viewport.update_quality(interval_s, moving);
         if self.viewport.quality != FULL && !pressed {

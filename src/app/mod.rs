@@ -298,6 +298,8 @@ impl eframe::App for OrthoglideApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let started = Instant::now();
         let ctx = ui.ctx().clone();
+        // A press counts as motion for the 3D view's quality, and holds back the address bar.
+        let pressed = ctx.input(|i| i.pointer.any_down());
         self.advance_time(&ctx);
         self.update_recording(&ctx);
         self.keyboard(&ctx);
@@ -366,7 +368,7 @@ impl eframe::App for OrthoglideApp {
                         egui::ScrollArea::vertical().show(ui, teaching::show);
                     }
                 });
-                self.publish(&ctx, started);
+                self.publish(started, pressed);
                 return;
             }
             Layout::Narrow => {
@@ -378,8 +380,8 @@ impl eframe::App for OrthoglideApp {
                     });
             }
         }
-        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
-        self.publish(&ctx, started);
+        egui::CentralPanel::default().show(ui, |ui| self.central(ui, pressed));
+        self.publish(started, pressed);
         // A slow heartbeat keeps the summary fresh for tools even when nothing moves.
         ctx.request_repaint_after(std::time::Duration::from_secs(1));
     }

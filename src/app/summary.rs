@@ -172,7 +172,7 @@ impl OrthoglideApp {
     }
 
     /// Ends a frame: timing, the address bar, and the summary for `window.orthoglide`.
-    pub(super) fn publish(&mut self, ctx: &egui::Context, started: Instant) {
+    pub(super) fn publish(&mut self, started: Instant, pressed: bool) {
         let telemetry = &mut self.telemetry;
         telemetry.frames += 1;
         if telemetry.first_frame_ms.is_none() {
@@ -187,7 +187,6 @@ impl OrthoglideApp {
         // and not while the pointer is down (a drag or a scrub), where Chromium's
         // history.replaceState on every frame cost a fifth of the drag's frame rate. The frame
         // that sees the release writes it.
-        let pressed = ctx.input(|i| i.pointer.any_down());
         if !self.view.playing && !pressed && query != self.published_query {
             platform::replace_query(&query);
             self.published_query = query.clone();
