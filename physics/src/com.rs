@@ -58,6 +58,12 @@ impl ComModel {
         self.shares.1
     }
 
+    /// c / M: the offset of the COM on every axis, in metres.
+    #[inline]
+    pub fn offset_share(&self) -> f64 {
+        self.shares.2
+    }
+
     /// Eq. (7) in general form, from actuators and platform (no kinematics involved).
     #[inline]
     pub fn com_of_state(&self, actuators_m: &Vec3, platform_m: &Vec3) -> Vec3 {

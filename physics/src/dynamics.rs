@@ -60,6 +60,17 @@ impl DynamicsModel {
         }
     }
 
+    /// The coefficients of the moment's three sums (P x P'', the legs' coupling, the sliders'
+    /// offsets), for the lane version of `shaking_moment_nm`.
+    #[inline]
+    pub(crate) fn moment_coefficients(&self) -> (f64, f64, f64) {
+        (
+            self.platform_coefficient_kg,
+            self.cross_coefficient_kg,
+            self.slider_offset_coefficient_kgm,
+        )
+    }
+
     /// The moment the moving links exert on the frame about O: -sum(r x m a + I alpha).
     ///
     /// Summed in closed form (it runs once per sample): with B_i = rho_i e_i, every

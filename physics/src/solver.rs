@@ -36,7 +36,7 @@ pub struct ComSolution {
 }
 
 /// Below this |det dS/dp| the COM map is treated as singular (at home it is about 0.7).
-const SINGULAR_DETERMINANT: f64 = 1e-14;
+pub(crate) const SINGULAR_DETERMINANT: f64 = 1e-14;
 
 /// (dS/dp)^-1 by cofactors, refusing a (near-)singular map.
 #[inline]

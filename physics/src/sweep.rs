@@ -3,6 +3,7 @@
 
 use super::error::{Endpoint, KinematicsError, PhysicsError, SolveFailure};
 use super::params::RobotParams;
+use super::peaks;
 use super::plan::{CaseSpec, MotionRequest};
 use super::sampling::{self, Detail};
 use super::summary::reduction_percent;
@@ -95,8 +96,10 @@ impl SweepPoint {
     }
 }
 
-/// The peaks of one case, sampled without storing a sample and without the actuator forces;
-/// they equal those of the full simulation exactly (the same arithmetic on the same samples).
+/// The peaks of one case, sampled without storing a sample and without the actuator forces,
+/// four samples at a time (`peaks.rs`): on the platform's line equal to the full simulation's
+/// to the last bit, on the COM's line to about 1e-11 relative (the force exactly where the plan is
+/// the robot's own).
 pub fn case_peaks(
     robot: &RobotParams,
     planner: &RobotParams,
@@ -105,6 +108,12 @@ pub fn case_peaks(
 ) -> Result<CasePeaks, PhysicsError> {
     // The square root is monotonic and correctly rounded, so the root of the largest square is
     // bit for bit the largest root: two square roots per case instead of two per sample.
+    if let Some((force_sq, moment_sq)) = peaks::peak_squares(robot, planner, request, case) {
+        return Ok(CasePeaks {
+            peak_force_n: force_sq.sqrt(),
+            peak_moment_nm: moment_sq.sqrt(),
+        });
+    }
     let (mut force_sq, mut moment_sq) = (0.0_f64, 0.0_f64);
     sampling::for_each_sample(robot, planner, request, case, Detail::Loads, |sample| {
         force_sq = force_sq.max(sample.force_n.norm_squared());

@@ -1,0 +1,451 @@
+//! The peak shaking force and moment of a case, four samples at a time in SIMD lanes.
+//!
+//! Maps, sweeps and the app's live map only need each case's two peaks, so they need neither the
+//! stored samples nor the actuator forces. Here four samples go through the scalar sampler's
+//! arithmetic at once: on the platform's line the very same operations, so the peaks are equal
+//! to the last bit; on the COM's line the same equations, solved to the same 1e-12 m on the COM
+//! by a cheaper step, so the peaks agree to about 1e-11. Any sample that the scalar sampler would
+//! refuse (or that the lanes cannot settle) sends the whole case back to the scalar sampler, which
+//! words the refusal: a failed case fails as it does in `simulate`.
+
+use super::com::ComModel;
+use super::dynamics::DynamicsModel;
+use super::kinematics::Vec3;
+use super::lanes::{self, IkLanes, LANES, Lanes, Vec3Lanes};
+use super::params::RobotParams;
+use super::plan::{CaseSpec, MotionRequest, PlanningMode};
+use super::profile::ProfilePoint;
+use super::solver::{self, SolverSettings};
+
+/// The squares of the peak |F| and |M_O|, or `None` where the scalar sampler must decide.
+pub(crate) fn peak_squares(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+) -> Option<(f64, f64)> {
+    request.validate(robot).ok()?;
+    case.profile.validate().ok()?;
+    if planner != robot && (planner.validate().is_err() || planner.geometry != robot.geometry) {
+        return None;
+    }
+    match case.mode {
+        PlanningMode::PlatformLine => platform_line(robot, request, case),
+        PlanningMode::ComLine => com_line(robot, planner, request, case),
+    }
+}
+
+/// The running maxima of |F|^2 and |M_O|^2, lane by lane.
+struct Maxima {
+    force_sq: Lanes,
+    moment_sq: Lanes,
+}
+
+impl Maxima {
+    fn new() -> Self {
+        Self {
+            force_sq: Lanes::splat(0.0),
+            moment_sq: Lanes::splat(0.0),
+        }
+    }
+
+    #[inline(always)]
+    fn add(&mut self, force_n: &Vec3Lanes, moment_nm: &Vec3Lanes) {
+        self.force_sq = self.force_sq.max(force_n.norm_squared());
+        self.moment_sq = self.moment_sq.max(moment_nm.norm_squared());
+    }
+
+    fn reduce(&self) -> (f64, f64) {
+        let largest = |lanes: Lanes| lanes.to_array().into_iter().fold(0.0, f64::max);
+        (largest(self.force_sq), largest(self.moment_sq))
+    }
+}
+
+/// The profile's (s, s', s'') at four sample indices, with s' and s'' per second.
+struct ProfileLanes {
+    s: Lanes,
+    ds_per_s: Lanes,
+    dds_per_s2: Lanes,
+}
+
+// The divisions of `MotionRequest::time_s` and of the rates by t_f are done in the lanes, in the
+// same order: sixteen scalar divisions per four samples were a tenth of a COM-line sample.
+#[inline(always)]
+fn profile_at(request: &MotionRequest, case: &CaseSpec, indices: [usize; LANES]) -> ProfileLanes {
+    let duration = Lanes::splat(request.duration_s);
+    let index = Lanes::new(indices.map(|k| k as f64));
+    let t_s = duration * index / Lanes::splat((request.samples - 1) as f64);
+    let points: [ProfilePoint; LANES] = (t_s / duration)
+        .to_array()
+        .map(|tau| case.profile.eval(tau));
+    ProfileLanes {
+        s: Lanes::new(points.map(|p| p.s)),
+        ds_per_s: Lanes::new(points.map(|p| p.ds)) / duration,
+        dds_per_s2: Lanes::new(points.map(|p| p.dds)) / (duration * duration),
+    }
+}
+
+/// The platform on its line: every sample is independent, so lane i takes sample 4 j + i (the
+/// last group repeats the last sample, which leaves the maxima as they are).
+fn platform_line(
+    robot: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+) -> Option<(f64, f64)> {
+    let (com, dynamics) = (ComModel::new(robot), DynamicsModel::new(robot));
+    let geometry = &robot.geometry;
+    let from = Vec3Lanes::splat(&request.from_m);
+    let displacement = Vec3Lanes::splat(&(request.to_m - request.from_m));
+    let last = request.samples - 1;
+    let mut maxima = Maxima::new();
+    for first in (0..request.samples).step_by(LANES) {
+        let indices = std::array::from_fn(|i| (first + i).min(last));
+        let profile = profile_at(request, case, indices);
+        let platform = from.add(displacement.scale(profile.s));
+        let velocity = displacement.scale(profile.ds_per_s);
+        let accel = displacement.scale(profile.dds_per_s2);
+        let ik = lanes::evaluate(geometry, &platform)?;
+        let actuator_accel = ik
+            .jacobian
+            .mul_vec(&accel)
+            .add(ik.velocity_term(geometry, &platform, &velocity));
+        let com_accel = actuator_accel
+            .scale(Lanes::splat(com.actuator_share()))
+            .add(accel.scale(Lanes::splat(com.platform_share())));
+        let force = com_accel.scale(Lanes::splat(com.total_mass_kg));
+        let moment = lanes::shaking_moment_nm(
+            &dynamics,
+            &platform,
+            &accel,
+            &ik.actuators_m,
+            &actuator_accel,
+        );
+        maxima.add(&force, &moment);
+    }
+    Some(maxima.reduce())
+}
+
+/// Below this many samples the motion is not split: the scalar sampler runs it.
+const SHORTEST_SPLIT: usize = 8 * LANES;
+
+/// How far apart two stretches may put the pose of the sample they share, in metres: both meet
+/// the solver's 1e-12 m on the COM, so a larger gap means another branch of solutions.
+const HANDOVER_M: f64 = 1e-9;
+
+/// The COM on its line. A warm start needs the poses before it, so the lanes take four
+/// stretches of the motion, not four neighbouring samples: lane j starts its stretch with a cold
+/// solve and then follows it as the scalar sampler follows the whole motion. Neighbouring
+/// stretches share a sample, where both must reach the same pose: then every lane tracks the
+/// branch of solutions that one pass from the start would. Each pose meets the scalar solver's
+/// tolerance, so the poses differ from the scalar sampler's by less than it.
+fn com_line(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+) -> Option<(f64, f64)> {
+    let samples = request.samples;
+    if samples < SHORTEST_SPLIT {
+        return None;
+    }
+    let (stretch, starts) = stretches(samples);
+    let plan = ComModel::new(planner);
+    let (com, dynamics) = (ComModel::new(robot), DynamicsModel::new(robot));
+    let mismatched = planner != robot;
+    let geometry = &planner.geometry;
+    let settings = SolverSettings::default();
+    let start_com = plan.com(&request.from_m).ok()?;
+    let displacement = plan.com(&request.to_m).ok()? - start_com;
+    let (start, line) = (
+        Vec3Lanes::splat(&start_com),
+        Vec3Lanes::splat(&displacement),
+    );
+    let dt = request.time_s(1);
+    let zero = Vec3Lanes::splat(&Vec3::zeros());
+    let mut history = [zero; 3];
+    let mut rates = (zero, zero);
+    let mut first_poses = [Vec3::zeros(); LANES];
+    // (dS/dp)^-1 at the last poses, for the next sample's chord step.
+    let mut previous_inverse = lanes::Mat3Lanes { rows: [zero; 3] };
+    let mut maxima = Maxima::new();
+    for step in 0..stretch {
+        let profile = profile_at(request, case, starts.map(|first| first + step));
+        let target = start.add(line.scale(profile.s));
+        let (platform, ik) = if step == 0 {
+            first_poses = cold_starts(&plan, request, &target, &profile, &settings)?;
+            let platform = Vec3Lanes::from_vectors(&first_poses);
+            (platform, lanes::evaluate(geometry, &platform)?)
+        } else {
+            let (pose, (velocity, accel)) = (history[0], rates);
+            let predicted = if step >= 3 {
+                history[0]
+                    .sub(history[1])
+                    .scale(Lanes::splat(3.0))
+                    .add(history[2])
+            } else {
+                pose.add(velocity.scale(Lanes::splat(dt)))
+                    .add(accel.scale(Lanes::splat(0.5 * dt * dt)))
+            };
+            chord_step(&plan, &target, &predicted, &previous_inverse, &settings).map_or_else(
+                || settle(&plan, &target, &predicted, &pose, &settings),
+                Some,
+            )?
+        };
+        for lane in 1..LANES {
+            if starts[lane - 1] + step == starts[lane] {
+                let reached = platform.to_vectors()[lane - 1];
+                if (reached - first_poses[lane]).amax() > HANDOVER_M {
+                    return None;
+                }
+            }
+        }
+        let target_velocity = line.scale(profile.ds_per_s);
+        let target_accel = line.scale(profile.dds_per_s2);
+        let (inverse, invertible) = lanes::com_jacobian(&plan, &ik).inverse_masked();
+        if !invertible.all() {
+            return None;
+        }
+        let velocity = inverse.mul_vec(&target_velocity);
+        let velocity_term = ik.velocity_term(geometry, &platform, &velocity);
+        let accel = inverse
+            .mul_vec(&target_accel.sub(velocity_term.scale(Lanes::splat(plan.actuator_share()))));
+        let actuator_accel = ik.jacobian.mul_vec(&accel).add(velocity_term);
+        // As in the scalar sampler: the commanded COM motion on the planner's own robot, the
+        // actual robot's COM otherwise.
+        let com_accel = if mismatched {
+            actuator_accel
+                .scale(Lanes::splat(com.actuator_share()))
+                .add(accel.scale(Lanes::splat(com.platform_share())))
+        } else {
+            target_accel
+        };
+        let force = com_accel.scale(Lanes::splat(com.total_mass_kg));
+        let moment = lanes::shaking_moment_nm(
+            &dynamics,
+            &platform,
+            &accel,
+            &ik.actuators_m,
+            &actuator_accel,
+        );
+        maxima.add(&force, &moment);
+        history = [platform, history[0], history[1]];
+        rates = (velocity, accel);
+        previous_inverse = inverse;
+    }
+    Some(maxima.reduce())
+}
+
+/// The length of the four stretches and where each starts: the shortest length whose four
+/// copies cover the motion with at least one sample shared at each join.
+fn stretches(samples: usize) -> (usize, [usize; LANES]) {
+    let stretch = (samples + LANES - 1).div_ceil(LANES);
+    let starts = std::array::from_fn(|lane| lane * (samples - stretch) / (LANES - 1));
+    (stretch, starts)
+}
+
+/// Each stretch's first pose by the full solver: lane 0 from the start pose, as the scalar
+/// sampler starts; the others from the point as far along the platform's line as their target
+/// is along the COM's (the COM map is close to affine, so that point is close).
+fn cold_starts(
+    plan: &ComModel,
+    request: &MotionRequest,
+    target: &Vec3Lanes,
+    profile: &ProfileLanes,
+    settings: &SolverSettings,
+) -> Option<[Vec3; LANES]> {
+    let targets = target.to_vectors();
+    let fractions = profile.s.to_array();
+    let mut poses = [Vec3::zeros(); LANES];
+    for lane in 0..LANES {
+        let guess = request.from_m + fractions[lane] * (request.to_m - request.from_m);
+        let guess = if lane == 0 { request.from_m } else { guess };
+        poses[lane] = solver::solve_platform(plan, &targets[lane], &guess, settings)
+            .ok()?
+            .platform_m;
+    }
+    Some(poses)
+}
+
+/// One chord step from the guess, with (dS/dp)^-1 of the previous sample in place of the
+/// guess's own, or `None` unless every lane then meets the tolerance. The guess is O(dt^3) off
+/// and dS/dp moves by O(dt) per sample, so the step lands O(dt^4) off: within the tolerance
+/// nearly always, for one evaluation of rho at the guess instead of rho, dS/dp and its inverse.
+#[inline(always)]
+fn chord_step(
+    plan: &ComModel,
+    target: &Vec3Lanes,
+    guess: &Vec3Lanes,
+    previous_inverse: &lanes::Mat3Lanes,
+    settings: &SolverSettings,
+) -> Option<(Vec3Lanes, IkLanes)> {
+    let geometry = &plan.geometry;
+    let (actuators, _, reachable) = lanes::actuators_masked(geometry, guess);
+    let residual = lanes::com_of_state(plan, &actuators, guess).sub(*target);
+    let stepped = guess.sub(previous_inverse.mul_vec(&residual));
+    let (ik, accepted) = lanes::evaluate_masked(geometry, &stepped);
+    let residual_norm = lanes::com_of_state(plan, &ik.actuators_m, &stepped)
+        .sub(*target)
+        .norm_squared()
+        .sqrt();
+    let converged =
+        reachable & accepted & residual_norm.simd_lt(Lanes::splat(settings.tolerance_m));
+    converged.all().then_some((stepped, ik))
+}
+
+/// The warm-started solve of four samples: the one Newton step of
+/// `solver::newton_step_from_close_guess` in every lane at once, and the scalar sampler's full
+/// solver (from the guess, then from the previous pose) in any lane where that step falls short.
+#[inline(always)]
+fn settle(
+    plan: &ComModel,
+    target: &Vec3Lanes,
+    guess: &Vec3Lanes,
+    previous: &Vec3Lanes,
+    settings: &SolverSettings,
+) -> Option<(Vec3Lanes, IkLanes)> {
+    let geometry = &plan.geometry;
+    let tolerance = Lanes::splat(settings.tolerance_m);
+    let residual_norm = |ik: &IkLanes, pose: &Vec3Lanes| {
+        lanes::com_of_state(plan, &ik.actuators_m, pose)
+            .sub(*target)
+            .norm_squared()
+            .sqrt()
+    };
+    let (guess_ik, guess_ok) = lanes::evaluate_masked(geometry, guess);
+    let residual = lanes::com_of_state(plan, &guess_ik.actuators_m, guess).sub(*target);
+    let at_guess = guess_ok & residual.norm_squared().sqrt().simd_lt(tolerance);
+    let (inverse, invertible) = lanes::com_jacobian(plan, &guess_ik).inverse_masked();
+    let stepped = guess.sub(inverse.mul_vec(&residual));
+    let (stepped_ik, stepped_ok) = lanes::evaluate_masked(geometry, &stepped);
+    let after_step = guess_ok
+        & invertible
+        & stepped_ok
+        & residual_norm(&stepped_ik, &stepped).simd_lt(tolerance);
+    if after_step.all() && !at_guess.any() {
+        return Some((stepped, stepped_ik));
+    }
+    // Rare: a lane already at its target, or one whose single step falls short.
+    let (at_guess, after_step) = (at_guess.to_bitmask(), after_step.to_bitmask());
+    let (guesses, steps, previous) = (
+        guess.to_vectors(),
+        stepped.to_vectors(),
+        previous.to_vectors(),
+    );
+    let targets = target.to_vectors();
+    let mut poses = [Vec3::zeros(); LANES];
+    for lane in 0..LANES {
+        let bit = 1 << lane;
+        poses[lane] = if at_guess & bit != 0 {
+            guesses[lane]
+        } else if after_step & bit != 0 {
+            steps[lane]
+        } else {
+            solver::solve_platform(plan, &targets[lane], &guesses[lane], settings)
+                .or_else(|_| {
+                    solver::solve_platform(plan, &targets[lane], &previous[lane], settings)
+                })
+                .ok()?
+                .platform_m
+        };
+    }
+    let platform = Vec3Lanes::from_vectors(&poses);
+    Some((platform, lanes::evaluate(geometry, &platform)?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stretches_cover_the_motion_and_share_a_sample_at_each_join() {
+        for samples in SHORTEST_SPLIT..3000 {
+            let (stretch, starts) = stretches(samples);
+            assert_eq!(starts[0], 0);
+            assert_eq!(starts[LANES - 1] + stretch, samples, "{samples}");
+            for lane in 1..LANES {
+                assert!(starts[lane] > starts[lane - 1], "{samples}: {starts:?}");
+                assert!(
+                    starts[lane] < starts[lane - 1] + stretch,
+                    "{samples}: {starts:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_chord_step_with_a_close_inverse_lands_and_one_from_far_away_declines() {
+        let params = RobotParams::default();
+        let plan = ComModel::new(&params);
+        let settings = SolverSettings::default();
+        let answers = [
+            Vec3::new(0.01, 0.02, -0.03),
+            Vec3::new(-0.05, 0.04, 0.0),
+            Vec3::new(0.03, -0.06, 0.02),
+            Vec3::new(0.08, -0.02, 0.03),
+        ];
+        let targets = Vec3Lanes::from_vectors(&answers.map(|p| plan.com(&p).expect("reachable")));
+        let inverse_at = |poses: &[Vec3; LANES]| {
+            let ik = lanes::evaluate(&plan.geometry, &Vec3Lanes::from_vectors(poses))
+                .expect("reachable");
+            lanes::com_jacobian(&plan, &ik).inverse_masked().0
+        };
+        // As in a 1 ms sample of the paper's motion: the guess a tenth of a nanometre off, the
+        // inverse from the pose 0.2 mm back.
+        let guesses =
+            Vec3Lanes::from_vectors(&answers.map(|p| p + Vec3::new(1e-10, -5e-11, 7e-11)));
+        let close = inverse_at(&answers.map(|p| p - Vec3::new(2e-4, 1e-4, -1e-4)));
+        let (platform, _) = chord_step(&plan, &targets, &guesses, &close, &settings)
+            .expect("every lane lands in one step");
+        for (pose, answer) in platform.to_vectors().iter().zip(&answers) {
+            assert!((pose - answer).amax() < 1e-11, "{pose} vs {answer}");
+        }
+        // The inverse of a pose 10 cm away is no chord for this step: the caller must solve.
+        let far = inverse_at(&answers.map(|p| p * -1.0));
+        assert!(chord_step(&plan, &targets, &guesses, &far, &settings).is_none());
+    }
+
+    #[test]
+    fn each_lane_is_settled_as_the_scalar_sampler_settles_it() {
+        let params = RobotParams::default();
+        let plan = ComModel::new(&params);
+        let settings = SolverSettings::default();
+        let answers = [
+            Vec3::new(0.01, 0.02, -0.03),
+            Vec3::new(-0.05, 0.04, 0.0),
+            Vec3::new(0.03, -0.06, 0.02),
+            Vec3::new(0.08, -0.02, 0.03),
+        ];
+        let targets = answers.map(|p| plan.com(&p).expect("reachable"));
+        // A nanometre off (one step), three centimetres off (the full solver), a micrometre
+        // off (one step), and exactly on the answer (no step).
+        let offsets = [1e-9, 3e-2, 1e-6, 0.0];
+        let guesses: [Vec3; LANES] =
+            std::array::from_fn(|lane| answers[lane] + Vec3::new(1.0, -0.5, 0.7) * offsets[lane]);
+        let (platform, ik) = settle(
+            &plan,
+            &Vec3Lanes::from_vectors(&targets),
+            &Vec3Lanes::from_vectors(&guesses),
+            &Vec3Lanes::from_vectors(&guesses),
+            &settings,
+        )
+        .expect("every lane converges");
+        let poses = platform.to_vectors();
+        let actuators = ik.actuators_m.to_vectors();
+        for lane in 0..LANES {
+            let scalar = solver::newton_step_from_close_guess(
+                &plan,
+                &targets[lane],
+                &guesses[lane],
+                &settings,
+            )
+            .or_else(|| {
+                solver::solve_platform(&plan, &targets[lane], &guesses[lane], &settings).ok()
+            })
+            .expect("the scalar solver converges");
+            assert_eq!(poses[lane], scalar.platform_m, "lane {lane}");
+            assert_eq!(actuators[lane], scalar.ik.actuators_m, "lane {lane}");
+            assert!((poses[lane] - answers[lane]).amax() < 1e-9, "lane {lane}");
+        }
+        assert_eq!(poses[3], guesses[3]);
+    }
+}
