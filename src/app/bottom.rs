@@ -41,7 +41,8 @@ impl OrthoglideApp {
             ui.add(
                 egui::Slider::new(&mut self.view.speed, MIN_SPEED..=MAX_SPEED)
                     .logarithmic(true)
-                    .suffix("x"),
+                    .fixed_decimals(2)
+                    .suffix("×"),
             )
             .on_hover_text("Playback speed relative to real time");
             // On a phone the time slider gets a row of its own.

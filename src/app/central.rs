@@ -222,7 +222,7 @@ impl OrthoglideApp {
         )
     }
 
-    /// The projector's one-line key to the picture.
+    /// The projector's key to the picture, one line per thing shown.
     fn presentation_key(&self) -> String {
         let names: Vec<&str> = self
             .solution
@@ -232,10 +232,10 @@ impl OrthoglideApp {
             .collect();
         match (self.view.show_both, names.as_slice()) {
             (true, [baseline, balanced, ..]) => format!(
-                "solid: {balanced}   translucent: {baseline}   magenta ball: the COM   \
+                "solid: {balanced}\ntranslucent: {baseline}\nmagenta ball: the COM\n\
                  arrows: the shaking force"
             ),
-            _ => "magenta ball: the COM   arrow: the shaking force".to_string(),
+            _ => "magenta ball: the COM\narrow: the shaking force".to_string(),
         }
     }
 
@@ -258,17 +258,19 @@ impl OrthoglideApp {
                 });
         }
         // On a phone the legend would cover the robot; its colours are in the charts' legends.
-        // On a projector one line says which robot is which, under the view.
+        // On a projector a short key says which robot is which, in the view's top left corner:
+        // the camera frames the robot in the middle, and a strip along the bottom covered its
+        // base.
         match self.screen.layout {
             Layout::Narrow => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
                 let galley = painter.layout_no_wrap(
                     self.presentation_key(),
-                    egui::FontId::proportional(11.0),
+                    egui::FontId::proportional(Layout::Presentation.small_text_pt()),
                     colour32(palette::TEXT),
                 );
-                let corner = rect.left_bottom() + Vec2::new(6.0, -6.0 - galley.size().y);
+                let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
                 painter.galley(corner, galley, egui::Color32::PLACEHOLDER);

@@ -143,6 +143,7 @@ impl OrthoglideApp {
                     egui::DragValue::new(&mut carried_kg)
                         .range(0.0..=100.0)
                         .speed(0.01)
+                        .fixed_decimals(2)
                         .suffix(" kg"),
                 )
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
@@ -161,6 +162,7 @@ impl OrthoglideApp {
                 egui::DragValue::new(&mut self.map.planned_payload_kg)
                     .range(0.0..=100.0)
                     .speed(0.01)
+                    .fixed_decimals(2)
                     .suffix(" kg"),
             );
         });
@@ -197,7 +199,7 @@ impl OrthoglideApp {
         if let (Some(informed), Some(actual)) = (informed, actual) {
             ui.label(RichText::new(wording::reduction("peak force", actual).0).strong());
             ui.label(format!(
-                "with the plan made for {:.3} kg; a plan that knows the payload: {}",
+                "with the plan made for {:.2} kg; a plan that knows the payload: {}",
                 self.map.planned_payload_kg,
                 wording::reduction("", informed).0.trim()
             ));

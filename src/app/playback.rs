@@ -20,7 +20,7 @@ impl OrthoglideApp {
         self.view.playing = !self.view.playing;
     }
 
-    /// Advances by the wall-clock time since the last frame times the speed, so "1.00x" is real
+    /// Advances by the wall-clock time since the last frame times the speed, so "1.00×" is real
     /// time however slowly the machine draws.
     pub(super) fn advance_time(&mut self, ctx: &egui::Context) {
         let now_s = ctx.input(|i| i.time);

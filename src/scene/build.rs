@@ -188,7 +188,7 @@ fn add_triad(scene: &mut Scene) {
     {
         let dir = Vec3::AXES[axis];
         scene.line(Vec3::ZERO, dir * length, colour);
-        scene.label(dir * (length + 0.015), name, colour);
+        scene.context_label(dir * (length + 0.015), name, colour);
     }
 }
 
@@ -198,7 +198,7 @@ fn add_reachable(scene: &mut Scene, surface: &RadialSurface) {
         scene.line(to_scene(&from), to_scene(&to), palette::REACHABLE);
     }
     let top = to_scene(&surface.point(0, 0));
-    scene.label(
+    scene.context_label(
         top + Vec3::new(0.0, 0.0, 0.015),
         "reachable set",
         palette::REACHABLE,
@@ -221,7 +221,7 @@ fn add_workspace(scene: &mut Scene, workspace: &WorkspaceBox) {
             }
         }
     }
-    scene.label(Vec3::new(hi.x, lo.y, hi.z), "workspace", palette::WORKSPACE);
+    scene.context_label(Vec3::new(hi.x, lo.y, hi.z), "workspace", palette::WORKSPACE);
 }
 
 /// Alpha of the see-through copy of the paths, drawn over the robot where it hides them.

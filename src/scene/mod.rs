@@ -152,6 +152,9 @@ pub struct Label {
     pub text: String,
     /// The text's colour.
     pub colour: Colour,
+    /// A label about the picture's frame (an axis letter, the workspace's name) rather than
+    /// the motion: it gives way, drawn only where no other label is.
+    pub context: bool,
 }
 
 /// How a legend row draws its swatch.
@@ -197,12 +200,24 @@ impl Scene {
         self.lines.push(LineSegment { from, to, colour });
     }
 
-    /// Adds text anchored at a world point.
+    /// Adds text about the motion (start, end, COM) anchored at a world point.
     pub fn label(&mut self, anchor: Vec3, text: impl Into<String>, colour: Colour) {
         self.labels.push(Label {
             anchor,
             text: text.into(),
             colour,
+            context: false,
+        });
+    }
+
+    /// Adds text about the frame (an axis letter, a region's name), which gives way to the
+    /// motion's labels and to each other.
+    pub fn context_label(&mut self, anchor: Vec3, text: impl Into<String>, colour: Colour) {
+        self.labels.push(Label {
+            anchor,
+            text: text.into(),
+            colour,
+            context: true,
         });
     }
 }

@@ -141,6 +141,35 @@ const PEAK_LABEL_PT: f32 = 18.0;
 /// What the time axis, its numbers and its title take of a chart's height, in points.
 const TIME_AXIS_PT: f32 = 34.0;
 
+/// The time axis's label, with the key to a component chart's line styles in as many words as
+/// the chart's width allows (the long form was cut off on narrow charts).
+fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
+    if !kind.has_components() {
+        return "t [s]";
+    }
+    // The label is centred under the plot, which is narrower than the chart by the y axis.
+    let room = ui.available_width() - 2.0 * Y_AXIS_ALLOWANCE_PT;
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let width = |text: &str| {
+        ui.painter()
+            .layout_no_wrap(text.to_string(), font.clone(), egui::Color32::PLACEHOLDER)
+            .size()
+            .x
+    };
+    [
+        "t [s]      lines: x solid, y dashed, z dotted",
+        "t [s]   x solid, y dashed, z dotted",
+        // The line styles drawn in text: a long dash, two short ones, dots.
+        "t [s]   x ——  y – –  z ···",
+    ]
+    .into_iter()
+    .find(|text| width(text) <= room)
+    .unwrap_or("t [s]")
+}
+
+/// Room kept for the y axis's tick labels and title, in points.
+const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
+
 /// The headroom that keeps the curves and their peak labels below the legend (top right) on a
 /// chart `height_pt` tall with `legend_rows` entries: the data may fill only the height the
 /// legend and a label leave free.
@@ -243,11 +272,7 @@ impl Chart {
             plot = plot.legend(Legend::default());
         }
         let mut plot = plot
-            .x_axis_label(if kind.has_components() {
-                "t [s]      lines: x solid, y dashed, z dotted"
-            } else {
-                "t [s]"
-            })
+            .x_axis_label(x_axis_label(ui, kind))
             .y_axis_label(kind.title())
             .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
             .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])

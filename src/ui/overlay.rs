@@ -1,12 +1,15 @@
 //! Text over the 3D view: projected labels, the legend and a caption.
 
-use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
+use egui::{Color32, FontId, Pos2, Rect, Stroke, Vec2};
 
 use super::colour32;
-use crate::scene::{OrbitCamera, Scene, Swatch, palette};
+use crate::scene::{Label, OrbitCamera, Scene, Swatch, palette};
 
-/// Draws every scene label at its anchor's projection inside `rect` (projection depends only on
-/// the aspect ratio, so points and pixels give the same place).
+/// Draws every scene label near its anchor's projection inside `rect` (projection depends only
+/// on the aspect ratio, so points and pixels give the same place), none over another. The
+/// motion's labels go first, each at its anchor or, where that is taken, just above, below, right
+/// or left of it (at the anchor if all are taken: a motion label is never dropped); the frame's
+/// labels (axis letters, region names) follow, only where one of those places is free.
 pub fn paint_labels(
     painter: &egui::Painter,
     rect: Rect,
@@ -14,15 +17,30 @@ pub fn paint_labels(
     camera: &OrbitCamera,
     font_size: f32,
 ) {
-    for label in &scene.labels {
-        let Some([x, y]) = camera.project(label.anchor, rect.width(), rect.height()) else {
+    let font = FontId::proportional(font_size);
+    let shown: Vec<(&Label, Pos2, std::sync::Arc<egui::Galley>)> = scene
+        .labels
+        .iter()
+        .filter_map(|label| {
+            let [x, y] = camera.project(label.anchor, rect.width(), rect.height())?;
+            let anchor = rect.min + Vec2::new(x, y);
+            rect.contains(anchor).then(|| {
+                let galley =
+                    painter.layout_no_wrap(label.text.clone(), font.clone(), Color32::PLACEHOLDER);
+                (label, anchor, galley)
+            })
+        })
+        .collect();
+    let spots = place_labels(
+        &shown
+            .iter()
+            .map(|(label, anchor, galley)| (*anchor, galley.size(), label.context))
+            .collect::<Vec<_>>(),
+    );
+    for ((label, _, galley), spot) in shown.into_iter().zip(spots) {
+        let Some(spot) = spot else {
             continue;
         };
-        let position = rect.min + Vec2::new(x, y);
-        if !rect.contains(position) {
-            continue;
-        }
-        let font = FontId::proportional(font_size);
         // A halo in the background colour keeps text readable over lines.
         for offset in [
             Vec2::new(1.0, 0.0),
@@ -30,22 +48,51 @@ pub fn paint_labels(
             Vec2::new(0.0, 1.0),
             Vec2::new(0.0, -1.0),
         ] {
-            painter.text(
-                position + offset,
-                Align2::CENTER_CENTER,
-                &label.text,
-                font.clone(),
+            painter.galley_with_override_text_color(
+                spot.min + offset,
+                galley.clone(),
                 colour32(scene.background),
             );
         }
-        painter.text(
-            position,
-            Align2::CENTER_CENTER,
-            &label.text,
-            font,
-            colour32(label.colour),
-        );
+        painter.galley(spot.min, galley, colour32(label.colour));
     }
+}
+
+/// Where each label (anchor, size, whether it is a frame label) goes, in the order given: the
+/// motion's labels first, each at the first free one of five spots (on the anchor, above,
+/// below, right, left), or on the anchor if none is free; then the frame's labels, at a free
+/// spot or nowhere (`None`).
+fn place_labels(labels: &[(Pos2, Vec2, bool)]) -> Vec<Option<Rect>> {
+    let mut spots = vec![None; labels.len()];
+    let mut taken: Vec<Rect> = Vec::new();
+    let order = (0..labels.len())
+        .filter(|&i| !labels[i].2)
+        .chain((0..labels.len()).filter(|&i| labels[i].2));
+    for index in order {
+        let (anchor, size, context) = labels[index];
+        // A full label's size plus the 1 pt kept around each placed label, so that a label
+        // moved aside clears one of its own size at the anchor.
+        let (across, along) = (size.x + 2.5, size.y + 2.5);
+        let candidates = [
+            Vec2::ZERO,
+            Vec2::new(0.0, -along),
+            Vec2::new(0.0, along),
+            Vec2::new(across, 0.0),
+            Vec2::new(-across, 0.0),
+        ]
+        .map(|offset| Rect::from_center_size(anchor + offset, size));
+        let free = candidates
+            .iter()
+            .find(|spot| !taken.iter().any(|other| other.intersects(**spot)));
+        let spot = match (free, context) {
+            (Some(spot), _) => *spot,
+            (None, false) => candidates[0],
+            (None, true) => continue,
+        };
+        taken.push(spot.expand(1.0));
+        spots[index] = Some(spot);
+    }
+    spots
 }
 
 fn paint_swatch(painter: &egui::Painter, rect: Rect, swatch: Swatch, colour: Color32) {
@@ -97,4 +144,51 @@ pub fn legend(ui: &mut egui::Ui, scene: &Scene, font_size: f32) {
                 });
             }
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn overlap(a: &Rect, b: &Rect) -> bool {
+        a.intersects(*b)
+    }
+
+    #[test]
+    fn labels_at_one_point_move_apart_and_frame_labels_give_way() {
+        let at = Pos2::new(100.0, 100.0);
+        let size = Vec2::new(30.0, 12.0);
+        // COM, start and end on top of each other, then five axis letters and region names.
+        let mut labels = vec![(at, size, false); 3];
+        labels.extend([(at, size, true); 5]);
+        let spots = place_labels(&labels);
+        let placed: Vec<Rect> = spots.iter().flatten().copied().collect();
+        for (i, a) in placed.iter().enumerate() {
+            for b in &placed[i + 1..] {
+                assert!(!overlap(a, b), "{a:?} over {b:?}");
+            }
+        }
+        // Every motion label is drawn, at its anchor or one label's size (and a gap) from it.
+        for spot in &spots[..3] {
+            let spot = spot.expect("a motion label is never dropped");
+            assert!((spot.center() - at).length() <= size.x + 3.0, "{spot:?}");
+        }
+        // Five spots around the point: the three motion labels leave two for the rest.
+        assert_eq!(spots[3..].iter().flatten().count(), 2);
+    }
+
+    #[test]
+    fn a_motion_label_keeps_its_anchor_when_a_frame_label_came_first() {
+        let size = Vec2::new(30.0, 12.0);
+        let labels = [
+            (Pos2::new(50.0, 50.0), size, true),
+            (Pos2::new(52.0, 50.0), size, false),
+        ];
+        let spots = place_labels(&labels);
+        assert_eq!(spots[1], Some(Rect::from_center_size(labels[1].0, size)));
+        assert!(!overlap(
+            &spots[0].expect("moved aside"),
+            &spots[1].unwrap()
+        ));
+    }
 }
