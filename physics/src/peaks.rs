@@ -49,10 +49,29 @@ impl Maxima {
         }
     }
 
+    /// Adds four instants' loads, as the scalar sampler's `fill` works them out: F = M S'' with
+    /// S'' the commanded one where given, else the robot's own from the sliders' and platform's
+    /// accelerations; the moment from the link motion.
     #[inline(always)]
-    fn add(&mut self, force_n: &Vec3Lanes, moment_nm: &Vec3Lanes) {
-        self.force_sq = self.force_sq.max(force_n.norm_squared());
-        self.moment_sq = self.moment_sq.max(moment_nm.norm_squared());
+    fn add_instants(
+        &mut self,
+        (com, dynamics): &(ComModel, DynamicsModel),
+        platform: &Vec3Lanes,
+        accel: &Vec3Lanes,
+        ik: &IkLanes,
+        actuator_accel: &Vec3Lanes,
+        commanded_com_accel: Option<Vec3Lanes>,
+    ) {
+        let com_accel = commanded_com_accel.unwrap_or_else(|| {
+            actuator_accel
+                .scale(Lanes::splat(com.actuator_share()))
+                .add(accel.scale(Lanes::splat(com.platform_share())))
+        });
+        let force = com_accel.scale(Lanes::splat(com.total_mass_kg));
+        let moment =
+            lanes::shaking_moment_nm(dynamics, platform, accel, &ik.actuators_m, actuator_accel);
+        self.force_sq = self.force_sq.max(force.norm_squared());
+        self.moment_sq = self.moment_sq.max(moment.norm_squared());
     }
 
     fn reduce(&self) -> (f64, f64) {
@@ -92,7 +111,8 @@ fn platform_line(
     request: &MotionRequest,
     case: &CaseSpec,
 ) -> Option<(f64, f64)> {
-    let (com, dynamics) = (ComModel::new(robot), DynamicsModel::new(robot));
+    // The robot the motion runs on, whose loads are reported.
+    let actual = (ComModel::new(robot), DynamicsModel::new(robot));
     let geometry = &robot.geometry;
     let from = Vec3Lanes::splat(&request.from_m);
     let displacement = Vec3Lanes::splat(&(request.to_m - request.from_m));
@@ -109,18 +129,7 @@ fn platform_line(
             .jacobian
             .mul_vec(&accel)
             .add(ik.velocity_term(geometry, &platform, &velocity));
-        let com_accel = actuator_accel
-            .scale(Lanes::splat(com.actuator_share()))
-            .add(accel.scale(Lanes::splat(com.platform_share())));
-        let force = com_accel.scale(Lanes::splat(com.total_mass_kg));
-        let moment = lanes::shaking_moment_nm(
-            &dynamics,
-            &platform,
-            &accel,
-            &ik.actuators_m,
-            &actuator_accel,
-        );
-        maxima.add(&force, &moment);
+        maxima.add_instants(&actual, &platform, &accel, &ik, &actuator_accel, None);
     }
     Some(maxima.reduce())
 }
@@ -150,7 +159,8 @@ fn com_line(
     }
     let (stretch, starts) = stretches(samples);
     let plan = ComModel::new(planner);
-    let (com, dynamics) = (ComModel::new(robot), DynamicsModel::new(robot));
+    // The robot the motion runs on, whose loads are reported.
+    let actual = (ComModel::new(robot), DynamicsModel::new(robot));
     let mismatched = planner != robot;
     let geometry = &planner.geometry;
     let settings = SolverSettings::default();
@@ -212,22 +222,8 @@ fn com_line(
         let actuator_accel = ik.jacobian.mul_vec(&accel).add(velocity_term);
         // As in the scalar sampler: the commanded COM motion on the planner's own robot, the
         // actual robot's COM otherwise.
-        let com_accel = if mismatched {
-            actuator_accel
-                .scale(Lanes::splat(com.actuator_share()))
-                .add(accel.scale(Lanes::splat(com.platform_share())))
-        } else {
-            target_accel
-        };
-        let force = com_accel.scale(Lanes::splat(com.total_mass_kg));
-        let moment = lanes::shaking_moment_nm(
-            &dynamics,
-            &platform,
-            &accel,
-            &ik.actuators_m,
-            &actuator_accel,
-        );
-        maxima.add(&force, &moment);
+        let commanded = (!mismatched).then_some(target_accel);
+        maxima.add_instants(&actual, &platform, &accel, &ik, &actuator_accel, commanded);
         history = [platform, history[0], history[1]];
         rates = (velocity, accel);
         previous_inverse = inverse;
@@ -372,17 +368,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_chord_step_with_a_close_inverse_lands_and_one_from_far_away_declines() {
-        let params = RobotParams::default();
-        let plan = ComModel::new(&params);
-        let settings = SolverSettings::default();
+    /// The paper's robot, the solver's settings and four reachable poses, one per lane.
+    fn four_poses() -> (ComModel, SolverSettings, [Vec3; LANES]) {
         let answers = [
             Vec3::new(0.01, 0.02, -0.03),
             Vec3::new(-0.05, 0.04, 0.0),
             Vec3::new(0.03, -0.06, 0.02),
             Vec3::new(0.08, -0.02, 0.03),
         ];
+        (
+            ComModel::new(&RobotParams::default()),
+            SolverSettings::default(),
+            answers,
+        )
+    }
+
+    #[test]
+    fn a_chord_step_with_a_close_inverse_lands_and_one_from_far_away_declines() {
+        let (plan, settings, answers) = four_poses();
         let targets = Vec3Lanes::from_vectors(&answers.map(|p| plan.com(&p).expect("reachable")));
         let inverse_at = |poses: &[Vec3; LANES]| {
             let ik = lanes::evaluate(&plan.geometry, &Vec3Lanes::from_vectors(poses))
@@ -406,15 +409,7 @@ mod tests {
 
     #[test]
     fn each_lane_is_settled_as_the_scalar_sampler_settles_it() {
-        let params = RobotParams::default();
-        let plan = ComModel::new(&params);
-        let settings = SolverSettings::default();
-        let answers = [
-            Vec3::new(0.01, 0.02, -0.03),
-            Vec3::new(-0.05, 0.04, 0.0),
-            Vec3::new(0.03, -0.06, 0.02),
-            Vec3::new(0.08, -0.02, 0.03),
-        ];
+        let (plan, settings, answers) = four_poses();
         let targets = answers.map(|p| plan.com(&p).expect("reachable"));
         // A nanometre off (one step), three centimetres off (the full solver), a micrometre
         // off (one step), and exactly on the answer (no step).
