@@ -218,7 +218,10 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     harness.run_steps(4);
     retype(&mut harness, "1", "0");
     let message = harness.state().message().unwrap_or_default().to_string();
-    assert_eq!(message, "0 refused: duration must lie in [0.001, 10000] s");
+    assert_eq!(
+        message,
+        "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s"
+    );
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand beside the field as well as in the status line.
     assert!(harness.get_all_by_label(&message).count() >= 1);

@@ -97,7 +97,9 @@ impl OrthoglideApp {
                 if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
                     ui.label(
                         RichText::new(format!(
-                            "{} against the baseline {}",
+                            // Short enough not to wrap the baseline's name onto a line
+                            // of its own at 1280 px.
+                            "{} against {}",
                             balanced.name, baseline.name
                         ))
                         .size((size * 0.45).max(11.0)),

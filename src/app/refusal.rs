@@ -60,7 +60,8 @@ impl Refusal {
     /// The words on screen: with the typed value where the field no longer shows it.
     pub(crate) fn shown(&self) -> String {
         match &self.typed {
-            Some(typed) => format!("{typed} refused: {}", self.plain),
+            // Quoted: "0 refused" read as "nothing was refused".
+            Some(typed) => format!("\u{201c}{typed}\u{201d} refused: {}", self.plain),
             None => self.plain.clone(),
         }
     }

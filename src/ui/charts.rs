@@ -93,6 +93,19 @@ impl ChartKind {
         }
     }
 
+    /// The title in a few characters, for a chart too short for `title` along its y axis.
+    pub fn short_title(self) -> &'static str {
+        match self {
+            ChartKind::ForceMagnitude => "|F| [N]",
+            ChartKind::ForceComponents => "F [N]",
+            ChartKind::MomentMagnitude => "|M| [N m]",
+            ChartKind::ActuatorPositions => "rho [m]",
+            ChartKind::ActuatorSpeeds => "rho' [m/s]",
+            ChartKind::ActuatorForces => "f [N]",
+            ChartKind::ActuatorPowers => "P [W]",
+        }
+    }
+
     /// x, y and z lines per case rather than one magnitude.
     pub(super) fn has_components(self) -> bool {
         self.components(&Sample::default()).is_some()
@@ -166,6 +179,26 @@ fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
     .find(|text| width(text) <= room)
     .unwrap_or("t [s]")
 }
+
+/// The y axis's title, short where the long one would run past a chart `height_pt` tall (on a
+/// projector it ran into the playback row above).
+fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'static str {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let length = ui
+        .painter()
+        .layout_no_wrap(kind.title().to_string(), font, egui::Color32::PLACEHOLDER)
+        .size()
+        .x;
+    // The title is centred beside the plot, which leaves room for the x axis below it.
+    if length <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
+        kind.title()
+    } else {
+        kind.short_title()
+    }
+}
+
+/// Room kept below the plot for the x axis's tick labels and title, in points.
+const X_AXIS_ALLOWANCE_PT: f32 = 30.0;
 
 /// Room kept for the y axis's tick labels and title, in points.
 const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
@@ -273,7 +306,7 @@ impl Chart {
         }
         let mut plot = plot
             .x_axis_label(x_axis_label(ui, kind))
-            .y_axis_label(kind.title())
+            .y_axis_label(y_axis_label(ui, kind, self.height))
             .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
             .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])
             .allow_drag(false)

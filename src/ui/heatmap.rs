@@ -135,11 +135,11 @@ pub fn show(
 ) -> HeatmapResponse {
     let (u, v, normal) = map.spec.plane.axes();
     let title = format!(
-        "peak {} reduction, {} slice at {} = {:.3} m",
+        "peak {} reduction, {} slice at {} = {} m",
         quantity.name(),
         map.spec.plane.name(),
         AXIS_NAMES[normal],
-        map.spec.at_m
+        super::wording::signed_number(map.spec.at_m, 3)
     );
     // A label, so that a narrow column wraps the title instead of cutting it.
     ui.label(

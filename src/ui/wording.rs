@@ -38,6 +38,12 @@ pub fn signed_change(change_percent: f64) -> String {
     }
 }
 
+/// A number with `decimals` decimals and a true minus sign, as the results write it: "0.050",
+/// and for -0.11 with 3 decimals "\u{2212}0.110".
+pub fn signed_number(value: f64, decimals: usize) -> String {
+    format!("{value:.decimals$}").replace('-', "\u{2212}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -55,5 +61,7 @@ mod tests {
         assert_eq!(signed_change(-0.04), "0.0 %");
         assert_eq!(signed_change(-27.46), "\u{2212}27.5 %");
         assert_eq!(signed_change(3.0), "+3.0 %");
+        assert_eq!(signed_number(-0.11, 3), "\u{2212}0.110");
+        assert_eq!(signed_number(0.05, 3), "0.050");
     }
 }
