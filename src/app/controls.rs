@@ -12,6 +12,9 @@ use crate::scene::palette;
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 const FIELD_WIDTH: f32 = 64.0;
+/// Start and target coordinates: wide enough for a sign and three decimals ("-0.075" was cut
+/// to "-0.07" at `FIELD_WIDTH`); the rows have room, unlike gravity's beside its long label.
+const POSE_FIELD_WIDTH: f32 = 74.0;
 
 fn profile_label(profile: &Profile) -> &'static str {
     match profile {
@@ -90,9 +93,9 @@ impl OrthoglideApp {
                 AXES[axis]
             );
             let marked = self.marked(ids[axis]);
-            let committed = self
-                .fields
-                .number(ui, ids[axis], value, FIELD_WIDTH, &tooltip, marked);
+            let committed =
+                self.fields
+                    .number(ui, ids[axis], value, POSE_FIELD_WIDTH, &tooltip, marked);
             self.commit_number(ids[axis], committed, |s, v| {
                 if end {
                     s.to_m[axis] = v;
@@ -228,10 +231,15 @@ impl OrthoglideApp {
     pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.label(RichText::new("Motion").strong());
-            egui::Grid::new("motion").num_columns(4).show(ui, |ui| {
-                self.vector_row(ui, "start [m]", FROM_IDS, false);
-                self.vector_row(ui, "target [m]", TO_IDS, true);
-            });
+            // A grid cell offers a text field the column's width of the frame before, so
+            // without a minimum the first fields never grew to their desired width.
+            egui::Grid::new("motion")
+                .num_columns(4)
+                .min_col_width(POSE_FIELD_WIDTH)
+                .show(ui, |ui| {
+                    self.vector_row(ui, "start [m]", FROM_IDS, false);
+                    self.vector_row(ui, "target [m]", TO_IDS, true);
+                });
             egui::Grid::new("duration").num_columns(2).show(ui, |ui| {
                 ui.label("duration [s]");
                 let tooltip = format!("{}; {}", DURATION.tooltip, DURATION.requirement());
