@@ -238,7 +238,19 @@ pub(super) fn draw_cursor(
         .iter()
         .map(|(_, v)| *v)
         .fold(f64::NEG_INFINITY, f64::max);
+    // A label's height in plot units, and the line it must not reach: these are magnitudes, so
+    // the x axis at zero (or the plot's bottom edge, were it higher). A label hung below a point
+    // near zero sat on the axis line.
+    let body_pt = plot
+        .ctx()
+        .global_style()
+        .text_styles
+        .get(&egui::TextStyle::Body)
+        .map_or(14.0, |font| font.size);
+    let label_height = 1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs();
+    let floor = plot.plot_bounds().min()[1].max(0.0);
     for &(case, value) in &values {
+        let above = label_goes_above(value, highest, floor, label_height);
         let colour = colour32(case.colour);
         plot.points(
             Points::new("", vec![[t_s, value]])
@@ -254,17 +266,23 @@ pub(super) fn draw_cursor(
                 egui::RichText::new(format!(" {value:.3} {unit} ")).strong(),
             )
             .id(("cursor label", case.name))
-            .anchor(cursor_label_anchor(t_s, duration_s, value >= highest))
+            .anchor(cursor_label_anchor(t_s, duration_s, above))
             .color(colour),
         );
     }
 }
 
+/// Whether a cursor value's label stands above its point: the highest value's does, the others
+/// hang below so that two close values never write over each other, unless hanging below would
+/// reach `floor` (the x axis) and the highest value is far enough above to leave room.
+fn label_goes_above(value: f64, highest: f64, floor: f64, label_height: f64) -> bool {
+    value >= highest || (value - floor < label_height && highest - value > 2.0 * label_height)
+}
+
 /// A cursor value's label: beside the cursor on the side with room (right of it in the first
-/// half of the motion), the highest value's label above its point and the others below, so two
-/// close values never write over each other.
-fn cursor_label_anchor(t_s: f64, duration_s: f64, highest: bool) -> egui::Align2 {
-    match (!cursor_labels_extend_right(t_s, duration_s), highest) {
+/// half of the motion), above or below its point as `label_goes_above` says.
+fn cursor_label_anchor(t_s: f64, duration_s: f64, above: bool) -> egui::Align2 {
+    match (!cursor_labels_extend_right(t_s, duration_s), above) {
         (false, true) => egui::Align2::LEFT_BOTTOM,
         (false, false) => egui::Align2::LEFT_TOP,
         (true, true) => egui::Align2::RIGHT_BOTTOM,
@@ -276,6 +294,18 @@ fn cursor_label_anchor(t_s: f64, duration_s: f64, highest: bool) -> egui::Align2
 mod tests {
     use super::*;
     use crate::physics::Vec3;
+
+    #[test]
+    fn a_low_value_label_stands_above_its_point_only_where_there_is_room() {
+        let height = 0.1;
+        // The highest always above; a middling one below.
+        assert!(label_goes_above(1.3, 1.3, 0.0, height));
+        assert!(!label_goes_above(0.9, 1.3, 0.0, height));
+        // Near the axis: above, as the highest is far off.
+        assert!(label_goes_above(0.05, 1.3, 0.0, height));
+        // Near the axis but the highest close by: below, or the two labels would meet.
+        assert!(!label_goes_above(0.05, 0.2, 0.0, height));
+    }
 
     #[test]
     fn thinning_keeps_both_ends_and_bounds_the_count() {
