@@ -373,7 +373,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
                 1000.0 * scale
             ),
             colour: palette::TEXT,
-            swatch: Swatch::Line,
+            swatch: Swatch::Arrow,
         });
     }
     for (index, case) in cases.iter().enumerate() {

@@ -166,6 +166,8 @@ pub enum Swatch {
     Dots,
     /// A disc with an outline: the COM marker.
     Marker,
+    /// An arrow: the force arrows (drawn in each case's colour; the swatch is neutral).
+    Arrow,
 }
 
 /// One row of the legend.

@@ -118,6 +118,26 @@ fn paint_swatch(painter: &egui::Painter, rect: Rect, swatch: Swatch, colour: Col
             painter.circle_filled(centre, radius * 1.25, colour32(palette::COM_OUTLINE));
             painter.circle_filled(centre, radius, colour);
         }
+        Swatch::Arrow => {
+            let (tail, tip) = (
+                Pos2::new(rect.left(), centre.y),
+                Pos2::new(rect.right(), centre.y),
+            );
+            let head = rect.height() * 0.4;
+            painter.line_segment(
+                [tail, tip - Vec2::new(head, 0.0)],
+                Stroke::new(rect.height() * 0.2, colour),
+            );
+            painter.add(egui::Shape::convex_polygon(
+                vec![
+                    tip,
+                    tip + Vec2::new(-head * 1.3, -head * 0.75),
+                    tip + Vec2::new(-head * 1.3, head * 0.75),
+                ],
+                colour,
+                Stroke::NONE,
+            ));
+        }
     }
 }
 
