@@ -57,6 +57,51 @@ impl Extreme {
     }
 }
 
+/// Where along a constant curve its label goes (the time `peak_label_place` anchors it at): of
+/// a few places, near the start, the end, the middle and the quarters, the first that is clear of
+/// the cursor and that the fewest samples of the `others` curves cross, a sample crossing where
+/// it lies in the label's time span with its value in `band` (the label's height above the
+/// curve). Near the start when nothing is clear.
+fn constant_label_place(
+    kind: ChartKind,
+    others: &[&[Sample]],
+    band: (f64, f64),
+    cursor_s: Option<f64>,
+    duration_s: f64,
+) -> f64 {
+    let width = LABEL_WIDTH_SHARE * duration_s;
+    let crossings = |at_s: f64| {
+        let (from_s, to_s) = match label_anchor(at_s, duration_s) {
+            egui::Align2::LEFT_BOTTOM => (at_s, at_s + width),
+            egui::Align2::RIGHT_BOTTOM => (at_s - width, at_s),
+            _ => (at_s - 0.5 * width, at_s + 0.5 * width),
+        };
+        others
+            .iter()
+            .flat_map(|samples| samples.iter())
+            .filter(|s| s.t_s >= from_s && s.t_s <= to_s)
+            .filter(|s| (band.0..=band.1).contains(&kind.magnitude(s)))
+            .count()
+    };
+    [0.03, 0.97, 0.5, 0.25, 0.75]
+        .map(|share| share * duration_s)
+        .into_iter()
+        .filter(|&at_s| !near_cursor(at_s, cursor_s, duration_s))
+        .min_by_key(|&at_s| crossings(at_s))
+        .unwrap_or(0.03 * duration_s)
+}
+
+/// A text label's height in plot units (egui's body text, with its line spacing).
+fn label_height(plot: &egui_plot::PlotUi) -> f64 {
+    let body_pt = plot
+        .ctx()
+        .global_style()
+        .text_styles
+        .get(&egui::TextStyle::Body)
+        .map_or(14.0, |font| font.size);
+    1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs()
+}
+
 /// Where a label goes so that it stays inside the plot: anchored on its left near the start,
 /// on its right near the end.
 fn label_anchor(time_s: f64, duration_s: f64) -> egui::Align2 {
@@ -140,6 +185,7 @@ pub(super) fn draw_case(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
     case: &CaseSeries,
+    all_cases: &[CaseSeries],
     duration_s: f64,
     cursor_s: Option<f64>,
 ) {
@@ -182,15 +228,17 @@ pub(super) fn draw_case(
             );
             (time_s, format!("peak {value:.3} {unit}"))
         }
-        // No point is the peak of a flat curve: the label sits near the start, or near the end
-        // while the cursor is at the start.
+        // No point is the peak of a flat curve: the label goes where no other curve crosses it
+        // and the cursor is not.
         Extreme::Constant { value } => {
-            let start = 0.03 * duration_s;
-            let place = if near_cursor(start, cursor_s, duration_s) {
-                duration_s - start
-            } else {
-                start
-            };
+            let others: Vec<&[Sample]> = all_cases
+                .iter()
+                .filter(|other| !std::ptr::eq(*other, case))
+                .map(|other| other.samples)
+                .collect();
+            // The label's height, and as much again for its lift above the curve.
+            let band = (value, value + 2.0 * label_height(plot));
+            let place = constant_label_place(kind, &others, band, cursor_s, duration_s);
             (place, format!("constant {value:.3} {unit}"))
         }
     };
@@ -238,16 +286,9 @@ pub(super) fn draw_cursor(
         .iter()
         .map(|(_, v)| *v)
         .fold(f64::NEG_INFINITY, f64::max);
-    // A label's height in plot units, and the line it must not reach: these are magnitudes, so
-    // the x axis at zero (or the plot's bottom edge, were it higher). A label hung below a point
-    // near zero sat on the axis line.
-    let body_pt = plot
-        .ctx()
-        .global_style()
-        .text_styles
-        .get(&egui::TextStyle::Body)
-        .map_or(14.0, |font| font.size);
-    let label_height = 1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs();
+    // The line a label must not reach: these are magnitudes, so the x axis at zero (or the
+    // plot's bottom edge, were it higher). A label hung below a point near zero sat on the axis.
+    let label_height = label_height(plot);
     let floor = plot.plot_bounds().min()[1].max(0.0);
     for &(case, value) in &values {
         let above = label_goes_above(value, highest, floor, label_height);
@@ -294,6 +335,33 @@ fn cursor_label_anchor(t_s: f64, duration_s: f64, above: bool) -> egui::Align2 {
 mod tests {
     use super::*;
     use crate::physics::Vec3;
+
+    #[test]
+    fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
+        // The other case's |F| humps as the quintic's does (1.86 N at t = 0.25 and 0.75), so it
+        // crosses the band above a constant 1.314 N near the start and the end, not mid-way.
+        let other: Vec<Sample> = (0..=100)
+            .map(|k| {
+                let t_s = k as f64 / 100.0;
+                Sample {
+                    t_s,
+                    force_n: Vec3::new(
+                        1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs(),
+                        0.0,
+                        0.0,
+                    ),
+                    ..Sample::default()
+                }
+            })
+            .collect();
+        let band = (1.314, 1.6);
+        let kind = ChartKind::ForceMagnitude;
+        let place = constant_label_place(kind, &[&other], band, None, 1.0);
+        assert_eq!(place, 0.5);
+        // Alone, it keeps its place near the start; with the cursor there, it moves on.
+        assert_eq!(constant_label_place(kind, &[], band, None, 1.0), 0.03);
+        assert_eq!(constant_label_place(kind, &[], band, Some(0.05), 1.0), 0.97);
+    }
 
     #[test]
     fn a_low_value_label_stands_above_its_point_only_where_there_is_room() {

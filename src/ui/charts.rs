@@ -320,7 +320,7 @@ impl Chart {
         }
         let response = plot.show(ui, |plot| {
             for case in cases {
-                chart_marks::draw_case(plot, kind, case, duration_s, self.cursor_s);
+                chart_marks::draw_case(plot, kind, case, cases, duration_s, self.cursor_s);
             }
             if let Some(t_s) = self.cursor_s {
                 chart_marks::draw_cursor(plot, kind, cases, t_s, duration_s);
