@@ -381,3 +381,87 @@ pub(crate) fn shaking_moment_nm(
         z: -rate.z,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::LinkMotion;
+    use crate::kinematics;
+    use crate::params::RobotParams;
+
+    /// Three reachable poses and, in lane 3, one the x leg cannot reach (y^2 + z^2 > L^2).
+    const POSES: [[f64; 3]; LANES] = [
+        [0.01, 0.02, -0.03],
+        [-0.1, 0.07, -0.11],
+        [0.12, -0.05, 0.08],
+        [0.0, 0.3, 0.3],
+    ];
+
+    fn poses() -> [Vec3; LANES] {
+        POSES.map(Vec3::from)
+    }
+
+    #[test]
+    fn each_lane_is_the_scalar_kinematics_to_the_last_bit_and_a_refusal_is_masked() {
+        let params = RobotParams::default();
+        let (ik, accepted) = evaluate_masked(&params.geometry, &Vec3Lanes::from_vectors(&poses()));
+        assert_eq!(accepted.to_bitmask(), 0b0111);
+        assert!(evaluate(&params.geometry, &Vec3Lanes::from_vectors(&poses())).is_none());
+        let actuators = ik.actuators_m.to_vectors();
+        let rows = ik.jacobian.rows.map(Vec3Lanes::to_vectors);
+        let com = ComModel::new(&params);
+        let (inverse, invertible) = com_jacobian(&com, &ik).inverse_masked();
+        let inverse_rows = inverse.rows.map(Vec3Lanes::to_vectors);
+        for (lane, pose) in poses().iter().enumerate().take(3) {
+            let scalar = kinematics::evaluate(&params.geometry, pose).expect("reachable");
+            assert_eq!(actuators[lane], scalar.actuators_m, "lane {lane}");
+            for (r, row) in rows.iter().enumerate() {
+                assert_eq!(row[lane], scalar.jacobian.row(r).transpose(), "lane {lane}");
+            }
+            let scalar_inverse =
+                solver::invert_com_jacobian(&com.jacobian(&scalar)).expect("invertible");
+            assert_ne!(invertible.to_bitmask() & (1 << lane), 0);
+            for (r, row) in inverse_rows.iter().enumerate() {
+                assert_eq!(row[lane], scalar_inverse.row(r).transpose(), "lane {lane}");
+            }
+        }
+    }
+
+    #[test]
+    fn each_lane_is_the_scalar_moment_and_velocity_term_to_the_last_bit() {
+        let params = RobotParams::default();
+        let dynamics = DynamicsModel::new(&params);
+        let p = poses().map(|p| p * 0.5);
+        let ik = evaluate(&params.geometry, &Vec3Lanes::from_vectors(&p)).expect("reachable");
+        let velocity = [0.3, -0.2, 0.1, 0.05].map(|v| Vec3::new(v, 2.0 * v, -v));
+        let accel = [1.5, -0.7, 2.2, -3.1].map(|a| Vec3::new(-a, 0.5 * a, a));
+        let rho_accel = [0.4, 1.1, -0.9, 2.5].map(|a| Vec3::new(a, -a, 0.3 * a));
+        let lanes_term = ik
+            .velocity_term(
+                &params.geometry,
+                &Vec3Lanes::from_vectors(&p),
+                &Vec3Lanes::from_vectors(&velocity),
+            )
+            .to_vectors();
+        let lanes_moment = shaking_moment_nm(
+            &dynamics,
+            &Vec3Lanes::from_vectors(&p),
+            &Vec3Lanes::from_vectors(&accel),
+            &ik.actuators_m,
+            &Vec3Lanes::from_vectors(&rho_accel),
+        )
+        .to_vectors();
+        for lane in 0..LANES {
+            let scalar = kinematics::evaluate(&params.geometry, &p[lane]).expect("reachable");
+            let term = scalar.velocity_term(&params.geometry, &p[lane], &velocity[lane]);
+            assert_eq!(lanes_term[lane], term, "lane {lane}");
+            let moment = dynamics.shaking_moment_nm(&LinkMotion {
+                platform_m: p[lane],
+                platform_accel_mps2: accel[lane],
+                actuators_m: scalar.actuators_m,
+                actuator_accel_mps2: rho_accel[lane],
+            });
+            assert_eq!(lanes_moment[lane], moment, "lane {lane}");
+        }
+    }
+}
