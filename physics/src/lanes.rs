@@ -278,6 +278,7 @@ pub(crate) fn evaluate(geometry: &Geometry, p: &Vec3Lanes) -> Option<IkLanes> {
     let (ik, accepted) = evaluate_masked(geometry, p);
     accepted.all().then_some(ik)
 }
+
 impl IkLanes {
     /// `IkPoint::velocity_term` for four instants.
     #[inline(always)]

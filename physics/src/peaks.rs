@@ -239,9 +239,9 @@ fn stretches(samples: usize) -> (usize, [usize; LANES]) {
     (stretch, starts)
 }
 
-/// Each stretch's first pose by the full solver: lane 0 from the start pose, as the scalar
-/// sampler starts; the others from the point as far along the platform's line as their target
-/// is along the COM's (the COM map is close to affine, so that point is close).
+/// Each stretch's first pose by the full solver, from the point as far along the platform's
+/// line as its target is along the COM's (the COM map is close to affine, so that point is
+/// close).
 fn cold_starts(
     plan: &ComModel,
     request: &MotionRequest,
@@ -253,8 +253,8 @@ fn cold_starts(
     let fractions = profile.s.to_array();
     let mut poses = [Vec3::zeros(); LANES];
     for lane in 0..LANES {
+        // Lane 0's fraction is s(0) = 0: the start pose, where the scalar sampler starts.
         let guess = request.from_m + fractions[lane] * (request.to_m - request.from_m);
-        let guess = if lane == 0 { request.from_m } else { guess };
         poses[lane] = solver::solve_platform(plan, &targets[lane], &guess, settings)
             .ok()?
             .platform_m;

@@ -76,10 +76,14 @@ fn constant_label_place(
             egui::Align2::RIGHT_BOTTOM => (at_s - width, at_s),
             _ => (at_s - 0.5 * width, at_s + 0.5 * width),
         };
+        // Samples are in time order: only the label's span is looked at (this runs every frame).
         others
             .iter()
-            .flat_map(|samples| samples.iter())
-            .filter(|s| s.t_s >= from_s && s.t_s <= to_s)
+            .flat_map(|samples| {
+                let first = samples.partition_point(|s| s.t_s < from_s);
+                let end = samples.partition_point(|s| s.t_s <= to_s);
+                &samples[first..end.max(first)]
+            })
             .filter(|s| (band.0..=band.1).contains(&kind.magnitude(s)))
             .count()
     };

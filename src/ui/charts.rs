@@ -162,13 +162,6 @@ fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
     }
     // The label is centred under the plot, which is narrower than the chart by the y axis.
     let room = ui.available_width() - 2.0 * Y_AXIS_ALLOWANCE_PT;
-    let font = egui::TextStyle::Body.resolve(ui.style());
-    let width = |text: &str| {
-        ui.painter()
-            .layout_no_wrap(text.to_string(), font.clone(), egui::Color32::PLACEHOLDER)
-            .size()
-            .x
-    };
     [
         "t [s]      lines: x solid, y dashed, z dotted",
         "t [s]   x solid, y dashed, z dotted",
@@ -176,21 +169,24 @@ fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
         "t [s]   x ——  y – –  z ···",
     ]
     .into_iter()
-    .find(|text| width(text) <= room)
+    .find(|text| axis_text_width_pt(ui, text) <= room)
     .unwrap_or("t [s]")
+}
+
+/// How wide an axis title is in body text, in points (egui caches the layout).
+fn axis_text_width_pt(ui: &egui::Ui, text: &str) -> f32 {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    ui.painter()
+        .layout_no_wrap(text.to_string(), font, egui::Color32::PLACEHOLDER)
+        .size()
+        .x
 }
 
 /// The y axis's title, short where the long one would run past a chart `height_pt` tall (on a
 /// projector it ran into the playback row above).
 fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'static str {
-    let font = egui::TextStyle::Body.resolve(ui.style());
-    let length = ui
-        .painter()
-        .layout_no_wrap(kind.title().to_string(), font, egui::Color32::PLACEHOLDER)
-        .size()
-        .x;
     // The title is centred beside the plot, which leaves room for the x axis below it.
-    if length <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
+    if axis_text_width_pt(ui, kind.title()) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
         kind.title()
     } else {
         kind.short_title()
