@@ -4,8 +4,13 @@
 //! (the same formulas in the same order, IEEE arithmetic without fused multiply-adds), so a lane
 //! gives the scalar result to the last bit. Only what succeeds in every lane is handed on: where
 //! any lane fails, the caller goes back to the scalar code, which words the refusal.
+//!
+//! The types are generic over `fearless_simd`'s instruction set: the caller picks the best one
+//! the CPU has at run time (AVX2 takes the four lanes in one instruction, SSE4.2 in two, the
+//! WebAssembly build uses its SIMD128), so one build runs on any x86-64 and is fast on a new one.
 
-use wide::f64x4;
+use fearless_simd::prelude::*;
+use fearless_simd::{f64x4, mask64x4};
 
 use super::com::ComModel;
 use super::dynamics::DynamicsModel;
@@ -14,50 +19,83 @@ use super::params::Geometry;
 use super::solver;
 
 /// One f64 per lane.
-pub(crate) type Lanes = f64x4;
+pub(crate) type Lanes<S> = f64x4<S>;
+
+/// One flag per lane, as a comparison leaves it (all bits set where true).
+pub(crate) type Mask<S> = mask64x4<S>;
 
 /// The number of instants worked on at once.
 pub(crate) const LANES: usize = 4;
 
-/// A 3-vector per lane, stored as three lane vectors (x of every lane, then y, then z).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Vec3Lanes {
-    pub(crate) x: Lanes,
-    pub(crate) y: Lanes,
-    pub(crate) z: Lanes,
+/// The same number in every lane.
+#[inline(always)]
+pub(crate) fn splat<S: Simd>(simd: S, value: f64) -> Lanes<S> {
+    f64x4::splat(simd, value)
 }
 
-impl Vec3Lanes {
+/// Lane i holds `values[i]`.
+#[inline(always)]
+pub(crate) fn from_array<S: Simd>(simd: S, values: [f64; LANES]) -> Lanes<S> {
+    f64x4::simd_from(simd, values)
+}
+
+/// The legs' configuration signs, one lane vector each. Written out rather than through
+/// `array::map`: a closure that is not inlined runs without the caller's target features, and
+/// then every SIMD operation in it is a function call (measured: 2-3x slower). For the same
+/// reason the hot paths here and in `peaks` call `#[inline(always)]` functions, not closures,
+/// except for closures called in place, which LLVM inlines.
+#[inline(always)]
+fn configuration_signs<S: Simd>(simd: S, geometry: &Geometry) -> [Lanes<S>; 3] {
+    let [s0, s1, s2] = geometry.configuration_signs;
+    [splat(simd, s0), splat(simd, s1), splat(simd, s2)]
+}
+
+/// Bit i set where lane i's flag is.
+#[inline(always)]
+pub(crate) fn bitmask<S: Simd>(mask: Mask<S>) -> u8 {
+    mask.iter().enumerate().fold(0, |bits, (lane, &flag)| {
+        bits | (u8::from(flag != 0) << lane)
+    })
+}
+
+/// A 3-vector per lane, stored as three lane vectors (x of every lane, then y, then z).
+#[derive(Clone, Copy)]
+pub(crate) struct Vec3Lanes<S: Simd> {
+    pub(crate) x: Lanes<S>,
+    pub(crate) y: Lanes<S>,
+    pub(crate) z: Lanes<S>,
+}
+
+impl<S: Simd> Vec3Lanes<S> {
     /// The same vector in every lane.
     #[inline(always)]
-    pub(crate) fn splat(v: &Vec3) -> Self {
+    pub(crate) fn splat(simd: S, v: &Vec3) -> Self {
         Self {
-            x: Lanes::splat(v.x),
-            y: Lanes::splat(v.y),
-            z: Lanes::splat(v.z),
+            x: splat(simd, v.x),
+            y: splat(simd, v.y),
+            z: splat(simd, v.z),
         }
     }
 
     /// Lane i holds `vectors[i]`.
     #[inline(always)]
-    pub(crate) fn from_vectors(vectors: &[Vec3; LANES]) -> Self {
+    pub(crate) fn from_vectors(simd: S, vectors: &[Vec3; LANES]) -> Self {
         Self {
-            x: Lanes::new(vectors.map(|v| v.x)),
-            y: Lanes::new(vectors.map(|v| v.y)),
-            z: Lanes::new(vectors.map(|v| v.z)),
+            x: from_array(simd, vectors.map(|v| v.x)),
+            y: from_array(simd, vectors.map(|v| v.y)),
+            z: from_array(simd, vectors.map(|v| v.z)),
         }
     }
 
     /// The vector in each lane.
     #[inline(always)]
     pub(crate) fn to_vectors(self) -> [Vec3; LANES] {
-        let (x, y, z) = (self.x.to_array(), self.y.to_array(), self.z.to_array());
+        let (x, y, z) = (*self.x, *self.y, *self.z);
         std::array::from_fn(|i| Vec3::new(x[i], y[i], z[i]))
     }
-
     /// Every lane's vector times that lane's factor.
     #[inline(always)]
-    pub(crate) fn scale(self, factor: Lanes) -> Self {
+    pub(crate) fn scale(self, factor: Lanes<S>) -> Self {
         Self {
             x: self.x * factor,
             y: self.y * factor,
@@ -93,23 +131,29 @@ impl Vec3Lanes {
         }
     }
 
+    /// x x' + y y' + z z', summed in that order, as a row of nalgebra's matrix product.
+    #[inline(always)]
+    pub(crate) fn dot(self, other: &Self) -> Lanes<S> {
+        self.x * other.x + self.y * other.y + self.z * other.z
+    }
+
     /// As nalgebra's `norm_squared`: x^2 + y^2 + z^2, summed in that order.
     #[inline(always)]
-    pub(crate) fn norm_squared(self) -> Lanes {
+    pub(crate) fn norm_squared(self) -> Lanes<S> {
         self.x * self.x + self.y * self.y + self.z * self.z
     }
 }
 
 /// A 3 x 3 matrix per lane, by rows.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Mat3Lanes {
-    pub(crate) rows: [Vec3Lanes; 3],
+#[derive(Clone, Copy)]
+pub(crate) struct Mat3Lanes<S: Simd> {
+    pub(crate) rows: [Vec3Lanes<S>; 3],
 }
 
-impl Mat3Lanes {
+impl<S: Simd> Mat3Lanes<S> {
     /// The entry at row r, column c.
     #[inline(always)]
-    fn at(&self, r: usize, c: usize) -> Lanes {
+    fn at(&self, r: usize, c: usize) -> Lanes<S> {
         let row = &self.rows[r];
         match c {
             0 => row.x,
@@ -121,10 +165,8 @@ impl Mat3Lanes {
     /// `solver::invert_com_jacobian` for four matrices, with the mask of the lanes it could
     /// invert; a refused lane's numbers are meaningless.
     #[inline(always)]
-    pub(crate) fn inverse_masked(&self) -> (Mat3Lanes, Lanes) {
-        let cofactor = |r0: usize, r1: usize, c0: usize, c1: usize| {
-            self.at(r0, c0) * self.at(r1, c1) - self.at(r0, c1) * self.at(r1, c0)
-        };
+    pub(crate) fn inverse_masked(&self) -> (Self, Mask<S>) {
+        let cofactor = |r0, r1, c0, c1| self.minor(r0, r1, c0, c1);
         let adjugate = [
             [
                 cofactor(1, 2, 1, 2),
@@ -145,26 +187,26 @@ impl Mat3Lanes {
         let determinant = self.at(0, 0) * adjugate[0][0]
             + self.at(0, 1) * adjugate[1][0]
             + self.at(0, 2) * adjugate[2][0];
-        let invertible = determinant
-            .abs()
-            .simd_gt(Lanes::splat(solver::SINGULAR_DETERMINANT));
-        let scale = Lanes::splat(1.0) / determinant;
-        let row = |r: [Lanes; 3]| Vec3Lanes {
-            x: r[0] * scale,
-            y: r[1] * scale,
-            z: r[2] * scale,
-        };
+        let invertible = determinant.abs().simd_gt(solver::SINGULAR_DETERMINANT);
+        let scale = splat(determinant.simd, 1.0) / determinant;
+        let row = |[x, y, z]: [Lanes<S>; 3]| Vec3Lanes { x, y, z }.scale(scale);
         (
             Mat3Lanes {
-                rows: adjugate.map(row),
+                rows: [row(adjugate[0]), row(adjugate[1]), row(adjugate[2])],
             },
             invertible,
         )
     }
 
+    /// The 2 x 2 minor of rows r0, r1 and columns c0, c1.
+    #[inline(always)]
+    fn minor(&self, r0: usize, r1: usize, c0: usize, c1: usize) -> Lanes<S> {
+        self.at(r0, c0) * self.at(r1, c1) - self.at(r0, c1) * self.at(r1, c0)
+    }
+
     /// nalgebra's 3 x 3 determinant, term for term.
     #[inline(always)]
-    pub(crate) fn determinant(&self) -> Lanes {
+    pub(crate) fn determinant(&self) -> Lanes<S> {
         let [r1, r2, r3] = self.rows;
         let minor_23 = r2.y * r3.z - r3.y * r2.z;
         let minor_13 = r2.x * r3.z - r3.x * r2.z;
@@ -174,47 +216,46 @@ impl Mat3Lanes {
 
     /// M v, each component summed over the columns in order, as nalgebra's product does.
     #[inline(always)]
-    pub(crate) fn mul_vec(&self, v: &Vec3Lanes) -> Vec3Lanes {
-        let row = |r: &Vec3Lanes| r.x * v.x + r.y * v.y + r.z * v.z;
+    pub(crate) fn mul_vec(&self, v: &Vec3Lanes<S>) -> Vec3Lanes<S> {
         Vec3Lanes {
-            x: row(&self.rows[0]),
-            y: row(&self.rows[1]),
-            z: row(&self.rows[2]),
+            x: self.rows[0].dot(v),
+            y: self.rows[1].dot(v),
+            z: self.rows[2].dot(v),
         }
     }
 }
 
 /// `kinematics::IkPoint` for four poses.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct IkLanes {
-    pub(crate) actuators_m: Vec3Lanes,
-    pub(crate) inverse_roots_per_m: Vec3Lanes,
-    pub(crate) jacobian: Mat3Lanes,
+#[derive(Clone, Copy)]
+pub(crate) struct IkLanes<S: Simd> {
+    pub(crate) actuators_m: Vec3Lanes<S>,
+    pub(crate) inverse_roots_per_m: Vec3Lanes<S>,
+    pub(crate) jacobian: Mat3Lanes<S>,
 }
 
 /// The sliders' positions rho(p) alone (no Jacobian), with the mask of the lanes whose legs
 /// reach; a refused lane's numbers are meaningless.
 #[inline(always)]
-pub(crate) fn actuators_masked(
+pub(crate) fn actuators_masked<S: Simd>(
     geometry: &Geometry,
-    p: &Vec3Lanes,
-) -> (Vec3Lanes, Vec3Lanes, Lanes) {
-    let l2 = Lanes::splat(geometry.leg_length_m * geometry.leg_length_m);
+    p: &Vec3Lanes<S>,
+) -> (Vec3Lanes<S>, Vec3Lanes<S>, Mask<S>) {
+    let simd = p.x.simd;
+    let l2 = splat(simd, geometry.leg_length_m * geometry.leg_length_m);
     let (sx, sy, sz) = (p.x * p.x, p.y * p.y, p.z * p.z);
     let args = Vec3Lanes {
         x: l2 - sy - sz,
         y: l2 - sx - sz,
         z: l2 - sx - sy,
     };
-    let zero = Lanes::splat(0.0);
     // simd_gt is false for NaN, as the scalar test's `<= 0.0 || is_nan` refuses it.
-    let reachable = args.x.simd_gt(zero) & args.y.simd_gt(zero) & args.z.simd_gt(zero);
+    let reachable = args.x.simd_gt(0.0) & args.y.simd_gt(0.0) & args.z.simd_gt(0.0);
     let roots = Vec3Lanes {
         x: args.x.sqrt(),
         y: args.y.sqrt(),
         z: args.z.sqrt(),
     };
-    let [s0, s1, s2] = geometry.configuration_signs.map(Lanes::splat);
+    let [s0, s1, s2] = configuration_signs(simd, geometry);
     let actuators = Vec3Lanes {
         x: p.x + s0 * roots.x,
         y: p.y + s1 * roots.y,
@@ -226,11 +267,14 @@ pub(crate) fn actuators_masked(
 /// `kinematics::evaluate` for four poses, with the mask of the lanes it accepts (all bits set)
 /// and refuses (none set); a refused lane's numbers are meaningless.
 #[inline(always)]
-pub(crate) fn evaluate_masked(geometry: &Geometry, p: &Vec3Lanes) -> (IkLanes, Lanes) {
+pub(crate) fn evaluate_masked<S: Simd>(
+    geometry: &Geometry,
+    p: &Vec3Lanes<S>,
+) -> (IkLanes<S>, Mask<S>) {
+    let simd = p.x.simd;
     let (actuators, roots, reachable) = actuators_masked(geometry, p);
-    let [s0, s1, s2] = geometry.configuration_signs.map(Lanes::splat);
-    let zero = Lanes::splat(0.0);
-    let one = Lanes::splat(1.0);
+    let [s0, s1, s2] = configuration_signs(simd, geometry);
+    let one = splat(simd, 1.0);
     let inverse_roots = Vec3Lanes {
         x: one / roots.x,
         y: one / roots.y,
@@ -261,7 +305,7 @@ pub(crate) fn evaluate_masked(geometry: &Geometry, p: &Vec3Lanes) -> (IkLanes, L
         ],
     };
     // Past the parallel singularity det J <= 0; NaN fails simd_gt as well.
-    let accepted = reachable & jacobian.determinant().simd_gt(zero);
+    let accepted = reachable & jacobian.determinant().simd_gt(0.0);
     (
         IkLanes {
             actuators_m: actuators,
@@ -274,40 +318,52 @@ pub(crate) fn evaluate_masked(geometry: &Geometry, p: &Vec3Lanes) -> (IkLanes, L
 
 /// `kinematics::evaluate` for four poses, or `None` where any of them is refused.
 #[inline(always)]
-pub(crate) fn evaluate(geometry: &Geometry, p: &Vec3Lanes) -> Option<IkLanes> {
+pub(crate) fn evaluate<S: Simd>(geometry: &Geometry, p: &Vec3Lanes<S>) -> Option<IkLanes<S>> {
     let (ik, accepted) = evaluate_masked(geometry, p);
-    accepted.all().then_some(ik)
+    accepted.all_true().then_some(ik)
 }
 
-impl IkLanes {
+impl<S: Simd> IkLanes<S> {
     /// `IkPoint::velocity_term` for four instants.
     #[inline(always)]
     pub(crate) fn velocity_term(
         &self,
         geometry: &Geometry,
-        p: &Vec3Lanes,
-        v: &Vec3Lanes,
-    ) -> Vec3Lanes {
-        let [s0, s1, s2] = geometry.configuration_signs.map(Lanes::splat);
+        p: &Vec3Lanes<S>,
+        v: &Vec3Lanes<S>,
+    ) -> Vec3Lanes<S> {
+        let simd = p.x.simd;
+        let [s0, s1, s2] = configuration_signs(simd, geometry);
         let inv = &self.inverse_roots_per_m;
-        let term =
-            |sign: Lanes, inv: Lanes, v2: Lanes, w: Lanes| -sign * inv * (v2 + w * w * inv * inv);
         Vec3Lanes {
-            x: term(s0, inv.x, v.y * v.y + v.z * v.z, p.y * v.y + p.z * v.z),
-            y: term(s1, inv.y, v.x * v.x + v.z * v.z, p.x * v.x + p.z * v.z),
-            z: term(s2, inv.z, v.x * v.x + v.y * v.y, p.x * v.x + p.y * v.y),
+            x: leg_velocity_term(s0, inv.x, v.y * v.y + v.z * v.z, p.y * v.y + p.z * v.z),
+            y: leg_velocity_term(s1, inv.y, v.x * v.x + v.z * v.z, p.x * v.x + p.z * v.z),
+            z: leg_velocity_term(s2, inv.z, v.x * v.x + v.y * v.y, p.x * v.x + p.y * v.y),
         }
     }
 }
 
+/// One leg's velocity term from its sign, 1/root, the squared speed across the leg's axis (v2)
+/// and the matching p . v (w).
+#[inline(always)]
+fn leg_velocity_term<S: Simd>(
+    sign: Lanes<S>,
+    inv: Lanes<S>,
+    v2: Lanes<S>,
+    w: Lanes<S>,
+) -> Lanes<S> {
+    -sign * inv * (v2 + w * w * inv * inv)
+}
+
 /// `ComModel::jacobian` for four poses: a/M J + b/M I.
 #[inline(always)]
-pub(crate) fn com_jacobian(com: &ComModel, ik: &IkLanes) -> Mat3Lanes {
+pub(crate) fn com_jacobian<S: Simd>(com: &ComModel, ik: &IkLanes<S>) -> Mat3Lanes<S> {
+    let simd = ik.actuators_m.x.simd;
     let (a, b) = (
-        Lanes::splat(com.actuator_share()),
-        Lanes::splat(com.platform_share()),
+        splat(simd, com.actuator_share()),
+        splat(simd, com.platform_share()),
     );
-    let zero = Lanes::splat(0.0);
+    let zero = splat(simd, 0.0);
     let [r0, r1, r2] = ik.jacobian.rows;
     // The zeros are added as the scalar sum with the diagonal matrix adds them.
     Mat3Lanes {
@@ -333,40 +389,41 @@ pub(crate) fn com_jacobian(com: &ComModel, ik: &IkLanes) -> Mat3Lanes {
 
 /// `ComModel::com_of_state` for four instants.
 #[inline(always)]
-pub(crate) fn com_of_state(
+pub(crate) fn com_of_state<S: Simd>(
     com: &ComModel,
-    actuators_m: &Vec3Lanes,
-    platform_m: &Vec3Lanes,
-) -> Vec3Lanes {
-    let offset = Lanes::splat(com.offset_share());
-    let with_offset = |v: Lanes| v + offset;
+    actuators_m: &Vec3Lanes<S>,
+    platform_m: &Vec3Lanes<S>,
+) -> Vec3Lanes<S> {
+    let simd = platform_m.x.simd;
+    let offset = splat(simd, com.offset_share());
     let sum = actuators_m
-        .scale(Lanes::splat(com.actuator_share()))
-        .add(platform_m.scale(Lanes::splat(com.platform_share())));
+        .scale(splat(simd, com.actuator_share()))
+        .add(platform_m.scale(splat(simd, com.platform_share())));
     Vec3Lanes {
-        x: with_offset(sum.x),
-        y: with_offset(sum.y),
-        z: with_offset(sum.z),
+        x: sum.x + offset,
+        y: sum.y + offset,
+        z: sum.z + offset,
     }
 }
 
 /// `DynamicsModel::shaking_moment_nm` for four instants.
 #[inline(always)]
-pub(crate) fn shaking_moment_nm(
+pub(crate) fn shaking_moment_nm<S: Simd>(
     dynamics: &DynamicsModel,
-    p: &Vec3Lanes,
-    p_acc: &Vec3Lanes,
-    rho: &Vec3Lanes,
-    rho_acc: &Vec3Lanes,
-) -> Vec3Lanes {
+    p: &Vec3Lanes<S>,
+    p_acc: &Vec3Lanes<S>,
+    rho: &Vec3Lanes<S>,
+    rho_acc: &Vec3Lanes<S>,
+) -> Vec3Lanes<S> {
+    let simd = p.x.simd;
     let (platform, cross, offset) = dynamics.moment_coefficients();
     let rate = p
         .cross(*p_acc)
-        .scale(Lanes::splat(platform))
+        .scale(splat(simd, platform))
         .add(
             rho.cross(*p_acc)
                 .add(p.cross(*rho_acc))
-                .scale(Lanes::splat(cross)),
+                .scale(splat(simd, cross)),
         )
         .add(
             Vec3Lanes {
@@ -374,7 +431,7 @@ pub(crate) fn shaking_moment_nm(
                 y: rho_acc.x,
                 z: rho_acc.y,
             }
-            .scale(Lanes::splat(offset)),
+            .scale(splat(simd, offset)),
         );
     Vec3Lanes {
         x: -rate.x,
@@ -382,6 +439,30 @@ pub(crate) fn shaking_moment_nm(
         z: -rate.z,
     }
 }
+
+/// In tests: runs a check generic over the instruction set on the plain fallback and on each x86
+/// set this CPU has, inside that set's target features as `fearless_simd::dispatch!` would, and
+/// gives each run's result with the set's name.
+#[cfg(test)]
+macro_rules! on_every_level {
+    ($check:ident) => {{
+        #[allow(unused_mut, reason = "only x86 adds to the fallback's result")]
+        let mut results = vec![("fallback", $check(fearless_simd::Fallback::new()))];
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        {
+            let level = fearless_simd::Level::new();
+            if let Some(sse) = level.as_sse4_2() {
+                results.push(("sse4.2", sse.vectorize(|| $check(sse))));
+            }
+            if let Some(avx) = level.as_avx2() {
+                results.push(("avx2", avx.vectorize(|| $check(avx))));
+            }
+        }
+        results
+    }};
+}
+#[cfg(test)]
+pub(crate) use on_every_level;
 
 #[cfg(test)]
 mod tests {
@@ -404,10 +485,15 @@ mod tests {
 
     #[test]
     fn each_lane_is_the_scalar_kinematics_to_the_last_bit_and_a_refusal_is_masked() {
+        on_every_level!(kinematics_match);
+    }
+
+    fn kinematics_match<S: Simd>(simd: S) {
         let params = RobotParams::default();
-        let (ik, accepted) = evaluate_masked(&params.geometry, &Vec3Lanes::from_vectors(&poses()));
-        assert_eq!(accepted.to_bitmask(), 0b0111);
-        assert!(evaluate(&params.geometry, &Vec3Lanes::from_vectors(&poses())).is_none());
+        let lanes = Vec3Lanes::from_vectors(simd, &poses());
+        let (ik, accepted) = evaluate_masked(&params.geometry, &lanes);
+        assert_eq!(bitmask(accepted), 0b0111);
+        assert!(evaluate(&params.geometry, &lanes).is_none());
         let actuators = ik.actuators_m.to_vectors();
         let rows = ik.jacobian.rows.map(Vec3Lanes::to_vectors);
         let com = ComModel::new(&params);
@@ -421,7 +507,7 @@ mod tests {
             }
             let scalar_inverse =
                 solver::invert_com_jacobian(&com.jacobian(&scalar)).expect("invertible");
-            assert_ne!(invertible.to_bitmask() & (1 << lane), 0);
+            assert_ne!(bitmask(invertible) & (1 << lane), 0);
             for (r, row) in inverse_rows.iter().enumerate() {
                 assert_eq!(row[lane], scalar_inverse.row(r).transpose(), "lane {lane}");
             }
@@ -430,26 +516,30 @@ mod tests {
 
     #[test]
     fn each_lane_is_the_scalar_moment_and_velocity_term_to_the_last_bit() {
+        on_every_level!(loads_match);
+    }
+
+    fn loads_match<S: Simd>(simd: S) {
         let params = RobotParams::default();
         let dynamics = DynamicsModel::new(&params);
         let p = poses().map(|p| p * 0.5);
-        let ik = evaluate(&params.geometry, &Vec3Lanes::from_vectors(&p)).expect("reachable");
+        let ik = evaluate(&params.geometry, &Vec3Lanes::from_vectors(simd, &p)).expect("reachable");
         let velocity = [0.3, -0.2, 0.1, 0.05].map(|v| Vec3::new(v, 2.0 * v, -v));
         let accel = [1.5, -0.7, 2.2, -3.1].map(|a| Vec3::new(-a, 0.5 * a, a));
         let rho_accel = [0.4, 1.1, -0.9, 2.5].map(|a| Vec3::new(a, -a, 0.3 * a));
         let lanes_term = ik
             .velocity_term(
                 &params.geometry,
-                &Vec3Lanes::from_vectors(&p),
-                &Vec3Lanes::from_vectors(&velocity),
+                &Vec3Lanes::from_vectors(simd, &p),
+                &Vec3Lanes::from_vectors(simd, &velocity),
             )
             .to_vectors();
         let lanes_moment = shaking_moment_nm(
             &dynamics,
-            &Vec3Lanes::from_vectors(&p),
-            &Vec3Lanes::from_vectors(&accel),
+            &Vec3Lanes::from_vectors(simd, &p),
+            &Vec3Lanes::from_vectors(simd, &accel),
             &ik.actuators_m,
-            &Vec3Lanes::from_vectors(&rho_accel),
+            &Vec3Lanes::from_vectors(simd, &rho_accel),
         )
         .to_vectors();
         for lane in 0..LANES {
