@@ -48,7 +48,12 @@ fn install_panic_display() {
 }
 
 /// `?backend=webgl` or `?backend=webgpu` forces one; by default WebGPU where the browser has it.
+/// The WebGPU-only build (without the `webgl` feature) has no other: the page loads the full
+/// build for `?backend=webgl` and where the browser offers no WebGPU adapter.
 fn backends(query: &str) -> wgpu::Backends {
+    if !cfg!(feature = "webgl") {
+        return wgpu::Backends::BROWSER_WEBGPU;
+    }
     let value = query
         .trim_start_matches('?')
         .split('&')

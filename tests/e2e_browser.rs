@@ -103,15 +103,22 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         "the paper's target by default"
     );
     assert_peaks_match_cli(&before);
-    // The page fetches the wasm ahead (a preload) and the glue takes that response: one fetch.
-    let wasm_fetches = session.execute(
-        "return performance.getEntriesByType('resource') \
-           .filter((entry) => entry.name.endsWith('/orthoglide_bg.wasm')).length;",
-    );
-    assert_eq!(
-        wasm_fetches, 1,
-        "{name}: the wasm was fetched more than once"
-    );
+    // The page loads the WebGPU-only build where it gets a WebGPU adapter and the full one for
+    // WebGL2; it fetches that wasm ahead (a preload) and the glue takes that response: one
+    // fetch, and none of the other build.
+    let (wanted, other) = if name == "webgpu" {
+        ("orthoglide-webgpu_bg.wasm", "orthoglide_bg.wasm")
+    } else {
+        ("orthoglide_bg.wasm", "orthoglide-webgpu_bg.wasm")
+    };
+    let fetches = |file: &str| {
+        session.execute(&format!(
+            "return performance.getEntriesByType('resource') \
+               .filter((entry) => entry.name.endsWith('/{file}')).length;"
+        ))
+    };
+    assert_eq!(fetches(wanted), 1, "{name}: {wanted} fetched once");
+    assert_eq!(fetches(other), 0, "{name}: {other} not fetched");
     // Let a few more frames land before the screenshot.
     std::thread::sleep(Duration::from_millis(500));
     let png = session.screenshot();

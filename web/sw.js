@@ -8,6 +8,10 @@ const FILES = [
   "style.css",
   "orthoglide.js",
   "orthoglide_bg.wasm",
+  // The WebGPU-only build, which the page loads where the browser offers a WebGPU adapter. A
+  // site opened once keeps both: the next visit may be in a browser that needs the other.
+  "orthoglide-webgpu.js",
+  "orthoglide-webgpu_bg.wasm",
   "model.md",
   "manifest.webmanifest",
   "icon.svg",
