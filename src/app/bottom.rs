@@ -264,7 +264,7 @@ impl OrthoglideApp {
                     charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
                         .unwrap_or(0.0);
                 ui.label(
-                    RichText::new(format!("{} {force:.3} N   ", case.name))
+                    RichText::new(format!("{} {} N   ", case.name, wording::measured(force)))
                         .size(20.0)
                         .strong()
                         .color(colour32(palette::case_colour(index))),

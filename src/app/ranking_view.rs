@@ -108,11 +108,11 @@ fn ranking_table(
                             Ok(summary) => {
                                 ui.horizontal(|ui| {
                                     force_bar(ui, summary.peak_force_n / worst.max(1e-300));
-                                    ui.label(format!("{:.4}", summary.peak_force_n));
+                                    ui.label(wording::measured(summary.peak_force_n));
                                 });
-                                ui.label(format!("{:.5}", summary.peak_moment_nm));
-                                ui.label(format!("{:.3}", summary.max_peak_actuator_force_n()));
-                                ui.label(format!("{:.3}", summary.peak_actuator_power_w));
+                                ui.label(wording::measured(summary.peak_moment_nm));
+                                ui.label(wording::measured(summary.max_peak_actuator_force_n()));
+                                ui.label(wording::measured(summary.peak_actuator_power_w));
                                 ui.label(versus(Figure::PeakForce, summary));
                                 ui.label(versus(Figure::PeakMoment, summary));
                             }

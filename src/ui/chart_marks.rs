@@ -4,7 +4,7 @@
 use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, Text, VLine};
 
 use super::charts::{CaseSeries, ChartKind};
-use super::colour32;
+use super::{colour32, wording};
 use crate::physics::Sample;
 
 /// Points drawn per line: more than a chart is pixels wide buys nothing but frame time.
@@ -230,7 +230,11 @@ pub(super) fn draw_case(
                     .radius(PEAK_MARKER_RADIUS_PT as f32)
                     .color(colour),
             );
-            (time_s, format!("peak {value:.3} {unit}"))
+            if cursor_reads_peak(case.samples, kind, (time_s, value), cursor_s) {
+                // The cursor's label says it; moved aside, this one sat on the other curve.
+                return;
+            }
+            (time_s, format!("peak {} {unit}", wording::measured(value)))
         }
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not.
@@ -243,7 +247,10 @@ pub(super) fn draw_case(
             // The label's height, and as much again for its lift above the curve.
             let band = (value, value + 2.0 * label_height(plot));
             let place = constant_label_place(kind, &others, band, cursor_s, duration_s);
-            (place, format!("constant {value:.3} {unit}"))
+            (
+                place,
+                format!("constant {} {unit}", wording::measured(value)),
+            )
         }
     };
     let Some((label_s, anchor)) = peak_label_place(marker_s, cursor_s, duration_s) else {
@@ -303,18 +310,45 @@ pub(super) fn draw_cursor(
                 .radius(5.0)
                 .color(colour),
         );
-        let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
+        let peak = kind.peak(case.summary);
+        let unit = peak.map_or("", |(_, _, unit)| unit);
+        let word = match peak {
+            Some((time_s, peak_value, _))
+                if cursor_reads_peak(case.samples, kind, (time_s, peak_value), Some(t_s)) =>
+            {
+                "peak "
+            }
+            _ => "",
+        };
         plot.text(
             Text::new(
                 "",
                 PlotPoint::new(t_s, value),
-                egui::RichText::new(format!(" {value:.3} {unit} ")).strong(),
+                egui::RichText::new(format!(" {word}{} {unit} ", wording::measured(value)))
+                    .strong(),
             )
             .id(("cursor label", case.name))
             .anchor(cursor_label_anchor(t_s, duration_s, above))
             .color(colour),
         );
     }
+}
+
+/// Whether the cursor's value of a curve with a peak (not a constant one) reads as that peak,
+/// to the digits written. Its label then says "peak", and the peak's own label is not drawn: it
+/// would say the same, moved aside from the cursor onto the other case's curve.
+fn cursor_reads_peak(
+    samples: &[Sample],
+    kind: ChartKind,
+    peak: (f64, f64),
+    cursor_s: Option<f64>,
+) -> bool {
+    let Extreme::Peak { value, .. } = Extreme::of(samples, kind, peak) else {
+        return false;
+    };
+    cursor_s
+        .and_then(|t_s| value_at(samples, kind, t_s))
+        .is_some_and(|at_cursor| wording::measured(at_cursor) == wording::measured(value))
 }
 
 /// Whether a cursor value's label stands above its point: the highest value's does, the others
@@ -365,6 +399,35 @@ mod tests {
         // Alone, it keeps its place near the start; with the cursor there, it moves on.
         assert_eq!(constant_label_place(kind, &[], band, None, 1.0), 0.03);
         assert_eq!(constant_label_place(kind, &[], band, Some(0.05), 1.0), 0.97);
+    }
+
+    #[test]
+    fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not() {
+        // |F| = 2 - 8 (t - 0.5)^2: a peak of 2 N at t = 0.5, 1.68 N at t = 0.3.
+        let humped: Vec<Sample> = (0..=100)
+            .map(|k| {
+                let t_s = k as f64 / 100.0;
+                Sample {
+                    t_s,
+                    force_n: Vec3::new(2.0 - 8.0 * (t_s - 0.5).powi(2), 0.0, 0.0),
+                    ..Sample::default()
+                }
+            })
+            .collect();
+        let kind = ChartKind::ForceMagnitude;
+        assert!(cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.5)));
+        // 2 - 8 * 0.005^2 = 1.9998 also reads "2.000": the cursor is at the peak to the digits.
+        assert!(cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.505)));
+        assert!(!cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.3)));
+        assert!(!cursor_reads_peak(&humped, kind, (0.5, 2.0), None));
+        let flat: Vec<Sample> = humped
+            .iter()
+            .map(|s| Sample {
+                force_n: Vec3::new(1.314, 0.0, 0.0),
+                ..*s
+            })
+            .collect();
+        assert!(!cursor_reads_peak(&flat, kind, (0.0, 1.314), Some(0.5)));
     }
 
     #[test]
