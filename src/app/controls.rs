@@ -46,11 +46,27 @@ impl OrthoglideApp {
             return;
         };
         if ids.iter().any(|id| self.marked(id)) {
-            ui.label("");
-            ui.label(
-                RichText::new(refusal.shown())
-                    .small()
-                    .color(crate::ui::colour32(palette::REFUSED)),
+            // In body text, across the panel from the row's left edge: one grid cell would be
+            // as narrow as its column (or push the fields aside as it grew), so the words are
+            // laid out at the panel's width and the row only reserves their height.
+            let left = ui.cursor().left();
+            let wrap_width =
+                (ui.clip_rect().right() - left - ui.spacing().item_spacing.x).max(80.0);
+            let galley = ui.painter().layout(
+                refusal.shown(),
+                egui::TextStyle::Body.resolve(ui.style()),
+                crate::ui::colour32(palette::REFUSED),
+                wrap_width,
+            );
+            let (rect, _) =
+                ui.allocate_exact_size(egui::vec2(0.0, galley.size().y), egui::Sense::hover());
+            let text_rect = egui::Rect::from_min_size(rect.left_top(), galley.size());
+            ui.painter()
+                .galley(text_rect.min, galley, crate::ui::colour32(palette::REFUSED));
+            ui.interact(
+                text_rect,
+                egui::Id::unique(("refusal", ids[0])),
+                egui::Sense::hover(),
             )
             .on_hover_text(&refusal.detail);
             ui.end_row();

@@ -41,7 +41,12 @@ pub fn signed_change(change_percent: f64) -> String {
 /// A number with `decimals` decimals and a true minus sign, as the results write it: "0.050",
 /// and for -0.11 with 3 decimals "\u{2212}0.110".
 pub fn signed_number(value: f64, decimals: usize) -> String {
-    format!("{value:.decimals$}").replace('-', "\u{2212}")
+    let text = format!("{value:.decimals$}");
+    // A tiny negative value rounds to "-0.000": no sign for what reads as zero.
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        return text.trim_start_matches('-').to_string();
+    }
+    text.replace('-', "\u{2212}")
 }
 
 /// The most decimals `measured` writes: a value near zero (a force component crossing zero)
@@ -95,5 +100,7 @@ mod tests {
         assert_eq!(signed_change(3.0), "+3.0 %");
         assert_eq!(signed_number(-0.11, 3), "\u{2212}0.110");
         assert_eq!(signed_number(0.05, 3), "0.050");
+        assert_eq!(signed_number(-0.0001, 3), "0.000");
+        assert_eq!(signed_number(-0.0, 3), "0.000");
     }
 }
