@@ -224,7 +224,7 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     );
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand beside the field as well as in the status line.
-    assert!(harness.get_all_by_label(&message).count() >= 1);
+    assert_eq!(harness.get_all_by_label(&message).count(), 2);
     harness.snapshot_options("app_refusal", &options());
 }
 

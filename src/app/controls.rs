@@ -52,8 +52,9 @@ impl OrthoglideApp {
             let left = ui.cursor().left();
             let wrap_width =
                 (ui.clip_rect().right() - left - ui.spacing().item_spacing.x).max(80.0);
+            let shown = refusal.shown();
             let galley = ui.painter().layout(
-                refusal.shown(),
+                shown.clone(),
                 egui::TextStyle::Body.resolve(ui.style()),
                 crate::ui::colour32(palette::REFUSED),
                 wrap_width,
@@ -63,12 +64,14 @@ impl OrthoglideApp {
             let text_rect = egui::Rect::from_min_size(rect.left_top(), galley.size());
             ui.painter()
                 .galley(text_rect.min, galley, crate::ui::colour32(palette::REFUSED));
-            ui.interact(
+            // Painted text is invisible to a screen reader: the hover area carries the words.
+            let response = ui.interact(
                 text_rect,
                 egui::Id::unique(("refusal", ids[0])),
                 egui::Sense::hover(),
-            )
-            .on_hover_text(&refusal.detail);
+            );
+            response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &shown));
+            response.on_hover_text(&refusal.detail);
             ui.end_row();
         }
     }

@@ -194,6 +194,15 @@ impl OrthoglideApp {
             ui.label("the plan for that payload does not solve on this motion");
             return;
         };
+        if (self.settings.params.masses.payload_kg - planned_kg).abs() < 0.005 {
+            // Equal payloads: the plan knows the robot, nothing is lost, and the figures
+            // below ("strays 0.00 mm") would only say so in numbers.
+            ui.label(
+                "The plan knows the payload, so the COM stays on its line. Set a carried \
+                 payload other than the planned one to see what a plan that ignores it loses.",
+            );
+            return;
+        }
         let informed = self.solution.force_reduction_percent(1);
         let actual = run.force_reduction_percent(1);
         if let (Some(informed), Some(actual)) = (informed, actual) {

@@ -129,6 +129,10 @@ const NEAR_CURSOR_SHARE: f64 = 0.15;
 /// The room left between the cursor and a peak label moved out of its way.
 const CURSOR_GAP_SHARE: f64 = 0.01;
 
+/// How far a cursor value's label starts from the cursor, in points: the dot's 5 pt radius and a
+/// little room.
+const CURSOR_LABEL_CLEARANCE_PT: f64 = 8.0;
+
 /// Whether the cursor's value labels extend to the right of it (the first half of the motion)
 /// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
 fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
@@ -301,6 +305,14 @@ pub(super) fn draw_cursor(
     // plot's bottom edge, were it higher). A label hung below a point near zero sat on the axis.
     let label_height = label_height(plot);
     let floor = plot.plot_bounds().min()[1].max(0.0);
+    // Clear of the cursor's dot and of the thick cursor line, by screen points: a label
+    // anchored at the point had its first digit under the dot.
+    let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
+    let label_s = if cursor_labels_extend_right(t_s, duration_s) {
+        t_s + clearance_s
+    } else {
+        t_s - clearance_s
+    };
     for &(case, value) in &values {
         let above = label_goes_above(value, highest, floor, label_height);
         let colour = colour32(case.colour);
@@ -323,9 +335,8 @@ pub(super) fn draw_cursor(
         plot.text(
             Text::new(
                 "",
-                PlotPoint::new(t_s, value),
-                egui::RichText::new(format!(" {word}{} {unit} ", wording::measured(value)))
-                    .strong(),
+                PlotPoint::new(label_s, value),
+                egui::RichText::new(format!("{word}{} {unit}", wording::measured(value))).strong(),
             )
             .id(("cursor label", case.name))
             .anchor(cursor_label_anchor(t_s, duration_s, above))

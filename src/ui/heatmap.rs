@@ -323,6 +323,11 @@ impl Canvas {
                 self.painter
                     .line_segment([at - vec2(0.0, arm), at + vec2(0.0, arm)], stroke);
             }
+            // Named as the start is: an unnamed cross read as a cursor. At the start itself the
+            // start's label says where it is.
+            if !inside(&map.from_m) || (target - map.from_m).norm() > 1e-9 {
+                self.label(at + vec2(arm * 1.2, 0.0), Align2::LEFT_CENTER, "target");
+            }
         }
     }
 

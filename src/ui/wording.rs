@@ -43,7 +43,11 @@ pub fn signed_change(change_percent: f64) -> String {
 pub fn signed_number(value: f64, decimals: usize) -> String {
     let text = format!("{value:.decimals$}");
     // A tiny negative value rounds to "-0.000": no sign for what reads as zero.
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         return text.trim_start_matches('-').to_string();
     }
     text.replace('-', "\u{2212}")
