@@ -221,22 +221,84 @@ pub(super) fn draw_case(
         .map(|s| [s.t_s, kind.magnitude(s)])
         .collect();
     plot.line(Line::new(case.name, points).color(colour).width(2.5));
-    let Some((time_s, value, unit)) = kind.peak(case.summary) else {
+    if let Some((time_s, value, _)) = kind.peak(case.summary)
+        && let Extreme::Peak { time_s, value } = Extreme::of(case.samples, kind, (time_s, value))
+    {
+        plot.points(
+            // Unnamed items stay out of the legend.
+            Points::new("", vec![[time_s, value]])
+                .id(("peak", case.name))
+                .shape(MarkerShape::Diamond)
+                .radius(PEAK_MARKER_RADIUS_PT as f32)
+                .color(colour),
+        );
+    }
+    let mut labels: Vec<Option<PeakLabel>> = all_cases
+        .iter()
+        .map(|each| peak_label(plot, kind, each, all_cases, duration_s, cursor_s))
+        .collect();
+    let top = plot.plot_bounds().max()[1];
+    stack_labels(
+        &mut labels,
+        LABEL_WIDTH_SHARE * duration_s,
+        label_height(plot),
+        top,
+    );
+    let own = all_cases.iter().position(|each| std::ptr::eq(each, case));
+    let Some(label) = own.and_then(|index| labels[index].take()) else {
         return;
     };
+    plot.text(
+        Text::new(
+            "",
+            PlotPoint::new(label.time_s, label.value),
+            egui::RichText::new(label.text).strong(),
+        )
+        .id(("peak label", case.name))
+        .anchor(label.anchor)
+        .color(colour),
+    );
+}
+
+/// A case's peak (or constant) label and where it stands: its text, the time and value of its
+/// anchor point, and the anchor.
+#[derive(Debug, Clone, PartialEq)]
+struct PeakLabel {
+    text: String,
+    time_s: f64,
+    value: f64,
+    anchor: egui::Align2,
+}
+
+impl PeakLabel {
+    /// The times it covers, for a label `width_s` wide.
+    fn span_s(&self, width_s: f64) -> (f64, f64) {
+        let left = match self.anchor.x() {
+            egui::Align::Min => self.time_s,
+            egui::Align::Center => self.time_s - 0.5 * width_s,
+            egui::Align::Max => self.time_s - width_s,
+        };
+        (left, left + width_s)
+    }
+}
+
+/// A case's peak label above its marker (a constant curve's where no other curve crosses it),
+/// or `None`: no peak on this chart, no room beside the cursor, or the cursor's own label says
+/// it (`cursor_reads_peak`).
+fn peak_label(
+    plot: &egui_plot::PlotUi,
+    kind: ChartKind,
+    case: &CaseSeries,
+    all_cases: &[CaseSeries],
+    duration_s: f64,
+    cursor_s: Option<f64>,
+) -> Option<PeakLabel> {
+    let (time_s, value, unit) = kind.peak(case.summary)?;
     let (marker_s, text) = match Extreme::of(case.samples, kind, (time_s, value)) {
         Extreme::Peak { time_s, value } => {
-            plot.points(
-                // Unnamed items stay out of the legend.
-                Points::new("", vec![[time_s, value]])
-                    .id(("peak", case.name))
-                    .shape(MarkerShape::Diamond)
-                    .radius(PEAK_MARKER_RADIUS_PT as f32)
-                    .color(colour),
-            );
-            if cursor_reads_peak(case.samples, kind, (time_s, value), cursor_s) {
+            if cursor_reads_peak(case.samples, kind, (time_s, value), cursor_s, duration_s) {
                 // The cursor's label says it; moved aside, this one sat on the other curve.
-                return;
+                return None;
             }
             (time_s, format!("peak {} {unit}", wording::measured(value)))
         }
@@ -257,22 +319,41 @@ pub(super) fn draw_case(
             )
         }
     };
-    let Some((label_s, anchor)) = peak_label_place(marker_s, cursor_s, duration_s) else {
-        return;
-    };
+    let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
     // projector would otherwise sit on the diamond.
     let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
-    plot.text(
-        Text::new(
-            "",
-            PlotPoint::new(label_s, value + lift),
-            egui::RichText::new(text).strong(),
-        )
-        .id(("peak label", case.name))
-        .anchor(anchor)
-        .color(colour),
-    );
+    Some(PeakLabel {
+        text,
+        time_s: label_s,
+        value: value + lift,
+        anchor,
+    })
+}
+
+/// Lifts each label that would cover an earlier case's (their times overlap and they stand
+/// less than a label's height apart) to a label's height above the one it covers: two peaks
+/// close together wrote "peak 1.240 N" over "peak 1.533 N". A label that would then reach past
+/// `top` (the plot's upper bound, where it would be cut) stays where it was.
+fn stack_labels(labels: &mut [Option<PeakLabel>], width_s: f64, height: f64, top: f64) {
+    for index in 1..labels.len() {
+        let (earlier, rest) = labels.split_at_mut(index);
+        let Some(label) = rest[0].as_mut() else {
+            continue;
+        };
+        let unlifted = label.value;
+        // Lifting past one label can bring it onto another: go over the earlier ones until
+        // none is covered.
+        while let Some(covered) = earlier.iter().flatten().find(|other| {
+            let ((a0, a1), (b0, b1)) = (label.span_s(width_s), other.span_s(width_s));
+            a0 < b1 && b0 < a1 && (label.value - other.value).abs() < height
+        }) {
+            label.value = covered.value + height;
+        }
+        if label.value + height > top {
+            label.value = unlifted;
+        }
+    }
 }
 
 /// The time cursor: thick and dark, so it does not read as a grid line, with each case's value
@@ -326,7 +407,13 @@ pub(super) fn draw_cursor(
         let unit = peak.map_or("", |(_, _, unit)| unit);
         let word = match peak {
             Some((time_s, peak_value, _))
-                if cursor_reads_peak(case.samples, kind, (time_s, peak_value), Some(t_s)) =>
+                if cursor_reads_peak(
+                    case.samples,
+                    kind,
+                    (time_s, peak_value),
+                    Some(t_s),
+                    duration_s,
+                ) =>
             {
                 "peak "
             }
@@ -345,21 +432,25 @@ pub(super) fn draw_cursor(
     }
 }
 
-/// Whether the cursor's value of a curve with a peak (not a constant one) reads as that peak,
-/// to the digits written. Its label then says "peak", and the peak's own label is not drawn: it
-/// would say the same, moved aside from the cursor onto the other case's curve.
+/// Whether the cursor is at the peak of a curve with one (not a constant curve): near its
+/// marker, where the peak label would be moved aside, and reading the same value to the digits
+/// written. Its label then says "peak", and the peak's own label is not drawn: moved aside from
+/// the cursor, it sat on the other case's curve. On a plateau far from the marker the cursor's
+/// value may read as the peak too; there it stays a plain value, the peak labelled at its marker.
 fn cursor_reads_peak(
     samples: &[Sample],
     kind: ChartKind,
     peak: (f64, f64),
     cursor_s: Option<f64>,
+    duration_s: f64,
 ) -> bool {
-    let Extreme::Peak { value, .. } = Extreme::of(samples, kind, peak) else {
+    let Extreme::Peak { time_s, value } = Extreme::of(samples, kind, peak) else {
         return false;
     };
-    cursor_s
-        .and_then(|t_s| value_at(samples, kind, t_s))
-        .is_some_and(|at_cursor| wording::measured(at_cursor) == wording::measured(value))
+    near_cursor(time_s, cursor_s, duration_s)
+        && cursor_s
+            .and_then(|t_s| value_at(samples, kind, t_s))
+            .is_some_and(|at_cursor| wording::measured(at_cursor) == wording::measured(value))
 }
 
 /// Whether a cursor value's label stands above its point: the highest value's does, the others
@@ -426,11 +517,29 @@ mod tests {
             })
             .collect();
         let kind = ChartKind::ForceMagnitude;
-        assert!(cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.5)));
+        let reads = |samples: &[Sample], peak, cursor_s| {
+            cursor_reads_peak(samples, kind, peak, cursor_s, 1.0)
+        };
+        assert!(reads(&humped, (0.5, 2.0), Some(0.5)));
         // 2 - 8 * 0.005^2 = 1.9998 also reads "2.000": the cursor is at the peak to the digits.
-        assert!(cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.505)));
-        assert!(!cursor_reads_peak(&humped, kind, (0.5, 2.0), Some(0.3)));
-        assert!(!cursor_reads_peak(&humped, kind, (0.5, 2.0), None));
+        assert!(reads(&humped, (0.5, 2.0), Some(0.505)));
+        assert!(!reads(&humped, (0.5, 2.0), Some(0.3)));
+        assert!(!reads(&humped, (0.5, 2.0), None));
+        // A plateau at 1.24 N from t = 0.05 to 0.35 and from 0.45 to 0.75, zero elsewhere, its
+        // peak marked at its first sample: at t = 0.55 the value reads as the peak, but the
+        // marker is 0.5 s away, where its own label stands.
+        let plateau: Vec<Sample> = humped
+            .iter()
+            .map(|s| {
+                let on = (0.05..=0.35).contains(&s.t_s) || (0.45..=0.75).contains(&s.t_s);
+                Sample {
+                    force_n: Vec3::new(if on { 1.24 } else { 0.0 }, 0.0, 0.0),
+                    ..*s
+                }
+            })
+            .collect();
+        assert!(!reads(&plateau, (0.05, 1.24), Some(0.55)));
+        assert!(reads(&plateau, (0.05, 1.24), Some(0.1)));
         let flat: Vec<Sample> = humped
             .iter()
             .map(|s| Sample {
@@ -438,7 +547,44 @@ mod tests {
                 ..*s
             })
             .collect();
-        assert!(!cursor_reads_peak(&flat, kind, (0.0, 1.314), Some(0.5)));
+        assert!(!reads(&flat, (0.0, 1.314), Some(0.5)));
+    }
+
+    #[test]
+    fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
+        let label = |time_s: f64, value: f64| {
+            Some(PeakLabel {
+                text: "peak".to_string(),
+                time_s,
+                value,
+                anchor: egui::Align2::CENTER_BOTTOM,
+            })
+        };
+        let (width_s, height) = (0.2, 0.1);
+        // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
+        // (0.11 s apart, closer than a label's width) and far enough down to overlap.
+        let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
+        stack_labels(&mut labels, width_s, height, 3.0);
+        let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+        assert_eq!(values[0], 1.55, "the first case's label stays");
+        assert!(
+            (values[1] - 1.65).abs() < 1e-12,
+            "lifted above it: {}",
+            values[1]
+        );
+        assert_eq!(values[2], 1.5, "a label elsewhere in time stays");
+        // Three at one place stack up; a missing label is skipped.
+        let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
+        stack_labels(&mut labels, width_s, height, 3.0);
+        let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+        assert!(
+            (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
+            "{values:?}"
+        );
+        // Without room under the plot's top the label keeps its place rather than be cut.
+        let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
+        stack_labels(&mut labels, width_s, height, 1.7);
+        assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
     }
 
     #[test]
