@@ -342,13 +342,23 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], width_s: f64, height: f64, top
             continue;
         };
         let unlifted = label.value;
-        // Lifting past one label can bring it onto another: go over the earlier ones until
-        // none is covered.
-        while let Some(covered) = earlier.iter().flatten().find(|other| {
-            let ((a0, a1), (b0, b1)) = (label.span_s(width_s), other.span_s(width_s));
-            a0 < b1 && b0 < a1 && (label.value - other.value).abs() < height
-        }) {
-            label.value = covered.value + height;
+        // Lifting past one label can bring it onto another: at most one lift per earlier
+        // label, each a strict rise. A label just lifted a height above another must not count
+        // as covering it again when rounding leaves them a hair under a height apart (2.291 +
+        // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
+        let apart = 0.999 * height;
+        for _ in 0..earlier.len() {
+            let Some(covered) = earlier.iter().flatten().find(|other| {
+                let ((a0, a1), (b0, b1)) = (label.span_s(width_s), other.span_s(width_s));
+                a0 < b1 && b0 < a1 && (label.value - other.value).abs() < apart
+            }) else {
+                break;
+            };
+            let lifted = covered.value + height;
+            if lifted.partial_cmp(&label.value) != Some(std::cmp::Ordering::Greater) {
+                break;
+            }
+            label.value = lifted;
         }
         if label.value + height > top {
             label.value = unlifted;
@@ -581,6 +591,10 @@ mod tests {
             (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
             "{values:?}"
         );
+        // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
+        let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
+        stack_labels(&mut labels, width_s, 0.186, 10.0);
+        assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
         // Without room under the plot's top the label keeps its place rather than be cut.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
         stack_labels(&mut labels, width_s, height, 1.7);
