@@ -64,6 +64,16 @@ fn shared_state_and_presentation_snapshot() {
     assert_eq!(settings.duration_s, 0.8);
     assert_eq!(settings.cases[1].to_string(), "com-line/s-curve:0.3");
     assert!(harness.state().message().is_none());
+    // The headline names both cases on the line of its percentages: a long profile name used
+    // to wrap the names onto a line of their own.
+    let percent = harness.get_by_label_contains("peak force").rect();
+    let names = harness
+        .get_by_label("com-line/s-curve:0.3 against platform-line/quintic")
+        .rect();
+    assert!(
+        names.top() >= percent.top() && names.bottom() <= percent.bottom(),
+        "the names {names:?} are not on the headline's line {percent:?}"
+    );
     harness.snapshot_options("app_presentation", &options());
 }
 
@@ -220,7 +230,7 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     let message = harness.state().message().unwrap_or_default().to_string();
     assert_eq!(
         message,
-        "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s"
+        "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s; kept 1"
     );
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand beside the field as well as in the status line.
@@ -240,6 +250,20 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
         harness.state().settings().cases[1].to_string(),
         "platform-line/bang-bang"
     );
+    // The rows of the current cases carry their marks, on the same line as their names.
+    for (mark, case) in [
+        ("case 1", "platform-line/quintic"),
+        ("case 2", "platform-line/bang-bang"),
+    ] {
+        let (mark, name) = (
+            harness.get_by_label(mark).rect(),
+            harness.get_by_label(case).rect(),
+        );
+        assert!(
+            mark.left() > name.right() && (mark.center().y - name.center().y).abs() < 4.0,
+            "{mark:?} does not follow {name:?}"
+        );
+    }
     harness.snapshot_options("app_ranking", &options());
 }
 

@@ -95,15 +95,12 @@ impl OrthoglideApp {
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
                 if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
-                    ui.label(
-                        RichText::new(format!(
-                            // Short enough not to wrap the baseline's name onto a line
-                            // of its own at 1280 px.
-                            "{} against {}",
-                            balanced.name, baseline.name
-                        ))
-                        .size((size * 0.45).max(11.0)),
-                    );
+                    // Short enough for the paper's cases at 1280 px; longer names (a profile
+                    // with its parameter) shrink to the rest of the row rather than wrap
+                    // the baseline's name onto a line of its own.
+                    let names = format!("{} against {}", balanced.name, baseline.name);
+                    let font_size = fitted_size(ui, &names, (size * 0.45).max(11.0), 11.0);
+                    ui.label(RichText::new(names).size(font_size));
                 }
             });
         }
@@ -271,5 +268,27 @@ impl OrthoglideApp {
                 );
             }
         });
+    }
+}
+
+/// The font size at which `text` fits the rest of the row: `wanted_pt`, or smaller down to
+/// `least_pt` (below that it wraps, as any label does).
+fn fitted_size(ui: &egui::Ui, text: &str, wanted_pt: f32, least_pt: f32) -> f32 {
+    let width_pt = ui
+        .painter()
+        .layout_no_wrap(
+            text.to_owned(),
+            egui::FontId::proportional(wanted_pt),
+            egui::Color32::PLACEHOLDER,
+        )
+        .size()
+        .x;
+    // The rest of this row (a wrapping layout offers the next row's whole width as available).
+    let room_pt = ui.max_rect().right() - ui.cursor().left();
+    if width_pt <= room_pt || width_pt <= 0.0 {
+        wanted_pt
+    } else {
+        // A hair under the exact ratio: glyph advances round, and a row a pixel short wraps.
+        (wanted_pt * room_pt / width_pt * 0.98).max(least_pt)
     }
 }

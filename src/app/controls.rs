@@ -3,7 +3,7 @@
 use egui::RichText;
 
 use super::fields::shown;
-use super::refusal::{Cause, Refusal};
+use super::refusal::{Cause, Refusal, Typed};
 use super::settings::Settings;
 use super::{OrthoglideApp, Status};
 use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS};
@@ -81,6 +81,7 @@ impl OrthoglideApp {
         &mut self,
         id: &'static str,
         committed: Option<Result<f64, String>>,
+        kept: f64,
         apply: impl FnOnce(&mut Settings, f64),
     ) {
         match committed {
@@ -92,7 +93,10 @@ impl OrthoglideApp {
                 if let Status::Refused(refusal) = &mut self.status
                     && refusal.cause == Cause::Field(id)
                 {
-                    refusal.typed = Some(shown(value));
+                    refusal.typed = Some(Typed {
+                        refused: shown(value),
+                        kept: shown(kept),
+                    });
                 }
             }
         }
@@ -115,7 +119,7 @@ impl OrthoglideApp {
             let committed =
                 self.fields
                     .number(ui, ids[axis], value, POSE_FIELD_WIDTH, &tooltip, marked);
-            self.commit_number(ids[axis], committed, |s, v| {
+            self.commit_number(ids[axis], committed, value, |s, v| {
                 if end {
                     s.to_m[axis] = v;
                 } else {
@@ -186,7 +190,7 @@ impl OrthoglideApp {
             let committed = self
                 .fields
                 .number(ui, id, value, FIELD_WIDTH, tooltip, marked);
-            self.commit_number(id, committed, move |s, v| {
+            self.commit_number(id, committed, value, move |s, v| {
                 s.cases[index].profile = match s.cases[index].profile {
                     Profile::Trapezoidal { .. } => Profile::Trapezoidal { accel_fraction: v },
                     _ => Profile::SCurve { jerk_fraction: v },
@@ -219,7 +223,9 @@ impl OrthoglideApp {
                     let committed =
                         self.fields
                             .number(ui, spec.key, value, FIELD_WIDTH, &tooltip, marked);
-                    self.commit_number(spec.key, committed, |s, v| set(&mut s.params, v));
+                    self.commit_number(spec.key, committed, value, |s, v| {
+                        set(&mut s.params, v);
+                    });
                     ui.end_row();
                     self.refusal_row(ui, &[spec.key]);
                 }
@@ -232,7 +238,7 @@ impl OrthoglideApp {
                             let committed =
                                 self.fields
                                     .number(ui, id, value, FIELD_WIDTH, &tooltip, marked);
-                            self.commit_number(id, committed, |s, v| {
+                            self.commit_number(id, committed, value, |s, v| {
                                 let mut vector = get(&s.params);
                                 vector[axis] = v;
                                 set(&mut s.params, vector);
@@ -271,7 +277,8 @@ impl OrthoglideApp {
                     &tooltip,
                     marked,
                 );
-                self.commit_number("duration", committed, |s, v| s.duration_s = v);
+                let kept = self.settings.duration_s;
+                self.commit_number("duration", committed, kept, |s, v| s.duration_s = v);
                 ui.end_row();
                 self.refusal_row(ui, &["duration"]);
             });

@@ -59,18 +59,19 @@ impl OrthoglideApp {
                 .strong(),
             );
         }
-        let chosen = ranking_table(ui, rows, &baseline, chart_height(ui));
+        let chosen = ranking_table(ui, rows, &baseline, &self.settings.cases, chart_height(ui));
         if let Some(case) = chosen {
             self.propose(Cause::Other, |s| s.cases[1] = case);
         }
     }
 }
 
-/// The table; returns the case of a clicked row.
+/// The table, with the current cases marked in their colours; returns the case of a clicked row.
 fn ranking_table(
     ui: &mut egui::Ui,
     rows: &[RankRow],
     baseline: &CaseSummary,
+    current: &[CaseSpec; 2],
     height: f32,
 ) -> Option<CaseSpec> {
     let versus = |figure: Figure, summary: &CaseSummary| {
@@ -97,17 +98,33 @@ fn ranking_table(
                     ui.end_row();
                     for (rank, row) in rows.iter().enumerate() {
                         ui.label(format!("{}", rank + 1));
-                        if ui
-                            .selectable_label(false, row.case.to_string())
-                            .on_hover_text("Load this case as case 2")
-                            .clicked()
-                        {
-                            chosen = Some(row.case);
-                        }
+                        // Which current case this row is, if any: case 2 is the selected row.
+                        let shown_as = current.iter().position(|case| *case == row.case);
+                        ui.horizontal(|ui| {
+                            if ui
+                                .selectable_label(current[1] == row.case, row.case.to_string())
+                                .on_hover_text("Load this case as case 2")
+                                .clicked()
+                            {
+                                chosen = Some(row.case);
+                            }
+                            for index in (0..current.len()).filter(|&i| current[i] == row.case) {
+                                ui.label(
+                                    RichText::new(format!("case {}", index + 1))
+                                        .small()
+                                        .strong()
+                                        .color(colour32(palette::case_colour(index))),
+                                );
+                            }
+                        });
                         match &row.summary {
                             Ok(summary) => {
                                 ui.horizontal(|ui| {
-                                    force_bar(ui, summary.peak_force_n / worst.max(1e-300));
+                                    force_bar(
+                                        ui,
+                                        summary.peak_force_n / worst.max(1e-300),
+                                        shown_as,
+                                    );
                                     ui.label(wording::measured(summary.peak_force_n));
                                 });
                                 ui.label(wording::measured(summary.peak_moment_nm));
@@ -130,8 +147,9 @@ fn ranking_table(
     chosen
 }
 
-/// A bar as long as `share` of the full width.
-fn force_bar(ui: &mut egui::Ui, share: f64) {
+/// A bar as long as `share` of the full width: in the colour of the current case it shows, grey
+/// for the rest (one colour for all read as "all of these are case 2").
+fn force_bar(ui: &mut egui::Ui, share: f64, shown_as: Option<usize>) {
     let (rect, _) = ui.allocate_exact_size(
         egui::vec2(
             BAR_WIDTH_PT,
@@ -143,6 +161,6 @@ fn force_bar(ui: &mut egui::Ui, share: f64) {
         rect.min,
         egui::vec2(rect.width() * share.clamp(0.0, 1.0) as f32, rect.height()),
     );
-    ui.painter()
-        .rect_filled(filled, 2.0, colour32(palette::case_colour(1)));
+    let colour = shown_as.map_or(palette::SLIDER, palette::case_colour);
+    ui.painter().rect_filled(filled, 2.0, colour32(colour));
 }

@@ -14,6 +14,13 @@ pub(crate) enum Cause {
     Other,
 }
 
+/// A refused typed value and the value its field went back to, both as the field writes them.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Typed {
+    pub(crate) refused: String,
+    pub(crate) kept: String,
+}
+
 /// A refusal: what the screen says, and the precise reason for the tooltip.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Refusal {
@@ -22,8 +29,8 @@ pub(crate) struct Refusal {
     pub(crate) plain: String,
     /// The physics' own message, with its formula and numbers.
     pub(crate) detail: String,
-    /// The value typed into a field, where the field shows the last valid one again.
-    pub(crate) typed: Option<String>,
+    /// The value typed into a field and the last valid one, which the field shows again.
+    pub(crate) typed: Option<Typed>,
 }
 
 impl Refusal {
@@ -57,11 +64,15 @@ impl Refusal {
         }
     }
 
-    /// The words on screen: with the typed value where the field no longer shows it.
+    /// The words on screen: with the typed value, which the field no longer shows, and the
+    /// value it shows instead (a field reading "1" under "0 refused" looked like a contradiction).
     pub(crate) fn shown(&self) -> String {
         match &self.typed {
             // Quoted: "0 refused" read as "nothing was refused".
-            Some(typed) => format!("\u{201c}{typed}\u{201d} refused: {}", self.plain),
+            Some(typed) => format!(
+                "\u{201c}{}\u{201d} refused: {}; kept {}",
+                typed.refused, self.plain, typed.kept
+            ),
             None => self.plain.clone(),
         }
     }

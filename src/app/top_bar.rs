@@ -18,9 +18,9 @@ type Download = (
 impl OrthoglideApp {
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0));
-            ui.label(RichText::new(format!("renderer: {}", self.backend)).small())
-                .on_hover_text("The graphics backend this page runs on");
+            // The backend matters to whoever debugs a slow page, not to the audience: on hover.
+            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0))
+                .on_hover_text(format!("Drawn with {}", self.backend));
             ui.separator();
             let presenting = self.view.presentation;
             if ui
