@@ -32,8 +32,9 @@ pub(crate) fn peak_squares(
     if planner != robot && (planner.validate().is_err() || planner.geometry != robot.geometry) {
         return None;
     }
-    // Detected once per process by std; each case then runs on the best set the CPU has.
-    dispatch!(Level::new(), simd => match case.mode {
+    // Each case runs on the best instruction set the CPU has, detected once per process.
+    static LEVEL: std::sync::OnceLock<Level> = std::sync::OnceLock::new();
+    dispatch!(*LEVEL.get_or_init(Level::new), simd => match case.mode {
         PlanningMode::PlatformLine => platform_line(simd, robot, request, case),
         PlanningMode::ComLine => com_line(simd, robot, planner, request, case),
     })

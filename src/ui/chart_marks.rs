@@ -35,9 +35,21 @@ const CONSTANT_SPREAD: f64 = 1e-6;
 /// How a magnitude curve is labelled: its peak, or its value when it does not vary (bang-bang
 /// in COM space has |F| constant, and marking its "peak" at t = 0 would mislead).
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Extreme {
+pub(super) enum Extreme {
     Peak { time_s: f64, value: f64 },
     Constant { value: f64 },
+}
+
+/// Each case's extreme on a magnitude chart (`None` on a component chart, or for a case without
+/// a peak there), worked out once per chart: the marker, the peak label and the cursor use it.
+pub(super) fn extremes(kind: ChartKind, cases: &[CaseSeries]) -> Vec<Option<Extreme>> {
+    cases
+        .iter()
+        .map(|case| {
+            let (time_s, value, _) = kind.peak(case.summary).filter(|_| !kind.has_components())?;
+            Some(Extreme::of(case.samples, kind, (time_s, value)))
+        })
+        .collect()
 }
 
 impl Extreme {
@@ -71,11 +83,7 @@ fn constant_label_place(
 ) -> f64 {
     let width = LABEL_WIDTH_SHARE * duration_s;
     let crossings = |at_s: f64| {
-        let (from_s, to_s) = match label_anchor(at_s, duration_s) {
-            egui::Align2::LEFT_BOTTOM => (at_s, at_s + width),
-            egui::Align2::RIGHT_BOTTOM => (at_s - width, at_s),
-            _ => (at_s - 0.5 * width, at_s + 0.5 * width),
-        };
+        let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width);
         // Samples are in time order: only the label's span is looked at (this runs every frame).
         others
             .iter()
@@ -188,14 +196,13 @@ pub fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
     Some(from + (to - from) * fraction)
 }
 
-/// A case's curves and its peak (or constant) label, kept clear of the cursor at `cursor_s`.
+/// A case's curves, its peak's marker and its label (from `peak_labels`).
 pub(super) fn draw_case(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
     case: &CaseSeries,
-    all_cases: &[CaseSeries],
-    duration_s: f64,
-    cursor_s: Option<f64>,
+    extreme: Option<Extreme>,
+    label: Option<PeakLabel>,
 ) {
     let colour = colour32(case.colour);
     if kind.has_components() {
@@ -221,9 +228,7 @@ pub(super) fn draw_case(
         .map(|s| [s.t_s, kind.magnitude(s)])
         .collect();
     plot.line(Line::new(case.name, points).color(colour).width(2.5));
-    if let Some((time_s, value, _)) = kind.peak(case.summary)
-        && let Extreme::Peak { time_s, value } = Extreme::of(case.samples, kind, (time_s, value))
-    {
+    if let Some(Extreme::Peak { time_s, value }) = extreme {
         plot.points(
             // Unnamed items stay out of the legend.
             Points::new("", vec![[time_s, value]])
@@ -233,19 +238,7 @@ pub(super) fn draw_case(
                 .color(colour),
         );
     }
-    let mut labels: Vec<Option<PeakLabel>> = all_cases
-        .iter()
-        .map(|each| peak_label(plot, kind, each, all_cases, duration_s, cursor_s))
-        .collect();
-    let top = plot.plot_bounds().max()[1];
-    stack_labels(
-        &mut labels,
-        LABEL_WIDTH_SHARE * duration_s,
-        label_height(plot),
-        top,
-    );
-    let own = all_cases.iter().position(|each| std::ptr::eq(each, case));
-    let Some(label) = own.and_then(|index| labels[index].take()) else {
+    let Some(label) = label else {
         return;
     };
     plot.text(
@@ -263,7 +256,7 @@ pub(super) fn draw_case(
 /// A case's peak (or constant) label and where it stands: its text, the time and value of its
 /// anchor point, and the anchor.
 #[derive(Debug, Clone, PartialEq)]
-struct PeakLabel {
+pub(super) struct PeakLabel {
     text: String,
     time_s: f64,
     value: f64,
@@ -273,13 +266,64 @@ struct PeakLabel {
 impl PeakLabel {
     /// The times it covers, for a label `width_s` wide.
     fn span_s(&self, width_s: f64) -> (f64, f64) {
-        let left = match self.anchor.x() {
-            egui::Align::Min => self.time_s,
-            egui::Align::Center => self.time_s - 0.5 * width_s,
-            egui::Align::Max => self.time_s - width_s,
-        };
-        (left, left + width_s)
+        label_span_s(self.time_s, self.anchor, width_s)
     }
+}
+
+/// The times a label `width_s` wide covers when anchored at `time_s` by `anchor`.
+fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
+    let left = match anchor.x() {
+        egui::Align::Min => time_s,
+        egui::Align::Center => time_s - 0.5 * width_s,
+        egui::Align::Max => time_s - width_s,
+    };
+    (left, left + width_s)
+}
+
+/// Every case's peak (or constant) label on one chart, kept clear of the cursor at `cursor_s` and
+/// of each other (`stack_labels`): once per chart and frame, not once per case drawn.
+pub(super) fn peak_labels(
+    plot: &egui_plot::PlotUi,
+    kind: ChartKind,
+    cases: &[CaseSeries],
+    extremes: &[Option<Extreme>],
+    duration_s: f64,
+    cursor_s: Option<f64>,
+) -> Vec<Option<PeakLabel>> {
+    let mut labels: Vec<Option<PeakLabel>> = cases
+        .iter()
+        .zip(extremes)
+        .enumerate()
+        .map(|(index, (case, extreme))| {
+            let others: Vec<&[Sample]> = cases
+                .iter()
+                .enumerate()
+                .filter(|&(other, _)| other != index)
+                .map(|(_, other)| other.samples)
+                .collect();
+            let placing = Placing {
+                kind,
+                duration_s,
+                cursor_s,
+            };
+            peak_label(plot, &placing, case, (*extreme)?, &others)
+        })
+        .collect();
+    let top = plot.plot_bounds().max()[1];
+    stack_labels(
+        &mut labels,
+        LABEL_WIDTH_SHARE * duration_s,
+        label_height(plot),
+        top,
+    );
+    labels
+}
+
+/// What every label of a chart is placed against.
+struct Placing {
+    kind: ChartKind,
+    duration_s: f64,
+    cursor_s: Option<f64>,
 }
 
 /// A case's peak label above its marker (a constant curve's where no other curve crosses it),
@@ -287,16 +331,20 @@ impl PeakLabel {
 /// it (`cursor_reads_peak`).
 fn peak_label(
     plot: &egui_plot::PlotUi,
-    kind: ChartKind,
+    placing: &Placing,
     case: &CaseSeries,
-    all_cases: &[CaseSeries],
-    duration_s: f64,
-    cursor_s: Option<f64>,
+    extreme: Extreme,
+    others: &[&[Sample]],
 ) -> Option<PeakLabel> {
-    let (time_s, value, unit) = kind.peak(case.summary)?;
-    let (marker_s, text) = match Extreme::of(case.samples, kind, (time_s, value)) {
+    let Placing {
+        kind,
+        duration_s,
+        cursor_s,
+    } = *placing;
+    let (_, value, unit) = kind.peak(case.summary)?;
+    let (marker_s, text) = match extreme {
         Extreme::Peak { time_s, value } => {
-            if cursor_reads_peak(case.samples, kind, (time_s, value), cursor_s, duration_s) {
+            if cursor_reads_peak(case.samples, kind, extreme, cursor_s, duration_s) {
                 // The cursor's label says it; moved aside, this one sat on the other curve.
                 return None;
             }
@@ -305,14 +353,9 @@ fn peak_label(
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not.
         Extreme::Constant { value } => {
-            let others: Vec<&[Sample]> = all_cases
-                .iter()
-                .filter(|other| !std::ptr::eq(*other, case))
-                .map(|other| other.samples)
-                .collect();
             // The label's height, and as much again for its lift above the curve.
             let band = (value, value + 2.0 * label_height(plot));
-            let place = constant_label_place(kind, &others, band, cursor_s, duration_s);
+            let place = constant_label_place(kind, others, band, cursor_s, duration_s);
             (
                 place,
                 format!("constant {} {unit}", wording::measured(value)),
@@ -372,6 +415,7 @@ pub(super) fn draw_cursor(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
     cases: &[CaseSeries],
+    extremes: &[Option<Extreme>],
     t_s: f64,
     duration_s: f64,
 ) {
@@ -384,13 +428,16 @@ pub(super) fn draw_cursor(
     if kind.has_components() {
         return;
     }
-    let values: Vec<(&CaseSeries, f64)> = cases
+    let values: Vec<(&CaseSeries, Option<Extreme>, f64)> = cases
         .iter()
-        .filter_map(|case| value_at(case.samples, kind, t_s).map(|v| (case, v)))
+        .zip(extremes)
+        .filter_map(|(case, extreme)| {
+            value_at(case.samples, kind, t_s).map(|v| (case, *extreme, v))
+        })
         .collect();
     let highest = values
         .iter()
-        .map(|(_, v)| *v)
+        .map(|(_, _, v)| *v)
         .fold(f64::NEG_INFINITY, f64::max);
     // The line a label must not reach: these are magnitudes, so the x axis at zero (or the
     // plot's bottom edge, were it higher). A label hung below a point near zero sat on the axis.
@@ -404,7 +451,7 @@ pub(super) fn draw_cursor(
     } else {
         t_s - clearance_s
     };
-    for &(case, value) in &values {
+    for &(case, extreme, value) in &values {
         let above = label_goes_above(value, highest, floor, label_height);
         let colour = colour32(case.colour);
         plot.points(
@@ -413,17 +460,10 @@ pub(super) fn draw_cursor(
                 .radius(5.0)
                 .color(colour),
         );
-        let peak = kind.peak(case.summary);
-        let unit = peak.map_or("", |(_, _, unit)| unit);
-        let word = match peak {
-            Some((time_s, peak_value, _))
-                if cursor_reads_peak(
-                    case.samples,
-                    kind,
-                    (time_s, peak_value),
-                    Some(t_s),
-                    duration_s,
-                ) =>
+        let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
+        let word = match extreme {
+            Some(extreme)
+                if cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s) =>
             {
                 "peak "
             }
@@ -450,11 +490,11 @@ pub(super) fn draw_cursor(
 fn cursor_reads_peak(
     samples: &[Sample],
     kind: ChartKind,
-    peak: (f64, f64),
+    extreme: Extreme,
     cursor_s: Option<f64>,
     duration_s: f64,
 ) -> bool {
-    let Extreme::Peak { time_s, value } = Extreme::of(samples, kind, peak) else {
+    let Extreme::Peak { time_s, value } = extreme else {
         return false;
     };
     near_cursor(time_s, cursor_s, duration_s)
@@ -528,7 +568,13 @@ mod tests {
             .collect();
         let kind = ChartKind::ForceMagnitude;
         let reads = |samples: &[Sample], peak, cursor_s| {
-            cursor_reads_peak(samples, kind, peak, cursor_s, 1.0)
+            cursor_reads_peak(
+                samples,
+                kind,
+                Extreme::of(samples, kind, peak),
+                cursor_s,
+                1.0,
+            )
         };
         assert!(reads(&humped, (0.5, 2.0), Some(0.5)));
         // 2 - 8 * 0.005^2 = 1.9998 also reads "2.000": the cursor is at the peak to the digits.

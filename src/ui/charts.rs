@@ -314,12 +314,15 @@ impl Chart {
         if self.reset {
             plot = plot.reset();
         }
+        let extremes = chart_marks::extremes(kind, cases);
         let response = plot.show(ui, |plot| {
-            for case in cases {
-                chart_marks::draw_case(plot, kind, case, cases, duration_s, self.cursor_s);
+            let labels =
+                chart_marks::peak_labels(plot, kind, cases, &extremes, duration_s, self.cursor_s);
+            for ((case, extreme), label) in cases.iter().zip(&extremes).zip(labels) {
+                chart_marks::draw_case(plot, kind, case, *extreme, label);
             }
             if let Some(t_s) = self.cursor_s {
-                chart_marks::draw_cursor(plot, kind, cases, t_s, duration_s);
+                chart_marks::draw_cursor(plot, kind, cases, &extremes, t_s, duration_s);
             }
             // The release counts too: on a slow frame the last move and the release arrive
             // together, and the time must land where the pointer let go.
