@@ -70,20 +70,20 @@ impl Extreme {
 }
 
 /// Where along a constant curve its label goes (the time `peak_label_place` anchors it at): of
-/// a few places, near the start, the end, the middle and the quarters, the first that is clear of
-/// the cursor and that the fewest samples of the `others` curves cross, a sample crossing where
-/// it lies in the label's time span with its value in `band` (the label's height above the
-/// curve). Near the start when nothing is clear.
+/// a few places, near the start, the end, the middle, the quarters and the eighths, the first
+/// that is clear of the cursor and that the fewest samples of the `others` curves cross, a sample
+/// crossing where it lies in the label's time span (`width_s` wide) with its value in `band` (the
+/// label's height above the curve). Near the start when nothing is clear.
 fn constant_label_place(
     kind: ChartKind,
     others: &[&[Sample]],
     band: (f64, f64),
+    width_s: f64,
     cursor_s: Option<f64>,
     duration_s: f64,
 ) -> f64 {
-    let width = LABEL_WIDTH_SHARE * duration_s;
     let crossings = |at_s: f64| {
-        let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width);
+        let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
         // Samples are in time order: only the label's span is looked at (this runs every frame).
         others
             .iter()
@@ -95,12 +95,27 @@ fn constant_label_place(
             .filter(|s| (band.0..=band.1).contains(&kind.magnitude(s)))
             .count()
     };
-    [0.03, 0.97, 0.5, 0.25, 0.75]
+    [0.03, 0.97, 0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875]
         .map(|share| share * duration_s)
         .into_iter()
         .filter(|&at_s| !near_cursor(at_s, cursor_s, duration_s))
         .min_by_key(|&at_s| crossings(at_s))
         .unwrap_or(0.03 * duration_s)
+}
+
+/// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
+/// fixed share of the duration was too little on a narrow chart, where a constant label then
+/// counted no crossing under text that a curve did cross.
+fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
+    let ctx = plot.ctx();
+    let font = egui::TextStyle::Small.resolve(&ctx.global_style());
+    let width_pt = ctx.fonts_mut(|fonts| {
+        fonts
+            .layout_no_wrap(text.to_owned(), font, egui::Color32::PLACEHOLDER)
+            .size()
+            .x
+    });
+    f64::from(width_pt) * plot.transform().dvalue_dpos()[0].abs()
 }
 
 /// A text label's height in plot units (egui's body text, with its line spacing).
@@ -261,12 +276,14 @@ pub(super) struct PeakLabel {
     time_s: f64,
     value: f64,
     anchor: egui::Align2,
+    /// Its text's width in plot units.
+    width_s: f64,
 }
 
 impl PeakLabel {
-    /// The times it covers, for a label `width_s` wide.
-    fn span_s(&self, width_s: f64) -> (f64, f64) {
-        label_span_s(self.time_s, self.anchor, width_s)
+    /// The times it covers.
+    fn span_s(&self) -> (f64, f64) {
+        label_span_s(self.time_s, self.anchor, self.width_s)
     }
 }
 
@@ -310,12 +327,7 @@ pub(super) fn peak_labels(
         })
         .collect();
     let top = plot.plot_bounds().max()[1];
-    stack_labels(
-        &mut labels,
-        LABEL_WIDTH_SHARE * duration_s,
-        label_height(plot),
-        top,
-    );
+    stack_labels(&mut labels, label_height(plot), top);
     labels
 }
 
@@ -353,13 +365,12 @@ fn peak_label(
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not.
         Extreme::Constant { value } => {
+            let text = format!("constant {} {unit}", wording::measured(value));
             // The label's height, and as much again for its lift above the curve.
             let band = (value, value + 2.0 * label_height(plot));
-            let place = constant_label_place(kind, others, band, cursor_s, duration_s);
-            (
-                place,
-                format!("constant {} {unit}", wording::measured(value)),
-            )
+            let width_s = label_width_s(plot, &text);
+            let place = constant_label_place(kind, others, band, width_s, cursor_s, duration_s);
+            (place, text)
         }
     };
     let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
@@ -367,6 +378,7 @@ fn peak_label(
     // projector would otherwise sit on the diamond.
     let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
     Some(PeakLabel {
+        width_s: label_width_s(plot, &text),
         text,
         time_s: label_s,
         value: value + lift,
@@ -378,7 +390,7 @@ fn peak_label(
 /// less than a label's height apart) to a label's height above the one it covers: two peaks
 /// close together wrote "peak 1.240 N" over "peak 1.533 N". A label that would then reach past
 /// `top` (the plot's upper bound, where it would be cut) stays where it was.
-fn stack_labels(labels: &mut [Option<PeakLabel>], width_s: f64, height: f64, top: f64) {
+fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64) {
     for index in 1..labels.len() {
         let (earlier, rest) = labels.split_at_mut(index);
         let Some(label) = rest[0].as_mut() else {
@@ -392,7 +404,7 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], width_s: f64, height: f64, top
         let apart = 0.999 * height;
         for _ in 0..earlier.len() {
             let Some(covered) = earlier.iter().flatten().find(|other| {
-                let ((a0, a1), (b0, b1)) = (label.span_s(width_s), other.span_s(width_s));
+                let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
                 a0 < b1 && b0 < a1 && (label.value - other.value).abs() < apart
             }) else {
                 break;
@@ -546,11 +558,22 @@ mod tests {
             .collect();
         let band = (1.314, 1.6);
         let kind = ChartKind::ForceMagnitude;
-        let place = constant_label_place(kind, &[&other], band, None, 1.0);
+        let place = constant_label_place(kind, &[&other], band, 0.2, None, 1.0);
         assert_eq!(place, 0.5);
         // Alone, it keeps its place near the start; with the cursor there, it moves on.
-        assert_eq!(constant_label_place(kind, &[], band, None, 1.0), 0.03);
-        assert_eq!(constant_label_place(kind, &[], band, Some(0.05), 1.0), 0.97);
+        assert_eq!(constant_label_place(kind, &[], band, 0.2, None, 1.0), 0.03);
+        assert_eq!(
+            constant_label_place(kind, &[], band, 0.2, Some(0.05), 1.0),
+            0.97
+        );
+        // The hump lies in the band for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi t) in
+        // [0.706, 0.860]), and mirrored about 0.5. A label 0.3 s wide centred mid-way spans
+        // 0.35..0.65 and is crossed; so is every other place, and near the start (0.03..0.33)
+        // the fewest samples cross it, four (t = 0.13..0.16), as few as any other place.
+        assert_eq!(
+            constant_label_place(kind, &[&other], band, 0.3, None, 1.0),
+            0.03
+        );
     }
 
     #[test]
@@ -614,13 +637,14 @@ mod tests {
                 time_s,
                 value,
                 anchor: egui::Align2::CENTER_BOTTOM,
+                width_s: 0.2,
             })
         };
-        let (width_s, height) = (0.2, 0.1);
+        let height = 0.1;
         // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
         // (0.11 s apart, closer than a label's width) and far enough down to overlap.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
-        stack_labels(&mut labels, width_s, height, 3.0);
+        stack_labels(&mut labels, height, 3.0);
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert_eq!(values[0], 1.55, "the first case's label stays");
         assert!(
@@ -631,7 +655,7 @@ mod tests {
         assert_eq!(values[2], 1.5, "a label elsewhere in time stays");
         // Three at one place stack up; a missing label is skipped.
         let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
-        stack_labels(&mut labels, width_s, height, 3.0);
+        stack_labels(&mut labels, height, 3.0);
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert!(
             (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
@@ -639,11 +663,11 @@ mod tests {
         );
         // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
         let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
-        stack_labels(&mut labels, width_s, 0.186, 10.0);
+        stack_labels(&mut labels, 0.186, 10.0);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
         // Without room under the plot's top the label keeps its place rather than be cut.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
-        stack_labels(&mut labels, width_s, height, 1.7);
+        stack_labels(&mut labels, height, 1.7);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
     }
 
