@@ -252,7 +252,10 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
         );
     }
     // The issue's workload, timed in this browser's wasm: 41 x 41 targets x 2 cases x 201.
-    let issue_map_ms: Vec<f64> = (0..3)
+    // Seven runs: the first ones share the cores with the frames the click set off (25-49 ms
+    // over three runs where the least was always 25-29 ms), so the least is the wasm's own time,
+    // as criterion's quiet process gives natively.
+    let issue_map_ms: Vec<f64> = (0..7)
         .map(|_| {
             session
                 .execute("return window.orthoglide.timeMap(41, 201);")
@@ -263,6 +266,7 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
     assert_no_console_errors(&session, "map tab");
     let figures = serde_json::json!({
         "live_map_25x25x2x101_ms": live_map_ms,
+        "map_41x41x2x201_least_ms": issue_map_ms.iter().copied().fold(f64::INFINITY, f64::min),
         "map_41x41x2x201_ms": issue_map_ms,
     });
     std::fs::write(artifacts().join("map_figures.json"), figures.to_string()).unwrap();

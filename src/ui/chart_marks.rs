@@ -69,21 +69,35 @@ impl Extreme {
     }
 }
 
-/// Where along a constant curve its label goes (the time `peak_label_place` anchors it at): of
-/// a few places, near the start, the end, the middle, the quarters and the eighths, the first
-/// that is clear of the cursor and that the fewest samples of the `others` curves cross, a sample
-/// crossing where it lies in the label's time span (`width_s` wide) with its value in `band` (the
-/// label's height above the curve). Near the start when nothing is clear.
+/// Which side of its curve a constant curve's label stands on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Above,
+    Below,
+}
+
+/// Where along a constant curve at `value` its label goes (the time `peak_label_place` anchors
+/// it at), and on which side: of a few places, near the start, the end, the middle, the quarters
+/// and the eighths, above the curve and then below it, the first that is clear of the cursor and
+/// that the fewest samples of the `others` curves cross. A sample crosses where it lies in the
+/// label's time span (`width_s` wide) and within two label heights (`height`, the label and its
+/// lift) of the curve on that side. Below is tried only where it stays above `floor` (the x
+/// axis). Above near the start when nothing is clear: a quintic's two humps cross every place
+/// above a bang-bang's constant force on a narrow chart, where below, under a hump, can be clear.
 fn constant_label_place(
     kind: ChartKind,
     others: &[&[Sample]],
-    band: (f64, f64),
+    (value, height, floor): (f64, f64, f64),
     width_s: f64,
     cursor_s: Option<f64>,
     duration_s: f64,
-) -> f64 {
-    let crossings = |at_s: f64| {
+) -> (f64, Side) {
+    let crossings = |(at_s, side): (f64, Side)| {
         let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
+        let band = match side {
+            Side::Above => value..=value + 2.0 * height,
+            Side::Below => value - 2.0 * height..=value,
+        };
         // Samples are in time order: only the label's span is looked at (this runs every frame).
         others
             .iter()
@@ -92,15 +106,20 @@ fn constant_label_place(
                 let end = samples.partition_point(|s| s.t_s <= to_s);
                 &samples[first..end.max(first)]
             })
-            .filter(|s| (band.0..=band.1).contains(&kind.magnitude(s)))
+            .filter(|s| band.contains(&kind.magnitude(s)))
             .count()
     };
-    [0.03, 0.97, 0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875]
-        .map(|share| share * duration_s)
+    let below_fits = value - 2.0 * height >= floor;
+    [Side::Above, Side::Below]
         .into_iter()
-        .filter(|&at_s| !near_cursor(at_s, cursor_s, duration_s))
-        .min_by_key(|&at_s| crossings(at_s))
-        .unwrap_or(0.03 * duration_s)
+        .filter(|&side| side == Side::Above || below_fits)
+        .flat_map(|side| {
+            [0.03, 0.97, 0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875]
+                .map(|share| (share * duration_s, side))
+        })
+        .filter(|&(at_s, _)| !near_cursor(at_s, cursor_s, duration_s))
+        .min_by_key(|&place| crossings(place))
+        .unwrap_or((0.03 * duration_s, Side::Above))
 }
 
 /// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
@@ -285,6 +304,15 @@ impl PeakLabel {
     fn span_s(&self) -> (f64, f64) {
         label_span_s(self.time_s, self.anchor, self.width_s)
     }
+
+    /// Its lower edge, for a label `height` tall: its anchor's value, or a height under it for a
+    /// label that hangs below its curve.
+    fn bottom(&self, height: f64) -> f64 {
+        match self.anchor.y() {
+            egui::Align::Min => self.value - height,
+            _ => self.value,
+        }
+    }
 }
 
 /// The times a label `width_s` wide covers when anchored at `time_s` by `anchor`.
@@ -354,34 +382,43 @@ fn peak_label(
         cursor_s,
     } = *placing;
     let (_, value, unit) = kind.peak(case.summary)?;
-    let (marker_s, text) = match extreme {
+    let (marker_s, text, side) = match extreme {
         Extreme::Peak { time_s, value } => {
             if cursor_reads_peak(case.samples, kind, extreme, cursor_s, duration_s) {
                 // The cursor's label says it; moved aside, this one sat on the other curve.
                 return None;
             }
-            (time_s, format!("peak {} {unit}", wording::measured(value)))
+            (
+                time_s,
+                format!("peak {} {unit}", wording::measured(value)),
+                Side::Above,
+            )
         }
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not.
         Extreme::Constant { value } => {
             let text = format!("constant {} {unit}", wording::measured(value));
-            // The label's height, and as much again for its lift above the curve.
-            let band = (value, value + 2.0 * label_height(plot));
             let width_s = label_width_s(plot, &text);
-            let place = constant_label_place(kind, others, band, width_s, cursor_s, duration_s);
-            (place, text)
+            let floor = plot.plot_bounds().min()[1].max(0.0);
+            let curve = (value, label_height(plot), floor);
+            let (place, side) =
+                constant_label_place(kind, others, curve, width_s, cursor_s, duration_s);
+            (place, text, side)
         }
     };
     let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
     // projector would otherwise sit on the diamond.
     let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
+    let (value, anchor) = match side {
+        Side::Above => (value + lift, anchor),
+        Side::Below => (value - lift, egui::Align2([anchor.x(), egui::Align::Min])),
+    };
     Some(PeakLabel {
         width_s: label_width_s(plot, &text),
         text,
         time_s: label_s,
-        value: value + lift,
+        value,
         anchor,
     })
 }
@@ -397,6 +434,7 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64) {
             continue;
         };
         let unlifted = label.value;
+        let bottom = |label: &PeakLabel| label.bottom(height);
         // Lifting past one label can bring it onto another: at most one lift per earlier
         // label, each a strict rise. A label just lifted a height above another must not count
         // as covering it again when rounding leaves them a hair under a height apart (2.291 +
@@ -405,17 +443,18 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64) {
         for _ in 0..earlier.len() {
             let Some(covered) = earlier.iter().flatten().find(|other| {
                 let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
-                a0 < b1 && b0 < a1 && (label.value - other.value).abs() < apart
+                a0 < b1 && b0 < a1 && (bottom(label) - bottom(other)).abs() < apart
             }) else {
                 break;
             };
-            let lifted = covered.value + height;
-            if lifted.partial_cmp(&label.value) != Some(std::cmp::Ordering::Greater) {
+            let lifted = bottom(covered) + height;
+            let rise = lifted - bottom(label);
+            if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 break;
             }
-            label.value = lifted;
+            label.value += rise;
         }
-        if label.value + height > top {
+        if bottom(label) + height > top {
             label.value = unlifted;
         }
     }
@@ -556,24 +595,35 @@ mod tests {
                 }
             })
             .collect();
-        let band = (1.314, 1.6);
+        // A constant 1.314 N, labels 0.143 N tall: the band above is 1.314..1.6 N, below
+        // 1.028..1.314 N.
+        let curve = (1.314, 0.143, 0.0);
         let kind = ChartKind::ForceMagnitude;
-        let place = constant_label_place(kind, &[&other], band, 0.2, None, 1.0);
-        assert_eq!(place, 0.5);
+        let place = |others: &[&[Sample]], width_s, cursor_s| {
+            constant_label_place(kind, others, curve, width_s, cursor_s, 1.0)
+        };
+        assert_eq!(place(&[&other], 0.2, None), (0.5, Side::Above));
         // Alone, it keeps its place near the start; with the cursor there, it moves on.
-        assert_eq!(constant_label_place(kind, &[], band, 0.2, None, 1.0), 0.03);
-        assert_eq!(
-            constant_label_place(kind, &[], band, 0.2, Some(0.05), 1.0),
-            0.97
-        );
-        // The hump lies in the band for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi t) in
-        // [0.706, 0.860]), and mirrored about 0.5. A label 0.3 s wide centred mid-way spans
-        // 0.35..0.65 and is crossed; so is every other place, and near the start (0.03..0.33)
-        // the fewest samples cross it, four (t = 0.13..0.16), as few as any other place.
-        assert_eq!(
-            constant_label_place(kind, &[&other], band, 0.3, None, 1.0),
-            0.03
-        );
+        assert_eq!(place(&[], 0.2, None), (0.03, Side::Above));
+        assert_eq!(place(&[], 0.2, Some(0.05)), (0.97, Side::Above));
+        // The hump lies in the band above for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi
+        // t) in [0.706, 0.860]) and mirrored about 0.5, so a label 0.3 s wide is crossed above
+        // at every place (centred mid-way it spans 0.35..0.65), by four samples or more. Below,
+        // the band holds t in [0.093, 0.125] (sin in [0.553, 0.706]): near the start, 0.03..0.33,
+        // three samples (t = 0.10, 0.11, 0.12) cross it, as few as anywhere.
+        assert_eq!(place(&[&other], 0.3, None), (0.03, Side::Below));
+        // Another curve at 1.5 N all along crosses every place above and none below.
+        let level: Vec<Sample> = other
+            .iter()
+            .map(|s| Sample {
+                force_n: Vec3::new(1.5, 0.0, 0.0),
+                ..*s
+            })
+            .collect();
+        assert_eq!(place(&[&level], 0.2, None), (0.03, Side::Below));
+        // Unless below would reach the x axis: a constant 0.2 N keeps its label above.
+        let low = constant_label_place(kind, &[&level], (0.2, 0.143, 0.0), 0.2, None, 1.0);
+        assert_eq!(low.1, Side::Above);
     }
 
     #[test]
@@ -669,6 +719,16 @@ mod tests {
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
         stack_labels(&mut labels, height, 1.7);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
+        // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
+        // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
+        let hung = label(0.5, 1.35).map(|l| PeakLabel {
+            anchor: egui::Align2::CENTER_TOP,
+            ..l
+        });
+        let mut labels = vec![hung, label(0.55, 1.3)];
+        stack_labels(&mut labels, height, 3.0);
+        let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
+        assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
     }
 
     #[test]
