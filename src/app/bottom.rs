@@ -264,7 +264,7 @@ impl OrthoglideApp {
                     RichText::new(format!("{} {} N   ", case.name, wording::measured(force)))
                         .size(20.0)
                         .strong()
-                        .color(colour32(palette::case_colour(index))),
+                        .color(colour32(palette::case_text_colour(index))),
                 );
             }
         });

@@ -24,6 +24,10 @@ const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} t
     Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
     keys nudge the target.";
 
+/// The same on a phone: no right button, no Shift, no wheel, no arrow keys there.
+const TOUCH_HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the \
+    target. Drag elsewhere to orbit, two fingers to pan, pinch to zoom.";
+
 /// The share of the view the robot's motion fills when the camera frames it.
 const FRAME_FILL: f32 = 0.8;
 
@@ -250,7 +254,11 @@ impl OrthoglideApp {
                 .show(&ctx, |ui| {
                     egui::Frame::popup(ui.style()).show(ui, |ui| {
                         ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
-                        ui.label(HINT);
+                        ui.label(if self.screen.layout == Layout::Narrow {
+                            TOUCH_HINT
+                        } else {
+                            HINT
+                        });
                         if ui.button("Got it").clicked() {
                             self.screen.show_hint = false;
                         }

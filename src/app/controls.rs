@@ -9,6 +9,7 @@ use super::{OrthoglideApp, Status};
 use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS};
 use crate::physics::{CaseSpec, PlanningMode, Profile};
 use crate::scene::palette;
+use crate::ui::wording;
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 const FIELD_WIDTH: f32 = 64.0;
@@ -135,7 +136,9 @@ impl OrthoglideApp {
         let case = self.settings.cases[index];
         let mut mode = case.mode;
         let mut profile = case.profile;
-        let role = if index == 0 { "baseline" } else { "balanced" };
+        // Case 2 is whatever is compared with the baseline: "balanced" was wrong for a
+        // platform-line case loaded from the ranking.
+        let role = if index == 0 { "baseline" } else { "compared" };
         ui.label(format!("case {} ({role})", index + 1));
         ui.horizontal(|ui| {
             egui::ComboBox::from_id_salt(("mode", index))
@@ -209,12 +212,13 @@ impl OrthoglideApp {
         for field in &ROBOT_FIELDS {
             let spec = &field.spec;
             let unit = spec.range.unit;
-            let label = if unit.is_empty() {
+            let label = wording::with_symbols(&if unit.is_empty() {
                 spec.label.to_string()
             } else {
                 format!("{} [{unit}]", spec.label)
-            };
-            let tooltip = format!("{}; {}", spec.tooltip, spec.requirement());
+            });
+            let tooltip =
+                wording::with_symbols(&format!("{}; {}", spec.tooltip, spec.requirement()));
             ui.label(&label).on_hover_text(&tooltip);
             match field.access {
                 Access::Scalar { get, set } => {

@@ -30,12 +30,13 @@ impl Layout {
     }
 
     /// egui's small text style, in points: on a projector it is body-sized, since the charts'
-    /// peak and cursor labels and the renderer's name use it (at egui's 9 pt they were 20 px
-    /// at 1080p, 13.5 px at 720p; now 28 px and 19 px).
+    /// peak and cursor labels use it (at egui's 9 pt they were 20 px at 1080p, 13.5 px at 720p;
+    /// now 28 px and 19 px). Elsewhere a little over egui's 9 pt, at which a newcomer found the
+    /// charts' values too small to read.
     pub(super) fn small_text_pt(self) -> f32 {
         match self {
             Layout::Presentation => 12.5,
-            Layout::Wide | Layout::Narrow => 9.0,
+            Layout::Wide | Layout::Narrow => 10.5,
         }
     }
 

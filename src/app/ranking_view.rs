@@ -88,8 +88,10 @@ fn ranking_table(
         .max_height(height)
         .auto_shrink([false, true])
         .show(ui, |ui| {
+            // Room between columns: the force cell's value ran into the moment column's.
             egui::Grid::new("ranking")
                 .striped(true)
+                .spacing([18.0, 4.0])
                 .num_columns(HEADERS.len())
                 .show(ui, |ui| {
                     for header in HEADERS {
@@ -113,7 +115,7 @@ fn ranking_table(
                                     RichText::new(format!("case {}", index + 1))
                                         .small()
                                         .strong()
-                                        .color(colour32(palette::case_colour(index))),
+                                        .color(colour32(palette::case_text_colour(index))),
                                 );
                             }
                         });

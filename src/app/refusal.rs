@@ -96,7 +96,7 @@ fn plain_physics(err: &PhysicsError) -> String {
     match err {
         PhysicsError::Param(param) => {
             let spec = param.spec();
-            format!("{} {}", spec.label, spec.requirement())
+            crate::ui::wording::with_symbols(&format!("{} {}", spec.label, spec.requirement()))
         }
         PhysicsError::Profile(profile) => profile.to_string(),
         PhysicsError::Pose { which, source } => {

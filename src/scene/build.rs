@@ -367,13 +367,14 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         swatch: Swatch::Marker,
     });
     if let Some(scale) = arrow_scale {
+        let colour_of = |index: usize| cases.get(index).map_or(palette::TEXT, |c| c.colour);
         scene.legend.push(LegendEntry {
             text: format!(
                 "arrows at each COM, in the case's colour: shaking force F ({:.0} mm per N)",
                 1000.0 * scale
             ),
-            colour: palette::TEXT,
-            swatch: Swatch::Arrow,
+            colour: colour_of(0),
+            swatch: Swatch::Arrows(colour_of(cases.len().saturating_sub(1))),
         });
     }
     for (index, case) in cases.iter().enumerate() {

@@ -166,8 +166,9 @@ pub enum Swatch {
     Dots,
     /// A disc with an outline: the COM marker.
     Marker,
-    /// An arrow: the force arrows (drawn in each case's colour; the swatch is neutral).
-    Arrow,
+    /// Arrows one above the other, in the row's colour and then in this one: the force arrows,
+    /// one per case in its colour (a single neutral arrow read as a third, black kind).
+    Arrows(Colour),
 }
 
 /// One row of the legend.

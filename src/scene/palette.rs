@@ -100,6 +100,21 @@ pub fn case_colour(index: usize) -> Colour {
     CASES[index % CASES.len()]
 }
 
+/// Text in each case's colour, darkened where the colour itself is too light to read as text:
+/// the light orange stands at about 2:1 against the background, and small chart labels need the
+/// 4.5:1 of WCAG's body text.
+pub const CASE_TEXTS: [Colour; 4] = [
+    CASES[0],
+    Colour::srgb(0xA0, 0x5A, 0x00),
+    Colour::srgb(0x1B, 0x6B, 0x61),
+    CASES[3],
+];
+
+/// The text colour of case `index`, cycling as `case_colour` does.
+pub fn case_text_colour(index: usize) -> Colour {
+    CASE_TEXTS[index % CASE_TEXTS.len()]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,5 +141,33 @@ mod tests {
             distinct(part, BACKGROUND, "against the background");
         }
         assert!((CASES[0].luminance() - CASES[1].luminance()).abs() > 0.2);
+    }
+
+    /// WCAG 2's contrast ratio, from the sRGB bytes: (L1 + 0.05) / (L2 + 0.05).
+    fn contrast(a: Colour, b: Colour) -> f64 {
+        let luminance = |c: Colour| {
+            let linear = |byte: u8| {
+                let v = f64::from(byte) / 255.0;
+                if v <= 0.04045 {
+                    v / 12.92
+                } else {
+                    ((v + 0.055) / 1.055).powf(2.4)
+                }
+            };
+            let (r, g, b) = (c.r, c.g, c.b);
+            0.2126 * linear(r) + 0.7152 * linear(g) + 0.0722 * linear(b)
+        };
+        let (la, lb) = (luminance(a), luminance(b));
+        (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+    }
+
+    #[test]
+    fn case_text_reads_against_the_background() {
+        // The light orange itself does not: that is why the text has its own colours.
+        assert!(contrast(CASES[1], BACKGROUND) < 3.0);
+        for (index, text) in CASE_TEXTS.iter().enumerate() {
+            let ratio = contrast(*text, BACKGROUND);
+            assert!(ratio >= 4.5, "case {index}: {ratio:.2}");
+        }
     }
 }

@@ -175,6 +175,9 @@ const CURSOR_GAP_SHARE: f64 = 0.01;
 /// little room.
 const CURSOR_LABEL_CLEARANCE_PT: f64 = 8.0;
 
+/// How far a cursor value's label stands above (or hangs below) its value, in points.
+const CURSOR_LABEL_LIFT_PT: f64 = 3.0;
+
 /// Whether the cursor's value labels extend to the right of it (the first half of the motion)
 /// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
 fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
@@ -279,11 +282,14 @@ pub(super) fn draw_case(
         Text::new(
             "",
             PlotPoint::new(label.time_s, label.value),
-            egui::RichText::new(label.text).strong(),
+            // Coloured on the text itself: `strong` wins over the item's colour, and the labels
+            // came out black, so nothing said which case a value belonged to.
+            egui::RichText::new(label.text)
+                .strong()
+                .color(colour32(case.text_colour)),
         )
         .id(("peak label", case.name))
-        .anchor(label.anchor)
-        .color(colour),
+        .anchor(label.anchor),
     );
 }
 
@@ -497,6 +503,9 @@ pub(super) fn draw_cursor(
     // Clear of the cursor's dot and of the thick cursor line, by screen points: a label
     // anchored at the point had its first digit under the dot.
     let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
+    // And off its own curve: standing on the value, the text sat on the line (on the flat
+    // bang-bang curve, all along it).
+    let clear_y = CURSOR_LABEL_LIFT_PT * plot.transform().dvalue_dpos()[1].abs();
     let label_s = if cursor_labels_extend_right(t_s, duration_s) {
         t_s + clearance_s
     } else {
@@ -523,12 +532,20 @@ pub(super) fn draw_cursor(
         plot.text(
             Text::new(
                 "",
-                PlotPoint::new(label_s, value),
-                egui::RichText::new(format!("{word}{} {unit}", wording::measured(value))).strong(),
+                PlotPoint::new(
+                    label_s,
+                    if above {
+                        value + clear_y
+                    } else {
+                        value - clear_y
+                    },
+                ),
+                egui::RichText::new(format!("{word}{} {unit}", wording::measured(value)))
+                    .strong()
+                    .color(colour32(case.text_colour)),
             )
             .id(("cursor label", case.name))
-            .anchor(cursor_label_anchor(t_s, duration_s, above))
-            .color(colour),
+            .anchor(cursor_label_anchor(t_s, duration_s, above)),
         );
     }
 }

@@ -15,6 +15,8 @@ pub struct CaseSeries<'a> {
     pub name: &'a str,
     /// The case's palette colour.
     pub colour: Colour,
+    /// Its colour for text (darker where the palette colour is light).
+    pub text_colour: Colour,
     /// The samples, in time order.
     pub samples: &'a [Sample],
     /// The case's figures (its peaks).
@@ -30,6 +32,7 @@ pub fn case_series(comparison: &crate::physics::Comparison) -> Vec<CaseSeries<'_
         .map(|(index, case)| CaseSeries {
             name: &case.name,
             colour: crate::scene::palette::case_colour(index),
+            text_colour: crate::scene::palette::case_text_colour(index),
             samples: &case.samples,
             summary: &case.summary,
         })

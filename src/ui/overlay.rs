@@ -118,27 +118,50 @@ fn paint_swatch(painter: &egui::Painter, rect: Rect, swatch: Swatch, colour: Col
             painter.circle_filled(centre, radius * 1.25, colour32(palette::COM_OUTLINE));
             painter.circle_filled(centre, radius, colour);
         }
-        Swatch::Arrow => {
-            let (tail, tip) = (
-                Pos2::new(rect.left(), centre.y),
-                Pos2::new(rect.right(), centre.y),
-            );
-            let head = rect.height() * 0.4;
-            painter.line_segment(
-                [tail, tip - Vec2::new(head, 0.0)],
-                Stroke::new(rect.height() * 0.2, colour),
-            );
-            painter.add(egui::Shape::convex_polygon(
-                vec![
-                    tip,
-                    tip + Vec2::new(-head * 1.3, -head * 0.75),
-                    tip + Vec2::new(-head * 1.3, head * 0.75),
-                ],
-                colour,
-                Stroke::NONE,
-            ));
+        Swatch::Arrows(second) => {
+            let second = colour32(second);
+            // One arrow per case; a scene of one case has one.
+            let rows: &[(f32, Color32)] = if second == colour {
+                &[(0.5, colour)]
+            } else {
+                &[(0.22, colour), (0.78, second)]
+            };
+            for &(height_share, colour) in rows {
+                let y = rect.top() + rect.height() * height_share;
+                paint_arrow(
+                    painter,
+                    rect.left()..=rect.right(),
+                    y,
+                    rect.height() * 0.3,
+                    colour,
+                );
+            }
         }
     }
+}
+
+/// A rightward arrow from `x.start()` to `x.end()` at height `y`, its head `head` long.
+fn paint_arrow(
+    painter: &egui::Painter,
+    x: std::ops::RangeInclusive<f32>,
+    y: f32,
+    head: f32,
+    colour: Color32,
+) {
+    let (tail, tip) = (Pos2::new(*x.start(), y), Pos2::new(*x.end(), y));
+    painter.line_segment(
+        [tail, tip - Vec2::new(head, 0.0)],
+        Stroke::new(head * 0.5, colour),
+    );
+    painter.add(egui::Shape::convex_polygon(
+        vec![
+            tip,
+            tip + Vec2::new(-head * 1.3, -head * 0.75),
+            tip + Vec2::new(-head * 1.3, head * 0.75),
+        ],
+        colour,
+        Stroke::NONE,
+    ));
 }
 
 /// The legend rows as a framed block.

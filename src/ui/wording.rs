@@ -70,9 +70,37 @@ pub fn measured(value: f64) -> String {
     format!("{value:.decimals$}")
 }
 
+/// The parameter table's ASCII spellings with the symbols a reader expects on screen: "leg
+/// fraction lambda" as "leg fraction λ", "m/s^2" as "m/s²". The table keeps ASCII for the CLI's
+/// messages and files; only whole words are replaced ("mu" in "μ", not inside another word).
+pub fn with_symbols(text: &str) -> String {
+    text.split(' ')
+        .map(|word| match word {
+            "lambda" => "\u{3bb}".to_string(),
+            "mu" => "\u{3bc}".to_string(),
+            _ => word.replace("^2", "\u{b2}").replace("^3", "\u{b3}"),
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ascii_names_get_their_symbols_and_other_words_stay() {
+        assert_eq!(with_symbols("leg fraction lambda"), "leg fraction \u{3bb}");
+        assert_eq!(
+            with_symbols("slider fraction mu"),
+            "slider fraction \u{3bc}"
+        );
+        assert_eq!(with_symbols("gravity g [m/s^2]"), "gravity g [m/s\u{b2}]");
+        assert_eq!(
+            with_symbols("muscle mass [kg m^3]"),
+            "muscle mass [kg m\u{b3}]"
+        );
+    }
 
     #[test]
     fn measured_values_have_four_significant_digits() {
