@@ -331,11 +331,12 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
     (left, left + width_s)
 }
 
-/// Every case's peak (or constant) label on one chart, kept clear of the cursor at `cursor_s` and
-/// of each other (`stack_labels`): once per chart and frame, not once per case drawn.
+/// Every case's peak (or constant) label on one chart, kept clear of the cursor at `cursor_s`, of
+/// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
+/// chart and frame, not once per case drawn.
 pub(super) fn peak_labels(
     plot: &egui_plot::PlotUi,
-    kind: ChartKind,
+    (kind, legend_pt): (ChartKind, f32),
     cases: &[CaseSeries],
     extremes: &[Option<Extreme>],
     duration_s: f64,
@@ -360,8 +361,14 @@ pub(super) fn peak_labels(
             peak_label(plot, &placing, case, (*extreme)?, &others)
         })
         .collect();
-    let top = plot.plot_bounds().max()[1];
-    stack_labels(&mut labels, label_height(plot), top);
+    let bounds = plot.plot_bounds();
+    let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
+    stack_labels(
+        &mut labels,
+        label_height(plot),
+        bounds.max()[1] - legend,
+        (bounds.min()[0], bounds.max()[0]),
+    );
     labels
 }
 
@@ -429,38 +436,58 @@ fn peak_label(
     })
 }
 
-/// Lifts each label that would cover an earlier case's (their times overlap and they stand
-/// less than a label's height apart) to a label's height above the one it covers: two peaks
-/// close together wrote "peak 1.240 N" over "peak 1.533 N". A label that would then reach past
-/// `top` (the plot's upper bound, where it would be cut) stays where it was.
-fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64) {
+/// Moves each label that would cover an earlier case's (their times overlap and they stand
+/// less than a label's height apart): two peaks close together wrote "peak 1.240 N" over "peak
+/// 1.533 N". First beside its marker, on its other side, where that stays within `time_s` (the
+/// plot's time range) and covers nothing; otherwise a label's height above the one it covers. A
+/// label that would then reach past `top` (the plot's upper bound less the legend, where it would
+/// be cut or hidden) stays where it was.
+fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, time_s: (f64, f64)) {
+    // A hair under a height apart still counts as apart: a label just lifted a height above
+    // another must not count as covering it again when rounding leaves them closer (2.291 +
+    // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
+    let apart = 0.999 * height;
+    let covers = |label: &PeakLabel, other: &PeakLabel| {
+        let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
+        a0 < b1 && b0 < a1 && (label.bottom(height) - other.bottom(height)).abs() < apart
+    };
     for index in 1..labels.len() {
         let (earlier, rest) = labels.split_at_mut(index);
         let Some(label) = rest[0].as_mut() else {
             continue;
         };
+        let covers_any = |label: &PeakLabel| earlier.iter().flatten().any(|o| covers(label, o));
+        if !covers_any(label) {
+            continue;
+        }
+        let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center]
+            .into_iter()
+            .map(|x| PeakLabel {
+                anchor: egui::Align2([x, label.anchor.y()]),
+                ..label.clone()
+            })
+            .find(|moved| {
+                let (from_s, to_s) = moved.span_s();
+                from_s >= time_s.0 && to_s <= time_s.1 && !covers_any(moved)
+            });
+        if let Some(moved) = beside {
+            *label = moved;
+            continue;
+        }
         let unlifted = label.value;
-        let bottom = |label: &PeakLabel| label.bottom(height);
         // Lifting past one label can bring it onto another: at most one lift per earlier
-        // label, each a strict rise. A label just lifted a height above another must not count
-        // as covering it again when rounding leaves them a hair under a height apart (2.291 +
-        // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
-        let apart = 0.999 * height;
+        // label, each a strict rise.
         for _ in 0..earlier.len() {
-            let Some(covered) = earlier.iter().flatten().find(|other| {
-                let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
-                a0 < b1 && b0 < a1 && (bottom(label) - bottom(other)).abs() < apart
-            }) else {
+            let Some(covered) = earlier.iter().flatten().find(|other| covers(label, other)) else {
                 break;
             };
-            let lifted = bottom(covered) + height;
-            let rise = lifted - bottom(label);
+            let rise = covered.bottom(height) + height - label.bottom(height);
             if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 break;
             }
             label.value += rise;
         }
-        if bottom(label) + height > top {
+        if label.bottom(height) + height > top {
             label.value = unlifted;
         }
     }
@@ -711,7 +738,7 @@ mod tests {
         // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
         // (0.11 s apart, closer than a label's width) and far enough down to overlap.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
-        stack_labels(&mut labels, height, 3.0);
+        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert_eq!(values[0], 1.55, "the first case's label stays");
         assert!(
@@ -720,9 +747,25 @@ mod tests {
             values[1]
         );
         assert_eq!(values[2], 1.5, "a label elsewhere in time stays");
+        // Beside before above: a label centred at 0.62 (0.52..0.72) covers one centred at 0.5
+        // (0.4..0.6); anchored on its left it spans 0.62..0.82, clear of it, at its height.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
+        let moved = labels[1].clone().expect("kept");
+        assert_eq!(
+            (moved.anchor, moved.value, moved.time_s),
+            (egui::Align2::LEFT_BOTTOM, 1.0, 0.62)
+        );
+        // Not where that leaves the plot: ending at 0.8 s it would cut 0.62..0.82 (and on its
+        // right, 0.42..0.62, it covers the first), so it goes a height above instead.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        stack_labels(&mut labels, height, 3.0, (0.0, 0.8));
+        let lifted = labels[1].clone().expect("kept");
+        assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+        assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
         // Three at one place stack up; a missing label is skipped.
         let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
-        stack_labels(&mut labels, height, 3.0);
+        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert!(
             (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
@@ -730,11 +773,11 @@ mod tests {
         );
         // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
         let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
-        stack_labels(&mut labels, 0.186, 10.0);
+        stack_labels(&mut labels, 0.186, 10.0, (0.0, 1.0));
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
         // Without room under the plot's top the label keeps its place rather than be cut.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
-        stack_labels(&mut labels, height, 1.7);
+        stack_labels(&mut labels, height, 1.7, (0.0, 1.0));
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
         // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
         // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
@@ -743,7 +786,7 @@ mod tests {
             ..l
         });
         let mut labels = vec![hung, label(0.55, 1.3)];
-        stack_labels(&mut labels, height, 3.0);
+        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
         let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
         assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
     }

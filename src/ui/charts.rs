@@ -299,6 +299,11 @@ impl Chart {
             .map(|s| s.t_s)
             .fold(0.0, f64::max);
         let legend_rows = if self.legend { cases.len() } else { 0 };
+        let legend_pt = if self.legend {
+            LEGEND_FRAME_PT + LEGEND_ROW_PT * legend_rows as f32
+        } else {
+            0.0
+        };
         let mut plot = Plot::new(kind.title()).height(self.height);
         if self.legend {
             plot = plot.legend(Legend::default());
@@ -319,8 +324,14 @@ impl Chart {
         }
         let extremes = chart_marks::extremes(kind, cases);
         let response = plot.show(ui, |plot| {
-            let labels =
-                chart_marks::peak_labels(plot, kind, cases, &extremes, duration_s, self.cursor_s);
+            let labels = chart_marks::peak_labels(
+                plot,
+                (kind, legend_pt),
+                cases,
+                &extremes,
+                duration_s,
+                self.cursor_s,
+            );
             for ((case, extreme), label) in cases.iter().zip(&extremes).zip(labels) {
                 chart_marks::draw_case(plot, kind, case, *extreme, label);
             }
