@@ -54,6 +54,17 @@ fn default_state_snapshot() {
 }
 
 #[test]
+fn the_downloads_are_one_menu_of_both_formats() {
+    let mut harness = harness("");
+    harness.run_steps(4);
+    assert!(harness.query_by_label("CSV: both cases' samples").is_none());
+    harness.get_by_label("Download").click();
+    harness.run_steps(2);
+    harness.get_by_label("CSV: both cases' samples");
+    harness.get_by_label("JSON: the summary and samples");
+}
+
+#[test]
 fn shared_state_and_presentation_snapshot() {
     let mut harness = harness(
         "to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3&present=1&t=0.2&az=120",

@@ -23,8 +23,7 @@ impl OrthoglideApp {
                 .on_hover_text(format!("Drawn with {}", self.backend));
             ui.separator();
             let presenting = self.view.presentation;
-            if ui
-                .selectable_label(presenting, "Presentation")
+            if toggle(ui, presenting, "Presentation")
                 .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
                 .clicked()
             {
@@ -40,13 +39,20 @@ impl OrthoglideApp {
             {
                 self.view.camera = Default::default();
             }
-            if self.screen.layout == Layout::Narrow {
-                ui.toggle_value(&mut self.screen.drawer_open, "Parameters")
-                    .on_hover_text("Start, target, duration, cases and the robot");
+            if self.screen.layout == Layout::Narrow
+                && toggle(ui, self.screen.drawer_open, "Parameters")
+                    .on_hover_text("Start, target, duration, cases and the robot")
+                    .clicked()
+            {
+                self.screen.drawer_open = !self.screen.drawer_open;
             }
             if !presenting {
-                ui.toggle_value(&mut self.screen.show_teaching, "Explain")
-                    .on_hover_text("The method in five sentences and its equations");
+                if toggle(ui, self.screen.show_teaching, "Explain")
+                    .on_hover_text("The method in five sentences and its equations")
+                    .clicked()
+                {
+                    self.screen.show_teaching = !self.screen.show_teaching;
+                }
                 if ui
                     .button("Copy link")
                     .on_hover_text("Copy a link that opens exactly this state")
@@ -58,32 +64,47 @@ impl OrthoglideApp {
                 }
                 let downloads: [Download; 2] = [
                     (
-                        "CSV",
+                        "CSV: both cases' samples",
                         "Download both cases' samples as CSV",
                         "orthoglide.csv",
                         "text/csv",
                         |c, out| export::csv::write(c, out).map_err(|e| e.to_string()),
                     ),
                     (
-                        "JSON",
+                        "JSON: the summary and samples",
                         "Download the summary and samples as JSON",
                         "orthoglide.json",
                         "application/json",
                         |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
                     ),
                 ];
-                for (label, tooltip, file_name, mime, write) in downloads {
-                    if ui.button(label).on_hover_text(tooltip).clicked() {
-                        let mut bytes = Vec::new();
-                        self.inform(match write(&self.solution, &mut bytes) {
-                            Ok(()) => {
-                                platform::download(file_name, mime, &bytes).unwrap_or_else(|e| e)
-                            }
-                            Err(err) => format!("{label} export failed: {err}"),
-                        });
+                // One menu for both: two buttons of their own wrapped the bar onto a third row
+                // on a phone.
+                ui.menu_button("Download", |ui| {
+                    for (label, tooltip, file_name, mime, write) in downloads {
+                        if ui.button(label).on_hover_text(tooltip).clicked() {
+                            let mut bytes = Vec::new();
+                            self.inform(match write(&self.solution, &mut bytes) {
+                                Ok(()) => platform::download(file_name, mime, &bytes)
+                                    .unwrap_or_else(|e| e),
+                                Err(err) => format!("{file_name} export failed: {err}"),
+                            });
+                        }
                     }
-                }
+                })
+                .response
+                .on_hover_text("Both cases' samples as CSV, or the summary and samples as JSON");
             }
         });
     }
+}
+
+/// A button that stays on while `on`, framed either way: unframed, an off toggle read as plain
+/// text beside the bar's buttons.
+fn toggle(ui: &mut egui::Ui, on: bool, text: &str) -> egui::Response {
+    ui.add(
+        egui::Button::new(text)
+            .selected(on)
+            .frame_when_inactive(true),
+    )
 }
