@@ -367,7 +367,11 @@ pub(super) fn peak_labels(
         &mut labels,
         label_height(plot),
         bounds.max()[1] - legend,
-        (bounds.min()[0], bounds.max()[0]),
+        LabelRoom {
+            time_s: (bounds.min()[0], bounds.max()[0]),
+            cursor_s,
+            duration_s,
+        },
     );
     labels
 }
@@ -438,11 +442,11 @@ fn peak_label(
 
 /// Moves each label that would cover an earlier case's (their times overlap and they stand
 /// less than a label's height apart): two peaks close together wrote "peak 1.240 N" over "peak
-/// 1.533 N". First beside its marker, on its other side, where that stays within `time_s` (the
-/// plot's time range) and covers nothing; otherwise a label's height above the one it covers. A
+/// 1.533 N". First beside its marker, on its other side, where `room` holds it and it covers
+/// nothing; otherwise a label's height above the one it covers. A
 /// label that would then reach past `top` (the plot's upper bound less the legend, where it would
 /// be cut or hidden) stays where it was.
-fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, time_s: (f64, f64)) {
+fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: LabelRoom) {
     // A hair under a height apart still counts as apart: a label just lifted a height above
     // another must not count as covering it again when rounding leaves them closer (2.291 +
     // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
@@ -466,10 +470,7 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, time_s:
                 anchor: egui::Align2([x, label.anchor.y()]),
                 ..label.clone()
             })
-            .find(|moved| {
-                let (from_s, to_s) = moved.span_s();
-                from_s >= time_s.0 && to_s <= time_s.1 && !covers_any(moved)
-            });
+            .find(|moved| room.holds(moved) && !covers_any(moved));
         if let Some(moved) = beside {
             *label = moved;
             continue;
@@ -490,6 +491,31 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, time_s:
         if label.bottom(height) + height > top {
             label.value = unlifted;
         }
+    }
+}
+
+/// Where a label moved beside its marker may go: inside the plot's time range `time_s`, and off
+/// the times the cursor's value labels take (`cursor_s`, a label's width to the side
+/// `cursor_labels_extend_right` gives, at any height: their values change as the cursor moves).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LabelRoom {
+    time_s: (f64, f64),
+    cursor_s: Option<f64>,
+    duration_s: f64,
+}
+
+impl LabelRoom {
+    fn holds(&self, label: &PeakLabel) -> bool {
+        let (from_s, to_s) = label.span_s();
+        let clear_of_cursor = self.cursor_s.is_none_or(|t_s| {
+            let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, self.duration_s) {
+                (t_s, t_s + label.width_s)
+            } else {
+                (t_s - label.width_s, t_s)
+            };
+            to_s <= zone_from || from_s >= zone_to
+        });
+        from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor
     }
 }
 
@@ -723,6 +749,13 @@ mod tests {
         assert!(!reads(&flat, (0.0, 1.314), Some(0.5)));
     }
 
+    /// A plot from 0 to 1 s with no cursor.
+    const ROOM: LabelRoom = LabelRoom {
+        time_s: (0.0, 1.0),
+        cursor_s: None,
+        duration_s: 1.0,
+    };
+
     #[test]
     fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
         let label = |time_s: f64, value: f64| {
@@ -738,7 +771,7 @@ mod tests {
         // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
         // (0.11 s apart, closer than a label's width) and far enough down to overlap.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
-        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
+        stack_labels(&mut labels, height, 3.0, ROOM);
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert_eq!(values[0], 1.55, "the first case's label stays");
         assert!(
@@ -750,7 +783,7 @@ mod tests {
         // Beside before above: a label centred at 0.62 (0.52..0.72) covers one centred at 0.5
         // (0.4..0.6); anchored on its left it spans 0.62..0.82, clear of it, at its height.
         let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
-        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
+        stack_labels(&mut labels, height, 3.0, ROOM);
         let moved = labels[1].clone().expect("kept");
         assert_eq!(
             (moved.anchor, moved.value, moved.time_s),
@@ -759,13 +792,44 @@ mod tests {
         // Not where that leaves the plot: ending at 0.8 s it would cut 0.62..0.82 (and on its
         // right, 0.42..0.62, it covers the first), so it goes a height above instead.
         let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
-        stack_labels(&mut labels, height, 3.0, (0.0, 0.8));
+        stack_labels(
+            &mut labels,
+            height,
+            3.0,
+            LabelRoom {
+                time_s: (0.0, 0.8),
+                ..ROOM
+            },
+        );
         let lifted = labels[1].clone().expect("kept");
         assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
         assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
+        // Nor into the cursor's value labels: with the cursor at 0.7 s (second half, so they
+        // extend left of it over 0.5..0.7), 0.62..0.82 is taken and it goes above.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        let cursor = LabelRoom {
+            cursor_s: Some(0.7),
+            ..ROOM
+        };
+        stack_labels(&mut labels, height, 3.0, cursor);
+        assert_eq!(
+            labels[1].as_ref().map(|l| l.anchor),
+            Some(egui::Align2::CENTER_BOTTOM)
+        );
+        // With it at 0.2 s instead (labels over 0.2..0.4), the left-anchored place is free.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        let cursor = LabelRoom {
+            cursor_s: Some(0.2),
+            ..ROOM
+        };
+        stack_labels(&mut labels, height, 3.0, cursor);
+        assert_eq!(
+            labels[1].as_ref().map(|l| l.anchor),
+            Some(egui::Align2::LEFT_BOTTOM)
+        );
         // Three at one place stack up; a missing label is skipped.
         let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
-        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
+        stack_labels(&mut labels, height, 3.0, ROOM);
         let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
         assert!(
             (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
@@ -773,11 +837,11 @@ mod tests {
         );
         // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
         let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
-        stack_labels(&mut labels, 0.186, 10.0, (0.0, 1.0));
+        stack_labels(&mut labels, 0.186, 10.0, ROOM);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
         // Without room under the plot's top the label keeps its place rather than be cut.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
-        stack_labels(&mut labels, height, 1.7, (0.0, 1.0));
+        stack_labels(&mut labels, height, 1.7, ROOM);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
         // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
         // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
@@ -786,7 +850,7 @@ mod tests {
             ..l
         });
         let mut labels = vec![hung, label(0.55, 1.3)];
-        stack_labels(&mut labels, height, 3.0, (0.0, 1.0));
+        stack_labels(&mut labels, height, 3.0, ROOM);
         let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
         assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
     }
