@@ -4,7 +4,7 @@ use egui_plot::{Legend, Plot};
 
 pub use super::chart_marks::value_at;
 
-use super::chart_marks;
+use super::{chart_marks, ticks};
 use crate::physics::{CaseSummary, Sample, Vec3};
 use crate::scene::Colour;
 
@@ -196,6 +196,9 @@ fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'static str 
     }
 }
 
+/// The least distance between grid lines, in points (egui_plot's default).
+const GRID_LINE_MIN_PX: f64 = 8.0;
+
 /// Room kept below the plot for the x axis's tick labels and title, in points.
 const X_AXIS_ALLOWANCE_PT: f32 = 30.0;
 
@@ -308,7 +311,23 @@ impl Chart {
         if self.legend {
             plot = plot.legend(Legend::default());
         }
+        // 1-2-5 ticks: a line at least egui_plot's 8 px apart, a label where its axis has room
+        // for one at full strength (80 px across, 30 px up).
+        let spacer = |labelled_px: f64| {
+            move |input: egui_plot::GridInput| {
+                let least = input.base_step_size;
+                ticks::steps(least, least * labelled_px / GRID_LINE_MIN_PX)
+            }
+        };
+        let tick_label = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+            ticks::label(mark.value, mark.step_size)
+        };
         let mut plot = plot
+            .grid_spacing(egui::Rangef::new(GRID_LINE_MIN_PX as f32, 300.0))
+            .x_grid_spacer(egui_plot::uniform_grid_spacer(spacer(80.0)))
+            .y_grid_spacer(egui_plot::uniform_grid_spacer(spacer(30.0)))
+            .x_axis_formatter(tick_label)
+            .y_axis_formatter(tick_label)
             .x_axis_label(x_axis_label(ui, kind))
             .y_axis_label(y_axis_label(ui, kind, self.height))
             .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
