@@ -219,6 +219,29 @@ fn a_projector_sees_the_robot_fill_the_view() {
 }
 
 #[test]
+fn a_small_presentation_window_keeps_each_reading_on_one_line() {
+    let mut harness = sized_harness("present=1", (640.0, 360.0), None);
+    harness.run_steps(6);
+    let now = harness.get_by_label("|F| now:").rect();
+    let readings: Vec<egui::Rect> = harness
+        .get_all_by_label_contains(" N   ")
+        .map(|node| node.rect())
+        .collect();
+    assert_eq!(readings.len(), 2);
+    for reading in &readings {
+        assert!(
+            reading.top() >= now.top() - 1.0 && reading.bottom() <= now.bottom() + 1.0,
+            "{reading:?} is not on the line of {now:?}"
+        );
+    }
+    // The names fit on one line, a line of their own if need be, never split after "against".
+    let names = harness
+        .get_by_label("com-line/bang-bang against platform-line/quintic")
+        .rect();
+    assert!(names.height() < 1.5 * now.height(), "{names:?}");
+}
+
+#[test]
 fn arrow_keys_nudge_the_target() {
     let mut harness = harness("");
     harness.run_steps(4);

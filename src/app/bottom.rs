@@ -99,7 +99,13 @@ impl OrthoglideApp {
                     // with its parameter) shrink to the rest of the row rather than wrap
                     // the baseline's name onto a line of its own.
                     let names = format!("{} against {}", balanced.name, baseline.name);
-                    let font_size = fitted_size(ui, &names, (size * 0.45).max(11.0), 11.0);
+                    let least_pt = 11.0;
+                    let font_size = fitted_size(ui, &names, (size * 0.45).max(least_pt), least_pt);
+                    // Still too long at the least size: a line of its own, not split after
+                    // "against".
+                    if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
+                        ui.end_row();
+                    }
                     ui.label(RichText::new(names).size(font_size));
                 }
             });
@@ -254,15 +260,35 @@ impl OrthoglideApp {
     /// which two decimals showed as a bare 0.00).
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0);
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("|F| now:").size(20.0));
-            for (index, case) in self.solution.cases.iter().enumerate() {
+        let readings: Vec<String> = self
+            .solution
+            .cases
+            .iter()
+            .map(|case| {
                 let force =
                     charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
                         .unwrap_or(0.0);
+                format!("{} {} N   ", case.name, wording::measured(force))
+            })
+            .collect();
+        // One line at any width: smaller type rather than a value wrapped away from its name.
+        let line = format!("|F| now: {}", readings.concat());
+        let wanted_pt = 20.0;
+        // The labels' spacing does not shrink with the type.
+        let spacing_pt = ui.spacing().item_spacing.x * readings.len() as f32;
+        let line_pt = text_width_pt(ui, &line, wanted_pt);
+        let room = room_pt(ui) - spacing_pt;
+        let size = if line_pt <= room {
+            wanted_pt
+        } else {
+            (wanted_pt * room / line_pt * 0.98).max(9.0)
+        };
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("|F| now:").size(size));
+            for (index, reading) in readings.into_iter().enumerate() {
                 ui.label(
-                    RichText::new(format!("{} {} N   ", case.name, wording::measured(force)))
-                        .size(20.0)
+                    RichText::new(reading)
+                        .size(size)
                         .strong()
                         .color(colour32(palette::case_text_colour(index))),
                 );
@@ -274,21 +300,30 @@ impl OrthoglideApp {
 /// The font size at which `text` fits the rest of the row: `wanted_pt`, or smaller down to
 /// `least_pt` (below that it wraps, as any label does).
 fn fitted_size(ui: &egui::Ui, text: &str, wanted_pt: f32, least_pt: f32) -> f32 {
-    let width_pt = ui
-        .painter()
-        .layout_no_wrap(
-            text.to_owned(),
-            egui::FontId::proportional(wanted_pt),
-            egui::Color32::PLACEHOLDER,
-        )
-        .size()
-        .x;
-    // The rest of this row (a wrapping layout offers the next row's whole width as available).
-    let room_pt = ui.max_rect().right() - ui.cursor().left();
+    let width_pt = text_width_pt(ui, text, wanted_pt);
+    let room_pt = room_pt(ui);
     if width_pt <= room_pt || width_pt <= 0.0 {
         wanted_pt
     } else {
         // A hair under the exact ratio: glyph advances round, and a row a pixel short wraps.
         (wanted_pt * room_pt / width_pt * 0.98).max(least_pt)
     }
+}
+
+/// `text`'s width on one line at `size_pt`, in points.
+fn text_width_pt(ui: &egui::Ui, text: &str, size_pt: f32) -> f32 {
+    ui.painter()
+        .layout_no_wrap(
+            text.to_owned(),
+            egui::FontId::proportional(size_pt),
+            egui::Color32::PLACEHOLDER,
+        )
+        .size()
+        .x
+}
+
+/// The rest of the current row, in points (a wrapping layout offers the next row's whole width
+/// as available).
+fn room_pt(ui: &egui::Ui) -> f32 {
+    ui.max_rect().right() - ui.cursor().left()
 }

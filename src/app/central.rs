@@ -34,6 +34,10 @@ const FRAME_FILL: f32 = 0.8;
 /// Below this 3D-view height (points) the key starts folded: it would cover the robot.
 const LEGEND_MIN_VIEW_PT: f32 = 480.0;
 
+/// Below this 3D-view height (points) presentation shows no key: its four lines took a third
+/// of a 70 pt view. The headline names the cases in their colours.
+const PRESENTATION_KEY_MIN_VIEW_PT: f32 = 150.0;
+
 impl OrthoglideApp {
     /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
     fn workspace_box(&mut self) -> WorkspaceBox {
@@ -271,6 +275,8 @@ impl OrthoglideApp {
         // base.
         match self.screen.layout {
             Layout::Narrow => {}
+            // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
+            Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
                 let galley = painter.layout_no_wrap(

@@ -135,7 +135,8 @@ pub fn show(
 ) -> HeatmapResponse {
     let (u, v, normal) = map.spec.plane.axes();
     let title = format!(
-        "peak {} reduction, {} slice at {} = {} m",
+        // "Against case 1", not "reduction": a reduction of "−36 %" read as a double negative.
+        "peak {} against case 1, {} slice at {} = {} m",
         quantity.name(),
         map.spec.plane.name(),
         AXIS_NAMES[normal],
