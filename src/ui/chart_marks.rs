@@ -148,6 +148,27 @@ fn label_height(plot: &egui_plot::PlotUi) -> f64 {
     1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs()
 }
 
+/// `anchor` for a label `width_s` wide at `time_s`, turned to its left or right side where the
+/// label would otherwise run out of `time_s_range` (the plot's): `label_anchor`'s fixed fifths
+/// assume a label a fifth of the plot wide, and on a 1024 px screen's narrow chart a centred
+/// "peak 0.04135 N m" lost its last letters at the right edge.
+fn kept_inside(
+    time_s: f64,
+    anchor: egui::Align2,
+    width_s: f64,
+    time_s_range: (f64, f64),
+) -> egui::Align2 {
+    let (from_s, to_s) = label_span_s(time_s, anchor, width_s);
+    let x = if to_s > time_s_range.1 {
+        egui::Align::Max
+    } else if from_s < time_s_range.0 {
+        egui::Align::Min
+    } else {
+        return anchor;
+    };
+    egui::Align2([x, anchor.y()])
+}
+
 /// Where a label goes so that it stays inside the plot: anchored on its left near the start,
 /// on its right near the end.
 fn label_anchor(time_s: f64, duration_s: f64) -> egui::Align2 {
@@ -424,6 +445,9 @@ fn peak_label(
         }
     };
     let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
+    let width_s = label_width_s(plot, &text);
+    let bounds = plot.plot_bounds();
+    let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
     // projector would otherwise sit on the diamond.
     let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
@@ -432,7 +456,7 @@ fn peak_label(
         Side::Below => (value - lift, egui::Align2([anchor.x(), egui::Align::Min])),
     };
     Some(PeakLabel {
-        width_s: label_width_s(plot, &text),
+        width_s,
         text,
         time_s: label_s,
         value,
@@ -853,6 +877,26 @@ mod tests {
         stack_labels(&mut labels, height, 3.0, ROOM);
         let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
         assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
+    }
+
+    #[test]
+    fn a_label_that_would_run_out_of_the_plot_turns_to_its_other_side() {
+        let centred = egui::Align2::CENTER_BOTTOM;
+        // 0.4 wide centred at 0.79 would reach 0.99 > 0.95: anchored on its right instead.
+        assert_eq!(
+            kept_inside(0.79, centred, 0.4, (-0.05, 0.95)),
+            egui::Align2::RIGHT_BOTTOM
+        );
+        assert_eq!(
+            kept_inside(0.15, centred, 0.4, (-0.05, 1.05)),
+            egui::Align2::LEFT_BOTTOM
+        );
+        assert_eq!(kept_inside(0.5, centred, 0.4, (0.0, 1.0)), centred);
+        // The vertical side stays.
+        assert_eq!(
+            kept_inside(0.95, egui::Align2::CENTER_TOP, 0.2, (0.0, 1.0)),
+            egui::Align2::RIGHT_TOP
+        );
     }
 
     #[test]

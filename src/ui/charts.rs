@@ -309,14 +309,15 @@ impl Chart {
         };
         let mut plot = Plot::new(kind.title()).height(self.height);
         if self.legend {
-            plot = plot.legend(Legend::default());
+            // Case order, as the headline's readout and the key list them (egui_plot sorts by
+            // name, which put com-line/... first).
+            plot = plot.legend(Legend::default().follow_insertion_order(true));
         }
         // 1-2-5 ticks: a line at least egui_plot's 8 px apart, a label where its axis has room
         // for one at full strength (80 px across, 30 px up).
         let spacer = |labelled_px: f64| {
             move |input: egui_plot::GridInput| {
-                let least = input.base_step_size;
-                ticks::steps(least, least * labelled_px / GRID_LINE_MIN_PX)
+                ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
             }
         };
         let tick_label = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {

@@ -5,14 +5,16 @@
 //! time axis only "0" and "1". Steps of 1, 2 and 5 between the powers give such axes three to
 //! five labels.
 
-/// The three grid levels (fine, medium, coarse) of an axis whose lines may be `least_step`
-/// apart and whose labels need `labelled_step`: the fine lines on the first 1, 2 or 5 × 10^k at
-/// least `least_step`, the labelled ones on the first at least `labelled_step`, and the medium
-/// ones on the value before that.
-pub fn steps(least_step: f64, labelled_step: f64) -> [f64; 3] {
-    let fine = at_least(least_step);
-    let coarse = at_least(labelled_step).max(fine);
-    [fine, before(coarse).max(fine), coarse]
+/// The three grid levels (fine, medium, coarse) of an axis whose labels need `labelled_step`:
+/// the coarse lines on the first 1, 2 or 5 × 10^k at least `labelled_step`, and each finer level
+/// the next 1-2-5 value that divides the one above it (10 → 5 → 1, 5 → 1 → 0.5, 2 → 1 → 0.5).
+/// Each level must divide the next: egui_plot labels every level with room for its labels, and
+/// 0.002 steps under 0.005 ones wrote "0.005" between "0.004" and "0.006". Lines closer than
+/// egui_plot's least spacing fade out by themselves, so the finest level needs no lower bound.
+pub fn steps(labelled_step: f64) -> [f64; 3] {
+    let coarse = at_least(labelled_step);
+    let medium = divisor(coarse);
+    [divisor(medium), medium, coarse]
 }
 
 /// The 1-2-5 values, one decade.
@@ -32,13 +34,12 @@ fn at_least(value: f64) -> f64 {
         .unwrap_or(10.0 * power)
 }
 
-/// The 1-2-5 value just below `step` (itself one): 5 before 10, 2 before 5, 1 before 2.
-fn before(step: f64) -> f64 {
+/// The largest 1-2-5 value below `step` that divides it: half of a 1 or a 2, a fifth of a 5.
+fn divisor(step: f64) -> f64 {
     let power = 10f64.powi((step.log10() + 1e-9).floor() as i32);
     match (step / power).round() as i64 {
-        5 => 2.0 * power,
-        2 => power,
-        _ => 0.5 * power,
+        5 => power,
+        _ => 0.5 * step,
     }
 }
 
@@ -75,18 +76,33 @@ mod tests {
     }
 
     #[test]
-    fn steps_run_one_two_five_from_the_least_to_the_labelled() {
-        // A chart 130 px tall over 0..0.007 N: lines 8 px apart are 0.00043 N, labels need
-        // 30 px, 0.0016 N; so lines every 0.0005, 0.001 and labels every 0.002 N (37 px).
-        assert!(close(steps(0.00043, 0.0016), [0.0005, 0.001, 0.002]));
-        // A 1 s axis 290 px wide, labels 80 px apart: 0.0276 and 0.276 s.
-        assert!(close(steps(0.0276, 0.276), [0.05, 0.2, 0.5]));
-        assert!(close(steps(1.0, 1.0), [1.0, 1.0, 1.0]));
-        assert!(close(steps(1.5, 6.0), [2.0, 5.0, 10.0]));
-        assert!(close(steps(3.0, 30.0), [5.0, 20.0, 50.0]));
-        // A power of ten computed a hair under itself still starts there.
-        assert!(close(steps(0.1 * (1.0 - 1e-15), 0.1), [0.1, 0.1, 0.1]));
-        assert!(close(steps(0.0, f64::NAN), [1.0, 1.0, 1.0]));
+    fn levels_run_one_two_five_and_each_divides_the_next() {
+        // A chart 130 px tall over 0..0.007 N, labels 30 px apart: 0.0016 N, so labels every
+        // 0.002 N (37 px), lines every 0.001 and 0.0005.
+        assert!(close(steps(0.0016), [0.0005, 0.001, 0.002]));
+        // A 1 s axis 290 px wide, labels 80 px apart: 0.276 s, so 0.5, 0.1, 0.05.
+        assert!(close(steps(0.276), [0.05, 0.1, 0.5]));
+        // A 20 s axis 1200 px wide: 1.33 s, so 2, 1, 0.5 (a 5 s level under 2 would write
+        // "5" between "4" and "6").
+        assert!(close(steps(1.33), [0.5, 1.0, 2.0]));
+        assert!(close(steps(6.0), [1.0, 5.0, 10.0]));
+        assert!(close(steps(0.004), [0.0005, 0.001, 0.005]));
+        // A power of ten computed a hair under itself still counts as itself.
+        assert!(close(steps(0.1 * (1.0 - 1e-15)), [0.01, 0.05, 0.1]));
+        assert!(close(steps(f64::NAN), [0.1, 0.5, 1.0]));
+        // Whatever the input, each level divides the next a whole number of times.
+        for k in 0..200 {
+            let labelled = 1e-4 * 1.07f64.powi(k);
+            let [fine, medium, coarse] = steps(labelled);
+            for (small, big) in [(fine, medium), (medium, coarse)] {
+                let ratio = big / small;
+                assert!(
+                    (ratio - ratio.round()).abs() < 1e-9 && ratio > 1.5,
+                    "{labelled}"
+                );
+            }
+            assert!(coarse >= labelled * (1.0 - 1e-12) && coarse < 2.5 * labelled + 1e-15);
+        }
     }
 
     #[test]
