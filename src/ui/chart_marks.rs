@@ -1,9 +1,10 @@
 //! What is drawn inside a chart: the curves, the peak or "constant" labels, and the time cursor
 //! with each case's value, placed so that nothing writes over anything else.
 
-use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, Text, VLine};
+use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, VLine};
 
 use super::charts::{CaseSeries, ChartKind};
+use super::plate_label::PlateLabel;
 use super::{colour32, wording};
 use crate::physics::Sample;
 
@@ -254,13 +255,12 @@ pub fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
     Some(from + (to - from) * fraction)
 }
 
-/// A case's curves, its peak's marker and its label (from `peak_labels`).
+/// A case's curves and its peak's marker.
 pub(super) fn draw_case(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
     case: &CaseSeries,
     extreme: Option<Extreme>,
-    label: Option<PeakLabel>,
 ) {
     let colour = colour32(case.colour);
     if kind.has_components() {
@@ -296,22 +296,18 @@ pub(super) fn draw_case(
                 .color(colour),
         );
     }
-    let Some(label) = label else {
-        return;
-    };
-    plot.text(
-        Text::new(
-            "",
-            PlotPoint::new(label.time_s, label.value),
-            // Coloured on the text itself: `strong` wins over the item's colour, and the labels
-            // came out black, so nothing said which case a value belonged to.
-            egui::RichText::new(label.text)
-                .strong()
-                .color(colour32(case.text_colour)),
-        )
-        .id(("peak label", case.name))
-        .anchor(label.anchor),
-    );
+}
+
+/// A case's peak (or constant) label, on its plate: drawn after every case's curves, so that no
+/// curve runs through its words.
+pub(super) fn draw_label(plot: &mut egui_plot::PlotUi, case: &CaseSeries, label: PeakLabel) {
+    plot.add(PlateLabel::new(
+        ("peak label", case.name),
+        PlotPoint::new(label.time_s, label.value),
+        label.text,
+        colour32(case.text_colour),
+        label.anchor,
+    ));
 }
 
 /// A case's peak (or constant) label and where it stands: its text, the time and value of its
@@ -606,24 +602,20 @@ pub(super) fn draw_cursor(
             }
             _ => "",
         };
-        plot.text(
-            Text::new(
-                "",
-                PlotPoint::new(
-                    label_s,
-                    if above {
-                        value + clear_y
-                    } else {
-                        value - clear_y
-                    },
-                ),
-                egui::RichText::new(format!("{word}{} {unit}", wording::measured(value)))
-                    .strong()
-                    .color(colour32(case.text_colour)),
-            )
-            .id(("cursor label", case.name))
-            .anchor(cursor_label_anchor(t_s, duration_s, above)),
-        );
+        plot.add(PlateLabel::new(
+            ("cursor label", case.name),
+            PlotPoint::new(
+                label_s,
+                if above {
+                    value + clear_y
+                } else {
+                    value - clear_y
+                },
+            ),
+            format!("{word}{} {unit}", wording::measured(value)),
+            colour32(case.text_colour),
+            cursor_label_anchor(t_s, duration_s, above),
+        ));
     }
 }
 

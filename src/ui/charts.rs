@@ -352,8 +352,14 @@ impl Chart {
                 duration_s,
                 self.cursor_s,
             );
-            for ((case, extreme), label) in cases.iter().zip(&extremes).zip(labels) {
-                chart_marks::draw_case(plot, kind, case, *extreme, label);
+            for (case, extreme) in cases.iter().zip(&extremes) {
+                chart_marks::draw_case(plot, kind, case, *extreme);
+            }
+            // After every curve, so that none runs through a label.
+            for (case, label) in cases.iter().zip(labels) {
+                if let Some(label) = label {
+                    chart_marks::draw_label(plot, case, label);
+                }
             }
             if let Some(t_s) = self.cursor_s {
                 chart_marks::draw_cursor(plot, kind, cases, &extremes, t_s, duration_s);

@@ -4,6 +4,7 @@ mod chart_marks;
 pub mod charts;
 pub mod heatmap;
 pub mod overlay;
+mod plate_label;
 pub mod ticks;
 pub mod wording;
 
