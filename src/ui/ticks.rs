@@ -7,7 +7,7 @@
 
 /// The three grid levels (fine, medium, coarse) of an axis whose labels need `labelled_step`:
 /// the coarse lines on the first 1, 2 or 5 × 10^k at least `labelled_step`, and each finer level
-/// the next 1-2-5 value that divides the one above it (10 → 5 → 1, 5 → 1 → 0.5, 2 → 1 → 0.5).
+/// the next 1-2-5 value that divides the one above it (10, 5, 1; 5, 1, 0.5; 2, 1, 0.5).
 /// Each level must divide the next: egui_plot labels every level with room for its labels, and
 /// 0.002 steps under 0.005 ones wrote "0.005" between "0.004" and "0.006". Lines closer than
 /// egui_plot's least spacing fade out by themselves, so the finest level needs no lower bound.
