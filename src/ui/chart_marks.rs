@@ -255,13 +255,8 @@ pub fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
     Some(from + (to - from) * fraction)
 }
 
-/// A case's curves and its peak's marker.
-pub(super) fn draw_case(
-    plot: &mut egui_plot::PlotUi,
-    kind: ChartKind,
-    case: &CaseSeries,
-    extreme: Option<Extreme>,
-) {
+/// A case's curves.
+pub(super) fn draw_case(plot: &mut egui_plot::PlotUi, kind: ChartKind, case: &CaseSeries) {
     let colour = colour32(case.colour);
     if kind.has_components() {
         for (axis, (style, suffix)) in COMPONENT_STYLES.iter().enumerate() {
@@ -286,6 +281,15 @@ pub(super) fn draw_case(
         .map(|s| [s.t_s, kind.magnitude(s)])
         .collect();
     plot.line(Line::new(case.name, points).color(colour).width(2.5));
+}
+
+/// A case's peak marker: drawn after the labels, whose plates would otherwise hide another
+/// case's diamond on a crowded chart.
+pub(super) fn draw_peak_marker(
+    plot: &mut egui_plot::PlotUi,
+    case: &CaseSeries,
+    extreme: Option<Extreme>,
+) {
     if let Some(Extreme::Peak { time_s, value }) = extreme {
         plot.points(
             // Unnamed items stay out of the legend.
@@ -293,7 +297,7 @@ pub(super) fn draw_case(
                 .id(("peak", case.name))
                 .shape(MarkerShape::Diamond)
                 .radius(PEAK_MARKER_RADIUS_PT as f32)
-                .color(colour),
+                .color(colour32(case.colour)),
         );
     }
 }

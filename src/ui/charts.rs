@@ -352,14 +352,17 @@ impl Chart {
                 duration_s,
                 self.cursor_s,
             );
-            for (case, extreme) in cases.iter().zip(&extremes) {
-                chart_marks::draw_case(plot, kind, case, *extreme);
+            for case in cases {
+                chart_marks::draw_case(plot, kind, case);
             }
-            // After every curve, so that none runs through a label.
+            // After every curve, so that none runs through a label; the markers last.
             for (case, label) in cases.iter().zip(labels) {
                 if let Some(label) = label {
                     chart_marks::draw_label(plot, case, label);
                 }
+            }
+            for (case, extreme) in cases.iter().zip(&extremes) {
+                chart_marks::draw_peak_marker(plot, case, *extreme);
             }
             if let Some(t_s) = self.cursor_s {
                 chart_marks::draw_cursor(plot, kind, cases, &extremes, t_s, duration_s);
