@@ -4,7 +4,7 @@ use egui_plot::{Legend, Plot};
 
 pub use super::chart_marks::value_at;
 
-use super::{chart_marks, ticks};
+use super::{chart_labels, chart_marks, ticks};
 use crate::physics::{CaseSummary, Sample, Vec3};
 use crate::scene::Colour;
 
@@ -344,7 +344,7 @@ impl Chart {
         }
         let extremes = chart_marks::extremes(kind, cases);
         let response = plot.show(ui, |plot| {
-            let labels = chart_marks::peak_labels(
+            let labels = chart_labels::peak_labels(
                 plot,
                 (kind, legend_pt),
                 cases,
@@ -358,7 +358,7 @@ impl Chart {
             // After every curve, so that none runs through a label; the markers last.
             for (case, label) in cases.iter().zip(labels) {
                 if let Some(label) = label {
-                    chart_marks::draw_label(plot, case, label);
+                    chart_labels::draw_label(plot, case, label);
                 }
             }
             for (case, extreme) in cases.iter().zip(&extremes) {

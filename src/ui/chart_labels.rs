@@ -1,0 +1,647 @@
+//! Where a chart's peak and "constant" labels go: above their marker, clear of the cursor's
+//! value labels, of each other and of the legend, inside the plot; and a flat curve's label where
+//! no other curve crosses it.
+
+use egui_plot::PlotPoint;
+
+use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak};
+use super::charts::{CaseSeries, ChartKind};
+use super::plate_label::PlateLabel;
+use super::{colour32, wording};
+use crate::physics::Sample;
+
+/// Which side of its curve a constant curve's label stands on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Above,
+    Below,
+}
+
+/// Where along a constant curve at `value` its label goes (the time `peak_label_place` anchors
+/// it at), and on which side: of a few places, near the start, the end, the middle, the quarters
+/// and the eighths, above the curve and then below it, the first that is clear of the cursor and
+/// that the fewest samples of the `others` curves cross. A sample crosses where it lies in the
+/// label's time span (`width_s` wide) and within two label heights (`height`, the label and its
+/// lift) of the curve on that side. Below is tried only where it stays above `floor` (the x
+/// axis). Above near the start when nothing is clear: a quintic's two humps cross every place
+/// above a bang-bang's constant force on a narrow chart, where below, under a hump, can be clear.
+fn constant_label_place(
+    kind: ChartKind,
+    others: &[&[Sample]],
+    (value, height, floor): (f64, f64, f64),
+    width_s: f64,
+    cursor_s: Option<f64>,
+    duration_s: f64,
+) -> (f64, Side) {
+    let crossings = |(at_s, side): (f64, Side)| {
+        let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
+        let band = match side {
+            Side::Above => value..=value + 2.0 * height,
+            Side::Below => value - 2.0 * height..=value,
+        };
+        // Samples are in time order: only the label's span is looked at (this runs every frame).
+        others
+            .iter()
+            .flat_map(|samples| {
+                let first = samples.partition_point(|s| s.t_s < from_s);
+                let end = samples.partition_point(|s| s.t_s <= to_s);
+                &samples[first..end.max(first)]
+            })
+            .filter(|s| band.contains(&kind.magnitude(s)))
+            .count()
+    };
+    let below_fits = value - 2.0 * height >= floor;
+    [Side::Above, Side::Below]
+        .into_iter()
+        .filter(|&side| side == Side::Above || below_fits)
+        .flat_map(|side| {
+            [0.03, 0.97, 0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875]
+                .map(|share| (share * duration_s, side))
+        })
+        .filter(|&(at_s, _)| !near_cursor(at_s, cursor_s, duration_s))
+        .min_by_key(|&place| crossings(place))
+        .unwrap_or((0.03 * duration_s, Side::Above))
+}
+
+/// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
+/// fixed share of the duration was too little on a narrow chart, where a constant label then
+/// counted no crossing under text that a curve did cross.
+fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
+    let ctx = plot.ctx();
+    let font = egui::TextStyle::Small.resolve(&ctx.global_style());
+    let width_pt = ctx.fonts_mut(|fonts| {
+        fonts
+            .layout_no_wrap(text.to_owned(), font, egui::Color32::PLACEHOLDER)
+            .size()
+            .x
+    });
+    f64::from(width_pt) * plot.transform().dvalue_dpos()[0].abs()
+}
+
+/// A text label's height in plot units (egui's body text, with its line spacing).
+pub(super) fn label_height(plot: &egui_plot::PlotUi) -> f64 {
+    let body_pt = plot
+        .ctx()
+        .global_style()
+        .text_styles
+        .get(&egui::TextStyle::Body)
+        .map_or(14.0, |font| font.size);
+    1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs()
+}
+
+/// `anchor` for a label `width_s` wide at `time_s`, turned to its left or right side where the
+/// label would otherwise run out of `time_s_range` (the plot's): `label_anchor`'s fixed fifths
+/// assume a label a fifth of the plot wide, and on a 1024 px screen's narrow chart a centred
+/// "peak 0.04135 N m" lost its last letters at the right edge.
+fn kept_inside(
+    time_s: f64,
+    anchor: egui::Align2,
+    width_s: f64,
+    time_s_range: (f64, f64),
+) -> egui::Align2 {
+    let (from_s, to_s) = label_span_s(time_s, anchor, width_s);
+    let x = if to_s > time_s_range.1 {
+        egui::Align::Max
+    } else if from_s < time_s_range.0 {
+        egui::Align::Min
+    } else {
+        return anchor;
+    };
+    egui::Align2([x, anchor.y()])
+}
+
+/// Where a label goes so that it stays inside the plot: anchored on its left near the start,
+/// on its right near the end.
+fn label_anchor(time_s: f64, duration_s: f64) -> egui::Align2 {
+    let share = if duration_s > 0.0 {
+        time_s / duration_s
+    } else {
+        0.5
+    };
+    if share < 0.2 {
+        egui::Align2::LEFT_BOTTOM
+    } else if share > 0.8 {
+        egui::Align2::RIGHT_BOTTOM
+    } else {
+        egui::Align2::CENTER_BOTTOM
+    }
+}
+
+/// A peak this close to the cursor (as a share of the duration) would have its label written over
+/// by the cursor's value.
+const NEAR_CURSOR_SHARE: f64 = 0.15;
+/// The room left between the cursor and a peak label moved out of its way.
+const CURSOR_GAP_SHARE: f64 = 0.01;
+
+/// Whether the cursor's value labels extend to the right of it (the first half of the motion)
+/// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
+pub(super) fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
+    t_s <= 0.5 * duration_s
+}
+
+/// The share of the plot's width a label is assumed to need (as `label_anchor` does).
+const LABEL_WIDTH_SHARE: f64 = 0.2;
+
+/// Whether the cursor at `cursor_s` is close enough to `marker_s` to cover a label there.
+pub(super) fn near_cursor(marker_s: f64, cursor_s: Option<f64>, duration_s: f64) -> bool {
+    cursor_s.is_some_and(|t| (marker_s - t).abs() < NEAR_CURSOR_SHARE * duration_s)
+}
+
+/// Where a peak label goes: above its marker and inside the plot, or, with the cursor near, on
+/// the cursor's other side so the cursor's value label cannot cover it. `None` when that side
+/// has no room inside the plot: the cursor's own label then shows about the same value.
+fn peak_label_place(
+    marker_s: f64,
+    cursor_s: Option<f64>,
+    duration_s: f64,
+) -> Option<(f64, egui::Align2)> {
+    let Some(t_s) = cursor_s.filter(|_| near_cursor(marker_s, cursor_s, duration_s)) else {
+        return Some((marker_s, label_anchor(marker_s, duration_s)));
+    };
+    let gap = CURSOR_GAP_SHARE * duration_s;
+    let room = LABEL_WIDTH_SHARE * duration_s;
+    if cursor_labels_extend_right(t_s, duration_s) {
+        let x = marker_s.min(t_s - gap);
+        (x >= room).then_some((x, egui::Align2::RIGHT_BOTTOM))
+    } else {
+        let x = marker_s.max(t_s + gap);
+        (x <= duration_s - room).then_some((x, egui::Align2::LEFT_BOTTOM))
+    }
+}
+
+/// A case's peak (or constant) label, on its plate: drawn after every case's curves, so that no
+/// curve runs through its words.
+pub(super) fn draw_label(plot: &mut egui_plot::PlotUi, case: &CaseSeries, label: PeakLabel) {
+    plot.add(PlateLabel::new(
+        ("peak label", case.name),
+        PlotPoint::new(label.time_s, label.value),
+        label.text,
+        colour32(case.text_colour),
+        label.anchor,
+    ));
+}
+
+/// A case's peak (or constant) label and where it stands: its text, the time and value of its
+/// anchor point, and the anchor.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct PeakLabel {
+    text: String,
+    time_s: f64,
+    value: f64,
+    anchor: egui::Align2,
+    /// Its text's width in plot units.
+    width_s: f64,
+}
+
+impl PeakLabel {
+    /// The times it covers.
+    fn span_s(&self) -> (f64, f64) {
+        label_span_s(self.time_s, self.anchor, self.width_s)
+    }
+
+    /// Its lower edge, for a label `height` tall: its anchor's value, or a height under it for a
+    /// label that hangs below its curve.
+    fn bottom(&self, height: f64) -> f64 {
+        match self.anchor.y() {
+            egui::Align::Min => self.value - height,
+            _ => self.value,
+        }
+    }
+}
+
+/// The times a label `width_s` wide covers when anchored at `time_s` by `anchor`.
+fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
+    let left = match anchor.x() {
+        egui::Align::Min => time_s,
+        egui::Align::Center => time_s - 0.5 * width_s,
+        egui::Align::Max => time_s - width_s,
+    };
+    (left, left + width_s)
+}
+
+/// Every case's peak (or constant) label on one chart, kept clear of the cursor at `cursor_s`, of
+/// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
+/// chart and frame, not once per case drawn.
+pub(super) fn peak_labels(
+    plot: &egui_plot::PlotUi,
+    (kind, legend_pt): (ChartKind, f32),
+    cases: &[CaseSeries],
+    extremes: &[Option<Extreme>],
+    duration_s: f64,
+    cursor_s: Option<f64>,
+) -> Vec<Option<PeakLabel>> {
+    let mut labels: Vec<Option<PeakLabel>> = cases
+        .iter()
+        .zip(extremes)
+        .enumerate()
+        .map(|(index, (case, extreme))| {
+            let others: Vec<&[Sample]> = cases
+                .iter()
+                .enumerate()
+                .filter(|&(other, _)| other != index)
+                .map(|(_, other)| other.samples)
+                .collect();
+            let placing = Placing {
+                kind,
+                duration_s,
+                cursor_s,
+            };
+            peak_label(plot, &placing, case, (*extreme)?, &others)
+        })
+        .collect();
+    let bounds = plot.plot_bounds();
+    let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
+    stack_labels(
+        &mut labels,
+        label_height(plot),
+        bounds.max()[1] - legend,
+        LabelRoom {
+            time_s: (bounds.min()[0], bounds.max()[0]),
+            cursor_s,
+            duration_s,
+        },
+    );
+    labels
+}
+
+/// What every label of a chart is placed against.
+struct Placing {
+    kind: ChartKind,
+    duration_s: f64,
+    cursor_s: Option<f64>,
+}
+
+/// A case's peak label above its marker (a constant curve's where no other curve crosses it),
+/// or `None`: no peak on this chart, no room beside the cursor, or the cursor's own label says
+/// it (`cursor_reads_peak`).
+fn peak_label(
+    plot: &egui_plot::PlotUi,
+    placing: &Placing,
+    case: &CaseSeries,
+    extreme: Extreme,
+    others: &[&[Sample]],
+) -> Option<PeakLabel> {
+    let Placing {
+        kind,
+        duration_s,
+        cursor_s,
+    } = *placing;
+    let (_, value, unit) = kind.peak(case.summary)?;
+    let (marker_s, text, side) = match extreme {
+        Extreme::Peak { time_s, value } => {
+            if cursor_reads_peak(case.samples, kind, extreme, cursor_s, duration_s) {
+                // The cursor's label says it; moved aside, this one sat on the other curve.
+                return None;
+            }
+            (
+                time_s,
+                format!("peak {} {unit}", wording::measured(value)),
+                Side::Above,
+            )
+        }
+        // No point is the peak of a flat curve: the label goes where no other curve crosses it
+        // and the cursor is not.
+        Extreme::Constant { value } => {
+            let text = format!("constant {} {unit}", wording::measured(value));
+            let width_s = label_width_s(plot, &text);
+            let floor = plot.plot_bounds().min()[1].max(0.0);
+            let curve = (value, label_height(plot), floor);
+            let (place, side) =
+                constant_label_place(kind, others, curve, width_s, cursor_s, duration_s);
+            (place, text, side)
+        }
+    };
+    let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
+    let width_s = label_width_s(plot, &text);
+    let bounds = plot.plot_bounds();
+    let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
+    // Clear of the marker by screen points, not by a share of the value: the larger type of a
+    // projector would otherwise sit on the diamond.
+    let lift = (PEAK_MARKER_RADIUS_PT + 3.0) * plot.transform().dvalue_dpos()[1].abs();
+    let (value, anchor) = match side {
+        Side::Above => (value + lift, anchor),
+        Side::Below => (value - lift, egui::Align2([anchor.x(), egui::Align::Min])),
+    };
+    Some(PeakLabel {
+        width_s,
+        text,
+        time_s: label_s,
+        value,
+        anchor,
+    })
+}
+
+/// Moves each label that would cover an earlier case's (their times overlap and they stand
+/// less than a label's height apart): two peaks close together wrote "peak 1.240 N" over "peak
+/// 1.533 N". First beside its marker, on its other side, where `room` holds it and it covers
+/// nothing; otherwise a label's height above the one it covers. A
+/// label that would then reach past `top` (the plot's upper bound less the legend, where it would
+/// be cut or hidden) stays where it was.
+fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: LabelRoom) {
+    // A hair under a height apart still counts as apart: a label just lifted a height above
+    // another must not count as covering it again when rounding leaves them closer (2.291 +
+    // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
+    let apart = 0.999 * height;
+    let covers = |label: &PeakLabel, other: &PeakLabel| {
+        let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
+        a0 < b1 && b0 < a1 && (label.bottom(height) - other.bottom(height)).abs() < apart
+    };
+    for index in 1..labels.len() {
+        let (earlier, rest) = labels.split_at_mut(index);
+        let Some(label) = rest[0].as_mut() else {
+            continue;
+        };
+        let covers_any = |label: &PeakLabel| earlier.iter().flatten().any(|o| covers(label, o));
+        if !covers_any(label) {
+            continue;
+        }
+        let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center]
+            .into_iter()
+            .map(|x| PeakLabel {
+                anchor: egui::Align2([x, label.anchor.y()]),
+                ..label.clone()
+            })
+            .find(|moved| room.holds(moved) && !covers_any(moved));
+        if let Some(moved) = beside {
+            *label = moved;
+            continue;
+        }
+        let unlifted = label.value;
+        // Lifting past one label can bring it onto another: at most one lift per earlier
+        // label, each a strict rise.
+        for _ in 0..earlier.len() {
+            let Some(covered) = earlier.iter().flatten().find(|other| covers(label, other)) else {
+                break;
+            };
+            let rise = covered.bottom(height) + height - label.bottom(height);
+            if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                break;
+            }
+            label.value += rise;
+        }
+        if label.bottom(height) + height > top {
+            label.value = unlifted;
+        }
+    }
+}
+
+/// Where a label moved beside its marker may go: inside the plot's time range `time_s`, and off
+/// the times the cursor's value labels take (`cursor_s`, a label's width to the side
+/// `cursor_labels_extend_right` gives, at any height: their values change as the cursor moves).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LabelRoom {
+    time_s: (f64, f64),
+    cursor_s: Option<f64>,
+    duration_s: f64,
+}
+
+impl LabelRoom {
+    fn holds(&self, label: &PeakLabel) -> bool {
+        let (from_s, to_s) = label.span_s();
+        let clear_of_cursor = self.cursor_s.is_none_or(|t_s| {
+            let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, self.duration_s) {
+                (t_s, t_s + label.width_s)
+            } else {
+                (t_s - label.width_s, t_s)
+            };
+            to_s <= zone_from || from_s >= zone_to
+        });
+        from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Vec3;
+    use crate::ui::chart_marks::cursor_label_anchor;
+
+    #[test]
+    fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
+        // The other case's |F| humps as the quintic's does (1.86 N at t = 0.25 and 0.75), so it
+        // crosses the band above a constant 1.314 N near the start and the end, not mid-way.
+        let other: Vec<Sample> = (0..=100)
+            .map(|k| {
+                let t_s = k as f64 / 100.0;
+                Sample {
+                    t_s,
+                    force_n: Vec3::new(
+                        1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs(),
+                        0.0,
+                        0.0,
+                    ),
+                    ..Sample::default()
+                }
+            })
+            .collect();
+        // A constant 1.314 N, labels 0.143 N tall: the band above is 1.314..1.6 N, below
+        // 1.028..1.314 N.
+        let curve = (1.314, 0.143, 0.0);
+        let kind = ChartKind::ForceMagnitude;
+        let place = |others: &[&[Sample]], width_s, cursor_s| {
+            constant_label_place(kind, others, curve, width_s, cursor_s, 1.0)
+        };
+        assert_eq!(place(&[&other], 0.2, None), (0.5, Side::Above));
+        // Alone, it keeps its place near the start; with the cursor there, it moves on.
+        assert_eq!(place(&[], 0.2, None), (0.03, Side::Above));
+        assert_eq!(place(&[], 0.2, Some(0.05)), (0.97, Side::Above));
+        // The hump lies in the band above for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi
+        // t) in [0.706, 0.860]) and mirrored about 0.5, so a label 0.3 s wide is crossed above
+        // at every place (centred mid-way it spans 0.35..0.65), by four samples or more. Below,
+        // the band holds t in [0.093, 0.125] (sin in [0.553, 0.706]): near the start, 0.03..0.33,
+        // three samples (t = 0.10, 0.11, 0.12) cross it, as few as anywhere.
+        assert_eq!(place(&[&other], 0.3, None), (0.03, Side::Below));
+        // Another curve at 1.5 N all along crosses every place above and none below.
+        let level: Vec<Sample> = other
+            .iter()
+            .map(|s| Sample {
+                force_n: Vec3::new(1.5, 0.0, 0.0),
+                ..*s
+            })
+            .collect();
+        assert_eq!(place(&[&level], 0.2, None), (0.03, Side::Below));
+        // Unless below would reach the x axis: a constant 0.2 N keeps its label above.
+        let low = constant_label_place(kind, &[&level], (0.2, 0.143, 0.0), 0.2, None, 1.0);
+        assert_eq!(low.1, Side::Above);
+    }
+
+    /// A plot from 0 to 1 s with no cursor.
+    const ROOM: LabelRoom = LabelRoom {
+        time_s: (0.0, 1.0),
+        cursor_s: None,
+        duration_s: 1.0,
+    };
+
+    #[test]
+    fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
+        let label = |time_s: f64, value: f64| {
+            Some(PeakLabel {
+                text: "peak".to_string(),
+                time_s,
+                value,
+                anchor: egui::Align2::CENTER_BOTTOM,
+                width_s: 0.2,
+            })
+        };
+        let height = 0.1;
+        // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
+        // (0.11 s apart, closer than a label's width) and far enough down to overlap.
+        let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
+        stack_labels(&mut labels, height, 3.0, ROOM);
+        let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+        assert_eq!(values[0], 1.55, "the first case's label stays");
+        assert!(
+            (values[1] - 1.65).abs() < 1e-12,
+            "lifted above it: {}",
+            values[1]
+        );
+        assert_eq!(values[2], 1.5, "a label elsewhere in time stays");
+        // Beside before above: a label centred at 0.62 (0.52..0.72) covers one centred at 0.5
+        // (0.4..0.6); anchored on its left it spans 0.62..0.82, clear of it, at its height.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        stack_labels(&mut labels, height, 3.0, ROOM);
+        let moved = labels[1].clone().expect("kept");
+        assert_eq!(
+            (moved.anchor, moved.value, moved.time_s),
+            (egui::Align2::LEFT_BOTTOM, 1.0, 0.62)
+        );
+        // Not where that leaves the plot: ending at 0.8 s it would cut 0.62..0.82 (and on its
+        // right, 0.42..0.62, it covers the first), so it goes a height above instead.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        stack_labels(
+            &mut labels,
+            height,
+            3.0,
+            LabelRoom {
+                time_s: (0.0, 0.8),
+                ..ROOM
+            },
+        );
+        let lifted = labels[1].clone().expect("kept");
+        assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+        assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
+        // Nor into the cursor's value labels: with the cursor at 0.7 s (second half, so they
+        // extend left of it over 0.5..0.7), 0.62..0.82 is taken and it goes above.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        let cursor = LabelRoom {
+            cursor_s: Some(0.7),
+            ..ROOM
+        };
+        stack_labels(&mut labels, height, 3.0, cursor);
+        assert_eq!(
+            labels[1].as_ref().map(|l| l.anchor),
+            Some(egui::Align2::CENTER_BOTTOM)
+        );
+        // With it at 0.2 s instead (labels over 0.2..0.4), the left-anchored place is free.
+        let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+        let cursor = LabelRoom {
+            cursor_s: Some(0.2),
+            ..ROOM
+        };
+        stack_labels(&mut labels, height, 3.0, cursor);
+        assert_eq!(
+            labels[1].as_ref().map(|l| l.anchor),
+            Some(egui::Align2::LEFT_BOTTOM)
+        );
+        // Three at one place stack up; a missing label is skipped.
+        let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
+        stack_labels(&mut labels, height, 3.0, ROOM);
+        let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+        assert!(
+            (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
+            "{values:?}"
+        );
+        // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
+        let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
+        stack_labels(&mut labels, 0.186, 10.0, ROOM);
+        assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
+        // Without room under the plot's top the label keeps its place rather than be cut.
+        let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
+        stack_labels(&mut labels, height, 1.7, ROOM);
+        assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
+        // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
+        // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
+        let hung = label(0.5, 1.35).map(|l| PeakLabel {
+            anchor: egui::Align2::CENTER_TOP,
+            ..l
+        });
+        let mut labels = vec![hung, label(0.55, 1.3)];
+        stack_labels(&mut labels, height, 3.0, ROOM);
+        let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
+        assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
+    }
+
+    #[test]
+    fn a_label_that_would_run_out_of_the_plot_turns_to_its_other_side() {
+        let centred = egui::Align2::CENTER_BOTTOM;
+        // 0.4 wide centred at 0.79 would reach 0.99 > 0.95: anchored on its right instead.
+        assert_eq!(
+            kept_inside(0.79, centred, 0.4, (-0.05, 0.95)),
+            egui::Align2::RIGHT_BOTTOM
+        );
+        assert_eq!(
+            kept_inside(0.15, centred, 0.4, (-0.05, 1.05)),
+            egui::Align2::LEFT_BOTTOM
+        );
+        assert_eq!(kept_inside(0.5, centred, 0.4, (0.0, 1.0)), centred);
+        // The vertical side stays.
+        assert_eq!(
+            kept_inside(0.95, egui::Align2::CENTER_TOP, 0.2, (0.0, 1.0)),
+            egui::Align2::RIGHT_TOP
+        );
+    }
+
+    #[test]
+    fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() {
+        let duration = 2.0;
+        for cursor in [0.2, 0.7, 1.0, 1.3, 1.8] {
+            let cursor_right = cursor_label_anchor(cursor, duration, true).x() == egui::Align::Min;
+            for offset in [-0.25, -0.1, -0.02, 0.0, 0.02, 0.1, 0.25] {
+                let marker = cursor + offset;
+                let Some((x, anchor)) = peak_label_place(marker, Some(cursor), duration) else {
+                    // Left out only where the free side has no room for a label in the plot.
+                    let free_side = if cursor_right {
+                        cursor
+                    } else {
+                        duration - cursor
+                    };
+                    assert!(
+                        free_side < 0.2 * duration + 0.15 * duration,
+                        "{cursor} {marker}"
+                    );
+                    continue;
+                };
+                // Left-anchored text runs to the right of x, right-anchored text to its left.
+                let label_runs_right = anchor.x() == egui::Align::Min;
+                let near = (marker - cursor).abs() < 0.15 * duration;
+                if near && cursor_right {
+                    assert!(
+                        !label_runs_right && x < cursor,
+                        "{cursor} {marker}: {x} {anchor:?}"
+                    );
+                    assert!(x >= 0.2 * duration, "inside the plot");
+                } else if near {
+                    assert!(
+                        label_runs_right && x > cursor,
+                        "{cursor} {marker}: {x} {anchor:?}"
+                    );
+                    assert!(x <= 0.8 * duration, "inside the plot");
+                } else {
+                    assert_eq!(x, marker);
+                }
+            }
+        }
+        // Far from the cursor, or with none, a label stays over its marker.
+        for cursor in [None, Some(1.9)] {
+            let place = peak_label_place(1.0, cursor, duration);
+            assert_eq!(place, Some((1.0, egui::Align2::CENTER_BOTTOM)));
+        }
+    }
+
+    #[test]
+    fn labels_near_the_ends_grow_inwards() {
+        assert_eq!(label_anchor(0.0, 1.0), egui::Align2::LEFT_BOTTOM);
+        assert_eq!(label_anchor(0.5, 1.0), egui::Align2::CENTER_BOTTOM);
+        assert_eq!(label_anchor(0.97, 1.0), egui::Align2::RIGHT_BOTTOM);
+    }
+}
