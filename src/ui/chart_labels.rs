@@ -4,7 +4,7 @@
 
 use egui_plot::PlotPoint;
 
-use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak};
+use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak, value_at};
 use super::charts::{CaseSeries, ChartKind};
 use super::plate_label::PlateLabel;
 use super::{colour32, wording};
@@ -251,13 +251,22 @@ pub(super) fn peak_labels(
         .collect();
     let bounds = plot.plot_bounds();
     let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
+    let cursor = cursor_s.and_then(|t_s| {
+        let values = cases
+            .iter()
+            .filter_map(|case| value_at(case.samples, kind, t_s));
+        let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        (low <= high).then_some(CursorZone { t_s, low, high })
+    });
     stack_labels(
         &mut labels,
         label_height(plot),
         bounds.max()[1] - legend,
         LabelRoom {
             time_s: (bounds.min()[0], bounds.max()[0]),
-            cursor_s,
+            cursor,
             duration_s,
         },
     );
@@ -332,11 +341,12 @@ fn peak_label(
 }
 
 /// Moves each label that would cover an earlier case's (their times overlap and they stand
-/// less than a label's height apart): two peaks close together wrote "peak 1.240 N" over "peak
-/// 1.533 N". First beside its marker, on its other side, where `room` holds it and it covers
-/// nothing; otherwise a label's height above the one it covers. A
-/// label that would then reach past `top` (the plot's upper bound less the legend, where it would
-/// be cut or hidden) stays where it was.
+/// less than a label's height apart: two peaks close together wrote "peak 1.240 N" over "peak
+/// 1.533 N"), or that `room` does not hold (the cursor's value labels, the plot's time range).
+/// It goes beside its marker, on its other side; otherwise a label's height above what it covers,
+/// or above the cursor's labels; and where none of those stays under `top` (the plot's upper
+/// bound less the legend), covers nothing and is held, it is left out: on a plate, a label
+/// half under another read as "0365 N m".
 fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: LabelRoom) {
     // A hair under a height apart still counts as apart: a label just lifted a height above
     // another must not count as covering it again when rounding leaves them closer (2.291 +
@@ -346,65 +356,85 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: L
         let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
         a0 < b1 && b0 < a1 && (label.bottom(height) - other.bottom(height)).abs() < apart
     };
-    for index in 1..labels.len() {
+    for index in 0..labels.len() {
         let (earlier, rest) = labels.split_at_mut(index);
-        let Some(label) = rest[0].as_mut() else {
+        let Some(label) = rest[0].clone() else {
             continue;
         };
         let covers_any = |label: &PeakLabel| earlier.iter().flatten().any(|o| covers(label, o));
-        if !covers_any(label) {
+        if room.holds(&label, height) && !covers_any(&label) {
             continue;
         }
-        let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center]
-            .into_iter()
-            .map(|x| PeakLabel {
-                anchor: egui::Align2([x, label.anchor.y()]),
-                ..label.clone()
-            })
-            .find(|moved| room.holds(moved) && !covers_any(moved));
-        if let Some(moved) = beside {
-            *label = moved;
-            continue;
-        }
-        let unlifted = label.value;
+        let fits = |moved: &PeakLabel| {
+            room.holds(moved, height) && !covers_any(moved) && moved.bottom(height) + height <= top
+        };
+        let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center].map(|x| PeakLabel {
+            anchor: egui::Align2([x, label.anchor.y()]),
+            ..label.clone()
+        });
         // Lifting past one label can bring it onto another: at most one lift per earlier
         // label, each a strict rise.
+        let mut lifted = label.clone();
         for _ in 0..earlier.len() {
-            let Some(covered) = earlier.iter().flatten().find(|other| covers(label, other)) else {
+            let Some(covered) = earlier
+                .iter()
+                .flatten()
+                .find(|other| covers(&lifted, other))
+            else {
                 break;
             };
-            let rise = covered.bottom(height) + height - label.bottom(height);
+            let rise = covered.bottom(height) + height - lifted.bottom(height);
             if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 break;
             }
-            label.value += rise;
+            lifted.value += rise;
         }
-        if label.bottom(height) + height > top {
-            label.value = unlifted;
-        }
+        let over_cursor = room.cursor.map(|cursor| {
+            let mut over = label.clone();
+            over.value += cursor.high + height - label.bottom(height);
+            over
+        });
+        rest[0] = beside
+            .into_iter()
+            .chain([lifted])
+            .chain(over_cursor)
+            .find(|moved| fits(moved));
     }
 }
 
-/// Where a label moved beside its marker may go: inside the plot's time range `time_s`, and off
-/// the times the cursor's value labels take (`cursor_s`, a label's width to the side
-/// `cursor_labels_extend_right` gives, at any height: their values change as the cursor moves).
+/// Where the cursor's value labels stand: beside the cursor at `t_s` (a label's width to the
+/// side `cursor_labels_extend_right` gives), from a label's height under the `low`er value at
+/// the cursor to a label's height over the `high`er one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CursorZone {
+    t_s: f64,
+    low: f64,
+    high: f64,
+}
+
+/// Where a label may go: inside the plot's time range `time_s`, and off the cursor's labels.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LabelRoom {
     time_s: (f64, f64),
-    cursor_s: Option<f64>,
+    cursor: Option<CursorZone>,
     duration_s: f64,
 }
 
 impl LabelRoom {
-    fn holds(&self, label: &PeakLabel) -> bool {
+    fn holds(&self, label: &PeakLabel, height: f64) -> bool {
         let (from_s, to_s) = label.span_s();
-        let clear_of_cursor = self.cursor_s.is_none_or(|t_s| {
+        let clear_of_cursor = self.cursor.is_none_or(|cursor| {
+            let t_s = cursor.t_s;
             let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, self.duration_s) {
                 (t_s, t_s + label.width_s)
             } else {
                 (t_s - label.width_s, t_s)
             };
-            to_s <= zone_from || from_s >= zone_to
+            let bottom = label.bottom(height);
+            let apart_in_time = to_s <= zone_from || from_s >= zone_to;
+            let apart_in_value =
+                bottom >= cursor.high + height || bottom + height <= cursor.low - height;
+            apart_in_time || apart_in_value
         });
         from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor
     }
@@ -465,12 +495,24 @@ mod tests {
         assert_eq!(low.1, Side::Above);
     }
 
-    /// A plot from 0 to 1 s with no cursor.
+    /// A plot of a 1 s motion, with egui_plot's margins on either side, and no cursor.
     const ROOM: LabelRoom = LabelRoom {
-        time_s: (0.0, 1.0),
-        cursor_s: None,
+        time_s: (-0.1, 1.1),
+        cursor: None,
         duration_s: 1.0,
     };
+
+    /// The cursor at `t_s` with both cases' values at 1.0.
+    fn cursor_at(t_s: f64) -> LabelRoom {
+        LabelRoom {
+            cursor: Some(CursorZone {
+                t_s,
+                low: 1.0,
+                high: 1.0,
+            }),
+            ..ROOM
+        }
+    }
 
     #[test]
     fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
@@ -520,29 +562,32 @@ mod tests {
         let lifted = labels[1].clone().expect("kept");
         assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
         assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
-        // Nor into the cursor's value labels: with the cursor at 0.7 s (second half, so they
-        // extend left of it over 0.5..0.7), 0.62..0.82 is taken and it goes above.
+        // Nor into the cursor's value labels: with the cursor at 0.8 s (second half, so they
+        // extend left of it over 0.6..0.8, from 0.9 to 1.1), 0.62..0.82 is taken and it goes a
+        // height above the first label, to 1.1, clear of them.
         let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
-        let cursor = LabelRoom {
-            cursor_s: Some(0.7),
-            ..ROOM
-        };
-        stack_labels(&mut labels, height, 3.0, cursor);
-        assert_eq!(
-            labels[1].as_ref().map(|l| l.anchor),
-            Some(egui::Align2::CENTER_BOTTOM)
-        );
+        stack_labels(&mut labels, height, 3.0, cursor_at(0.8));
+        let lifted = labels[1].clone().expect("kept");
+        assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+        assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
         // With it at 0.2 s instead (labels over 0.2..0.4), the left-anchored place is free.
         let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
-        let cursor = LabelRoom {
-            cursor_s: Some(0.2),
-            ..ROOM
-        };
-        stack_labels(&mut labels, height, 3.0, cursor);
+        stack_labels(&mut labels, height, 3.0, cursor_at(0.2));
         assert_eq!(
             labels[1].as_ref().map(|l| l.anchor),
             Some(egui::Align2::LEFT_BOTTOM)
         );
+        // A label alone that the cursor's labels would cover moves too: centred at 0.3 (0.2..0.4)
+        // with the cursor at 0.25 (its labels over 0.25..0.45), it goes on its marker's left,
+        // 0.1..0.3, still crossing them; on its right, 0.3..0.5, too; so above them, to 1.1.
+        let mut labels = vec![label(0.3, 1.0)];
+        stack_labels(&mut labels, height, 3.0, cursor_at(0.25));
+        let moved = labels[0].clone().expect("kept");
+        assert!((moved.value - 1.1).abs() < 1e-12, "{moved:?}");
+        // And under a plot top at 1.15 there is no room above them: left out.
+        let mut labels = vec![label(0.3, 1.0)];
+        stack_labels(&mut labels, height, 1.15, cursor_at(0.25));
+        assert_eq!(labels[0], None);
         // Three at one place stack up; a missing label is skipped.
         let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
         stack_labels(&mut labels, height, 3.0, ROOM);
@@ -555,10 +600,12 @@ mod tests {
         let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
         stack_labels(&mut labels, 0.186, 10.0, ROOM);
         assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
-        // Without room under the plot's top the label keeps its place rather than be cut.
+        // Without room under the plot's top (and none beside), the label is left out rather than
+        // cut or drawn half under the other.
         let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
         stack_labels(&mut labels, height, 1.7, ROOM);
-        assert_eq!(labels[1].as_ref().map(|l| l.value), Some(1.50));
+        assert_eq!(labels[1], None);
+        assert_eq!(labels[0].as_ref().map(|l| l.value), Some(1.55));
         // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
         // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
         let hung = label(0.5, 1.35).map(|l| PeakLabel {
