@@ -58,7 +58,19 @@ fn constant_label_place(
             [0.03, 0.97, 0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875]
                 .map(|share| (share * duration_s, side))
         })
-        .filter(|&(at_s, _)| !near_cursor(at_s, cursor_s, duration_s))
+        // Clear of the cursor and of the times its value labels take, at this label's width (a
+        // wide label on a narrow chart reached them from a place a fixed share away).
+        .filter(|&(at_s, _)| {
+            let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
+            cursor_s.is_none_or(|t_s| {
+                let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, duration_s) {
+                    (t_s, t_s + width_s)
+                } else {
+                    (t_s - width_s, t_s)
+                };
+                !near_cursor(at_s, cursor_s, duration_s) && (to_s <= zone_from || from_s >= zone_to)
+            })
+        })
         .min_by_key(|&place| crossings(place))
         .unwrap_or((0.03 * duration_s, Side::Above))
 }
@@ -475,6 +487,9 @@ mod tests {
         // Alone, it keeps its place near the start; with the cursor there, it moves on.
         assert_eq!(place(&[], 0.2, None), (0.03, Side::Above));
         assert_eq!(place(&[], 0.2, Some(0.05)), (0.97, Side::Above));
+        // A label 0.3 s wide near the start (0.03..0.33) would reach the cursor's value labels
+        // (0.3..0.6 with the cursor at 0.3 s), though its place is 0.27 s from the cursor.
+        assert_eq!(place(&[], 0.3, Some(0.3)), (0.97, Side::Above));
         // The hump lies in the band above for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi
         // t) in [0.706, 0.860]) and mirrored about 0.5, so a label 0.3 s wide is crossed above
         // at every place (centred mid-way it spans 0.35..0.65), by four samples or more. Below,
