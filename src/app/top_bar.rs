@@ -78,8 +78,8 @@ impl OrthoglideApp {
                         |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
                     ),
                 ];
-                // One menu for both: two buttons of their own wrapped the bar onto a third row
-                // on a phone.
+                // One menu for both: two more buttons for a phone's bar to wrap (it still takes
+                // three rows there, the last one shorter).
                 ui.menu_button("Download", |ui| {
                     for (label, tooltip, file_name, mime, write) in downloads {
                         if ui.button(label).on_hover_text(tooltip).clicked() {
