@@ -277,12 +277,7 @@ impl OrthoglideApp {
         // The labels' spacing does not shrink with the type.
         let spacing_pt = ui.spacing().item_spacing.x * readings.len() as f32;
         let line_pt = text_width_pt(ui, &line, wanted_pt);
-        let room = room_pt(ui) - spacing_pt;
-        let size = if line_pt <= room {
-            wanted_pt
-        } else {
-            (wanted_pt * room / line_pt * 0.98).max(9.0)
-        };
+        let size = shrunk_to(wanted_pt, line_pt, room_pt(ui) - spacing_pt, 9.0);
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("|F| now:").size(size));
             for (index, reading) in readings.into_iter().enumerate() {
@@ -300,8 +295,16 @@ impl OrthoglideApp {
 /// The font size at which `text` fits the rest of the row: `wanted_pt`, or smaller down to
 /// `least_pt` (below that it wraps, as any label does).
 fn fitted_size(ui: &egui::Ui, text: &str, wanted_pt: f32, least_pt: f32) -> f32 {
-    let width_pt = text_width_pt(ui, text, wanted_pt);
-    let room_pt = room_pt(ui);
+    shrunk_to(
+        wanted_pt,
+        text_width_pt(ui, text, wanted_pt),
+        room_pt(ui),
+        least_pt,
+    )
+}
+
+/// The size at which text `width_pt` wide at `wanted_pt` fits `room_pt`, not under `least_pt`.
+fn shrunk_to(wanted_pt: f32, width_pt: f32, room_pt: f32, least_pt: f32) -> f32 {
     if width_pt <= room_pt || width_pt <= 0.0 {
         wanted_pt
     } else {

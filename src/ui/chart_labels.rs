@@ -63,11 +63,7 @@ fn constant_label_place(
         .filter(|&(at_s, _)| {
             let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
             cursor_s.is_none_or(|t_s| {
-                let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, duration_s) {
-                    (t_s, t_s + width_s)
-                } else {
-                    (t_s - width_s, t_s)
-                };
+                let (zone_from, zone_to) = cursor_labels_span_s(t_s, duration_s, width_s);
                 !near_cursor(at_s, cursor_s, duration_s) && (to_s <= zone_from || from_s >= zone_to)
             })
         })
@@ -149,6 +145,16 @@ const CURSOR_GAP_SHARE: f64 = 0.01;
 /// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
 pub(super) fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
     t_s <= 0.5 * duration_s
+}
+
+/// The times the cursor's value labels take, taken as `width_s` wide: beside the cursor at `t_s`,
+/// on the side `cursor_labels_extend_right` gives.
+fn cursor_labels_span_s(t_s: f64, duration_s: f64, width_s: f64) -> (f64, f64) {
+    if cursor_labels_extend_right(t_s, duration_s) {
+        (t_s, t_s + width_s)
+    } else {
+        (t_s - width_s, t_s)
+    }
 }
 
 /// The share of the plot's width a label is assumed to need (as `label_anchor` does).
@@ -242,6 +248,11 @@ pub(super) fn peak_labels(
     duration_s: f64,
     cursor_s: Option<f64>,
 ) -> Vec<Option<PeakLabel>> {
+    let placing = Placing {
+        kind,
+        duration_s,
+        cursor_s,
+    };
     let mut labels: Vec<Option<PeakLabel>> = cases
         .iter()
         .zip(extremes)
@@ -253,11 +264,6 @@ pub(super) fn peak_labels(
                 .filter(|&(other, _)| other != index)
                 .map(|(_, other)| other.samples)
                 .collect();
-            let placing = Placing {
-                kind,
-                duration_s,
-                cursor_s,
-            };
             peak_label(plot, &placing, case, (*extreme)?, &others)
         })
         .collect();
@@ -308,17 +314,15 @@ fn peak_label(
         cursor_s,
     } = *placing;
     let (_, value, unit) = kind.peak(case.summary)?;
-    let (marker_s, text, side) = match extreme {
+    let (marker_s, text, width_s, side) = match extreme {
         Extreme::Peak { time_s, value } => {
             if cursor_reads_peak(case.samples, kind, extreme, cursor_s, duration_s) {
                 // The cursor's label says it; moved aside, this one sat on the other curve.
                 return None;
             }
-            (
-                time_s,
-                format!("peak {} {unit}", wording::measured(value)),
-                Side::Above,
-            )
+            let text = format!("peak {} {unit}", wording::measured(value));
+            let width_s = label_width_s(plot, &text);
+            (time_s, text, width_s, Side::Above)
         }
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not.
@@ -329,11 +333,10 @@ fn peak_label(
             let curve = (value, label_height(plot), floor);
             let (place, side) =
                 constant_label_place(kind, others, curve, width_s, cursor_s, duration_s);
-            (place, text, side)
+            (place, text, width_s, side)
         }
     };
     let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
-    let width_s = label_width_s(plot, &text);
     let bounds = plot.plot_bounds();
     let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
@@ -436,12 +439,8 @@ impl LabelRoom {
     fn holds(&self, label: &PeakLabel, height: f64) -> bool {
         let (from_s, to_s) = label.span_s();
         let clear_of_cursor = self.cursor.is_none_or(|cursor| {
-            let t_s = cursor.t_s;
-            let (zone_from, zone_to) = if cursor_labels_extend_right(t_s, self.duration_s) {
-                (t_s, t_s + label.width_s)
-            } else {
-                (t_s - label.width_s, t_s)
-            };
+            let (zone_from, zone_to) =
+                cursor_labels_span_s(cursor.t_s, self.duration_s, label.width_s);
             let bottom = label.bottom(height);
             let apart_in_time = to_s <= zone_from || from_s >= zone_to;
             let apart_in_value =
