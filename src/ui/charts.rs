@@ -152,6 +152,11 @@ const MIN_HEADROOM: f64 = 0.6;
 /// legend: two rows take about 41 pt).
 const LEGEND_ROW_PT: f32 = 18.0;
 const LEGEND_FRAME_PT: f32 = 10.0;
+
+/// The height a legend of `rows` entries takes at the plot's top, in points.
+fn legend_height_pt(rows: usize) -> f32 {
+    LEGEND_FRAME_PT + LEGEND_ROW_PT * rows as f32
+}
 /// A peak label's height above its marker, in points.
 const PEAK_LABEL_PT: f32 = 18.0;
 /// What the time axis, its numbers and its title take of a chart's height, in points.
@@ -210,7 +215,7 @@ const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
 /// legend and a label leave free.
 fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
     let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
-    let reserved_pt = LEGEND_FRAME_PT + LEGEND_ROW_PT * legend_rows as f32 + PEAK_LABEL_PT;
+    let reserved_pt = legend_height_pt(legend_rows) + PEAK_LABEL_PT;
     // However short the chart, the data keep half of it: squeezed any flatter, a curve is no
     // longer read (on a projector's short chart the legend may then touch a curve's right end).
     let free_pt = (data_pt - reserved_pt).max(0.5 * data_pt);
@@ -303,7 +308,7 @@ impl Chart {
             .fold(0.0, f64::max);
         let legend_rows = if self.legend { cases.len() } else { 0 };
         let legend_pt = if self.legend {
-            LEGEND_FRAME_PT + LEGEND_ROW_PT * legend_rows as f32
+            legend_height_pt(legend_rows)
         } else {
             0.0
         };
