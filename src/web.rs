@@ -47,23 +47,35 @@ fn install_panic_display() {
     }));
 }
 
-/// `?backend=webgl` or `?backend=webgpu` forces one; by default WebGPU where the browser has it.
-/// The WebGPU-only build (without the `webgl` feature) has no other: the page loads the full
-/// build for `?backend=webgl` and where the browser offers no WebGPU adapter.
+/// `?backend=webgl` or `?backend=webgpu` asks for one; by default WebGPU where the browser has
+/// it. A build holds only the backends its features name (web/build.sh makes one with each):
+/// asked for one it lacks, it takes what it has.
 fn backends(query: &str) -> wgpu::Backends {
-    if !cfg!(feature = "webgl") {
-        return wgpu::Backends::BROWSER_WEBGPU;
+    let mut built = wgpu::Backends::empty();
+    if cfg!(feature = "webgpu") {
+        built |= wgpu::Backends::BROWSER_WEBGPU;
+    }
+    if cfg!(feature = "webgl") {
+        built |= wgpu::Backends::GL;
     }
     let value = query
         .trim_start_matches('?')
         .split('&')
         .find_map(|pair| pair.strip_prefix("backend="));
-    match value {
+    let asked = match value {
         Some("webgl") | Some("webgl2") => wgpu::Backends::GL,
         Some("webgpu") => wgpu::Backends::BROWSER_WEBGPU,
-        _ => wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL,
+        _ => built,
+    };
+    if asked.intersects(built) {
+        asked & built
+    } else {
+        built
     }
 }
+
+#[cfg(not(any(feature = "webgl", feature = "webgpu")))]
+compile_error!("the browser build needs a backend: the `webgl` or the `webgpu` feature");
 
 fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     let window = web_sys::window().ok_or("no window")?;

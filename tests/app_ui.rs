@@ -54,14 +54,22 @@ fn default_state_snapshot() {
 }
 
 #[test]
-fn the_downloads_are_one_menu_of_both_formats() {
+fn the_link_and_both_downloads_are_one_menu() {
     let mut harness = harness("");
     harness.run_steps(4);
-    assert!(harness.query_by_label("CSV: both cases' samples").is_none());
-    harness.get_by_label("Download").click();
+    assert!(harness.query_by_label("Copy link").is_none());
+    assert!(
+        harness
+            .query_by_label("Download CSV: both cases' samples")
+            .is_none()
+    );
+    harness.get_by_label("Share").click();
     harness.run_steps(2);
-    harness.get_by_label("CSV: both cases' samples");
-    harness.get_by_label("JSON: the summary and samples");
+    harness.get_by_label("Download CSV: both cases' samples");
+    harness.get_by_label("Download JSON: the summary and samples");
+    harness.get_by_label("Copy link").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().message().as_deref(), Some("link copied"));
 }
 
 #[test]
@@ -264,7 +272,7 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     let message = harness.state().message().unwrap_or_default().to_string();
     assert_eq!(
         message,
-        "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s; kept 1"
+        "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s; kept 1 s"
     );
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand beside the field as well as in the status line.

@@ -1,4 +1,4 @@
-//! `orthoglide serve` over raw TCP: files and their gzip twins, refusals, and a connection left
+//! `orthoglide serve` over raw TCP: files and their brotli and gzip twins, refusals, and a connection left
 //! idle that holds up no other.
 
 mod common;
@@ -57,7 +57,7 @@ fn set_modified(path: &Path, time: SystemTime) {
 }
 
 #[test]
-fn a_browser_that_takes_gzip_gets_the_twin_and_others_the_file() {
+fn a_browser_gets_the_twin_it_takes_and_others_the_file() {
     let dir = site("serve-gzip");
     let now = SystemTime::now();
     set_modified(&dir.join("app.js"), now - Duration::from_secs(60));
@@ -80,10 +80,25 @@ fn a_browser_that_takes_gzip_gets_the_twin_and_others_the_file() {
         assert_eq!(body, b"console.log('plain');", "{refusing}");
     }
 
-    // Edited after its twin was made: the twin is stale and is not sent.
+    // With a brotli twin as well, a client that takes both gets brotli, one that takes gzip
+    // alone still gets gzip.
+    std::fs::write(dir.join("app.js.br"), b"brotli twin bytes").unwrap();
+    set_modified(&dir.join("app.js.br"), now - Duration::from_secs(60));
+    let (head, body) = exchange(&server, &get("/app.js", "Accept-Encoding: gzip, br\r\n"));
+    assert!(
+        head.lines().any(|line| line == "Content-Encoding: br"),
+        "{head}"
+    );
+    assert!(head.contains("Content-Length: 17"), "{head}");
+    assert_eq!(body, b"brotli twin bytes");
+    let (head, body) = exchange(&server, &get("/app.js", "Accept-Encoding: gzip\r\n"));
+    assert!(head.contains("Content-Encoding: gzip"), "{head}");
+    assert_eq!(body, b"\x1f\x8b twin bytes");
+
+    // Edited after its twins were made: they are stale and are not sent.
     std::fs::write(dir.join("app.js"), "console.log('edited');").unwrap();
     set_modified(&dir.join("app.js"), now);
-    let (head, body) = exchange(&server, &get("/app.js", "Accept-Encoding: gzip\r\n"));
+    let (head, body) = exchange(&server, &get("/app.js", "Accept-Encoding: gzip, br\r\n"));
     assert!(!head.contains("Content-Encoding"), "{head}");
     assert_eq!(body, b"console.log('edited');");
 }

@@ -103,8 +103,8 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         "the paper's target by default"
     );
     assert_peaks_match_cli(&before);
-    // The page loads the WebGPU-only build where it gets a WebGPU adapter and the full one for
-    // WebGL2; it fetches that wasm ahead (a preload) and the glue takes that response: one
+    // The page loads the WebGPU build where it gets a WebGPU adapter and the WebGL2 one
+    // elsewhere; it fetches that wasm ahead (a preload) and the glue takes that response: one
     // fetch, and none of the other build.
     let (wanted, other) = if name == "webgpu" {
         ("orthoglide-webgpu_bg.wasm", "orthoglide_bg.wasm")
@@ -119,6 +119,21 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
     };
     assert_eq!(fetches(wanted), 1, "{name}: {wanted} fetched once");
     assert_eq!(fetches(other), 0, "{name}: {other} not fetched");
+    // Chromium takes brotli: the wasm crossed the wire as its .br twin's bytes and was decoded
+    // to the file itself.
+    let body_sizes = session.execute(&format!(
+        "const entry = performance.getEntriesByType('resource')            .find((entry) => entry.name.endsWith('/{wanted}'));          return [entry.encodedBodySize, entry.decodedBodySize];"
+    ));
+    let file_size = |file: &str| {
+        std::fs::metadata(support::browser::dist().join(file))
+            .unwrap()
+            .len()
+    };
+    assert_eq!(
+        body_sizes,
+        serde_json::json!([file_size(&format!("{wanted}.br")), file_size(wanted)]),
+        "{name}: {wanted} sent as its brotli twin"
+    );
     // Let a few more frames land before the screenshot.
     std::thread::sleep(Duration::from_millis(500));
     let png = session.screenshot();

@@ -30,10 +30,10 @@ build_variant() {
     --strip-debug --strip-producers \
     "$staging/${name}_bg.wasm" -o "$staging/${name}_bg.wasm"
 }
-# The full build (WebGPU and WebGL2), and one without wgpu's WebGL2 path for browsers that
-# offer a WebGPU adapter: index.html picks one.
-build_variant orthoglide
-build_variant orthoglide-webgpu --no-default-features
+# One build per browser backend, each without the other's code: index.html loads the WebGPU
+# one where the browser offers an adapter, the WebGL2 one elsewhere (and in the offline file).
+build_variant orthoglide --no-default-features --features webgl
+build_variant orthoglide-webgpu --no-default-features --features webgpu
 cp index.html web/style.css web/manifest.webmanifest web/icon.svg "$staging/"
 # The service worker's cache is named after the build, so an update never serves old files.
 build=$(sha256sum "$staging"/orthoglide*_bg.wasm "$staging"/orthoglide*.js index.html web/style.css \
@@ -48,7 +48,7 @@ step "orthoglide-offline.html (one file: style, glue and wasm inside)"
 offline="$staging/orthoglide-offline.html"
 choosing=false
 while IFS= read -r line; do
-  # Nor a build to choose: the file holds the full one.
+  # Nor a build to choose: the file holds the WebGL2 one, which any current browser runs.
   if $choosing; then
     [[ "$line" == *'</script>'* ]] && choosing=false
     continue
@@ -88,20 +88,32 @@ if ! grep -q 'const WASM_BASE64' "$offline" \
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
-# Precompressed twins: `orthoglide serve` sends them to browsers that take gzip (the wasm
-# travels as 2 MB instead of 5). gzip keeps the original's mtime, which the server compares.
-step "gzip -9 twins"
+# Precompressed twins: `orthoglide serve` sends the brotli one to browsers that take it (the
+# WebGL2 wasm travels as 1.4 MB instead of 4.2) and the gzip one to the others. zopfli writes
+# ordinary gzip, 4 % smaller than gzip -9. A twin is never older than its original, which the
+# server checks. The two run side by side: brotli -q 11 takes half a minute over the site.
+step "brotli and gzip (zopfli) twins"
+ensure_apt_packages brotli zopfli
+twins=()
 for file in "$staging"/*; do
   case "$file" in
-    *.wasm | *.js | *.html | *.css | *.md | *.webmanifest | *.svg) gzip -9 -k -f "$file" ;;
+    *.wasm | *.js | *.html | *.css | *.md | *.webmanifest | *.svg) twins+=("$file") ;;
   esac
 done
+brotli -q 11 -k -f "${twins[@]}" &
+brotli_job=$!
+zopfli --i1 "${twins[@]}"
+wait "$brotli_job"
+# brotli copies the original's mtime to the microsecond, which leaves the twin a few hundred
+# nanoseconds older than the original, and the server would take it as stale.
+touch "${twins[@]/%/.br}"
 rm -rf dist
 mv "$staging" dist
 
 raw=$(stat -c %s dist/orthoglide_bg.wasm)
 gz=$(stat -c %s dist/orthoglide_bg.wasm.gz)
+br=$(stat -c %s dist/orthoglide_bg.wasm.br)
 webgpu_gz=$(stat -c %s dist/orthoglide-webgpu_bg.wasm.gz)
 offline_size=$(stat -c %s dist/orthoglide-offline.html)
 offline_gz=$(stat -c %s dist/orthoglide-offline.html.gz)
-step "dist/ ready: orthoglide_bg.wasm $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped (WebGPU-only: $((webgpu_gz / 1024)) KiB gzipped); orthoglide-offline.html $((offline_size / 1024)) KiB ($((offline_gz / 1024)) KiB gzipped)"
+step "dist/ ready: orthoglide_bg.wasm $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped, $((br / 1024)) KiB brotli (WebGPU: $((webgpu_gz / 1024)) KiB gzipped); orthoglide-offline.html $((offline_size / 1024)) KiB ($((offline_gz / 1024)) KiB gzipped)"

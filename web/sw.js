@@ -8,7 +8,7 @@ const FILES = [
   "style.css",
   "orthoglide.js",
   "orthoglide_bg.wasm",
-  // The WebGPU-only build, which the page loads where the browser offers a WebGPU adapter. A
+  // The WebGPU build, which the page loads where the browser offers a WebGPU adapter. A
   // site opened once keeps both: the next visit may be in a browser that needs the other.
   "orthoglide-webgpu.js",
   "orthoglide-webgpu_bg.wasm",

@@ -78,11 +78,12 @@ impl OrthoglideApp {
     }
 
     /// Applies one committed field: a parse error or a refused state leaves everything as it was.
+    /// `unit` goes after the kept value ("kept 1 s"); empty for a bare number.
     fn commit_number(
         &mut self,
         id: &'static str,
         committed: Option<Result<f64, String>>,
-        kept: f64,
+        (kept, unit): (f64, &str),
         apply: impl FnOnce(&mut Settings, f64),
     ) {
         match committed {
@@ -96,7 +97,11 @@ impl OrthoglideApp {
                 {
                     refusal.typed = Some(Typed {
                         refused: shown(value),
-                        kept: shown(kept),
+                        kept: if unit.is_empty() {
+                            shown(kept)
+                        } else {
+                            wording::with_symbols(&format!("{} {unit}", shown(kept)))
+                        },
                     });
                 }
             }
@@ -120,7 +125,7 @@ impl OrthoglideApp {
             let committed =
                 self.fields
                     .number(ui, ids[axis], value, POSE_FIELD_WIDTH, &tooltip, marked);
-            self.commit_number(ids[axis], committed, value, |s, v| {
+            self.commit_number(ids[axis], committed, (value, "m"), |s, v| {
                 if end {
                     s.to_m[axis] = v;
                 } else {
@@ -193,7 +198,7 @@ impl OrthoglideApp {
             let committed = self
                 .fields
                 .number(ui, id, value, FIELD_WIDTH, tooltip, marked);
-            self.commit_number(id, committed, value, move |s, v| {
+            self.commit_number(id, committed, (value, ""), move |s, v| {
                 s.cases[index].profile = match s.cases[index].profile {
                     Profile::Trapezoidal { .. } => Profile::Trapezoidal { accel_fraction: v },
                     _ => Profile::SCurve { jerk_fraction: v },
@@ -227,7 +232,7 @@ impl OrthoglideApp {
                     let committed =
                         self.fields
                             .number(ui, spec.key, value, FIELD_WIDTH, &tooltip, marked);
-                    self.commit_number(spec.key, committed, value, |s, v| {
+                    self.commit_number(spec.key, committed, (value, unit), |s, v| {
                         set(&mut s.params, v);
                     });
                     ui.end_row();
@@ -242,7 +247,7 @@ impl OrthoglideApp {
                             let committed =
                                 self.fields
                                     .number(ui, id, value, FIELD_WIDTH, &tooltip, marked);
-                            self.commit_number(id, committed, value, |s, v| {
+                            self.commit_number(id, committed, (value, unit), |s, v| {
                                 let mut vector = get(&s.params);
                                 vector[axis] = v;
                                 set(&mut s.params, vector);
@@ -282,7 +287,9 @@ impl OrthoglideApp {
                     marked,
                 );
                 let kept = self.settings.duration_s;
-                self.commit_number("duration", committed, kept, |s, v| s.duration_s = v);
+                self.commit_number("duration", committed, (kept, "s"), |s, v| {
+                    s.duration_s = v;
+                });
                 ui.end_row();
                 self.refusal_row(ui, &["duration"]);
             });

@@ -53,34 +53,34 @@ impl OrthoglideApp {
                 {
                     self.screen.show_teaching = !self.screen.show_teaching;
                 }
-                if ui
-                    .button("Copy link")
-                    .on_hover_text("Copy a link that opens exactly this state")
-                    .clicked()
-                {
-                    let link = platform::share_link(&url::to_query(&self.settings, &self.view));
-                    ui.ctx().copy_text(link);
-                    self.inform("link copied".into());
-                }
                 let downloads: [Download; 2] = [
                     (
-                        "CSV: both cases' samples",
+                        "Download CSV: both cases' samples",
                         "Download both cases' samples as CSV",
                         "orthoglide.csv",
                         "text/csv",
                         |c, out| export::csv::write(c, out).map_err(|e| e.to_string()),
                     ),
                     (
-                        "JSON: the summary and samples",
+                        "Download JSON: the summary and samples",
                         "Download the summary and samples as JSON",
                         "orthoglide.json",
                         "application/json",
                         |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
                     ),
                 ];
-                // One menu for both: two more buttons for a phone's bar to wrap (it still takes
-                // three rows there, the last one shorter).
-                ui.menu_button("Download", |ui| {
+                // One menu for the link and both formats: as three buttons they made a phone's
+                // bar wrap onto a third row.
+                ui.menu_button("Share", |ui| {
+                    if ui
+                        .button("Copy link")
+                        .on_hover_text("Copy a link that opens exactly this state")
+                        .clicked()
+                    {
+                        let query = url::to_query(&self.settings, &self.view);
+                        ui.ctx().copy_text(platform::share_link(&query));
+                        self.inform("link copied".into());
+                    }
                     for (label, tooltip, file_name, mime, write) in downloads {
                         if ui.button(label).on_hover_text(tooltip).clicked() {
                             let mut bytes = Vec::new();
@@ -93,7 +93,10 @@ impl OrthoglideApp {
                     }
                 })
                 .response
-                .on_hover_text("Both cases' samples as CSV, or the summary and samples as JSON");
+                .on_hover_text(
+                    "A link that opens this state; both cases' samples as CSV, or the summary \
+                     and samples as JSON",
+                );
             }
         });
     }

@@ -73,7 +73,35 @@ const READ_TIMEOUT: Duration = Duration::from_secs(20);
 struct Asked {
     head_only: bool,
     path: String,
-    accepts_gzip: bool,
+    /// The compressed twins the client takes, in the order the server prefers them.
+    codings: Vec<Coding>,
+}
+
+/// A compression a precompressed twin can have: `NAME.br` or `NAME.gz` beside `NAME`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Coding {
+    Brotli,
+    Gzip,
+}
+
+impl Coding {
+    /// Brotli first: the WebGL2 wasm travels as 1.4 MB instead of 1.7 MB of gzip.
+    const PREFERRED: [Coding; 2] = [Coding::Brotli, Coding::Gzip];
+
+    /// The token in Accept-Encoding and Content-Encoding.
+    fn token(self) -> &'static str {
+        match self {
+            Coding::Brotli => "br",
+            Coding::Gzip => "gzip",
+        }
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            Coding::Brotli => ".br",
+            Coding::Gzip => ".gz",
+        }
+    }
 }
 
 /// Why a request gets no file.
@@ -99,16 +127,25 @@ fn parse_head(head: &[u8]) -> Result<Asked, Refusal> {
         _ => return Err(Refusal::Method),
     };
     let path = request.path.ok_or(Refusal::Malformed)?.to_string();
-    let accepts_gzip = request.headers.iter().any(|header| {
-        header.name.eq_ignore_ascii_case("accept-encoding")
-            && String::from_utf8_lossy(header.value)
+    let accepted: Vec<String> = request
+        .headers
+        .iter()
+        .filter(|header| header.name.eq_ignore_ascii_case("accept-encoding"))
+        .flat_map(|header| {
+            String::from_utf8_lossy(header.value)
                 .split(',')
-                .any(|coding| accepts(coding, "gzip"))
-    });
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let codings = Coding::PREFERRED
+        .into_iter()
+        .filter(|coding| accepted.iter().any(|entry| accepts(entry, coding.token())))
+        .collect();
     Ok(Asked {
         head_only,
         path,
-        accepts_gzip,
+        codings,
     })
 }
 
@@ -123,8 +160,8 @@ fn accepts(entry: &str, coding: &str) -> bool {
         .all(|q| q.parse::<f64>().is_ok_and(|q| q > 0.0))
 }
 
-/// The response to a request: the file, its gzip twin built beside it where the client takes
-/// gzip, or an error page.
+/// The response to a request: the file, its brotli or gzip twin built beside it where the client
+/// takes that coding, or an error page.
 fn response_for(root: &Path, asked: &Result<Asked, Refusal>) -> (Vec<u8>, Vec<u8>) {
     let asked = match asked {
         Ok(asked) => asked,
@@ -134,15 +171,14 @@ fn response_for(root: &Path, asked: &Result<Asked, Refusal>) -> (Vec<u8>, Vec<u8
     let Some(file) = resolve(root, &asked.path) else {
         return plain(404, "Not Found", "not found");
     };
-    let gzipped = asked
-        .accepts_gzip
-        .then(|| {
-            let mut name = file.clone().into_os_string();
-            name.push(".gz");
-            PathBuf::from(name)
-        })
-        .filter(|twin| is_current_twin(&file, twin));
-    let body = match std::fs::read(gzipped.as_ref().unwrap_or(&file)) {
+    let twin = asked.codings.iter().find_map(|&coding| {
+        let mut name = file.clone().into_os_string();
+        name.push(coding.extension());
+        let twin = PathBuf::from(name);
+        is_current_twin(&file, &twin).then_some((coding, twin))
+    });
+    let sent = twin.as_ref().map_or(&file, |(_, twin)| twin);
+    let body = match std::fs::read(sent) {
         Ok(body) => body,
         Err(_) => return plain(404, "Not Found", "not found"),
     };
@@ -152,15 +188,15 @@ fn response_for(root: &Path, asked: &Result<Asked, Refusal>) -> (Vec<u8>, Vec<u8
         content_type(&file),
         body.len()
     );
-    if gzipped.is_some() {
-        head.push_str("Content-Encoding: gzip\r\n");
+    if let Some((coding, _)) = twin {
+        head.push_str(&format!("Content-Encoding: {}\r\n", coding.token()));
     }
     head.push_str("\r\n");
     let body = if asked.head_only { Vec::new() } else { body };
     (head.into_bytes(), body)
 }
 
-/// A `.gz` file is served for its original only when it is at least as new, so a file edited
+/// A twin is served for its original only when it is at least as new, so a file edited
 /// after the build is never answered with its stale compressed copy.
 fn is_current_twin(file: &Path, twin: &Path) -> bool {
     let modified = |path: &Path| std::fs::metadata(path).and_then(|m| m.modified()).ok();
@@ -251,15 +287,30 @@ mod tests {
         assert!(accepts(" gzip;q=0.5", "gzip"));
         assert!(!accepts("gzip;q=0", "gzip"));
         assert!(!accepts("x-gzip", "gzip"));
-        let head = b"GET /a.js HTTP/1.1\r\nHost: x\r\nAccept-Encoding: br, gzip;q=0.8\r\n\r\n";
+        let asked = |encodings: &str| {
+            let head = format!("GET /a.js HTTP/1.1\r\nHost: x\r\n{encodings}\r\n");
+            parse_head(head.as_bytes()).map(|asked| asked.codings)
+        };
+        let both = vec![Coding::Brotli, Coding::Gzip];
+        // Whatever order the client lists them in, brotli is tried first.
         assert_eq!(
-            parse_head(head),
-            Ok(Asked {
-                head_only: false,
-                path: "/a.js".into(),
-                accepts_gzip: true
-            })
+            asked("Accept-Encoding: gzip;q=0.8, br\r\n"),
+            Ok(both.clone())
         );
+        assert_eq!(
+            asked("Accept-Encoding: gzip, deflate, br, zstd\r\n"),
+            Ok(both)
+        );
+        assert_eq!(
+            asked("Accept-Encoding: br;q=0, gzip\r\n"),
+            Ok(vec![Coding::Gzip])
+        );
+        // Two headers count together.
+        assert_eq!(
+            asked("Accept-Encoding: gzip\r\nAccept-Encoding: br\r\n"),
+            Ok(vec![Coding::Brotli, Coding::Gzip])
+        );
+        assert_eq!(asked(""), Ok(vec![]));
         let post = b"POST / HTTP/1.1\r\nHost: x\r\n\r\n";
         assert_eq!(parse_head(post), Err(Refusal::Method));
         assert_eq!(

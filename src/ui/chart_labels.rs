@@ -86,15 +86,18 @@ fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
     f64::from(width_pt) * plot.transform().dvalue_dpos()[0].abs()
 }
 
-/// A text label's height in plot units (egui's body text, with its line spacing).
+/// A label's height in plot units: the small text the plates write, with its line spacing and
+/// the plate's margin. (Measured on body text, a larger size, a low cursor value's label found
+/// no room above and hung below the plot's edge.)
 pub(super) fn label_height(plot: &egui_plot::PlotUi) -> f64 {
-    let body_pt = plot
+    let small_pt = plot
         .ctx()
         .global_style()
         .text_styles
-        .get(&egui::TextStyle::Body)
-        .map_or(14.0, |font| font.size);
-    1.3 * f64::from(body_pt) * plot.transform().dvalue_dpos()[1].abs()
+        .get(&egui::TextStyle::Small)
+        .map_or(10.5, |font| font.size);
+    let height_pt = 1.3 * small_pt + 2.0 * super::plate_label::PLATE_PAD_PT;
+    f64::from(height_pt) * plot.transform().dvalue_dpos()[1].abs()
 }
 
 /// `anchor` for a label `width_s` wide at `time_s`, turned to its left or right side where the

@@ -97,8 +97,21 @@ pub fn value_at(samples: &[Sample], kind: ChartKind, t_s: f64) -> Option<f64> {
     Some(from + (to - from) * fraction)
 }
 
-/// A case's curves.
-pub(super) fn draw_case(plot: &mut egui_plot::PlotUi, kind: ChartKind, case: &CaseSeries) {
+/// The width of the curves of the case drawn `order`-th of `count`: each drawn before the last
+/// is wider than the one drawn over it, so that where two cases' curves coincide (the actuator
+/// forces often do) the one below still shows as an edge on both sides.
+pub(super) fn curve_width_pt(kind: ChartKind, order: usize, count: usize) -> f32 {
+    let top_pt = if kind.has_components() { 2.0 } else { 2.5 };
+    top_pt + 2.0 * count.saturating_sub(order + 1) as f32
+}
+
+/// A case's curves, `width_pt` wide.
+pub(super) fn draw_case(
+    plot: &mut egui_plot::PlotUi,
+    kind: ChartKind,
+    case: &CaseSeries,
+    width_pt: f32,
+) {
     let colour = colour32(case.colour);
     if kind.has_components() {
         for (axis, (style, suffix)) in COMPONENT_STYLES.iter().enumerate() {
@@ -112,7 +125,7 @@ pub(super) fn draw_case(plot: &mut egui_plot::PlotUi, kind: ChartKind, case: &Ca
                     .id((case.name, *suffix))
                     .color(colour)
                     .style(*style)
-                    .width(2.0),
+                    .width(width_pt),
             );
         }
         return;
@@ -122,7 +135,7 @@ pub(super) fn draw_case(plot: &mut egui_plot::PlotUi, kind: ChartKind, case: &Ca
         .iter()
         .map(|s| [s.t_s, kind.magnitude(s)])
         .collect();
-    plot.line(Line::new(case.name, points).color(colour).width(2.5));
+    plot.line(Line::new(case.name, points).color(colour).width(width_pt));
 }
 
 /// A case's peak marker: drawn after the labels, whose plates would otherwise hide another
@@ -247,9 +260,11 @@ pub(super) fn cursor_reads_peak(
 
 /// Whether a cursor value's label stands above its point: the highest value's does, the others
 /// hang below so that two close values never write over each other, unless hanging below would
-/// reach `floor` (the x axis) and the highest value is far enough above to leave room.
+/// reach `floor` (the x axis) and the highest value is far enough above to leave room: the
+/// highest's label starts above its own point, so a label of `label_height` above `value` stays
+/// under it while the two values are a label's height apart.
 fn label_goes_above(value: f64, highest: f64, floor: f64, label_height: f64) -> bool {
-    value >= highest || (value - floor < label_height && highest - value > 2.0 * label_height)
+    value >= highest || (value - floor < label_height && highest - value >= label_height)
 }
 
 /// A cursor value's label: beside the cursor on the side with room (right of it in the first
@@ -267,6 +282,23 @@ pub(super) fn cursor_label_anchor(t_s: f64, duration_s: f64, above: bool) -> egu
 mod tests {
     use super::*;
     use crate::physics::Vec3;
+
+    #[test]
+    fn a_curve_drawn_under_another_shows_an_edge_of_at_least_a_point_each_side() {
+        for kind in [ChartKind::ForceMagnitude, ChartKind::ActuatorForces] {
+            for count in 1..=4 {
+                let widths: Vec<f32> = (0..count)
+                    .map(|order| curve_width_pt(kind, order, count))
+                    .collect();
+                // The last drawn keeps the chart's own width; the one on top of two coinciding
+                // curves leaves half the difference visible on either side.
+                assert_eq!(widths[count - 1], curve_width_pt(kind, 0, 1));
+                for pair in widths.windows(2) {
+                    assert!((pair[0] - pair[1]) / 2.0 >= 1.0, "{kind:?}: {widths:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not() {
@@ -329,8 +361,13 @@ mod tests {
         assert!(!label_goes_above(0.9, 1.3, 0.0, height));
         // Near the axis: above, as the highest is far off.
         assert!(label_goes_above(0.05, 1.3, 0.0, height));
-        // Near the axis but the highest close by: below, or the two labels would meet.
-        assert!(!label_goes_above(0.05, 0.2, 0.0, height));
+        // Near the axis, the highest a label's height and a half above: above too. Both labels
+        // start the same lift above their points, so this one spans [0.05, 0.15] past the lift
+        // and the highest's starts at 0.2.
+        assert!(label_goes_above(0.05, 0.2, 0.0, height));
+        // Near the axis but the highest closer than a label's height: below, or the two labels
+        // would meet.
+        assert!(!label_goes_above(0.05, 0.12, 0.0, height));
     }
 
     #[test]

@@ -357,8 +357,9 @@ impl Chart {
                 duration_s,
                 self.cursor_s,
             );
-            for case in cases {
-                chart_marks::draw_case(plot, kind, case);
+            for (order, case) in cases.iter().enumerate() {
+                let width_pt = chart_marks::curve_width_pt(kind, order, cases.len());
+                chart_marks::draw_case(plot, kind, case, width_pt);
             }
             // After every curve, so that none runs through a label; the markers last.
             for (case, label) in cases.iter().zip(labels) {

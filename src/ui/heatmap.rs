@@ -47,12 +47,14 @@ pub fn status_colour(status: Status) -> Color32 {
     }
 }
 
-/// White (no change) towards blue (lower peaks: balancing pays) or red (higher peaks), for
-/// `value` in [-1, 1]; the two ends differ in lightness too, so greyscale keeps the order.
+/// White (no change) towards teal green (lower peaks: balancing pays) or red (higher peaks),
+/// for `value` in [-1, 1]; the two ends differ in lightness too, so greyscale keeps the order.
+/// Not blue: beside the charts, blue is case 1's colour, and a deep blue cell read as "case 1
+/// wins there".
 pub fn diverging(value: f64) -> Color32 {
     let v = value.clamp(-1.0, 1.0) as f32;
     let (end, t) = if v >= 0.0 {
-        ([0x08, 0x30, 0x6B], v)
+        ([0x00, 0x4A, 0x3E], v)
     } else {
         ([0x8C, 0x10, 0x20], -v)
     };
@@ -98,7 +100,7 @@ impl ColourScale {
     pub fn colour(&self, reduction_percent: f64) -> Color32 {
         let (lo, hi) = (self.low_percent, self.high_percent);
         if lo >= 0.0 {
-            // All better: from a pale blue at the bottom of the range to the deepest at its top.
+            // All better: from a pale green at the bottom of the range to the deepest at its top.
             diverging(0.15 + 0.85 * (reduction_percent - lo) / (hi - lo))
         } else if hi <= 0.0 {
             diverging(-0.15 - 0.85 * (hi - reduction_percent) / (hi - lo))
@@ -332,7 +334,7 @@ impl Canvas {
         }
     }
 
-    /// The colour bar: the largest reduction (the deepest blue, the lowest peaks) on top.
+    /// The colour bar: the largest reduction (the deepest green, the lowest peaks) on top.
     fn colour_bar(&self, scale: &ColourScale) {
         let side = self.side;
         let bar = Rect::from_min_size(

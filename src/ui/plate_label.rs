@@ -11,7 +11,7 @@ use egui::{Align2, Color32, Shape, Ui};
 use egui_plot::{PlotBounds, PlotGeometry, PlotItem, PlotItemBase, PlotPoint, PlotTransform};
 
 /// Room between the words and the plate's edge, in points.
-const PLATE_PAD_PT: f32 = 1.5;
+pub(super) const PLATE_PAD_PT: f32 = 1.5;
 
 /// Text at a point of the plot, anchored by `anchor`, on a plate.
 pub(super) struct PlateLabel {
