@@ -30,7 +30,7 @@ fn constant_label_place(
     others: &[&[Sample]],
     (value, height, floor): (f64, f64, f64),
     width_s: f64,
-    cursor_s: Option<f64>,
+    cursor: Option<CursorLabels>,
     duration_s: f64,
 ) -> (f64, Side) {
     let crossings = |(at_s, side): (f64, Side)| {
@@ -62,9 +62,10 @@ fn constant_label_place(
         // wide label on a narrow chart reached them from a place a fixed share away).
         .filter(|&(at_s, _)| {
             let (from_s, to_s) = label_span_s(at_s, label_anchor(at_s, duration_s), width_s);
-            cursor_s.is_none_or(|t_s| {
-                let (zone_from, zone_to) = cursor_labels_span_s(t_s, duration_s, width_s);
-                !near_cursor(at_s, cursor_s, duration_s) && (to_s <= zone_from || from_s >= zone_to)
+            cursor.is_none_or(|cursor| {
+                let (zone_from, zone_to) = cursor.span_s();
+                !near_cursor(at_s, Some(cursor.t_s), duration_s)
+                    && (to_s <= zone_from || from_s >= zone_to)
             })
         })
         .min_by_key(|&place| crossings(place))
@@ -74,7 +75,7 @@ fn constant_label_place(
 /// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
 /// fixed share of the duration was too little on a narrow chart, where a constant label then
 /// counted no crossing under text that a curve did cross.
-fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
+pub(super) fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
     let ctx = plot.ctx();
     let font = egui::TextStyle::Small.resolve(&ctx.global_style());
     let width_pt = ctx.fonts_mut(|fonts| {
@@ -144,19 +145,47 @@ const NEAR_CURSOR_SHARE: f64 = 0.15;
 /// The room left between the cursor and a peak label moved out of its way.
 const CURSOR_GAP_SHARE: f64 = 0.01;
 
-/// Whether the cursor's value labels extend to the right of it (the first half of the motion)
-/// or to the left; `cursor_label_anchor` and `peak_label_place` agree through this.
-pub(super) fn cursor_labels_extend_right(t_s: f64, duration_s: f64) -> bool {
-    t_s <= 0.5 * duration_s
+/// Where the cursor's value labels stand in time: beside the cursor at `t_s`, to its right or
+/// left, `width_s` wide (the widest of them, with its clearance from the line), from `from_s`.
+/// The labels and everything kept off them (`peak_label_place`, `constant_label_place`,
+/// `LabelRoom`) read their place from here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct CursorLabels {
+    pub(super) t_s: f64,
+    pub(super) right: bool,
+    width_s: f64,
+    from_s: f64,
 }
 
-/// The times the cursor's value labels take, taken as `width_s` wide: beside the cursor at `t_s`,
-/// on the side `cursor_labels_extend_right` gives.
-fn cursor_labels_span_s(t_s: f64, duration_s: f64, width_s: f64) -> (f64, f64) {
-    if cursor_labels_extend_right(t_s, duration_s) {
-        (t_s, t_s + width_s)
-    } else {
-        (t_s - width_s, t_s)
+impl CursorLabels {
+    /// Right of the cursor in the first half of the motion and left in the second, unless
+    /// they would run past the plot's edge (`time_s`) there and fit on the other side: at the
+    /// middle of a narrow chart, "peak 0.03282 N m" lost its unit at the right edge. Where they
+    /// fit on neither, on the side with more room, moved in to end at the plot's edge (over the
+    /// cursor's line, which the plates hide less than a cut unit would).
+    pub(super) fn beside(t_s: f64, duration_s: f64, width_s: f64, time_s: (f64, f64)) -> Self {
+        let (room_left, room_right) = (t_s - time_s.0, time_s.1 - t_s);
+        let right = match (room_right >= width_s, room_left >= width_s) {
+            (true, true) => t_s <= 0.5 * duration_s,
+            (false, false) => room_right >= room_left,
+            (fits_right, _) => fits_right,
+        };
+        let from_s = if right {
+            t_s.min(time_s.1 - width_s)
+        } else {
+            (t_s - width_s).max(time_s.0)
+        };
+        Self {
+            t_s,
+            right,
+            width_s,
+            from_s,
+        }
+    }
+
+    /// The times they take.
+    pub(super) fn span_s(&self) -> (f64, f64) {
+        (self.from_s, self.from_s + self.width_s)
     }
 }
 
@@ -173,15 +202,16 @@ pub(super) fn near_cursor(marker_s: f64, cursor_s: Option<f64>, duration_s: f64)
 /// has no room inside the plot: the cursor's own label then shows about the same value.
 fn peak_label_place(
     marker_s: f64,
-    cursor_s: Option<f64>,
+    cursor: Option<CursorLabels>,
     duration_s: f64,
 ) -> Option<(f64, egui::Align2)> {
-    let Some(t_s) = cursor_s.filter(|_| near_cursor(marker_s, cursor_s, duration_s)) else {
+    let Some(cursor) = cursor.filter(|c| near_cursor(marker_s, Some(c.t_s), duration_s)) else {
         return Some((marker_s, label_anchor(marker_s, duration_s)));
     };
+    let t_s = cursor.t_s;
     let gap = CURSOR_GAP_SHARE * duration_s;
     let room = LABEL_WIDTH_SHARE * duration_s;
-    if cursor_labels_extend_right(t_s, duration_s) {
+    if cursor.right {
         let x = marker_s.min(t_s - gap);
         (x >= room).then_some((x, egui::Align2::RIGHT_BOTTOM))
     } else {
@@ -240,7 +270,7 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
     (left, left + width_s)
 }
 
-/// Every case's peak (or constant) label on one chart, kept clear of the cursor at `cursor_s`, of
+/// Every case's peak (or constant) label on one chart, kept clear of the cursor's labels, of
 /// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
 /// chart and frame, not once per case drawn.
 pub(super) fn peak_labels(
@@ -249,12 +279,12 @@ pub(super) fn peak_labels(
     cases: &[CaseSeries],
     extremes: &[Option<Extreme>],
     duration_s: f64,
-    cursor_s: Option<f64>,
+    cursor: Option<CursorLabels>,
 ) -> Vec<Option<PeakLabel>> {
     let placing = Placing {
         kind,
         duration_s,
-        cursor_s,
+        cursor,
     };
     let mut labels: Vec<Option<PeakLabel>> = cases
         .iter()
@@ -272,14 +302,14 @@ pub(super) fn peak_labels(
         .collect();
     let bounds = plot.plot_bounds();
     let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
-    let cursor = cursor_s.and_then(|t_s| {
+    let cursor = cursor.and_then(|labels| {
         let values = cases
             .iter()
-            .filter_map(|case| value_at(case.samples, kind, t_s));
+            .filter_map(|case| value_at(case.samples, kind, labels.t_s));
         let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
         });
-        (low <= high).then_some(CursorZone { t_s, low, high })
+        (low <= high).then_some(CursorZone { labels, low, high })
     });
     stack_labels(
         &mut labels,
@@ -298,7 +328,7 @@ pub(super) fn peak_labels(
 struct Placing {
     kind: ChartKind,
     duration_s: f64,
-    cursor_s: Option<f64>,
+    cursor: Option<CursorLabels>,
 }
 
 /// A case's peak label above its marker (a constant curve's where no other curve crosses it),
@@ -314,8 +344,9 @@ fn peak_label(
     let Placing {
         kind,
         duration_s,
-        cursor_s,
+        cursor,
     } = *placing;
+    let cursor_s = cursor.map(|c| c.t_s);
     let (_, value, unit) = kind.peak(case.summary)?;
     let (marker_s, text, width_s, side) = match extreme {
         Extreme::Peak { time_s, value } => {
@@ -335,11 +366,11 @@ fn peak_label(
             let floor = plot.plot_bounds().min()[1].max(0.0);
             let curve = (value, label_height(plot), floor);
             let (place, side) =
-                constant_label_place(kind, others, curve, width_s, cursor_s, duration_s);
+                constant_label_place(kind, others, curve, width_s, cursor, duration_s);
             (place, text, width_s, side)
         }
     };
-    let (label_s, anchor) = peak_label_place(marker_s, cursor_s, duration_s)?;
+    let (label_s, anchor) = peak_label_place(marker_s, cursor, duration_s)?;
     let bounds = plot.plot_bounds();
     let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
@@ -420,12 +451,11 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: L
     }
 }
 
-/// Where the cursor's value labels stand: beside the cursor at `t_s` (a label's width to the
-/// side `cursor_labels_extend_right` gives), from a label's height under the `low`er value at
-/// the cursor to a label's height over the `high`er one.
+/// Where the cursor's value labels stand: beside the cursor (`labels`), from a label's height
+/// under the `low`er value at the cursor to a label's height over the `high`er one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct CursorZone {
-    t_s: f64,
+    labels: CursorLabels,
     low: f64,
     high: f64,
 }
@@ -442,8 +472,7 @@ impl LabelRoom {
     fn holds(&self, label: &PeakLabel, height: f64) -> bool {
         let (from_s, to_s) = label.span_s();
         let clear_of_cursor = self.cursor.is_none_or(|cursor| {
-            let (zone_from, zone_to) =
-                cursor_labels_span_s(cursor.t_s, self.duration_s, label.width_s);
+            let (zone_from, zone_to) = cursor.labels.span_s();
             let bottom = label.bottom(height);
             let apart_in_time = to_s <= zone_from || from_s >= zone_to;
             let apart_in_value =
@@ -482,8 +511,10 @@ mod tests {
         // 1.028..1.314 N.
         let curve = (1.314, 0.143, 0.0);
         let kind = ChartKind::ForceMagnitude;
-        let place = |others: &[&[Sample]], width_s, cursor_s| {
-            constant_label_place(kind, others, curve, width_s, cursor_s, 1.0)
+        // The cursor's labels as wide as this one, as in the reasoning below.
+        let place = |others: &[&[Sample]], width_s, cursor_s: Option<f64>| {
+            let cursor = cursor_s.map(|t_s| CursorLabels::beside(t_s, 1.0, width_s, (-0.1, 1.1)));
+            constant_label_place(kind, others, curve, width_s, cursor, 1.0)
         };
         assert_eq!(place(&[&other], 0.2, None), (0.5, Side::Above));
         // Alone, it keeps its place near the start; with the cursor there, it moves on.
@@ -519,11 +550,11 @@ mod tests {
         duration_s: 1.0,
     };
 
-    /// The cursor at `t_s` with both cases' values at 1.0.
+    /// The cursor at `t_s` with both cases' values at 1.0, its labels 0.2 s wide.
     fn cursor_at(t_s: f64) -> LabelRoom {
         LabelRoom {
             cursor: Some(CursorZone {
-                t_s,
+                labels: CursorLabels::beside(t_s, 1.0, 0.2, ROOM.time_s),
                 low: 1.0,
                 high: 1.0,
             }),
@@ -659,10 +690,11 @@ mod tests {
     fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() {
         let duration = 2.0;
         for cursor in [0.2, 0.7, 1.0, 1.3, 1.8] {
-            let cursor_right = cursor_label_anchor(cursor, duration, true).x() == egui::Align::Min;
+            let labels = CursorLabels::beside(cursor, duration, 0.1, (0.0, duration));
+            let cursor_right = cursor_label_anchor(labels, true).x() == egui::Align::Min;
             for offset in [-0.25, -0.1, -0.02, 0.0, 0.02, 0.1, 0.25] {
                 let marker = cursor + offset;
-                let Some((x, anchor)) = peak_label_place(marker, Some(cursor), duration) else {
+                let Some((x, anchor)) = peak_label_place(marker, Some(labels), duration) else {
                     // Left out only where the free side has no room for a label in the plot.
                     let free_side = if cursor_right {
                         cursor
@@ -697,9 +729,37 @@ mod tests {
         }
         // Far from the cursor, or with none, a label stays over its marker.
         for cursor in [None, Some(1.9)] {
+            let cursor = cursor.map(|t_s| CursorLabels::beside(t_s, duration, 0.1, (0.0, 2.0)));
             let place = peak_label_place(1.0, cursor, duration);
             assert_eq!(place, Some((1.0, egui::Align2::CENTER_BOTTOM)));
         }
+    }
+
+    #[test]
+    fn the_cursors_labels_take_the_side_where_they_fit() {
+        let plot = (-0.05, 1.05);
+        // Room on both sides: right in the first half, left in the second.
+        assert!(CursorLabels::beside(0.3, 1.0, 0.2, plot).right);
+        assert!(!CursorLabels::beside(0.7, 1.0, 0.2, plot).right);
+        // At the middle of a narrow chart a label 0.56 s wide has 0.55 s to the right and
+        // 0.55 s to the left: neither fits, and the right has no less room. It ends at the
+        // plot's edge, over the cursor by 0.01 s.
+        let squeezed = CursorLabels::beside(0.5, 1.0, 0.56, plot);
+        assert!(squeezed.right);
+        let (from_s, to_s) = squeezed.span_s();
+        assert!((from_s - 0.49).abs() < 1e-12 && (to_s - 1.05).abs() < 1e-12);
+        // Just fitting on both sides (0.5 s left and 0.6 s right of 0.45): the half rule.
+        assert!(CursorLabels::beside(0.45, 1.0, 0.5, plot).right);
+        // At 0.52, 0.55 s wide: 0.53 s to the right does not hold it, 0.57 s to the left does.
+        assert!(!CursorLabels::beside(0.52, 1.0, 0.55, plot).right);
+        // In the first half but too wide for the right (0.4 s left there): left, where it fits.
+        let turned = CursorLabels::beside(0.45, 1.0, 0.7, (-0.3, 0.85));
+        assert!(!turned.right);
+        assert_eq!(turned.span_s(), (0.45 - 0.7, 0.45));
+        // In the second half but too wide for the left: right, from the cursor.
+        let turned = CursorLabels::beside(0.6, 1.0, 0.7, (0.0, 1.4));
+        assert!(turned.right);
+        assert_eq!(turned.span_s().0, 0.6);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, VLine};
 
-use super::chart_labels::{cursor_labels_extend_right, label_height, near_cursor};
+use super::chart_labels::{CursorLabels, label_height, label_width_s, near_cursor};
 use super::charts::{CaseSeries, ChartKind};
 use super::plate_label::PlateLabel;
 use super::{colour32, wording};
@@ -157,35 +157,88 @@ pub(super) fn draw_peak_marker(
     }
 }
 
-/// The time cursor: thick and dark, so it does not read as a grid line, with each case's value
-/// at the cursor on magnitude charts.
-pub(super) fn draw_cursor(
-    plot: &mut egui_plot::PlotUi,
-    kind: ChartKind,
-    cases: &[CaseSeries],
-    extremes: &[Option<Extreme>],
-    t_s: f64,
-    duration_s: f64,
-) {
+/// The time cursor: thick and dark, so it does not read as a grid line. Drawn before the labels,
+/// whose plates then interrupt the line rather than the line their words.
+pub(super) fn draw_cursor_line(plot: &mut egui_plot::PlotUi, t_s: f64) {
     plot.vline(
         VLine::new("", t_s)
             .id("time cursor")
             .color(colour32(crate::scene::palette::TEXT))
             .width(3.0),
     );
+}
+
+/// One case's value at the cursor and the words of its label.
+pub(super) struct CursorValue<'a> {
+    case: &'a CaseSeries<'a>,
+    value: f64,
+    text: String,
+}
+
+/// Each case's value at the cursor at `t_s` on a magnitude chart (none on a chart of
+/// components), its label saying "peak" where the cursor reads the peak.
+pub(super) fn cursor_values<'a>(
+    kind: ChartKind,
+    cases: &'a [CaseSeries<'a>],
+    extremes: &[Option<Extreme>],
+    t_s: f64,
+    duration_s: f64,
+) -> Vec<CursorValue<'a>> {
     if kind.has_components() {
-        return;
+        return Vec::new();
     }
-    let values: Vec<(&CaseSeries, Option<Extreme>, f64)> = cases
+    cases
         .iter()
         .zip(extremes)
         .filter_map(|(case, extreme)| {
-            value_at(case.samples, kind, t_s).map(|v| (case, *extreme, v))
+            let value = value_at(case.samples, kind, t_s)?;
+            let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
+            let word = match *extreme {
+                Some(extreme)
+                    if cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s) =>
+                {
+                    "peak "
+                }
+                _ => "",
+            };
+            let text = format!("{word}{} {unit}", wording::measured(value));
+            Some(CursorValue { case, value, text })
         })
-        .collect();
+        .collect()
+}
+
+/// Where `values`' labels go beside the cursor at `t_s`: as wide as the widest, clear of the
+/// line, on the side where they fit inside the plot.
+pub(super) fn cursor_labels(
+    plot: &egui_plot::PlotUi,
+    values: &[CursorValue],
+    t_s: f64,
+    duration_s: f64,
+) -> CursorLabels {
+    let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
+    let widest_s = values
+        .iter()
+        .map(|v| label_width_s(plot, &v.text))
+        .fold(0.0, f64::max);
+    let bounds = plot.plot_bounds();
+    CursorLabels::beside(
+        t_s,
+        duration_s,
+        clearance_s + widest_s,
+        (bounds.min()[0], bounds.max()[0]),
+    )
+}
+
+/// Each case's value at the cursor: a dot on its curve and its label on `labels`' side.
+pub(super) fn draw_cursor_values(
+    plot: &mut egui_plot::PlotUi,
+    values: &[CursorValue],
+    labels: CursorLabels,
+) {
+    let t_s = labels.t_s;
     let highest = values
         .iter()
-        .map(|(_, _, v)| *v)
+        .map(|v| v.value)
         .fold(f64::NEG_INFINITY, f64::max);
     // The line a label must not reach: these are magnitudes, so the x axis at zero (or the
     // plot's bottom edge, were it higher). A label hung below a point near zero sat on the axis.
@@ -197,29 +250,20 @@ pub(super) fn draw_cursor(
     // And off its own curve: standing on the value, the text sat on the line (on the flat
     // bang-bang curve, all along it).
     let clear_y = CURSOR_LABEL_LIFT_PT * plot.transform().dvalue_dpos()[1].abs();
-    let label_s = if cursor_labels_extend_right(t_s, duration_s) {
-        t_s + clearance_s
+    let (from_s, to_s) = labels.span_s();
+    let label_s = if labels.right {
+        from_s + clearance_s
     } else {
-        t_s - clearance_s
+        to_s - clearance_s
     };
-    for &(case, extreme, value) in &values {
-        let above = label_goes_above(value, highest, floor, label_height);
-        let colour = colour32(case.colour);
+    for CursorValue { case, value, text } in values {
+        let above = label_goes_above(*value, highest, floor, label_height);
         plot.points(
-            Points::new("", vec![[t_s, value]])
+            Points::new("", vec![[t_s, *value]])
                 .id(("cursor value", case.name))
                 .radius(5.0)
-                .color(colour),
+                .color(colour32(case.colour)),
         );
-        let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
-        let word = match extreme {
-            Some(extreme)
-                if cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s) =>
-            {
-                "peak "
-            }
-            _ => "",
-        };
         plot.add(PlateLabel::new(
             ("cursor label", case.name),
             PlotPoint::new(
@@ -230,9 +274,9 @@ pub(super) fn draw_cursor(
                     value - clear_y
                 },
             ),
-            format!("{word}{} {unit}", wording::measured(value)),
+            text.clone(),
             colour32(case.text_colour),
-            cursor_label_anchor(t_s, duration_s, above),
+            cursor_label_anchor(labels, above),
         ));
     }
 }
@@ -267,10 +311,10 @@ fn label_goes_above(value: f64, highest: f64, floor: f64, label_height: f64) -> 
     value >= highest || (value - floor < label_height && highest - value >= label_height)
 }
 
-/// A cursor value's label: beside the cursor on the side with room (right of it in the first
-/// half of the motion), above or below its point as `label_goes_above` says.
-pub(super) fn cursor_label_anchor(t_s: f64, duration_s: f64, above: bool) -> egui::Align2 {
-    match (!cursor_labels_extend_right(t_s, duration_s), above) {
+/// A cursor value's label: beside the cursor on `labels`' side, above or below its point as
+/// `label_goes_above` says.
+pub(super) fn cursor_label_anchor(labels: CursorLabels, above: bool) -> egui::Align2 {
+    match (!labels.right, above) {
         (false, true) => egui::Align2::LEFT_BOTTOM,
         (false, false) => egui::Align2::LEFT_TOP,
         (true, true) => egui::Align2::RIGHT_BOTTOM,
@@ -421,14 +465,15 @@ mod tests {
 
     #[test]
     fn close_cursor_values_are_labelled_apart() {
+        let beside = |t_s| CursorLabels::beside(t_s, 1.0, 0.2, (0.0, 1.0));
         let (high, low) = (
-            cursor_label_anchor(0.3, 1.0, true),
-            cursor_label_anchor(0.3, 1.0, false),
+            cursor_label_anchor(beside(0.3), true),
+            cursor_label_anchor(beside(0.3), false),
         );
         assert_eq!(high, egui::Align2::LEFT_BOTTOM);
         assert_eq!(low, egui::Align2::LEFT_TOP);
         assert_eq!(
-            cursor_label_anchor(0.7, 1.0, true),
+            cursor_label_anchor(beside(0.7), true),
             egui::Align2::RIGHT_BOTTOM
         );
     }

@@ -349,19 +349,28 @@ impl Chart {
         }
         let extremes = chart_marks::extremes(kind, cases);
         let response = plot.show(ui, |plot| {
+            let cursor = self.cursor_s.map(|t_s| {
+                let values = chart_marks::cursor_values(kind, cases, &extremes, t_s, duration_s);
+                let labels = chart_marks::cursor_labels(plot, &values, t_s, duration_s);
+                (values, labels)
+            });
             let labels = chart_labels::peak_labels(
                 plot,
                 (kind, legend_pt),
                 cases,
                 &extremes,
                 duration_s,
-                self.cursor_s,
+                cursor.as_ref().map(|(_, labels)| *labels),
             );
             for (order, case) in cases.iter().enumerate() {
                 let width_pt = chart_marks::curve_width_pt(kind, order, cases.len());
                 chart_marks::draw_case(plot, kind, case, width_pt);
             }
-            // After every curve, so that none runs through a label; the markers last.
+            if let Some(t_s) = self.cursor_s {
+                chart_marks::draw_cursor_line(plot, t_s);
+            }
+            // After every curve and the cursor's line, so that none runs through a label; the
+            // markers, then the cursor's values, last.
             for (case, label) in cases.iter().zip(labels) {
                 if let Some(label) = label {
                     chart_labels::draw_label(plot, case, label);
@@ -370,8 +379,8 @@ impl Chart {
             for (case, extreme) in cases.iter().zip(&extremes) {
                 chart_marks::draw_peak_marker(plot, case, *extreme);
             }
-            if let Some(t_s) = self.cursor_s {
-                chart_marks::draw_cursor(plot, kind, cases, &extremes, t_s, duration_s);
+            if let Some((values, labels)) = &cursor {
+                chart_marks::draw_cursor_values(plot, values, *labels);
             }
             // The release counts too: on a slow frame the last move and the release arrive
             // together, and the time must land where the pointer let go.
