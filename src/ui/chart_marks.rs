@@ -216,9 +216,19 @@ pub(super) fn cursor_labels(
     duration_s: f64,
 ) -> CursorLabels {
     let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
+    // Measured with every digit as 0 (a text face's digits are about one width): the value
+    // changes every frame of a playback, and laying out a new text each frame only to measure
+    // it cost 8.5 MB of wasm memory in the kiosk soak (13.1 MB before, 21.6 MB after).
     let widest_s = values
         .iter()
-        .map(|v| label_width_s(plot, &v.text))
+        .map(|v| {
+            let template: String = v
+                .text
+                .chars()
+                .map(|c| if c.is_ascii_digit() { '0' } else { c })
+                .collect();
+            label_width_s(plot, &template)
+        })
         .fold(0.0, f64::max);
     let bounds = plot.plot_bounds();
     CursorLabels::beside(
