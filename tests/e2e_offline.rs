@@ -86,6 +86,21 @@ fn a_site_opened_once_keeps_working_with_the_server_stopped() {
         Duration::from_secs(90),
     );
     assert!(cache.as_str().unwrap_or_default().len() > "orthoglide-".len());
+    // The manifest that makes the site installable is linked only once the first frame is up
+    // (it held up the start), and the browser then fetched it.
+    let manifest = session.wait_for(
+        "const link = document.querySelector('link[rel=manifest]'); \
+         const fetched = performance.getEntriesByType('resource') \
+           .find((e) => e.name.endsWith('/manifest.webmanifest')); \
+         const first = window.orthoglide.summary().first_frame_ms; \
+         return link && fetched ? [link.getAttribute('href'), fetched.startTime, first] : null;",
+        Duration::from_secs(30),
+    );
+    assert_eq!(manifest[0], "manifest.webmanifest");
+    assert!(
+        manifest[1].as_f64().unwrap() > manifest[2].as_f64().unwrap(),
+        "the manifest was fetched before the first frame: {manifest}"
+    );
     drop(server);
     session.navigate(&format!("{url}&to=0.05,-0.06,0.04"));
     let offline = wait_until_running(&session);

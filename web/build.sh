@@ -55,8 +55,6 @@ while IFS= read -r line; do
   fi
   case "$line" in
     *'<script id="choose-build">'*) choosing=true ;;
-    # A file opened from disk has no manifest or service worker to offer.
-    *'<link rel="manifest"'*) ;;
     # Nor other files to fetch ahead: the glue and the wasm are inside.
     *'<link rel="modulepreload"'*|*'<link rel="preload"'*) ;;
     *'<link rel="stylesheet" href="style.css">'*)

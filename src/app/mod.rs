@@ -345,6 +345,13 @@ impl eframe::App for OrthoglideApp {
                     .default_size(330.0)
                     .min_size(330.0)
                     .show(ui, |ui| self.controls(ui));
+                // A grid shown for the first time (the controls' in the first frame) has egui
+                // lay the frame out twice and throw the first pass away: the rest of that pass
+                // would never be seen, and on a software renderer the charts and the view are
+                // half of the first frame's wait.
+                if ctx.will_discard() {
+                    return;
+                }
                 if self.screen.show_teaching {
                     egui::Panel::right("teaching")
                         .resizable(true)
@@ -379,6 +386,10 @@ impl eframe::App for OrthoglideApp {
                         egui::ScrollArea::vertical().show(ui, |ui| self.bottom(ui));
                     });
             }
+        }
+        // (Likewise for a grid in the charts, such as the ranking's.)
+        if ctx.will_discard() {
+            return;
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui, pressed));
         self.publish(started, pressed);

@@ -134,8 +134,9 @@ pub(super) struct Viewport {
     control: QualityControl,
     /// How the scene is drawn this frame.
     pub(super) quality: Quality,
-    /// Frames the view has drawn, counted up to 2: the spare renderer waits for the second.
-    frames_drawn: u8,
+    /// The frame (egui's count, not its passes) the view was first drawn in: the spare renderer
+    /// waits for a later one.
+    first_frame_nr: Option<u64>,
 }
 
 impl Default for Viewport {
@@ -145,7 +146,7 @@ impl Default for Viewport {
             hovered_axis: None,
             control: QualityControl::default(),
             quality: FULL,
-            frames_drawn: 0,
+            first_frame_nr: None,
         }
     }
 }
@@ -230,8 +231,12 @@ impl Viewport {
         if highlighted.is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
-        let make_spare = self.frames_drawn >= 1 && self.quality == FULL && self.drag.is_none();
-        self.frames_drawn = self.frames_drawn.saturating_add(1).min(2);
+        // egui lays the first frame out twice (a discarded pass first), so passes do not count:
+        // a spare made in the first frame's second pass added its shader builds to the wait for
+        // the first picture.
+        let frame_nr = ui.ctx().cumulative_frame_nr();
+        let first_frame_nr = *self.first_frame_nr.get_or_insert(frame_nr);
+        let make_spare = frame_nr > first_frame_nr && self.quality == FULL && self.drag.is_none();
         paint(ui, rect, scene, camera, self.quality, make_spare);
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
             paint_refusal_beside(ui, rect, origin, text);
