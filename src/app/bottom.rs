@@ -2,6 +2,7 @@
 
 use egui::RichText;
 
+use super::buttons::choice;
 use super::layout::{Layout, css_rect};
 use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp};
@@ -235,18 +236,15 @@ impl OrthoglideApp {
     pub(super) fn bottom(&mut self, ui: &mut egui::Ui) {
         self.playback_bar(ui);
         ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.view.tab, BottomTab::Charts, "Charts")
+            let tab = &mut self.view.tab;
+            choice(ui, tab, BottomTab::Charts, "Charts")
                 .on_hover_text("Shaking force, moment and actuators over time");
-            ui.selectable_value(
-                &mut self.view.tab,
-                BottomTab::Ranking,
-                "Compare all profiles",
-            )
-            .on_hover_text("Rank every profile in both planning modes by peak force and moment");
-            ui.selectable_value(&mut self.view.tab, BottomTab::Map, "Map")
-                .on_hover_text(
-                    "Where in the workspace balancing pays off, and what an unplanned payload costs",
-                );
+            choice(ui, tab, BottomTab::Ranking, "Compare all profiles").on_hover_text(
+                "Rank every profile in both planning modes by peak force and moment",
+            );
+            choice(ui, tab, BottomTab::Map, "Map").on_hover_text(
+                "Where in the workspace balancing pays off, and what an unplanned payload costs",
+            );
         });
         match self.view.tab {
             BottomTab::Charts => self.charts(ui),

@@ -40,6 +40,15 @@ impl Layout {
         }
     }
 
+    /// The least height of a button, field or checkbox row, in points: on a phone a finger's
+    /// width (at egui's 20 pt a newcomer kept missing them), elsewhere egui's own.
+    pub(super) fn control_height_pt(self) -> f32 {
+        match self {
+            Layout::Narrow => 40.0,
+            Layout::Wide | Layout::Presentation => egui::style::Spacing::default().interact_size.y,
+        }
+    }
+
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets
     /// the type a 720p one does, scaled (body text about 28 px there, nothing under 24 px).
     pub(super) fn zoom_factor(self, height_css_px: f32) -> f32 {

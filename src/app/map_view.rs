@@ -4,6 +4,7 @@
 use egui::RichText;
 
 use super::OrthoglideApp;
+use super::buttons::choice;
 use super::refusal::Cause;
 use super::settings::Settings;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
@@ -71,12 +72,12 @@ impl OrthoglideApp {
         ui.horizontal_wrapped(|ui| {
             ui.label("Slice:");
             for (index, plane) in Plane::ALL.into_iter().enumerate() {
-                ui.selectable_value(&mut self.map.plane, PlaneChoice(index), plane.name());
+                choice(ui, &mut self.map.plane, PlaneChoice(index), plane.name());
             }
             ui.separator();
             ui.label("Colour:");
-            ui.selectable_value(&mut self.map.quantity, MapQuantity::Force, "force");
-            ui.selectable_value(&mut self.map.quantity, MapQuantity::Moment, "moment");
+            choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
+            choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
             ui.separator();
             ui.label(format!(
                 "every target of the slice through the current target, from the start; \

@@ -2,6 +2,7 @@
 //! live solver, linked charts, playback, shareable state.
 
 mod bottom;
+mod buttons;
 mod central;
 mod controls;
 mod fields;
@@ -322,6 +323,10 @@ impl eframe::App for OrthoglideApp {
                     .text_styles
                     .insert(small.clone(), egui::FontId::proportional(small_pt));
             });
+        }
+        let control_height_pt = self.screen.layout.control_height_pt();
+        if ctx.global_style().spacing.interact_size.y != control_height_pt {
+            ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
         }
         let zoom = self.screen.layout.zoom_factor(window.height() * css_zoom);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {

@@ -5,6 +5,7 @@ use egui::RichText;
 
 use super::OrthoglideApp;
 use super::bottom::chart_height;
+use super::buttons::toggle;
 use super::ranking::{self, RankRow};
 use super::refusal::Cause;
 use crate::physics::summary::{Figure, reduction_percent};
@@ -103,8 +104,8 @@ fn ranking_table(
                         // Which current case this row is, if any: case 2 is the selected row.
                         let shown_as = current.iter().position(|case| *case == row.case);
                         ui.horizontal(|ui| {
-                            if ui
-                                .selectable_label(current[1] == row.case, row.case.to_string())
+                            // Framed, so that the names read as buttons.
+                            if toggle(ui, current[1] == row.case, &row.case.to_string())
                                 .on_hover_text("Load this case as case 2")
                                 .clicked()
                             {

@@ -2,6 +2,7 @@
 
 use egui::RichText;
 
+use super::buttons::toggle;
 use super::layout::Layout;
 use super::{OrthoglideApp, platform, url};
 use crate::export;
@@ -100,14 +101,4 @@ impl OrthoglideApp {
             }
         });
     }
-}
-
-/// A button that stays on while `on`, framed either way: unframed, an off toggle read as plain
-/// text beside the bar's buttons.
-fn toggle(ui: &mut egui::Ui, on: bool, text: &str) -> egui::Response {
-    ui.add(
-        egui::Button::new(text)
-            .selected(on)
-            .frame_when_inactive(true),
-    )
 }

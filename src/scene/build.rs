@@ -174,14 +174,14 @@ fn add_grid(scene: &mut Scene) {
     }
 }
 
-/// The frame's axes as thin lines with their letters: unlike the target handles (arrows with
-/// heads), nothing here invites a grab.
+/// The frame's axes as thin lines with their directions ("+x"): unlike the target handles
+/// (arrows with heads), nothing here invites a grab, and a lone red "x" read as a close button.
 fn add_triad(scene: &mut Scene) {
     let length = 0.07;
     for (axis, (colour, name)) in [
-        (palette::AXIS_X, "x"),
-        (palette::AXIS_Y, "y"),
-        (palette::AXIS_Z, "z"),
+        (palette::AXIS_X, "+x"),
+        (palette::AXIS_Y, "+y"),
+        (palette::AXIS_Z, "+z"),
     ]
     .into_iter()
     .enumerate()
