@@ -250,6 +250,33 @@ fn coarse_meshes_soften_silhouettes_only() {
     );
 }
 
+/// The app's single-sample renderer is made from the 4x one's shader (on WebGL2 that reuses its
+/// GL programs): it must draw what a renderer of its own would, with its own sample count.
+#[test]
+fn a_sibling_renderer_draws_what_a_new_one_with_its_settings_draws() {
+    let mut full = Renderer::new();
+    let camera = OrbitCamera::default();
+    let scene = scene_at(&paper(&CaseSpec::PAPER), 0.5);
+    let multisampled = full.render(&scene, &camera);
+    let one_sample = RendererSettings { sample_count: 1 };
+    let sibling = full.scene.sibling(&full.gpu.device, one_sample);
+    let fresh = SceneRenderer::new(&full.gpu.device, one_sample);
+    let mut draw = |renderer: SceneRenderer| {
+        full.scene = renderer;
+        full.render(&scene, &camera)
+    };
+    let (from_sibling, from_fresh) = (draw(sibling), draw(fresh));
+    assert!(
+        from_sibling == from_fresh,
+        "the sibling's frame differs from a new renderer's"
+    );
+    let (edges, _) = difference(&from_sibling, &multisampled);
+    assert!(
+        edges > 0.0,
+        "the sibling drew with 4 samples: its frame equals the multisampled one"
+    );
+}
+
 #[test]
 fn a_scene_with_one_leg_moved_fails_its_comparison() {
     if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {

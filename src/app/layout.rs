@@ -40,12 +40,15 @@ impl Layout {
         }
     }
 
-    /// The least height of a button, field or checkbox row, in points: on a phone a finger's
-    /// width (at egui's 20 pt a newcomer kept missing them), elsewhere egui's own.
-    pub(super) fn control_height_pt(self) -> f32 {
+    /// The least height of a button, field or checkbox row, in points, in a window
+    /// `height_css_px` tall: on a phone held upright a finger's width (at egui's 20 pt a
+    /// newcomer kept missing them); on a short screen (a phone on its side, 360 px) less, down
+    /// to egui's own, since 40 pt rows left the 3D view a 90 px strip there.
+    pub(super) fn control_height_pt(self, height_css_px: f32) -> f32 {
+        let default_pt = egui::style::Spacing::default().interact_size.y;
         match self {
-            Layout::Narrow => 40.0,
-            Layout::Wide | Layout::Presentation => egui::style::Spacing::default().interact_size.y,
+            Layout::Narrow => (height_css_px / 21.0).clamp(default_pt, 40.0),
+            Layout::Wide | Layout::Presentation => default_pt,
         }
     }
 
@@ -136,5 +139,9 @@ mod tests {
         assert_eq!(Layout::Presentation.zoom_factor(720.0), 1.5);
         assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);
         assert_eq!(Layout::Wide.zoom_factor(1080.0), 1.0);
+        // A finger's width on an upright phone, egui's own on a short or a wide screen.
+        assert_eq!(Layout::Narrow.control_height_pt(844.0), 40.0);
+        assert_eq!(Layout::Narrow.control_height_pt(360.0), 20.0);
+        assert_eq!(Layout::Wide.control_height_pt(844.0), 20.0);
     }
 }

@@ -324,7 +324,10 @@ impl eframe::App for OrthoglideApp {
                     .insert(small.clone(), egui::FontId::proportional(small_pt));
             });
         }
-        let control_height_pt = self.screen.layout.control_height_pt();
+        let control_height_pt = self
+            .screen
+            .layout
+            .control_height_pt(window.height() * css_zoom);
         if ctx.global_style().spacing.interact_size.y != control_height_pt {
             ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
         }

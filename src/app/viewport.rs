@@ -16,9 +16,9 @@ use crate::ui::overlay;
 pub struct ViewportResources {
     /// With 4x multisampling: the full-quality picture.
     renderer: SceneRenderer,
-    /// With one sample per pixel, for slow frames in motion: made on a still frame after the
-    /// first (or when first needed), because its shaders take half a second to build on a
-    /// software renderer, which would otherwise stall the first drag.
+    /// With one sample per pixel, for slow frames in motion: made from the full renderer's
+    /// shader, on a still frame after the first (or when first needed), because a driver may
+    /// build its pipelines only when they first draw, which would otherwise stall the first drag.
     single_sample: Option<SceneRenderer>,
     compositor: Compositor,
 }
@@ -39,6 +39,11 @@ impl ViewportResources {
             .callback_resources
             .insert(resources);
     }
+}
+
+/// The single-sample renderer, from the full-quality one's shader.
+fn single_sample_sibling(full: &SceneRenderer, device: &wgpu::Device) -> SceneRenderer {
+    full.sibling(device, RendererSettings { sample_count: 1 })
 }
 
 struct SceneCallback {
@@ -65,7 +70,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         if let Some(resources) = resources.get_mut::<ViewportResources>() {
             if self.make_spare && resources.single_sample.is_none() {
                 // Drawn once, out of sight: a driver may build a pipeline only when it first draws.
-                let mut spare = SceneRenderer::new(device, RendererSettings { sample_count: 1 });
+                let mut spare = single_sample_sibling(&resources.renderer, device);
                 spare.render(
                     device,
                     queue,
@@ -76,12 +81,15 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 );
                 resources.single_sample = Some(spare);
             }
+            let ViewportResources {
+                renderer: full,
+                single_sample,
+                ..
+            } = resources;
             let renderer = if self.quality.multisampled {
-                &mut resources.renderer
+                full
             } else {
-                resources.single_sample.get_or_insert_with(|| {
-                    SceneRenderer::new(device, RendererSettings { sample_count: 1 })
-                })
+                single_sample.get_or_insert_with(|| single_sample_sibling(full, device))
             };
             renderer.set_mesh_detail(self.quality.mesh_detail);
             renderer.render(

@@ -67,9 +67,53 @@ impl Default for RendererSettings {
     }
 }
 
+/// The shader and layouts a renderer's pipelines are built from, shared by the renderers made
+/// from one another: on WebGL2 a pipeline of a module already compiled reuses its GL program,
+/// while a module of its own is compiled again (and the check of that compile waited 0.55 s on
+/// SwiftShader behind the first frame's drawing).
+#[derive(Clone)]
+struct SharedShader {
+    shader: wgpu::ShaderModule,
+    globals_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+}
+
+impl SharedShader {
+    fn new(device: &wgpu::Device) -> Self {
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("orthoglide globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("orthoglide scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SCENE_SHADER.into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("orthoglide scene"),
+            bind_group_layouts: &[Some(&globals_layout)],
+            immediate_size: 0,
+        });
+        Self {
+            shader,
+            globals_layout,
+            layout,
+        }
+    }
+}
+
 /// Draws scenes into its own sRGB texture.
 pub struct SceneRenderer {
     settings: RendererSettings,
+    shared: SharedShader,
     meshes: MeshSet,
     detail: MeshDetail,
     vertex_buffer: wgpu::Buffer,
@@ -97,8 +141,23 @@ fn to_instance(solid: &Solid) -> InstanceData {
 }
 
 impl SceneRenderer {
-    /// Creates the meshes, buffers and pipelines; the output texture waits for `prepare`.
+    /// Creates the shader, meshes, buffers and pipelines; the output texture waits for
+    /// `prepare`.
     pub fn new(device: &wgpu::Device, settings: RendererSettings) -> Self {
+        Self::with_shader(device, settings, SharedShader::new(device))
+    }
+
+    /// A renderer like this one with other settings (a sample count), built from this one's
+    /// shader rather than a new one.
+    pub fn sibling(&self, device: &wgpu::Device, settings: RendererSettings) -> Self {
+        Self::with_shader(device, settings, self.shared.clone())
+    }
+
+    fn with_shader(
+        device: &wgpu::Device,
+        settings: RendererSettings,
+        shared: SharedShader,
+    ) -> Self {
         let meshes = MeshSet::build();
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("orthoglide mesh vertices"),
@@ -116,40 +175,18 @@ impl SceneRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("orthoglide globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
         let globals_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("orthoglide globals"),
-            layout: &globals_layout,
+            layout: &shared.globals_layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
                 resource: globals_buffer.as_entire_binding(),
             }],
         });
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("orthoglide scene.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(SCENE_SHADER.into()),
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("orthoglide scene"),
-            bind_group_layouts: &[Some(&globals_layout)],
-            immediate_size: 0,
-        });
         let builder = PipelineBuilder {
             device,
-            shader: &shader,
-            layout: &layout,
+            shader: &shared.shader,
+            layout: &shared.layout,
             sample_count: settings.sample_count,
         };
         Self {
@@ -158,6 +195,7 @@ impl SceneRenderer {
             translucent_pipeline: builder.mesh(Layer::Translucent),
             overlay_pipeline: builder.mesh(Layer::Overlay),
             line_pipeline: builder.lines(),
+            shared,
             meshes,
             detail: MeshDetail::Fine,
             vertex_buffer,
