@@ -272,6 +272,20 @@ fn add_paths(scene: &mut Scene, case: &CaseView, thickness: f32, segments: usize
     scene.solids.extend(xray);
 }
 
+/// What reads the solid robot's COM: its label, a space kept clear of other labels around its
+/// marker, and the depth cue.
+fn add_com_cues(scene: &mut Scene, com: Vec3) {
+    add_com_depth_cue(scene, com);
+    scene
+        .label_keep_clear
+        .push((com, robot::COM_OUTLINE_RADIUS_M));
+    scene.label(
+        com + Vec3::new(0.0, 0.0, 0.035),
+        "COM",
+        palette::COM_OUTLINE,
+    );
+}
+
 fn add_com_depth_cue(scene: &mut Scene, com: Vec3) {
     let ground = Vec3::new(com.x, com.y, GROUND_Z_M);
     scene.solids.push(Solid::segment(
@@ -347,12 +361,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         if let Some(pose) = pose_at(params, case.samples, options.time_s) {
             robot::add_robot(&mut scene, &pose, case.colour, look);
             if look == RobotLook::Solid {
-                add_com_depth_cue(&mut scene, pose.com);
-                scene.label(
-                    pose.com + Vec3::new(0.0, 0.0, 0.035),
-                    "COM",
-                    palette::COM_OUTLINE,
-                );
+                add_com_cues(&mut scene, pose.com);
             }
             if let (Some(scale), Some(force)) =
                 (arrow_scale, arrows::force_at(case.samples, options.time_s))

@@ -191,6 +191,9 @@ pub struct Scene {
     pub lines: Vec<LineSegment>,
     /// Text for the front end to draw over the picture.
     pub labels: Vec<Label>,
+    /// Spheres (centre, radius in metres) that labels keep off where they have another place:
+    /// the COM marker, which a "+y" or a "start" covered.
+    pub label_keep_clear: Vec<(Vec3, f32)>,
     /// The legend's rows, top to bottom.
     pub legend: Vec<LegendEntry>,
     /// The clear colour behind everything.

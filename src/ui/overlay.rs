@@ -31,11 +31,17 @@ pub fn paint_labels(
             })
         })
         .collect();
+    let keep_clear: Vec<Rect> = scene
+        .label_keep_clear
+        .iter()
+        .filter_map(|&(centre, radius_m)| screen_disc(rect, camera, centre, radius_m))
+        .collect();
     let spots = place_labels(
         &shown
             .iter()
             .map(|(label, anchor, galley)| (*anchor, galley.size(), label.context))
             .collect::<Vec<_>>(),
+        &keep_clear,
     );
     for ((label, _, galley), spot) in shown.into_iter().zip(spots) {
         let Some(spot) = spot else {
@@ -58,13 +64,33 @@ pub fn paint_labels(
     }
 }
 
+/// The square on screen around a world sphere of `radius_m` at `centre`, inside `rect`'s
+/// picture; `None` behind the camera.
+fn screen_disc(
+    rect: Rect,
+    camera: &OrbitCamera,
+    centre: glam::Vec3,
+    radius_m: f32,
+) -> Option<Rect> {
+    let (width, height) = (rect.width(), rect.height());
+    let [x, y] = camera.project(centre, width, height)?;
+    // Across the view: the camera's right vector, from the inverse of its view matrix.
+    let right = camera.view().inverse().x_axis.truncate();
+    let [edge_x, edge_y] = camera.project(centre + right * radius_m, width, height)?;
+    let radius_px = Vec2::new(edge_x - x, edge_y - y).length();
+    Some(Rect::from_center_size(
+        rect.min + Vec2::new(x, y),
+        Vec2::splat(2.0 * radius_px),
+    ))
+}
+
 /// Where each label (anchor, size, whether it is a frame label) goes, in the order given: the
 /// motion's labels first, each at the first free one of five spots (on the anchor, above,
 /// below, right, left), or on the anchor if none is free; then the frame's labels, at a free
-/// spot or nowhere (`None`).
-fn place_labels(labels: &[(Pos2, Vec2, bool)]) -> Vec<Option<Rect>> {
+/// spot or nowhere (`None`). A spot over one of `keep_clear` is not free.
+fn place_labels(labels: &[(Pos2, Vec2, bool)], keep_clear: &[Rect]) -> Vec<Option<Rect>> {
     let mut spots = vec![None; labels.len()];
-    let mut taken: Vec<Rect> = Vec::new();
+    let mut taken: Vec<Rect> = keep_clear.to_vec();
     let order = (0..labels.len())
         .filter(|&i| !labels[i].2)
         .chain((0..labels.len()).filter(|&i| labels[i].2));
@@ -204,7 +230,7 @@ mod tests {
         // COM, start and end on top of each other, then five axis letters and region names.
         let mut labels = vec![(at, size, false); 3];
         labels.extend([(at, size, true); 5]);
-        let spots = place_labels(&labels);
+        let spots = place_labels(&labels, &[]);
         let placed: Vec<Rect> = spots.iter().flatten().copied().collect();
         for (i, a) in placed.iter().enumerate() {
             for b in &placed[i + 1..] {
@@ -221,13 +247,50 @@ mod tests {
     }
 
     #[test]
+    fn a_sphere_at_the_target_covers_its_perspective_size_on_screen() {
+        let camera = OrbitCamera::default();
+        let rect = Rect::from_min_size(Pos2::new(10.0, 20.0), Vec2::new(800.0, 600.0));
+        let radius_m = 0.02;
+        let disc = screen_disc(rect, &camera, camera.target, radius_m).expect("in front");
+        // At the target, distance d from the eye: r / (d tan(fov / 2)) of half the height.
+        let half_fov = (camera.fov_y_deg / 2.0).to_radians();
+        let expected_px = radius_m / (camera.distance_m * half_fov.tan()) * 300.0;
+        assert!(
+            (disc.width() / 2.0 - expected_px).abs() < 0.01 * expected_px,
+            "{disc:?}"
+        );
+        assert!((disc.center() - rect.center()).length() < 0.01, "{disc:?}");
+    }
+
+    #[test]
+    fn labels_step_off_the_com_marker() {
+        let size = Vec2::new(30.0, 12.0);
+        let marker = Rect::from_center_size(Pos2::new(100.0, 100.0), Vec2::splat(24.0));
+        // "start" and an axis letter both anchored on the marker.
+        let labels = [
+            (Pos2::new(100.0, 100.0), size, false),
+            (Pos2::new(104.0, 102.0), size, true),
+        ];
+        let spots = place_labels(&labels, &[marker]);
+        for spot in &spots {
+            let spot = spot.expect("both find a free place around the marker");
+            assert!(!overlap(&spot, &marker), "{spot:?} covers the marker");
+        }
+        // Where every place around it is taken, a motion label still goes on its anchor.
+        let boxed_in = Rect::from_center_size(Pos2::new(100.0, 100.0), Vec2::splat(200.0));
+        let spots = place_labels(&labels, &[boxed_in]);
+        assert_eq!(spots[0], Some(Rect::from_center_size(labels[0].0, size)));
+        assert_eq!(spots[1], None);
+    }
+
+    #[test]
     fn a_motion_label_keeps_its_anchor_when_a_frame_label_came_first() {
         let size = Vec2::new(30.0, 12.0);
         let labels = [
             (Pos2::new(50.0, 50.0), size, true),
             (Pos2::new(52.0, 50.0), size, false),
         ];
-        let spots = place_labels(&labels);
+        let spots = place_labels(&labels, &[]);
         assert_eq!(spots[1], Some(Rect::from_center_size(labels[1].0, size)));
         assert!(!overlap(
             &spots[0].expect("moved aside"),
