@@ -17,7 +17,7 @@ pub struct ViewportResources {
     /// With 4x multisampling: the full-quality picture.
     renderer: SceneRenderer,
     /// With one sample per pixel, for slow frames in motion: made from the full renderer's
-    /// shader, on a still frame after the first (or when first needed), because a driver may
+    /// shader and meshes, on a still frame after the first (or when first needed), because a driver may
     /// build its pipelines only when they first draw, which would otherwise stall the first drag.
     single_sample: Option<SceneRenderer>,
     compositor: Compositor,
@@ -41,7 +41,7 @@ impl ViewportResources {
     }
 }
 
-/// The single-sample renderer, from the full-quality one's shader.
+/// The single-sample renderer, from the full-quality one's shader and meshes.
 fn single_sample_sibling(full: &SceneRenderer, device: &wgpu::Device) -> SceneRenderer {
     full.sibling(device, RendererSettings { sample_count: 1 })
 }

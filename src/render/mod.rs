@@ -12,6 +12,8 @@ mod order;
 mod pipelines;
 mod target;
 
+use std::sync::Arc;
+
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -67,19 +69,33 @@ impl Default for RendererSettings {
     }
 }
 
-/// The shader and layouts a renderer's pipelines are built from, shared by the renderers made
-/// from one another: on WebGL2 a pipeline of a module already compiled reuses its GL program,
-/// while a module of its own is compiled again (and the check of that compile waited 0.55 s on
-/// SwiftShader behind the first frame's drawing).
+/// What the renderers made from one another share: the shader and layouts their pipelines are
+/// built from, and the unit meshes in their buffers. On WebGL2 a pipeline of a module already
+/// compiled reuses its GL program, while a module of its own is compiled again (and the check of
+/// that compile waited 0.55 s on SwiftShader behind the first frame's drawing).
 #[derive(Clone)]
-struct SharedShader {
+struct Shared {
     shader: wgpu::ShaderModule,
     globals_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
+    meshes: Arc<MeshSet>,
+    vertex_buffer: wgpu::Buffer,
+    index_buffer: wgpu::Buffer,
 }
 
-impl SharedShader {
+impl Shared {
     fn new(device: &wgpu::Device) -> Self {
+        let meshes = MeshSet::build();
+        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("orthoglide mesh vertices"),
+            contents: bytemuck::cast_slice(&meshes.vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("orthoglide mesh indices"),
+            contents: bytemuck::cast_slice(&meshes.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("orthoglide globals"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -106,6 +122,9 @@ impl SharedShader {
             shader,
             globals_layout,
             layout,
+            meshes: Arc::new(meshes),
+            vertex_buffer,
+            index_buffer,
         }
     }
 }
@@ -113,11 +132,8 @@ impl SharedShader {
 /// Draws scenes into its own sRGB texture.
 pub struct SceneRenderer {
     settings: RendererSettings,
-    shared: SharedShader,
-    meshes: MeshSet,
+    shared: Shared,
     detail: MeshDetail,
-    vertex_buffer: wgpu::Buffer,
-    index_buffer: wgpu::Buffer,
     globals_buffer: wgpu::Buffer,
     globals_bind_group: wgpu::BindGroup,
     opaque_pipeline: wgpu::RenderPipeline,
@@ -144,31 +160,16 @@ impl SceneRenderer {
     /// Creates the shader, meshes, buffers and pipelines; the output texture waits for
     /// `prepare`.
     pub fn new(device: &wgpu::Device, settings: RendererSettings) -> Self {
-        Self::with_shader(device, settings, SharedShader::new(device))
+        Self::with_shader(device, settings, Shared::new(device))
     }
 
     /// A renderer like this one with other settings (a sample count), built from this one's
-    /// shader rather than a new one.
+    /// shader and meshes rather than new ones.
     pub fn sibling(&self, device: &wgpu::Device, settings: RendererSettings) -> Self {
         Self::with_shader(device, settings, self.shared.clone())
     }
 
-    fn with_shader(
-        device: &wgpu::Device,
-        settings: RendererSettings,
-        shared: SharedShader,
-    ) -> Self {
-        let meshes = MeshSet::build();
-        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("orthoglide mesh vertices"),
-            contents: bytemuck::cast_slice(&meshes.vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("orthoglide mesh indices"),
-            contents: bytemuck::cast_slice(&meshes.indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
+    fn with_shader(device: &wgpu::Device, settings: RendererSettings, shared: Shared) -> Self {
         let globals_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("orthoglide globals"),
             size: std::mem::size_of::<Globals>() as u64,
@@ -196,10 +197,7 @@ impl SceneRenderer {
             overlay_pipeline: builder.mesh(Layer::Overlay),
             line_pipeline: builder.lines(),
             shared,
-            meshes,
             detail: MeshDetail::Fine,
-            vertex_buffer,
-            index_buffer,
             globals_buffer,
             globals_bind_group,
             instances: DynamicBuffer::new(
@@ -319,15 +317,18 @@ impl SceneRenderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.globals_bind_group, &[]);
-        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        pass.set_vertex_buffer(0, self.shared.vertex_buffer.slice(..));
         pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
-        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.set_index_buffer(
+            self.shared.index_buffer.slice(..),
+            wgpu::IndexFormat::Uint32,
+        );
         let draw_runs =
             |wanted: Layer, pipeline: &wgpu::RenderPipeline, pass: &mut wgpu::RenderPass<'_>| {
                 pass.set_pipeline(pipeline);
                 for run in self.runs.iter().filter(|r| r.layer == wanted) {
                     pass.draw_indexed(
-                        self.meshes.range(run.shape, self.detail),
+                        self.shared.meshes.range(run.shape, self.detail),
                         0,
                         run.instances.clone(),
                     );
@@ -338,7 +339,7 @@ impl SceneRenderer {
             pass.set_pipeline(&self.line_pipeline);
             pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
             pass.draw(0..self.line_vertex_count, 0..1);
-            pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+            pass.set_vertex_buffer(0, self.shared.vertex_buffer.slice(..));
         }
         draw_runs(Layer::Translucent, &self.translucent_pipeline, &mut pass);
         draw_runs(Layer::Overlay, &self.overlay_pipeline, &mut pass);

@@ -4,7 +4,7 @@
 
 use egui_plot::PlotPoint;
 
-use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak, value_at};
+use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak};
 use super::charts::{CaseSeries, ChartKind};
 use super::plate_label::PlateLabel;
 use super::{colour32, wording};
@@ -279,12 +279,12 @@ pub(super) fn peak_labels(
     cases: &[CaseSeries],
     extremes: &[Option<Extreme>],
     duration_s: f64,
-    cursor: Option<CursorLabels>,
+    cursor: Option<CursorZone>,
 ) -> Vec<Option<PeakLabel>> {
     let placing = Placing {
         kind,
         duration_s,
-        cursor,
+        cursor: cursor.map(|zone| zone.labels),
     };
     let mut labels: Vec<Option<PeakLabel>> = cases
         .iter()
@@ -302,15 +302,6 @@ pub(super) fn peak_labels(
         .collect();
     let bounds = plot.plot_bounds();
     let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
-    let cursor = cursor.and_then(|labels| {
-        let values = cases
-            .iter()
-            .filter_map(|case| value_at(case.samples, kind, labels.t_s));
-        let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-        (low <= high).then_some(CursorZone { labels, low, high })
-    });
     stack_labels(
         &mut labels,
         label_height(plot),
@@ -454,10 +445,25 @@ fn stack_labels(labels: &mut [Option<PeakLabel>], height: f64, top: f64, room: L
 /// Where the cursor's value labels stand: beside the cursor (`labels`), from a label's height
 /// under the `low`er value at the cursor to a label's height over the `high`er one.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct CursorZone {
+pub(super) struct CursorZone {
     labels: CursorLabels,
     low: f64,
     high: f64,
+}
+
+impl CursorZone {
+    /// The zone of labels placed as `labels` for the cursor's `values`; none without a value.
+    pub(super) fn around(
+        labels: CursorLabels,
+        values: impl IntoIterator<Item = f64>,
+    ) -> Option<Self> {
+        let (low, high) = values
+            .into_iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        (low <= high).then_some(Self { labels, low, high })
+    }
 }
 
 /// Where a label may go: inside the plot's time range `time_s`, and off the cursor's labels.

@@ -171,7 +171,7 @@ pub(super) fn draw_cursor_line(plot: &mut egui_plot::PlotUi, t_s: f64) {
 /// One case's value at the cursor and the words of its label.
 pub(super) struct CursorValue<'a> {
     case: &'a CaseSeries<'a>,
-    value: f64,
+    pub(super) value: f64,
     text: String,
 }
 
