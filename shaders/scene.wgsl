@@ -1,5 +1,8 @@
 // Orthoglide scene: instanced lit meshes and one-pixel lines.
 // Colours arrive in linear light; the render target is sRGB, so the hardware encodes on write.
+// Each instance is TEXELS_PER_INSTANCE texels of the instance texture (model columns 0-3,
+// colour, params), INSTANCES_PER_ROW instances a row: on WebGL2 a draw then costs one uniform
+// where instance vertex attributes would be specified again (src/render/instances.rs).
 
 struct Globals {
     view_proj: mat4x4<f32>,
@@ -10,18 +13,21 @@ struct Globals {
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
+@group(0) @binding(1) var instance_texels: texture_2d<f32>;
+
+const INSTANCES_PER_ROW: u32 = 256u;
+const TEXELS_PER_INSTANCE: u32 = 6u;
 
 struct MeshInput {
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
-    @location(2) model_0: vec4<f32>,
-    @location(3) model_1: vec4<f32>,
-    @location(4) model_2: vec4<f32>,
-    @location(5) model_3: vec4<f32>,
-    @location(6) colour: vec4<f32>,
-    // x: emissive share in [0, 1].
-    @location(7) params: vec4<f32>,
+    @builtin(instance_index) instance: u32,
 };
+
+fn instance_texel(instance: u32, texel: u32) -> vec4<f32> {
+    let column = (instance % INSTANCES_PER_ROW) * TEXELS_PER_INSTANCE + texel;
+    return textureLoad(instance_texels, vec2<u32>(column, instance / INSTANCES_PER_ROW), 0);
+}
 
 struct MeshOutput {
     @builtin(position) clip: vec4<f32>,
@@ -33,22 +39,29 @@ struct MeshOutput {
 
 @vertex
 fn vs_mesh(input: MeshInput) -> MeshOutput {
-    let model = mat4x4<f32>(input.model_0, input.model_1, input.model_2, input.model_3);
+    let model_0 = instance_texel(input.instance, 0u);
+    let model_1 = instance_texel(input.instance, 1u);
+    let model_2 = instance_texel(input.instance, 2u);
+    let model_3 = instance_texel(input.instance, 3u);
+    let colour = instance_texel(input.instance, 4u);
+    // x: emissive share in [0, 1].
+    let params = instance_texel(input.instance, 5u);
+    let model = mat4x4<f32>(model_0, model_1, model_2, model_3);
     let world = model * vec4<f32>(input.position, 1.0);
     // The model is rotation times a positive scale, so its inverse transpose applied to n is
     // M (n / s^2), where s^2 are the squared column lengths.
-    let linear = mat3x3<f32>(input.model_0.xyz, input.model_1.xyz, input.model_2.xyz);
+    let linear = mat3x3<f32>(model_0.xyz, model_1.xyz, model_2.xyz);
     let scale_sq = vec3<f32>(
-        dot(input.model_0.xyz, input.model_0.xyz),
-        dot(input.model_1.xyz, input.model_1.xyz),
-        dot(input.model_2.xyz, input.model_2.xyz),
+        dot(model_0.xyz, model_0.xyz),
+        dot(model_1.xyz, model_1.xyz),
+        dot(model_2.xyz, model_2.xyz),
     );
     var output: MeshOutput;
     output.clip = globals.view_proj * world;
     output.world = world.xyz;
     output.normal = linear * (input.normal / max(scale_sq, vec3<f32>(1e-12)));
-    output.colour = input.colour;
-    output.emissive = input.params.x;
+    output.colour = colour;
+    output.emissive = params.x;
     return output;
 }
 

@@ -11,7 +11,7 @@ use crate::render::headless::{GpuError, HeadlessGpu};
 use crate::render::{RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::charts::{self, Chart, ChartKind};
-use crate::ui::{colour32, overlay, wording};
+use crate::ui::{axes, colour32, overlay, wording};
 
 mod sweeps;
 
@@ -107,6 +107,7 @@ impl Figures {
         self.paint_egui(&view, size_px, None, |ui| {
             let rect = ui.max_rect();
             overlay::paint_labels(ui.painter(), rect, scene, camera, 15.0);
+            axes::paint_axes(ui.painter(), rect, camera, 15.0, scene.background);
             egui::Area::new(egui::Id::unique("legend"))
                 .fade_in(false)
                 .fixed_pos(rect.min + egui::vec2(14.0, 14.0))

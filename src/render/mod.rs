@@ -7,6 +7,7 @@ mod buffer;
 pub mod composite;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
+mod instances;
 pub mod mesh;
 mod order;
 mod pipelines;
@@ -20,6 +21,7 @@ use wgpu::util::DeviceExt;
 
 use buffer::DynamicBuffer;
 pub use composite::Compositor;
+use instances::InstanceTexture;
 pub use mesh::MeshDetail;
 use mesh::MeshSet;
 use pipelines::PipelineBuilder;
@@ -98,16 +100,28 @@ impl Shared {
         });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("orthoglide globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
                 },
-                count: None,
-            }],
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
         });
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("orthoglide scene.wgsl"),
@@ -140,12 +154,35 @@ pub struct SceneRenderer {
     translucent_pipeline: wgpu::RenderPipeline,
     overlay_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
-    instances: DynamicBuffer,
+    instances: InstanceTexture,
     lines: DynamicBuffer,
     runs: Vec<order::DrawRun>,
     line_vertex_count: u32,
     clear_colour: wgpu::Color,
     target: Option<RenderTarget>,
+}
+
+/// The globals and this frame's instances, as the scene shader's group 0.
+fn globals_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    globals: &wgpu::Buffer,
+    instances: &InstanceTexture,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("orthoglide globals"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(&instances.view),
+            },
+        ],
+    })
 }
 
 fn to_instance(solid: &Solid) -> InstanceData {
@@ -176,14 +213,9 @@ impl SceneRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let globals_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("orthoglide globals"),
-            layout: &shared.globals_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals_buffer.as_entire_binding(),
-            }],
-        });
+        let instances = InstanceTexture::new(device, 1);
+        let globals_bind_group =
+            globals_bind_group(device, &shared.globals_layout, &globals_buffer, &instances);
         let builder = PipelineBuilder {
             device,
             shader: &shared.shader,
@@ -200,11 +232,7 @@ impl SceneRenderer {
             detail: MeshDetail::Fine,
             globals_buffer,
             globals_bind_group,
-            instances: DynamicBuffer::new(
-                device,
-                "orthoglide instances",
-                wgpu::BufferUsages::VERTEX,
-            ),
+            instances,
             lines: DynamicBuffer::new(device, "orthoglide lines", wgpu::BufferUsages::VERTEX),
             runs: Vec::new(),
             line_vertex_count: 0,
@@ -251,11 +279,18 @@ impl SceneRenderer {
         };
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
 
-        let ordered = order::draw_order(&scene.solids, eye);
+        let mut ordered = order::draw_order(&scene.solids, eye);
+        ordered.truncate(InstanceTexture::max_instances(device));
         self.runs = order::draw_runs(&ordered);
         let instance_data: Vec<InstanceData> = ordered.iter().map(|s| to_instance(s)).collect();
-        self.instances
-            .write(device, queue, bytemuck::cast_slice(&instance_data));
+        if self.instances.write(device, queue, &instance_data) {
+            self.globals_bind_group = globals_bind_group(
+                device,
+                &self.shared.globals_layout,
+                &self.globals_buffer,
+                &self.instances,
+            );
+        }
 
         let line_data: Vec<LineVertex> = scene
             .lines
@@ -318,7 +353,6 @@ impl SceneRenderer {
         });
         pass.set_bind_group(0, &self.globals_bind_group, &[]);
         pass.set_vertex_buffer(0, self.shared.vertex_buffer.slice(..));
-        pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
         pass.set_index_buffer(
             self.shared.index_buffer.slice(..),
             wgpu::IndexFormat::Uint32,

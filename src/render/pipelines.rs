@@ -1,7 +1,7 @@
 //! The render pipelines of the scene renderer: one shader and layout, four blend/depth setups.
 
 use super::mesh::MeshVertex;
-use super::{DEPTH_FORMAT, InstanceData, LineVertex, OUTPUT_FORMAT};
+use super::{DEPTH_FORMAT, LineVertex, OUTPUT_FORMAT};
 use crate::scene::Layer;
 
 /// Creates the four pipelines that share one shader and layout.
@@ -14,9 +14,6 @@ pub(super) struct PipelineBuilder<'a> {
 
 const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
-    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4
-];
 const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
 
@@ -79,18 +76,12 @@ impl PipelineBuilder<'_> {
     }
 
     pub(super) fn mesh(&self, layer: Layer) -> wgpu::RenderPipeline {
-        let buffers = [
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<MeshVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &MESH_ATTRIBUTES,
-            }),
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<InstanceData>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &INSTANCE_ATTRIBUTES,
-            }),
-        ];
+        // The instances come from a texture (see `instances`), not a vertex buffer.
+        let buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<MeshVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &MESH_ATTRIBUTES,
+        })];
         let (label, depth_write, depth_compare, blend) = match layer {
             Layer::Opaque => (
                 "orthoglide opaque",

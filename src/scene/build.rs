@@ -1,4 +1,5 @@
-//! Builds a scene from solved cases: robots at a time, paths, ghosts, grid, triad, workspace.
+//! Builds a scene from solved cases: robots at a time, paths, ghosts, grid, workspace (the
+//! axes are drawn over the picture, in a corner: `ui::axes`).
 
 use std::sync::Arc;
 
@@ -174,24 +175,6 @@ fn add_grid(scene: &mut Scene) {
     }
 }
 
-/// The frame's axes as thin lines with their directions ("+x"): unlike the target handles
-/// (arrows with heads), nothing here invites a grab, and a lone red "x" read as a close button.
-fn add_triad(scene: &mut Scene) {
-    let length = 0.07;
-    for (axis, (colour, name)) in [
-        (palette::AXIS_X, "+x"),
-        (palette::AXIS_Y, "+y"),
-        (palette::AXIS_Z, "+z"),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let dir = Vec3::AXES[axis];
-        scene.line(Vec3::ZERO, dir * length, colour);
-        scene.context_label(dir * (length + 0.015), name, colour);
-    }
-}
-
 /// The reachable set's boundary as rings and meridians, labelled at its top.
 fn add_reachable(scene: &mut Scene, surface: &RadialSurface) {
     for [from, to] in surface.edges() {
@@ -317,7 +300,6 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     if options.show_grid {
         add_grid(&mut scene);
     }
-    add_triad(&mut scene);
     add_rails(&mut scene);
     if let Some(workspace) = &options.workspace {
         add_workspace(&mut scene, workspace);

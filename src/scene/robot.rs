@@ -45,10 +45,13 @@ fn crossbar_direction(axis: usize) -> Vec3 {
     unit((axis + 1) % 3)
 }
 
-fn tint(colour: Colour, look: RobotLook) -> Colour {
+/// A part's colour: its own on the solid robot; the case's colour, see-through, on a ghost. In
+/// the parts' own greys a ghost beside the solid robot was grey on grey and hard to see, and
+/// in its case's colour it matches that case's curves.
+fn tint(part: Colour, look: RobotLook, accent: Colour) -> Colour {
     match look {
-        RobotLook::Solid => colour,
-        RobotLook::Ghost => colour.with_alpha(GHOST_ALPHA),
+        RobotLook::Solid => part,
+        RobotLook::Ghost => accent.with_alpha(GHOST_ALPHA),
     }
 }
 
@@ -61,7 +64,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
             b,
             Mat3::IDENTITY,
             swizzle_half_extents(axis),
-            tint(palette::SLIDER, look),
+            tint(palette::SLIDER, look, accent),
         ));
         let w = crossbar_direction(axis) * PARALLELOGRAM_HALF_WIDTH_M;
         for side in [-1.0, 1.0] {
@@ -70,7 +73,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
                 b + side * w,
                 p + side * w,
                 BAR_RADIUS_M,
-                tint(palette::LEG, look),
+                tint(palette::LEG, look, accent),
             ));
         }
         for end in [b, p] {
@@ -79,7 +82,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
                 end - w,
                 end + w,
                 CROSSBAR_RADIUS_M,
-                tint(palette::LEG, look),
+                tint(palette::LEG, look, accent),
             ));
             if look == RobotLook::Solid {
                 for side in [-1.0, 1.0] {
@@ -96,7 +99,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
         p,
         Mat3::IDENTITY,
         Vec3::splat(PLATFORM_HALF_SIDE_M),
-        tint(accent, look),
+        tint(accent, look, accent),
     ));
     add_com_marker(scene, pose.com, look);
 }

@@ -1,5 +1,6 @@
 //! egui pieces shared by the interactive app and the headless figures: overlays and charts.
 
+pub mod axes;
 mod chart_labels;
 mod chart_marks;
 pub mod charts;
