@@ -227,6 +227,35 @@ fn a_projector_sees_the_robot_fill_the_view() {
 }
 
 #[test]
+fn a_short_projector_window_puts_the_chart_beside_the_view() {
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("present=1", (640.0, 360.0), Some(sink.clone()));
+    harness.run_steps(6);
+    let summary = summary(&sink);
+    let [view_x, view_y, view_width, view_height] = rect(&summary["viewport_px"]);
+    let [chart_x, chart_y, chart_width, chart_height] = rect(&summary["charts_px"]);
+    // Below it the chart left the view a 95 px strip of the 360 px window.
+    assert!(
+        view_height >= 0.5 * 360.0,
+        "the view is {view_height:.0} px of 360"
+    );
+    assert!(
+        chart_x >= view_x + view_width && chart_x + chart_width <= 640.5,
+        "the chart {chart_x:.0}+{chart_width:.0} is not right of the view {view_x:.0}+{view_width:.0}"
+    );
+    assert!(
+        chart_y < view_y + view_height && chart_y + chart_height > view_y,
+        "the chart does not sit beside the view"
+    );
+    let [_, _, _, robot_height] = rect(&summary["robot_px"]);
+    assert!(
+        robot_height >= 0.5 * view_height,
+        "the robot is {robot_height:.0} px of a {view_height:.0} px view"
+    );
+    harness.snapshot_options("app_presentation_640x360", &options());
+}
+
+#[test]
 fn a_small_presentation_window_keeps_each_reading_on_one_line() {
     let mut harness = sized_harness("present=1", (640.0, 360.0), None);
     harness.run_steps(6);

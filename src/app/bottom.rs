@@ -114,9 +114,22 @@ impl OrthoglideApp {
     }
 
     /// The one chart a projector audience needs: |F|(t) of both cases, with the cursor.
-    pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui) {
+    /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
+    /// beside the 3D view.
+    pub(super) fn presentation_bottom(&mut self, ui: &mut egui::Ui) {
+        let beside = Layout::presentation_chart_beside(ui.ctx());
+        egui::Panel::bottom("playback").show(ui, |ui| {
+            self.playback_bar(ui);
+            if !beside {
+                let height = chart_height(ui);
+                self.presentation_chart(ui, height);
+            }
+        });
+    }
+
+    /// The force chart of presentation mode, `height` points tall.
+    pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui, height: f32) {
         let cases = charts::case_series(&self.solution);
-        let height = chart_height(ui);
         let top = ui.cursor().min;
         // The headline above names both cases in their colours.
         let chart = Chart::new(ChartKind::ForceMagnitude)

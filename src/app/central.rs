@@ -19,6 +19,9 @@ const REACHABLE_COLUMNS: usize = 32;
 use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
 use crate::ui::{colour32, overlay};
 
+/// The 3D view's share of the width when presentation mode puts the chart beside it.
+const VIEW_SHARE_BESIDE_CHART: f32 = 0.55;
+
 /// The first look: what can be dragged.
 const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the target. \
     Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
@@ -146,7 +149,29 @@ impl OrthoglideApp {
         self.status_line(ui);
         if self.screen.layout == Layout::Presentation {
             self.presentation_overlay(ui);
+            if Layout::presentation_chart_beside(ui.ctx()) {
+                let available = ui.available_rect_before_wrap();
+                let split_x = available.left() + available.width() * VIEW_SHARE_BESIDE_CHART;
+                let view_rect = egui::Rect::from_min_max(
+                    available.min,
+                    egui::pos2(split_x, available.bottom()),
+                );
+                let chart_rect = egui::Rect::from_min_max(
+                    egui::pos2(split_x + 8.0, available.top()),
+                    available.max,
+                );
+                let mut chart_ui = ui.new_child(egui::UiBuilder::new().max_rect(chart_rect));
+                self.presentation_chart(&mut chart_ui, chart_rect.height() - 4.0);
+                let mut view_ui = ui.new_child(egui::UiBuilder::new().max_rect(view_rect));
+                self.central_view(&mut view_ui, pressed);
+                return;
+            }
         }
+        self.central_view(ui, pressed);
+    }
+
+    /// The 3D view in the rest of `ui`, its handles, overlays and what it reports.
+    fn central_view(&mut self, ui: &mut egui::Ui, pressed: bool) {
         if !self.has_renderer {
             ui.label(
                 "No wgpu renderer is available here, so the 3D view is off; the charts still work.",

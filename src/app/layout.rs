@@ -6,6 +6,9 @@ use crate::ui::charts::TimeAxis;
 /// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack.
 pub(super) const NARROW_BELOW_CSS_PX: f32 = 700.0;
 
+/// Below this height (CSS pixels) a wide presentation window gets its chart beside the view.
+const PRESENTATION_CHART_BESIDE_BELOW_CSS_PX: f32 = 600.0;
+
 /// The arrangement of the window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Layout {
@@ -50,6 +53,15 @@ impl Layout {
             Layout::Narrow => (height_css_px / 21.0).clamp(default_pt, 40.0),
             Layout::Wide | Layout::Presentation => default_pt,
         }
+    }
+
+    /// Whether presentation mode puts its chart beside the 3D view rather than below it: on a
+    /// short, wide window (a 640x360 one) the chart below left the view a 95 px strip.
+    pub(super) fn presentation_chart_beside(ctx: &egui::Context) -> bool {
+        // A point is `zoom_factor` CSS pixels.
+        let window = ctx.content_rect() * ctx.zoom_factor();
+        window.height() < PRESENTATION_CHART_BESIDE_BELOW_CSS_PX
+            && window.width() > 1.4 * window.height()
     }
 
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets

@@ -341,12 +341,7 @@ impl eframe::App for OrthoglideApp {
         self.screen.report.force_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         match self.screen.layout {
-            Layout::Presentation => {
-                egui::Panel::bottom("playback").show(ui, |ui| {
-                    self.playback_bar(ui);
-                    self.presentation_chart(ui);
-                });
-            }
+            Layout::Presentation => self.presentation_bottom(ui),
             Layout::Wide => {
                 egui::Panel::left("controls")
                     .resizable(true)

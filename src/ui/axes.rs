@@ -18,7 +18,7 @@ pub fn screen_axes(camera: &OrbitCamera) -> [(Vec2, f32); 3] {
     })
 }
 
-/// Draws the gizmo in `rect`'s bottom-right corner, `length_pt` per axis, labels at `font_size`.
+/// Draws the gizmo in `rect`'s bottom-right corner, its labels at `font_size`.
 pub fn paint_axes(
     painter: &egui::Painter,
     rect: Rect,
@@ -26,7 +26,8 @@ pub fn paint_axes(
     font_size: f32,
     background: Colour,
 ) {
-    let length_pt = 2.2 * font_size;
+    // Smaller in a small view, where a corner is part of the robot's picture.
+    let length_pt = (2.2 * font_size).min(0.1 * rect.width().min(rect.height()));
     let margin = length_pt + 1.2 * font_size;
     let centre = Pos2::new(rect.right() - margin, rect.bottom() - margin);
     let named = [
