@@ -127,20 +127,19 @@ fn parse_head(head: &[u8]) -> Result<Asked, Refusal> {
         _ => return Err(Refusal::Method),
     };
     let path = request.path.ok_or(Refusal::Malformed)?.to_string();
-    let accepted: Vec<String> = request
-        .headers
-        .iter()
-        .filter(|header| header.name.eq_ignore_ascii_case("accept-encoding"))
-        .flat_map(|header| {
-            String::from_utf8_lossy(header.value)
-                .split(',')
-                .map(str::to_string)
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    // Every entry of every Accept-Encoding header, borrowed from the request (codings are ASCII:
+    // a header that is not UTF-8 accepts none).
+    let accepted = || {
+        request
+            .headers
+            .iter()
+            .filter(|header| header.name.eq_ignore_ascii_case("accept-encoding"))
+            .filter_map(|header| std::str::from_utf8(header.value).ok())
+            .flat_map(|value| value.split(','))
+    };
     let codings = Coding::PREFERRED
         .into_iter()
-        .filter(|coding| accepted.iter().any(|entry| accepts(entry, coding.token())))
+        .filter(|coding| accepted().any(|entry| accepts(entry, coding.token())))
         .collect();
     Ok(Asked {
         head_only,

@@ -4,7 +4,7 @@
 
 use egui_plot::PlotPoint;
 
-use super::chart_marks::{Extreme, PEAK_MARKER_RADIUS_PT, cursor_reads_peak};
+use super::chart_marks::{CursorValue, Extreme, PEAK_MARKER_RADIUS_PT};
 use super::charts::{CaseSeries, ChartKind};
 use super::plate_label::PlateLabel;
 use super::{colour32, wording};
@@ -272,15 +272,22 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
 
 /// Every case's peak (or constant) label on one chart, kept clear of the cursor's labels, of
 /// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
-/// chart and frame, not once per case drawn.
+/// chart and frame, not once per case drawn. A case whose cursor value reads its peak gets
+/// none: the cursor's label says "peak" for it.
 pub(super) fn peak_labels(
     plot: &egui_plot::PlotUi,
     (kind, legend_pt): (ChartKind, f32),
     cases: &[CaseSeries],
     extremes: &[Option<Extreme>],
     duration_s: f64,
-    cursor: Option<CursorZone>,
+    cursor_values: Option<(&[CursorValue], CursorLabels)>,
 ) -> Vec<Option<PeakLabel>> {
+    let cursor = cursor_values
+        .and_then(|(values, labels)| CursorZone::around(labels, values.iter().map(|v| v.value)));
+    let read_at_cursor: Vec<usize> = cursor_values
+        .iter()
+        .flat_map(|(values, _)| values.iter().filter(|v| v.reads_peak).map(|v| v.case_index))
+        .collect();
     let placing = Placing {
         kind,
         duration_s,
@@ -297,6 +304,10 @@ pub(super) fn peak_labels(
                 .filter(|&(other, _)| other != index)
                 .map(|(_, other)| other.samples)
                 .collect();
+            if read_at_cursor.contains(&index) {
+                // The cursor's label says it; moved aside, this one sat on the other curve.
+                return None;
+            }
             peak_label(plot, &placing, case, (*extreme)?, &others)
         })
         .collect();
@@ -323,8 +334,7 @@ struct Placing {
 }
 
 /// A case's peak label above its marker (a constant curve's where no other curve crosses it),
-/// or `None`: no peak on this chart, no room beside the cursor, or the cursor's own label says
-/// it (`cursor_reads_peak`).
+/// or `None`: no peak on this chart, or no room beside the cursor.
 fn peak_label(
     plot: &egui_plot::PlotUi,
     placing: &Placing,
@@ -337,14 +347,9 @@ fn peak_label(
         duration_s,
         cursor,
     } = *placing;
-    let cursor_s = cursor.map(|c| c.t_s);
     let (_, value, unit) = kind.peak(case.summary)?;
     let (marker_s, text, width_s, side) = match extreme {
         Extreme::Peak { time_s, value } => {
-            if cursor_reads_peak(case.samples, kind, extreme, cursor_s, duration_s) {
-                // The cursor's label says it; moved aside, this one sat on the other curve.
-                return None;
-            }
             let text = format!("peak {} {unit}", wording::measured(value));
             let width_s = label_width_s(plot, &text);
             (time_s, text, width_s, Side::Above)
@@ -492,27 +497,14 @@ impl LabelRoom {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Vec3;
     use crate::ui::chart_marks::cursor_label_anchor;
+    use crate::ui::test_curves::force_curve;
 
     #[test]
     fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
         // The other case's |F| humps as the quintic's does (1.86 N at t = 0.25 and 0.75), so it
         // crosses the band above a constant 1.314 N near the start and the end, not mid-way.
-        let other: Vec<Sample> = (0..=100)
-            .map(|k| {
-                let t_s = k as f64 / 100.0;
-                Sample {
-                    t_s,
-                    force_n: Vec3::new(
-                        1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs(),
-                        0.0,
-                        0.0,
-                    ),
-                    ..Sample::default()
-                }
-            })
-            .collect();
+        let other = force_curve(|t_s| 1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs());
         // A constant 1.314 N, labels 0.143 N tall: the band above is 1.314..1.6 N, below
         // 1.028..1.314 N.
         let curve = (1.314, 0.143, 0.0);
@@ -536,13 +528,7 @@ mod tests {
         // three samples (t = 0.10, 0.11, 0.12) cross it, as few as anywhere.
         assert_eq!(place(&[&other], 0.3, None), (0.03, Side::Below));
         // Another curve at 1.5 N all along crosses every place above and none below.
-        let level: Vec<Sample> = other
-            .iter()
-            .map(|s| Sample {
-                force_n: Vec3::new(1.5, 0.0, 0.0),
-                ..*s
-            })
-            .collect();
+        let level = force_curve(|_| 1.5);
         assert_eq!(place(&[&level], 0.2, None), (0.03, Side::Below));
         // Unless below would reach the x axis: a constant 0.2 N keeps its label above.
         let low = constant_label_place(kind, &[&level], (0.2, 0.143, 0.0), 0.2, None, 1.0);

@@ -171,7 +171,11 @@ pub(super) fn draw_cursor_line(plot: &mut egui_plot::PlotUi, t_s: f64) {
 /// One case's value at the cursor and the words of its label.
 pub(super) struct CursorValue<'a> {
     case: &'a CaseSeries<'a>,
+    /// The case's place among the chart's cases.
+    pub(super) case_index: usize,
     pub(super) value: f64,
+    /// Whether the label says "peak" (`cursor_reads_peak`): the peak's own label is then left out.
+    pub(super) reads_peak: bool,
     text: String,
 }
 
@@ -190,19 +194,22 @@ pub(super) fn cursor_values<'a>(
     cases
         .iter()
         .zip(extremes)
-        .filter_map(|(case, extreme)| {
+        .enumerate()
+        .filter_map(|(case_index, (case, extreme))| {
             let value = value_at(case.samples, kind, t_s)?;
             let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
-            let word = match *extreme {
-                Some(extreme)
-                    if cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s) =>
-                {
-                    "peak "
-                }
-                _ => "",
-            };
+            let reads_peak = extreme.is_some_and(|extreme| {
+                cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s)
+            });
+            let word = if reads_peak { "peak " } else { "" };
             let text = format!("{word}{} {unit}", wording::measured(value));
-            Some(CursorValue { case, value, text })
+            Some(CursorValue {
+                case,
+                case_index,
+                value,
+                reads_peak,
+                text,
+            })
         })
         .collect()
 }
@@ -266,7 +273,10 @@ pub(super) fn draw_cursor_values(
     } else {
         to_s - clearance_s
     };
-    for CursorValue { case, value, text } in values {
+    for CursorValue {
+        case, value, text, ..
+    } in values
+    {
         let above = label_goes_above(*value, highest, floor, label_height);
         plot.points(
             Points::new("", vec![[t_s, *value]])
@@ -336,6 +346,7 @@ pub(super) fn cursor_label_anchor(labels: CursorLabels, above: bool) -> egui::Al
 mod tests {
     use super::*;
     use crate::physics::Vec3;
+    use crate::ui::test_curves::force_curve;
 
     #[test]
     fn a_curve_drawn_under_another_shows_an_edge_of_at_least_a_point_each_side() {
@@ -357,16 +368,7 @@ mod tests {
     #[test]
     fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not() {
         // |F| = 2 - 8 (t - 0.5)^2: a peak of 2 N at t = 0.5, 1.68 N at t = 0.3.
-        let humped: Vec<Sample> = (0..=100)
-            .map(|k| {
-                let t_s = k as f64 / 100.0;
-                Sample {
-                    t_s,
-                    force_n: Vec3::new(2.0 - 8.0 * (t_s - 0.5).powi(2), 0.0, 0.0),
-                    ..Sample::default()
-                }
-            })
-            .collect();
+        let humped = force_curve(|t_s| 2.0 - 8.0 * (t_s - 0.5).powi(2));
         let kind = ChartKind::ForceMagnitude;
         let reads = |samples: &[Sample], peak, cursor_s| {
             cursor_reads_peak(
@@ -385,25 +387,13 @@ mod tests {
         // A plateau at 1.24 N from t = 0.05 to 0.35 and from 0.45 to 0.75, zero elsewhere, its
         // peak marked at its first sample: at t = 0.55 the value reads as the peak, but the
         // marker is 0.5 s away, where its own label stands.
-        let plateau: Vec<Sample> = humped
-            .iter()
-            .map(|s| {
-                let on = (0.05..=0.35).contains(&s.t_s) || (0.45..=0.75).contains(&s.t_s);
-                Sample {
-                    force_n: Vec3::new(if on { 1.24 } else { 0.0 }, 0.0, 0.0),
-                    ..*s
-                }
-            })
-            .collect();
+        let plateau = force_curve(|t_s| {
+            let on = (0.05..=0.35).contains(&t_s) || (0.45..=0.75).contains(&t_s);
+            if on { 1.24 } else { 0.0 }
+        });
         assert!(!reads(&plateau, (0.05, 1.24), Some(0.55)));
         assert!(reads(&plateau, (0.05, 1.24), Some(0.1)));
-        let flat: Vec<Sample> = humped
-            .iter()
-            .map(|s| Sample {
-                force_n: Vec3::new(1.314, 0.0, 0.0),
-                ..*s
-            })
-            .collect();
+        let flat = force_curve(|_| 1.314);
         assert!(!reads(&flat, (0.0, 1.314), Some(0.5)));
     }
 

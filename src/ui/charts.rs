@@ -360,9 +360,9 @@ impl Chart {
                 cases,
                 &extremes,
                 duration_s,
-                cursor.as_ref().and_then(|(values, labels)| {
-                    chart_labels::CursorZone::around(*labels, values.iter().map(|v| v.value))
-                }),
+                cursor
+                    .as_ref()
+                    .map(|(values, labels)| (values.as_slice(), *labels)),
             );
             for (order, case) in cases.iter().enumerate() {
                 let width_pt = chart_marks::curve_width_pt(kind, order, cases.len());

@@ -7,6 +7,8 @@ pub mod charts;
 pub mod heatmap;
 pub mod overlay;
 mod plate_label;
+#[cfg(test)]
+mod test_curves;
 pub mod ticks;
 pub mod wording;
 
