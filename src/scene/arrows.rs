@@ -59,4 +59,51 @@ pub(super) fn add(scene: &mut Scene, com: Vec3, force_n: Vec3, scale_m_per_n: f3
             .solids
             .push(solid.with_layer(Layer::Overlay).with_emissive(0.35));
     }
+    scene
+        .label_keep_clear
+        .extend(keep_clear_along(base, direction * length));
+}
+
+/// Spheres as wide as the arrow's head, side by side from `base` along `arrow`, which labels
+/// keep off: "COM" and "start" were drawn touching the arrow.
+fn keep_clear_along(base: Vec3, arrow: Vec3) -> impl Iterator<Item = (Vec3, f32)> {
+    let radius_m = 2.2 * FORCE_ARROW_RADIUS_M;
+    let count = (arrow.length() / (2.0 * radius_m)).ceil().max(1.0) as usize;
+    (0..count).map(move |k| {
+        let along = (k as f32 + 0.5) / count as f32;
+        (base + arrow * along, radius_m)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_kept_clear_spheres_cover_the_whole_arrow_and_no_more() {
+        let base = Vec3::new(0.1, -0.2, 0.05);
+        for arrow in [
+            Vec3::new(0.0, 0.0, 0.12),
+            Vec3::new(0.03, -0.02, 0.0),
+            Vec3::X * 1e-3,
+        ] {
+            let spheres: Vec<(Vec3, f32)> = keep_clear_along(base, arrow).collect();
+            // Every point of the shaft lies in a sphere (spheres of radius r every 2r at most).
+            for step in 0..=200 {
+                let point = base + arrow * (step as f32 / 200.0);
+                assert!(
+                    spheres
+                        .iter()
+                        .any(|&(centre, r)| centre.distance(point) <= r + 1e-6),
+                    "{point} of {arrow} is uncovered"
+                );
+            }
+            // None reaches further than a sphere's radius beyond either end.
+            for &(centre, r) in &spheres {
+                let t = (centre - base).dot(arrow) / arrow.length_squared();
+                assert!((0.0..=1.0).contains(&t), "{centre} is off the arrow");
+                assert!(r <= 2.2 * FORCE_ARROW_RADIUS_M + 1e-7);
+            }
+        }
+    }
 }

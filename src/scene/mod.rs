@@ -192,7 +192,7 @@ pub struct Scene {
     /// Text for the front end to draw over the picture.
     pub labels: Vec<Label>,
     /// Spheres (centre, radius in metres) that labels keep off where they have another place:
-    /// the COM marker, which a "+y" or a "start" covered.
+    /// the COM marker, which a "+y" or a "start" covered, and the force arrows.
     pub label_keep_clear: Vec<(Vec3, f32)>,
     /// The legend's rows, top to bottom.
     pub legend: Vec<LegendEntry>,
