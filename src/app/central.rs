@@ -17,7 +17,7 @@ use crate::physics::workspace::{self, WorkspaceBox};
 const REACHABLE_ROWS: usize = 17;
 const REACHABLE_COLUMNS: usize = 32;
 use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
-use crate::ui::{colour32, overlay};
+use crate::ui::{axes, colour32, overlay};
 
 /// The 3D view's share of the width when presentation mode puts the chart beside it.
 const VIEW_SHARE_BESIDE_CHART: f32 = 0.55;
@@ -230,6 +230,8 @@ impl OrthoglideApp {
         self.screen.report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
         self.view_overlays(ui, rect, &legend);
         if let Some((axis, coordinate)) = output.proposed_coordinate_m {
+            // The hint has taught what it says: it would only cover the view from now on.
+            self.screen.show_hint = false;
             let mut proposed = target;
             proposed[axis] = coordinate;
             self.propose_target(proposed);
@@ -272,11 +274,18 @@ impl OrthoglideApp {
         }
     }
 
-    /// The dismissable hint at the top left and the legend at the bottom left of the view.
+    /// The dismissable hint at the top left, the axes at the top right and the legend at the
+    /// bottom left of the view.
     fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
         let ctx = ui.ctx().clone();
         let presenting = self.screen.layout == Layout::Presentation;
-        if self.screen.show_hint && !presenting {
+        let hinting = self.screen.show_hint && !presenting;
+        // On a phone the hint spans the view's width, and the axes would stick out beside it.
+        if !(hinting && self.screen.layout == Layout::Narrow) {
+            let camera = &self.view.camera;
+            axes::paint_axes(&ui.painter_at(rect), rect, camera, 14.0, scene.background);
+        }
+        if hinting {
             egui::Area::new(egui::Id::unique("first look hint"))
                 .fixed_pos(rect.left_top() + Vec2::splat(8.0))
                 .order(egui::Order::Foreground)

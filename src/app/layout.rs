@@ -6,8 +6,8 @@ use crate::ui::charts::TimeAxis;
 /// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack.
 pub(super) const NARROW_BELOW_CSS_PX: f32 = 700.0;
 
-/// Below this height (CSS pixels) a wide presentation window gets its chart beside the view.
-const PRESENTATION_CHART_BESIDE_BELOW_CSS_PX: f32 = 600.0;
+/// A presentation window at least this much wider than tall gets its chart beside the view.
+const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
 
 /// The arrangement of the window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,12 +56,11 @@ impl Layout {
     }
 
     /// Whether presentation mode puts its chart beside the 3D view rather than below it: on a
-    /// short, wide window (a 640x360 one) the chart below left the view a 95 px strip.
+    /// wide screen (16:9 projectors). Below, the chart left the view a strip about four times
+    /// as wide as tall (a 95 px one at 640x360), the robot small in the middle of empty floor.
     pub(super) fn presentation_chart_beside(ctx: &egui::Context) -> bool {
-        // A point is `zoom_factor` CSS pixels.
-        let window = ctx.content_rect() * ctx.zoom_factor();
-        window.height() < PRESENTATION_CHART_BESIDE_BELOW_CSS_PX
-            && window.width() > 1.4 * window.height()
+        let window = ctx.content_rect();
+        window.width() > PRESENTATION_CHART_BESIDE_ASPECT * window.height()
     }
 
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets

@@ -91,12 +91,15 @@ impl OrthoglideApp {
             Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
         let clicked = button.clicked();
         ui.add(
+            // "for 1 loop" beside *Record* reads as what the button records; "1 loop" alone
+            // read as a button of its own.
             egui::DragValue::new(&mut self.record.loops)
                 .range(1..=20)
+                .prefix("for ")
                 .custom_formatter(|loops, _| loops_label(loops))
                 .custom_parser(parse_loops),
         )
-        .on_hover_text("How many loops of the motion a recording holds");
+        .on_hover_text("How many loops of the motion a recording holds: drag or type to change");
         if clicked {
             self.start_recording(now_s);
         }

@@ -10,7 +10,7 @@ use super::handles::{HandlesOnScreen, add_handles, dragged_coordinate_m};
 use super::quality::{FULL, Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
-use crate::ui::{axes, overlay};
+use crate::ui::overlay;
 
 /// Renderer state that lives in egui-wgpu's callback resources, as the paint callback needs it.
 pub struct ViewportResources {
@@ -382,7 +382,5 @@ fn paint(
             make_spare,
         },
     ));
-    let painter = ui.painter_at(rect);
-    overlay::paint_labels(&painter, rect, &scene, camera, 14.0);
-    axes::paint_axes(&painter, rect, camera, 14.0, scene.background);
+    overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
 }

@@ -18,7 +18,8 @@ pub fn screen_axes(camera: &OrbitCamera) -> [(Vec2, f32); 3] {
     })
 }
 
-/// Draws the gizmo in `rect`'s bottom-right corner, its labels at `font_size`.
+/// Draws the gizmo in `rect`'s top-right corner, its labels at `font_size`: the camera looks
+/// down on the robot, so above it and right of the vertical rail is the emptiest part of a view.
 pub fn paint_axes(
     painter: &egui::Painter,
     rect: Rect,
@@ -29,7 +30,7 @@ pub fn paint_axes(
     // Smaller in a small view, where a corner is part of the robot's picture.
     let length_pt = (2.2 * font_size).min(0.1 * rect.width().min(rect.height()));
     let margin = length_pt + 1.2 * font_size;
-    let centre = Pos2::new(rect.right() - margin, rect.bottom() - margin);
+    let centre = Pos2::new(rect.right() - margin, rect.top() + margin);
     let named = [
         (palette::AXIS_X, "+x"),
         (palette::AXIS_Y, "+y"),
@@ -41,6 +42,12 @@ pub fn paint_axes(
     order.sort_by(|&a, &b| on_screen[a].1.total_cmp(&on_screen[b].1));
     let font = FontId::proportional(font_size);
     let halo = colour32(background);
+    // A veil of the background keeps the gizmo legible where the robot reaches the corner.
+    painter.circle_filled(
+        centre,
+        length_pt + 1.1 * font_size,
+        colour32(background.with_alpha(170)),
+    );
     for axis in order {
         let ((direction, _), (colour, name)) = (on_screen[axis], named[axis]);
         let tip = centre + direction * length_pt;
