@@ -214,11 +214,17 @@ fn a_projector_sees_the_robot_fill_the_view() {
         let mut harness = sized_harness("present=1", (width, height), Some(sink.clone()));
         harness.run_steps(6);
         let summary = summary(&sink);
-        let [_, _, _, view_height] = rect(&summary["viewport_px"]);
+        let [view_x, _, view_width, view_height] = rect(&summary["viewport_px"]);
         let [_, _, _, robot_height] = rect(&summary["robot_px"]);
         assert!(
             robot_height >= 0.5 * view_height,
             "{width}x{height}: the robot is {robot_height:.0} px of a {view_height:.0} px view"
+        );
+        // A 16:9 screen has the chart beside the view, which is most of the window's height.
+        let [chart_x, ..] = rect(&summary["charts_px"]);
+        assert!(
+            chart_x >= view_x + view_width && view_height >= 0.6 * f64::from(height),
+            "{width}x{height}: the chart at x {chart_x:.0}, the view {view_width:.0} x {view_height:.0}"
         );
         if width == 1280.0 {
             harness.snapshot_options("app_presentation_720p", &options());
