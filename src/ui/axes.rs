@@ -29,7 +29,9 @@ pub fn paint_axes(
 ) {
     // Smaller in a small view, where a corner is part of the robot's picture.
     let length_pt = (2.2 * font_size).min(0.1 * rect.width().min(rect.height()));
-    let margin = length_pt + 1.2 * font_size;
+    // Room for a label beyond an axis pointing straight up or sideways: 0.8 font sizes to its
+    // centre, half its height or width (about 0.7) beyond, and a little air.
+    let margin = length_pt + 1.7 * font_size;
     let centre = Pos2::new(rect.right() - margin, rect.top() + margin);
     let named = [
         (palette::AXIS_X, "+x"),

@@ -47,7 +47,13 @@ pub fn paint_labels(
         let Some(spot) = spot else {
             continue;
         };
-        // A halo in the background colour keeps text readable over lines.
+        // A veil and a halo in the background colour keep text readable over the robot's dark
+        // parts and over lines ("COM" on the vertical rail read poorly with the halo alone).
+        painter.rect_filled(
+            spot.expand(1.5),
+            3.0,
+            colour32(scene.background.with_alpha(150)),
+        );
         for offset in [
             Vec2::new(1.0, 0.0),
             Vec2::new(-1.0, 0.0),
