@@ -113,7 +113,6 @@ impl OrthoglideApp {
         }
     }
 
-    /// The one chart a projector audience needs: |F|(t) of both cases, with the cursor.
     /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
     /// beside the 3D view.
     pub(super) fn presentation_bottom(&mut self, ui: &mut egui::Ui) {
@@ -127,7 +126,8 @@ impl OrthoglideApp {
         });
     }
 
-    /// The force chart of presentation mode, `height` points tall.
+    /// The one chart a projector audience needs, `height` points tall: |F|(t) of both cases,
+    /// with the cursor.
     pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui, height: f32) {
         let cases = charts::case_series(&self.solution);
         let top = ui.cursor().min;

@@ -52,13 +52,14 @@ impl InstanceTexture {
         device.limits().max_texture_dimension_2d as usize * INSTANCES_PER_ROW as usize
     }
 
-    /// Uploads `instances` (at most `max_instances`) from instance 0; true when the texture had
-    /// to be made anew, so that whatever binds its view must be made again.
+    /// Uploads `instances` (at most `max_instances`) from instance 0, padding them to whole
+    /// rows in place so that one copy uploads the frame; true when the texture had to be made
+    /// anew, so that whatever binds its view must be made again.
     pub(super) fn write(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        instances: &[InstanceData],
+        instances: &mut Vec<InstanceData>,
     ) -> bool {
         let rows_needed = rows_for(instances.len());
         let grown = rows_needed > self.rows;
@@ -66,9 +67,7 @@ impl InstanceTexture {
             let max_rows = device.limits().max_texture_dimension_2d;
             *self = Self::new(device, rows_needed.next_power_of_two().min(max_rows));
         }
-        // Whole rows, the last one padded, so that one copy uploads the frame.
-        let mut padded = instances.to_vec();
-        padded.resize(
+        instances.resize(
             (rows_needed * INSTANCES_PER_ROW) as usize,
             InstanceData::zeroed(),
         );
@@ -80,7 +79,7 @@ impl InstanceTexture {
                     origin: wgpu::Origin3d::ZERO,
                     aspect: wgpu::TextureAspect::All,
                 },
-                bytemuck::cast_slice(&padded),
+                bytemuck::cast_slice(instances),
                 wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(INSTANCES_PER_ROW * size_of::<InstanceData>() as u32),

@@ -282,8 +282,13 @@ impl SceneRenderer {
         let mut ordered = order::draw_order(&scene.solids, eye);
         ordered.truncate(InstanceTexture::max_instances(device));
         self.runs = order::draw_runs(&ordered);
-        let instance_data: Vec<InstanceData> = ordered.iter().map(|s| to_instance(s)).collect();
-        if self.instances.write(device, queue, &instance_data) {
+        // Room for the padding to whole texture rows, so that it costs no second allocation.
+        let rows_capacity = ordered
+            .len()
+            .next_multiple_of(instances::INSTANCES_PER_ROW as usize);
+        let mut instance_data: Vec<InstanceData> = Vec::with_capacity(rows_capacity);
+        instance_data.extend(ordered.iter().map(|s| to_instance(s)));
+        if self.instances.write(device, queue, &mut instance_data) {
             self.globals_bind_group = globals_bind_group(
                 device,
                 &self.shared.globals_layout,

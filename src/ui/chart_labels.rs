@@ -298,16 +298,16 @@ pub(super) fn peak_labels(
         .zip(extremes)
         .enumerate()
         .map(|(index, (case, extreme))| {
+            if read_at_cursor.contains(&index) {
+                // The cursor's label says it; moved aside, this one sat on the other curve.
+                return None;
+            }
             let others: Vec<&[Sample]> = cases
                 .iter()
                 .enumerate()
                 .filter(|&(other, _)| other != index)
                 .map(|(_, other)| other.samples)
                 .collect();
-            if read_at_cursor.contains(&index) {
-                // The cursor's label says it; moved aside, this one sat on the other curve.
-                return None;
-            }
             peak_label(plot, &placing, case, (*extreme)?, &others)
         })
         .collect();
