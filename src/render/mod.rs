@@ -155,6 +155,8 @@ pub struct SceneRenderer {
     overlay_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     instances: InstanceTexture,
+    /// This frame's instances on their way to `instances`, kept for its allocation.
+    instance_scratch: Vec<InstanceData>,
     lines: DynamicBuffer,
     runs: Vec<order::DrawRun>,
     line_vertex_count: u32,
@@ -233,6 +235,7 @@ impl SceneRenderer {
             globals_buffer,
             globals_bind_group,
             instances,
+            instance_scratch: Vec::new(),
             lines: DynamicBuffer::new(device, "orthoglide lines", wgpu::BufferUsages::VERTEX),
             runs: Vec::new(),
             line_vertex_count: 0,
@@ -282,13 +285,14 @@ impl SceneRenderer {
         let mut ordered = order::draw_order(&scene.solids, eye);
         ordered.truncate(InstanceTexture::max_instances(device));
         self.runs = order::draw_runs(&ordered);
-        // Room for the padding to whole texture rows, so that it costs no second allocation.
-        let rows_capacity = ordered
-            .len()
-            .next_multiple_of(instances::INSTANCES_PER_ROW as usize);
-        let mut instance_data: Vec<InstanceData> = Vec::with_capacity(rows_capacity);
+        // Reused from frame to frame (with its padding to whole texture rows), rather than a
+        // new 70 kB buffer each frame.
+        let mut instance_data = std::mem::take(&mut self.instance_scratch);
+        instance_data.clear();
         instance_data.extend(ordered.iter().map(|s| to_instance(s)));
-        if self.instances.write(device, queue, &mut instance_data) {
+        let regrown = self.instances.write(device, queue, &mut instance_data);
+        self.instance_scratch = instance_data;
+        if regrown {
             self.globals_bind_group = globals_bind_group(
                 device,
                 &self.shared.globals_layout,
