@@ -22,16 +22,16 @@ pub struct LinkMotion {
 pub struct DynamicsModel {
     /// Multiplies rho_i'' in actuator i's own equation: slider, the legs' translation
     /// ((1 - lambda)^2) and spin (I / L^2).
-    actuator_coefficient_kg: f64,
+    pub(crate) actuator_coefficient_kg: f64,
     /// (m1 (1 - lambda) + m2) g: the weight carried along with the sliders.
-    actuator_weight_n: Vec3,
+    pub(crate) actuator_weight_n: Vec3,
     /// (3 lambda m1 + m3) g: the weight carried along with the platform.
-    platform_weight_n: Vec3,
+    pub(crate) platform_weight_n: Vec3,
     /// Multiplies P x P'': platform, legs' translation (lambda^2) and spin (3 I / L^2).
-    platform_coefficient_kg: f64,
+    pub(crate) platform_coefficient_kg: f64,
     /// lambda (1 - lambda) m1 - I / L^2: the legs' coupling of slider and platform, in the
     /// moment (times rho x P'' + P x rho'') and in both loads of the actuator forces.
-    cross_coefficient_kg: f64,
+    pub(crate) cross_coefficient_kg: f64,
     /// Multiplies (rho_z'', rho_x'', rho_y''): the sliders' offset mass centres, m2 mu l.
     slider_offset_coefficient_kgm: f64,
 }

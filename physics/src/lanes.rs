@@ -446,19 +446,29 @@ pub(crate) fn shaking_moment_nm<S: Simd>(
 #[cfg(test)]
 macro_rules! on_every_level {
     ($check:ident) => {{
-        #[allow(unused_mut, reason = "only x86 adds to the fallback's result")]
-        let mut results = vec![("fallback", $check(fearless_simd::Fallback::new()))];
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        {
-            let level = fearless_simd::Level::new();
-            if let Some(sse) = level.as_sse4_2() {
-                results.push(("sse4.2", sse.vectorize(|| $check(sse))));
-            }
-            if let Some(avx) = level.as_avx2() {
-                results.push(("avx2", avx.vectorize(|| $check(avx))));
-            }
-        }
-        results
+        // On a thread with a large stack: unoptimised, the sampler's inlined generic code keeps
+        // every temporary apart and overflowed a test thread's 2 MiB.
+        std::thread::Builder::new()
+            .stack_size(64 << 20)
+            .spawn(|| {
+                #[allow(unused_mut, reason = "only x86 adds to the fallback's result")]
+                let mut results = vec![("fallback", $check(fearless_simd::Fallback::new()))];
+                #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+                {
+                    let level = fearless_simd::Level::new();
+                    if let Some(sse) = level.as_sse4_2() {
+                        results.push(("sse4.2", sse.vectorize(|| $check(sse))));
+                    }
+                    if let Some(avx) = level.as_avx2() {
+                        results.push(("avx2", avx.vectorize(|| $check(avx))));
+                    }
+                }
+                results
+            })
+            .expect("a test thread starts")
+            .join()
+            // A failed check's panic goes on in the test's own thread, with its message.
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
     }};
 }
 #[cfg(test)]

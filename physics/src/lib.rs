@@ -7,6 +7,8 @@ pub mod com;
 pub mod dynamics;
 pub mod error;
 pub mod kinematics;
+mod lane_sampler;
+mod lane_samples;
 mod lanes;
 pub mod map;
 pub mod param_table;

@@ -141,7 +141,11 @@ impl MotionRequest {
 }
 
 /// Everything known about one instant of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+///
+/// Laid out as its 41 numbers in the order below (`repr(C)`, no padding), which is how the lanes'
+/// sampler writes it.
+#[derive(Debug, Clone, Copy, PartialEq, Default, bytemuck::Pod, bytemuck::Zeroable)]
+#[repr(C)]
 pub struct Sample {
     /// Time from the start of the motion, in seconds.
     pub t_s: f64,

@@ -4,6 +4,7 @@ use super::com::ComModel;
 use super::dynamics::{DynamicsModel, LinkMotion};
 use super::error::{Endpoint, PhysicsError, SolveError};
 use super::kinematics::{self, IkPoint, Vec3};
+use super::lane_samples;
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
 use super::solver::{self, SolverSettings};
@@ -118,6 +119,11 @@ pub fn simulate_into(
     }
     // Written in place: a copy per sample through a visitor costs a fifth of the sampler.
     samples.resize(request.samples, Sample::default());
+    // Four instants at a time where the lanes can run the whole motion; the scalar sampler
+    // otherwise, which also words any refusal.
+    if lane_samples::fill_samples(params, request, case, samples).is_some() {
+        return Ok(());
+    }
     let result = run(
         params,
         params,

@@ -97,7 +97,7 @@ impl SweepPoint {
 }
 
 /// The peaks of one case, sampled without storing a sample and without the actuator forces,
-/// four samples at a time (`peaks.rs`): on the platform's line equal to the full simulation's
+/// four samples at a time (`peaks.rs`, `lane_sampler.rs`): on the platform's line equal to the full simulation's
 /// to the last bit, on the COM's line to about 1e-11 relative (the force exactly where the plan is
 /// the robot's own).
 pub fn case_peaks(

@@ -116,7 +116,7 @@ impl OrthoglideApp {
     /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
     /// beside the 3D view.
     pub(super) fn presentation_bottom(&mut self, ui: &mut egui::Ui) {
-        let beside = Layout::presentation_chart_beside(ui.ctx());
+        let beside = self.screen.chart_beside;
         egui::Panel::bottom("playback").show(ui, |ui| {
             self.playback_bar(ui);
             if !beside {

@@ -149,7 +149,7 @@ impl OrthoglideApp {
         self.status_line(ui);
         if self.screen.layout == Layout::Presentation {
             self.presentation_overlay(ui);
-            if Layout::presentation_chart_beside(ui.ctx()) {
+            if self.screen.chart_beside {
                 let available = ui.available_rect_before_wrap();
                 let split_x = available.left() + available.width() * VIEW_SHARE_BESIDE_CHART;
                 let view_rect = egui::Rect::from_min_max(

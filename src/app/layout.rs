@@ -55,11 +55,11 @@ impl Layout {
         }
     }
 
-    /// Whether presentation mode puts its chart beside the 3D view rather than below it: on a
-    /// wide screen (16:9 projectors). Below, the chart left the view a strip about four times
-    /// as wide as tall (a 95 px one at 640x360), the robot small in the middle of empty floor.
-    pub(super) fn presentation_chart_beside(ctx: &egui::Context) -> bool {
-        let window = ctx.content_rect();
+    /// Whether presentation mode puts its chart beside the 3D view rather than below it, in
+    /// `window`: on a wide screen (16:9 projectors). Below, the chart left the view a strip about
+    /// four times as wide as tall (a 95 px one at 640x360), the robot small in the middle of
+    /// empty floor.
+    pub(super) fn chart_fits_beside(window: egui::Rect) -> bool {
         window.width() > PRESENTATION_CHART_BESIDE_ASPECT * window.height()
     }
 
@@ -91,6 +91,8 @@ pub(super) fn css_rect(rect: egui::Rect, zoom: f32) -> CssRect {
 pub(super) struct Screen {
     /// The arrangement this frame, chosen from the window's width and presentation mode.
     pub(super) layout: Layout,
+    /// In presentation, the force chart is beside the 3D view this frame (else below it).
+    pub(super) chart_beside: bool,
     /// The layout the camera was last framed for (phones are framed once, on arrival).
     pub(super) framed_layout: Option<Layout>,
     /// Where the parts are, for `summary()`.
@@ -109,6 +111,7 @@ impl Default for Screen {
     fn default() -> Self {
         Self {
             layout: Layout::Wide,
+            chart_beside: false,
             framed_layout: None,
             report: LayoutReport::default(),
             show_hint: true,

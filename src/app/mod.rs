@@ -309,6 +309,8 @@ impl eframe::App for OrthoglideApp {
         let window = ctx.content_rect();
         let css_zoom = ctx.zoom_factor();
         self.screen.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
+        self.screen.chart_beside =
+            self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window);
         let small_pt = self.screen.layout.small_text_pt();
         let small = egui::TextStyle::Small;
         if ctx

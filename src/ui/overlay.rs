@@ -31,10 +31,13 @@ pub fn paint_labels(
             })
         })
         .collect();
+    // Across the view: the camera's right vector, from the inverse of its view matrix (once a
+    // frame, not once a sphere).
+    let right = camera.view().inverse().x_axis.truncate();
     let keep_clear: Vec<Rect> = scene
         .label_keep_clear
         .iter()
-        .filter_map(|&(centre, radius_m)| screen_disc(rect, camera, centre, radius_m))
+        .filter_map(|&(centre, radius_m)| screen_disc(rect, camera, right, centre, radius_m))
         .collect();
     let spots = place_labels(
         &shown
@@ -71,17 +74,16 @@ pub fn paint_labels(
 }
 
 /// The square on screen around a world sphere of `radius_m` at `centre`, inside `rect`'s
-/// picture; `None` behind the camera.
+/// picture; `None` behind the camera. `right` is the camera's right vector in the world.
 fn screen_disc(
     rect: Rect,
     camera: &OrbitCamera,
+    right: glam::Vec3,
     centre: glam::Vec3,
     radius_m: f32,
 ) -> Option<Rect> {
     let (width, height) = (rect.width(), rect.height());
     let [x, y] = camera.project(centre, width, height)?;
-    // Across the view: the camera's right vector, from the inverse of its view matrix.
-    let right = camera.view().inverse().x_axis.truncate();
     let [edge_x, edge_y] = camera.project(centre + right * radius_m, width, height)?;
     let radius_px = Vec2::new(edge_x - x, edge_y - y).length();
     Some(Rect::from_center_size(
@@ -257,7 +259,8 @@ mod tests {
         let camera = OrbitCamera::default();
         let rect = Rect::from_min_size(Pos2::new(10.0, 20.0), Vec2::new(800.0, 600.0));
         let radius_m = 0.02;
-        let disc = screen_disc(rect, &camera, camera.target, radius_m).expect("in front");
+        let right = camera.view().inverse().x_axis.truncate();
+        let disc = screen_disc(rect, &camera, right, camera.target, radius_m).expect("in front");
         // At the target, distance d from the eye: r / (d tan(fov / 2)) of half the height.
         let half_fov = (camera.fov_y_deg / 2.0).to_radians();
         let expected_px = radius_m / (camera.distance_m * half_fov.tan()) * 300.0;

@@ -1,0 +1,387 @@
+//! Every sample of a case from the lanes' sampler: `simulate`'s buffer, four instants at a time.
+//!
+//! Each lane works out what the scalar sampler's `fill` does for its instant, in the same order,
+//! so on the platform's line every field is the scalar one to the last bit. The writer also takes
+//! the COM's line, where the poses meet the same solver tolerance by a cheaper step
+//! (`lane_sampler.rs`) and the commanded COM motion is kept exactly; `fill_samples` says why
+//! `simulate` does not use it there yet.
+
+use fearless_simd::dispatch;
+use fearless_simd::prelude::*;
+
+use super::com::ComModel;
+use super::dynamics::DynamicsModel;
+use super::kinematics::Vec3;
+use super::lane_sampler::{self, Instants, LaneSink};
+use super::lanes::{self, LANES, Lanes, Mat3Lanes, Vec3Lanes, splat};
+use super::params::RobotParams;
+use super::plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
+
+/// Fills `samples` (one slot per sample of `request`) with the case run on `params`, or `None`
+/// where the scalar sampler must decide; `samples` may then hold part of the motion.
+///
+/// Only the platform's line is taken: there the lanes give the scalar sampler's bits, so a
+/// motion stored here and one streamed by the scalar sampler (`for_each_sample`, which the CLI's
+/// summaries and exports use) are the same motion. On the COM's line the lanes solve four
+/// stretches at once, which a sampler that hands out samples in time order cannot do without
+/// holding most of the motion, and their poses differ from the scalar ones within the solver's
+/// tolerance: the app's figures would then differ from the CLI's in the last digits.
+pub(crate) fn fill_samples(
+    params: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    samples: &mut [Sample],
+) -> Option<()> {
+    if samples.len() != request.samples || case.mode != PlanningMode::PlatformLine {
+        return None;
+    }
+    dispatch!(lane_sampler::level(), simd => fill_on(simd, params, request, case, samples))
+}
+
+/// `fill_samples` on one instruction set.
+#[inline(always)]
+fn fill_on<S: Simd>(
+    simd: S,
+    params: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    samples: &mut [Sample],
+) -> Option<()> {
+    let mut writer = SampleWriter {
+        com: ComModel::new(params),
+        dynamics: DynamicsModel::new(params),
+        samples,
+    };
+    lane_sampler::run(simd, params, params, request, case, &mut writer)
+}
+
+/// Writes each lane's sample into its slot; the plan is the robot's own.
+struct SampleWriter<'a> {
+    com: ComModel,
+    dynamics: DynamicsModel,
+    samples: &'a mut [Sample],
+}
+
+impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
+    #[inline(always)]
+    fn take(&mut self, instants: &Instants<S>) {
+        let simd = instants.t_s.simd;
+        let (com, ik) = (&self.com, &instants.ik);
+        let (p, v, a) = (
+            &instants.platform_m,
+            &instants.velocity_mps,
+            &instants.accel_mps2,
+        );
+        let actuator_accel = instants.actuator_accel_mps2;
+        let actuator_speed = ik.jacobian.mul_vec(v);
+        // A match, not `map_or_else`: a closure may run without the SIMD target features.
+        let (com_m, com_velocity, com_accel, residual) = match &instants.commanded {
+            Some(commanded) => (
+                commanded.com_m,
+                commanded.velocity_mps,
+                commanded.accel_mps2,
+                commanded.residual_m,
+            ),
+            None => {
+                let (actuator_share, platform_share) = (
+                    splat(simd, com.actuator_share()),
+                    splat(simd, com.platform_share()),
+                );
+                (
+                    lanes::com_of_state(com, &ik.actuators_m, p),
+                    actuator_speed
+                        .scale(actuator_share)
+                        .add(v.scale(platform_share)),
+                    actuator_accel
+                        .scale(actuator_share)
+                        .add(a.scale(platform_share)),
+                    splat(simd, 0.0),
+                )
+            }
+        };
+        let force = com_accel.scale(splat(simd, com.total_mass_kg));
+        let moment =
+            lanes::shaking_moment_nm(&self.dynamics, p, a, &ik.actuators_m, &actuator_accel);
+        let actuator_forces = actuator_forces_n(&self.dynamics, a, &actuator_accel, &ik.jacobian);
+        let actuator_powers = Vec3Lanes {
+            x: actuator_forces.x * actuator_speed.x,
+            y: actuator_forces.y * actuator_speed.y,
+            z: actuator_forces.z * actuator_speed.z,
+        };
+        let words = [
+            instants.t_s,
+            p.x,
+            p.y,
+            p.z,
+            v.x,
+            v.y,
+            v.z,
+            a.x,
+            a.y,
+            a.z,
+            ik.actuators_m.x,
+            ik.actuators_m.y,
+            ik.actuators_m.z,
+            actuator_speed.x,
+            actuator_speed.y,
+            actuator_speed.z,
+            actuator_accel.x,
+            actuator_accel.y,
+            actuator_accel.z,
+            com_m.x,
+            com_m.y,
+            com_m.z,
+            com_velocity.x,
+            com_velocity.y,
+            com_velocity.z,
+            com_accel.x,
+            com_accel.y,
+            com_accel.z,
+            force.x,
+            force.y,
+            force.z,
+            moment.x,
+            moment.y,
+            moment.z,
+            actuator_forces.x,
+            actuator_forces.y,
+            actuator_forces.z,
+            actuator_powers.x,
+            actuator_powers.y,
+            actuator_powers.z,
+            residual,
+        ];
+        self.store(simd, &instants.indices, &words);
+    }
+}
+
+/// The numbers of a sample, in the order of its fields.
+const WORDS: usize = std::mem::size_of::<Sample>() / std::mem::size_of::<f64>();
+
+impl SampleWriter<'_> {
+    /// Writes word w of lane i's sample from `words[w]`, four words of a sample per store: the
+    /// lanes hold one word of four samples, so each group of four is transposed first. Stored
+    /// one number at a time, the 41 numbers of a sample took a third of a platform-line sample.
+    #[inline(always)]
+    fn store<S: Simd>(&mut self, simd: S, indices: &[usize; LANES], words: &[Lanes<S>; WORDS]) {
+        let (groups, last) = words.as_chunks::<LANES>();
+        for (group, &[a, b, c, d]) in groups.iter().enumerate() {
+            let rows = transpose(a, b, c, d);
+            for (row, &index) in rows.into_iter().zip(indices) {
+                if let Some(slot) = self.samples.get_mut(index) {
+                    let (chunks, _) =
+                        bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot).as_chunks_mut::<LANES>();
+                    simd.store_array_f64x4(row, &mut chunks[group]);
+                }
+            }
+        }
+        for (offset, word) in last.iter().enumerate() {
+            let w = groups.len() * LANES + offset;
+            for (lane, &index) in indices.iter().enumerate() {
+                if let Some(slot) = self.samples.get_mut(index) {
+                    bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot)[w] = word[lane];
+                }
+            }
+        }
+    }
+}
+
+/// Row i holds lane i of a, b, c and d.
+#[inline(always)]
+fn transpose<S: Simd>(a: Lanes<S>, b: Lanes<S>, c: Lanes<S>, d: Lanes<S>) -> [Lanes<S>; LANES] {
+    // [a0 b0 a1 b1], [a2 b2 a3 b3], and the same of c and d.
+    let (ab_low, ab_high) = (a.zip_low(b), a.zip_high(b));
+    let (cd_low, cd_high) = (c.zip_low(d), c.zip_high(d));
+    let ((ab0, ab1), (ab2, ab3)) = (ab_low.split(), ab_high.split());
+    let ((cd0, cd1), (cd2, cd3)) = (cd_low.split(), cd_high.split());
+    [
+        ab0.combine(cd0),
+        ab1.combine(cd1),
+        ab2.combine(cd2),
+        ab3.combine(cd3),
+    ]
+}
+
+/// `DynamicsModel::actuator_forces_n` for four instants, sum for sum: f = q_rho + J^-T q_P.
+#[inline(always)]
+fn actuator_forces_n<S: Simd>(
+    dynamics: &DynamicsModel,
+    p_acc: &Vec3Lanes<S>,
+    rho_acc: &Vec3Lanes<S>,
+    jacobian: &Mat3Lanes<S>,
+) -> Vec3Lanes<S> {
+    let simd = p_acc.x.simd;
+    let weight = |w: &Vec3| Vec3Lanes::splat(simd, w);
+    let cross = splat(simd, dynamics.cross_coefficient_kg);
+    let along_sliders = rho_acc
+        .scale(splat(simd, dynamics.actuator_coefficient_kg))
+        .add(p_acc.scale(cross))
+        .sub(weight(&dynamics.actuator_weight_n));
+    let along_platform = p_acc
+        .scale(splat(simd, dynamics.platform_coefficient_kg))
+        .add(rho_acc.scale(cross))
+        .sub(weight(&dynamics.platform_weight_n));
+    along_sliders.add(solve_transposed(jacobian, &along_platform))
+}
+
+/// `dynamics::solve_transposed` for four matrices: y with J^T y = b by Cramer's rule on J's rows.
+#[inline(always)]
+fn solve_transposed<S: Simd>(jacobian: &Mat3Lanes<S>, b: &Vec3Lanes<S>) -> Vec3Lanes<S> {
+    let [r0, r1, r2] = jacobian.rows;
+    let (c0, c1, c2) = (r1.cross(r2), r2.cross(r0), r0.cross(r1));
+    let determinant: Lanes<S> = r0.dot(&c0);
+    Vec3Lanes {
+        x: b.dot(&c0) / determinant,
+        y: b.dot(&c1) / determinant,
+        z: b.dot(&c2) / determinant,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::on_every_level;
+    use crate::sampling;
+
+    /// The scalar sampler's samples of a case, through its visitor (which never takes the lanes).
+    fn scalar_samples(
+        params: &RobotParams,
+        request: &MotionRequest,
+        case: &CaseSpec,
+    ) -> Vec<Sample> {
+        let mut samples = Vec::with_capacity(request.samples);
+        sampling::for_each_sample(params, params, request, case, sampling::Detail::Full, |s| {
+            samples.push(*s)
+        })
+        .expect("the motion is reachable");
+        samples
+    }
+
+    /// Both paper cases and a diagonal motion with the quintic on the COM line, through the lanes
+    /// on one instruction set.
+    fn lane_runs<S: Simd>(simd: S) -> Vec<(CaseSpec, MotionRequest, Option<Vec<Sample>>)> {
+        let params = RobotParams::default();
+        let paper = MotionRequest::paper();
+        let diagonal = MotionRequest {
+            from_m: Vec3::new(-0.05, 0.03, 0.02),
+            to_m: Vec3::new(0.06, -0.04, 0.07),
+            samples: 333,
+            ..paper
+        };
+        let [quintic, bang_bang] = CaseSpec::PAPER;
+        let com_quintic = CaseSpec {
+            mode: PlanningMode::ComLine,
+            ..quintic
+        };
+        [
+            (quintic, paper),
+            (bang_bang, paper),
+            (quintic, diagonal),
+            (com_quintic, diagonal),
+        ]
+        .into_iter()
+        .map(|(case, request)| {
+            let mut samples = vec![Sample::default(); request.samples];
+            let filled = fill_on(simd, &params, &request, &case, &mut samples);
+            (case, request, filled.map(|()| samples))
+        })
+        .collect()
+    }
+
+    #[test]
+    fn on_the_platform_line_every_field_is_the_scalar_samplers_to_the_last_bit() {
+        let params = RobotParams::default();
+        for (set, runs) in on_every_level!(lane_runs) {
+            for (case, request, samples) in runs {
+                if case.mode != PlanningMode::PlatformLine {
+                    continue;
+                }
+                let samples = samples.unwrap_or_else(|| panic!("{set} {case}: the lanes ran"));
+                assert_eq!(
+                    samples,
+                    scalar_samples(&params, &request, &case),
+                    "{set} {case}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn on_the_com_line_the_samples_meet_the_scalar_ones_within_the_solver_tolerance() {
+        let params = RobotParams::default();
+        for (set, runs) in on_every_level!(lane_runs) {
+            for (case, request, samples) in runs {
+                if case.mode != PlanningMode::ComLine {
+                    continue;
+                }
+                let samples = samples.unwrap_or_else(|| panic!("{set} {case}: the lanes ran"));
+                let scalar = scalar_samples(&params, &request, &case);
+                for (k, (lane, scalar)) in samples.iter().zip(&scalar).enumerate() {
+                    let at = format!("{set} {case} sample {k}");
+                    // The commanded motion is computed the same way in both: bit for bit.
+                    assert_eq!(lane.t_s, scalar.t_s, "{at}");
+                    assert_eq!(lane.com_m, scalar.com_m, "{at}");
+                    assert_eq!(lane.com_velocity_mps, scalar.com_velocity_mps, "{at}");
+                    assert_eq!(lane.force_n, scalar.force_n, "{at}");
+                    // Both poses are within 1e-12 m of the same COM target through a map whose
+                    // inverse is a few times unity: they agree to a few 1e-12 m.
+                    assert!((lane.platform_m - scalar.platform_m).amax() < 1e-11, "{at}");
+                    assert!(
+                        (lane.actuators_m - scalar.actuators_m).amax() < 1e-11,
+                        "{at}"
+                    );
+                    assert!(lane.solver_residual_m < 1e-12, "{at}");
+                    // The rates follow from the pose through smooth maps: relative 1e-9.
+                    let close = |a: Vec3, b: Vec3, what: &str| {
+                        let scale = b.amax().max(1e-3);
+                        assert!((a - b).amax() < 1e-9 * scale, "{at} {what}: {a} vs {b}");
+                    };
+                    close(
+                        lane.platform_velocity_mps,
+                        scalar.platform_velocity_mps,
+                        "p'",
+                    );
+                    close(lane.platform_accel_mps2, scalar.platform_accel_mps2, "p''");
+                    close(lane.actuator_speed_mps, scalar.actuator_speed_mps, "rho'");
+                    close(
+                        lane.actuator_accel_mps2,
+                        scalar.actuator_accel_mps2,
+                        "rho''",
+                    );
+                    close(lane.moment_nm, scalar.moment_nm, "M");
+                    close(lane.actuator_forces_n, scalar.actuator_forces_n, "f");
+                    close(lane.actuator_powers_w, scalar.actuator_powers_w, "P");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_motion_the_lanes_cannot_run_or_do_not_take_is_left_to_the_scalar_sampler() {
+        let params = RobotParams::default();
+        let [quintic, bang_bang] = CaseSpec::PAPER;
+        // The end lies beyond the x leg's reach (y^2 + z^2 > L^2 there).
+        let unreachable = MotionRequest {
+            to_m: Vec3::new(0.0, 0.25, 0.25),
+            ..MotionRequest::paper()
+        };
+        // The COM's line is the scalar sampler's (see `fill_samples`).
+        for (case, request) in [(quintic, unreachable), (bang_bang, MotionRequest::paper())] {
+            let mut samples = vec![Sample::default(); request.samples];
+            assert!(
+                fill_samples(&params, &request, &case, &mut samples).is_none(),
+                "{case}"
+            );
+        }
+        let mut wrong_length = vec![Sample::default(); 10];
+        assert!(
+            fill_samples(
+                &params,
+                &MotionRequest::paper(),
+                &quintic,
+                &mut wrong_length
+            )
+            .is_none()
+        );
+    }
+}
