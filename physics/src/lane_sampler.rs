@@ -32,8 +32,6 @@ pub(crate) struct ComMotion<S: Simd> {
     pub(crate) com_m: Vec3Lanes<S>,
     pub(crate) velocity_mps: Vec3Lanes<S>,
     pub(crate) accel_mps2: Vec3Lanes<S>,
-    /// |S(p) - S_target| at the pose the solver settled on, as the scalar solver reports it.
-    pub(crate) residual_m: Lanes<S>,
 }
 
 /// What the sampler knows of four instants before the loads: the lanes' `sampling::Instant`.
@@ -46,6 +44,9 @@ pub(crate) struct Instants<S: Simd> {
     pub(crate) accel_mps2: Vec3Lanes<S>,
     pub(crate) ik: IkLanes<S>,
     pub(crate) actuator_accel_mps2: Vec3Lanes<S>,
+    /// |S(p) - S_target| on the planner's COM at the pose the solver settled on, as the scalar
+    /// solver reports it; zero where the platform is commanded directly.
+    pub(crate) solver_residual_m: Lanes<S>,
     /// Where the COM's motion is commanded on the planner's own robot; `None` where the COM is
     /// whatever the robot's masses make of the platform's motion.
     pub(crate) commanded: Option<ComMotion<S>>,
@@ -122,13 +123,15 @@ fn profile_at<S: Simd>(
     }
 }
 
-/// `Profile::Quintic.eval` in four lanes, operation for operation: (s, s', s'').
+/// `Profile::Quintic.eval` in four lanes, operation for operation: (s, s', s''). The clamp
+/// differs from `f64::clamp` only for a NaN, which a validated motion's tau never is.
 #[inline(always)]
 fn quintic<S: Simd>(tau: Lanes<S>) -> (Lanes<S>, Lanes<S>, Lanes<S>) {
     let simd = tau.simd;
     let tau = tau.max(splat(simd, 0.0)).min(splat(simd, 1.0));
     let c = |value| splat(simd, value);
-    let (t2, t3) = (tau * tau, tau * tau * tau);
+    let t2 = tau * tau;
+    let t3 = t2 * tau;
     (
         t3 * (c(10.0) + tau * (c(-15.0) + c(6.0) * tau)),
         t2 * (c(30.0) + tau * (c(-60.0) + c(30.0) * tau)),
@@ -186,6 +189,7 @@ fn platform_line<S: Simd>(
             accel_mps2: accel,
             ik,
             actuator_accel_mps2: actuator_accel,
+            solver_residual_m: splat(simd, 0.0),
             commanded: None,
         });
     }
@@ -287,7 +291,6 @@ fn com_line<S: Simd>(
             com_m: target,
             velocity_mps: target_velocity,
             accel_mps2: target_accel,
-            residual_m: residual,
         });
         sink.take(&Instants {
             indices,
@@ -297,6 +300,7 @@ fn com_line<S: Simd>(
             accel_mps2: accel,
             ik,
             actuator_accel_mps2: actuator_accel,
+            solver_residual_m: residual,
             commanded,
         });
         history = [platform, history[0], history[1]];

@@ -75,12 +75,11 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
         let actuator_accel = instants.actuator_accel_mps2;
         let actuator_speed = ik.jacobian.mul_vec(v);
         // A match, not `map_or_else`: a closure may run without the SIMD target features.
-        let (com_m, com_velocity, com_accel, residual) = match &instants.commanded {
+        let (com_m, com_velocity, com_accel) = match &instants.commanded {
             Some(commanded) => (
                 commanded.com_m,
                 commanded.velocity_mps,
                 commanded.accel_mps2,
-                commanded.residual_m,
             ),
             None => {
                 let (actuator_share, platform_share) = (
@@ -95,7 +94,6 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
                     actuator_accel
                         .scale(actuator_share)
                         .add(a.scale(platform_share)),
-                    splat(simd, 0.0),
                 )
             }
         };
@@ -149,7 +147,7 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
             actuator_powers.x,
             actuator_powers.y,
             actuator_powers.z,
-            residual,
+            instants.solver_residual_m,
         ];
         self.store(simd, &instants.indices, &words);
     }
@@ -160,27 +158,26 @@ const WORDS: usize = std::mem::size_of::<Sample>() / std::mem::size_of::<f64>();
 
 impl SampleWriter<'_> {
     /// Writes word w of lane i's sample from `words[w]`, four words of a sample per store: the
-    /// lanes hold one word of four samples, so each group of four is transposed first. Stored
-    /// one number at a time, the 41 numbers of a sample took a third of a platform-line sample.
+    /// lanes hold one word of four samples, so each group of four is transposed first (5 % of a
+    /// platform-line sample saved against storing a number at a time; storing at all is a
+    /// third of it). `fill_samples` checked that every index is a slot.
     #[inline(always)]
     fn store<S: Simd>(&mut self, simd: S, indices: &[usize; LANES], words: &[Lanes<S>; WORDS]) {
         let (groups, last) = words.as_chunks::<LANES>();
         for (group, &[a, b, c, d]) in groups.iter().enumerate() {
             let rows = transpose(a, b, c, d);
             for (row, &index) in rows.into_iter().zip(indices) {
-                if let Some(slot) = self.samples.get_mut(index) {
-                    let (chunks, _) =
-                        bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot).as_chunks_mut::<LANES>();
-                    simd.store_array_f64x4(row, &mut chunks[group]);
-                }
+                let slot = &mut self.samples[index];
+                let (chunks, _) =
+                    bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot).as_chunks_mut::<LANES>();
+                simd.store_array_f64x4(row, &mut chunks[group]);
             }
         }
         for (offset, word) in last.iter().enumerate() {
             let w = groups.len() * LANES + offset;
             for (lane, &index) in indices.iter().enumerate() {
-                if let Some(slot) = self.samples.get_mut(index) {
-                    bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot)[w] = word[lane];
-                }
+                bytemuck::cast_mut::<Sample, [f64; WORDS]>(&mut self.samples[index])[w] =
+                    word[lane];
             }
         }
     }
@@ -354,6 +351,25 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn simulate_stores_on_the_platform_line_what_the_scalar_sampler_streams() {
+        // Through the public entry and the run-time choice of instruction set, with a profile
+        // the lanes evaluate lane by lane and a sample count that leaves a partial last group.
+        let params = RobotParams::default();
+        let request = MotionRequest {
+            samples: 57,
+            ..MotionRequest::paper()
+        };
+        let case = CaseSpec {
+            profile: crate::profile::Profile::Cycloidal,
+            ..CaseSpec::PAPER[0]
+        };
+        let mut stored = Vec::new();
+        sampling::simulate_into(&params, &request, &case, &mut stored).expect("reachable");
+        assert_eq!(stored, scalar_samples(&params, &request, &case));
+        assert!(fill_samples(&params, &request, &case, &mut stored).is_some());
     }
 
     #[test]

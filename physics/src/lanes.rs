@@ -1,4 +1,4 @@
-//! Four instants at once in SIMD lanes: the vector and kinematics types of the loads-only sampler.
+//! Four instants at once in SIMD lanes: the vector and kinematics types of the lanes' sampler.
 //!
 //! Each lane computes what the scalar code computes for its instant, operation for operation
 //! (the same formulas in the same order, IEEE arithmetic without fused multiply-adds), so a lane
@@ -42,7 +42,7 @@ pub(crate) fn from_array<S: Simd>(simd: S, values: [f64; LANES]) -> Lanes<S> {
 /// The legs' configuration signs, one lane vector each. Written out rather than through
 /// `array::map`: a closure that is not inlined runs without the caller's target features, and
 /// then every SIMD operation in it is a function call (measured: 2-3x slower). For the same
-/// reason the hot paths here and in `peaks` call `#[inline(always)]` functions, not closures,
+/// reason the hot paths here and in `lane_sampler` call `#[inline(always)]` functions, not closures,
 /// except for closures called in place, which LLVM inlines.
 #[inline(always)]
 fn configuration_signs<S: Simd>(simd: S, geometry: &Geometry) -> [Lanes<S>; 3] {
@@ -467,7 +467,7 @@ macro_rules! on_every_level {
             })
             .expect("a test thread starts")
             .join()
-            // A failed check's panic goes on in the test's own thread, with its message.
+            // The check's thread has printed a failure's message; the test fails with it.
             .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
     }};
 }
