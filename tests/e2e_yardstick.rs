@@ -223,11 +223,12 @@ fn the_app_against_a_bare_eframe_app() {
         std::thread::sleep(Duration::from_secs(3));
         let (app_drag_fps, app_drag_frames_fps) = app_fps_while_dragging(&session);
         // Released, the still picture is redrawn at full quality by the next frame, not by the
-        // 1 s heartbeat (the frame that sees the release still draws the drag's quality).
+        // 1 s heartbeat (the frame that sees the release still draws the drag's quality). Just
+        // under the heartbeat: at 800 ms a slow VM's full-quality frame once missed it.
         session.wait_for(
             "const s = window.orthoglide.summary(); \
              return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1;",
-            Duration::from_millis(800),
+            Duration::from_millis(950),
         );
         let dragged = session.execute("return window.orthoglide.summary();");
         assert_no_console_errors(&session, "the app while dragging");
