@@ -56,19 +56,12 @@ ensure_wasm_toolchain() {
   local version
   version=$(locked_version wasm-bindgen)
   if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
-    step "cargo install wasm-bindgen-cli --version $version"
-    # The registry mirror can lag the lockfile of wasm-bindgen-cli itself: retry unlocked.
-    cargo install wasm-bindgen-cli --version "$version" --locked \
-      || cargo install wasm-bindgen-cli --version "$version"
+    step "cargo install wasm-bindgen-cli --version $version --no-default-features"
+    # Without its default TLS feature: only its test runner downloads anything, and the TLS
+    # stack (aws-lc-sys, a C build) was a minute of a cold run. The registry mirror can lag
+    # the lockfile of wasm-bindgen-cli itself: retry unlocked.
+    cargo install wasm-bindgen-cli --version "$version" --no-default-features --locked \
+      || cargo install wasm-bindgen-cli --version "$version" --no-default-features
   fi
 }
 
-# geckodriver from the crate registry, for the end-to-end test of the offline file in Firefox.
-GECKODRIVER_VERSION=0.37.1
-ensure_geckodriver() {
-  if [ "$(geckodriver --version 2>/dev/null | head -1)" != "geckodriver $GECKODRIVER_VERSION" ]; then
-    step "cargo install geckodriver --version $GECKODRIVER_VERSION"
-    cargo install geckodriver --version "$GECKODRIVER_VERSION" --locked \
-      || cargo install geckodriver --version "$GECKODRIVER_VERSION"
-  fi
-}

@@ -11,6 +11,7 @@ use support::browser::{
     Server, VirtualDisplay, WEBGL_FLAGS, assert_no_console_errors, assert_peaks_match_cli, dist,
     vec3, wait_until_running,
 };
+use support::marionette::Firefox;
 use support::webdriver::Driver;
 
 /// One browser at a time on two cores.
@@ -112,8 +113,9 @@ fn the_offline_file_runs_from_disk_in_firefox() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let offline = dist().join("orthoglide-offline.html");
     let display = VirtualDisplay::start();
-    let driver = Driver::start_gecko(&display.name);
-    let session = driver.firefox_session();
+    let profile = common::scratch_dir("firefox");
+    let firefox = Firefox::start(&display.name, &profile);
+    let session = firefox.session();
     let file_url = format!("file://{}", offline.display());
     session.navigate(&format!(
         "{file_url}?backend=webgl&to=0.05,-0.06,0.04&duration=0.8&case2=com-line/s-curve:0.3"
@@ -128,7 +130,7 @@ fn the_offline_file_runs_from_disk_in_firefox() {
     session.navigate(&format!("{file_url}?backend=webgl#to=0.02,0.03,-0.04"));
     let fragment = wait_until_running(&session);
     assert_eq!(vec3(&fragment["to"]), [0.02, 0.03, -0.04]);
-    // geckodriver has no console log; the page shows any load failure in its status line.
+    // Marionette has no console log; the page shows any load failure in its status line.
     let status = session.execute("const s = document.getElementById('status'); return s ? s.className + ': ' + s.textContent : '';");
     assert!(
         !status.as_str().unwrap_or_default().starts_with("error"),

@@ -1,11 +1,13 @@
-//! A minimal W3C WebDriver client over plain HTTP, enough to drive chromedriver and geckodriver
-//! in tests.
+//! A minimal W3C WebDriver client, enough to drive Chromium through chromedriver (plain HTTP) and
+//! Firefox through its own Marionette socket (`support::marionette`).
 
 use std::net::TcpListener;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
+
+use super::marionette::Firefox;
 
 fn agent() -> ureq::Agent {
     ureq::Agent::config_builder()
@@ -22,7 +24,7 @@ fn free_port() -> u16 {
         .expect("a free port")
 }
 
-/// A running chromedriver or geckodriver, stopped on drop.
+/// A running chromedriver, stopped on drop.
 pub struct Driver {
     process: Child,
     base: String,
@@ -40,16 +42,6 @@ impl Driver {
             port,
             "chromedriver (Debian package chromium-driver)",
         )
-    }
-
-    /// geckodriver drawing on the X display `display` (e.g. `:99`), for `firefox_session`.
-    pub fn start_gecko(display: &str) -> Self {
-        let port = free_port();
-        let mut command = Command::new("geckodriver");
-        command
-            .args(["--port", &port.to_string()])
-            .env("DISPLAY", display);
-        Self::launch(command, port, "geckodriver (cargo install geckodriver)")
     }
 
     fn launch(mut command: Command, port: u16, what: &str) -> Self {
@@ -80,28 +72,6 @@ impl Driver {
         panic!("{what} did not become ready");
     }
 
-    /// Firefox ESR in a window of the driver's display (headless Firefox has no WebGL here),
-    /// with geckodriver's fresh profile.
-    pub fn firefox_session(&self) -> Session<'_> {
-        let capabilities = json!({
-            "capabilities": {
-                "alwaysMatch": {
-                    "browserName": "firefox",
-                    "moz:firefoxOptions": {
-                        "binary": "/usr/bin/firefox-esr",
-                        "args": ["--width=1400", "--height=900"],
-                        // Mesa's llvmpipe is a software GL that Firefox would otherwise refuse.
-                        "prefs": {
-                            "webgl.force-enabled": true,
-                            "webgl.disable-fail-if-major-performance-caveat": true,
-                        },
-                    },
-                }
-            }
-        });
-        self.new_session(&capabilities)
-    }
-
     fn new_session(&self, capabilities: &Value) -> Session<'_> {
         let response = self.post_json(&format!("{}/session", self.base), capabilities);
         let id = response["value"]["sessionId"]
@@ -109,8 +79,10 @@ impl Driver {
             .unwrap_or_else(|| panic!("no session: {response}"))
             .to_string();
         Session {
-            driver: self,
-            url: format!("{}/session/{id}", self.base),
+            link: Link::WebDriver {
+                driver: self,
+                url: format!("{}/session/{id}", self.base),
+            },
         }
     }
 
@@ -159,22 +131,47 @@ impl Drop for Driver {
 
 /// One browser session, closed on drop.
 pub struct Session<'a> {
-    driver: &'a Driver,
-    url: String,
+    link: Link<'a>,
 }
 
-impl Session<'_> {
-    fn command(&self, path: &str, body: Value) -> Value {
-        let response = self
-            .driver
-            .post_json(&format!("{}/{path}", self.url), &body);
-        if let Some(error) = response["value"].get("error") {
-            panic!(
-                "WebDriver {path}: {error}: {}",
-                response["value"]["message"]
-            );
+/// How a session's commands reach the browser.
+enum Link<'a> {
+    /// chromedriver's endpoint for the session, `{base}/session/{id}`.
+    WebDriver { driver: &'a Driver, url: String },
+    /// Firefox's Marionette socket, which takes the same commands under other names.
+    Marionette(&'a Firefox),
+}
+
+impl<'a> Session<'a> {
+    pub(super) fn over_marionette(firefox: &'a Firefox) -> Self {
+        Self {
+            link: Link::Marionette(firefox),
         }
-        response["value"].clone()
+    }
+
+    /// Runs the WebDriver command at `path` (relative to the session) and returns its value.
+    fn command(&self, path: &str, body: Value) -> Value {
+        match &self.link {
+            Link::WebDriver { driver, url } => {
+                let response = driver.post_json(&format!("{url}/{path}"), &body);
+                if let Some(error) = response["value"].get("error") {
+                    panic!(
+                        "WebDriver {path}: {error}: {}",
+                        response["value"]["message"]
+                    );
+                }
+                response["value"].clone()
+            }
+            Link::Marionette(firefox) => firefox.command(marionette_name(path), body),
+        }
+    }
+
+    /// chromedriver's own endpoints, which Firefox has no counterpart of here.
+    fn chromedriver(&self, what: &str) -> (&'a Driver, &str) {
+        match &self.link {
+            Link::WebDriver { driver, url } => (driver, url),
+            Link::Marionette(_) => panic!("{what} is written for chromedriver only"),
+        }
     }
 
     /// Runs `source` in every page this session opens from now on, before the page's own
@@ -212,10 +209,10 @@ impl Session<'_> {
 
     /// A PNG of the viewport.
     pub fn screenshot(&self) -> Vec<u8> {
-        let response = self
-            .driver
+        let (driver, url) = self.chromedriver("screenshot");
+        let response = driver
             .agent
-            .get(&format!("{}/screenshot", self.url))
+            .get(&format!("{url}/screenshot"))
             .call()
             .and_then(|mut r| r.body_mut().read_json::<Value>())
             .expect("a screenshot");
@@ -266,15 +263,28 @@ impl Session<'_> {
 
     /// Browser console entries since the last call (chromedriver's log endpoint).
     pub fn console(&self) -> Vec<Value> {
-        let response = self
-            .driver
-            .post_json(&format!("{}/se/log", self.url), &json!({"type": "browser"}));
+        let (driver, url) = self.chromedriver("console");
+        let response = driver.post_json(&format!("{url}/se/log"), &json!({"type": "browser"}));
         response["value"].as_array().cloned().unwrap_or_default()
     }
 }
 
 impl Drop for Session<'_> {
     fn drop(&mut self) {
-        let _ = self.driver.agent.delete(&self.url).call();
+        // A Marionette session ends with its Firefox.
+        if let Link::WebDriver { driver, url } = &self.link {
+            let _ = driver.agent.delete(url).call();
+        }
+    }
+}
+
+/// Marionette's name for the WebDriver command at `path`: the same command, the same body.
+fn marionette_name(path: &str) -> &'static str {
+    match path {
+        "url" => "WebDriver:Navigate",
+        "execute/sync" => "WebDriver:ExecuteScript",
+        "actions" => "WebDriver:PerformActions",
+        "window/rect" => "WebDriver:SetWindowRect",
+        _ => panic!("no Marionette command for {path} here"),
     }
 }
