@@ -15,4 +15,6 @@ pub mod figure;
 pub mod cli;
 
 #[cfg(target_arch = "wasm32")]
+pub mod heap;
+#[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -104,6 +104,10 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     });
     js_sys::Reflect::set(&api, &"wasmMemoryBytes".into(), memory.as_ref())?;
     memory.forget();
+    // And the bytes the app holds in it, which a leak makes grow whatever the allocator's slack.
+    let live = Closure::<dyn Fn() -> JsValue>::new(|| JsValue::from(crate::heap::live_bytes()));
+    js_sys::Reflect::set(&api, &"heapLiveBytes".into(), live.as_ref())?;
+    live.forget();
     // The end-to-end run measures the map's cost in this very browser: the paper's motion from
     // home to every target of an N x N xy slice, both paper cases, `samples` samples each.
     let time_map = Closure::<dyn Fn(u32, u32) -> JsValue>::new(|resolution: u32, samples: u32| {
@@ -139,6 +143,7 @@ fn time_paper_map(resolution: usize, samples: usize) -> Option<f64> {
 /// Starts the app on the page's canvas (called once by the entry point).
 pub fn start() {
     crate::app::platform::mark_entry();
+    crate::heap::reserve();
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();
     install_panic_display();

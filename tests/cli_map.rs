@@ -62,16 +62,10 @@ fn map_cells_agree_with_simulate_for_their_targets() {
                     cell["peak_force_n"][case], simulated["cases"][case]["peak_force_n"],
                     "{to}"
                 );
-                // The COM line's moment comes from poses found in four restarted stretches, to
-                // the solver's 1e-12 m (tests/peaks.rs); the platform line's is exact.
-                let (mapped, simulated) = (
-                    cell["peak_moment_nm"][case].as_f64().unwrap(),
-                    simulated["cases"][case]["peak_moment_nm"].as_f64().unwrap(),
-                );
-                let allowed = if case == 0 { 0.0 } else { 1e-9 * simulated };
-                assert!(
-                    (mapped - simulated).abs() <= allowed,
-                    "{to}: {mapped} vs {simulated}"
+                // The map's lanes and `simulate`'s sample the same way: equal to the last bit.
+                assert_eq!(
+                    cell["peak_moment_nm"][case], simulated["cases"][case]["peak_moment_nm"],
+                    "{to}"
                 );
             }
             assert_eq!(

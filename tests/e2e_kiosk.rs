@@ -1,8 +1,8 @@
 //! The kiosk soak: `?kiosk=1` left running in headless Chromium (WebGL2 on SwiftShader). The
 //! README's test command runs it for a few minutes; `scripts/soak.sh HOURS` for as long as asked
-//! (`SOAK_SECONDS`). After a warm-up the wasm memory must not grow at all and the JS heap must
-//! stay within 10 %; the tour must keep moving; no console error. Figures go to
-//! target/e2e/soak_figures.json.
+//! (`SOAK_SECONDS`). After a warm-up the wasm memory must not grow at all, and the bytes the app
+//! holds in it (its allocator's count) and the JS heap must stay within 10 %; the tour must keep
+//! moving; no console error. Figures go to target/e2e/soak_figures.json.
 
 mod common;
 mod support;
@@ -18,14 +18,19 @@ use support::webdriver::{Driver, Session};
 /// What the README's test command spends on the soak.
 const DEFAULT_SOAK_S: u64 = 150;
 
-/// The wasm memory and the JS heap, in bytes.
-fn memory(session: &Session) -> (f64, f64) {
+/// The wasm memory, the bytes the app holds in it, and the JS heap, in bytes.
+fn memory(session: &Session) -> (f64, f64, f64) {
     // Collect first, so the heap figure is what stays alive, not what waits for a collection.
-    let both = session.execute(
+    let all = session.execute(
         "window.gc(); \
-         return [window.orthoglide.wasmMemoryBytes(), performance.memory.usedJSHeapSize];",
+         return [window.orthoglide.wasmMemoryBytes(), window.orthoglide.heapLiveBytes(), \
+                 performance.memory.usedJSHeapSize];",
     );
-    (both[0].as_f64().unwrap(), both[1].as_f64().unwrap())
+    (
+        all[0].as_f64().unwrap(),
+        all[1].as_f64().unwrap(),
+        all[2].as_f64().unwrap(),
+    )
 }
 
 fn median(values: &mut [f64]) -> f64 {
@@ -55,6 +60,7 @@ fn a_kiosk_runs_all_day_without_growing() {
     let warm_up = Duration::from_secs((soak_s / 5).clamp(20, 600));
     let sample_every = Duration::from_secs((soak_s / 30).clamp(3, 300));
     let mut targets: Vec<Value> = Vec::new();
+    // (live bytes, JS heap) samples in the first and last thirds after the warm-up.
     let (mut warm, mut late) = (Vec::new(), Vec::new());
     let mut warm_wasm = None;
     while started.elapsed() < Duration::from_secs(soak_s) {
@@ -65,7 +71,7 @@ fn a_kiosk_runs_all_day_without_growing() {
         if !targets.contains(&summary["to"]) {
             targets.push(summary["to"].clone());
         }
-        let (wasm, heap) = memory(&session);
+        let (wasm, live, heap) = memory(&session);
         if started.elapsed() < warm_up {
             continue;
         }
@@ -73,10 +79,10 @@ fn a_kiosk_runs_all_day_without_growing() {
         let after_warm_up = started.elapsed() - warm_up;
         let remaining = Duration::from_secs(soak_s).saturating_sub(warm_up);
         if after_warm_up < remaining / 3 {
-            warm.push(heap);
+            warm.push((live, heap));
             warm_wasm.get_or_insert(wasm);
         } else if after_warm_up > remaining * 2 / 3 {
-            late.push(heap);
+            late.push((live, heap));
         }
         if let Some(warm_wasm) = warm_wasm {
             assert_eq!(wasm, warm_wasm, "the wasm memory grew after the warm-up");
@@ -88,7 +94,15 @@ fn a_kiosk_runs_all_day_without_growing() {
         !warm.is_empty() && !late.is_empty(),
         "the soak is too short to compare"
     );
-    let (warm_heap, late_heap) = (median(&mut warm), median(&mut late));
+    let medians = |samples: &[(f64, f64)]| {
+        let (mut live, mut heap): (Vec<f64>, Vec<f64>) = samples.iter().copied().unzip();
+        (median(&mut live), median(&mut heap))
+    };
+    let ((warm_live, warm_heap), (late_live, late_heap)) = (medians(&warm), medians(&late));
+    assert!(
+        (late_live - warm_live).abs() <= 0.1 * warm_live,
+        "the app's live bytes went from {warm_live} to {late_live}"
+    );
     assert!(
         (late_heap - warm_heap).abs() <= 0.1 * warm_heap,
         "the JS heap went from {warm_heap} to {late_heap} bytes"
@@ -97,6 +111,8 @@ fn a_kiosk_runs_all_day_without_growing() {
     let figures = serde_json::json!({
         "soak_s": soak_s,
         "wasm_memory_bytes": warm_wasm,
+        "live_bytes_after_warm_up": warm_live,
+        "live_bytes_at_the_end": late_live,
         "js_heap_bytes_after_warm_up": warm_heap,
         "js_heap_bytes_at_the_end": late_heap,
         "targets_visited": targets.len(),

@@ -33,7 +33,7 @@ proptest! {
         from in pose(),
         to in pose(),
         case in case(),
-        // Below 32 samples the motion is not split; 33 and 1002 leave a ragged last group.
+        // 2 and 7 make a single or a partial second group; 33 and 1002 a ragged last group.
         samples in prop_oneof![Just(2usize), Just(7), Just(31), Just(32), Just(33), Just(201), Just(1002)],
         duration_s in 0.3..2.0f64,
         carried_kg in prop_oneof![Just(0.0), 0.1..3.0f64],
@@ -46,21 +46,10 @@ proptest! {
         match (case_peaks(&robot, &planner, &request, &case), full) {
             (Ok(peaks), Ok(full)) => {
                 let summary = full.summary;
-                // The same arithmetic on the same samples, except that the COM line's lanes
-                // restart the solver on three stretches: their poses differ by the solver's
-                // 1e-12 m tolerance, a relative change near 1e-11 in the loads (1e-9 allowed).
-                // Where the plan knows the payload, the force is the commanded M S'': exact.
-                let exact = case.mode == PlanningMode::PlatformLine;
-                for (got, want) in [
-                    (peaks.peak_force_n, summary.peak_force_n),
-                    (peaks.peak_moment_nm, summary.peak_moment_nm),
-                ] {
-                    let allowed = if exact { 0.0 } else { 1e-9 * want };
-                    prop_assert!((got - want).abs() <= allowed, "{case}: {got} vs {want}");
-                }
-                if carried_kg == 0.0 {
-                    prop_assert_eq!(peaks.peak_force_n, summary.peak_force_n);
-                }
+                // The peaks' lanes and the full simulation's sample the same way, by the same
+                // arithmetic: equal to the last bit, a payload the plan ignores or not.
+                prop_assert_eq!(peaks.peak_force_n, summary.peak_force_n, "{}", case);
+                prop_assert_eq!(peaks.peak_moment_nm, summary.peak_moment_nm, "{}", case);
             }
             (Err(lanes), Err(full)) => prop_assert_eq!(lanes.to_string(), full.to_string()),
             (lanes, full) => prop_assert!(

@@ -6,8 +6,8 @@ use std::collections::HashMap;
 use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_volume};
 use orthoglide::physics::sweep::{self, Status, SweepAxis};
 use orthoglide::physics::{
-    CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest, PlanningMode,
-    RobotParams, Vec3, kinematics,
+    CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest, RobotParams,
+    Vec3, kinematics,
 };
 
 fn request(samples: usize) -> MotionRequest {
@@ -59,20 +59,13 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
             Ok(results) => {
                 assert_eq!(cell.point.status, Status::Ok, "{:?}", cell.target_m);
                 for ((peaks, result), case) in cell.point.peaks.iter().zip(&results).zip(&cases) {
-                    // The platform line: the same samples by the same arithmetic, equal to the
-                    // last bit. The COM line's force is the commanded M S'', also exact; its
-                    // moment comes from poses that four restarted stretches of the motion find
-                    // to the solver's 1e-12 m, a relative change of about 1e-11 at 0.1 m.
-                    assert_eq!(peaks.peak_force_n, result.summary.peak_force_n);
-                    let moment_gap = (peaks.peak_moment_nm - result.summary.peak_moment_nm).abs();
-                    match case.mode {
-                        PlanningMode::PlatformLine => assert_eq!(moment_gap, 0.0),
-                        PlanningMode::ComLine => assert!(
-                            moment_gap <= 1e-9 * result.summary.peak_moment_nm,
-                            "{case} at {:?}: {moment_gap:e}",
-                            cell.target_m
-                        ),
-                    }
+                    // The same lanes sample both (the peaks and `simulate`'s samples), by the
+                    // same arithmetic: equal to the last bit on either line.
+                    assert_eq!(peaks.peak_force_n, result.summary.peak_force_n, "{case}");
+                    assert_eq!(
+                        peaks.peak_moment_nm, result.summary.peak_moment_nm,
+                        "{case}"
+                    );
                 }
                 let baseline = results[0].summary.peak_force_n;
                 let last = results[2].summary.peak_force_n;

@@ -5,9 +5,9 @@
 //! equations, solved to the same 1e-12 m on the COM by a cheaper step, so the results agree to
 //! about 1e-11. Any instant that the scalar sampler would refuse (or that the lanes cannot
 //! settle) ends the run with `None`, and the caller goes back to the scalar sampler, which words
-//! the refusal: a failed case fails as it does in `simulate`. The sinks are the peaks
-//! (`peaks.rs`, for maps and sweeps) and every sample (`lane_samples.rs`, for `simulate`'s
-//! platform line).
+//! the refusal: a failed case fails as it does in `simulate`. The groups come in time order.
+//! The sinks are the peaks (`peaks.rs`, for maps and sweeps) and every sample
+//! (`lane_samples.rs`, for `simulate`'s stored and streamed runs).
 
 use super::com::ComModel;
 use super::kinematics::Vec3;
@@ -196,19 +196,13 @@ fn platform_line<S: Simd>(
     Some(())
 }
 
-/// Below this many samples the motion is not split: the scalar sampler runs it.
-const SHORTEST_SPLIT: usize = 8 * LANES;
-
-/// How far apart two stretches may put the pose of the sample they share, in metres: both meet
-/// the solver's 1e-12 m on the COM, so a larger gap means another branch of solutions.
-const HANDOVER_M: f64 = 1e-9;
-
-/// The COM on its line. A warm start needs the poses before it, so the lanes take four
-/// stretches of the motion, not four neighbouring samples: lane j starts its stretch with a cold
-/// solve and then follows it as the scalar sampler follows the whole motion. Neighbouring
-/// stretches share a sample, where both must reach the same pose: then every lane tracks the
-/// branch of solutions that one pass from the start would. Each pose meets the scalar solver's
-/// tolerance, so the poses differ from the scalar sampler's by less than it.
+/// The COM on its line, four consecutive samples a group, each group warm-started from the one
+/// before: the cubic through its four poses, extrapolated one to four samples on, lands within
+/// O(dt^4) of each answer, and one chord step with the newest (dS/dp)^-1 nearly always meets the
+/// scalar solver's tolerance. The first group is solved by the full solver, sample after
+/// sample from the start pose, as the scalar sampler starts. The samples come in time order, so a
+/// sink may stream them; each pose meets the scalar solver's tolerance, so the poses differ from
+/// the scalar sampler's by less than it.
 #[inline(always)]
 fn com_line<S: Simd>(
     simd: S,
@@ -219,10 +213,6 @@ fn com_line<S: Simd>(
     sink: &mut impl LaneSink<S>,
 ) -> Option<()> {
     let samples = request.samples;
-    if samples < SHORTEST_SPLIT {
-        return None;
-    }
-    let (stretch, starts) = stretches(samples);
     let plan = ComModel::new(planner);
     let mismatched = planner != robot;
     let geometry = &planner.geometry;
@@ -233,47 +223,33 @@ fn com_line<S: Simd>(
         Vec3Lanes::splat(simd, &start_com),
         Vec3Lanes::splat(simd, &displacement),
     );
-    let dt = request.time_s(1);
-    let zero = Vec3Lanes::splat(simd, &Vec3::zeros());
-    let mut history = [zero; 3];
-    let mut rates = (zero, zero);
-    let mut first_poses = [Vec3::zeros(); LANES];
-    // (dS/dp)^-1 at the last poses, for the next sample's chord step.
-    let mut previous_inverse = lanes::Mat3Lanes { rows: [zero; 3] };
-    for step in 0..stretch {
-        let indices = starts.map(|first| first + step);
+    // The cubic's weights for a whole group, one to four samples past the group before.
+    let weights = extrapolation_weights(simd, [0, 1, 2, 3]);
+    // The group before's poses and the newest (dS/dp)^-1, at its last sample.
+    let mut previous: Option<([Vec3; LANES], lanes::Mat3Lanes<S>)> = None;
+    let last = samples - 1;
+    for first in (0..samples).step_by(LANES) {
+        let indices = std::array::from_fn(|i| (first + i).min(last));
         let profile = profile_at(simd, request, case, indices);
         let target = start.add(line.scale(profile.s));
-        let (platform, ik, residual) = if step == 0 {
-            first_poses = cold_starts(&plan, request, &target, &profile, &settings)?;
-            let platform = Vec3Lanes::from_vectors(simd, &first_poses);
-            let ik = lanes::evaluate(geometry, &platform)?;
-            let residual = residual_norm(&plan, &target, &ik, &platform);
-            (platform, ik, residual)
-        } else {
-            let (pose, (velocity, accel)) = (history[0], rates);
-            let predicted = if step >= 3 {
-                history[0]
-                    .sub(history[1])
-                    .scale(splat(simd, 3.0))
-                    .add(history[2])
-            } else {
-                pose.add(velocity.scale(splat(simd, dt)))
-                    .add(accel.scale(splat(simd, 0.5 * dt * dt)))
-            };
-            match chord_step(&plan, &target, &predicted, &previous_inverse, &settings) {
-                Some(stepped) => stepped,
-                None => settle(&plan, &target, &predicted, &pose, &settings)?,
-            }
-        };
-        for lane in 1..LANES {
-            if starts[lane - 1] + step == starts[lane] {
-                let reached = platform.to_vectors()[lane - 1];
-                if (reached - first_poses[lane]).amax() > HANDOVER_M {
-                    return None;
+        let (platform, ik, residual) = match &previous {
+            None => first_group(&plan, request, &target, &settings)?,
+            Some((poses, newest_inverse)) => {
+                // The last group repeats the last sample: those lanes extrapolate as far as
+                // the lane that holds it.
+                let weights = if indices[LANES - 1] == first + LANES - 1 {
+                    weights
+                } else {
+                    extrapolation_weights(simd, indices.map(|k| k - first))
+                };
+                let predicted = extrapolate(simd, poses, &weights);
+                let newest = Vec3Lanes::splat(simd, &poses[LANES - 1]);
+                match chord_step(&plan, &target, &predicted, newest_inverse, &settings) {
+                    Some(stepped) => stepped,
+                    None => settle(&plan, &target, &predicted, &newest, &settings)?,
                 }
             }
-        }
+        };
         let target_velocity = line.scale(profile.ds_per_s);
         let target_accel = line.scale(profile.dds_per_s2);
         let (inverse, invertible) = lanes::com_jacobian(&plan, &ik).inverse_masked();
@@ -303,43 +279,69 @@ fn com_line<S: Simd>(
             solver_residual_m: residual,
             commanded,
         });
-        history = [platform, history[0], history[1]];
-        rates = (velocity, accel);
-        previous_inverse = inverse;
+        previous = Some((platform.to_vectors(), inverse.lane(LANES - 1)));
     }
     Some(())
 }
 
-/// The length of the four stretches and where each starts: the shortest length whose four
-/// copies cover the motion with at least one sample shared at each join.
-fn stretches(samples: usize) -> (usize, [usize; LANES]) {
-    let stretch = (samples + LANES - 1).div_ceil(LANES);
-    let starts = std::array::from_fn(|lane| lane * (samples - stretch) / (LANES - 1));
-    (stretch, starts)
-}
-
-/// Each stretch's first pose by the full solver, from the point as far along the platform's
-/// line as its target is along the COM's (the COM map is close to affine, so that point is
-/// close).
+/// The first group's poses by the full solver, each from the pose before (the first from the
+/// start pose, as the scalar sampler solves it), with their kinematics and residuals.
 #[inline(always)]
-fn cold_starts<S: Simd>(
+fn first_group<S: Simd>(
     plan: &ComModel,
     request: &MotionRequest,
     target: &Vec3Lanes<S>,
-    profile: &ProfileLanes<S>,
     settings: &SolverSettings,
-) -> Option<[Vec3; LANES]> {
+) -> Option<(Vec3Lanes<S>, IkLanes<S>, Lanes<S>)> {
+    let simd = target.x.simd;
     let targets = target.to_vectors();
-    let fractions = *profile.s;
     let mut poses = [Vec3::zeros(); LANES];
+    let mut guess = request.from_m;
     for lane in 0..LANES {
-        // Lane 0's fraction is s(0) = 0: the start pose, where the scalar sampler starts.
-        let guess = request.from_m + fractions[lane] * (request.to_m - request.from_m);
         poses[lane] = solver::solve_platform(plan, &targets[lane], &guess, settings)
             .ok()?
             .platform_m;
+        guess = poses[lane];
     }
-    Some(poses)
+    let platform = Vec3Lanes::from_vectors(simd, &poses);
+    let ik = lanes::evaluate(&plan.geometry, &platform)?;
+    let residual = residual_norm(plan, target, &ik, &platform);
+    Some((platform, ik, residual))
+}
+
+/// Lagrange's weights of the cubic through samples 0..=3 at sample 4 + offset, for each lane's
+/// offset: integers, so exact in floating point.
+fn extrapolation_weights<S: Simd>(simd: S, offsets: [usize; LANES]) -> [Lanes<S>; LANES] {
+    let at = offsets.map(|offset| (LANES + offset) as f64);
+    let weight = |node: usize| {
+        from_array(
+            simd,
+            at.map(|x| {
+                let (mut numerator, mut denominator) = (1.0, 1.0);
+                for other in (0..LANES).filter(|&other| other != node) {
+                    numerator *= x - other as f64;
+                    denominator *= node as f64 - other as f64;
+                }
+                numerator / denominator
+            }),
+        )
+    };
+    std::array::from_fn(weight)
+}
+
+/// The cubic through the four poses, at each lane's weights.
+#[inline(always)]
+fn extrapolate<S: Simd>(
+    simd: S,
+    poses: &[Vec3; LANES],
+    weights: &[Lanes<S>; LANES],
+) -> Vec3Lanes<S> {
+    let [w0, w1, w2, w3] = *weights;
+    Vec3Lanes::splat(simd, &poses[0])
+        .scale(w0)
+        .add(Vec3Lanes::splat(simd, &poses[1]).scale(w1))
+        .add(Vec3Lanes::splat(simd, &poses[2]).scale(w2))
+        .add(Vec3Lanes::splat(simd, &poses[3]).scale(w3))
 }
 
 /// One chord step from the guess, with (dS/dp)^-1 of the previous sample in place of the
@@ -475,22 +477,6 @@ mod tests {
                         tau[lane]
                     );
                 }
-            }
-        }
-    }
-
-    #[test]
-    fn the_stretches_cover_the_motion_and_share_a_sample_at_each_join() {
-        for samples in SHORTEST_SPLIT..3000 {
-            let (stretch, starts) = stretches(samples);
-            assert_eq!(starts[0], 0);
-            assert_eq!(starts[LANES - 1] + stretch, samples, "{samples}");
-            for lane in 1..LANES {
-                assert!(starts[lane] > starts[lane - 1], "{samples}: {starts:?}");
-                assert!(
-                    starts[lane] < starts[lane - 1] + stretch,
-                    "{samples}: {starts:?}"
-                );
             }
         }
     }

@@ -1,10 +1,11 @@
-//! Every sample of a case from the lanes' sampler: `simulate`'s buffer, four instants at a time.
+//! Every sample of a case from the lanes' sampler, four instants at a time: `simulate`'s buffer,
+//! and the stream the CLI's summaries and exports read.
 //!
 //! Each lane works out what the scalar sampler's `fill` does for its instant, in the same order,
-//! so on the platform's line every field is the scalar one to the last bit. The writer also takes
-//! the COM's line, where the poses meet the same solver tolerance by a cheaper step
-//! (`lane_sampler.rs`) and the commanded COM motion is kept exactly; `fill_samples` says why
-//! `simulate` does not use it there yet.
+//! so on the platform's line every field is the scalar one to the last bit. On the COM's line
+//! the poses meet the same solver tolerance by a cheaper step (`lane_sampler.rs`) and the
+//! commanded COM motion is kept exactly. A stored motion and a streamed one are the same
+//! run, so the app's figures and the CLI's agree to the last digit.
 
 use fearless_simd::dispatch;
 use fearless_simd::prelude::*;
@@ -15,51 +16,98 @@ use super::kinematics::Vec3;
 use super::lane_sampler::{self, Instants, LaneSink};
 use super::lanes::{self, LANES, Lanes, Mat3Lanes, Vec3Lanes, splat};
 use super::params::RobotParams;
-use super::plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
+use super::plan::{CaseSpec, MotionRequest, Sample};
 
-/// Fills `samples` (one slot per sample of `request`) with the case run on `params`, or `None`
-/// where the scalar sampler must decide; `samples` may then hold part of the motion.
-///
-/// Only the platform's line is taken: there the lanes give the scalar sampler's bits, so a
-/// motion stored here and one streamed by the scalar sampler (`for_each_sample`, which the CLI's
-/// summaries and exports use) are the same motion. On the COM's line the lanes solve four
-/// stretches at once, which a sampler that hands out samples in time order cannot do without
-/// holding most of the motion, and their poses differ from the scalar ones within the solver's
-/// tolerance: the app's figures would then differ from the CLI's in the last digits.
+/// Fills `samples` (one slot per sample of `request`) with the case run on `params`. `Err(n)`
+/// where the lanes gave up: the first `n` samples are written, and the scalar sampler must
+/// decide the rest (`sampling::simulate_into`).
 pub(crate) fn fill_samples(
     params: &RobotParams,
     request: &MotionRequest,
     case: &CaseSpec,
     samples: &mut [Sample],
-) -> Option<()> {
-    if samples.len() != request.samples || case.mode != PlanningMode::PlatformLine {
-        return None;
+) -> Result<(), usize> {
+    if samples.len() != request.samples {
+        return Err(0);
     }
-    dispatch!(lane_sampler::level(), simd => fill_on(simd, params, request, case, samples))
+    let mut writer = SampleWriter::new(params, Store::Slice(samples));
+    let done = dispatch!(lane_sampler::level(), simd => lane_sampler::run(simd, params, params, request, case, &mut writer));
+    done.ok_or(writer.written)
 }
 
-/// `fill_samples` on one instruction set.
-#[inline(always)]
-fn fill_on<S: Simd>(
-    simd: S,
-    params: &RobotParams,
+/// Hands each sample of the case, planned with `planner` and run on `robot`, to `visit` in time
+/// order, storing none. `Err(n)` where the lanes gave up: `visit` has seen the first `n`
+/// samples, and the scalar sampler must decide the rest (`sampling::for_each_sample`).
+pub(crate) fn stream_samples(
+    robot: &RobotParams,
+    planner: &RobotParams,
     request: &MotionRequest,
     case: &CaseSpec,
-    samples: &mut [Sample],
-) -> Option<()> {
-    let mut writer = SampleWriter {
-        com: ComModel::new(params),
-        dynamics: DynamicsModel::new(params),
-        samples,
+    visit: &mut dyn FnMut(&Sample),
+) -> Result<(), usize> {
+    let store = Store::Stream {
+        group: Box::new([Sample::default(); LANES]),
+        visit,
     };
-    lane_sampler::run(simd, params, params, request, case, &mut writer)
+    let mut writer = SampleWriter::new(robot, store);
+    let done = dispatch!(lane_sampler::level(), simd => lane_sampler::run(simd, robot, planner, request, case, &mut writer));
+    done.ok_or(writer.written)
 }
 
-/// Writes each lane's sample into its slot; the plan is the robot's own.
+/// Where the writer puts a group's samples. One type for both, and the visitor behind a
+/// pointer: each instance of the writer is a copy of the whole sampler (for each instruction
+/// set), and one per visitor type made the WebGL2 wasm 38 KiB (gzipped) larger.
+enum Store<'a> {
+    /// Into the caller's buffer, one slot per sample.
+    Slice(&'a mut [Sample]),
+    /// Into one group's slots, handed to a visitor sample by sample.
+    Stream {
+        group: Box<[Sample; LANES]>,
+        visit: &'a mut dyn FnMut(&Sample),
+    },
+}
+
+impl Store<'_> {
+    /// The slot of sample `index`, in the group whose first sample is `first`.
+    #[inline(always)]
+    fn slot(&mut self, first: usize, index: usize) -> &mut Sample {
+        match self {
+            Store::Slice(samples) => &mut samples[index],
+            Store::Stream { group, .. } => &mut group[index - first],
+        }
+    }
+
+    /// The group of `indices` is written (a lane may repeat the sample of the lane before).
+    #[inline(always)]
+    fn written(&mut self, indices: &[usize; LANES]) {
+        if let Store::Stream { group, visit } = self {
+            for lane in 0..LANES {
+                if lane == 0 || indices[lane] != indices[lane - 1] {
+                    visit(&group[lane]);
+                }
+            }
+        }
+    }
+}
+
+/// Works out each lane's sample on the robot the motion runs on and puts it in the store.
 struct SampleWriter<'a> {
     com: ComModel,
     dynamics: DynamicsModel,
-    samples: &'a mut [Sample],
+    store: Store<'a>,
+    /// How many samples are written: the groups come in time order.
+    written: usize,
+}
+
+impl<'a> SampleWriter<'a> {
+    fn new(robot: &RobotParams, store: Store<'a>) -> Self {
+        Self {
+            com: ComModel::new(robot),
+            dynamics: DynamicsModel::new(robot),
+            store,
+            written: 0,
+        }
+    }
 }
 
 impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
@@ -149,7 +197,9 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
             actuator_powers.z,
             instants.solver_residual_m,
         ];
-        self.store(simd, &instants.indices, &words);
+        self.put(simd, &instants.indices, &words);
+        self.store.written(&instants.indices);
+        self.written = instants.indices[LANES - 1] + 1;
     }
 }
 
@@ -162,12 +212,13 @@ impl SampleWriter<'_> {
     /// platform-line sample saved against storing a number at a time; storing at all is a
     /// third of it). `fill_samples` checked that every index is a slot.
     #[inline(always)]
-    fn store<S: Simd>(&mut self, simd: S, indices: &[usize; LANES], words: &[Lanes<S>; WORDS]) {
+    fn put<S: Simd>(&mut self, simd: S, indices: &[usize; LANES], words: &[Lanes<S>; WORDS]) {
+        let first = indices[0];
         let (groups, last) = words.as_chunks::<LANES>();
         for (group, &[a, b, c, d]) in groups.iter().enumerate() {
             let rows = transpose(a, b, c, d);
             for (row, &index) in rows.into_iter().zip(indices) {
-                let slot = &mut self.samples[index];
+                let slot = self.store.slot(first, index);
                 let (chunks, _) =
                     bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot).as_chunks_mut::<LANES>();
                 simd.store_array_f64x4(row, &mut chunks[group]);
@@ -176,7 +227,7 @@ impl SampleWriter<'_> {
         for (offset, word) in last.iter().enumerate() {
             let w = groups.len() * LANES + offset;
             for (lane, &index) in indices.iter().enumerate() {
-                bytemuck::cast_mut::<Sample, [f64; WORDS]>(&mut self.samples[index])[w] =
+                bytemuck::cast_mut::<Sample, [f64; WORDS]>(self.store.slot(first, index))[w] =
                     word[lane];
             }
         }
@@ -238,20 +289,31 @@ fn solve_transposed<S: Simd>(jacobian: &Mat3Lanes<S>, b: &Vec3Lanes<S>) -> Vec3L
 mod tests {
     use super::*;
     use crate::lanes::on_every_level;
+    use crate::plan::PlanningMode;
     use crate::sampling;
 
-    /// The scalar sampler's samples of a case, through its visitor (which never takes the lanes).
+    /// The scalar sampler's samples of a case (the lanes not taken).
     fn scalar_samples(
         params: &RobotParams,
         request: &MotionRequest,
         case: &CaseSpec,
     ) -> Vec<Sample> {
         let mut samples = Vec::with_capacity(request.samples);
-        sampling::for_each_sample(params, params, request, case, sampling::Detail::Full, |s| {
-            samples.push(*s)
-        })
-        .expect("the motion is reachable");
+        sampling::for_each_scalar_sample(params, params, request, case, |s| samples.push(*s))
+            .expect("the motion is reachable");
         samples
+    }
+
+    /// `fill_samples` on one instruction set.
+    fn fill_on<S: Simd>(
+        simd: S,
+        params: &RobotParams,
+        request: &MotionRequest,
+        case: &CaseSpec,
+        samples: &mut [Sample],
+    ) -> Option<()> {
+        let mut writer = SampleWriter::new(params, Store::Slice(samples));
+        lane_sampler::run(simd, params, params, request, case, &mut writer)
     }
 
     /// Both paper cases and a diagonal motion with the quintic on the COM line, through the lanes
@@ -270,11 +332,16 @@ mod tests {
             mode: PlanningMode::ComLine,
             ..quintic
         };
+        let com_bang_bang = CaseSpec {
+            mode: PlanningMode::ComLine,
+            ..bang_bang
+        };
         [
             (quintic, paper),
             (bang_bang, paper),
             (quintic, diagonal),
             (com_quintic, diagonal),
+            (com_bang_bang, paper),
         ]
         .into_iter()
         .map(|(case, request)| {
@@ -369,7 +436,53 @@ mod tests {
         let mut stored = Vec::new();
         sampling::simulate_into(&params, &request, &case, &mut stored).expect("reachable");
         assert_eq!(stored, scalar_samples(&params, &request, &case));
-        assert!(fill_samples(&params, &request, &case, &mut stored).is_some());
+        assert_eq!(fill_samples(&params, &request, &case, &mut stored), Ok(()));
+    }
+
+    /// Every sample `for_each_sample` hands out, in order.
+    fn streamed(
+        robot: &RobotParams,
+        planner: &RobotParams,
+        request: &MotionRequest,
+        case: &CaseSpec,
+    ) -> (Vec<Sample>, Result<(), crate::error::PhysicsError>) {
+        let mut samples = Vec::new();
+        let result =
+            sampling::for_each_sample(robot, planner, request, case, sampling::Detail::Full, |s| {
+                samples.push(*s)
+            });
+        (samples, result)
+    }
+
+    #[test]
+    fn on_the_com_line_a_stored_motion_is_the_streamed_one_to_the_last_bit() {
+        // The app stores its motions and the CLI streams its own: their figures must agree.
+        let params = RobotParams::default();
+        let diagonal = MotionRequest {
+            from_m: Vec3::new(-0.05, 0.03, 0.02),
+            to_m: Vec3::new(0.06, -0.04, 0.07),
+            // A partial last group: the stream must hand out the last sample once.
+            samples: 1002,
+            ..MotionRequest::paper()
+        };
+        for request in [MotionRequest::paper(), diagonal] {
+            for profile in [
+                crate::profile::Profile::BangBang,
+                crate::profile::Profile::Quintic,
+                crate::profile::Profile::Cycloidal,
+            ] {
+                let case = CaseSpec {
+                    mode: PlanningMode::ComLine,
+                    profile,
+                };
+                let mut stored = Vec::new();
+                sampling::simulate_into(&params, &request, &case, &mut stored).expect("reachable");
+                let (streamed, result) = streamed(&params, &params, &request, &case);
+                assert!(result.is_ok(), "{case}: {result:?}");
+                assert_eq!(stored.len(), request.samples, "{case}");
+                assert_eq!(streamed, stored, "{case}");
+            }
+        }
     }
 
     #[test]
@@ -381,11 +494,15 @@ mod tests {
             to_m: Vec3::new(0.0, 0.25, 0.25),
             ..MotionRequest::paper()
         };
-        // The COM's line is the scalar sampler's (see `fill_samples`).
-        for (case, request) in [(quintic, unreachable), (bang_bang, MotionRequest::paper())] {
-            let mut samples = vec![Sample::default(); request.samples];
-            assert!(
-                fill_samples(&params, &request, &case, &mut samples).is_none(),
+        let com_bang_bang = CaseSpec {
+            mode: PlanningMode::ComLine,
+            ..bang_bang
+        };
+        for case in [quintic, com_bang_bang] {
+            let mut samples = vec![Sample::default(); unreachable.samples];
+            assert_eq!(
+                fill_samples(&params, &unreachable, &case, &mut samples),
+                Err(0),
                 "{case}"
             );
         }
@@ -397,7 +514,7 @@ mod tests {
                 &quintic,
                 &mut wrong_length
             )
-            .is_none()
+            .is_err()
         );
     }
 }

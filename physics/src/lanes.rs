@@ -151,6 +151,20 @@ pub(crate) struct Mat3Lanes<S: Simd> {
 }
 
 impl<S: Simd> Mat3Lanes<S> {
+    /// Lane `lane`'s matrix in every lane.
+    #[inline(always)]
+    pub(crate) fn lane(&self, lane: usize) -> Self {
+        let simd = self.rows[0].x.simd;
+        let [r0, r1, r2] = self.rows;
+        Self {
+            rows: [
+                Vec3Lanes::splat(simd, &r0.to_vectors()[lane]),
+                Vec3Lanes::splat(simd, &r1.to_vectors()[lane]),
+                Vec3Lanes::splat(simd, &r2.to_vectors()[lane]),
+            ],
+        }
+    }
+
     /// The entry at row r, column c.
     #[inline(always)]
     fn at(&self, r: usize, c: usize) -> Lanes<S> {

@@ -119,18 +119,20 @@ pub fn simulate_into(
     }
     // Written in place: a copy per sample through a visitor costs a fifth of the sampler.
     samples.resize(request.samples, Sample::default());
-    // Four instants at a time where the lanes can run the whole motion; the scalar sampler
-    // otherwise, which also words any refusal.
-    if lane_samples::fill_samples(params, request, case, samples).is_some() {
-        return Ok(());
-    }
+    // Four instants at a time where the lanes run; where they give up, the scalar sampler
+    // decides the rest (and words any refusal), as `for_each_sample` does, so a stored motion
+    // and a streamed one stay the same motion.
+    let written = match lane_samples::fill_samples(params, request, case, samples) {
+        Ok(()) => return Ok(()),
+        Err(written) => written,
+    };
     let result = run(
         params,
         params,
         request,
         case,
         Detail::Full,
-        &mut Buffer(samples),
+        &mut After::new(written, Buffer(samples)),
     );
     if result.is_err() {
         // Never hand out a half-filled buffer as if it were a motion.
@@ -153,13 +155,45 @@ pub fn for_each_sample(
     request: &MotionRequest,
     case: &CaseSpec,
     detail: Detail,
+    mut visit: impl FnMut(&Sample),
+) -> Result<(), PhysicsError> {
+    // The lanes work out every field, so they stream only where every field is asked for.
+    let streamed = if detail == Detail::Full {
+        match lane_samples::stream_samples(robot, planner, request, case, &mut visit) {
+            Ok(()) => return Ok(()),
+            Err(streamed) => streamed,
+        }
+    } else {
+        0
+    };
+    let visitor = Visitor {
+        sample: Sample::default(),
+        visit,
+    };
+    run(
+        robot,
+        planner,
+        request,
+        case,
+        detail,
+        &mut After::new(streamed, visitor),
+    )
+}
+
+/// `for_each_sample` by the scalar sampler alone, for tests of the lanes against it.
+#[cfg(test)]
+pub(crate) fn for_each_scalar_sample(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
     visit: impl FnMut(&Sample),
 ) -> Result<(), PhysicsError> {
     let mut visitor = Visitor {
         sample: Sample::default(),
         visit,
     };
-    run(robot, planner, request, case, detail, &mut visitor)
+    run(robot, planner, request, case, Detail::Full, &mut visitor)
 }
 
 /// Where the sampler writes sample k, and what happens once it is filled.
@@ -199,6 +233,43 @@ impl<F: FnMut(&Sample)> Slots for Visitor<F> {
     #[inline]
     fn filled(&mut self, _k: usize) {
         (self.visit)(&self.sample);
+    }
+}
+
+/// The slots of `inner` from sample `first` on: the samples before it are already out (the
+/// lanes gave up after them), and the scalar sampler works them out again only for its warm
+/// start.
+struct After<T> {
+    first: usize,
+    inner: T,
+    discarded: Sample,
+}
+
+impl<T> After<T> {
+    fn new(first: usize, inner: T) -> Self {
+        Self {
+            first,
+            inner,
+            discarded: Sample::default(),
+        }
+    }
+}
+
+impl<T: Slots> Slots for After<T> {
+    #[inline]
+    fn slot(&mut self, k: usize) -> &mut Sample {
+        if k < self.first {
+            &mut self.discarded
+        } else {
+            self.inner.slot(k)
+        }
+    }
+
+    #[inline]
+    fn filled(&mut self, k: usize) {
+        if k >= self.first {
+            self.inner.filled(k);
+        }
     }
 }
 
@@ -342,4 +413,49 @@ fn com_line(
         slots.filled(k);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::Profile;
+
+    #[test]
+    fn after_the_lanes_give_up_the_scalar_sampler_hands_out_only_the_samples_after_theirs() {
+        // Where the lanes give up after n samples, the scalar sampler runs the motion from the
+        // start (its warm start needs the poses before) but hands out only samples n on, once
+        // each: the stream holds no sample twice and none is missing.
+        let params = RobotParams::default();
+        let request = MotionRequest {
+            samples: 41,
+            ..MotionRequest::paper()
+        };
+        let case = CaseSpec {
+            mode: PlanningMode::ComLine,
+            profile: Profile::BangBang,
+        };
+        let mut whole = Vec::new();
+        for_each_scalar_sample(&params, &params, &request, &case, |s| whole.push(*s))
+            .expect("reachable");
+        for given_up_after in [0, 8, 40, 41] {
+            let mut rest = Vec::new();
+            let visitor = Visitor {
+                sample: Sample::default(),
+                visit: |s: &Sample| rest.push(*s),
+            };
+            let mut after = After::new(given_up_after, visitor);
+            run(&params, &params, &request, &case, Detail::Full, &mut after).expect("reachable");
+            assert_eq!(rest, whole[given_up_after..], "after {given_up_after}");
+            let mut buffer = vec![Sample::default(); request.samples];
+            let mut after = After::new(given_up_after, Buffer(&mut buffer));
+            run(&params, &params, &request, &case, Detail::Full, &mut after).expect("reachable");
+            // The slots before are left as they were.
+            assert!(
+                buffer[..given_up_after]
+                    .iter()
+                    .all(|s| *s == Sample::default())
+            );
+            assert_eq!(buffer[given_up_after..], whole[given_up_after..]);
+        }
+    }
 }

@@ -1,0 +1,31 @@
+//! The browser build's heap: every allocation counted, for the soak test's leak check, and a
+//! reserve taken at start, so that how far the wasm memory grows does not hang on a run's timing.
+//!
+//! The wasm memory only ever grows, and the allocator grows it whenever no free block fits. The
+//! renderer's staging copies change size from frame to frame, so the free blocks fragment in an
+//! order set by the frame timing: a kiosk left running settled at 13 MiB in some runs and at
+//! 21 MiB in others, sometimes minutes in. With the reserve the allocator has room from the
+//! start, and the soak can ask the memory not to grow at all once warm.
+
+use std::alloc::System;
+
+use cap::Cap;
+
+#[global_allocator]
+static ALLOCATOR: Cap<System> = Cap::new(System, usize::MAX);
+
+/// What the reserve hands the allocator: more than the 8 MiB the fragmentation took.
+const RESERVE_BYTES: usize = 16 << 20;
+
+/// The bytes allocated and not yet freed.
+pub fn live_bytes() -> usize {
+    ALLOCATOR.allocated()
+}
+
+/// Grows the wasm memory by the reserve once and hands it straight back to the allocator, which
+/// keeps it as free space (a wasm memory cannot shrink).
+pub fn reserve() {
+    // black_box: an allocation nothing reads could otherwise be optimised away with its free.
+    let block = Vec::<u8>::with_capacity(RESERVE_BYTES);
+    drop(std::hint::black_box(block));
+}
