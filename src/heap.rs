@@ -14,8 +14,10 @@ use cap::Cap;
 #[global_allocator]
 static ALLOCATOR: Cap<System> = Cap::new(System, usize::MAX);
 
-/// What the reserve hands the allocator: more than the 8 MiB the fragmentation took.
-const RESERVE_BYTES: usize = 16 << 20;
+/// What the reserve hands the allocator, taken before the app allocates anything: above the
+/// 22 MiB high-water mark of the runs that grew, with room to spare. The app itself holds about
+/// 5 MB (`live_bytes` in a kiosk soak).
+const RESERVE_BYTES: usize = 32 << 20;
 
 /// The bytes allocated and not yet freed.
 pub fn live_bytes() -> usize {

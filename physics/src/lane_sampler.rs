@@ -344,11 +344,16 @@ fn extrapolate<S: Simd>(
         .add(Vec3Lanes::splat(simd, &poses[3]).scale(w3))
 }
 
-/// One chord step from the guess, with (dS/dp)^-1 of the previous sample in place of the
-/// guess's own, or `None` unless every lane then meets the tolerance. Gives the pose, its
-/// kinematics and its residual on the COM, as `settle` does. The guess is O(dt^3) off
-/// and dS/dp moves by O(dt) per sample, so the step lands O(dt^4) off: within the tolerance
-/// nearly always, for one evaluation of rho at the guess instead of rho, dS/dp and its inverse.
+/// How many chord steps a group may take before the caller solves it: at 1001 samples of the
+/// paper's motion one nearly always meets the tolerance, at 201 (a map's motions) one fell
+/// short in 49 groups of 51, two or three do not.
+const CHORD_STEPS: usize = 3;
+
+/// Chord steps from the guess, with a recent (dS/dp)^-1 in place of each pose's own, or `None`
+/// unless every lane meets the tolerance within `CHORD_STEPS`. Gives the pose, its kinematics
+/// and its residual on the COM, as `settle` does. Each step shrinks the error by the change of
+/// dS/dp since that inverse, O(dt) per sample: for one evaluation of rho a step instead of rho,
+/// dS/dp and its inverse.
 #[inline(always)]
 fn chord_step<S: Simd>(
     plan: &ComModel,
@@ -359,14 +364,24 @@ fn chord_step<S: Simd>(
 ) -> Option<(Vec3Lanes<S>, IkLanes<S>, Lanes<S>)> {
     let geometry = &plan.geometry;
     let (actuators, _, reachable) = lanes::actuators_masked(geometry, guess);
-    let residual = lanes::com_of_state(plan, &actuators, guess).sub(*target);
-    let stepped = guess.sub(previous_inverse.mul_vec(&residual));
-    let (ik, accepted) = lanes::evaluate_masked(geometry, &stepped);
-    let stepped_residual = residual_norm(plan, target, &ik, &stepped);
-    let converged = reachable & accepted & stepped_residual.simd_lt(settings.tolerance_m);
-    converged
-        .all_true()
-        .then_some((stepped, ik, stepped_residual))
+    if !reachable.all_true() {
+        return None;
+    }
+    let mut residual = lanes::com_of_state(plan, &actuators, guess).sub(*target);
+    let mut pose = *guess;
+    for _ in 0..CHORD_STEPS {
+        pose = pose.sub(previous_inverse.mul_vec(&residual));
+        let (ik, accepted) = lanes::evaluate_masked(geometry, &pose);
+        if !accepted.all_true() {
+            return None;
+        }
+        residual = lanes::com_of_state(plan, &ik.actuators_m, &pose).sub(*target);
+        let norm = residual.norm_squared().sqrt();
+        if norm.simd_lt(settings.tolerance_m).all_true() {
+            return Some((pose, ik, norm));
+        }
+    }
+    None
 }
 
 /// |S(p) - target| in each lane, from the sliders' positions at p.
@@ -497,7 +512,7 @@ mod tests {
     }
 
     #[test]
-    fn a_chord_step_with_a_close_inverse_lands_and_one_from_far_away_declines() {
+    fn chord_steps_with_a_close_inverse_land_and_with_a_wrong_one_decline() {
         on_every_level!(chord_steps);
     }
 
@@ -516,13 +531,17 @@ mod tests {
             Vec3Lanes::from_vectors(simd, &answers.map(|p| p + Vec3::new(1e-10, -5e-11, 7e-11)));
         let close = inverse_at(&answers.map(|p| p - Vec3::new(2e-4, 1e-4, -1e-4)));
         let (platform, _, _) = chord_step(&plan, &targets, &guesses, &close, &settings)
-            .expect("every lane lands in one step");
+            .expect("every lane lands within the chord steps");
         for (pose, answer) in platform.to_vectors().iter().zip(&answers) {
             assert!((pose - answer).amax() < 1e-11, "{pose} vs {answer}");
         }
-        // The inverse of a pose 10 cm away is no chord for this step: the caller must solve.
-        let far = inverse_at(&answers.map(|p| p * -1.0));
-        assert!(chord_step(&plan, &targets, &guesses, &far, &settings).is_none());
+        // An inverse twice too large overshoots by the whole error at every step, which then
+        // never shrinks: the caller must solve.
+        let two = splat(simd, 2.0);
+        let overshooting = lanes::Mat3Lanes {
+            rows: close.rows.map(|row| row.scale(two)),
+        };
+        assert!(chord_step(&plan, &targets, &guesses, &overshooting, &settings).is_none());
     }
 
     #[test]
