@@ -15,30 +15,20 @@ ensure_wasm_toolchain
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
-# The site and the bare eframe app build in the background, under the checks and the test build:
-# their wasm profile has its own build directory (target/wasm-release, target/wasm32-*/wasm-release),
-# so neither cargo waits for the other's lock, and the wasm's single-threaded link-time
-# optimisation and wasm-opt leave a core to the native builds. Job control (set -m) gives the
-# background its own process group, so a failing check stops all of it.
-step "web/build.sh and scripts/build-minimal.sh, in the background (lines marked [web])"
-set -m
-( { ./web/build.sh && ./scripts/build-minimal.sh; } 2>&1 | sed -u 's/^/[web] /' ) &
-web_job=$!
-set +m
-trap 'kill -- -"$web_job" 2>/dev/null || true' EXIT
-
 step "cargo clippy -D warnings (native)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "cargo clippy -D warnings (wasm32)"
 cargo clippy --workspace --locked --target wasm32-unknown-unknown --lib --bins -- -D warnings
 
-step "cargo test --no-run (the test build)"
-cargo test --workspace --locked --no-run
+# One build at a time: built beside clippy and the test build (the wasm profile has its own
+# build directories, so neither cargo waits on the other), the site took two minutes longer
+# here than in turn. Every step keeps both cores busy.
+step "web/build.sh (the site the end-to-end test serves)"
+./web/build.sh
 
-step "waiting for the site and the bare eframe app"
-wait "$web_job"
-trap - EXIT
+step "scripts/build-minimal.sh (the bare eframe app the frame rate is measured against)"
+./scripts/build-minimal.sh
 
 step "cargo test"
 cargo test --workspace --locked

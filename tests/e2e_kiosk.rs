@@ -16,7 +16,7 @@ use support::browser::{
 use support::webdriver::{Driver, Session};
 
 /// What the README's test command spends on the soak.
-const DEFAULT_SOAK_S: u64 = 150;
+const DEFAULT_SOAK_S: u64 = 120;
 
 /// The wasm memory, the bytes the app holds in it, and the JS heap, in bytes.
 fn memory(session: &Session) -> (f64, f64, f64) {

@@ -198,11 +198,11 @@ fn platform_line<S: Simd>(
 
 /// The COM on its line, four consecutive samples a group, each group warm-started from the one
 /// before: the cubic through its four poses, extrapolated one to four samples on, lands within
-/// O(dt^4) of each answer, and one chord step with the newest (dS/dp)^-1 nearly always meets the
-/// scalar solver's tolerance. The first group is solved by the full solver, sample after
-/// sample from the start pose, as the scalar sampler starts. The samples come in time order, so a
-/// sink may stream them; each pose meets the scalar solver's tolerance, so the poses differ from
-/// the scalar sampler's by less than it.
+/// O(dt^4) of each answer, and chord steps with the newest (dS/dp)^-1 nearly always meet the
+/// scalar solver's tolerance (`chord_step`). The first group is solved by the full solver,
+/// sample after sample from the start pose, as the scalar sampler starts. The samples come in
+/// time order, so a sink may stream them; each pose meets the scalar solver's tolerance, so the
+/// poses differ from the scalar sampler's by less than it.
 #[inline(always)]
 fn com_line<S: Simd>(
     simd: S,
