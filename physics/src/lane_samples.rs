@@ -30,9 +30,7 @@ pub(crate) fn fill_samples(
     if samples.len() != request.samples {
         return Err(0);
     }
-    let mut writer = SampleWriter::new(params, Store::Slice(samples));
-    let done = dispatch!(lane_sampler::level(), simd => lane_sampler::run(simd, params, params, request, case, &mut writer));
-    done.ok_or(writer.written)
+    write(params, params, request, case, Store::Slice(samples))
 }
 
 /// Hands each sample of the case, planned with `planner` and run on `robot`, to `visit` in time
@@ -49,6 +47,18 @@ pub(crate) fn stream_samples(
         group: Box::new([Sample::default(); LANES]),
         visit,
     };
+    write(robot, planner, request, case, store)
+}
+
+/// Runs the case through the lanes on the best instruction set into `store`; `Err(n)` where
+/// they gave up after the first `n` samples.
+fn write(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    store: Store<'_>,
+) -> Result<(), usize> {
     let mut writer = SampleWriter::new(robot, store);
     let done = dispatch!(lane_sampler::level(), simd => lane_sampler::run(simd, robot, planner, request, case, &mut writer));
     done.ok_or(writer.written)

@@ -97,9 +97,8 @@ impl SweepPoint {
 }
 
 /// The peaks of one case, sampled without storing a sample and without the actuator forces,
-/// four samples at a time (`peaks.rs`, `lane_sampler.rs`): on the platform's line equal to the
-/// full simulation's to the last bit, on the COM's line to about 1e-11 relative (the force
-/// exactly where the plan is the robot's own).
+/// four samples at a time (`peaks.rs`, `lane_sampler.rs`): the full simulation samples in the
+/// same lanes, so the peaks equal its own to the last bit on either line.
 pub fn case_peaks(
     robot: &RobotParams,
     planner: &RobotParams,
