@@ -1,10 +1,10 @@
 //! The browser build's heap: every allocation counted, for the soak test's leak check, and a
 //! reserve taken at start, so that how far the wasm memory grows does not hang on a run's timing.
 //!
-//! The wasm memory only ever grows, and the allocator grows it whenever no free block fits. The
-//! renderer's staging copies change size from frame to frame, so the free blocks fragment in an
-//! order set by the frame timing: a kiosk left running settled at 13 MiB in some runs and at
-//! 21 MiB in others, sometimes minutes in. With the reserve the allocator has room from the
+//! The wasm memory only ever grows, and the allocator grows it whenever no free block fits. A
+//! kiosk left running settled at 13 MiB in some runs and at 21-22 MiB in others, in one step,
+//! sometimes minutes in, while the app held 5-7 MB: a high-water mark of transient allocations
+//! whose moment depends on the run (which allocations they are is not known). With the reserve the allocator has room from the
 //! start, and the soak can ask the memory not to grow at all once warm.
 
 use std::alloc::System;
@@ -15,8 +15,8 @@ use cap::Cap;
 static ALLOCATOR: Cap<System> = Cap::new(System, usize::MAX);
 
 /// What the reserve hands the allocator, taken before the app allocates anything: above the
-/// 22 MiB high-water mark of the runs that grew, with room to spare. The app itself holds about
-/// 5 MB (`live_bytes` in a kiosk soak).
+/// 22 MiB high-water mark of the runs that grew, with room to spare. The app itself holds 5-7 MB
+/// (`live_bytes` in a kiosk soak).
 const RESERVE_BYTES: usize = 32 << 20;
 
 /// The bytes allocated and not yet freed.
