@@ -14,7 +14,7 @@ cargo build --locked --profile wasm-release --target wasm32-unknown-unknown --ex
 site=target/minimal-site
 rm -rf "$site"
 mkdir -p "$site"
-wasm-bindgen --target web --no-typescript --out-dir "$site" --out-name minimal \
+"$WASM_BINDGEN" --target web --no-typescript --out-dir "$site" --out-name minimal \
   target/wasm32-unknown-unknown/wasm-release/examples/minimal_eframe.wasm
 # The page is laid out like the app's: one canvas filling the window.
 cat > "$site/index.html" <<'HTML'

@@ -1,6 +1,7 @@
 # Shared helpers for scripts/run.sh and scripts/test.sh: each installs only what is missing.
 
-step() { printf '\n==> %s\n' "$*"; }
+# Each step with the clock, so a slow run's log says where the minutes went.
+step() { printf '\n==> %s  [%s]\n' "$*" "$(date +%T)"; }
 
 ensure_rust_components() {
   local missing=()
@@ -55,13 +56,22 @@ ensure_wasm_toolchain() {
   fi
   local version
   version=$(locked_version wasm-bindgen)
-  if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
-    step "cargo install wasm-bindgen-cli --version $version --no-default-features"
-    # Without its default TLS feature: only its test runner downloads anything, and the TLS
-    # stack (aws-lc-sys, a C build) was a minute of a cold run. The registry mirror can lag
-    # the lockfile of wasm-bindgen-cli itself: retry unlocked.
-    cargo install wasm-bindgen-cli --version "$version" --no-default-features --locked \
-      || cargo install wasm-bindgen-cli --version "$version" --no-default-features
+  # One on the PATH at that version serves; else the project's own in target/tools.
+  WASM_BINDGEN=wasm-bindgen
+  if [ "$("$WASM_BINDGEN" --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
+    WASM_BINDGEN=target/tools/bin/wasm-bindgen
   fi
+  if [ "$("$WASM_BINDGEN" --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
+    step "cargo install wasm-bindgen-cli --version $version --no-default-features --debug"
+    # Without its default TLS feature: only its test runner downloads anything, and the TLS
+    # stack (aws-lc-sys, a C build) was a minute of a cold run. Unoptimised and without debug
+    # info: it builds in 1.5 min instead of 4 (measured side by side here), and then takes 4 s
+    # on the app's wasm instead of 0.6 s, the same bytes. The registry mirror can lag the
+    # lockfile of wasm-bindgen-cli itself: retry unlocked.
+    local install=(cargo install wasm-bindgen-cli --version "$version" --no-default-features
+      --debug --root target/tools)
+    CARGO_PROFILE_DEV_DEBUG=0 "${install[@]}" --locked || CARGO_PROFILE_DEV_DEBUG=0 "${install[@]}"
+  fi
+  export WASM_BINDGEN
 }
 

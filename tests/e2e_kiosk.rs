@@ -1,8 +1,9 @@
 //! The kiosk soak: `?kiosk=1` left running in headless Chromium (WebGL2 on SwiftShader). The
 //! README's test command runs it for a few minutes; `scripts/soak.sh HOURS` for as long as asked
 //! (`SOAK_SECONDS`). After a warm-up the wasm memory must not grow at all, and the bytes the app
-//! holds in it (its allocator's count) and the JS heap must stay within 10 %; the tour must keep
-//! moving; no console error. Figures go to target/e2e/soak_figures.json.
+//! holds in it (its allocator's count, less egui's glyph atlas: a cache) and the JS heap must stay
+//! within 10 %; the tour must keep moving; no console error. Figures go to
+//! target/e2e/soak_figures.json.
 
 mod common;
 mod support;
@@ -18,24 +19,44 @@ use support::webdriver::{Driver, Session};
 /// What the README's test command spends on the soak.
 const DEFAULT_SOAK_S: u64 = 120;
 
-/// The wasm memory, the bytes the app holds in it, and the JS heap, in bytes.
-fn memory(session: &Session) -> (f64, f64, f64) {
+/// The wasm memory, the bytes the app holds in it less egui's glyph atlas, the atlas, and the JS
+/// heap, in bytes.
+///
+/// The atlas is a cache of four bytes a pixel that doubles its height when new glyphs fill it
+/// (the same glyph takes up to four slots, one per sub-pixel position, so when it fills depends
+/// on the frame times) and is emptied at 80 % full: one doubling at a 8192-pixel width is 2 MiB,
+/// 40 % of the rest. A leak would grow the rest.
+fn memory(session: &Session) -> Memory {
+    // Read while the tour shows a motion, so every sample holds the same kind of state.
     // Collect first, so the heap figure is what stays alive, not what waits for a collection.
-    let all = session.execute(
-        "window.gc(); \
-         return [window.orthoglide.wasmMemoryBytes(), window.orthoglide.heapLiveBytes(), \
-                 performance.memory.usedJSHeapSize];",
+    // One command that waits in the page: a command every 50 ms, as `wait_for` polls, grew the
+    // JS heap three times as fast as the page alone does.
+    let all = session.execute_async(
+        "const done = arguments[arguments.length - 1]; \
+         const read = () => { \
+           const s = window.orthoglide.summary(); \
+           if (s.kiosk_phase !== 'show') return setTimeout(read, 100); \
+           window.gc(); \
+           done([window.orthoglide.wasmMemoryBytes(), window.orthoglide.heapLiveBytes(), \
+                 s.font_atlas_px, performance.memory.usedJSHeapSize]); \
+         }; \
+         read();",
     );
-    (
-        all[0].as_f64().unwrap(),
-        all[1].as_f64().unwrap(),
-        all[2].as_f64().unwrap(),
-    )
+    let number = |v: &Value| v.as_f64().unwrap();
+    let atlas_bytes = 4.0 * number(&all[2][0]) * number(&all[2][1]);
+    Memory {
+        wasm_bytes: number(&all[0]),
+        live_bytes_less_atlas: number(&all[1]) - atlas_bytes,
+        atlas_bytes,
+        js_heap_bytes: number(&all[3]),
+    }
 }
 
-fn median(values: &mut [f64]) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values[values.len() / 2]
+struct Memory {
+    wasm_bytes: f64,
+    live_bytes_less_atlas: f64,
+    atlas_bytes: f64,
+    js_heap_bytes: f64,
 }
 
 #[test]
@@ -58,11 +79,15 @@ fn a_kiosk_runs_all_day_without_growing() {
 
     let started = Instant::now();
     let warm_up = Duration::from_secs((soak_s / 5).clamp(20, 600));
-    let sample_every = Duration::from_secs((soak_s / 30).clamp(3, 300));
+    // Often enough that each window holds a dozen samples or more.
+    let sample_every = Duration::from_secs((soak_s / 60).clamp(2, 300));
     let mut targets: Vec<Value> = Vec::new();
+    let mut atlas_max_bytes: f64 = 0.0;
     // (live bytes, JS heap) samples in the first and last thirds after the warm-up.
     let (mut warm, mut late) = (Vec::new(), Vec::new());
     let mut warm_wasm = None;
+    // Every sample, for the figures: a leak shows as a slope, a cache as a step.
+    let mut trace = Vec::new();
     while started.elapsed() < Duration::from_secs(soak_s) {
         std::thread::sleep(sample_every);
         let summary = session.execute("return window.orthoglide.summary();");
@@ -71,7 +96,19 @@ fn a_kiosk_runs_all_day_without_growing() {
         if !targets.contains(&summary["to"]) {
             targets.push(summary["to"].clone());
         }
-        let (wasm, live, heap) = memory(&session);
+        let Memory {
+            wasm_bytes: wasm,
+            live_bytes_less_atlas: live,
+            atlas_bytes,
+            js_heap_bytes: heap,
+        } = memory(&session);
+        trace.push(serde_json::json!([
+            started.elapsed().as_secs(),
+            live,
+            atlas_bytes,
+            heap
+        ]));
+        atlas_max_bytes = atlas_max_bytes.max(atlas_bytes);
         if started.elapsed() < warm_up {
             continue;
         }
@@ -94,32 +131,41 @@ fn a_kiosk_runs_all_day_without_growing() {
         !warm.is_empty() && !late.is_empty(),
         "the soak is too short to compare"
     );
-    let medians = |samples: &[(f64, f64)]| {
-        let (mut live, mut heap): (Vec<f64>, Vec<f64>) = samples.iter().copied().unzip();
-        (median(&mut live), median(&mut heap))
+    // The lowest sample of each window: what the app holds for good, which a leak lifts. A
+    // sample can also catch what a frame leaves for the next (here either about 0.3 MB more or
+    // not, at random, 10 % of the rest) or, once, the atlas's old and new images together.
+    let lowest = |samples: &[(f64, f64)]| {
+        samples
+            .iter()
+            .fold((f64::INFINITY, f64::INFINITY), |(live, heap), &(l, h)| {
+                (live.min(l), heap.min(h))
+            })
     };
-    let ((warm_live, warm_heap), (late_live, late_heap)) = (medians(&warm), medians(&late));
-    assert!(
-        (late_live - warm_live).abs() <= 0.1 * warm_live,
-        "the app's live bytes went from {warm_live} to {late_live}"
-    );
-    assert!(
-        (late_heap - warm_heap).abs() <= 0.1 * warm_heap,
-        "the JS heap went from {warm_heap} to {late_heap} bytes"
-    );
+    let ((warm_live, warm_heap), (late_live, late_heap)) = (lowest(&warm), lowest(&late));
+    // Written before the checks, so a failed soak leaves its trace.
     let last = session.execute("return window.orthoglide.summary();");
     let figures = serde_json::json!({
         "soak_s": soak_s,
         "wasm_memory_bytes": warm_wasm,
-        "live_bytes_after_warm_up": warm_live,
-        "live_bytes_at_the_end": late_live,
+        "live_bytes_less_atlas_after_warm_up": warm_live,
+        "live_bytes_less_atlas_at_the_end": late_live,
+        "glyph_atlas_max_bytes": atlas_max_bytes,
         "js_heap_bytes_after_warm_up": warm_heap,
         "js_heap_bytes_at_the_end": late_heap,
         "targets_visited": targets.len(),
         "frames": last["frames"],
         "frames_per_second": last["frames_per_second"],
+        "seconds_live_bytes_less_atlas_atlas_bytes_js_heap": trace,
     });
     let text = serde_json::to_string_pretty(&figures).unwrap();
     std::fs::write(artifacts().join("soak_figures.json"), &text).unwrap();
     eprintln!("soak figures: {text}");
+    assert!(
+        (late_live - warm_live).abs() <= 0.1 * warm_live,
+        "the app's live bytes (less the glyph atlas) went from {warm_live} to {late_live}"
+    );
+    assert!(
+        (late_heap - warm_heap).abs() <= 0.1 * warm_heap,
+        "the JS heap went from {warm_heap} to {late_heap} bytes"
+    );
 }

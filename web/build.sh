@@ -21,7 +21,7 @@ build_variant() {
   step "cargo build --profile wasm-release --target wasm32-unknown-unknown $*"
   cargo build --locked --profile wasm-release --target wasm32-unknown-unknown --bin orthoglide "$@"
   step "wasm-bindgen --target web ($name)"
-  wasm-bindgen --target web --no-typescript --out-dir "$staging" --out-name "$name" \
+  "$WASM_BINDGEN" --target web --no-typescript --out-dir "$staging" --out-name "$name" \
     target/wasm32-unknown-unknown/wasm-release/orthoglide.wasm
   step "wasm-opt -Oz ($name)"
   # The features the wasm uses (rustc's defaults for wasm32, and SIMD from .cargo/config.toml).

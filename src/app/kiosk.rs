@@ -80,6 +80,15 @@ impl Kiosk {
         matches!(self.phase, Phase::Visitor { .. })
     }
 
+    /// The phase by name, for tools: `glide`, `show` or `visitor`.
+    pub(super) fn phase_name(&self) -> &'static str {
+        match self.phase {
+            Phase::Glide { .. } => "glide",
+            Phase::Show { .. } => "show",
+            Phase::Visitor { .. } => "visitor",
+        }
+    }
+
     /// Advances to `now_s`; `touched` says whether a visitor gave input this frame, `current`
     /// is the target shown, `motion_s` the motion's duration. Returns the target to show next
     /// when it should change.
@@ -215,7 +224,9 @@ mod tests {
         let mid = kiosk.step(0.5 * GLIDE_S, false, home, 1.0).unwrap();
         let first = Vec3::from(TOUR_M[0]);
         assert!((mid - 0.5 * first).amax() < 1e-3, "{mid:?}");
+        assert_eq!(kiosk.phase_name(), "glide");
         assert_eq!(kiosk.step(GLIDE_S, false, mid, 1.0), Some(first));
+        assert_eq!(kiosk.phase_name(), "show");
         // Shown twice, then off to the next pose.
         assert_eq!(kiosk.step(GLIDE_S + 1.0, false, first, 1.0), None);
         assert_eq!(kiosk.step(GLIDE_S + 2.0, false, first, 1.0), None);
@@ -223,6 +234,7 @@ mod tests {
         // A touch stops the tour until a quiet minute has passed.
         assert_eq!(kiosk.step(10.0, true, first, 1.0), None);
         assert!(kiosk.visitor_active());
+        assert_eq!(kiosk.phase_name(), "visitor");
         assert_eq!(
             kiosk.step(10.0 + IDLE_RESUME_S - 1.0, false, first, 1.0),
             None

@@ -380,7 +380,7 @@ impl eframe::App for OrthoglideApp {
                         egui::ScrollArea::vertical().show(ui, teaching::show);
                     }
                 });
-                self.publish(started, pressed);
+                self.publish(&ctx, started, pressed);
                 return;
             }
             Layout::Narrow => {
@@ -397,7 +397,7 @@ impl eframe::App for OrthoglideApp {
             return;
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui, pressed));
-        self.publish(started, pressed);
+        self.publish(&ctx, started, pressed);
         // A slow heartbeat keeps the summary fresh for tools even when nothing moves.
         ctx.request_repaint_after(std::time::Duration::from_secs(1));
     }

@@ -112,6 +112,8 @@ pub struct Summary {
     pub frames_per_second: f64,
     /// In kiosk mode: whether a visitor has the app (the tour waits); None outside kiosk mode.
     pub kiosk_visitor: Option<bool>,
+    /// In kiosk mode: `glide` (to the tour's next pose), `show` (its motion) or `visitor`.
+    pub kiosk_phase: Option<&'static str>,
     /// The 3D view's render scale this frame (below 1 while slow frames move).
     pub render_scale: f32,
     /// The 3D view's samples per pixel this frame: 4, or 1 while slow frames move.
@@ -121,6 +123,10 @@ pub struct Summary {
     pub mesh_detail: &'static str,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,
+    /// egui's glyph atlas, `[width, height]` in pixels of 4 bytes, held in the app's memory: a
+    /// cache that doubles its height when new glyphs fill it and is emptied at 80 % full, so a
+    /// soak counts it apart from the rest.
+    pub font_atlas_px: [usize; 2],
 }
 
 impl Summary {
@@ -172,7 +178,7 @@ impl OrthoglideApp {
     }
 
     /// Ends a frame: timing, the address bar, and the summary for `window.orthoglide`.
-    pub(super) fn publish(&mut self, started: Instant, pressed: bool) {
+    pub(super) fn publish(&mut self, ctx: &egui::Context, started: Instant, pressed: bool) {
         let telemetry = &mut self.telemetry;
         telemetry.frames += 1;
         if telemetry.first_frame_ms.is_none() {
@@ -245,6 +251,8 @@ impl OrthoglideApp {
                 crate::render::MeshDetail::Coarse => "coarse",
             },
             kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
+            kiosk_phase: self.kiosk.as_ref().map(|k| k.phase_name()),
+            font_atlas_px: ctx.fonts(|fonts| fonts.font_image_size()),
         };
         if let Ok(json) = serde_json::to_string(&summary) {
             *sink.borrow_mut() = json;

@@ -192,6 +192,12 @@ impl<'a> Session<'a> {
         self.command("execute/sync", json!({ "script": script, "args": [] }))
     }
 
+    /// Runs `script` (a function body) that hands its value to the callback it gets as its last
+    /// argument, and returns that value: a wait inside the page, without a command per poll.
+    pub fn execute_async(&self, script: &str) -> Value {
+        self.command("execute/async", json!({ "script": script, "args": [] }))
+    }
+
     /// Polls `script` until it returns something other than null/false, or panics after `timeout`.
     pub fn wait_for(&self, script: &str, timeout: Duration) -> Value {
         let deadline = Instant::now() + timeout;
@@ -283,6 +289,7 @@ fn marionette_name(path: &str) -> &'static str {
     match path {
         "url" => "WebDriver:Navigate",
         "execute/sync" => "WebDriver:ExecuteScript",
+        "execute/async" => "WebDriver:ExecuteAsyncScript",
         "actions" => "WebDriver:PerformActions",
         "window/rect" => "WebDriver:SetWindowRect",
         _ => panic!("no Marionette command for {path} here"),
