@@ -8,8 +8,11 @@ source scripts/lib.sh
 
 ensure_wasm_toolchain
 
-step "cargo build --profile wasm-release --target wasm32-unknown-unknown --example minimal_eframe"
-cargo build --locked --profile wasm-release --target wasm32-unknown-unknown --example minimal_eframe
+# With the WebGL2 site's features, the build it is measured against: its dependencies are then
+# the ones web/build.sh compiled, and only the example and the link are left.
+step "cargo build --profile wasm-release --target wasm32-unknown-unknown --example minimal_eframe --no-default-features --features webgl"
+cargo build --locked --profile wasm-release --target wasm32-unknown-unknown --example minimal_eframe \
+  --no-default-features --features webgl
 
 site=target/minimal-site
 rm -rf "$site"

@@ -2,6 +2,7 @@
 # The README's test command: installs what is missing, then runs every check: fmt, clippy
 # (native and wasm32), unit, property, CLI, snapshot (lavapipe), UI (egui_kittest) and
 # end-to-end tests in headless Chromium on WebGPU and WebGL2 (and the offline file in Firefox ESR).
+# The browser benchmark against a bare eframe app is scripts/yardstick.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
@@ -26,9 +27,6 @@ cargo clippy --workspace --locked --target wasm32-unknown-unknown --lib --bins -
 # here than in turn. Every step keeps both cores busy.
 step "web/build.sh (the site the end-to-end test serves)"
 ./web/build.sh
-
-step "scripts/build-minimal.sh (the bare eframe app the frame rate is measured against)"
-./scripts/build-minimal.sh
 
 step "cargo test"
 cargo test --workspace --locked

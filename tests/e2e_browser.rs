@@ -27,8 +27,9 @@ fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> u
 
 /// Drags the x handle of the target 80 px along its screen direction (read where the handles
 /// are once the layout has settled) and returns the summary once the target has moved. Checks
-/// that the drag built no shaders or pipelines and rewrote the address bar at most twice, and
-/// that the address bar holds the new target after the release.
+/// that the drag built no shaders or pipelines and rewrote the address bar at most twice, that
+/// the released picture is drawn at full quality again, and that the address bar holds the new
+/// target after the release.
 fn drag_the_x_handle(session: &Session, name: &str) -> Value {
     let settled = settled_summary(session);
     let (grab, direction) = x_handle_grip(&settled);
@@ -48,6 +49,14 @@ fn drag_the_x_handle(session: &Session, name: &str) -> Value {
          return true;",
     );
     session.drag(grab, drop, 30);
+    // Released, the still picture is redrawn at full quality by the next frame, not by the 1 s
+    // heartbeat (the frame that sees the release still draws the drag's quality). Just under the
+    // heartbeat: at 800 ms a slow VM's full-quality frame once missed it.
+    session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1;",
+        Duration::from_millis(950),
+    );
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
         Duration::from_secs(20),

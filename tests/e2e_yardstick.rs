@@ -5,6 +5,9 @@
 //! pointer moves. The figures go to target/e2e/yardstick_figures.json and the README; the issue's
 //! aim (80 % of the bare app's rate) is reported, not asserted. And the first frame of each,
 //! from a cold cache, to target/e2e/first_frame_figures.json.
+//!
+//! A benchmark, so not in the test command (whose cold run must stay under 30 minutes; this and
+//! the bare app's build were 5 of them): `scripts/yardstick.sh` builds both sites and runs it.
 
 mod common;
 mod support;
@@ -22,7 +25,7 @@ fn minimal_site() -> PathBuf {
     let site = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/minimal-site");
     assert!(
         site.join("minimal_bg.wasm").is_file(),
-        "the yardstick is not built: run scripts/build-minimal.sh (scripts/test.sh does)"
+        "the yardstick is not built: run scripts/build-minimal.sh (scripts/yardstick.sh does)"
     );
     site
 }
@@ -154,6 +157,7 @@ fn both_pages_alone() -> (std::sync::MutexGuard<'static, ()>, Server, Server, Dr
 
 /// The first frame of each page, three times each, alternating, from a cold cache.
 #[test]
+#[ignore = "a measurement: scripts/yardstick.sh runs it"]
 fn the_first_frame_against_a_bare_eframe_app() {
     let (_alone, app_server, minimal_server, driver) = both_pages_alone();
     let app_url = format!("{}?backend=webgl", app_server.url);
@@ -178,6 +182,7 @@ fn the_first_frame_against_a_bare_eframe_app() {
 }
 
 #[test]
+#[ignore = "a measurement: scripts/yardstick.sh runs it"]
 fn the_app_against_a_bare_eframe_app() {
     let (_alone, app_server, minimal_server, driver) = both_pages_alone();
     let profile = common::scratch_dir("yardstick");
