@@ -3,9 +3,11 @@
 //!
 //! The wasm memory only ever grows, and the allocator grows it whenever no free block fits. A
 //! kiosk left running settled at 13 MiB in some runs and at 21-22 MiB in others, in one step,
-//! sometimes minutes in, while the app held 5-7 MB: a high-water mark of transient allocations
-//! whose moment depends on the run (which allocations they are is not known). With the reserve the allocator has room from the
-//! start, and the soak can ask the memory not to grow at all once warm.
+//! sometimes minutes in, while the app held 5-7 MB: a high-water mark whose moment depends on the
+//! run. One such moment is known: egui's glyph atlas doubles its height when new glyphs fill it
+//! (2 to 4 MiB here), and for a frame the app then held a copy of the new image beside it (a soak
+//! sample caught it). With the reserve the allocator has room from the start, and the soak can
+//! ask the memory not to grow at all once warm.
 
 use std::alloc::System;
 
