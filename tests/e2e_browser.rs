@@ -10,7 +10,7 @@ use std::time::Duration;
 use serde_json::Value;
 use support::browser::{
     Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, assert_peaks_match_cli,
-    dist, settled_summary, vec3, wait_until_running, x_handle_grip,
+    dist, settled_summary, vec3, wait_for_full_quality, wait_until_running, x_handle_grip,
 };
 use support::webdriver::{Driver, Session};
 
@@ -49,14 +49,7 @@ fn drag_the_x_handle(session: &Session, name: &str) -> Value {
          return true;",
     );
     session.drag(grab, drop, 30);
-    // Released, the still picture is redrawn at full quality by the next frame, not by the 1 s
-    // heartbeat (the frame that sees the release still draws the drag's quality). Just under the
-    // heartbeat: at 800 ms a slow VM's full-quality frame once missed it.
-    session.wait_for(
-        "const s = window.orthoglide.summary(); \
-         return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1;",
-        Duration::from_millis(950),
-    );
+    wait_for_full_quality(session);
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
         Duration::from_secs(20),

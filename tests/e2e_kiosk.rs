@@ -35,12 +35,17 @@ fn memory(session: &Session) -> Memory {
         "const done = arguments[arguments.length - 1]; \
          const read = () => { \
            const s = window.orthoglide.summary(); \
+           if (s.kiosk_phase === 'visitor') return done(null); \
            if (s.kiosk_phase !== 'show') return setTimeout(read, 100); \
            window.gc(); \
            done([window.orthoglide.wasmMemoryBytes(), window.orthoglide.heapLiveBytes(), \
-                 s.font_atlas_px, performance.memory.usedJSHeapSize]); \
+                 s.font_atlas_px, performance.memory.usedJSHeapSize, s]); \
          }; \
          read();",
+    );
+    assert!(
+        !all.is_null(),
+        "a visitor took the kiosk over, with no one there"
     );
     let number = |v: &Value| v.as_f64().unwrap();
     let atlas_bytes = 4.0 * number(&all[2][0]) * number(&all[2][1]);
@@ -49,6 +54,7 @@ fn memory(session: &Session) -> Memory {
         live_bytes_less_atlas: number(&all[1]) - atlas_bytes,
         atlas_bytes,
         js_heap_bytes: number(&all[3]),
+        summary: all[4].clone(),
     }
 }
 
@@ -57,6 +63,8 @@ struct Memory {
     live_bytes_less_atlas: f64,
     atlas_bytes: f64,
     js_heap_bytes: f64,
+    /// The summary of the frame the figures were read after.
+    summary: Value,
 }
 
 #[test]
@@ -90,18 +98,17 @@ fn a_kiosk_runs_all_day_without_growing() {
     let mut trace = Vec::new();
     while started.elapsed() < Duration::from_secs(soak_s) {
         std::thread::sleep(sample_every);
-        let summary = session.execute("return window.orthoglide.summary();");
-        assert!(summary["message"].is_null(), "{}", summary["message"]);
-        assert_eq!(summary["kiosk_visitor"], false);
-        if !targets.contains(&summary["to"]) {
-            targets.push(summary["to"].clone());
-        }
         let Memory {
             wasm_bytes: wasm,
             live_bytes_less_atlas: live,
             atlas_bytes,
             js_heap_bytes: heap,
+            summary,
         } = memory(&session);
+        assert!(summary["message"].is_null(), "{}", summary["message"]);
+        if !targets.contains(&summary["to"]) {
+            targets.push(summary["to"].clone());
+        }
         trace.push(serde_json::json!([
             started.elapsed().as_secs(),
             live,

@@ -17,7 +17,7 @@ use std::time::Duration;
 
 use support::browser::{
     Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, set_page_size,
-    wait_until_running, x_handle_grip,
+    wait_for_full_quality, wait_until_running, x_handle_grip,
 };
 use support::webdriver::{Driver, Session};
 
@@ -227,15 +227,7 @@ fn the_app_against_a_bare_eframe_app() {
         wait_until_running(&session);
         std::thread::sleep(Duration::from_secs(3));
         let (app_drag_fps, app_drag_frames_fps) = app_fps_while_dragging(&session);
-        // Released, the still picture is redrawn at full quality by the next frame, not by the
-        // 1 s heartbeat (the frame that sees the release still draws the drag's quality). Just
-        // under the heartbeat: at 800 ms a slow VM's full-quality frame once missed it.
-        session.wait_for(
-            "const s = window.orthoglide.summary(); \
-             return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1;",
-            Duration::from_millis(950),
-        );
-        let dragged = session.execute("return window.orthoglide.summary();");
+        let dragged = wait_for_full_quality(&session);
         assert_no_console_errors(&session, "the app while dragging");
         assert!(
             minimal_drag_fps > 0.0 && app_drag_fps > 0.0,

@@ -110,9 +110,8 @@ pub struct Summary {
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
     pub frames_per_second: f64,
-    /// In kiosk mode: whether a visitor has the app (the tour waits); None outside kiosk mode.
-    pub kiosk_visitor: Option<bool>,
-    /// In kiosk mode: `glide` (to the tour's next pose), `show` (its motion) or `visitor`.
+    /// In kiosk mode: `glide` (to the tour's next pose), `show` (its motion) or `visitor` (a
+    /// visitor has the app and the tour waits); None outside kiosk mode.
     pub kiosk_phase: Option<&'static str>,
     /// The 3D view's render scale this frame (below 1 while slow frames move).
     pub render_scale: f32,
@@ -250,7 +249,6 @@ impl OrthoglideApp {
                 crate::render::MeshDetail::Fine => "fine",
                 crate::render::MeshDetail::Coarse => "coarse",
             },
-            kiosk_visitor: self.kiosk.as_ref().map(|k| k.visitor_active()),
             kiosk_phase: self.kiosk.as_ref().map(|k| k.phase_name()),
             font_atlas_px: ctx.fonts(|fonts| fonts.font_image_size()),
         };

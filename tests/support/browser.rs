@@ -80,6 +80,18 @@ pub fn wait_until_running(session: &Session) -> Value {
     )
 }
 
+/// Waits for the still picture after a drag's release to be drawn at full quality, by the next
+/// frame rather than the 1 s heartbeat (the frame that sees the release still draws the drag's
+/// quality), and returns that summary. Just under the heartbeat: at 800 ms a slow VM's
+/// full-quality frame once missed it.
+pub fn wait_for_full_quality(session: &Session) -> Value {
+    session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1 ? s : null;",
+        Duration::from_millis(950),
+    )
+}
+
 /// The summary once the handles stop moving between frames (the first frames lay out panels).
 pub fn settled_summary(session: &Session) -> Value {
     let mut previous = session.execute("return window.orthoglide.summary();");

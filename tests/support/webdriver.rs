@@ -289,7 +289,6 @@ fn marionette_name(path: &str) -> &'static str {
     match path {
         "url" => "WebDriver:Navigate",
         "execute/sync" => "WebDriver:ExecuteScript",
-        "execute/async" => "WebDriver:ExecuteAsyncScript",
         "actions" => "WebDriver:PerformActions",
         "window/rect" => "WebDriver:SetWindowRect",
         _ => panic!("no Marionette command for {path} here"),
