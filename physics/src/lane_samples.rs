@@ -3,7 +3,7 @@
 //!
 //! Each lane works out what the scalar sampler's `fill` does for its instant, in the same order,
 //! so on the platform's line every field is the scalar one to the last bit. On the COM's line
-//! the poses meet the same solver tolerance by a cheaper step (`lane_sampler.rs`) and the
+//! the poses meet the same solver tolerance by a cheaper step (`lane_com_line.rs`) and the
 //! commanded COM motion is kept exactly. A stored motion and a streamed one are the same
 //! run, so the app's figures and the CLI's agree to the last digit.
 
@@ -13,8 +13,9 @@ use fearless_simd::prelude::*;
 use super::com::ComModel;
 use super::dynamics::DynamicsModel;
 use super::kinematics::Vec3;
+use super::lane_kinematics;
 use super::lane_sampler::{self, Instants, LaneSink};
-use super::lanes::{self, LANES, Lanes, Mat3Lanes, Vec3Lanes, splat};
+use super::lanes::{LANES, Lanes, Mat3Lanes, Vec3Lanes, splat};
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, Sample};
 
@@ -145,7 +146,7 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
                     splat(simd, com.platform_share()),
                 );
                 (
-                    lanes::com_of_state(com, &ik.actuators_m, p),
+                    lane_kinematics::com_of_state(com, &ik.actuators_m, p),
                     actuator_speed
                         .scale(actuator_share)
                         .add(v.scale(platform_share)),
@@ -156,8 +157,13 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
             }
         };
         let force = com_accel.scale(splat(simd, com.total_mass_kg));
-        let moment =
-            lanes::shaking_moment_nm(&self.dynamics, p, a, &ik.actuators_m, &actuator_accel);
+        let moment = lane_kinematics::shaking_moment_nm(
+            &self.dynamics,
+            p,
+            a,
+            &ik.actuators_m,
+            &actuator_accel,
+        );
         let actuator_forces = actuator_forces_n(&self.dynamics, a, &actuator_accel, &ik.jacobian);
         let actuator_powers = Vec3Lanes {
             x: actuator_forces.x * actuator_speed.x,

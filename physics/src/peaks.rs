@@ -2,15 +2,16 @@
 //!
 //! Maps, sweeps and the app's live map only need each case's two peaks, so they need neither the
 //! stored samples nor the actuator forces: on the platform's line the peaks are equal to the
-//! scalar sampler's to the last bit, on the COM's line to about 1e-11 (`lane_sampler.rs`).
+//! scalar sampler's to the last bit, on the COM's line to about 1e-11 (`lane_com_line.rs`).
 
 use super::com::ComModel;
 use super::dynamics::DynamicsModel;
 use fearless_simd::dispatch;
 use fearless_simd::prelude::*;
 
+use super::lane_kinematics;
 use super::lane_sampler::{self, Instants, LaneSink};
-use super::lanes::{self, Lanes, splat};
+use super::lanes::{Lanes, splat};
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest};
 
@@ -82,7 +83,7 @@ impl<S: Simd> LaneSink<S> for Maxima<S> {
                 .add(accel.scale(splat(simd, com.platform_share()))),
         };
         let force = com_accel.scale(splat(simd, com.total_mass_kg));
-        let moment = lanes::shaking_moment_nm(
+        let moment = lane_kinematics::shaking_moment_nm(
             &self.dynamics,
             &instants.platform_m,
             accel,
