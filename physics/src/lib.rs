@@ -19,6 +19,7 @@ mod peaks;
 pub mod plan;
 pub mod profile;
 pub mod reachable;
+mod sample_slots;
 pub mod sampling;
 mod seeded_roots;
 pub mod solver;

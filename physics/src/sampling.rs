@@ -7,6 +7,7 @@ use super::kinematics::{self, IkPoint, Vec3};
 use super::lane_samples;
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest, PlanningMode, Sample};
+use super::sample_slots::{After, Buffer, Slots, Visitor};
 use super::solver::{self, SolverSettings};
 
 /// What the sampler knows of one instant before the derived quantities.
@@ -194,83 +195,6 @@ pub(crate) fn for_each_scalar_sample(
         visit,
     };
     run(robot, planner, request, case, Detail::Full, &mut visitor)
-}
-
-/// Where the sampler writes sample k, and what happens once it is filled.
-trait Slots {
-    fn slot(&mut self, k: usize) -> &mut Sample;
-    fn filled(&mut self, k: usize);
-}
-
-/// Into a buffer the caller keeps, one slot per sample.
-struct Buffer<'a>(&'a mut Vec<Sample>);
-
-impl Slots for Buffer<'_> {
-    #[inline]
-    fn slot(&mut self, k: usize) -> &mut Sample {
-        if k >= self.0.len() {
-            self.0.resize(k + 1, Sample::default());
-        }
-        &mut self.0[k]
-    }
-
-    #[inline]
-    fn filled(&mut self, _k: usize) {}
-}
-
-/// Into one reused sample, handed to a visitor.
-struct Visitor<F> {
-    sample: Sample,
-    visit: F,
-}
-
-impl<F: FnMut(&Sample)> Slots for Visitor<F> {
-    #[inline]
-    fn slot(&mut self, _k: usize) -> &mut Sample {
-        &mut self.sample
-    }
-
-    #[inline]
-    fn filled(&mut self, _k: usize) {
-        (self.visit)(&self.sample);
-    }
-}
-
-/// The slots of `inner` from sample `first` on: the samples before it are already out (the
-/// lanes gave up after them), and the scalar sampler works them out again only for its warm
-/// start.
-struct After<T> {
-    first: usize,
-    inner: T,
-    discarded: Sample,
-}
-
-impl<T> After<T> {
-    fn new(first: usize, inner: T) -> Self {
-        Self {
-            first,
-            inner,
-            discarded: Sample::default(),
-        }
-    }
-}
-
-impl<T: Slots> Slots for After<T> {
-    #[inline]
-    fn slot(&mut self, k: usize) -> &mut Sample {
-        if k < self.first {
-            &mut self.discarded
-        } else {
-            self.inner.slot(k)
-        }
-    }
-
-    #[inline]
-    fn filled(&mut self, k: usize) {
-        if k >= self.first {
-            self.inner.filled(k);
-        }
-    }
 }
 
 fn run(
