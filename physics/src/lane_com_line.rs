@@ -62,17 +62,20 @@ pub(super) fn run<S: Simd>(
                 let predicted = extrapolate(simd, &before.poses, &weights);
                 let seeds = extrapolate(simd, &before.inverse_roots, &weights);
                 let newest = Vec3Lanes::splat(simd, &before.poses[LANES - 1]);
-                let chord = |seeds| {
-                    chord_step(
-                        &plan,
-                        &target,
-                        &predicted,
-                        seeds,
-                        &before.newest_inverse,
-                        &settings,
-                    )
+                // No closure for the two calls: one that is not inlined would run without the
+                // caller's SIMD target features (see `lanes::configuration_signs`).
+                let inverse = &before.newest_inverse;
+                let seeded =
+                    chord_step(&plan, &target, &predicted, Some(&seeds), inverse, &settings);
+                let stepped = match seeded {
+                    Some(stepped) => Some(stepped),
+                    None => {
+                        #[cfg(test)]
+                        tests::EXACT_RETRIES.with(|count| count.set(count.get() + 1));
+                        chord_step(&plan, &target, &predicted, None, inverse, &settings)
+                    }
                 };
-                match chord(Some(&seeds)).or_else(|| chord(None)) {
+                match stepped {
                     Some(stepped) => stepped,
                     None => settle(&plan, &target, &predicted, &newest, &settings)?,
                 }

@@ -2,8 +2,10 @@
 //!
 //! Each lane computes what the scalar code computes for its instant, operation for operation
 //! (the same formulas in the same order, IEEE arithmetic without fused multiply-adds), so a lane
-//! gives the scalar result to the last bit. Only what succeeds in every lane is handed on: where
-//! any lane fails, the caller goes back to the scalar code, which words the refusal.
+//! gives the scalar result to the last bit; the one exception is `seeded_roots`, whose square
+//! roots come from a neighbouring sample's and are a few ulps off. Only what succeeds in every
+//! lane is handed on: where any lane fails, the caller goes back to the scalar code, which words
+//! the refusal.
 //!
 //! The types are generic over `fearless_simd`'s instruction set: the caller picks the best one
 //! the CPU has at run time (AVX2 takes the four lanes in one instruction, SSE4.2 in two, the

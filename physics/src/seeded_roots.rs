@@ -61,8 +61,16 @@ pub(crate) fn actuators_seeded<S: Simd>(
     let args = root_arguments(geometry, p);
     let check = seed_check(&args, seed_inverse_roots);
     let mut inverse_roots = step(seed_inverse_roots, &check);
-    // A negative or NaN argument leaves check < -1 or NaN, which fails both bounds.
-    let reachable = args.x.simd_gt(0.0) & args.y.simd_gt(0.0) & args.z.simd_gt(0.0);
+    // A negative or NaN argument leaves check < -1 or NaN, which fails both bounds. x y^2 is
+    // even in y: a seed near -1/sqrt x would pass them and give root = -sqrt x, so its sign is
+    // tested too.
+    let seed = seed_inverse_roots;
+    let reachable = args.x.simd_gt(0.0)
+        & args.y.simd_gt(0.0)
+        & args.z.simd_gt(0.0)
+        & seed.x.simd_gt(0.0)
+        & seed.y.simd_gt(0.0)
+        & seed.z.simd_gt(0.0);
     let usable = if within(&check, ONE_STEP_CHECK).all_true() {
         reachable
     } else {
@@ -128,9 +136,19 @@ mod tests {
         let close_to = |expected: f64, actual: f64| {
             (actual - expected).abs() <= 4.0 * f64::EPSILON * expected.abs()
         };
-        // A seed off by 1e-9 takes one Newton step, one off by 4e-5 two, one off by 2e-4 is
-        // refused.
-        for (relative, expected_mask) in [(1e-9, reach), (-4e-5, reach), (2e-4, 0)] {
+        // Where every lane's seeds are close, one off by 1e-9 or 9e-9 takes one Newton step,
+        // one off by 3e-8 (just past the one-step bound, where one step would leave 6 ulps)
+        // and one off by 4e-5 two, one off by 2e-4 is refused; so is a seed of the wrong sign,
+        // which passes the check on x y^2. Where a lane is out of reach, every group takes two.
+        let cases = [
+            (1e-9, reach),
+            (9e-9, reach),
+            (3e-8, reach),
+            (-4e-5, reach),
+            (2e-4, 0),
+            (-2.0, 0),
+        ];
+        for (relative, expected_mask) in cases {
             let seeds = roots.map(|r| r.map(|root| (1.0 + relative) / root));
             let seeds = Vec3Lanes::from_vectors(simd, &seeds);
             let (ik, usable) = evaluate_seeded(&geometry, &lanes, &seeds);

@@ -1,7 +1,64 @@
 //! Tests of the COM line's chord steps and settling in the lanes.
 
+use std::cell::Cell;
+
 use super::*;
+use crate::lane_sampler;
 use crate::lanes::on_every_level;
+use crate::plan::CaseSpec;
+
+thread_local! {
+    /// How many groups this thread's runs have solved again with the exact roots, their seeds
+    /// too far off or their seeded chord steps short.
+    pub(super) static EXACT_RETRIES: Cell<usize> = const { Cell::new(0) };
+}
+
+/// A sink that counts the groups.
+struct Groups(usize);
+
+impl<S: Simd> LaneSink<S> for Groups {
+    #[inline(always)]
+    fn take(&mut self, _instants: &Instants<S>) {
+        self.0 += 1;
+    }
+}
+
+#[test]
+fn the_seeded_roots_carry_nearly_every_group_of_the_papers_motion() {
+    for (level, retries) in on_every_level!(exact_retries) {
+        // At 1001 samples the cubic's seeds are off by about 1e-10, well inside one Newton
+        // step's bound; at 201 (a map's motions) 5^4 times as far, inside two steps' except
+        // next to the profile's switches, where the cubic's guess is poor.
+        let [(groups_1001, at_1001), (groups_201, at_201)] = retries;
+        assert_eq!((groups_1001, at_1001), (251, 0), "{level}");
+        assert_eq!(groups_201, 51, "{level}");
+        assert!(at_201 <= 3, "{level}: {at_201} of 51 groups without seeds");
+    }
+}
+
+/// The paper's COM-line motion at 1001 and 201 samples: the groups, and how many of them the
+/// exact roots solved again.
+fn exact_retries<S: Simd>(simd: S) -> [(usize, usize); 2] {
+    let robot = RobotParams::default();
+    [1001, 201].map(|samples| {
+        let request = MotionRequest {
+            samples,
+            ..MotionRequest::paper()
+        };
+        let mut groups = Groups(0);
+        EXACT_RETRIES.with(|count| count.set(0));
+        lane_sampler::run(
+            simd,
+            &robot,
+            &robot,
+            &request,
+            &CaseSpec::PAPER[1],
+            &mut groups,
+        )
+        .expect("the lanes run the paper's motion");
+        (groups.0, EXACT_RETRIES.with(Cell::get))
+    })
+}
 
 /// The paper's robot, the solver's settings and four reachable poses, one per lane.
 fn four_poses() -> (ComModel, SolverSettings, [Vec3; LANES]) {
