@@ -144,8 +144,7 @@ fn a_kiosk_runs_all_day_without_growing() {
     // 0.3 MB less, and just after the atlas grew a copy of its new image. The median of a window
     // stands above either outlier, and the lowest of a dozen samples lies in the lower of the two
     // usual levels; a drop is no leak.
-    let median = |values: Vec<f64>| {
-        let mut values = values;
+    let median = |mut values: Vec<f64>| {
         values.sort_by(f64::total_cmp);
         values[values.len() / 2]
     };

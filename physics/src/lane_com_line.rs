@@ -62,20 +62,8 @@ pub(super) fn run<S: Simd>(
                 let predicted = extrapolate(simd, &before.poses, &weights);
                 let seeds = extrapolate(simd, &before.inverse_roots, &weights);
                 let newest = Vec3Lanes::splat(simd, &before.poses[LANES - 1]);
-                // No closure for the two calls: one that is not inlined would run without the
-                // caller's SIMD target features (see `lanes::configuration_signs`).
                 let inverse = &before.newest_inverse;
-                let seeded =
-                    chord_step(&plan, &target, &predicted, Some(&seeds), inverse, &settings);
-                let stepped = match seeded {
-                    Some(stepped) => Some(stepped),
-                    None => {
-                        #[cfg(test)]
-                        tests::EXACT_RETRIES.with(|count| count.set(count.get() + 1));
-                        chord_step(&plan, &target, &predicted, None, inverse, &settings)
-                    }
-                };
-                match stepped {
+                match chord_step(&plan, &target, &predicted, &seeds, inverse, &settings) {
                     Some(stepped) => stepped,
                     None => settle(&plan, &target, &predicted, &newest, &settings)?,
                 }
@@ -123,7 +111,7 @@ pub(super) fn run<S: Simd>(
 struct GroupBefore<S: Simd> {
     poses: [Vec3; LANES],
     /// Each leg's 1/root at those poses: extrapolated as the poses are, they seed the square
-    /// roots of the next group's kinematics (`seeded_roots::actuators_seeded`).
+    /// roots of the next group's kinematics (`seeded_roots::evaluate_near`).
     inverse_roots: [Vec3; LANES],
     /// (dS/dp)^-1 at the group's last pose, for the next group's chord steps.
     newest_inverse: lanes::Mat3Lanes<S>,
@@ -198,44 +186,30 @@ const CHORD_STEPS: usize = 3;
 /// unless every lane meets the tolerance within `CHORD_STEPS`. Gives the pose, its kinematics
 /// and its residual on the COM, as `settle` does. Each step shrinks the error by the change of
 /// dS/dp since that inverse, O(dt) per sample: for one evaluation of rho a step instead of rho,
-/// dS/dp and its inverse. With seeds for the legs' 1/root at the guess (the cubic's, like the
-/// guess) the kinematics take no square root and no division
-/// (`seeded_roots::actuators_seeded`), each step's seeded from the step before; `None` as well
-/// where a seed is too far off.
+/// dS/dp and its inverse. The legs' 1/root at the guess is seeded by `seeds` (the cubic's, like
+/// the guess), at each step's pose by the pose before's, so the kinematics take no square root
+/// and no division where the seeds are close (`seeded_roots::evaluate_near`).
 #[inline(always)]
 fn chord_step<S: Simd>(
     plan: &ComModel,
     target: &Vec3Lanes<S>,
     guess: &Vec3Lanes<S>,
-    seeds: Option<&Vec3Lanes<S>>,
+    seeds: &Vec3Lanes<S>,
     previous_inverse: &lanes::Mat3Lanes<S>,
     settings: &SolverSettings,
 ) -> Option<(Vec3Lanes<S>, IkLanes<S>, Lanes<S>)> {
     let geometry = &plan.geometry;
-    // The seeds of each step's kinematics: the 1/root of the pose before.
-    let (actuators, mut seeds, usable) = match seeds {
-        Some(seeds) => {
-            let (actuators, inverse_roots, usable) =
-                seeded_roots::actuators_seeded(geometry, guess, seeds);
-            (actuators, Some(inverse_roots), usable)
-        }
-        None => {
-            let (actuators, _, reachable) = lane_kinematics::actuators_masked(geometry, guess);
-            (actuators, None, reachable)
-        }
-    };
-    if !usable.all_true() {
+    let (guess_ik, reachable) = seeded_roots::evaluate_near(geometry, guess, seeds);
+    if !reachable.all_true() {
         return None;
     }
     let tolerance_sq = settings.tolerance_m * settings.tolerance_m;
-    let mut residual = lane_kinematics::com_of_state(plan, &actuators, guess).sub(*target);
-    let mut pose = *guess;
+    let mut residual =
+        lane_kinematics::com_of_state(plan, &guess_ik.actuators_m, guess).sub(*target);
+    let (mut pose, mut seeds) = (*guess, guess_ik.inverse_roots_per_m);
     for _ in 0..CHORD_STEPS {
         pose = pose.sub(previous_inverse.mul_vec(&residual));
-        let (ik, accepted) = match &seeds {
-            Some(seeds) => seeded_roots::evaluate_seeded(geometry, &pose, seeds),
-            None => lane_kinematics::evaluate_masked(geometry, &pose),
-        };
+        let (ik, accepted) = seeded_roots::evaluate_near(geometry, &pose, &seeds);
         if !accepted.all_true() {
             return None;
         }
@@ -244,9 +218,7 @@ fn chord_step<S: Simd>(
         if norm_sq.simd_lt(tolerance_sq).all_true() {
             return Some((pose, ik, norm_sq.sqrt()));
         }
-        if seeds.is_some() {
-            seeds = Some(ik.inverse_roots_per_m);
-        }
+        seeds = ik.inverse_roots_per_m;
     }
     None
 }

@@ -3,7 +3,7 @@
 
 use fearless_simd::prelude::*;
 
-use super::lane_kinematics::{IkLanes, assemble, root_arguments};
+use super::lane_kinematics::{self, IkLanes, assemble, root_arguments};
 use super::lanes::{Mask, Vec3Lanes, configuration_signs, splat};
 use super::params::Geometry;
 
@@ -52,7 +52,7 @@ fn within<S: Simd>(check: &Vec3Lanes<S>, bound: f64) -> Mask<S> {
 /// elsewhere the caller takes the exact square roots. Within a few ulps of them, not to the
 /// last bit.
 #[inline(always)]
-pub(crate) fn actuators_seeded<S: Simd>(
+fn actuators_seeded<S: Simd>(
     geometry: &Geometry,
     p: &Vec3Lanes<S>,
     seed_inverse_roots: &Vec3Lanes<S>,
@@ -98,13 +98,38 @@ pub(crate) fn evaluate_seeded<S: Simd>(
     assemble(geometry, p, actuators, inverse_roots, usable)
 }
 
+/// `evaluate_masked`'s result: from the seeds where every lane's is close enough, from the
+/// square roots otherwise (a lane out of reach fails the seeds' check too, and the square roots
+/// then refuse it as `evaluate_masked` does).
+#[inline(always)]
+pub(crate) fn evaluate_near<S: Simd>(
+    geometry: &Geometry,
+    p: &Vec3Lanes<S>,
+    seed_inverse_roots: &Vec3Lanes<S>,
+) -> (IkLanes<S>, Mask<S>) {
+    let (ik, accepted) = evaluate_seeded(geometry, p, seed_inverse_roots);
+    if accepted.all_true() {
+        return (ik, accepted);
+    }
+    #[cfg(test)]
+    tests::SQUARE_ROOT_FALLBACKS.with(|count| count.set(count.get() + 1));
+    lane_kinematics::evaluate_masked(geometry, p)
+}
+
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
+    use std::cell::Cell;
+
     use super::*;
     use crate::kinematics::Vec3;
     use crate::lane_kinematics::tests::poses;
     use crate::lanes::{LANES, bitmask, on_every_level};
     use crate::params::RobotParams;
+
+    thread_local! {
+        /// How many of this thread's evaluations `evaluate_near` took from the square roots.
+        pub(crate) static SQUARE_ROOT_FALLBACKS: Cell<usize> = const { Cell::new(0) };
+    }
 
     #[test]
     fn seeded_roots_are_within_ulps_of_the_square_roots_and_a_far_seed_is_refused() {

@@ -6,12 +6,7 @@ use super::*;
 use crate::lane_sampler;
 use crate::lanes::on_every_level;
 use crate::plan::CaseSpec;
-
-thread_local! {
-    /// How many groups this thread's runs have solved again with the exact roots, their seeds
-    /// too far off or their seeded chord steps short.
-    pub(super) static EXACT_RETRIES: Cell<usize> = const { Cell::new(0) };
-}
+use crate::seeded_roots::tests::SQUARE_ROOT_FALLBACKS;
 
 /// A sink that counts the groups.
 struct Groups(usize);
@@ -25,20 +20,23 @@ impl<S: Simd> LaneSink<S> for Groups {
 
 #[test]
 fn the_seeded_roots_carry_nearly_every_group_of_the_papers_motion() {
-    for (level, retries) in on_every_level!(exact_retries) {
+    for (level, fallbacks) in on_every_level!(square_root_fallbacks) {
         // At 1001 samples the cubic's seeds are off by about 1e-10, well inside one Newton
         // step's bound; at 201 (a map's motions) 5^4 times as far, inside two steps' except
         // next to the profile's switches, where the cubic's guess is poor.
-        let [(groups_1001, at_1001), (groups_201, at_201)] = retries;
+        let [(groups_1001, at_1001), (groups_201, at_201)] = fallbacks;
         assert_eq!((groups_1001, at_1001), (251, 0), "{level}");
         assert_eq!(groups_201, 51, "{level}");
-        assert!(at_201 <= 3, "{level}: {at_201} of 51 groups without seeds");
+        assert!(
+            at_201 <= 3,
+            "{level}: {at_201} evaluations in 51 groups took the square roots"
+        );
     }
 }
 
-/// The paper's COM-line motion at 1001 and 201 samples: the groups, and how many of them the
-/// exact roots solved again.
-fn exact_retries<S: Simd>(simd: S) -> [(usize, usize); 2] {
+/// The paper's COM-line motion at 1001 and 201 samples: the groups, and how many kinematics
+/// evaluations took the square roots instead of the seeds.
+fn square_root_fallbacks<S: Simd>(simd: S) -> [(usize, usize); 2] {
     let robot = RobotParams::default();
     [1001, 201].map(|samples| {
         let request = MotionRequest {
@@ -46,7 +44,7 @@ fn exact_retries<S: Simd>(simd: S) -> [(usize, usize); 2] {
             ..MotionRequest::paper()
         };
         let mut groups = Groups(0);
-        EXACT_RETRIES.with(|count| count.set(0));
+        SQUARE_ROOT_FALLBACKS.with(|count| count.set(0));
         lane_sampler::run(
             simd,
             &robot,
@@ -56,7 +54,7 @@ fn exact_retries<S: Simd>(simd: S) -> [(usize, usize); 2] {
             &mut groups,
         )
         .expect("the lanes run the paper's motion");
-        (groups.0, EXACT_RETRIES.with(Cell::get))
+        (groups.0, SQUARE_ROOT_FALLBACKS.with(Cell::get))
     })
 }
 
@@ -94,28 +92,46 @@ fn chord_steps<S: Simd>(simd: S) {
         Vec3Lanes::from_vectors(simd, &answers.map(|p| p + Vec3::new(1e-10, -5e-11, 7e-11)));
     let close = inverse_at(&answers.map(|p| p - Vec3::new(2e-4, 1e-4, -1e-4)));
     // Seeds for the legs' 1/root as far off as the cubic's at 1001 samples and at 201, and
-    // as far as none may be.
+    // too far, which the square roots replace: each lands, and only the last takes the roots.
     let exact_roots = lane_kinematics::evaluate(&plan.geometry, &guesses)
         .expect("reachable")
         .inverse_roots_per_m;
     let seeds_off_by = |relative: f64| exact_roots.scale(splat(simd, 1.0 + relative));
-    for seeds in [None, Some(seeds_off_by(1e-9)), Some(seeds_off_by(-3e-5))] {
-        let (platform, _, _) =
-            chord_step(&plan, &targets, &guesses, seeds.as_ref(), &close, &settings)
-                .expect("every lane lands within the chord steps");
+    for (relative, fallbacks) in [(1e-9, 0), (-3e-5, 0), (1e-3, 1)] {
+        SQUARE_ROOT_FALLBACKS.with(|count| count.set(0));
+        let (platform, _, _) = chord_step(
+            &plan,
+            &targets,
+            &guesses,
+            &seeds_off_by(relative),
+            &close,
+            &settings,
+        )
+        .expect("every lane lands within the chord steps");
         for (pose, answer) in platform.to_vectors().iter().zip(&answers) {
             assert!((pose - answer).amax() < 1e-11, "{pose} vs {answer}");
         }
+        // The guess's roots seed the steps' once the far seeds are replaced.
+        let taken = SQUARE_ROOT_FALLBACKS.with(Cell::get);
+        assert_eq!(taken, fallbacks, "seeds off by {relative}");
     }
-    let far = seeds_off_by(1e-3);
-    assert!(chord_step(&plan, &targets, &guesses, Some(&far), &close, &settings).is_none());
     // An inverse twice too large overshoots by the whole error at every step, which then
     // never shrinks: the caller must solve.
     let two = splat(simd, 2.0);
     let overshooting = lanes::Mat3Lanes {
         rows: close.rows.map(|row| row.scale(two)),
     };
-    assert!(chord_step(&plan, &targets, &guesses, None, &overshooting, &settings).is_none());
+    assert!(
+        chord_step(
+            &plan,
+            &targets,
+            &guesses,
+            &exact_roots,
+            &overshooting,
+            &settings
+        )
+        .is_none()
+    );
 }
 
 #[test]
