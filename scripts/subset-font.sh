@@ -16,10 +16,12 @@ print(os.path.join(os.path.dirname(path), "fonts"))')
 out=assets/fonts/UbuntuLight-Orthoglide.ttf
 # Kept: ASCII, Latin-1 (degree, micro, superscripts, multiplication sign), Greek, dashes and
 # quotes, per mille, super- and subscripts, the euro, mathematical operators and the
-# replacement character. Dropped: Cyrillic and the extended Latin alphabets, most of the font.
+# replacement character. Dropped: Cyrillic and the extended Latin alphabets, most of the font,
+# and the device-metric tables hdmx and VDMX (17 KB), which egui's font reader never opens:
+# the app's snapshots come out byte for byte the same without them.
 /usr/bin/python3 -m fontTools.subset "$fonts_dir/Ubuntu-Light.ttf" \
   --unicodes="U+0020-007E,U+00A0-00FF,U+0391-03C9,U+2010-2027,U+2030-203A,U+2070-209F,U+20AC,U+2200-22FF,U+FFFD" \
-  --layout-features='*' --output-file="$out"
+  --layout-features='*' --drop-tables+=hdmx,VDMX --output-file="$out"
 /usr/bin/python3 - "$out" <<'PY'
 import sys
 from fontTools.ttLib import TTFont
