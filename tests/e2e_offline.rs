@@ -27,6 +27,14 @@ fn the_offline_file_runs_from_disk_like_the_served_app() {
         "web/build.sh writes {}",
         offline.display()
     );
+    // The wasm travels gzipped inside it: base64 of the bare wasm would make the file a third
+    // larger than the wasm, a gzipped one makes it about half the wasm's size.
+    let file_bytes = std::fs::metadata(&offline).unwrap().len();
+    let wasm_bytes = std::fs::metadata(dist.join("orthoglide_bg.wasm")).unwrap().len();
+    assert!(
+        file_bytes < wasm_bytes * 2 / 3,
+        "the offline file is {file_bytes} bytes for a wasm of {wasm_bytes}"
+    );
     let server = Server::start(&dist);
     let driver = Driver::start();
     let profile = common::scratch_dir("offline");

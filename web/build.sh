@@ -42,9 +42,16 @@ sed "s/@BUILD@/$build/" web/sw.js > "$staging/sw.js"
 # The model document, linked from the app's Explain panel.
 cp docs/model.md "$staging/model.md"
 
+# The WebGL2 wasm's gzip twin first: the offline file carries it (below), and the twins' step
+# then leaves it as it is. zopfli writes ordinary gzip, 4 % smaller than gzip -9.
+ensure_apt_packages brotli zopfli
+step "zopfli orthoglide_bg.wasm"
+zopfli --i1 "$staging/orthoglide_bg.wasm"
+
 step "orthoglide-offline.html (one file: style, glue and wasm inside)"
 # index.html with the style sheet inlined and the module's import replaced by the glue itself,
-# which then instantiates the wasm from bytes embedded as base64: no fetch, so file:// works.
+# which then instantiates the wasm from its gzip twin embedded as base64: no fetch, so file://
+# works. Gzipped, the file is 2.3 MB instead of 5.7, and the browser unpacks it as it compiles.
 offline="$staging/orthoglide-offline.html"
 choosing=false
 while IFS= read -r line; do
@@ -62,18 +69,20 @@ while IFS= read -r line; do
     *'const { default: init } = await import(await window.orthoglideGlue);'*)
       # The glue's closing export would make nothing importable from an inline module anyway.
       grep -v '^export { initSync, __wbg_init as default };$' "$staging/orthoglide.js"
-      printf 'const WASM_BASE64 = "'
-      base64 -w0 "$staging/orthoglide_bg.wasm"
+      printf 'const WASM_GZIP_BASE64 = "'
+      base64 -w0 "$staging/orthoglide_bg.wasm.gz"
       printf '";\n'
       cat <<'JS'
 const init = () => {
-  const text = atob(WASM_BASE64);
-  const bytes = new Uint8Array(text.length);
+  const text = atob(WASM_GZIP_BASE64);
+  const packed = new Uint8Array(text.length);
   for (let i = 0; i < text.length; i++) {
-    bytes[i] = text.charCodeAt(i);
+    packed[i] = text.charCodeAt(i);
   }
-  // Compiled asynchronously from the bytes: nothing is fetched.
-  return __wbg_init({ module_or_path: bytes });
+  // The browser's own gunzip, streamed into an asynchronous compile: nothing is fetched.
+  const unpacked = new Blob([packed]).stream().pipeThrough(new DecompressionStream("gzip"));
+  const wasm = new Response(unpacked, { headers: { "Content-Type": "application/wasm" } });
+  return __wbg_init({ module_or_path: wasm });
 };
 JS
       ;;
@@ -81,17 +90,16 @@ JS
   esac
 done < index.html > "$offline"
 # Every reference to another file must be gone, or the file would fail from disk.
-if ! grep -q 'const WASM_BASE64' "$offline" \
+if ! grep -q 'const WASM_GZIP_BASE64' "$offline" \
   || grep -qE 'href="style.css"|rel="manifest"|rel="(module)?preload"|orthoglideGlue|orthoglide-webgpu|^export \{' "$offline"; then
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
 # Precompressed twins: `orthoglide serve` sends the brotli one to browsers that take it (the
-# WebGL2 wasm travels as 1.4 MB instead of 4.2) and the gzip one to the others. zopfli writes
-# ordinary gzip, 4 % smaller than gzip -9. A twin is never older than its original, which the
-# server checks. The two run side by side: brotli -q 11 takes half a minute over the site.
+# WebGL2 wasm travels as 1.4 MB instead of 4.2) and the gzip one to the others. A twin is never
+# older than its original, which the server checks. The two run side by side: brotli -q 11
+# takes half a minute over the site.
 step "brotli and gzip (zopfli) twins"
-ensure_apt_packages brotli zopfli
 twins=()
 for file in "$staging"/*; do
   case "$file" in
@@ -100,7 +108,13 @@ for file in "$staging"/*; do
 done
 brotli -q 11 -k -f "${twins[@]}" &
 brotli_job=$!
-zopfli --i1 "${twins[@]}"
+gzip_twins=()
+for file in "${twins[@]}"; do
+  if [[ "$file" -nt "$file.gz" ]]; then
+    gzip_twins+=("$file")
+  fi
+done
+zopfli --i1 "${gzip_twins[@]}"
 wait "$brotli_job"
 # brotli copies the original's mtime to the microsecond, which leaves the twin a few hundred
 # nanoseconds older than the original, and the server would take it as stale.
