@@ -30,7 +30,9 @@ fn the_offline_file_runs_from_disk_like_the_served_app() {
     // The wasm travels gzipped inside it: base64 of the bare wasm would make the file a third
     // larger than the wasm, a gzipped one makes it about half the wasm's size.
     let file_bytes = std::fs::metadata(&offline).unwrap().len();
-    let wasm_bytes = std::fs::metadata(dist.join("orthoglide_bg.wasm")).unwrap().len();
+    let wasm_bytes = std::fs::metadata(dist.join("orthoglide_bg.wasm"))
+        .unwrap()
+        .len();
     assert!(
         file_bytes < wasm_bytes * 2 / 3,
         "the offline file is {file_bytes} bytes for a wasm of {wasm_bytes}"
@@ -91,7 +93,8 @@ fn a_site_opened_once_keeps_working_with_the_server_stopped() {
         "caches.keys().then((keys) => { window.cacheKeys = keys; }); \
          return navigator.serviceWorker.controller && window.cacheKeys && \
                 window.cacheKeys.find((k) => k.startsWith('orthoglide-')) || null;",
-        // The worker fetches the whole site, 5 MB of wasm included, past the HTTP cache.
+        // The worker fetches the whole site, both builds' 6.9 MB of wasm included, past the
+        // HTTP cache.
         Duration::from_secs(90),
     );
     assert!(cache.as_str().unwrap_or_default().len() > "orthoglide-".len());
