@@ -22,7 +22,7 @@ pub fn colour32(colour: Colour) -> egui::Color32 {
 }
 
 /// egui's Ubuntu Light cut down to the characters the app shows (`scripts/subset-font.sh`):
-/// 127 KB instead of 362 KB, 61 KB gzipped instead of 171 KB in the web build.
+/// 110 KB instead of 362 KB, 54 KB gzipped instead of 171 KB in the web build.
 const TEXT_FONT: &[u8] = include_bytes!("../../assets/fonts/UbuntuLight-Orthoglide.ttf");
 
 /// One text face for everything (monospace included), plus egui's icon font: egui's default set
