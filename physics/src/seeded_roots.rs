@@ -89,7 +89,7 @@ fn actuators_seeded<S: Simd>(
 /// `evaluate_masked` from a close seed of each leg's 1/root (see `actuators_seeded`), with the
 /// mask of the lanes it accepts and whose seed was close enough.
 #[inline(always)]
-pub(crate) fn evaluate_seeded<S: Simd>(
+fn evaluate_seeded<S: Simd>(
     geometry: &Geometry,
     p: &Vec3Lanes<S>,
     seed_inverse_roots: &Vec3Lanes<S>,
