@@ -115,7 +115,9 @@ fn solve_transposed(jacobian: &Mat3, b: &Vec3) -> Vec3 {
     let row = |i: usize| Vec3::new(jacobian[(i, 0)], jacobian[(i, 1)], jacobian[(i, 2)]);
     let (r0, r1, r2) = (row(0), row(1), row(2));
     let (c0, c1, c2) = (r1.cross(&r2), r2.cross(&r0), r0.cross(&r1));
-    Vec3::new(b.dot(&c0), b.dot(&c1), b.dot(&c2)) / r0.dot(&c0)
+    // One division and three products, not three divisions: the lanes do the same (a tenth of
+    // a stored platform-line sample), and the two must agree to the last bit.
+    Vec3::new(b.dot(&c0), b.dot(&c1), b.dot(&c2)) * (1.0 / r0.dot(&c0))
 }
 
 #[cfg(test)]

@@ -79,26 +79,57 @@ enum Store<'a> {
 }
 
 impl Store<'_> {
-    /// The slot of sample `index`, in the group whose first sample is `first`.
+    /// The four slots the group of `indices` is written to: four consecutive samples of the
+    /// buffer where they are, else `scratch` (the last group repeats its last sample).
+    ///
+    /// One borrow per group, not one per sample: through a slot looked up per store the
+    /// compiler had to assume that each store might move the buffer, and reloaded it, tested
+    /// the variant and checked the bounds for every four numbers written.
     #[inline(always)]
-    fn slot(&mut self, first: usize, index: usize) -> &mut Sample {
+    fn group<'s>(
+        &'s mut self,
+        indices: &[usize; LANES],
+        scratch: &'s mut [Sample; LANES],
+    ) -> &'s mut [Sample; LANES] {
         match self {
-            Store::Slice(samples) => &mut samples[index],
-            Store::Stream { group, .. } => &mut group[index - first],
+            Store::Slice(samples) if in_place(samples, indices) => samples[indices[0]..]
+                .first_chunk_mut::<LANES>()
+                .unwrap_or(scratch),
+            Store::Slice(_) => scratch,
+            Store::Stream { group, .. } => group,
         }
     }
 
-    /// The group of `indices` is written (a lane may repeat the sample of the lane before).
+    /// The group of `indices` is written; where it went to `scratch`, each sample is copied
+    /// to its slot. A lane may repeat the sample of the lane before.
     #[inline(always)]
-    fn written(&mut self, indices: &[usize; LANES]) {
-        if let Store::Stream { group, visit } = self {
-            for lane in 0..LANES {
-                if lane == 0 || indices[lane] != indices[lane - 1] {
-                    visit(&group[lane]);
+    fn written(&mut self, indices: &[usize; LANES], scratch: &[Sample; LANES]) {
+        match self {
+            Store::Slice(samples) => {
+                if !in_place(samples, indices) {
+                    // `fill_samples` checked that every index is a slot.
+                    for (&index, sample) in indices.iter().zip(scratch) {
+                        if let Some(slot) = samples.get_mut(index) {
+                            *slot = *sample;
+                        }
+                    }
+                }
+            }
+            Store::Stream { group, visit } => {
+                for lane in 0..LANES {
+                    if lane == 0 || indices[lane] != indices[lane - 1] {
+                        visit(&group[lane]);
+                    }
                 }
             }
         }
     }
+}
+
+/// The lanes hold four samples in a row of `samples`.
+#[inline(always)]
+fn in_place(samples: &[Sample], indices: &[usize; LANES]) -> bool {
+    (1..LANES).all(|lane| indices[lane] == indices[0] + lane) && indices[LANES - 1] < samples.len()
 }
 
 /// Works out each lane's sample on the robot the motion runs on and puts it in the store.
@@ -106,6 +137,8 @@ struct SampleWriter<'a> {
     com: ComModel,
     dynamics: DynamicsModel,
     store: Store<'a>,
+    /// Where a group goes that is not four samples in a row of the buffer.
+    scratch: [Sample; LANES],
     /// How many samples are written: the groups come in time order.
     written: usize,
 }
@@ -116,6 +149,7 @@ impl<'a> SampleWriter<'a> {
             com: ComModel::new(robot),
             dynamics: DynamicsModel::new(robot),
             store,
+            scratch: [Sample::default(); LANES],
             written: 0,
         }
     }
@@ -213,8 +247,12 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
             actuator_powers.z,
             instants.solver_residual_m,
         ];
-        self.put(simd, &instants.indices, &words);
-        self.store.written(&instants.indices);
+        put(
+            simd,
+            self.store.group(&instants.indices, &mut self.scratch),
+            &words,
+        );
+        self.store.written(&instants.indices, &self.scratch);
         self.written = instants.indices[LANES - 1] + 1;
     }
 }
@@ -222,30 +260,22 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
 /// The numbers of a sample, in the order of its fields.
 const WORDS: usize = std::mem::size_of::<Sample>() / std::mem::size_of::<f64>();
 
-impl SampleWriter<'_> {
-    /// Writes word w of lane i's sample from `words[w]`, four words of a sample per store: the
-    /// lanes hold one word of four samples, so each group of four is transposed first (5 % of a
-    /// platform-line sample saved against storing a number at a time; storing at all is a
-    /// third of it). `fill_samples` checked that every index is a slot.
-    #[inline(always)]
-    fn put<S: Simd>(&mut self, simd: S, indices: &[usize; LANES], words: &[Lanes<S>; WORDS]) {
-        let first = indices[0];
-        let (groups, last) = words.as_chunks::<LANES>();
-        for (group, &[a, b, c, d]) in groups.iter().enumerate() {
-            let rows = transpose(a, b, c, d);
-            for (row, &index) in rows.into_iter().zip(indices) {
-                let slot = self.store.slot(first, index);
-                let (chunks, _) =
-                    bytemuck::cast_mut::<Sample, [f64; WORDS]>(slot).as_chunks_mut::<LANES>();
-                simd.store_array_f64x4(row, &mut chunks[group]);
-            }
+/// Writes word w of lane i's sample from `words[w]`, four words of a sample per store: the
+/// lanes hold one word of four samples, so each group of four is transposed first (5 % of a
+/// platform-line sample saved against storing a number at a time).
+#[inline(always)]
+fn put<S: Simd>(simd: S, group: &mut [Sample; LANES], words: &[Lanes<S>; WORDS]) {
+    let rows = bytemuck::cast_mut::<[Sample; LANES], [[f64; WORDS]; LANES]>(group);
+    let (groups, last) = words.as_chunks::<LANES>();
+    for (chunk, &[a, b, c, d]) in groups.iter().enumerate() {
+        for (row, lanes) in rows.iter_mut().zip(transpose(a, b, c, d)) {
+            simd.store_array_f64x4(lanes, &mut row.as_chunks_mut::<LANES>().0[chunk]);
         }
-        for (offset, word) in last.iter().enumerate() {
-            let w = groups.len() * LANES + offset;
-            for (lane, &index) in indices.iter().enumerate() {
-                bytemuck::cast_mut::<Sample, [f64; WORDS]>(self.store.slot(first, index))[w] =
-                    word[lane];
-            }
+    }
+    for (offset, word) in last.iter().enumerate() {
+        let w = groups.len() * LANES + offset;
+        for (lane, row) in rows.iter_mut().enumerate() {
+            row[w] = word[lane];
         }
     }
 }
@@ -293,11 +323,12 @@ fn actuator_forces_n<S: Simd>(
 fn solve_transposed<S: Simd>(jacobian: &Mat3Lanes<S>, b: &Vec3Lanes<S>) -> Vec3Lanes<S> {
     let [r0, r1, r2] = jacobian.rows;
     let (c0, c1, c2) = (r1.cross(r2), r2.cross(r0), r0.cross(r1));
-    let determinant: Lanes<S> = r0.dot(&c0);
+    // As the scalar solve: 1/det once (each division costs as much as a dozen products).
+    let inverse_determinant = splat(r0.x.simd, 1.0) / r0.dot(&c0);
     Vec3Lanes {
-        x: b.dot(&c0) / determinant,
-        y: b.dot(&c1) / determinant,
-        z: b.dot(&c2) / determinant,
+        x: b.dot(&c0) * inverse_determinant,
+        y: b.dot(&c1) * inverse_determinant,
+        z: b.dot(&c2) * inverse_determinant,
     }
 }
 
