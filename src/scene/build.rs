@@ -9,6 +9,7 @@ use super::arrows;
 use super::palette::{self, Colour};
 pub use super::robot::RobotLook;
 use super::robot::{self, RobotPose};
+use super::stage::{add_grid, add_rails, add_reachable, add_workspace};
 use super::{Layer, LegendEntry, Scene, Shape, Solid, Swatch};
 use crate::physics::reachable::RadialSurface;
 use crate::physics::workspace::WorkspaceBox;
@@ -80,9 +81,6 @@ impl SceneOptions {
 
 /// The height of the ground grid and of the COM's shadow, in metres (below the robot at home).
 pub const GROUND_Z_M: f32 = -0.26;
-const RAIL_START_M: f32 = 0.08;
-const RAIL_END_M: f32 = 0.5;
-const RAIL_HALF_WIDTH_M: f32 = 0.009;
 const PATH_RADIUS_M: f32 = 0.0032;
 const BEAD_RADIUS_M: f32 = 0.0042;
 /// Straight pieces per path in a still picture.
@@ -135,76 +133,6 @@ pub fn pose_at(params: &RobotParams, samples: &[Sample], time_s: f64) -> Option<
         actuators: to_scene(&actuators),
         com: to_scene(&com),
     })
-}
-
-fn add_rails(scene: &mut Scene) {
-    for axis in 0..3 {
-        let dir = Vec3::AXES[axis];
-        let mut half = Vec3::splat(RAIL_HALF_WIDTH_M);
-        half[axis] = 0.5 * (RAIL_END_M - RAIL_START_M);
-        let centre = dir * 0.5 * (RAIL_START_M + RAIL_END_M);
-        scene.solids.push(Solid::cuboid(
-            centre,
-            glam::Mat3::IDENTITY,
-            half,
-            palette::RAIL,
-        ));
-    }
-}
-
-fn add_grid(scene: &mut Scene) {
-    let (min, max, step) = (-0.35f32, 0.6f32, 0.05f32);
-    let count = ((max - min) / step).round() as i32;
-    for k in 0..=count {
-        let v = min + k as f32 * step;
-        let colour = if k % 2 == 1 {
-            palette::GRID_MAJOR
-        } else {
-            palette::GRID
-        };
-        scene.line(
-            Vec3::new(v, min, GROUND_Z_M),
-            Vec3::new(v, max, GROUND_Z_M),
-            colour,
-        );
-        scene.line(
-            Vec3::new(min, v, GROUND_Z_M),
-            Vec3::new(max, v, GROUND_Z_M),
-            colour,
-        );
-    }
-}
-
-/// The reachable set's boundary as rings and meridians, labelled at its top.
-fn add_reachable(scene: &mut Scene, surface: &RadialSurface) {
-    for [from, to] in surface.edges() {
-        scene.line(to_scene(&from), to_scene(&to), palette::REACHABLE);
-    }
-    let top = to_scene(&surface.point(0, 0));
-    scene.context_label(
-        top + Vec3::new(0.0, 0.0, 0.015),
-        "reachable set",
-        palette::REACHABLE,
-    );
-}
-
-fn add_workspace(scene: &mut Scene, workspace: &WorkspaceBox) {
-    let (lo, hi) = (to_scene(&workspace.min_m), to_scene(&workspace.max_m));
-    let corner = |i: usize| {
-        Vec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        )
-    };
-    for i in 0..8usize {
-        for bit in [1usize, 2, 4] {
-            if i & bit == 0 {
-                scene.line(corner(i), corner(i | bit), palette::WORKSPACE);
-            }
-        }
-    }
-    scene.context_label(Vec3::new(hi.x, lo.y, hi.z), "workspace", palette::WORKSPACE);
 }
 
 /// Alpha of the see-through copy of the paths, drawn over the robot where it hides them.

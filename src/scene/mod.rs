@@ -5,6 +5,7 @@ pub mod build;
 pub mod camera;
 pub mod palette;
 pub mod robot;
+mod stage;
 
 use glam::{Mat3, Mat4, Quat, Vec3};
 

@@ -1,0 +1,267 @@
+//! Where a chart's labels go, each place worked out in the test from the spans, heights and
+//! shares it sets up.
+
+use super::*;
+use crate::ui::chart_marks::cursor_label_anchor;
+use crate::ui::test_curves::force_curve;
+
+#[test]
+fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
+    // The other case's |F| humps as the quintic's does (1.86 N at t = 0.25 and 0.75), so it
+    // crosses the band above a constant 1.314 N near the start and the end, not mid-way.
+    let other = force_curve(|t_s| 1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs());
+    // A constant 1.314 N, labels 0.143 N tall: the band above is 1.314..1.6 N, below
+    // 1.028..1.314 N.
+    let curve = (1.314, 0.143, 0.0);
+    let kind = ChartKind::ForceMagnitude;
+    // The cursor's labels as wide as this one, as in the reasoning below.
+    let place = |others: &[&[Sample]], width_s, cursor_s: Option<f64>| {
+        let cursor = cursor_s.map(|t_s| CursorLabels::beside(t_s, 1.0, width_s, (-0.1, 1.1)));
+        constant_label_place(kind, others, curve, width_s, cursor, 1.0)
+    };
+    assert_eq!(place(&[&other], 0.2, None), (0.5, Side::Above));
+    // Alone, it keeps its place near the start; with the cursor there, it moves on.
+    assert_eq!(place(&[], 0.2, None), (0.03, Side::Above));
+    assert_eq!(place(&[], 0.2, Some(0.05)), (0.97, Side::Above));
+    // A label 0.3 s wide near the start (0.03..0.33) would reach the cursor's value labels
+    // (0.3..0.6 with the cursor at 0.3 s), though its place is 0.27 s from the cursor.
+    assert_eq!(place(&[], 0.3, Some(0.3)), (0.97, Side::Above));
+    // The hump lies in the band above for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi
+    // t) in [0.706, 0.860]) and mirrored about 0.5, so a label 0.3 s wide is crossed above
+    // at every place (centred mid-way it spans 0.35..0.65), by four samples or more. Below,
+    // the band holds t in [0.093, 0.125] (sin in [0.553, 0.706]): near the start, 0.03..0.33,
+    // three samples (t = 0.10, 0.11, 0.12) cross it, as few as anywhere.
+    assert_eq!(place(&[&other], 0.3, None), (0.03, Side::Below));
+    // Another curve at 1.5 N all along crosses every place above and none below.
+    let level = force_curve(|_| 1.5);
+    assert_eq!(place(&[&level], 0.2, None), (0.03, Side::Below));
+    // Unless below would reach the x axis: a constant 0.2 N keeps its label above.
+    let low = constant_label_place(kind, &[&level], (0.2, 0.143, 0.0), 0.2, None, 1.0);
+    assert_eq!(low.1, Side::Above);
+}
+
+/// A plot of a 1 s motion, with egui_plot's margins on either side, and no cursor.
+const ROOM: LabelRoom = LabelRoom {
+    time_s: (-0.1, 1.1),
+    cursor: None,
+    duration_s: 1.0,
+};
+
+/// The cursor at `t_s` with both cases' values at 1.0, its labels 0.2 s wide.
+fn cursor_at(t_s: f64) -> LabelRoom {
+    LabelRoom {
+        cursor: Some(CursorZone {
+            labels: CursorLabels::beside(t_s, 1.0, 0.2, ROOM.time_s),
+            low: 1.0,
+            high: 1.0,
+        }),
+        ..ROOM
+    }
+}
+
+#[test]
+fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
+    let label = |time_s: f64, value: f64| {
+        Some(PeakLabel {
+            text: "peak".to_string(),
+            time_s,
+            value,
+            anchor: egui::Align2::CENTER_BOTTOM,
+            width_s: 0.2,
+        })
+    };
+    let height = 0.1;
+    // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
+    // (0.11 s apart, closer than a label's width) and far enough down to overlap.
+    let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50), label(0.8, 1.5)];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+    assert_eq!(values[0], 1.55, "the first case's label stays");
+    assert!(
+        (values[1] - 1.65).abs() < 1e-12,
+        "lifted above it: {}",
+        values[1]
+    );
+    assert_eq!(values[2], 1.5, "a label elsewhere in time stays");
+    // Beside before above: a label centred at 0.62 (0.52..0.72) covers one centred at 0.5
+    // (0.4..0.6); anchored on its left it spans 0.62..0.82, clear of it, at its height.
+    let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    let moved = labels[1].clone().expect("kept");
+    assert_eq!(
+        (moved.anchor, moved.value, moved.time_s),
+        (egui::Align2::LEFT_BOTTOM, 1.0, 0.62)
+    );
+    // Not where that leaves the plot: ending at 0.8 s it would cut 0.62..0.82 (and on its
+    // right, 0.42..0.62, it covers the first), so it goes a height above instead.
+    let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+    stack_labels(
+        &mut labels,
+        height,
+        3.0,
+        LabelRoom {
+            time_s: (0.0, 0.8),
+            ..ROOM
+        },
+    );
+    let lifted = labels[1].clone().expect("kept");
+    assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+    assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
+    // Nor into the cursor's value labels: with the cursor at 0.8 s (second half, so they
+    // extend left of it over 0.6..0.8, from 0.9 to 1.1), 0.62..0.82 is taken and it goes a
+    // height above the first label, to 1.1, clear of them.
+    let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+    stack_labels(&mut labels, height, 3.0, cursor_at(0.8));
+    let lifted = labels[1].clone().expect("kept");
+    assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+    assert!((lifted.value - 1.1).abs() < 1e-12, "{}", lifted.value);
+    // With it at 0.2 s instead (labels over 0.2..0.4), the left-anchored place is free.
+    let mut labels = vec![label(0.5, 1.0), label(0.62, 1.0)];
+    stack_labels(&mut labels, height, 3.0, cursor_at(0.2));
+    assert_eq!(
+        labels[1].as_ref().map(|l| l.anchor),
+        Some(egui::Align2::LEFT_BOTTOM)
+    );
+    // A label alone that the cursor's labels would cover moves too: centred at 0.3 (0.2..0.4)
+    // with the cursor at 0.25 (its labels over 0.25..0.45), it goes on its marker's left,
+    // 0.1..0.3, still crossing them; on its right, 0.3..0.5, too; so above them, to 1.1.
+    let mut labels = vec![label(0.3, 1.0)];
+    stack_labels(&mut labels, height, 3.0, cursor_at(0.25));
+    let moved = labels[0].clone().expect("kept");
+    assert!((moved.value - 1.1).abs() < 1e-12, "{moved:?}");
+    // And under a plot top at 1.15 there is no room above them: left out.
+    let mut labels = vec![label(0.3, 1.0)];
+    stack_labels(&mut labels, height, 1.15, cursor_at(0.25));
+    assert_eq!(labels[0], None);
+    // Three at one place stack up; a missing label is skipped.
+    let mut labels = vec![label(0.5, 1.0), None, label(0.5, 1.0), label(0.52, 1.05)];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    let values: Vec<f64> = labels.iter().flatten().map(|l| l.value).collect();
+    assert!(
+        (values[1] - 1.1).abs() < 1e-12 && (values[2] - 1.2).abs() < 1e-12,
+        "{values:?}"
+    );
+    // Rounding: 2.291 + 0.186 lies a hair under 0.186 above 2.291; the lift ends there.
+    let mut labels = vec![label(0.5, 2.291), label(0.5, 2.291)];
+    stack_labels(&mut labels, 0.186, 10.0, ROOM);
+    assert_eq!(labels[1].as_ref().map(|l| l.value), Some(2.291 + 0.186));
+    // Without room under the plot's top (and none beside), the label is left out rather than
+    // cut or drawn half under the other.
+    let mut labels = vec![label(0.17, 1.55), label(0.06, 1.50)];
+    stack_labels(&mut labels, height, 1.7, ROOM);
+    assert_eq!(labels[1], None);
+    assert_eq!(labels[0].as_ref().map(|l| l.value), Some(1.55));
+    // A constant label hung below its curve at 1.35 covers 1.25..1.35: a peak label standing
+    // on 1.3 overlaps it and goes a height above its lower edge, to 1.35.
+    let hung = label(0.5, 1.35).map(|l| PeakLabel {
+        anchor: egui::Align2::CENTER_TOP,
+        ..l
+    });
+    let mut labels = vec![hung, label(0.55, 1.3)];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    let lifted = labels[1].as_ref().map_or(0.0, |l| l.value);
+    assert!((lifted - 1.35).abs() < 1e-12, "{lifted}");
+}
+
+#[test]
+fn a_label_that_would_run_out_of_the_plot_turns_to_its_other_side() {
+    let centred = egui::Align2::CENTER_BOTTOM;
+    // 0.4 wide centred at 0.79 would reach 0.99 > 0.95: anchored on its right instead.
+    assert_eq!(
+        kept_inside(0.79, centred, 0.4, (-0.05, 0.95)),
+        egui::Align2::RIGHT_BOTTOM
+    );
+    assert_eq!(
+        kept_inside(0.15, centred, 0.4, (-0.05, 1.05)),
+        egui::Align2::LEFT_BOTTOM
+    );
+    assert_eq!(kept_inside(0.5, centred, 0.4, (0.0, 1.0)), centred);
+    // The vertical side stays.
+    assert_eq!(
+        kept_inside(0.95, egui::Align2::CENTER_TOP, 0.2, (0.0, 1.0)),
+        egui::Align2::RIGHT_TOP
+    );
+}
+
+#[test]
+fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() {
+    let duration = 2.0;
+    for cursor in [0.2, 0.7, 1.0, 1.3, 1.8] {
+        let labels = CursorLabels::beside(cursor, duration, 0.1, (0.0, duration));
+        let cursor_right = cursor_label_anchor(labels, true).x() == egui::Align::Min;
+        for offset in [-0.25, -0.1, -0.02, 0.0, 0.02, 0.1, 0.25] {
+            let marker = cursor + offset;
+            let Some((x, anchor)) = peak_label_place(marker, Some(labels), duration) else {
+                // Left out only where the free side has no room for a label in the plot.
+                let free_side = if cursor_right {
+                    cursor
+                } else {
+                    duration - cursor
+                };
+                assert!(
+                    free_side < 0.2 * duration + 0.15 * duration,
+                    "{cursor} {marker}"
+                );
+                continue;
+            };
+            // Left-anchored text runs to the right of x, right-anchored text to its left.
+            let label_runs_right = anchor.x() == egui::Align::Min;
+            let near = (marker - cursor).abs() < 0.15 * duration;
+            if near && cursor_right {
+                assert!(
+                    !label_runs_right && x < cursor,
+                    "{cursor} {marker}: {x} {anchor:?}"
+                );
+                assert!(x >= 0.2 * duration, "inside the plot");
+            } else if near {
+                assert!(
+                    label_runs_right && x > cursor,
+                    "{cursor} {marker}: {x} {anchor:?}"
+                );
+                assert!(x <= 0.8 * duration, "inside the plot");
+            } else {
+                assert_eq!(x, marker);
+            }
+        }
+    }
+    // Far from the cursor, or with none, a label stays over its marker.
+    for cursor in [None, Some(1.9)] {
+        let cursor = cursor.map(|t_s| CursorLabels::beside(t_s, duration, 0.1, (0.0, 2.0)));
+        let place = peak_label_place(1.0, cursor, duration);
+        assert_eq!(place, Some((1.0, egui::Align2::CENTER_BOTTOM)));
+    }
+}
+
+#[test]
+fn the_cursors_labels_take_the_side_where_they_fit() {
+    let plot = (-0.05, 1.05);
+    // Room on both sides: right in the first half, left in the second.
+    assert!(CursorLabels::beside(0.3, 1.0, 0.2, plot).right);
+    assert!(!CursorLabels::beside(0.7, 1.0, 0.2, plot).right);
+    // At the middle of a narrow chart a label 0.56 s wide has 0.55 s to the right and
+    // 0.55 s to the left: neither fits, and the right has no less room. It ends at the
+    // plot's edge, over the cursor by 0.01 s.
+    let squeezed = CursorLabels::beside(0.5, 1.0, 0.56, plot);
+    assert!(squeezed.right);
+    let (from_s, to_s) = squeezed.span_s();
+    assert!((from_s - 0.49).abs() < 1e-12 && (to_s - 1.05).abs() < 1e-12);
+    // Just fitting on both sides (0.5 s left and 0.6 s right of 0.45): the half rule.
+    assert!(CursorLabels::beside(0.45, 1.0, 0.5, plot).right);
+    // At 0.52, 0.55 s wide: 0.53 s to the right does not hold it, 0.57 s to the left does.
+    assert!(!CursorLabels::beside(0.52, 1.0, 0.55, plot).right);
+    // In the first half but too wide for the right (0.4 s left there): left, where it fits.
+    let turned = CursorLabels::beside(0.45, 1.0, 0.7, (-0.3, 0.85));
+    assert!(!turned.right);
+    assert_eq!(turned.span_s(), (0.45 - 0.7, 0.45));
+    // In the second half but too wide for the left: right, from the cursor.
+    let turned = CursorLabels::beside(0.6, 1.0, 0.7, (0.0, 1.4));
+    assert!(turned.right);
+    assert_eq!(turned.span_s().0, 0.6);
+}
+
+#[test]
+fn labels_near_the_ends_grow_inwards() {
+    assert_eq!(label_anchor(0.0, 1.0), egui::Align2::LEFT_BOTTOM);
+    assert_eq!(label_anchor(0.5, 1.0), egui::Align2::CENTER_BOTTOM);
+    assert_eq!(label_anchor(0.97, 1.0), egui::Align2::RIGHT_BOTTOM);
+}

@@ -1,0 +1,104 @@
+//! How a chart's height and width are shared: the headroom above the data that keeps the legend
+//! and the peak labels off the curves, the room the axes take, and axis titles that fit.
+
+use super::ChartKind;
+
+/// Space above the data, as a share of its range, where the legend and the labels sit clear of
+/// the curves: at least this much, more on a short chart (`headroom_share`).
+const MIN_HEADROOM: f64 = 0.6;
+/// A legend row's height and what the legend's frame adds, in points (measured on egui_plot's
+/// legend: two rows take about 41 pt).
+const LEGEND_ROW_PT: f32 = 18.0;
+const LEGEND_FRAME_PT: f32 = 10.0;
+
+/// The height a legend of `rows` entries takes at the plot's top, in points.
+pub(super) fn legend_height_pt(rows: usize) -> f32 {
+    LEGEND_FRAME_PT + LEGEND_ROW_PT * rows as f32
+}
+/// A peak label's height above its marker, in points.
+const PEAK_LABEL_PT: f32 = 18.0;
+/// What the time axis, its numbers and its title take of a chart's height, in points.
+const TIME_AXIS_PT: f32 = 34.0;
+
+/// The time axis's label, with the key to a component chart's line styles in as many words as
+/// the chart's width allows (the long form was cut off on narrow charts).
+pub(super) fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
+    if !kind.has_components() {
+        return "t [s]";
+    }
+    // The label is centred under the plot, which is narrower than the chart by the y axis.
+    let room = ui.available_width() - 2.0 * Y_AXIS_ALLOWANCE_PT;
+    [
+        "t [s]      lines: x solid, y dashed, z dotted",
+        "t [s]   x solid, y dashed, z dotted",
+        // The line styles drawn in text: a long dash, two short ones, dots.
+        "t [s]   x ——  y – –  z ···",
+    ]
+    .into_iter()
+    .find(|text| axis_text_width_pt(ui, text) <= room)
+    .unwrap_or("t [s]")
+}
+
+/// How wide an axis title is in body text, in points (egui caches the layout).
+fn axis_text_width_pt(ui: &egui::Ui, text: &str) -> f32 {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    ui.painter()
+        .layout_no_wrap(text.to_string(), font, egui::Color32::PLACEHOLDER)
+        .size()
+        .x
+}
+
+/// The y axis's title, short where the long one would run past a chart `height_pt` tall (on a
+/// projector it ran into the playback row above).
+pub(super) fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'static str {
+    // The title is centred beside the plot, which leaves room for the x axis below it.
+    if axis_text_width_pt(ui, kind.title()) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
+        kind.title()
+    } else {
+        kind.short_title()
+    }
+}
+
+/// The least distance between grid lines, in points (egui_plot's default).
+pub(super) const GRID_LINE_MIN_PX: f64 = 8.0;
+
+/// Room kept below the plot for the x axis's tick labels and title, in points.
+const X_AXIS_ALLOWANCE_PT: f32 = 30.0;
+
+/// Room kept for the y axis's tick labels and title, in points.
+const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
+
+/// The headroom that keeps the curves and their peak labels below the legend (top right) on a
+/// chart `height_pt` tall with `legend_rows` entries: the data may fill only the height the
+/// legend and a label leave free.
+pub(super) fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
+    let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
+    let reserved_pt = legend_height_pt(legend_rows) + PEAK_LABEL_PT;
+    // However short the chart, the data keep half of it: squeezed any flatter, a curve is no
+    // longer read (on a projector's short chart the legend may then touch a curve's right end).
+    let free_pt = (data_pt - reserved_pt).max(0.5 * data_pt);
+    (f64::from(data_pt / free_pt) - 1.0).max(MIN_HEADROOM)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_charts_get_the_headroom_their_legend_needs() {
+        // Tall charts keep the fixed headroom.
+        assert_eq!(headroom_share(400.0, 2), MIN_HEADROOM);
+        for (height_pt, rows) in [(120.0, 2), (160.0, 2), (180.0, 3), (240.0, 2)] {
+            let headroom = headroom_share(height_pt, rows);
+            let data_pt = height_pt - 34.0;
+            // The data's top, from the bottom of the plot, with a label above it...
+            let label_top_pt = data_pt / (1.0 + headroom as f32) + 18.0;
+            // ...stays below the legend's bottom edge.
+            let legend_bottom_pt = data_pt - (10.0 + 18.0 * rows as f32);
+            let fits = label_top_pt <= legend_bottom_pt + 1e-3;
+            let squeezed = headroom_share(height_pt, rows) >= 1.0 - 1e-9;
+            assert!(fits || squeezed, "{height_pt} pt, {rows} rows: {headroom}");
+            assert!((MIN_HEADROOM..=1.0 + 1e-9).contains(&headroom));
+        }
+    }
+}
