@@ -79,8 +79,22 @@ enum Store<'a> {
 }
 
 impl Store<'_> {
-    /// The four slots the group of `indices` is written to: four consecutive samples of the
-    /// buffer where they are, else `scratch` (the last group repeats its last sample).
+    /// Whether the group of `indices` is four samples in a row of the caller's buffer, to be
+    /// written in its own slots (the buffer's last group repeats its last sample, and a stream
+    /// has no slots).
+    #[inline(always)]
+    fn in_place(&self, indices: &[usize; LANES]) -> bool {
+        match self {
+            Store::Slice(samples) => {
+                (1..LANES).all(|lane| indices[lane] == indices[0] + lane)
+                    && indices[LANES - 1] < samples.len()
+            }
+            Store::Stream { .. } => false,
+        }
+    }
+
+    /// The four slots the group of `indices` is written to: the buffer's own where `in_place`,
+    /// else `scratch`, or the stream's group.
     ///
     /// One borrow per group, not one per sample: through a slot looked up per store the
     /// compiler had to assume that each store might move the buffer, and reloaded it, tested
@@ -89,10 +103,12 @@ impl Store<'_> {
     fn group<'s>(
         &'s mut self,
         indices: &[usize; LANES],
+        in_place: bool,
         scratch: &'s mut [Sample; LANES],
     ) -> &'s mut [Sample; LANES] {
         match self {
-            Store::Slice(samples) if in_place(samples, indices) => samples[indices[0]..]
+            // `in_place` checked that the buffer holds the four slots.
+            Store::Slice(samples) if in_place => samples[indices[0]..]
                 .first_chunk_mut::<LANES>()
                 .unwrap_or(scratch),
             Store::Slice(_) => scratch,
@@ -100,18 +116,18 @@ impl Store<'_> {
         }
     }
 
-    /// The group of `indices` is written; where it went to `scratch`, each sample is copied
-    /// to its slot. A lane may repeat the sample of the lane before.
+    /// The group of `indices` is written, in the slots `group` gave for the same `in_place`:
+    /// each sample goes from `scratch` to its slot, or from the stream's group to the visitor,
+    /// once (a lane may repeat the sample of the lane before).
     #[inline(always)]
-    fn written(&mut self, indices: &[usize; LANES], scratch: &[Sample; LANES]) {
+    fn written(&mut self, indices: &[usize; LANES], in_place: bool, scratch: &[Sample; LANES]) {
         match self {
+            Store::Slice(_) if in_place => {}
             Store::Slice(samples) => {
-                if !in_place(samples, indices) {
-                    // `fill_samples` checked that every index is a slot.
-                    for (&index, sample) in indices.iter().zip(scratch) {
-                        if let Some(slot) = samples.get_mut(index) {
-                            *slot = *sample;
-                        }
+                // `fill_samples` checked that every index is a slot.
+                for (&index, sample) in indices.iter().zip(scratch) {
+                    if let Some(slot) = samples.get_mut(index) {
+                        *slot = *sample;
                     }
                 }
             }
@@ -124,12 +140,6 @@ impl Store<'_> {
             }
         }
     }
-}
-
-/// The lanes hold four samples in a row of `samples`.
-#[inline(always)]
-fn in_place(samples: &[Sample], indices: &[usize; LANES]) -> bool {
-    (1..LANES).all(|lane| indices[lane] == indices[0] + lane) && indices[LANES - 1] < samples.len()
 }
 
 /// Works out each lane's sample on the robot the motion runs on and puts it in the store.
@@ -247,12 +257,13 @@ impl<S: Simd> LaneSink<S> for SampleWriter<'_> {
             actuator_powers.z,
             instants.solver_residual_m,
         ];
-        put(
-            simd,
-            self.store.group(&instants.indices, &mut self.scratch),
-            &words,
-        );
-        self.store.written(&instants.indices, &self.scratch);
+        let in_place = self.store.in_place(&instants.indices);
+        let slots = self
+            .store
+            .group(&instants.indices, in_place, &mut self.scratch);
+        put(simd, slots, &words);
+        self.store
+            .written(&instants.indices, in_place, &self.scratch);
         self.written = instants.indices[LANES - 1] + 1;
     }
 }

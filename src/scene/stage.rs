@@ -30,23 +30,23 @@ pub(super) fn add_rails(scene: &mut Scene) {
 
 /// The ground grid under the robot, every other line darker.
 pub(super) fn add_grid(scene: &mut Scene) {
-    let (min, max, step) = (-0.35f32, 0.6f32, 0.05f32);
-    let count = ((max - min) / step).round() as i32;
+    let (min_m, max_m, step_m) = (-0.35f32, 0.6f32, 0.05f32);
+    let count = ((max_m - min_m) / step_m).round() as i32;
     for k in 0..=count {
-        let v = min + k as f32 * step;
+        let at_m = min_m + k as f32 * step_m;
         let colour = if k % 2 == 1 {
             palette::GRID_MAJOR
         } else {
             palette::GRID
         };
         scene.line(
-            Vec3::new(v, min, GROUND_Z_M),
-            Vec3::new(v, max, GROUND_Z_M),
+            Vec3::new(at_m, min_m, GROUND_Z_M),
+            Vec3::new(at_m, max_m, GROUND_Z_M),
             colour,
         );
         scene.line(
-            Vec3::new(min, v, GROUND_Z_M),
-            Vec3::new(max, v, GROUND_Z_M),
+            Vec3::new(min_m, at_m, GROUND_Z_M),
+            Vec3::new(max_m, at_m, GROUND_Z_M),
             colour,
         );
     }

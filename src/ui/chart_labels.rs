@@ -264,7 +264,6 @@ pub(super) fn peak_labels(
         LabelRoom {
             time_s: (bounds.min()[0], bounds.max()[0]),
             cursor,
-            duration_s,
         },
     );
     labels

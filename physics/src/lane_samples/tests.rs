@@ -132,20 +132,31 @@ fn on_the_com_line_the_samples_meet_the_scalar_ones_within_the_solver_tolerance(
 #[test]
 fn simulate_stores_on_the_platform_line_what_the_scalar_sampler_streams() {
     // Through the public entry and the run-time choice of instruction set, with a profile
-    // the lanes evaluate lane by lane and a sample count that leaves a partial last group.
+    // the lanes evaluate lane by lane and sample counts that leave a partial last group, or
+    // make the first group the last (fewer samples than lanes, or one more).
     let params = RobotParams::default();
-    let request = MotionRequest {
-        samples: 57,
-        ..MotionRequest::paper()
-    };
     let case = CaseSpec {
         profile: crate::profile::Profile::Cycloidal,
         ..CaseSpec::PAPER[0]
     };
-    let mut stored = Vec::new();
-    sampling::simulate_into(&params, &request, &case, &mut stored).expect("reachable");
-    assert_eq!(stored, scalar_samples(&params, &request, &case));
-    assert_eq!(fill_samples(&params, &request, &case, &mut stored), Ok(()));
+    for samples in [2, 3, 5, 6, 57] {
+        let request = MotionRequest {
+            samples,
+            ..MotionRequest::paper()
+        };
+        let mut stored = Vec::new();
+        sampling::simulate_into(&params, &request, &case, &mut stored).expect("reachable");
+        assert_eq!(
+            stored,
+            scalar_samples(&params, &request, &case),
+            "{samples}"
+        );
+        assert_eq!(
+            fill_samples(&params, &request, &case, &mut stored),
+            Ok(()),
+            "{samples}: the lanes ran"
+        );
+    }
 }
 
 /// Every sample `for_each_sample` hands out, in order.

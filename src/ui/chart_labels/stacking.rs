@@ -75,8 +75,8 @@ pub(super) fn stack_labels(
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct CursorZone {
     pub(super) labels: CursorLabels,
-    pub(super) low: f64,
-    pub(super) high: f64,
+    low: f64,
+    high: f64,
 }
 
 impl CursorZone {
@@ -99,7 +99,6 @@ impl CursorZone {
 pub(super) struct LabelRoom {
     pub(super) time_s: (f64, f64),
     pub(super) cursor: Option<CursorZone>,
-    pub(super) duration_s: f64,
 }
 
 impl LabelRoom {

@@ -44,17 +44,12 @@ fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
 const ROOM: LabelRoom = LabelRoom {
     time_s: (-0.1, 1.1),
     cursor: None,
-    duration_s: 1.0,
 };
 
 /// The cursor at `t_s` with both cases' values at 1.0, its labels 0.2 s wide.
 fn cursor_at(t_s: f64) -> LabelRoom {
     LabelRoom {
-        cursor: Some(CursorZone {
-            labels: CursorLabels::beside(t_s, 1.0, 0.2, ROOM.time_s),
-            low: 1.0,
-            high: 1.0,
-        }),
+        cursor: CursorZone::around(CursorLabels::beside(t_s, 1.0, 0.2, ROOM.time_s), [1.0, 1.0]),
         ..ROOM
     }
 }
