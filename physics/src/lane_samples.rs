@@ -44,10 +44,7 @@ pub(crate) fn stream_samples(
     case: &CaseSpec,
     visit: &mut dyn FnMut(&Sample),
 ) -> Result<(), usize> {
-    let store = Store::Stream {
-        group: Box::new([Sample::default(); LANES]),
-        visit,
-    };
+    let store = Store::Stream { visit };
     write(robot, planner, request, case, store)
 }
 
@@ -71,11 +68,8 @@ fn write(
 enum Store<'a> {
     /// Into the caller's buffer, one slot per sample.
     Slice(&'a mut [Sample]),
-    /// Into one group's slots, handed to a visitor sample by sample.
-    Stream {
-        group: Box<[Sample; LANES]>,
-        visit: &'a mut dyn FnMut(&Sample),
-    },
+    /// Into the writer's scratch group, handed to a visitor sample by sample.
+    Stream { visit: &'a mut dyn FnMut(&Sample) },
 }
 
 impl Store<'_> {
@@ -94,7 +88,7 @@ impl Store<'_> {
     }
 
     /// The four slots the group of `indices` is written to: the buffer's own where `in_place`,
-    /// else `scratch`, or the stream's group.
+    /// else `scratch`.
     ///
     /// One borrow per group, not one per sample: through a slot looked up per store the
     /// compiler had to assume that each store might move the buffer, and reloaded it, tested
@@ -111,14 +105,13 @@ impl Store<'_> {
             Store::Slice(samples) if in_place => samples[indices[0]..]
                 .first_chunk_mut::<LANES>()
                 .unwrap_or(scratch),
-            Store::Slice(_) => scratch,
-            Store::Stream { group, .. } => group,
+            Store::Slice(_) | Store::Stream { .. } => scratch,
         }
     }
 
     /// The group of `indices` is written, in the slots `group` gave for the same `in_place`:
-    /// each sample goes from `scratch` to its slot, or from the stream's group to the visitor,
-    /// once (a lane may repeat the sample of the lane before).
+    /// each sample goes from `scratch` to its slot, or to the visitor once (a lane may repeat
+    /// the sample of the lane before).
     #[inline(always)]
     fn written(&mut self, indices: &[usize; LANES], in_place: bool, scratch: &[Sample; LANES]) {
         match self {
@@ -131,10 +124,10 @@ impl Store<'_> {
                     }
                 }
             }
-            Store::Stream { group, visit } => {
+            Store::Stream { visit } => {
                 for lane in 0..LANES {
                     if lane == 0 || indices[lane] != indices[lane - 1] {
-                        visit(&group[lane]);
+                        visit(&scratch[lane]);
                     }
                 }
             }
@@ -147,7 +140,8 @@ struct SampleWriter<'a> {
     com: ComModel,
     dynamics: DynamicsModel,
     store: Store<'a>,
-    /// Where a group goes that is not four samples in a row of the buffer.
+    /// Where a group goes that is not four samples in a row of the buffer: a stream's every
+    /// group, the buffer's last.
     scratch: [Sample; LANES],
     /// How many samples are written: the groups come in time order.
     written: usize,
