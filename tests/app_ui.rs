@@ -4,6 +4,8 @@
 //! Regenerate the snapshots with `UPDATE_SNAPSHOTS=1 cargo test --test app_ui`.
 
 mod common;
+#[path = "app_ui/layouts.rs"]
+mod layouts;
 
 use egui::accesskit::Role;
 use egui_kittest::kittest::{By, Queryable};
@@ -179,109 +181,6 @@ fn a_mangled_url_still_opens_with_a_message() {
             .unwrap_or_default()
             .contains("refused")
     );
-}
-
-#[test]
-fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
-    let sink = SummarySink::default();
-    let (width, height) = (390.0, 844.0);
-    let mut harness = sized_harness("", (width, height), Some(sink.clone()));
-    harness.run_steps(6);
-    let summary = summary(&sink);
-    let [x, y, w, h] = rect(&summary["viewport_px"]);
-    assert!(
-        w * h >= 0.35 * f64::from(width * height),
-        "the 3D view covers {:.0} % of the screen",
-        100.0 * w * h / f64::from(width * height)
-    );
-    for handle in ["origin", "x", "y", "z"] {
-        let point = summary["handles"][handle].as_array().unwrap();
-        let (px, py) = (point[0].as_f64().unwrap(), point[1].as_f64().unwrap());
-        assert!(
-            px >= x && px <= x + w && py >= y && py <= y + h,
-            "handle {handle} at ({px}, {py}) is outside the view {x} {y} {w} {h}"
-        );
-    }
-    let [_, charts_y, _, _] = rect(&summary["charts_px"]);
-    assert!(charts_y >= y + h - 1.0, "the charts sit below the view");
-    harness.snapshot_options("app_narrow", &options());
-}
-
-#[test]
-fn a_projector_sees_the_robot_fill_the_view() {
-    for (width, height) in [(1280.0, 720.0), (1920.0, 1080.0)] {
-        let sink = SummarySink::default();
-        let mut harness = sized_harness("present=1", (width, height), Some(sink.clone()));
-        harness.run_steps(6);
-        let summary = summary(&sink);
-        let [view_x, _, view_width, view_height] = rect(&summary["viewport_px"]);
-        let [_, _, _, robot_height] = rect(&summary["robot_px"]);
-        assert!(
-            robot_height >= 0.5 * view_height,
-            "{width}x{height}: the robot is {robot_height:.0} px of a {view_height:.0} px view"
-        );
-        // A 16:9 screen has the chart beside the view, which is most of the window's height.
-        let [chart_x, ..] = rect(&summary["charts_px"]);
-        assert!(
-            chart_x >= view_x + view_width && view_height >= 0.6 * f64::from(height),
-            "{width}x{height}: the chart at x {chart_x:.0}, the view {view_width:.0} x {view_height:.0}"
-        );
-        if width == 1280.0 {
-            harness.snapshot_options("app_presentation_720p", &options());
-        }
-    }
-}
-
-#[test]
-fn a_short_projector_window_puts_the_chart_beside_the_view() {
-    let sink = SummarySink::default();
-    let mut harness = sized_harness("present=1", (640.0, 360.0), Some(sink.clone()));
-    harness.run_steps(6);
-    let summary = summary(&sink);
-    let [view_x, view_y, view_width, view_height] = rect(&summary["viewport_px"]);
-    let [chart_x, chart_y, chart_width, chart_height] = rect(&summary["charts_px"]);
-    // Below it the chart left the view a 95 px strip of the 360 px window.
-    assert!(
-        view_height >= 0.5 * 360.0,
-        "the view is {view_height:.0} px of 360"
-    );
-    assert!(
-        chart_x >= view_x + view_width && chart_x + chart_width <= 640.5,
-        "the chart {chart_x:.0}+{chart_width:.0} is not right of the view {view_x:.0}+{view_width:.0}"
-    );
-    assert!(
-        chart_y < view_y + view_height && chart_y + chart_height > view_y,
-        "the chart does not sit beside the view"
-    );
-    let [_, _, _, robot_height] = rect(&summary["robot_px"]);
-    assert!(
-        robot_height >= 0.5 * view_height,
-        "the robot is {robot_height:.0} px of a {view_height:.0} px view"
-    );
-    harness.snapshot_options("app_presentation_640x360", &options());
-}
-
-#[test]
-fn a_small_presentation_window_keeps_each_reading_on_one_line() {
-    let mut harness = sized_harness("present=1", (640.0, 360.0), None);
-    harness.run_steps(6);
-    let now = harness.get_by_label("|F| now:").rect();
-    let readings: Vec<egui::Rect> = harness
-        .get_all_by_label_contains(" N   ")
-        .map(|node| node.rect())
-        .collect();
-    assert_eq!(readings.len(), 2);
-    for reading in &readings {
-        assert!(
-            reading.top() >= now.top() - 1.0 && reading.bottom() <= now.bottom() + 1.0,
-            "{reading:?} is not on the line of {now:?}"
-        );
-    }
-    // The names fit on one line, a line of their own if need be, never split after "against".
-    let names = harness
-        .get_by_label("com-line/bang-bang against platform-line/quintic")
-        .rect();
-    assert!(names.height() < 1.5 * now.height(), "{names:?}");
 }
 
 #[test]

@@ -71,6 +71,33 @@ impl Layout {
             Layout::Wide | Layout::Narrow => 1.0,
         }
     }
+
+    /// Sets egui's small text, least control height and zoom for this layout in a window
+    /// `height_css_px` tall; called every frame, it writes only what differs.
+    pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, height_css_px: f32) {
+        let small_pt = self.small_text_pt();
+        let small = egui::TextStyle::Small;
+        let small_now = ctx
+            .global_style()
+            .text_styles
+            .get(&small)
+            .map(|font| font.size);
+        if small_now != Some(small_pt) {
+            ctx.all_styles_mut(|style| {
+                style
+                    .text_styles
+                    .insert(small.clone(), egui::FontId::proportional(small_pt));
+            });
+        }
+        let control_height_pt = self.control_height_pt(height_css_px);
+        if ctx.global_style().spacing.interact_size.y != control_height_pt {
+            ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
+        }
+        let zoom = self.zoom_factor(height_css_px);
+        if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
+            ctx.set_zoom_factor(zoom);
+        }
+    }
 }
 
 /// `[x, y, width, height]` in CSS pixels, as `summary()` reports rectangles.

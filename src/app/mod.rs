@@ -19,6 +19,7 @@ pub mod recording;
 mod refusal;
 pub mod settings;
 mod solver;
+mod status;
 pub mod summary;
 mod teaching;
 mod telemetry;
@@ -37,6 +38,7 @@ use ranking::RankRow;
 use refusal::{Cause, Refusal};
 use settings::{Settings, View};
 use solver::LiveSolver;
+use status::Status;
 use telemetry::Telemetry;
 use viewport::Viewport;
 pub use viewport::ViewportResources;
@@ -119,33 +121,6 @@ pub struct OrthoglideApp {
     /// The live region's sentence, since when it has held, and whether it has been said: a
     /// screen reader hears each settled change once.
     announced: (String, Instant, bool),
-}
-
-/// The line under the top bar: nothing, a notice, or why the last change was refused.
-#[derive(Debug, Clone, PartialEq)]
-enum Status {
-    Clear,
-    /// An export done, a link copied, a URL value ignored.
-    Info(String),
-    /// The last change was refused.
-    Refused(Refusal),
-}
-
-impl Status {
-    fn message(&self) -> Option<String> {
-        match self {
-            Status::Clear => None,
-            Status::Info(message) => Some(message.clone()),
-            Status::Refused(refusal) => Some(refusal.shown()),
-        }
-    }
-
-    fn refusal(&self) -> Option<&Refusal> {
-        match self {
-            Status::Refused(refusal) => Some(refusal),
-            _ => None,
-        }
-    }
 }
 
 /// The share of a phone's height the playback and charts take below the 3D view.
@@ -311,32 +286,9 @@ impl eframe::App for OrthoglideApp {
         self.screen.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
         self.screen.chart_beside =
             self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window);
-        let small_pt = self.screen.layout.small_text_pt();
-        let small = egui::TextStyle::Small;
-        if ctx
-            .global_style()
-            .text_styles
-            .get(&small)
-            .map(|font| font.size)
-            != Some(small_pt)
-        {
-            ctx.all_styles_mut(|style| {
-                style
-                    .text_styles
-                    .insert(small.clone(), egui::FontId::proportional(small_pt));
-            });
-        }
-        let control_height_pt = self
-            .screen
+        self.screen
             .layout
-            .control_height_pt(window.height() * css_zoom);
-        if ctx.global_style().spacing.interact_size.y != control_height_pt {
-            ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
-        }
-        let zoom = self.screen.layout.zoom_factor(window.height() * css_zoom);
-        if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
-            ctx.set_zoom_factor(zoom);
-        }
+            .apply_text_and_controls(&ctx, window.height() * css_zoom);
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;
         self.screen.report.record_button_px = None;
