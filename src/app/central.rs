@@ -257,8 +257,18 @@ impl OrthoglideApp {
         )
     }
 
-    /// The projector's key to the picture, one line per thing shown.
-    fn presentation_key(&self) -> String {
+    /// The projector's key to the picture, one line per thing shown, each case's name in its
+    /// colour: the robots themselves are grey, so the names tie each to its curve and arrow.
+    fn presentation_key(&self) -> egui::text::LayoutJob {
+        let font = egui::FontId::proportional(Layout::Presentation.small_text_pt());
+        let mut job = egui::text::LayoutJob::default();
+        let mut add = |text: &str, colour: palette::Colour| {
+            job.append(
+                text,
+                0.0,
+                egui::TextFormat::simple(font.clone(), colour32(colour)),
+            );
+        };
         let names: Vec<&str> = self
             .solution
             .cases
@@ -266,12 +276,22 @@ impl OrthoglideApp {
             .map(|c| c.name.as_str())
             .collect();
         match (self.view.show_both, names.as_slice()) {
-            (true, [baseline, balanced, ..]) => format!(
-                "solid: {balanced}\ntranslucent: {baseline}\nmagenta ball: the COM\n\
-                 arrows: the shaking force"
+            (true, [baseline, balanced, ..]) => {
+                add("solid: ", palette::TEXT);
+                add(balanced, palette::case_text_colour(1));
+                add("\ntranslucent: ", palette::TEXT);
+                add(baseline, palette::case_text_colour(0));
+                add(
+                    "\nmagenta ball: the COM\narrows: each case's shaking force",
+                    palette::TEXT,
+                );
+            }
+            _ => add(
+                "magenta ball: the COM\narrow: the shaking force",
+                palette::TEXT,
             ),
-            _ => "magenta ball: the COM\narrow: the shaking force".to_string(),
         }
+        job
     }
 
     /// The dismissable hint at the top left, the axes at the top right and the legend at the
@@ -313,11 +333,7 @@ impl OrthoglideApp {
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley = painter.layout_no_wrap(
-                    self.presentation_key(),
-                    egui::FontId::proportional(Layout::Presentation.small_text_pt()),
-                    colour32(palette::TEXT),
-                );
+                let galley = painter.layout_job(self.presentation_key());
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));

@@ -14,7 +14,7 @@ mod constant;
 mod stacking;
 
 use constant::{Side, constant_label_place};
-use stacking::{CursorZone, LabelRoom, stack_labels};
+use stacking::{CursorZone, LabelRoom, MarkerBox, stack_labels};
 
 /// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
 /// fixed share of the duration was too little on a narrow chart, where a constant label then
@@ -142,26 +142,30 @@ pub(super) fn near_cursor(marker_s: f64, cursor_s: Option<f64>, duration_s: f64)
 }
 
 /// Where a peak label goes: above its marker and inside the plot, or, with the cursor near, on
-/// the cursor's other side so the cursor's value label cannot cover it. `None` when that side
-/// has no room inside the plot: the cursor's own label then shows about the same value.
+/// the cursor's other side so the cursor's value label cannot cover it. Where that side has no
+/// room inside the plot, over its marker after all: `stack_labels` then lifts it over the
+/// cursor's labels or leaves it out. (Left out at once, a projector lost "peak 1.934 N" with
+/// the cursor 0.07 s past it, reading 1.774 N.)
 fn peak_label_place(
     marker_s: f64,
     cursor: Option<CursorLabels>,
     duration_s: f64,
-) -> Option<(f64, egui::Align2)> {
+) -> (f64, egui::Align2) {
+    let over_marker = (marker_s, label_anchor(marker_s, duration_s));
     let Some(cursor) = cursor.filter(|c| near_cursor(marker_s, Some(c.t_s), duration_s)) else {
-        return Some((marker_s, label_anchor(marker_s, duration_s)));
+        return over_marker;
     };
     let t_s = cursor.t_s;
     let gap = CURSOR_GAP_SHARE * duration_s;
     let room = LABEL_WIDTH_SHARE * duration_s;
-    if cursor.right {
+    let beside = if cursor.right {
         let x = marker_s.min(t_s - gap);
         (x >= room).then_some((x, egui::Align2::RIGHT_BOTTOM))
     } else {
         let x = marker_s.max(t_s + gap);
         (x <= duration_s - room).then_some((x, egui::Align2::LEFT_BOTTOM))
-    }
+    };
+    beside.unwrap_or(over_marker)
 }
 
 /// A case's peak (or constant) label, on its plate: drawn after every case's curves, so that no
@@ -186,9 +190,16 @@ pub(super) struct PeakLabel {
     anchor: egui::Align2,
     /// Its text's width in plot units.
     width_s: f64,
+    /// Whether it found no place clear of the peak markers, and is drawn over them.
+    over_markers: bool,
 }
 
 impl PeakLabel {
+    /// Whether it stands over a peak marker, and is drawn after them to stay legible.
+    pub(super) fn over_markers(&self) -> bool {
+        self.over_markers
+    }
+
     /// The times it covers.
     fn span_s(&self) -> (f64, f64) {
         label_span_s(self.time_s, self.anchor, self.width_s)
@@ -256,7 +267,23 @@ pub(super) fn peak_labels(
         })
         .collect();
     let bounds = plot.plot_bounds();
-    let legend = f64::from(legend_pt) * plot.transform().dvalue_dpos()[1].abs();
+    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
+    let legend = f64::from(legend_pt) * per_pt_value;
+    // A point's margin round each diamond.
+    let marker_half_pt = PEAK_MARKER_RADIUS_PT + 1.0;
+    let markers: Vec<MarkerBox> = extremes
+        .iter()
+        .flatten()
+        .filter_map(|extreme| match *extreme {
+            Extreme::Peak { time_s, value } => Some(MarkerBox {
+                time_s,
+                value,
+                half_s: marker_half_pt * per_pt_s,
+                half_value: marker_half_pt * per_pt_value,
+            }),
+            Extreme::Constant { .. } => None,
+        })
+        .collect();
     stack_labels(
         &mut labels,
         label_height(plot),
@@ -264,6 +291,7 @@ pub(super) fn peak_labels(
         LabelRoom {
             time_s: (bounds.min()[0], bounds.max()[0]),
             cursor,
+            markers: &markers,
         },
     );
     labels
@@ -277,7 +305,7 @@ struct Placing {
 }
 
 /// A case's peak label above its marker (a constant curve's where no other curve crosses it),
-/// or `None`: no peak on this chart, or no room beside the cursor.
+/// or `None`: no peak on this chart.
 fn peak_label(
     plot: &egui_plot::PlotUi,
     placing: &Placing,
@@ -309,7 +337,7 @@ fn peak_label(
             (place, text, width_s, side)
         }
     };
-    let (label_s, anchor) = peak_label_place(marker_s, cursor, duration_s)?;
+    let (label_s, anchor) = peak_label_place(marker_s, cursor, duration_s);
     let bounds = plot.plot_bounds();
     let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
@@ -325,6 +353,7 @@ fn peak_label(
         time_s: label_s,
         value,
         anchor,
+        over_markers: false,
     })
 }
 

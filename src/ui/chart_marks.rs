@@ -138,8 +138,8 @@ pub(super) fn draw_case(
     plot.line(Line::new(case.name, points).color(colour).width(width_pt));
 }
 
-/// A case's peak marker: drawn after the labels, whose plates would otherwise hide another
-/// case's diamond on a crowded chart.
+/// A case's peak marker, drawn over the labels that have a place clear of the markers
+/// (`charts::draw_labels_and_markers`).
 pub(super) fn draw_peak_marker(
     plot: &mut egui_plot::PlotUi,
     case: &CaseSeries,

@@ -299,15 +299,8 @@ impl Chart {
                 chart_marks::draw_cursor_line(plot, t_s);
             }
             // After every curve and the cursor's line, so that none runs through a label; the
-            // markers, then the cursor's values, last.
-            for (case, label) in cases.iter().zip(labels) {
-                if let Some(label) = label {
-                    chart_labels::draw_label(plot, case, label);
-                }
-            }
-            for (case, extreme) in cases.iter().zip(&extremes) {
-                chart_marks::draw_peak_marker(plot, case, *extreme);
-            }
+            // cursor's values last.
+            draw_labels_and_markers(plot, cases, labels, &extremes);
             if let Some((values, labels)) = &cursor {
                 chart_marks::draw_cursor_values(plot, values, *labels);
             }
@@ -334,6 +327,31 @@ impl Chart {
                 end_s: bounds.max()[0],
             },
         }
+    }
+}
+
+/// The cases' peak labels and markers. A label that found no place clear of the markers is
+/// drawn over them, so that no diamond hides its digits; the others under them, whose plates
+/// would otherwise hide another case's diamond on a crowded chart.
+fn draw_labels_and_markers(
+    plot: &mut egui_plot::PlotUi,
+    cases: &[CaseSeries],
+    labels: Vec<Option<chart_labels::PeakLabel>>,
+    extremes: &[Option<chart_marks::Extreme>],
+) {
+    let (over_markers, under_markers): (Vec<_>, Vec<_>) = cases
+        .iter()
+        .zip(labels)
+        .filter_map(|(case, label)| label.map(|label| (case, label)))
+        .partition(|(_, label)| label.over_markers());
+    for (case, label) in under_markers {
+        chart_labels::draw_label(plot, case, label);
+    }
+    for (case, extreme) in cases.iter().zip(extremes) {
+        chart_marks::draw_peak_marker(plot, case, *extreme);
+    }
+    for (case, label) in over_markers {
+        chart_labels::draw_label(plot, case, label);
     }
 }
 

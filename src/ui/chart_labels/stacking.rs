@@ -1,73 +1,122 @@
-//! A chart's labels kept off each other and off the cursor's value labels: each one that covers
-//! another is moved beside its marker or lifted, or left out.
+//! A chart's labels kept off each other, off the cursor's value labels and off the peak
+//! markers: each one that covers another is moved beside its marker or lifted, or left out.
 
 use super::{CursorLabels, PeakLabel};
 
 /// Moves each label that would cover an earlier case's (their times overlap and they stand
 /// less than a label's height apart: two peaks close together wrote "peak 1.240 N" over "peak
-/// 1.533 N"), or that `room` does not hold (the cursor's value labels, the plot's time range).
+/// 1.533 N"), or that `room` does not hold (the cursor's value labels, the peak markers, the
+/// plot's time range).
 /// It goes beside its marker, on its other side; otherwise a label's height above what it covers,
 /// or above the cursor's labels; and where none of those stays under `top` (the plot's upper
 /// bound less the legend), covers nothing and is held, it is left out: on a plate, a label
-/// half under another read as "0365 N m".
+/// half under another read as "0365 N m". The markers give way last: where no place clears
+/// them, a label is placed as if they were not there and drawn over them (`over_markers`),
+/// since a crowded chart otherwise lost the compared case's peak moment.
 pub(super) fn stack_labels(
     labels: &mut [Option<PeakLabel>],
     height: f64,
     top: f64,
-    room: LabelRoom,
+    room: LabelRoom<'_>,
 ) {
-    // A hair under a height apart still counts as apart: a label just lifted a height above
-    // another must not count as covering it again when rounding leaves them closer (2.291 +
-    // 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
-    let apart = 0.999 * height;
-    let covers = |label: &PeakLabel, other: &PeakLabel| {
-        let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
-        a0 < b1 && b0 < a1 && (label.bottom(height) - other.bottom(height)).abs() < apart
+    let without_markers = LabelRoom {
+        markers: &[],
+        ..room
     };
     for index in 0..labels.len() {
         let (earlier, rest) = labels.split_at_mut(index);
         let Some(label) = rest[0].clone() else {
             continue;
         };
-        let covers_any = |label: &PeakLabel| earlier.iter().flatten().any(|o| covers(label, o));
-        if room.holds(&label, height) && !covers_any(&label) {
-            continue;
-        }
-        let fits = |moved: &PeakLabel| {
-            room.holds(moved, height) && !covers_any(moved) && moved.bottom(height) + height <= top
+        let earlier = Earlier {
+            labels: earlier,
+            height,
         };
-        let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center].map(|x| PeakLabel {
-            anchor: egui::Align2([x, label.anchor.y()]),
-            ..label.clone()
+        rest[0] = place(&label, &earlier, top, &room).or_else(|| {
+            place(&label, &earlier, top, &without_markers).map(|placed| PeakLabel {
+                over_markers: true,
+                ..placed
+            })
         });
-        // Lifting past one label can bring it onto another: at most one lift per earlier
-        // label, each a strict rise.
-        let mut lifted = label.clone();
-        for _ in 0..earlier.len() {
-            let Some(covered) = earlier
-                .iter()
-                .flatten()
-                .find(|other| covers(&lifted, other))
-            else {
-                break;
-            };
-            let rise = covered.bottom(height) + height - lifted.bottom(height);
-            if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-                break;
-            }
-            lifted.value += rise;
-        }
-        let over_cursor = room.cursor.map(|cursor| {
-            let mut over = label.clone();
-            over.value += cursor.high + height - label.bottom(height);
-            over
-        });
-        rest[0] = beside
-            .into_iter()
-            .chain([lifted])
-            .chain(over_cursor)
-            .find(|moved| fits(moved));
     }
+}
+
+/// The labels already placed, `height` tall.
+struct Earlier<'a> {
+    labels: &'a [Option<PeakLabel>],
+    height: f64,
+}
+
+impl Earlier<'_> {
+    /// The first of them that `label` covers: their times overlap, and their lower edges stand
+    /// less than a height apart. A hair under a height apart still counts as apart: a label
+    /// just lifted a height above another must not count as covering it again when rounding
+    /// leaves them closer (2.291 + 0.186 - 2.291 < 0.186), which once kept a frame lifting the
+    /// same label for ever.
+    fn covered_by(&self, label: &PeakLabel) -> Option<&PeakLabel> {
+        let height = self.height;
+        self.labels.iter().flatten().find(|other| {
+            let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
+            a0 < b1
+                && b0 < a1
+                && (label.bottom(height) - other.bottom(height)).abs() < 0.999 * height
+        })
+    }
+}
+
+/// Where `label` goes among the `earlier` ones (and as tall) in `room` under `top`: where it stands, beside
+/// its marker, lifted over what it covers, or over the cursor's labels; `None` where none holds.
+fn place(
+    label: &PeakLabel,
+    earlier: &Earlier<'_>,
+    top: f64,
+    room: &LabelRoom<'_>,
+) -> Option<PeakLabel> {
+    let height = earlier.height;
+    if room.holds(label, height) && earlier.covered_by(label).is_none() {
+        return Some(label.clone());
+    }
+    let fits = |moved: &PeakLabel| {
+        room.holds(moved, height)
+            && earlier.covered_by(moved).is_none()
+            && moved.bottom(height) + height <= top
+    };
+    let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center].map(|x| PeakLabel {
+        anchor: egui::Align2([x, label.anchor.y()]),
+        ..label.clone()
+    });
+    // Lifting past one label or marker can bring it onto another: at most one lift per earlier
+    // label and marker, each a strict rise.
+    let mut lifted = label.clone();
+    for _ in 0..earlier.labels.len() + room.markers.len() {
+        let covered_top = earlier
+            .covered_by(&lifted)
+            .map(|other| other.bottom(height) + height)
+            .or_else(|| {
+                room.markers
+                    .iter()
+                    .find(|marker| marker.under(&lifted, height))
+                    .map(|marker| marker.value + marker.half_value)
+            });
+        let Some(covered_top) = covered_top else {
+            break;
+        };
+        let rise = covered_top - lifted.bottom(height);
+        if rise.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            break;
+        }
+        lifted.value += rise;
+    }
+    let over_cursor = room.cursor.map(|cursor| {
+        let mut over = label.clone();
+        over.value += cursor.high + height - label.bottom(height);
+        over
+    });
+    beside
+        .into_iter()
+        .chain([lifted])
+        .chain(over_cursor)
+        .find(|moved| fits(moved))
 }
 
 /// Where the cursor's value labels stand: beside the cursor (`labels`), from a label's height
@@ -94,16 +143,44 @@ impl CursorZone {
     }
 }
 
-/// Where a label may go: inside the plot's time range `time_s`, and off the cursor's labels.
+/// A peak marker as a box in plot units: its centre and its half width and half height.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct LabelRoom {
-    pub(super) time_s: (f64, f64),
-    pub(super) cursor: Option<CursorZone>,
+pub(super) struct MarkerBox {
+    pub(super) time_s: f64,
+    pub(super) value: f64,
+    pub(super) half_s: f64,
+    pub(super) half_value: f64,
 }
 
-impl LabelRoom {
+impl MarkerBox {
+    /// Whether `label`, `height` tall, covers any of the marker.
+    fn under(&self, label: &PeakLabel, height: f64) -> bool {
+        let (from_s, to_s) = label.span_s();
+        let bottom = label.bottom(height);
+        from_s < self.time_s + self.half_s
+            && to_s > self.time_s - self.half_s
+            && bottom < self.value + self.half_value
+            && bottom + height > self.value - self.half_value
+    }
+}
+
+/// Where a label may go: inside the plot's time range `time_s`, off the cursor's labels, and
+/// off every case's peak marker (the markers are drawn over the labels, and a diamond drawn on
+/// "peak 0.00365 N m" hid a digit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct LabelRoom<'a> {
+    pub(super) time_s: (f64, f64),
+    pub(super) cursor: Option<CursorZone>,
+    pub(super) markers: &'a [MarkerBox],
+}
+
+impl LabelRoom<'_> {
     fn holds(&self, label: &PeakLabel, height: f64) -> bool {
         let (from_s, to_s) = label.span_s();
+        let clear_of_markers = !self
+            .markers
+            .iter()
+            .any(|marker| marker.under(label, height));
         let clear_of_cursor = self.cursor.is_none_or(|cursor| {
             let (zone_from, zone_to) = cursor.labels.span_s();
             let bottom = label.bottom(height);
@@ -112,6 +189,6 @@ impl LabelRoom {
                 bottom >= cursor.high + height || bottom + height <= cursor.low - height;
             apart_in_time || apart_in_value
         });
-        from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor
+        from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor && clear_of_markers
     }
 }

@@ -41,13 +41,14 @@ fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
 }
 
 /// A plot of a 1 s motion, with egui_plot's margins on either side, and no cursor.
-const ROOM: LabelRoom = LabelRoom {
+const ROOM: LabelRoom<'static> = LabelRoom {
     time_s: (-0.1, 1.1),
     cursor: None,
+    markers: &[],
 };
 
 /// The cursor at `t_s` with both cases' values at 1.0, its labels 0.2 s wide.
-fn cursor_at(t_s: f64) -> LabelRoom {
+fn cursor_at(t_s: f64) -> LabelRoom<'static> {
     LabelRoom {
         cursor: CursorZone::around(CursorLabels::beside(t_s, 1.0, 0.2, ROOM.time_s), [1.0, 1.0]),
         ..ROOM
@@ -63,6 +64,7 @@ fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
             value,
             anchor: egui::Align2::CENTER_BOTTOM,
             width_s: 0.2,
+            over_markers: false,
         })
     };
     let height = 0.1;
@@ -186,22 +188,28 @@ fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() 
         let cursor_right = cursor_label_anchor(labels, true).x() == egui::Align::Min;
         for offset in [-0.25, -0.1, -0.02, 0.0, 0.02, 0.1, 0.25] {
             let marker = cursor + offset;
-            let Some((x, anchor)) = peak_label_place(marker, Some(labels), duration) else {
-                // Left out only where the free side has no room for a label in the plot.
-                let free_side = if cursor_right {
-                    cursor
-                } else {
-                    duration - cursor
-                };
-                assert!(
-                    free_side < 0.2 * duration + 0.15 * duration,
-                    "{cursor} {marker}"
-                );
-                continue;
-            };
+            let (x, anchor) = peak_label_place(marker, Some(labels), duration);
             // Left-anchored text runs to the right of x, right-anchored text to its left.
             let label_runs_right = anchor.x() == egui::Align::Min;
             let near = (marker - cursor).abs() < 0.15 * duration;
+            // The side the cursor's labels leave free, from the cursor to the plot's edge.
+            let free_side = if cursor_right {
+                cursor
+            } else {
+                duration - cursor
+            };
+            // A label needs a fifth of the plot there, past the marker if the marker is on it.
+            let room_past_cursor = if cursor_right {
+                marker.min(cursor - 0.01 * duration)
+            } else {
+                duration - marker.max(cursor + 0.01 * duration)
+            };
+            if near && room_past_cursor < 0.2 * duration {
+                // No room there: over its marker, for the stacking to lift or leave out.
+                assert!(free_side < 0.35 * duration, "{cursor} {marker}");
+                assert_eq!((x, anchor), (marker, label_anchor(marker, duration)));
+                continue;
+            }
             if near && cursor_right {
                 assert!(
                     !label_runs_right && x < cursor,
@@ -223,8 +231,96 @@ fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() 
     for cursor in [None, Some(1.9)] {
         let cursor = cursor.map(|t_s| CursorLabels::beside(t_s, duration, 0.1, (0.0, 2.0)));
         let place = peak_label_place(1.0, cursor, duration);
-        assert_eq!(place, Some((1.0, egui::Align2::CENTER_BOTTOM)));
+        assert_eq!(place, (1.0, egui::Align2::CENTER_BOTTOM));
     }
+}
+
+#[test]
+fn a_peak_just_before_the_cursor_near_the_end_keeps_its_label_above_the_cursors() {
+    // As on a 1080p projector: the quintic's peak of 1.934 N at 0.79 s, the cursor at 0.857 s
+    // reading 1.774 N and 1.314 N, its labels 0.1 s wide on its left (the second half), labels
+    // 0.13 N tall and lifted 0.05 N off their marker.
+    let (duration, height, lift) = (1.0, 0.13, 0.05);
+    let cursor_labels = CursorLabels::beside(0.857, duration, 0.1, (-0.05, 1.05));
+    assert!(!cursor_labels.right);
+    // Right of the cursor a label would start at 0.867 s, under a fifth of the plot from the
+    // end: it stays over its marker.
+    let (time_s, anchor) = peak_label_place(0.79, Some(cursor_labels), duration);
+    assert_eq!((time_s, anchor), (0.79, egui::Align2::CENTER_BOTTOM));
+    let label = PeakLabel {
+        text: "peak 1.934 N".to_string(),
+        time_s,
+        value: 1.934 + lift,
+        anchor,
+        width_s: 0.12,
+        over_markers: false,
+    };
+    // It spans 0.73..0.85 s, over the cursor's labels in time (0.757..0.857 s); its bottom at
+    // 1.984 N stands above theirs, which reach a height over 1.774 N (1.904 N): it stays.
+    let room = LabelRoom {
+        time_s: (-0.05, 1.05),
+        cursor: CursorZone::around(cursor_labels, [1.774, 1.314]),
+        markers: &[],
+    };
+    let mut labels = vec![Some(label.clone())];
+    stack_labels(&mut labels, height, 3.0, room);
+    assert_eq!(labels[0], Some(label));
+}
+
+#[test]
+fn a_label_keeps_off_the_peak_markers() {
+    let label = |time_s: f64, value: f64| PeakLabel {
+        text: "peak".to_string(),
+        time_s,
+        value,
+        anchor: egui::Align2::CENTER_BOTTOM,
+        width_s: 0.2,
+        over_markers: false,
+    };
+    let marker = |time_s: f64, value: f64| MarkerBox {
+        time_s,
+        value,
+        half_s: 0.01,
+        half_value: 0.01,
+    };
+    let height = 0.1;
+    let room = |markers| LabelRoom { markers, ..ROOM };
+    // Centred at 0.5 s on 1.0 it covers 0.4..0.6 s and 1.0..1.1: a marker at (0.55, 1.05) is
+    // under it. On its marker's left, 0.3..0.5 s, it ends before the marker's 0.54 s.
+    let markers = [marker(0.55, 1.05)];
+    let mut labels = vec![Some(label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 3.0, room(&markers));
+    let moved = labels[0].clone().expect("kept");
+    assert_eq!(
+        (moved.anchor, moved.value),
+        (egui::Align2::RIGHT_BOTTOM, 1.0)
+    );
+    // With markers on both sides and under its middle, it goes up to the top of the highest it
+    // covers: the marker at 1.05 reaches 1.06.
+    let markers = [marker(0.35, 1.02), marker(0.5, 1.05), marker(0.65, 1.0)];
+    let mut labels = vec![Some(label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 3.0, room(&markers));
+    let lifted = labels[0].clone().expect("kept");
+    assert_eq!(lifted.anchor, egui::Align2::CENTER_BOTTOM);
+    assert!((lifted.value - 1.06).abs() < 1e-12, "{}", lifted.value);
+    // Where no place clears them (lifted to 1.06 it would reach 1.16, over a top at 1.12), it
+    // stays where it stood, drawn over the markers, rather than be left out.
+    let mut labels = vec![Some(label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 1.12, room(&markers));
+    let kept = labels[0].clone().expect("kept");
+    assert!(kept.over_markers());
+    assert_eq!(
+        PeakLabel {
+            over_markers: false,
+            ..kept
+        },
+        label(0.5, 1.0)
+    );
+    // A marker just under its bottom edge, or just past its end, is clear of it.
+    let markers = [marker(0.5, 0.985), marker(0.615, 1.05)];
+    let mut labels = vec![Some(label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 3.0, room(&markers));
+    assert_eq!(labels[0], Some(label(0.5, 1.0)));
 }
 
 #[test]

@@ -6,6 +6,9 @@ use super::ChartKind;
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
 /// the curves: at least this much, more on a short chart (`headroom_share`).
 const MIN_HEADROOM: f64 = 0.6;
+/// The same for a chart without a legend (presentation mode's), where only labels sit there: at
+/// 0.6 a projector's force chart left two fifths of its height empty above the peak.
+const MIN_HEADROOM_WITHOUT_LEGEND: f64 = 0.25;
 /// A legend row's height and what the legend's frame adds, in points (measured on egui_plot's
 /// legend: two rows take about 41 pt).
 const LEGEND_ROW_PT: f32 = 18.0;
@@ -71,13 +74,18 @@ const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
 /// The headroom that keeps the curves and their peak labels below the legend (top right) on a
 /// chart `height_pt` tall with `legend_rows` entries: the data may fill only the height the
 /// legend and a label leave free.
+/// Without a legend, room for two labels, one lifted over the other.
 pub(super) fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
     let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
-    let reserved_pt = legend_height_pt(legend_rows) + PEAK_LABEL_PT;
+    let (reserved_pt, least) = if legend_rows == 0 {
+        (2.0 * PEAK_LABEL_PT, MIN_HEADROOM_WITHOUT_LEGEND)
+    } else {
+        (legend_height_pt(legend_rows) + PEAK_LABEL_PT, MIN_HEADROOM)
+    };
     // However short the chart, the data keep half of it: squeezed any flatter, a curve is no
     // longer read (on a projector's short chart the legend may then touch a curve's right end).
     let free_pt = (data_pt - reserved_pt).max(0.5 * data_pt);
-    (f64::from(data_pt / free_pt) - 1.0).max(MIN_HEADROOM)
+    (f64::from(data_pt / free_pt) - 1.0).max(least)
 }
 
 #[cfg(test)]
@@ -100,5 +108,16 @@ mod tests {
             assert!(fits || squeezed, "{height_pt} pt, {rows} rows: {headroom}");
             assert!((MIN_HEADROOM..=1.0 + 1e-9).contains(&headroom));
         }
+    }
+
+    #[test]
+    fn a_chart_without_a_legend_keeps_room_for_two_labels_only() {
+        // A projector's 330 pt chart: 296 pt of data, 36 pt of it for two 18 pt labels, which
+        // asks for 296 / 260 - 1 = 0.138 of the range, under the least share.
+        assert_eq!(headroom_share(330.0, 0), 0.25);
+        // A 120 pt chart: 86 pt of data, 50 pt free, 86 / 50 - 1 = 0.72.
+        assert!((headroom_share(120.0, 0) - 0.72).abs() < 1e-6);
+        // With a legend of two rows the same chart keeps the legend's share.
+        assert_eq!(headroom_share(330.0, 2), MIN_HEADROOM);
     }
 }
