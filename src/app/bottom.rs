@@ -20,6 +20,9 @@ fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
     }
 }
 
+/// The least height of a chart on a phone, in points.
+const NARROW_CHART_MIN_PT: f32 = 110.0;
+
 /// Charts take a share of the window's height.
 pub(super) fn chart_height(ui: &egui::Ui) -> f32 {
     (ui.ctx().content_rect().height() * 0.26).clamp(120.0, 320.0)
@@ -107,7 +110,19 @@ impl OrthoglideApp {
                     if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
                         ui.end_row();
                     }
-                    ui.label(RichText::new(names).size(font_size));
+                    // Each name in its case's colour: on a phone this line is the charts'
+                    // legend.
+                    let mut job = egui::text::LayoutJob::default();
+                    let font = egui::FontId::proportional(font_size);
+                    for (text, colour) in [
+                        (balanced.name.as_str(), palette::case_text_colour(1)),
+                        (" against ", palette::TEXT),
+                        (baseline.name.as_str(), palette::case_text_colour(0)),
+                    ] {
+                        let format = egui::TextFormat::simple(font.clone(), colour32(colour));
+                        job.append(text, 0.0, format);
+                    }
+                    ui.label(job);
                 }
             });
         }
@@ -158,19 +173,15 @@ impl OrthoglideApp {
         self.reductions(ui, headline);
         let mut reset = false;
         ui.horizontal_wrapped(|ui| {
-            for kind in ChartKind::ALL {
-                let mut shown = self.bottom.chart_kinds.contains(&kind);
-                if ui
-                    .checkbox(&mut shown, kind.short_name())
-                    .on_hover_text(format!("Show or hide: {}", kind.title()))
-                    .changed()
-                {
-                    if shown {
-                        self.bottom.chart_kinds.push(kind);
-                    } else {
-                        self.bottom.chart_kinds.retain(|k| *k != kind);
-                    }
-                }
+            // On a phone the seven checkboxes took three rows of finger-sized controls and
+            // pushed the first chart below the panel's fold: there they wait in a menu.
+            if self.screen.layout == Layout::Narrow {
+                let (shown, all) = (self.bottom.chart_kinds.len(), ChartKind::ALL.len());
+                ui.menu_button(format!("Choose charts ({shown} of {all})"), |ui| {
+                    self.chart_checkboxes(ui);
+                });
+            } else {
+                self.chart_checkboxes(ui);
             }
             reset = ui
                 .button("Reset zoom")
@@ -196,8 +207,13 @@ impl OrthoglideApp {
         } else {
             ui.available_width() / kinds.len() as f32 - 8.0
         };
+        // On a phone the first chart fills what the panel shows below the controls, between
+        // 110 points and a fifth of the screen, so that one chart is always seen whole.
+        let shown_below_pt =
+            ui.clip_rect().bottom() - ui.cursor().top() - ui.spacing().item_spacing.y;
         let height = if narrow {
-            (ui.ctx().content_rect().height() * 0.2).max(110.0)
+            let tallest = (ui.ctx().content_rect().height() * 0.2).max(NARROW_CHART_MIN_PT);
+            shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest)
         } else {
             chart_height(ui)
         };
@@ -210,8 +226,15 @@ impl OrthoglideApp {
                 .cursor(self.view.time_s)
                 .height(height)
                 .scrubbable()
-                .reset_bounds(reset)
-                .show(ui, &cases);
+                .reset_bounds(reset);
+            // A phone's short chart keeps its plot: the line above names the cases in their
+            // colours, and a legend covered a third of the curves.
+            let chart = if narrow {
+                chart.without_legend()
+            } else {
+                chart
+            };
+            let chart = chart.show(ui, &cases);
             if kind == ChartKind::ForceMagnitude {
                 force_axis = Some(chart.time_axis);
             }
@@ -219,7 +242,7 @@ impl OrthoglideApp {
         };
         let area = if narrow {
             egui::ScrollArea::vertical()
-                .max_height(height * 1.6)
+                .max_height(shown_below_pt.max(height))
                 .show(ui, |ui| {
                     for kind in kinds {
                         scrubbed = show(ui, kind).or(scrubbed);
@@ -243,6 +266,24 @@ impl OrthoglideApp {
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
             self.view.playing = false;
+        }
+    }
+
+    /// A checkbox per chart kind, each showing or hiding its chart.
+    fn chart_checkboxes(&mut self, ui: &mut egui::Ui) {
+        for kind in ChartKind::ALL {
+            let mut shown = self.bottom.chart_kinds.contains(&kind);
+            if ui
+                .checkbox(&mut shown, kind.short_name())
+                .on_hover_text(format!("Show or hide: {}", kind.title()))
+                .changed()
+            {
+                if shown {
+                    self.bottom.chart_kinds.push(kind);
+                } else {
+                    self.bottom.chart_kinds.retain(|k| *k != kind);
+                }
+            }
         }
     }
 

@@ -1,5 +1,5 @@
-//! The layouts by window: a phone's stack, a projector's large view, a short presentation
-//! window's chart beside the view.
+//! The layouts by window: a phone's stack and its chart menu, a projector's large view, a short
+//! presentation window's chart beside the view.
 
 use egui_kittest::kittest::Queryable;
 use orthoglide::app::SummarySink;
@@ -27,9 +27,30 @@ fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
             "handle {handle} at ({px}, {py}) is outside the view {x} {y} {w} {h}"
         );
     }
-    let [_, charts_y, _, _] = rect(&summary["charts_px"]);
+    let [_, charts_y, _, charts_h] = rect(&summary["charts_px"]);
     assert!(charts_y >= y + h - 1.0, "the charts sit below the view");
+    // The charts' scrolling area lies on the screen and holds a whole chart (110 pt at
+    // least), the first one fitted to it, without scrolling the panel: the seven chart
+    // checkboxes wait in a menu rather than take three rows above it.
+    assert!(
+        charts_y + charts_h <= f64::from(height) + 1.0 && charts_h >= 110.0,
+        "the charts take {charts_y:.0}..{:.0} px of {height} px",
+        charts_y + charts_h
+    );
     harness.snapshot_options("app_narrow", &options());
+}
+
+#[test]
+fn a_phone_chooses_its_charts_from_a_menu() {
+    let mut harness = sized_harness("", (390.0, 844.0), None);
+    harness.run_steps(6);
+    // Folded away: the checkboxes are not on the panel until the menu opens.
+    assert!(harness.query_by_label("F x, y, z").is_none());
+    harness.get_by_label("Choose charts (3 of 7)").click();
+    harness.run_steps(2);
+    harness.get_by_label("F x, y, z").click();
+    harness.run_steps(2);
+    harness.get_by_label("Choose charts (4 of 7)");
 }
 
 #[test]
