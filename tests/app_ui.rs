@@ -209,8 +209,17 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
         "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s; kept 1 s"
     );
     assert_eq!(harness.state().settings(), &Settings::default());
-    // The words stand beside the field as well as in the status line.
-    assert_eq!(harness.get_all_by_label(&message).count(), 2);
+    // The words stand once, under the field in the panel, not again over the 3D view.
+    let shown: Vec<egui::Rect> = harness
+        .get_all_by_label(&message)
+        .map(|node| node.rect())
+        .collect();
+    let field = harness.get_by_label("duration [s]").rect();
+    assert_eq!(shown.len(), 1, "{shown:?}");
+    assert!(
+        shown[0].top() >= field.bottom() - 1.0 && shown[0].left() < field.right(),
+        "{shown:?} is not under the field at {field:?}"
+    );
     harness.snapshot_options("app_refusal", &options());
 }
 

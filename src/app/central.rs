@@ -132,6 +132,10 @@ impl OrthoglideApp {
             Status::Info(message) => {
                 ui.label(RichText::new(message).color(colour32(palette::TEXT)));
             }
+            // Said under its field already, where the panel shows the field.
+            Status::Refused(refusal)
+                if self.screen.layout == Layout::Wide
+                    && matches!(refusal.cause, Cause::Field(_)) => {}
             Status::Refused(refusal) => {
                 ui.label(
                     RichText::new(match refusal.typed {
