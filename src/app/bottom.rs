@@ -20,6 +20,10 @@ fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
     }
 }
 
+/// The least width of a chart that keeps its legend, in points: the legend's longest entry
+/// ("platform-line/quintic" and its dot) takes about 150.
+const LEGEND_MIN_CHART_WIDTH_PT: f32 = 300.0;
+
 /// The least height of a chart on a phone, in points.
 const NARROW_CHART_MIN_PT: f32 = 110.0;
 
@@ -227,9 +231,10 @@ impl OrthoglideApp {
                 .height(height)
                 .scrubbable()
                 .reset_bounds(reset);
-            // A phone's short chart keeps its plot: the line above names the cases in their
-            // colours, and a legend covered a third of the curves.
-            let chart = if narrow {
+            // A phone's short chart, or a narrow one (three side by side at 1024 px), keeps its
+            // plot: the line above names the cases in their colours, and a legend covered a
+            // third to half of the curves.
+            let chart = if narrow || width < LEGEND_MIN_CHART_WIDTH_PT {
                 chart.without_legend()
             } else {
                 chart

@@ -54,6 +54,19 @@ fn a_phone_chooses_its_charts_from_a_menu() {
 }
 
 #[test]
+fn narrow_charts_leave_their_legends_to_the_coloured_names_above() {
+    // Three charts of about 330 pt side by side at 1400 px keep their legends; at 1024 px, about
+    // 220 pt each, the legends covered half their curves and give way.
+    for (width, legends) in [(1400.0, 3), (1024.0, 0)] {
+        let mut harness = sized_harness("", (width, 900.0), None);
+        harness.run_steps(6);
+        let entries = harness.query_all_by_label("platform-line/quintic").count();
+        assert_eq!(entries, legends, "at {width} px");
+        harness.get_by_label("com-line/bang-bang against platform-line/quintic");
+    }
+}
+
+#[test]
 fn a_projector_sees_the_robot_fill_the_view() {
     for (width, height) in [(1280.0, 720.0), (1920.0, 1080.0)] {
         let sink = SummarySink::default();
