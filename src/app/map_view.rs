@@ -113,7 +113,7 @@ impl OrthoglideApp {
     fn map_and_payload(&mut self, ui: &mut egui::Ui) {
         ui.columns(2, |columns| {
             if let Some((_, Some(map))) = &self.map.computed {
-                let font_px = (columns[0].available_height() / 28.0).clamp(12.0, 22.0);
+                let font_px = (columns[0].available_height() / 28.0).clamp(13.0, 22.0);
                 let response = heatmap::show(
                     &mut columns[0],
                     map,

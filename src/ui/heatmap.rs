@@ -125,7 +125,7 @@ struct Canvas {
 
 impl Canvas {
     fn small(&self) -> FontId {
-        FontId::proportional(self.font_px * 0.85)
+        FontId::proportional(self.font_px * 0.9)
     }
 
     /// Metres in the plane to screen: the first axis across, the second up; cell centres at
