@@ -224,6 +224,27 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
 }
 
 #[test]
+fn a_refused_profile_parameter_is_worded_under_its_row() {
+    // A trapezoid accelerates for at most half the motion: 0.7 is refused beside its field,
+    // once, and the kept 0.3 stays.
+    let mut harness = harness("case2=com-line/trapezoidal:0.3");
+    harness.run_steps(4);
+    retype(&mut harness, "0.3", "0.7");
+    let message = harness.state().message().unwrap_or_default().to_string();
+    assert!(message.contains("0.7"), "{message}");
+    let shown: Vec<egui::Rect> = harness
+        .get_all_by_label(&message)
+        .map(|node| node.rect())
+        .collect();
+    let row = harness.get_by_label("  accel fraction").rect();
+    assert_eq!(shown.len(), 1, "{shown:?}");
+    assert!(
+        shown[0].top() >= row.bottom() - 1.0 && shown[0].left() < row.right(),
+        "{shown:?} is not under the row at {row:?}"
+    );
+}
+
+#[test]
 fn a_click_in_the_ranking_loads_that_case_as_case_2() {
     let mut harness = harness("");
     harness.run_steps(4);

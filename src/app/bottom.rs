@@ -85,10 +85,11 @@ impl OrthoglideApp {
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),
         );
-        if let (Some(force), Some(moment)) = (force, moment) {
-            let (force_text, force_colour) = wording::reduction("peak force", force);
-            let (moment_text, moment_colour) = wording::reduction("peak moment", moment);
-            ui.horizontal_wrapped(|ui| {
+        ui.horizontal_wrapped(|ui| {
+            // None where the baseline has no peak to compare with (a motion of zero length).
+            if let (Some(force), Some(moment)) = (force, moment) {
+                let (force_text, force_colour) = wording::reduction("peak force", force);
+                let (moment_text, moment_colour) = wording::reduction("peak moment", moment);
                 ui.label(
                     RichText::new(force_text)
                         .size(size)
@@ -102,34 +103,34 @@ impl OrthoglideApp {
                         .color(colour32(moment_colour)),
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
-                if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
-                    // Short enough for the paper's cases at 1280 px; longer names (a profile
-                    // with its parameter) shrink to the rest of the row rather than wrap
-                    // the baseline's name onto a line of its own.
-                    let names = format!("{} against {}", balanced.name, baseline.name);
-                    let least_pt = 11.0;
-                    let font_size = fitted_size(ui, &names, (size * 0.45).max(least_pt), least_pt);
-                    // Still too long at the least size: a line of its own, not split after
-                    // "against".
-                    if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
-                        ui.end_row();
-                    }
-                    // Each name in its case's colour: on a phone this line is the charts'
-                    // legend.
-                    let mut job = egui::text::LayoutJob::default();
-                    let font = egui::FontId::proportional(font_size);
-                    for (text, colour) in [
-                        (balanced.name.as_str(), palette::case_text_colour(1)),
-                        (" against ", palette::TEXT),
-                        (baseline.name.as_str(), palette::case_text_colour(0)),
-                    ] {
-                        let format = egui::TextFormat::simple(font.clone(), colour32(colour));
-                        job.append(text, 0.0, format);
-                    }
-                    ui.label(job);
+            }
+            if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
+                // Short enough for the paper's cases at 1280 px; longer names (a profile
+                // with its parameter) shrink to the rest of the row rather than wrap
+                // the baseline's name onto a line of its own.
+                let names = format!("{} against {}", balanced.name, baseline.name);
+                let least_pt = 11.0;
+                let font_size = fitted_size(ui, &names, (size * 0.45).max(least_pt), least_pt);
+                // Still too long at the least size: a line of its own, not split after
+                // "against".
+                if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
+                    ui.end_row();
                 }
-            });
-        }
+                // Each name in its case's colour: for a chart without a legend (a phone's, a
+                // narrow one's, a projector's) this line is the legend.
+                let mut job = egui::text::LayoutJob::default();
+                let font = egui::FontId::proportional(font_size);
+                for (text, colour) in [
+                    (balanced.name.as_str(), palette::case_text_colour(1)),
+                    (" against ", palette::TEXT),
+                    (baseline.name.as_str(), palette::case_text_colour(0)),
+                ] {
+                    let format = egui::TextFormat::simple(font.clone(), colour32(colour));
+                    job.append(text, 0.0, format);
+                }
+                ui.label(job);
+            }
+        });
     }
 
     /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
@@ -211,10 +212,15 @@ impl OrthoglideApp {
         } else {
             ui.available_width() / kinds.len() as f32 - 8.0
         };
-        // On a phone the first chart fills what the panel shows below the controls, between
-        // 110 points and a fifth of the screen, so that one chart is always seen whole.
-        let shown_below_pt =
-            ui.clip_rect().bottom() - ui.cursor().top() - ui.spacing().item_spacing.y;
+        // On a phone the charts are as tall as what the panel shows below the controls (when
+        // scrolled to its top), between 110 points and a fifth of the screen, and scroll inside
+        // that height: one chart is seen whole unless the controls leave under 110 points.
+        // Measured in the panel's content, from its top, so that scrolling it changes nothing
+        // (the clip rect stays while the content moves).
+        let used_pt = ui.cursor().top() - ui.max_rect().top();
+        let shown_below_pt = Some(ui.clip_rect().height() - used_pt)
+            .filter(|pt| pt.is_finite())
+            .unwrap_or(NARROW_CHART_MIN_PT);
         let height = if narrow {
             let tallest = (ui.ctx().content_rect().height() * 0.2).max(NARROW_CHART_MIN_PT);
             shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest)

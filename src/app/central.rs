@@ -132,10 +132,8 @@ impl OrthoglideApp {
             Status::Info(message) => {
                 ui.label(RichText::new(message).color(colour32(palette::TEXT)));
             }
-            // Said under its field already, where the panel shows the field.
-            Status::Refused(refusal)
-                if self.screen.layout == Layout::Wide
-                    && matches!(refusal.cause, Cause::Field(_)) => {}
+            // Said under its field already, in sight in the panel (drawn before this one).
+            Status::Refused(_) if self.screen.refusal_beside_field => {}
             Status::Refused(refusal) => {
                 ui.label(
                     RichText::new(match refusal.typed {

@@ -42,7 +42,7 @@ impl OrthoglideApp {
     }
 
     /// Under a row whose field was refused: the refusal in plain words, the formula on hover.
-    fn refusal_row(&self, ui: &mut egui::Ui, ids: &[&str]) {
+    fn refusal_row(&mut self, ui: &mut egui::Ui, ids: &[&str]) {
         let Some(refusal) = self.status.refusal() else {
             return;
         };
@@ -74,6 +74,8 @@ impl OrthoglideApp {
             response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &shown));
             response.on_hover_text(&refusal.detail);
             ui.end_row();
+            // Said here, in sight: the status line over the 3D view need not say it again.
+            self.screen.refusal_beside_field |= ui.is_rect_visible(text_rect);
         }
     }
 
@@ -205,6 +207,7 @@ impl OrthoglideApp {
                 }
             });
             ui.end_row();
+            self.refusal_row(ui, &[id]);
         }
         let chosen = CaseSpec { mode, profile };
         if chosen != case {

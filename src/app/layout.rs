@@ -132,6 +132,8 @@ pub(super) struct Screen {
     pub(super) drawer_open: bool,
     /// The explanation panel.
     pub(super) show_teaching: bool,
+    /// This frame's refusal is written under its field, in sight, in the panel.
+    pub(super) refusal_beside_field: bool,
 }
 
 impl Default for Screen {
@@ -145,6 +147,7 @@ impl Default for Screen {
             legend_open: None,
             drawer_open: false,
             show_teaching: false,
+            refusal_beside_field: false,
         }
     }
 }

@@ -289,6 +289,7 @@ impl eframe::App for OrthoglideApp {
         self.screen
             .layout
             .apply_text_and_controls(&ctx, window.height() * css_zoom);
+        self.screen.refusal_beside_field = false;
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;
         self.screen.report.record_button_px = None;

@@ -190,7 +190,8 @@ pub(super) struct PeakLabel {
     anchor: egui::Align2,
     /// Its text's width in plot units.
     width_s: f64,
-    /// Whether it found no place clear of the peak markers, and is drawn over them.
+    /// Whether it was placed with the peak markers left out of account (no place cleared
+    /// them), and is drawn over them.
     over_markers: bool,
 }
 

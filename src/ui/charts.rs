@@ -178,7 +178,8 @@ impl Chart {
     }
 
     /// No legend: for a chart whose cases are named in their colours beside it (a projector's
-    /// headline does), so that its short plot keeps the top right for the peak labels.
+    /// headline, the line over the app's charts), so that a short or narrow plot keeps the top
+    /// right for the peak labels and the curves.
     pub fn without_legend(self) -> Self {
         Self {
             legend: false,

@@ -29,9 +29,9 @@ fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
     }
     let [_, charts_y, _, charts_h] = rect(&summary["charts_px"]);
     assert!(charts_y >= y + h - 1.0, "the charts sit below the view");
-    // The charts' scrolling area lies on the screen and holds a whole chart (110 pt at
-    // least), the first one fitted to it, without scrolling the panel: the seven chart
-    // checkboxes wait in a menu rather than take three rows above it.
+    // The charts' scrolling area lies on the screen and holds a whole chart (110 pt at least;
+    // a point is a CSS pixel on a phone), the charts fitted to it, without scrolling the
+    // panel: the seven chart checkboxes wait in a menu rather than take three rows above it.
     assert!(
         charts_y + charts_h <= f64::from(height) + 1.0 && charts_h >= 110.0,
         "the charts take {charts_y:.0}..{:.0} px of {height} px",

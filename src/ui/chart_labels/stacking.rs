@@ -64,8 +64,9 @@ impl Earlier<'_> {
     }
 }
 
-/// Where `label` goes among the `earlier` ones (and as tall) in `room` under `top`: where it stands, beside
-/// its marker, lifted over what it covers, or over the cursor's labels; `None` where none holds.
+/// Where `label` goes among the `earlier` ones (and as tall) in `room` under `top`: where it
+/// stands, beside its marker, lifted over what it covers, or over the cursor's labels; `None`
+/// where none holds.
 fn place(
     label: &PeakLabel,
     earlier: &Earlier<'_>,
@@ -153,14 +154,17 @@ pub(super) struct MarkerBox {
 }
 
 impl MarkerBox {
-    /// Whether `label`, `height` tall, covers any of the marker.
+    /// Whether `label`, `height` tall, covers any of the marker. A label lifted to the marker's
+    /// top may land a rounding under it: a thousandth of a height counts as clear, as a hair
+    /// under a height counts as apart between labels.
     fn under(&self, label: &PeakLabel, height: f64) -> bool {
         let (from_s, to_s) = label.span_s();
         let bottom = label.bottom(height);
+        let slack = 1e-3 * height;
         from_s < self.time_s + self.half_s
             && to_s > self.time_s - self.half_s
-            && bottom < self.value + self.half_value
-            && bottom + height > self.value - self.half_value
+            && bottom < self.value + self.half_value - slack
+            && bottom + height > self.value - self.half_value + slack
     }
 }
 

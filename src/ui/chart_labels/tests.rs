@@ -198,16 +198,16 @@ fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() 
             } else {
                 duration - cursor
             };
-            // A label needs a fifth of the plot there, past the marker if the marker is on it.
-            let room_past_cursor = if cursor_right {
-                marker.min(cursor - 0.01 * duration)
+            let moved_aside = if cursor_right {
+                !label_runs_right && x < cursor && x >= 0.2 * duration
             } else {
-                duration - marker.max(cursor + 0.01 * duration)
+                label_runs_right && x > cursor && x <= 0.8 * duration
             };
-            if near && room_past_cursor < 0.2 * duration {
-                // No room there: over its marker, for the stacking to lift or leave out.
-                assert!(free_side < 0.35 * duration, "{cursor} {marker}");
-                assert_eq!((x, anchor), (marker, label_anchor(marker, duration)));
+            if near && !moved_aside {
+                // No room for it there: it stays over its marker, for the stacking to lift over
+                // the cursor's labels or leave out.
+                assert!(free_side < 0.35 * duration, "{cursor} {marker}: {x}");
+                assert_eq!(x, marker, "{cursor} {marker}");
                 continue;
             }
             if near && cursor_right {
@@ -227,6 +227,19 @@ fn a_peak_label_near_the_cursor_moves_to_the_side_its_value_label_leaves_free() 
             }
         }
     }
+    // Worked by hand: the cursor at 0.2 s of 2 s has its labels on its right, and a peak at
+    // 0.18 s could only move left of 0.18 s, under the 0.4 s a label needs there: it stays,
+    // left-anchored as near the start. At 1.8 s the labels are on the left, and a peak at
+    // 1.78 s could only move right of 1.82 s, past 1.6 s: it stays, right-anchored.
+    let at = |cursor: f64| Some(CursorLabels::beside(cursor, duration, 0.1, (0.0, 2.0)));
+    assert_eq!(
+        peak_label_place(0.18, at(0.2), duration),
+        (0.18, egui::Align2::LEFT_BOTTOM)
+    );
+    assert_eq!(
+        peak_label_place(1.78, at(1.8), duration),
+        (1.78, egui::Align2::RIGHT_BOTTOM)
+    );
     // Far from the cursor, or with none, a label stays over its marker.
     for cursor in [None, Some(1.9)] {
         let cursor = cursor.map(|t_s| CursorLabels::beside(t_s, duration, 0.1, (0.0, 2.0)));
@@ -257,10 +270,18 @@ fn a_peak_just_before_the_cursor_near_the_end_keeps_its_label_above_the_cursors(
     };
     // It spans 0.73..0.85 s, over the cursor's labels in time (0.757..0.857 s); its bottom at
     // 1.984 N stands above theirs, which reach a height over 1.774 N (1.904 N): it stays.
+    // Its own diamond at 1.934 N, 7 points of a 0.005 N point (0.035 N) each way, ends under
+    // its bottom; the constant curve has none.
+    let markers = [MarkerBox {
+        time_s: 0.79,
+        value: 1.934,
+        half_s: 0.007,
+        half_value: 0.035,
+    }];
     let room = LabelRoom {
         time_s: (-0.05, 1.05),
         cursor: CursorZone::around(cursor_labels, [1.774, 1.314]),
-        markers: &[],
+        markers: &markers,
     };
     let mut labels = vec![Some(label.clone())];
     stack_labels(&mut labels, height, 3.0, room);

@@ -6,9 +6,14 @@ use super::ChartKind;
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
 /// the curves: at least this much, more on a short chart (`headroom_share`).
 const MIN_HEADROOM: f64 = 0.6;
-/// The same for a chart without a legend (presentation mode's), where only labels sit there: at
-/// 0.6 a projector's force chart left two fifths of its height empty above the peak.
+/// The same for a chart without a legend (a projector's, a phone's, a narrow one), where only
+/// labels sit there: at 0.6 a projector's force chart left two fifths of its height empty above
+/// the peak.
 const MIN_HEADROOM_WITHOUT_LEGEND: f64 = 0.25;
+/// A peak label as it stands above its marker, in points: its plate at the largest small text
+/// (a projector's 12.5 pt, at 1.3 lines and 1.5 pt of padding each side: 19.25 pt) and its lift
+/// off the diamond (its 6 pt radius and 3 pt).
+const LIFTED_LABEL_PT: f32 = 28.25;
 /// A legend row's height and what the legend's frame adds, in points (measured on egui_plot's
 /// legend: two rows take about 41 pt).
 const LEGEND_ROW_PT: f32 = 18.0;
@@ -78,7 +83,7 @@ const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
 pub(super) fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
     let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
     let (reserved_pt, least) = if legend_rows == 0 {
-        (2.0 * PEAK_LABEL_PT, MIN_HEADROOM_WITHOUT_LEGEND)
+        (2.0 * LIFTED_LABEL_PT, MIN_HEADROOM_WITHOUT_LEGEND)
     } else {
         (legend_height_pt(legend_rows) + PEAK_LABEL_PT, MIN_HEADROOM)
     };
@@ -112,12 +117,26 @@ mod tests {
 
     #[test]
     fn a_chart_without_a_legend_keeps_room_for_two_labels_only() {
-        // A projector's 330 pt chart: 296 pt of data, 36 pt of it for two 18 pt labels, which
-        // asks for 296 / 260 - 1 = 0.138 of the range, under the least share.
-        assert_eq!(headroom_share(330.0, 0), 0.25);
-        // A 120 pt chart: 86 pt of data, 50 pt free, 86 / 50 - 1 = 0.72.
-        assert!((headroom_share(120.0, 0) - 0.72).abs() < 1e-6);
-        // With a legend of two rows the same chart keeps the legend's share.
-        assert_eq!(headroom_share(330.0, 2), MIN_HEADROOM);
+        // A peak label on a projector: 12.5 pt text at 1.3 lines with 1.5 pt of plate padding
+        // above and below, standing 9 pt over its diamond.
+        let label_pt = 1.3 * 12.5 + 2.0 * 1.5 + 9.0;
+        for height_pt in [160.0_f32, 200.0, 330.0, 600.0] {
+            let headroom = headroom_share(height_pt, 0);
+            let data_pt = height_pt - 34.0;
+            // The data's top, from the plot's bottom, with two labels stacked over it...
+            let labels_top_pt = data_pt / (1.0 + headroom as f32) + 2.0 * label_pt;
+            // ...stays inside the plot, unless the data already keep only half of it.
+            let squeezed = headroom >= 1.0 - 1e-9;
+            assert!(
+                labels_top_pt <= data_pt + 1e-3 || squeezed,
+                "{height_pt} pt: {headroom}"
+            );
+            // And no more than that, down to a quarter of the range.
+            assert!((0.25..=1.0 + 1e-9).contains(&headroom), "{headroom}");
+        }
+        // A tall projector chart needs less than a quarter: it keeps the quarter, where a
+        // legend's chart keeps three fifths.
+        assert_eq!(headroom_share(600.0, 0), 0.25);
+        assert_eq!(headroom_share(600.0, 2), MIN_HEADROOM);
     }
 }
