@@ -64,7 +64,16 @@ fn the_app_at_the_sizes_people_use() {
         let p = point(&phone["handles"][handle]);
         assert!(inside(p, view), "handle {handle} {p:?} outside {view:?}");
     }
-    assert!(rect(&phone["charts_px"])[1] >= view[1] + view[3] - 1.0);
+    let charts = rect(&phone["charts_px"]);
+    assert!(charts[1] >= view[1] + view[3] - 1.0);
+    // Below the view, a whole chart on screen without scrolling: the charts' area ends on the
+    // page and holds the least chart height, 110 px.
+    assert!(
+        charts[1] + charts[3] <= height + 1.0 && charts[3] >= 110.0,
+        "the charts take {:.0}..{:.0} px of {height} px",
+        charts[1],
+        charts[1] + charts[3]
+    );
 
     // A laptop: the charts' legends and labels stay inside their charts.
     let laptop = open(&session, &server, "", (1024, 768), "laptop_1024x768");
