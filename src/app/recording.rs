@@ -1,6 +1,7 @@
 //! *Record*: what is on screen as WebM, for a number of loops of the motion from its start,
 //! downloaded under a name that says the state.
 
+use super::layout::Layout;
 use super::platform::Recorder;
 use super::settings::Settings;
 use super::{OrthoglideApp, platform};
@@ -84,22 +85,28 @@ impl OrthoglideApp {
             return;
         }
         let button = ui.button("Record").on_hover_text(
-            "Record the screen as WebM from the start of the motion, for the loops set beside; \
-             the file is named after the state",
+            "Record the screen as WebM from the start of the motion, for the loops set beside \
+             (one on a phone); the file is named after the state",
         );
         self.screen.report.record_button_px =
             Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
         let clicked = button.clicked();
-        ui.add(
-            // "for 1 loop" beside *Record* reads as what the button records; "1 loop" alone
-            // read as a button of its own.
-            egui::DragValue::new(&mut self.record.loops)
-                .range(1..=20)
-                .prefix("for ")
-                .custom_formatter(|loops, _| loops_label(loops))
-                .custom_parser(parse_loops),
-        )
-        .on_hover_text("How many loops of the motion a recording holds: drag or type to change");
+        // Not on a phone: its wrapping bar put "for 1 loop" at the start of a row of its own,
+        // away from the button it belongs to, and the bar keeps two rows without it.
+        if self.screen.layout != Layout::Narrow {
+            ui.add(
+                // "for 1 loop" beside *Record* reads as what the button records; "1 loop" alone
+                // read as a button of its own.
+                egui::DragValue::new(&mut self.record.loops)
+                    .range(1..=20)
+                    .prefix("for ")
+                    .custom_formatter(|loops, _| loops_label(loops))
+                    .custom_parser(parse_loops),
+            )
+            .on_hover_text(
+                "How many loops of the motion a recording holds: drag or type to change",
+            );
+        }
         if clicked {
             self.start_recording(now_s);
         }

@@ -79,11 +79,13 @@ const Y_AXIS_ALLOWANCE_PT: f32 = 40.0;
 /// The headroom that keeps the curves and their peak labels below the legend (top right) on a
 /// chart `height_pt` tall with `legend_rows` entries: the data may fill only the height the
 /// legend and a label leave free.
-/// Without a legend, room for two labels, one lifted over the other.
+/// Without a legend, room for one label over the highest data (two labels that meet there are
+/// stacked where the chart is tall enough, and the lifted one left out where it is not: two
+/// labels' room doubled a phone chart's range).
 pub(super) fn headroom_share(height_pt: f32, legend_rows: usize) -> f64 {
     let data_pt = (height_pt - TIME_AXIS_PT).max(1.0);
     let (reserved_pt, least) = if legend_rows == 0 {
-        (2.0 * LIFTED_LABEL_PT, MIN_HEADROOM_WITHOUT_LEGEND)
+        (LIFTED_LABEL_PT, MIN_HEADROOM_WITHOUT_LEGEND)
     } else {
         (legend_height_pt(legend_rows) + PEAK_LABEL_PT, MIN_HEADROOM)
     };
@@ -116,15 +118,15 @@ mod tests {
     }
 
     #[test]
-    fn a_chart_without_a_legend_keeps_room_for_two_labels_only() {
+    fn a_chart_without_a_legend_keeps_room_for_one_label_only() {
         // A peak label on a projector: 12.5 pt text at 1.3 lines with 1.5 pt of plate padding
         // above and below, standing 9 pt over its diamond.
         let label_pt = 1.3 * 12.5 + 2.0 * 1.5 + 9.0;
-        for height_pt in [160.0_f32, 200.0, 330.0, 600.0] {
+        for height_pt in [100.0_f32, 145.0, 200.0, 330.0, 600.0] {
             let headroom = headroom_share(height_pt, 0);
             let data_pt = height_pt - 34.0;
-            // The data's top, from the plot's bottom, with two labels stacked over it...
-            let labels_top_pt = data_pt / (1.0 + headroom as f32) + 2.0 * label_pt;
+            // The data's top, from the plot's bottom, with a label over it...
+            let labels_top_pt = data_pt / (1.0 + headroom as f32) + label_pt;
             // ...stays inside the plot, unless the data already keep only half of it.
             let squeezed = headroom >= 1.0 - 1e-9;
             assert!(
@@ -134,6 +136,9 @@ mod tests {
             // And no more than that, down to a quarter of the range.
             assert!((0.25..=1.0 + 1e-9).contains(&headroom), "{headroom}");
         }
+        // A phone's 145 pt chart: 111 pt of data, a label's 28.25 over it, 111 / 82.75 - 1 =
+        // 0.34 of the range (two labels' room asked for the whole range again).
+        assert!((headroom_share(145.0, 0) - 0.3414).abs() < 1e-3);
         // A tall projector chart needs less than a quarter: it keeps the quarter, where a
         // legend's chart keeps three fifths.
         assert_eq!(headroom_share(600.0, 0), 0.25);
