@@ -210,16 +210,7 @@ fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     );
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand once, under the field in the panel, not again over the 3D view.
-    let shown: Vec<egui::Rect> = harness
-        .get_all_by_label(&message)
-        .map(|node| node.rect())
-        .collect();
-    let field = harness.get_by_label("duration [s]").rect();
-    assert_eq!(shown.len(), 1, "{shown:?}");
-    assert!(
-        shown[0].top() >= field.bottom() - 1.0 && shown[0].left() < field.right(),
-        "{shown:?} is not under the field at {field:?}"
-    );
+    assert_said_once_under(&harness, &message, "duration [s]");
     harness.snapshot_options("app_refusal", &options());
 }
 
@@ -232,11 +223,17 @@ fn a_refused_profile_parameter_is_worded_under_its_row() {
     retype(&mut harness, "0.3", "0.7");
     let message = harness.state().message().unwrap_or_default().to_string();
     assert!(message.contains("0.7"), "{message}");
+    assert_said_once_under(&harness, &message, "  accel fraction");
+}
+
+/// `message` is on screen once, under the row labelled `row` and starting left of its label's
+/// end: in the panel, not also in the status line over the 3D view.
+fn assert_said_once_under(harness: &Harness<'static, OrthoglideApp>, message: &str, row: &str) {
     let shown: Vec<egui::Rect> = harness
-        .get_all_by_label(&message)
+        .get_all_by_label(message)
         .map(|node| node.rect())
         .collect();
-    let row = harness.get_by_label("  accel fraction").rect();
+    let row = harness.get_by_label(row).rect();
     assert_eq!(shown.len(), 1, "{shown:?}");
     assert!(
         shown[0].top() >= row.bottom() - 1.0 && shown[0].left() < row.right(),

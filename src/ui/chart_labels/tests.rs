@@ -55,18 +55,21 @@ fn cursor_at(t_s: f64) -> LabelRoom<'static> {
     }
 }
 
+/// A label 0.2 s wide centred over `time_s`, standing on `value`.
+fn centred_label(time_s: f64, value: f64) -> PeakLabel {
+    PeakLabel {
+        text: "peak".to_string(),
+        time_s,
+        value,
+        anchor: egui::Align2::CENTER_BOTTOM,
+        width_s: 0.2,
+        over_markers: false,
+    }
+}
+
 #[test]
 fn a_label_that_would_cover_an_earlier_cases_is_lifted_above_it() {
-    let label = |time_s: f64, value: f64| {
-        Some(PeakLabel {
-            text: "peak".to_string(),
-            time_s,
-            value,
-            anchor: egui::Align2::CENTER_BOTTOM,
-            width_s: 0.2,
-            over_markers: false,
-        })
-    };
+    let label = |time_s: f64, value: f64| Some(centred_label(time_s, value));
     let height = 0.1;
     // As in the presentation snapshot: peaks of 1.533 N at 0.17 s and 1.240 N at 0.06 s
     // (0.11 s apart, closer than a label's width) and far enough down to overlap.
@@ -290,14 +293,7 @@ fn a_peak_just_before_the_cursor_near_the_end_keeps_its_label_above_the_cursors(
 
 #[test]
 fn a_label_keeps_off_the_peak_markers() {
-    let label = |time_s: f64, value: f64| PeakLabel {
-        text: "peak".to_string(),
-        time_s,
-        value,
-        anchor: egui::Align2::CENTER_BOTTOM,
-        width_s: 0.2,
-        over_markers: false,
-    };
+    let label = centred_label;
     let marker = |time_s: f64, value: f64| MarkerBox {
         time_s,
         value,
