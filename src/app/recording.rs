@@ -120,8 +120,13 @@ impl OrthoglideApp {
                 self.view.playing = true;
                 self.view.looping = true;
                 // Playback follows the wall clock, so the loops take this long on any machine.
-                let length_s =
-                    f64::from(self.record.loops) * self.settings.duration_s / self.view.speed;
+                // A phone shows no count: one loop there.
+                let loops = if self.screen.layout == Layout::Narrow {
+                    1
+                } else {
+                    self.record.loops
+                };
+                let length_s = f64::from(loops) * self.settings.duration_s / self.view.speed;
                 self.record.active = Some(Recording {
                     recorder,
                     length_s,
