@@ -196,7 +196,8 @@ pub(super) struct PeakLabel {
 }
 
 impl PeakLabel {
-    /// Whether it stands over a peak marker, and is drawn after them to stay legible.
+    /// Whether it was placed without regard to the peak markers, and so is drawn after them
+    /// to stay legible where it covers one.
     pub(super) fn over_markers(&self) -> bool {
         self.over_markers
     }
