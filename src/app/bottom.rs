@@ -352,7 +352,33 @@ impl OrthoglideApp {
                 );
             }
         });
+        // A stand has no one to say what the method is: the kiosk says it in a line.
+        if let Some(caption) = self
+            .view
+            .kiosk
+            .then(|| kiosk_caption(&self.settings))
+            .flatten()
+        {
+            let size = fitted_size(ui, caption, 16.0, 10.0);
+            ui.label(
+                RichText::new(caption)
+                    .size(size)
+                    .color(colour32(palette::TEXT)),
+            );
+        }
     }
+}
+
+/// The kiosk's line on the method, where the cases are the paper's two planning modes: the
+/// baseline moves its platform on a line, the compared case its centre of mass.
+fn kiosk_caption(settings: &super::settings::Settings) -> Option<&'static str> {
+    use crate::physics::PlanningMode;
+    let [baseline, compared] = &settings.cases;
+    (baseline.mode == PlanningMode::PlatformLine && compared.mode == PlanningMode::ComLine)
+        .then_some(
+            "The solid robot moves its centre of mass (the magenta ball) on a straight line, the \
+         translucent one its platform: the lower |F|, the less the robot shakes its base.",
+        )
 }
 
 /// The font size at which `text` fits the rest of the row: `wanted_pt`, or smaller down to

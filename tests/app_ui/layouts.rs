@@ -67,6 +67,25 @@ fn narrow_charts_leave_their_legends_to_the_coloured_names_above() {
 }
 
 #[test]
+fn a_kiosk_says_what_the_method_is_in_a_line() {
+    let caption = "The solid robot moves its centre of mass (the magenta ball) on a straight \
+                   line, the translucent one its platform: the lower |F|, the less the robot \
+                   shakes its base.";
+    let mut harness = sized_harness("kiosk=1", (1280.0, 720.0), None);
+    harness.run_steps(6);
+    let line = harness.get_by_label(caption).rect();
+    let now = harness.get_by_label("|F| now:").rect();
+    assert!(line.height() < 2.0 * now.height(), "one line: {line:?}");
+    harness.snapshot_options("app_kiosk", &options());
+    // Not where the cases are not the two planning modes it speaks of, nor outside a kiosk.
+    for query in ["kiosk=1&case1=com-line/quintic", "present=1"] {
+        let mut harness = sized_harness(query, (1280.0, 720.0), None);
+        harness.run_steps(6);
+        assert!(harness.query_by_label(caption).is_none(), "{query}");
+    }
+}
+
+#[test]
 fn a_projector_sees_the_robot_fill_the_view() {
     for (width, height) in [(1280.0, 720.0), (1920.0, 1080.0)] {
         let sink = SummarySink::default();
