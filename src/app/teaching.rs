@@ -1,4 +1,5 @@
-//! The explanation panel: the method in five sentences and its equations.
+//! The explanation panel: the method in five sentences, its equations, and how to read the
+//! charts.
 
 use egui::RichText;
 
@@ -19,6 +20,13 @@ const EQUATIONS: [&str; 6] = [
     "f = q_rho + J^-T q_P            actuator forces by virtual work, gravity included",
 ];
 
+/// What in the charts looks odd at first sight and is the model, not a glitch.
+const READING: [&str; 3] = [
+    "The bang-bang |F| is flat: its COM acceleration keeps one size and only flips sign at mid-motion.",
+    "Its shaking moment jumps at mid-motion, where that acceleration flips sign at once.",
+    "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
+];
+
 /// The model document: served beside the app on the web (web/build.sh copies it), in the
 /// repository natively.
 const MODEL_DOCUMENT: &str = if cfg!(target_arch = "wasm32") {
@@ -36,6 +44,11 @@ pub(super) fn show(ui: &mut egui::Ui) {
     ui.label(RichText::new("Equations").strong());
     for equation in EQUATIONS {
         ui.label(RichText::new(equation).monospace());
+    }
+    ui.add_space(6.0);
+    ui.label(RichText::new("Reading the charts").strong());
+    for sentence in READING {
+        ui.label(sentence);
     }
     ui.add_space(6.0);
     ui.label(

@@ -49,7 +49,9 @@ impl OrthoglideApp {
             }
             if !presenting {
                 if toggle(ui, self.screen.show_teaching, "Explain")
-                    .on_hover_text("The method in five sentences and its equations")
+                    .on_hover_text(
+                        "The method in five sentences, its equations, and how to read the charts",
+                    )
                     .clicked()
                 {
                     self.screen.show_teaching = !self.screen.show_teaching;
