@@ -80,7 +80,9 @@ impl OrthoglideApp {
         }
     }
 
-    fn reductions(&self, ui: &mut egui::Ui, size: f32) {
+    /// The headline: case 2's peak force and moment against case 1's, and both cases' names in
+    /// their colours, the force at `size` points.
+    pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32) {
         let (force, moment) = (
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),

@@ -129,6 +129,11 @@ impl OrthoglideApp {
                     self.propose_target(target);
                 }
             }
+            // The map's cells take fewer samples; the target's own figures, as the charts give
+            // them, stand beside it (the map tab had no headline).
+            columns[1].heading("At the target");
+            self.reductions(&mut columns[1], 22.0);
+            columns[1].add_space(8.0);
             self.payload_panel(&mut columns[1]);
         });
     }
