@@ -267,6 +267,14 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
             "{mark:?} does not follow {name:?}"
         );
     }
+    // All ten rows on screen at 900 px, the last one included: it used to wait behind a faint
+    // scroll bar.
+    let last = harness.get_by_label("platform-line/cycloidal").rect();
+    assert!(
+        last.bottom() <= SIZE.1,
+        "the last row ends at {}",
+        last.bottom()
+    );
     harness.snapshot_options("app_ranking", &options());
 }
 

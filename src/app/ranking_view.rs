@@ -60,7 +60,14 @@ impl OrthoglideApp {
                 .strong(),
             );
         }
-        let chosen = ranking_table(ui, rows, &baseline, &self.settings.cases, chart_height(ui));
+        // Tall enough for every row where the window allows (at 900 px the charts' height held
+        // nine of the ten, the tenth behind a faint scroll bar): a row is a framed button's
+        // height, the grid's 4 points and a point to spare.
+        let spacing = ui.spacing();
+        let row_pt = spacing.interact_size.y + 2.0 * spacing.button_padding.y + 5.0;
+        let all_rows_pt = (rows.len() + 1) as f32 * row_pt;
+        let height = chart_height(ui).max(all_rows_pt.min(0.4 * ui.ctx().content_rect().height()));
+        let chosen = ranking_table(ui, rows, &baseline, &self.settings.cases, height);
         if let Some(case) = chosen {
             self.propose(Cause::Other, |s| s.cases[1] = case);
         }
@@ -85,8 +92,11 @@ fn ranking_table(
         .map(|s| s.peak_force_n)
         .fold(0.0, f64::max);
     let mut chosen = None;
+    // At least that tall (or all of the table): a scroll area takes the height its panel had
+    // in the frame before, so without a least height the panel never grew for the table.
     egui::ScrollArea::vertical()
         .max_height(height)
+        .min_scrolled_height(height)
         .auto_shrink([false, true])
         .show(ui, |ui| {
             // Room between columns: the force cell's value ran into the moment column's.
