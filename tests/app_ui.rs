@@ -268,7 +268,7 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
         );
     }
     // All ten rows on screen at 900 px, the last one included: it used to wait behind a faint
-    // scroll bar.
+    // scroll bar, 4 pt past the window's edge.
     let last = harness.get_by_label("platform-line/cycloidal").rect();
     assert!(
         last.bottom() <= SIZE.1,

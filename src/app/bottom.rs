@@ -354,19 +354,21 @@ impl OrthoglideApp {
                 );
             }
         });
-        // A stand has no one to say what the method is: the kiosk says it in a line.
-        if let Some(caption) = self
-            .view
-            .kiosk
+        // A stand has no one to say what the method is: the kiosk says it in a line, where both
+        // robots it speaks of are shown and the line fits (on two lines it took from the view).
+        let caption = (self.view.kiosk && self.view.show_both)
             .then(|| kiosk_caption(&self.settings))
-            .flatten()
-        {
-            let size = fitted_size(ui, caption, 16.0, 10.0);
-            ui.label(
-                RichText::new(caption)
-                    .size(size)
-                    .color(colour32(palette::TEXT)),
-            );
+            .flatten();
+        if let Some(caption) = caption {
+            let least_pt = 10.0;
+            if text_width_pt(ui, caption, least_pt) <= room_pt(ui) {
+                let size = fitted_size(ui, caption, 16.0, least_pt);
+                ui.label(
+                    RichText::new(caption)
+                        .size(size)
+                        .color(colour32(palette::TEXT)),
+                );
+            }
         }
     }
 }

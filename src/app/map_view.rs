@@ -5,6 +5,7 @@ use egui::RichText;
 
 use super::OrthoglideApp;
 use super::buttons::choice;
+use super::layout::Layout;
 use super::refusal::Cause;
 use super::settings::Settings;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
@@ -132,7 +133,12 @@ impl OrthoglideApp {
             // The map's cells take fewer samples; the target's own figures, as the charts give
             // them, stand beside it (the map tab had no headline).
             columns[1].heading("At the target");
-            self.reductions(&mut columns[1], 22.0);
+            let headline_pt = if self.screen.layout == Layout::Narrow {
+                18.0
+            } else {
+                22.0
+            };
+            self.reductions(&mut columns[1], headline_pt);
             columns[1].add_space(8.0);
             self.payload_panel(&mut columns[1]);
         });

@@ -6,6 +6,7 @@ use egui::RichText;
 use super::OrthoglideApp;
 use super::bottom::chart_height;
 use super::buttons::toggle;
+use super::layout::Layout;
 use super::ranking::{self, RankRow};
 use super::refusal::Cause;
 use crate::physics::summary::{Figure, reduction_percent};
@@ -66,7 +67,13 @@ impl OrthoglideApp {
         let spacing = ui.spacing();
         let row_pt = spacing.interact_size.y + 2.0 * spacing.button_padding.y + 5.0;
         let all_rows_pt = (rows.len() + 1) as f32 * row_pt;
-        let height = chart_height(ui).max(all_rows_pt.min(0.4 * ui.ctx().content_rect().height()));
+        // Not on a phone, whose panel scrolls as a whole: there the table keeps the charts'
+        // height and scrolls inside it.
+        let height = if self.screen.layout == Layout::Narrow {
+            chart_height(ui)
+        } else {
+            chart_height(ui).max(all_rows_pt.min(0.4 * ui.ctx().content_rect().height()))
+        };
         let chosen = ranking_table(ui, rows, &baseline, &self.settings.cases, height);
         if let Some(case) = chosen {
             self.propose(Cause::Other, |s| s.cases[1] = case);

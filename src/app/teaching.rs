@@ -22,8 +22,8 @@ const EQUATIONS: [&str; 6] = [
 
 /// What in the charts looks odd at first sight and is the model, not a glitch.
 const READING: [&str; 3] = [
-    "The bang-bang |F| is flat: its COM acceleration keeps one size and only flips sign at mid-motion.",
-    "Its shaking moment jumps at mid-motion, where that acceleration flips sign at once.",
+    "com-line/bang-bang's |F| is flat: its COM acceleration keeps one size and only flips sign at mid-motion.",
+    "A bang-bang profile's shaking moment jumps at mid-motion, where its acceleration flips sign at once.",
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
 ];
 

@@ -1,7 +1,7 @@
 //! The layouts by window: a phone's stack and its chart menu, a projector's large view, a short
 //! presentation window's chart beside the view.
 
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{By, Queryable};
 use orthoglide::app::SummarySink;
 
 use super::{options, rect, sized_harness, summary};
@@ -44,8 +44,11 @@ fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
 fn a_phone_chooses_its_charts_from_a_menu() {
     let mut harness = sized_harness("", (390.0, 844.0), None);
     harness.run_steps(6);
-    // Folded away: the checkboxes are not on the panel until the menu opens.
+    // Folded away: the checkboxes are not on the panel until the menu opens. Nor has *Record*
+    // its loop count there, which wrapped to a row of its own.
     assert!(harness.query_by_label("F x, y, z").is_none());
+    harness.get_by_label("Record");
+    assert!(harness.query(By::new().value("for 1 loop")).is_none());
     harness.get_by_label("Choose charts (3 of 7)").click();
     harness.run_steps(2);
     harness.get_by_label("F x, y, z").click();
@@ -75,13 +78,24 @@ fn a_kiosk_says_what_the_method_is_in_a_line() {
     harness.run_steps(6);
     let line = harness.get_by_label(caption).rect();
     let now = harness.get_by_label("|F| now:").rect();
-    assert!(line.height() < 2.0 * now.height(), "one line: {line:?}");
+    // One line: no taller than the 20 pt readout's, in type of at most 16 pt.
+    assert!(line.height() <= now.height(), "{line:?} against {now:?}");
     harness.snapshot_options("app_kiosk", &options());
-    // Not where the cases are not the two planning modes it speaks of, nor outside a kiosk.
-    for query in ["kiosk=1&case1=com-line/quintic", "present=1"] {
-        let mut harness = sized_harness(query, (1280.0, 720.0), None);
+    // Not where the cases are not the two planning modes it speaks of, where one robot only is
+    // drawn, where the line would not fit (640 px), nor outside a kiosk; each a presentation.
+    for (query, width) in [
+        ("kiosk=1&case1=com-line/quintic", 1280.0),
+        ("kiosk=1&both=0", 1280.0),
+        ("kiosk=1", 640.0),
+        ("present=1", 1280.0),
+    ] {
+        let mut harness = sized_harness(query, (width, 720.0), None);
         harness.run_steps(6);
-        assert!(harness.query_by_label(caption).is_none(), "{query}");
+        harness.get_by_label("|F| now:");
+        assert!(
+            harness.query_by_label(caption).is_none(),
+            "{query} at {width}"
+        );
     }
 }
 
