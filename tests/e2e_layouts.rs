@@ -1,7 +1,7 @@
-//! End to end, the sizes people use: a phone (390x844), a laptop (1024x768), a projector in
-//! presentation mode (1280x720, 1920x1080); scrubbing in the force chart; keyboard nudges; the
-//! live region; the *Map* tab; *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the
-//! browser blocklists.
+//! End to end, the sizes people use: a phone (390x844), a tablet held upright (768x1024), a
+//! laptop (1024x768), a projector in presentation mode (1280x720, 1920x1080); scrubbing in the
+//! force chart; keyboard nudges; the live region; the *Map* tab; *Record*. WebGL2 on
+//! SwiftShader, as on a machine whose GPU the browser blocklists.
 //! Screenshots go to target/e2e/.
 
 mod common;
@@ -73,6 +73,20 @@ fn the_app_at_the_sizes_people_use() {
         "the charts take {:.0}..{:.0} px of {height} px",
         charts[1],
         charts[1] + charts[3]
+    );
+
+    // A tablet held upright: stacked too, the view as wide as the page and the charts under
+    // it (beside the parameters the playback row ran off the page).
+    let tablet = open(&session, &server, "", (768, 1024), "tablet_768x1024");
+    let (view, charts) = (rect(&tablet["viewport_px"]), rect(&tablet["charts_px"]));
+    assert!(
+        view[2] >= 748.0,
+        "the tablet's 3D view is {:.0} px wide",
+        view[2]
+    );
+    assert!(
+        charts[1] >= view[1] + view[3] - 1.0 && charts[0] + charts[2] <= 768.0 + 1.0,
+        "the tablet's charts {charts:?} under the view {view:?} and on the page"
     );
 
     // A laptop: the charts' legends and labels stay inside their charts.

@@ -3,8 +3,24 @@
 use super::summary::HandlePositions;
 use crate::ui::charts::TimeAxis;
 
-/// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack.
-pub(super) const NARROW_BELOW_CSS_PX: f32 = 700.0;
+/// The parameter panel's least width in the wide layout, in points.
+pub(super) const CONTROLS_MIN_PT: f32 = 330.0;
+
+/// The explanation panel's width in the wide layout, in points, as it opens.
+pub(super) const TEACHING_PT: f32 = 320.0;
+
+/// The narrowest the explanation panel may be dragged, in points.
+pub(super) const TEACHING_MIN_PT: f32 = 200.0;
+
+/// The least width of the wide layout's middle (the 3D view, the playback row and three charts
+/// side by side), in points. At 420 pt, beside the parameters of a 768 px tablet held upright,
+/// the playback row ran 46 pt off the window; at 470 pt its time slider was a stub.
+pub(super) const CENTRAL_MIN_PT: f32 = 540.0;
+
+/// Below this width (CSS pixels) the panels fold away and the 3D view and charts stack: where
+/// the parameters and the middle do not both fit. Phones and tablets held upright (768 to
+/// 834 px) get the stack; a point is a CSS pixel outside presentation mode.
+pub(super) const NARROW_BELOW_CSS_PX: f32 = CONTROLS_MIN_PT + CENTRAL_MIN_PT;
 
 /// A presentation window at least this much wider than tall gets its chart beside the view.
 const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
@@ -14,7 +30,8 @@ const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
 pub(super) enum Layout {
     /// Parameters left, 3D view in the middle, charts below.
     Wide,
-    /// A phone: the 3D view above the charts, the parameters in a drawer.
+    /// A phone or a tablet held upright: the 3D view above the charts, the parameters in a
+    /// drawer.
     Narrow,
     /// A projector: large type, the 3D view and the force chart only.
     Presentation,
@@ -53,6 +70,13 @@ impl Layout {
             Layout::Narrow => (height_css_px / 21.0).clamp(default_pt, 40.0),
             Layout::Wide | Layout::Presentation => default_pt,
         }
+    }
+
+    /// Whether the wide layout has room, in a window `width_pt` wide, for the explanation
+    /// beside the parameters; without it the explanation takes the parameters' place while it
+    /// is open (at 1024 px, beside both, the middle was 340 pt and its charts ran under it).
+    pub(super) fn teaching_fits_beside_controls(width_pt: f32) -> bool {
+        width_pt >= CONTROLS_MIN_PT + TEACHING_PT + CENTRAL_MIN_PT
     }
 
     /// Whether presentation mode puts its chart beside the 3D view rather than below it, in
@@ -179,6 +203,12 @@ mod tests {
     fn phones_get_the_narrow_layout_and_projectors_large_type() {
         assert_eq!(Layout::choose(390.0, false), Layout::Narrow);
         assert_eq!(Layout::choose(1024.0, false), Layout::Wide);
+        // Tablets held upright stack too: beside the parameters the middle would be too narrow.
+        assert_eq!(Layout::choose(768.0, false), Layout::Narrow);
+        assert_eq!(Layout::choose(834.0, false), Layout::Narrow);
+        assert_eq!(Layout::choose(900.0, false), Layout::Wide);
+        assert!(!Layout::teaching_fits_beside_controls(1024.0));
+        assert!(Layout::teaching_fits_beside_controls(1280.0));
         assert_eq!(Layout::choose(390.0, true), Layout::Presentation);
         assert_eq!(Layout::Presentation.zoom_factor(720.0), 1.5);
         assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);

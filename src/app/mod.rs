@@ -33,7 +33,7 @@ use crate::physics::workspace::WorkspaceBox;
 use crate::physics::{Comparison, kinematics};
 use crate::ui::charts::ChartKind;
 use fields::FieldTexts;
-use layout::{Layout, Screen};
+use layout::{CENTRAL_MIN_PT, CONTROLS_MIN_PT, Layout, Screen, TEACHING_MIN_PT, TEACHING_PT};
 use ranking::RankRow;
 use refusal::{Cause, Refusal};
 use settings::{Settings, View};
@@ -264,6 +264,50 @@ impl OrthoglideApp {
             Err(err) => self.refuse(Refusal::of_target(&err)),
         }
     }
+
+    /// The wide layout's parameters on the left and explanation on the right, where they fit
+    /// (`Layout::teaching_fits_beside_controls`); neither may be dragged so wide that the middle
+    /// runs under it. `false` where egui will discard this pass (see below): draw no more.
+    fn wide_side_panels(&mut self, ui: &mut egui::Ui, window_width_pt: f32) -> bool {
+        let teaching = self.screen.show_teaching;
+        let show_controls = !teaching || Layout::teaching_fits_beside_controls(window_width_pt);
+        let mut room_pt = window_width_pt - CENTRAL_MIN_PT;
+        if show_controls {
+            let beside_pt = if teaching { TEACHING_PT } else { 0.0 };
+            let controls = egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(CONTROLS_MIN_PT)
+                .size_range(CONTROLS_MIN_PT..=(room_pt - beside_pt).max(CONTROLS_MIN_PT))
+                .show(ui, |ui| self.controls(ui));
+            room_pt -= controls.response.rect.width();
+        }
+        // A grid shown for the first time (the controls' in the first frame) has egui lay the
+        // frame out twice and throw the first pass away: the rest of that pass would never be
+        // seen, and on a software renderer the charts and the view are half of the first
+        // frame's wait.
+        if ui.ctx().will_discard() {
+            return false;
+        }
+        if teaching {
+            let least_pt = TEACHING_MIN_PT.min(room_pt);
+            egui::Panel::right("teaching")
+                .resizable(true)
+                .default_size(TEACHING_PT)
+                .size_range(least_pt..=room_pt.max(least_pt))
+                .show(ui, |ui| {
+                    if !show_controls {
+                        ui.horizontal(|ui| {
+                            if ui.button("Close").clicked() {
+                                self.screen.show_teaching = false;
+                            }
+                            ui.weak("the parameters come back when this closes");
+                        });
+                    }
+                    egui::ScrollArea::vertical().show(ui, teaching::show)
+                });
+        }
+        true
+    }
 }
 
 impl eframe::App for OrthoglideApp {
@@ -298,25 +342,8 @@ impl eframe::App for OrthoglideApp {
         match self.screen.layout {
             Layout::Presentation => self.presentation_bottom(ui),
             Layout::Wide => {
-                egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(330.0)
-                    .min_size(330.0)
-                    .show(ui, |ui| self.controls(ui));
-                // A grid shown for the first time (the controls' in the first frame) has egui
-                // lay the frame out twice and throw the first pass away: the rest of that pass
-                // would never be seen, and on a software renderer the charts and the view are
-                // half of the first frame's wait.
-                if ctx.will_discard() {
+                if !self.wide_side_panels(ui, window.width()) {
                     return;
-                }
-                if self.screen.show_teaching {
-                    egui::Panel::right("teaching")
-                        .resizable(true)
-                        .default_size(320.0)
-                        .show(ui, |ui| {
-                            egui::ScrollArea::vertical().show(ui, teaching::show)
-                        });
                 }
                 egui::Panel::bottom("charts").show(ui, |ui| self.bottom(ui));
             }

@@ -14,19 +14,22 @@ use crate::physics::{CaseSpec, CaseSummary};
 use crate::scene::palette;
 use crate::ui::{colour32, wording};
 
+/// Each figure beside its change against case 1, so that a laptop's 1024 px window, which
+/// cuts the table off, still shows the reductions: the changes used to come last, off screen
+/// there. The long headers take two lines.
 const HEADERS: [&str; 8] = [
     "#",
     "case (click: use as case 2)",
     "peak |F| [N]",
-    "peak |M| [N m]",
-    "peak actuator |f| [N]",
-    "peak actuator power [W]",
     "F vs case 1",
+    "peak |M| [N m]",
     "M vs case 1",
+    "peak actuator\n|f| [N]",
+    "peak actuator\npower [W]",
 ];
 
 /// The width of a full bar: the worst row's peak force.
-const BAR_WIDTH_PT: f32 = 90.0;
+const BAR_WIDTH_PT: f32 = 64.0;
 
 impl OrthoglideApp {
     pub(super) fn ranking_view(&mut self, ui: &mut egui::Ui) {
@@ -101,7 +104,8 @@ fn ranking_table(
     let mut chosen = None;
     // At least that tall (or all of the table): a scroll area takes the height its panel had
     // in the frame before, so without a least height the panel never grew for the table.
-    egui::ScrollArea::vertical()
+    // Sideways too: on a narrow window the actuator columns are a swipe or a scroll away.
+    egui::ScrollArea::both()
         .max_height(height)
         .min_scrolled_height(height)
         .auto_shrink([false, true])
@@ -147,17 +151,17 @@ fn ranking_table(
                                     );
                                     ui.label(wording::measured(summary.peak_force_n));
                                 });
+                                ui.label(versus(Figure::PeakForce, summary));
                                 ui.label(wording::measured(summary.peak_moment_nm));
+                                ui.label(versus(Figure::PeakMoment, summary));
                                 ui.label(wording::measured(summary.max_peak_actuator_force_n()));
                                 ui.label(wording::measured(summary.peak_actuator_power_w));
-                                ui.label(versus(Figure::PeakForce, summary));
-                                ui.label(versus(Figure::PeakMoment, summary));
                             }
                             Err(reason) => {
+                                ui.label("not plannable").on_hover_text(reason);
                                 for _ in 0..HEADERS.len() - 3 {
                                     ui.label("-").on_hover_text(reason);
                                 }
-                                ui.label("not plannable").on_hover_text(reason);
                             }
                         }
                         ui.end_row();

@@ -1,6 +1,7 @@
 //! The layouts by window: a phone's stack and its chart menu, a projector's large view, a short
 //! presentation window's chart beside the view.
 
+use egui::accesskit::Role;
 use egui_kittest::kittest::{By, Queryable};
 use orthoglide::app::SummarySink;
 
@@ -174,4 +175,103 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
         .get_by_label("com-line/bang-bang against platform-line/quintic")
         .rect();
     assert!(names.height() < 1.5 * now.height(), "{names:?}");
+}
+
+/// The right edge of the widget furthest right, in points.
+fn rightmost_widget_pt(harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>) -> f64 {
+    use egui_kittest::kittest::NodeT;
+    harness
+        .query_all(By::new())
+        .filter_map(|node| node.accesskit_node().bounding_box())
+        .map(|rect| rect.x1)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn from_a_phone_to_a_desktop_nothing_runs_off_the_window() {
+    // A tablet held upright, 768 px, got the wide layout: beside the parameters the playback
+    // row ran 46 px past the window's edge and the third chart was cut off.
+    for (width, height) in [
+        (390.0, 844.0),
+        (768.0, 1024.0),
+        (834.0, 1112.0),
+        (880.0, 700.0),
+        (1024.0, 768.0),
+        (1400.0, 900.0),
+    ] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("", (width, height), Some(sink.clone()));
+        harness.run_steps(6);
+        let rightmost = rightmost_widget_pt(&harness);
+        assert!(
+            rightmost <= f64::from(width) + 0.5,
+            "at {width}x{height} a widget ends at {rightmost:.0} pt"
+        );
+        // Stacked: the view as wide as the window, the charts under it.
+        let [_, view_y, view_w, view_h] = rect(&summary(&sink)["viewport_px"]);
+        let [_, charts_y, _, _] = rect(&summary(&sink)["charts_px"]);
+        let stacked = view_w >= f64::from(width) - 20.0 && charts_y >= view_y + view_h - 1.0;
+        assert_eq!(
+            stacked,
+            width < 870.0,
+            "at {width} px the view and the charts stacked: {stacked}"
+        );
+        // The parameters are in the drawer exactly where the layout stacks.
+        let in_panel = harness.query_by_label("leg length L [m]").is_some();
+        assert_eq!(in_panel, !stacked, "at {width} px");
+    }
+}
+
+#[test]
+fn on_a_laptop_the_explanation_takes_the_parameters_place_until_closed() {
+    for (width, beside) in [(1024.0, false), (1400.0, true)] {
+        let mut harness = sized_harness("", (width, 800.0), None);
+        harness.run_steps(6);
+        harness.get_by_label("Explain").click();
+        harness.run_steps(4);
+        let panel_left = harness.get_by_label("How it works").rect().min.x;
+        // The middle keeps its width: its playback row ends left of the explanation (at
+        // 1024 px, beside both panels, it ran under it).
+        let row_end = harness
+            .get_by_label("Scrub through the motion")
+            .rect()
+            .max
+            .x;
+        assert!(
+            row_end <= panel_left,
+            "at {width} px the playback row ends at {row_end} under the explanation at {panel_left}"
+        );
+        let time_slider_pt = harness
+            .query_all(By::new().role(Role::Slider))
+            .map(|slider| slider.rect().width())
+            .fold(0.0, f32::max);
+        assert!(
+            time_slider_pt >= 150.0,
+            "at {width} px the time slider is {time_slider_pt} pt"
+        );
+        let parameters = harness.query_by_label("leg length L [m]").is_some();
+        assert_eq!(parameters, beside, "at {width} px");
+        if !beside {
+            harness.get_by_label("Close").click();
+            harness.run_steps(4);
+            assert!(harness.query_by_label("How it works").is_none());
+            harness.get_by_label("leg length L [m]");
+        }
+    }
+}
+
+#[test]
+fn a_laptop_sees_every_reduction_of_the_ranking() {
+    // At 1024 px the table runs past the window: the reductions used to be its last columns,
+    // cut off there; now each stands beside its figure, and the actuator columns scroll.
+    let mut harness = sized_harness("tab=ranking", (1024.0, 768.0), None);
+    harness.run_steps(6);
+    for header in ["F vs case 1", "M vs case 1"] {
+        let right = harness.get_by_label(header).rect().max.x;
+        assert!(right <= 1024.0, "{header} ends at {right}");
+    }
+    // platform-line/bang-bang's force reduction for the paper's motion (1.402 N against
+    // 1.934 N): the profile's share of the method's reduction.
+    let cell = harness.get_by_label("\u{2212}27.5 %").rect();
+    assert!(cell.max.x <= 1024.0, "the reduction ends at {}", cell.max.x);
 }
