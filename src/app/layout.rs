@@ -22,6 +22,10 @@ pub(super) const CENTRAL_MIN_PT: f32 = 540.0;
 /// 834 px) get the stack; a point is a CSS pixel outside presentation mode.
 pub(super) const NARROW_BELOW_CSS_PX: f32 = CONTROLS_MIN_PT + CENTRAL_MIN_PT;
 
+/// Below this height (CSS pixels) the panels fold away too, and the charts stand beside the 3D
+/// view: a phone on its side. At 932x430 the wide layout left the view a 120 px strip.
+pub(super) const SHORT_BELOW_CSS_PX: f32 = 520.0;
+
 /// A presentation window at least this much wider than tall gets its chart beside the view.
 const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
 
@@ -38,11 +42,11 @@ pub(super) enum Layout {
 }
 
 impl Layout {
-    /// The layout for a window `width_css_px` wide.
-    pub(super) fn choose(width_css_px: f32, presentation: bool) -> Self {
+    /// The layout for a window of `(width, height)` CSS pixels.
+    pub(super) fn choose((width_css_px, height_css_px): (f32, f32), presentation: bool) -> Self {
         if presentation {
             Layout::Presentation
-        } else if width_css_px < NARROW_BELOW_CSS_PX {
+        } else if width_css_px < NARROW_BELOW_CSS_PX || height_css_px < SHORT_BELOW_CSS_PX {
             Layout::Narrow
         } else {
             Layout::Wide
@@ -79,8 +83,8 @@ impl Layout {
         width_pt >= CONTROLS_MIN_PT + TEACHING_PT + CENTRAL_MIN_PT
     }
 
-    /// Whether presentation mode puts its chart beside the 3D view rather than below it, in
-    /// `window`: on a wide screen (16:9 projectors). Below, the chart left the view a strip about
+    /// Whether presentation mode puts its chart, and a phone its charts, beside the 3D view
+    /// rather than below it, in `window`: on a wide screen (16:9 projectors, a phone on its side). Below, the chart left the view a strip about
     /// four times as wide as tall (a 95 px one at 640x360), the robot small in the middle of
     /// empty floor.
     pub(super) fn chart_fits_beside(window: egui::Rect) -> bool {
@@ -201,15 +205,18 @@ mod tests {
 
     #[test]
     fn phones_get_the_narrow_layout_and_projectors_large_type() {
-        assert_eq!(Layout::choose(390.0, false), Layout::Narrow);
-        assert_eq!(Layout::choose(1024.0, false), Layout::Wide);
-        // Tablets held upright stack too: beside the parameters the middle would be too narrow.
-        assert_eq!(Layout::choose(768.0, false), Layout::Narrow);
-        assert_eq!(Layout::choose(834.0, false), Layout::Narrow);
-        assert_eq!(Layout::choose(900.0, false), Layout::Wide);
+        assert_eq!(Layout::choose((390.0, 844.0), false), Layout::Narrow);
+        assert_eq!(Layout::choose((1024.0, 768.0), false), Layout::Wide);
+        // Tablets held upright fold too: beside the parameters the middle would be too narrow;
+        // and phones on their side, too short for the wide layout's view above its charts.
+        assert_eq!(Layout::choose((768.0, 1024.0), false), Layout::Narrow);
+        assert_eq!(Layout::choose((834.0, 1112.0), false), Layout::Narrow);
+        assert_eq!(Layout::choose((900.0, 700.0), false), Layout::Wide);
+        assert_eq!(Layout::choose((932.0, 430.0), false), Layout::Narrow);
+        assert_eq!(Layout::choose((1280.0, 590.0), false), Layout::Wide);
         assert!(!Layout::teaching_fits_beside_controls(1024.0));
         assert!(Layout::teaching_fits_beside_controls(1280.0));
-        assert_eq!(Layout::choose(390.0, true), Layout::Presentation);
+        assert_eq!(Layout::choose((390.0, 844.0), true), Layout::Presentation);
         assert_eq!(Layout::Presentation.zoom_factor(720.0), 1.5);
         assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);
         assert_eq!(Layout::Wide.zoom_factor(1080.0), 1.0);

@@ -21,6 +21,8 @@ const LIVE_RESOLUTION: usize = 25;
 const LIVE_SAMPLES: usize = 101;
 /// The slice covers the conditioned workspace and a little more.
 const LIVE_EXTENT_M: f64 = 0.15;
+/// Below this width (points) the target's figures go under the map rather than beside it.
+const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 
 /// What the *Map* tab shows and what it last computed, for which inputs.
 #[derive(Default)]
@@ -105,43 +107,60 @@ impl OrthoglideApp {
             self.map.computed = Some((key, map));
             self.map.last_map_ms = Some(started.elapsed().as_secs_f64() * 1e3);
         }
+        // Beside each other the map and the target's figures each take half the width; on a
+        // phone held upright that left the map 60 pt wide, so there they stack.
+        let width = ui.available_width();
+        if width < MAP_BESIDE_FIGURES_MIN_PT {
+            let size = egui::vec2(width, width.clamp(220.0, 640.0));
+            ui.allocate_ui(size, |ui| self.map_column(ui));
+            self.target_column(ui);
+            return;
+        }
         // The bottom panel sizes itself to its content: give the map a share of the window.
         let height = (ui.ctx().content_rect().height() * 0.42).clamp(220.0, 640.0);
-        let size = egui::vec2(ui.available_width(), height);
-        ui.allocate_ui(size, |ui| self.map_and_payload(ui));
+        ui.allocate_ui(egui::vec2(width, height), |ui| {
+            ui.columns(2, |columns| {
+                self.map_column(&mut columns[0]);
+                self.target_column(&mut columns[1]);
+            })
+        });
     }
 
-    fn map_and_payload(&mut self, ui: &mut egui::Ui) {
-        ui.columns(2, |columns| {
-            if let Some((_, Some(map))) = &self.map.computed {
-                let font_px = (columns[0].available_height() / 28.0).clamp(13.0, 22.0);
-                let response = heatmap::show(
-                    &mut columns[0],
-                    map,
-                    self.map.quantity,
-                    Some(self.settings.to_m),
-                    font_px,
-                );
-                self.screen.report.map_plot_px = Some(super::layout::css_rect(
-                    response.plot_rect,
-                    columns[0].ctx().zoom_factor(),
-                ));
-                if let Some(target) = response.clicked_target_m {
-                    self.propose_target(target);
-                }
-            }
-            // The map's cells take fewer samples; the target's own figures, as the charts give
-            // them, stand beside it (the map tab had no headline).
-            columns[1].heading("At the target");
-            let headline_pt = if self.screen.layout == Layout::Narrow {
-                18.0
-            } else {
-                22.0
-            };
-            self.reductions(&mut columns[1], headline_pt);
-            columns[1].add_space(8.0);
-            self.payload_panel(&mut columns[1]);
-        });
+    /// The heatmap in the rest of `ui`; a click on a cell moves the target there.
+    fn map_column(&mut self, ui: &mut egui::Ui) {
+        let Some((_, Some(map))) = &self.map.computed else {
+            return;
+        };
+        let font_px = (ui.available_height() / 28.0).clamp(13.0, 22.0);
+        let response = heatmap::show(
+            ui,
+            map,
+            self.map.quantity,
+            Some(self.settings.to_m),
+            font_px,
+        );
+        self.screen.report.map_plot_px = Some(super::layout::css_rect(
+            response.plot_rect,
+            ui.ctx().zoom_factor(),
+        ));
+        if let Some(target) = response.clicked_target_m {
+            self.propose_target(target);
+        }
+    }
+
+    /// The target's own figures and the payload panel.
+    fn target_column(&mut self, ui: &mut egui::Ui) {
+        // The map's cells take fewer samples; the target's own figures, as the charts give
+        // them, stand beside it (the map tab had no headline).
+        ui.heading("At the target");
+        let headline_pt = if self.screen.layout == Layout::Narrow {
+            18.0
+        } else {
+            22.0
+        };
+        self.reductions(ui, headline_pt);
+        ui.add_space(8.0);
+        self.payload_panel(ui);
     }
 
     /// The plan made for one payload, run with the payload carried.

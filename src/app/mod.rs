@@ -123,8 +123,12 @@ pub struct OrthoglideApp {
     announced: (String, Instant, bool),
 }
 
-/// The share of a phone's height the playback and charts take below the 3D view.
+/// The share of a phone's height the playback and charts take below the 3D view (of its width
+/// beside the view, the phone on its side).
 const NARROW_CHARTS_SHARE: f32 = 0.45;
+
+/// The least width of a phone's charts beside the 3D view, in points: the playback row's.
+const NARROW_CHARTS_LEAST_PT: f32 = 340.0;
 
 /// A short name for the graphics backend, as the summary reports it.
 pub fn backend_name(backend: wgpu::Backend) -> &'static str {
@@ -327,7 +331,10 @@ impl eframe::App for OrthoglideApp {
         // The window in CSS pixels: a point is `zoom` of them.
         let window = ctx.content_rect();
         let css_zoom = ctx.zoom_factor();
-        self.screen.layout = Layout::choose(window.width() * css_zoom, self.view.presentation);
+        self.screen.layout = Layout::choose(
+            (window.width() * css_zoom, window.height() * css_zoom),
+            self.view.presentation,
+        );
         self.screen.chart_beside =
             self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window);
         self.screen
@@ -362,6 +369,17 @@ impl eframe::App for OrthoglideApp {
                 });
                 self.publish(&ctx, started, pressed);
                 return;
+            }
+            // A phone on its side: the charts beside the view (below it, the view was a 170 px
+            // strip and the charts' top edge all that showed at 844x390).
+            Layout::Narrow if Layout::chart_fits_beside(window) => {
+                // No narrower than the playback row (at 640x360 a share of the width cut it).
+                let width_pt = (window.width() * NARROW_CHARTS_SHARE).max(NARROW_CHARTS_LEAST_PT);
+                egui::Panel::right("charts beside")
+                    .exact_size(width_pt.min(0.6 * window.width()))
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.bottom(ui));
+                    });
             }
             Layout::Narrow => {
                 // Half the screen, scrolling inside: the view keeps the other half.

@@ -10,6 +10,7 @@ use crate::physics::sweep::Status;
 use crate::scene::palette;
 
 mod colours;
+mod legend;
 
 pub use colours::{ColourScale, MapQuantity, diverging, status_colour};
 
@@ -51,13 +52,20 @@ pub fn show(
     let bar_width = font_px * 5.5;
     let margin = font_px * 2.6;
     let available = ui.available_size();
-    let legend_height = font_px * 1.8;
+    // The legend may run under the colour bar, to the column's edge, and wraps there.
+    let small = small_font(font_px);
+    let (_, legend_rows, legend_width) = legend::layout(
+        &legend::entry_widths(ui.painter(), &small),
+        font_px,
+        available.x - margin,
+    );
+    let legend_height = font_px * (1.8 + LEGEND_ROW_EM * (legend_rows.max(1) - 1) as f32);
     let side = (available.x - bar_width - margin * 1.5)
         .min(available.y - margin * 1.5 - legend_height)
         .max(60.0);
     let (rect, response) = ui.allocate_exact_size(
         vec2(
-            side + bar_width + margin * 1.5,
+            (side + bar_width + margin * 1.5).max(legend_width + margin),
             side + margin * 1.5 + legend_height,
         ),
         Sense::click(),
@@ -125,7 +133,7 @@ struct Canvas {
 
 impl Canvas {
     fn small(&self) -> FontId {
-        FontId::proportional(self.font_px * 0.9)
+        small_font(self.font_px)
     }
 
     /// Metres in the plane to screen: the first axis across, the second up; cell centres at
@@ -298,26 +306,36 @@ impl Canvas {
         );
     }
 
-    /// The swatches of the statuses that carry no value.
+    /// The swatches of the statuses that carry no value, in rows that fit the canvas.
     fn legend(&self) {
-        let mut x = self.plot.left();
-        let y = self.plot.bottom() + self.font_px * 2.6;
-        for status in [
-            Status::Unreachable,
-            Status::LeavesReachableSet,
-            Status::Singular,
-        ] {
-            let swatch = Rect::from_min_size(pos2(x, y), Vec2::splat(self.font_px * 0.9));
-            self.painter.rect_filled(swatch, 0.0, status_colour(status));
-            let label = self.label(
-                pos2(swatch.right() + 4.0, swatch.center().y),
-                Align2::LEFT_CENTER,
-                status.name().replace('-', " "),
+        let small = self.small();
+        let limit = self.painter.clip_rect().right() - self.plot.left();
+        let widths = legend::entry_widths(&self.painter, &small);
+        let (places, _, _) = legend::layout(&widths, self.font_px, limit);
+        let top = self.plot.bottom() + self.font_px * 2.6;
+        for (status, (row, x)) in legend::STATUSES.into_iter().zip(places) {
+            let at = pos2(
+                self.plot.left() + x,
+                top + row as f32 * self.font_px * LEGEND_ROW_EM,
             );
-            x = label.right() + self.font_px;
+            let swatch = Rect::from_min_size(at, Vec2::splat(legend::swatch_pt(&small)));
+            self.painter.rect_filled(swatch, 0.0, status_colour(status));
+            self.label(
+                pos2(swatch.right() + legend::SWATCH_GAP_PT, swatch.center().y),
+                Align2::LEFT_CENTER,
+                legend::name(status),
+            );
         }
     }
 }
+
+/// The font of the axes' and legend's text for a map whose text is `font_px`.
+fn small_font(font_px: f32) -> FontId {
+    FontId::proportional(font_px * 0.9)
+}
+
+/// The step from one legend row to the next, in the map's font sizes.
+const LEGEND_ROW_EM: f32 = 1.4;
 
 /// The cell under a screen point of the plot square.
 fn cell_at(map: &ReductionMap, plot: Rect, pos: Pos2) -> Option<usize> {

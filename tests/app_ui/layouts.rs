@@ -187,17 +187,34 @@ fn rightmost_widget_pt(harness: &egui_kittest::Harness<'_, orthoglide::app::Orth
         .fold(0.0, f64::max)
 }
 
+/// How the 3D view, the charts and the parameters share a window.
+#[derive(Debug, PartialEq)]
+enum Arrangement {
+    /// The view as wide as the window, the charts under it, the parameters in a drawer.
+    Stacked,
+    /// The charts right of the view, the parameters in a drawer.
+    ChartsBeside,
+    /// The parameters on the left, the view and the charts beside them.
+    Panels,
+}
+
 #[test]
 fn from_a_phone_to_a_desktop_nothing_runs_off_the_window() {
-    // A tablet held upright, 768 px, got the wide layout: beside the parameters the playback
-    // row ran 46 px past the window's edge and the third chart was cut off.
-    for (width, height) in [
-        (390.0, 844.0),
-        (768.0, 1024.0),
-        (834.0, 1112.0),
-        (880.0, 700.0),
-        (1024.0, 768.0),
-        (1400.0, 900.0),
+    use Arrangement::*;
+    // A tablet held upright, 768 px, got the panels: the playback row ran 46 px past the
+    // window's edge and the third chart was cut off. A phone on its side, 932x430, got them
+    // too, with a 120 px strip of 3D view.
+    for ((width, height), expected) in [
+        ((390.0, 844.0), Stacked),
+        ((768.0, 1024.0), Stacked),
+        ((834.0, 1112.0), Stacked),
+        ((640.0, 360.0), ChartsBeside),
+        ((844.0, 390.0), ChartsBeside),
+        ((932.0, 430.0), ChartsBeside),
+        ((880.0, 700.0), Panels),
+        ((1024.0, 768.0), Panels),
+        ((1280.0, 590.0), Panels),
+        ((1400.0, 900.0), Panels),
     ] {
         let sink = SummarySink::default();
         let mut harness = sized_harness("", (width, height), Some(sink.clone()));
@@ -207,18 +224,28 @@ fn from_a_phone_to_a_desktop_nothing_runs_off_the_window() {
             rightmost <= f64::from(width) + 0.5,
             "at {width}x{height} a widget ends at {rightmost:.0} pt"
         );
-        // Stacked: the view as wide as the window, the charts under it.
-        let [_, view_y, view_w, view_h] = rect(&summary(&sink)["viewport_px"]);
-        let [_, charts_y, _, _] = rect(&summary(&sink)["charts_px"]);
-        let stacked = view_w >= f64::from(width) - 20.0 && charts_y >= view_y + view_h - 1.0;
-        assert_eq!(
-            stacked,
-            width < 870.0,
-            "at {width} px the view and the charts stacked: {stacked}"
-        );
-        // The parameters are in the drawer exactly where the layout stacks.
-        let in_panel = harness.query_by_label("leg length L [m]").is_some();
-        assert_eq!(in_panel, !stacked, "at {width} px");
+        let [view_x, view_y, view_w, view_h] = rect(&summary(&sink)["viewport_px"]);
+        let [charts_x, charts_y, _, _] = rect(&summary(&sink)["charts_px"]);
+        let parameters = harness.query_by_label("leg length L [m]").is_some();
+        let arrangement = if parameters {
+            Panels
+        } else if charts_x >= view_x + view_w - 1.0 {
+            ChartsBeside
+        } else {
+            assert!(
+                view_w >= f64::from(width) - 20.0 && charts_y >= view_y + view_h - 1.0,
+                "at {width}x{height} the view and the charts neither stack nor stand side by side"
+            );
+            Stacked
+        };
+        assert_eq!(arrangement, expected, "at {width}x{height}");
+        // Beside the charts the view keeps the window's height below the top bar.
+        if arrangement == ChartsBeside {
+            assert!(
+                view_h >= 0.8 * f64::from(height),
+                "at {width}x{height} the view is {view_h:.0} px tall"
+            );
+        }
     }
 }
 
@@ -274,4 +301,21 @@ fn a_laptop_sees_every_reduction_of_the_ranking() {
     // 1.934 N): the profile's share of the method's reduction.
     let cell = harness.get_by_label("\u{2212}27.5 %").rect();
     assert!(cell.max.x <= 1024.0, "the reduction ends at {}", cell.max.x);
+}
+
+#[test]
+fn a_phone_gets_a_map_it_can_tap() {
+    // Beside the target's figures the map was 60 pt wide on a phone held upright, and 100 pt
+    // on a phone on its side; the figures now go under it.
+    for (size, least_side) in [((390.0, 844.0), 240.0), ((932.0, 430.0), 150.0)] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("tab=map", size, Some(sink.clone()));
+        harness.run_steps(8);
+        let [_, _, side, _] = rect(&summary(&sink)["map_plot_px"]);
+        assert!(
+            side >= least_side,
+            "at {size:?} the map is {side:.0} px wide"
+        );
+        harness.get_by_label("At the target");
+    }
 }
