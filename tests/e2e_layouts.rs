@@ -1,7 +1,7 @@
-//! End to end, the sizes people use: a phone (390x844), a tablet held upright (768x1024), a
-//! laptop (1024x768), a projector in presentation mode (1280x720, 1920x1080); scrubbing in the
-//! force chart; keyboard nudges; the live region; the *Map* tab; *Record*. WebGL2 on
-//! SwiftShader, as on a machine whose GPU the browser blocklists.
+//! End to end, the sizes people use: a phone (390x844, and 844x390 on its side), a tablet held
+//! upright (768x1024), a laptop (1024x768), a projector in presentation mode (1280x720,
+//! 1920x1080); scrubbing in the force chart; keyboard nudges; the live region; the *Map* tab;
+//! *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
 //! Screenshots go to target/e2e/.
 
 mod common;
@@ -87,6 +87,17 @@ fn the_app_at_the_sizes_people_use() {
     assert!(
         charts[1] >= view[1] + view[3] - 1.0 && charts[0] + charts[2] <= 768.0 + 1.0,
         "the tablet's charts {charts:?} under the view {view:?} and on the page"
+    );
+
+    // A phone on its side: the charts beside the view, which keeps the page's height.
+    let landscape = open(&session, &server, "", (844, 390), "phone_844x390");
+    let (view, charts) = (
+        rect(&landscape["viewport_px"]),
+        rect(&landscape["charts_px"]),
+    );
+    assert!(
+        charts[0] >= view[0] + view[2] - 1.0 && view[3] >= 0.8 * 390.0,
+        "on its side the phone's charts {charts:?} beside the view {view:?}"
     );
 
     // A laptop: the charts' legends and labels stay inside their charts.
