@@ -25,7 +25,7 @@ fn thinned(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
 const COMPONENT_STYLES: [(LineStyle, &str); 3] = [
     (LineStyle::Solid, "x"),
     (LineStyle::Dashed { length: 8.0 }, "y"),
-    (LineStyle::Dotted { spacing: 5.0 }, "z"),
+    (LineStyle::Dotted { spacing: 6.0 }, "z"),
 ];
 
 /// The peak's diamond, in points.
@@ -105,7 +105,10 @@ pub(super) fn curve_width_pt(kind: ChartKind, order: usize, count: usize) -> f32
     top_pt + 2.0 * count.saturating_sub(order + 1) as f32
 }
 
-/// A case's curves, `width_pt` wide.
+/// A case's curves, `width_pt` wide. Drawn as lines, not as egui_plot's bands: where a curve
+/// has more than a sample per point of width, egui_plot draws each point's column as one
+/// vertical bar from its lowest to its highest sample, widened by the line width, so a steep
+/// stretch came out a hairline beside a flat one's full width.
 pub(super) fn draw_case(
     plot: &mut egui_plot::PlotUi,
     kind: ChartKind,
@@ -120,12 +123,20 @@ pub(super) fn draw_case(
                 .collect();
             // One legend entry per case: lines of the same name share it, and the axis label says
             // which style is which axis.
+            // egui_plot makes a dot's radius the line's width: at full width the dots of the
+            // case below, 8 pt wide every 5 pt, ran into one chain of beads over the other's.
+            let line_width_pt = if matches!(style, LineStyle::Dotted { .. }) {
+                0.7 * width_pt
+            } else {
+                width_pt
+            };
             plot.line(
                 Line::new(case.name, points)
                     .id((case.name, *suffix))
                     .color(colour)
                     .style(*style)
-                    .width(width_pt),
+                    .width(line_width_pt)
+                    .allow_band(false),
             );
         }
         return;
@@ -135,7 +146,12 @@ pub(super) fn draw_case(
         .iter()
         .map(|s| [s.t_s, kind.magnitude(s)])
         .collect();
-    plot.line(Line::new(case.name, points).color(colour).width(width_pt));
+    plot.line(
+        Line::new(case.name, points)
+            .color(colour)
+            .width(width_pt)
+            .allow_band(false),
+    );
 }
 
 /// A case's peak marker, drawn over the labels that have a place clear of the markers
