@@ -5,7 +5,6 @@ use egui::RichText;
 
 use super::OrthoglideApp;
 use super::bottom::chart_height;
-use super::buttons::toggle;
 use super::layout::Layout;
 use super::ranking::{self, RankRow};
 use super::refusal::Cause;
@@ -125,8 +124,7 @@ fn ranking_table(
                         // Which current case this row is, if any: case 2 is the selected row.
                         let shown_as = current.iter().position(|case| *case == row.case);
                         ui.horizontal(|ui| {
-                            // Framed, so that the names read as buttons.
-                            if toggle(ui, current[1] == row.case, &row.case.to_string())
+                            if case_button(ui, &row.case, current[1] == row.case)
                                 .on_hover_text("Load this case as case 2")
                                 .clicked()
                             {
@@ -169,6 +167,17 @@ fn ranking_table(
                 });
         });
     chosen
+}
+
+/// A row's case name as a framed button, so that it reads as one; case 2's row filled in a tint
+/// of case 2's colour (egui's selected blue read as case 1's).
+fn case_button(ui: &mut egui::Ui, case: &CaseSpec, is_case_2: bool) -> egui::Response {
+    let button = egui::Button::new(case.to_string()).frame_when_inactive(true);
+    ui.add(if is_case_2 {
+        button.fill(colour32(palette::case_colour(1)).gamma_multiply(0.45))
+    } else {
+        button
+    })
 }
 
 /// A bar as long as `share` of the full width: in the colour of the current case it shows, grey
