@@ -26,6 +26,10 @@ pub(super) const NARROW_BELOW_CSS_PX: f32 = CONTROLS_MIN_PT + CENTRAL_MIN_PT;
 /// view: a phone on its side. At 932x430 the wide layout left the view a 120 px strip.
 pub(super) const SHORT_BELOW_CSS_PX: f32 = 520.0;
 
+/// The least height of a control on a phone on its side, in points, from 416 px of height up
+/// (less below, where the charts beside the view would be left too short).
+const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
+
 /// A presentation window at least this much wider than tall gets its chart beside the view.
 const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
 
@@ -64,13 +68,17 @@ impl Layout {
         }
     }
 
-    /// The least height of a button, field or checkbox row, in points, in a window
-    /// `height_css_px` tall: on a phone held upright a finger's width (at egui's 20 pt a
-    /// newcomer kept missing them); on a short screen (a phone on its side, 360 px) less, down
-    /// to egui's own, since 40 pt rows left the 3D view a 90 px strip there.
-    pub(super) fn control_height_pt(self, height_css_px: f32) -> f32 {
+    /// The least height of a button, field or checkbox row, in points, in a window of
+    /// `(width, height)` CSS pixels: on a phone held upright a finger's width (at egui's 20 pt a
+    /// newcomer kept missing them), less on a short one, down to egui's own, since 40 pt rows
+    /// under the 3D view left it a 90 px strip at 360 px. On its side the phone has the charts
+    /// beside the view, whose height the rows no longer take: up to 32 pt there.
+    pub(super) fn control_height_pt(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         let default_pt = egui::style::Spacing::default().interact_size.y;
         match self {
+            Layout::Narrow if width_css_px > PRESENTATION_CHART_BESIDE_ASPECT * height_css_px => {
+                (height_css_px / 13.0).clamp(default_pt, PHONE_ON_ITS_SIDE_CONTROL_PT)
+            }
             Layout::Narrow => (height_css_px / 21.0).clamp(default_pt, 40.0),
             Layout::Wide | Layout::Presentation => default_pt,
         }
@@ -100,9 +108,10 @@ impl Layout {
         }
     }
 
-    /// Sets egui's small text, least control height and zoom for this layout in a window
-    /// `height_css_px` tall; called every frame, it writes only what differs.
-    pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, height_css_px: f32) {
+    /// Sets egui's small text, least control height and zoom for this layout in a window of
+    /// `(width, height)` CSS pixels; called every frame, it writes only what differs.
+    pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, window_css_px: (f32, f32)) {
+        let height_css_px = window_css_px.1;
         let small_pt = self.small_text_pt();
         let small = egui::TextStyle::Small;
         let small_now = ctx
@@ -117,7 +126,7 @@ impl Layout {
                     .insert(small.clone(), egui::FontId::proportional(small_pt));
             });
         }
-        let control_height_pt = self.control_height_pt(height_css_px);
+        let control_height_pt = self.control_height_pt(window_css_px);
         if ctx.global_style().spacing.interact_size.y != control_height_pt {
             ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
         }
@@ -221,8 +230,10 @@ mod tests {
         assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);
         assert_eq!(Layout::Wide.zoom_factor(1080.0), 1.0);
         // A finger's width on an upright phone, egui's own on a short or a wide screen.
-        assert_eq!(Layout::Narrow.control_height_pt(844.0), 40.0);
-        assert_eq!(Layout::Narrow.control_height_pt(360.0), 20.0);
-        assert_eq!(Layout::Wide.control_height_pt(844.0), 20.0);
+        assert_eq!(Layout::Narrow.control_height_pt((390.0, 844.0)), 40.0);
+        assert_eq!(Layout::Narrow.control_height_pt((480.0, 360.0)), 20.0);
+        assert_eq!(Layout::Narrow.control_height_pt((844.0, 390.0)), 30.0);
+        assert_eq!(Layout::Narrow.control_height_pt((932.0, 430.0)), 32.0);
+        assert_eq!(Layout::Wide.control_height_pt((1024.0, 844.0)), 20.0);
     }
 }

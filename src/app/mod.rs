@@ -331,15 +331,13 @@ impl eframe::App for OrthoglideApp {
         // The window in CSS pixels: a point is `zoom` of them.
         let window = ctx.content_rect();
         let css_zoom = ctx.zoom_factor();
-        self.screen.layout = Layout::choose(
-            (window.width() * css_zoom, window.height() * css_zoom),
-            self.view.presentation,
-        );
+        let window_css_px = (window.width() * css_zoom, window.height() * css_zoom);
+        self.screen.layout = Layout::choose(window_css_px, self.view.presentation);
         self.screen.chart_beside =
             self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window);
         self.screen
             .layout
-            .apply_text_and_controls(&ctx, window.height() * css_zoom);
+            .apply_text_and_controls(&ctx, window_css_px);
         self.screen.refusal_beside_field = false;
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;

@@ -239,10 +239,11 @@ fn from_a_phone_to_a_desktop_nothing_runs_off_the_window() {
             Stacked
         };
         assert_eq!(arrangement, expected, "at {width}x{height}");
-        // Beside the charts the view keeps the window's height below the top bar.
+        // Beside the charts the view keeps the window's height below the top bar (which wraps
+        // to two rows at 640 px).
         if arrangement == ChartsBeside {
             assert!(
-                view_h >= 0.8 * f64::from(height),
+                view_h >= 0.7 * f64::from(height),
                 "at {width}x{height} the view is {view_h:.0} px tall"
             );
         }
