@@ -27,6 +27,10 @@ const LEGEND_MIN_CHART_WIDTH_PT: f32 = 300.0;
 /// The least height of a chart on a phone, in points.
 const NARROW_CHART_MIN_PT: f32 = 110.0;
 
+/// Room above a phone's charts, in points: the top tick's label stands half above its plot, and
+/// the charts' scroll area cut it in half.
+const NARROW_CHART_TOP_ROOM_PT: f32 = 6.0;
+
 /// Charts take a share of the window's height.
 pub(super) fn chart_height(ui: &egui::Ui) -> f32 {
     (ui.ctx().content_rect().height() * 0.26).clamp(120.0, 320.0)
@@ -225,7 +229,7 @@ impl OrthoglideApp {
             .unwrap_or(NARROW_CHART_MIN_PT);
         let height = if narrow {
             let tallest = (ui.ctx().content_rect().height() * 0.2).max(NARROW_CHART_MIN_PT);
-            shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest)
+            shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest) - NARROW_CHART_TOP_ROOM_PT
         } else {
             chart_height(ui)
         };
@@ -257,6 +261,7 @@ impl OrthoglideApp {
             egui::ScrollArea::vertical()
                 .max_height(shown_below_pt.max(height))
                 .show(ui, |ui| {
+                    ui.add_space(NARROW_CHART_TOP_ROOM_PT);
                     for kind in kinds {
                         scrubbed = show(ui, kind).or(scrubbed);
                     }
