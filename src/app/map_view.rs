@@ -82,9 +82,11 @@ impl OrthoglideApp {
             choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
             choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
             ui.separator();
+            // In a user's words: what one cell is, then how many there are.
             ui.label(format!(
-                "every target of the slice through the current target, from the start; \
-                 {LIVE_RESOLUTION}\u{d7}{LIVE_RESOLUTION} targets, {LIVE_SAMPLES} samples each"
+                "each cell: the motion from the start to that target, on the plane through the \
+                 current target ({LIVE_RESOLUTION}\u{d7}{LIVE_RESOLUTION} targets, \
+                 {LIVE_SAMPLES} samples each); click one to move the target there"
             ));
         });
         let key = MapKey::of(&self.settings, self.map.plane.plane());
