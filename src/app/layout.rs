@@ -92,9 +92,9 @@ impl Layout {
     }
 
     /// Whether presentation mode puts its chart, and a phone its charts, beside the 3D view
-    /// rather than below it, in `window`: on a wide screen (16:9 projectors, a phone on its side). Below, the chart left the view a strip about
-    /// four times as wide as tall (a 95 px one at 640x360), the robot small in the middle of
-    /// empty floor.
+    /// rather than below it, in `window`: on a wide screen (16:9 projectors, a phone on its
+    /// side). Below, the chart left the view a strip about four times as wide as tall (a 95 px
+    /// one at 640x360), the robot small in the middle of empty floor.
     pub(super) fn chart_fits_beside(window: egui::Rect) -> bool {
         window.width() > PRESENTATION_CHART_BESIDE_ASPECT * window.height()
     }

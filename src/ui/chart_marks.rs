@@ -121,8 +121,6 @@ pub(super) fn draw_case(
             let points: PlotPoints = thinned(case.samples)
                 .filter_map(|s| kind.components(s).map(|v| [s.t_s, v[axis]]))
                 .collect();
-            // One legend entry per case: lines of the same name share it, and the axis label says
-            // which style is which axis.
             // egui_plot makes a dot's radius the line's width: at full width the dots of the
             // case below, 8 pt wide every 5 pt, ran into one chain of beads over the other's.
             let line_width_pt = if matches!(style, LineStyle::Dotted { .. }) {
@@ -130,6 +128,8 @@ pub(super) fn draw_case(
             } else {
                 width_pt
             };
+            // One legend entry per case: lines of the same name share it, and the axis label says
+            // which style is which axis.
             plot.line(
                 Line::new(case.name, points)
                     .id((case.name, *suffix))
