@@ -1,21 +1,16 @@
 //! egui_plot charts of a comparison: force, moment and actuators against a shared time axis.
 
-use egui_plot::{AxisHints, Legend, Plot};
+use egui_plot::{Legend, Plot};
 
 pub use super::chart_marks::value_at;
 
-use super::{chart_labels, chart_marks, ticks};
+use super::{chart_labels, chart_marks};
 
 mod layout;
 
 use crate::physics::{CaseSummary, Sample, Vec3};
 use crate::scene::Colour;
-use layout::{GRID_LINE_MIN_PX, headroom_share, legend_height_pt, x_axis_label, y_axis_label};
-
-/// How far apart, in pixels, the tick labels of the time axis stand at the least.
-const X_LABEL_PX: f64 = 80.0;
-/// How far apart, in pixels, the tick labels of a value axis stand at the least.
-const Y_LABEL_PX: f64 = 30.0;
+use layout::{headroom_share, legend_height_pt, with_ticks, x_axis_label, y_axis_label};
 
 /// One case as the charts see it.
 #[derive(Debug, Clone, Copy)]
@@ -251,46 +246,19 @@ impl Chart {
             // name, which put com-line/... first).
             plot = plot.legend(Legend::default().follow_insertion_order(true));
         }
-        // 1-2-5 ticks: a line at least egui_plot's 8 px apart, a label where its axis has room
-        // for one at full strength (80 px across, 30 px up), and none where it has not: egui_plot
-        // faded in the labels of the next finer step from 60 px (20 up), and those grey labels
-        // between the others read as disabled text.
-        let spacer = |labelled_px: f64| {
-            move |input: egui_plot::GridInput| {
-                ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
-            }
-        };
-        let tick_label = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
-            ticks::label(mark.value, mark.step_size)
-        };
-        let labels_from = |labelled_px: f64| {
-            let labelled_px = labelled_px as f32;
-            egui::Rangef::new(labelled_px - 0.5, labelled_px)
-        };
-        let mut plot = plot
-            .grid_spacing(egui::Rangef::new(GRID_LINE_MIN_PX as f32, 300.0))
-            .x_grid_spacer(egui_plot::uniform_grid_spacer(spacer(X_LABEL_PX)))
-            .y_grid_spacer(egui_plot::uniform_grid_spacer(spacer(Y_LABEL_PX)))
-            .custom_x_axes(vec![
-                AxisHints::new_x()
-                    .formatter(tick_label)
-                    .label(x_axis_label(ui, kind))
-                    .label_spacing(labels_from(X_LABEL_PX)),
-            ])
-            .custom_y_axes(vec![
-                AxisHints::new_y()
-                    .formatter(tick_label)
-                    .label(y_axis_label(ui, kind, self.height))
-                    .label_spacing(labels_from(Y_LABEL_PX)),
-            ])
-            .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
-            .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])
-            .allow_drag(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_zoom(self.scrub)
-            .include_y(low)
-            .include_y(high + headroom_share(self.height, legend_rows) * (high - low));
+        let mut plot = with_ticks(
+            plot,
+            x_axis_label(ui, kind),
+            y_axis_label(ui, kind, self.height),
+        )
+        .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
+        .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])
+        .allow_drag(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_zoom(self.scrub)
+        .include_y(low)
+        .include_y(high + headroom_share(self.height, legend_rows) * (high - low));
         if self.reset {
             plot = plot.reset();
         }

@@ -1,7 +1,11 @@
 //! How a chart's height and width are shared: the headroom above the data that keeps the legend
-//! and the peak labels off the curves, the room the axes take, and axis titles that fit.
+//! and the peak labels off the curves, the room the axes take, their ticks, and axis titles that
+//! fit.
+
+use egui_plot::AxisHints;
 
 use super::ChartKind;
+use crate::ui::ticks;
 
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
 /// the curves: at least this much, more on a short chart (`headroom_share`).
@@ -68,7 +72,50 @@ pub(super) fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'
 }
 
 /// The least distance between grid lines, in points (egui_plot's default).
-pub(super) const GRID_LINE_MIN_PX: f64 = 8.0;
+const GRID_LINE_MIN_PX: f64 = 8.0;
+
+/// How far apart, in pixels, the tick labels of the time axis stand at the least.
+const X_LABEL_PX: f64 = 80.0;
+/// How far apart, in pixels, the tick labels of a value axis stand at the least.
+const Y_LABEL_PX: f64 = 30.0;
+
+/// `plot` with 1-2-5 ticks and the axes' titles: a grid line at least egui_plot's 8 px apart, a
+/// label where its axis has room for one at full strength (80 px across, 30 px up), and none
+/// where it has not: egui_plot faded in the labels of the next finer step from 60 px (20 up),
+/// and those grey labels between the others read as disabled text.
+pub(super) fn with_ticks<'a>(
+    plot: egui_plot::Plot<'a>,
+    x_title: &'static str,
+    y_title: &'static str,
+) -> egui_plot::Plot<'a> {
+    let spacer = |labelled_px: f64| {
+        move |input: egui_plot::GridInput| {
+            ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
+        }
+    };
+    let tick_label = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+        ticks::label(mark.value, mark.step_size)
+    };
+    let labels_from = |labelled_px: f64| {
+        let labelled_px = labelled_px as f32;
+        egui::Rangef::new(labelled_px - 0.5, labelled_px)
+    };
+    plot.grid_spacing(egui::Rangef::new(GRID_LINE_MIN_PX as f32, 300.0))
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(spacer(X_LABEL_PX)))
+        .y_grid_spacer(egui_plot::uniform_grid_spacer(spacer(Y_LABEL_PX)))
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .formatter(tick_label)
+                .label(x_title)
+                .label_spacing(labels_from(X_LABEL_PX)),
+        ])
+        .custom_y_axes(vec![
+            AxisHints::new_y()
+                .formatter(tick_label)
+                .label(y_title)
+                .label_spacing(labels_from(Y_LABEL_PX)),
+        ])
+}
 
 /// Room kept below the plot for the x axis's tick labels and title, in points.
 const X_AXIS_ALLOWANCE_PT: f32 = 30.0;
