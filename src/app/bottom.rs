@@ -365,9 +365,11 @@ impl OrthoglideApp {
             .then(|| kiosk_caption(&self.settings))
             .flatten();
         if let Some(caption) = caption {
-            let least_pt = 10.0;
-            if text_width_pt(ui, caption, least_pt) <= room_pt(ui) {
-                let size = fitted_size(ui, caption, 16.0, least_pt);
+            let (wanted_pt, least_pt, room) = (16.0, 10.0, room_pt(ui));
+            // One layout: a line's width scales with its type size.
+            let width_pt = text_width_pt(ui, caption, wanted_pt);
+            if width_pt * least_pt / wanted_pt <= room {
+                let size = shrunk_to(wanted_pt, width_pt, room, least_pt);
                 ui.label(
                     RichText::new(caption)
                         .size(size)

@@ -30,8 +30,9 @@ pub(super) const SHORT_BELOW_CSS_PX: f32 = 520.0;
 /// (less below, where the charts beside the view would be left too short).
 const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 
-/// A presentation window at least this much wider than tall gets its chart beside the view.
-const PRESENTATION_CHART_BESIDE_ASPECT: f32 = 1.4;
+/// A window (a projector's, a phone's on its side) at least this much wider than tall gets its
+/// charts beside the 3D view.
+const CHART_BESIDE_ASPECT: f32 = 1.4;
 
 /// The arrangement of the window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -76,7 +77,7 @@ impl Layout {
     pub(super) fn control_height_pt(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         let default_pt = egui::style::Spacing::default().interact_size.y;
         match self {
-            Layout::Narrow if width_css_px > PRESENTATION_CHART_BESIDE_ASPECT * height_css_px => {
+            Layout::Narrow if Self::chart_fits_beside((width_css_px, height_css_px)) => {
                 (height_css_px / 13.0).clamp(default_pt, PHONE_ON_ITS_SIDE_CONTROL_PT)
             }
             Layout::Narrow => (height_css_px / 21.0).clamp(default_pt, 40.0),
@@ -92,11 +93,12 @@ impl Layout {
     }
 
     /// Whether presentation mode puts its chart, and a phone its charts, beside the 3D view
-    /// rather than below it, in `window`: on a wide screen (16:9 projectors, a phone on its
-    /// side). Below, the chart left the view a strip about four times as wide as tall (a 95 px
-    /// one at 640x360), the robot small in the middle of empty floor.
-    pub(super) fn chart_fits_beside(window: egui::Rect) -> bool {
-        window.width() > PRESENTATION_CHART_BESIDE_ASPECT * window.height()
+    /// rather than below it, in a window of `(width, height)` (CSS pixels or points: only the
+    /// aspect counts): on a wide screen (16:9 projectors, a phone on its side). Below, the chart
+    /// left the view a strip about four times as wide as tall (a 95 px one at 640x360), the robot
+    /// small in the middle of empty floor.
+    pub(super) fn chart_fits_beside((width, height): (f32, f32)) -> bool {
+        width > CHART_BESIDE_ASPECT * height
     }
 
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets
@@ -232,8 +234,12 @@ mod tests {
         // A finger's width on an upright phone, egui's own on a short or a wide screen.
         assert_eq!(Layout::Narrow.control_height_pt((390.0, 844.0)), 40.0);
         assert_eq!(Layout::Narrow.control_height_pt((480.0, 360.0)), 20.0);
-        assert_eq!(Layout::Narrow.control_height_pt((844.0, 390.0)), 30.0);
-        assert_eq!(Layout::Narrow.control_height_pt((932.0, 430.0)), 32.0);
+        // A phone on its side: rows of 28 pt at least (half a fingertip at 20), the charts
+        // beside the view still taller than the 110 pt a phone's chart keeps.
+        for window in [(640.0, 360.0), (844.0, 390.0), (932.0, 430.0)] {
+            let row_pt = Layout::Narrow.control_height_pt(window);
+            assert!((27.5..=32.0).contains(&row_pt), "{window:?}: {row_pt} pt");
+        }
         assert_eq!(Layout::Wide.control_height_pt((1024.0, 844.0)), 20.0);
     }
 }

@@ -334,7 +334,7 @@ impl eframe::App for OrthoglideApp {
         let window_css_px = (window.width() * css_zoom, window.height() * css_zoom);
         self.screen.layout = Layout::choose(window_css_px, self.view.presentation);
         self.screen.chart_beside =
-            self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window);
+            self.screen.layout == Layout::Presentation && Layout::chart_fits_beside(window_css_px);
         self.screen
             .layout
             .apply_text_and_controls(&ctx, window_css_px);
@@ -370,7 +370,7 @@ impl eframe::App for OrthoglideApp {
             }
             // A phone on its side: the charts beside the view (below it, the view was a 170 px
             // strip and the charts' top edge all that showed at 844x390).
-            Layout::Narrow if Layout::chart_fits_beside(window) => {
+            Layout::Narrow if Layout::chart_fits_beside(window_css_px) => {
                 // No narrower than the playback row (at 640x360 a share of the width cut it).
                 let width_pt = (window.width() * NARROW_CHARTS_SHARE).max(NARROW_CHARTS_LEAST_PT);
                 egui::Panel::right("charts beside")

@@ -54,7 +54,7 @@ pub fn show(
     let available = ui.available_size();
     // The legend may run under the colour bar, to the column's edge, and wraps there.
     let small = small_font(font_px);
-    let (_, legend_rows, legend_width) = legend::layout(
+    let (legend_places, legend_rows, legend_width) = legend::layout(
         &legend::entry_widths(ui.painter(), &small),
         font_px,
         available.x - margin,
@@ -80,6 +80,7 @@ pub fn show(
         cell_size: side / map.spec.resolution as f32,
         extent_m: map.spec.extent_m,
         axes: (u, v),
+        legend_places,
     };
     let scale = ColourScale::of(map, quantity);
     canvas.cells(map, quantity, &scale);
@@ -129,6 +130,9 @@ struct Canvas {
     extent_m: f64,
     /// The in-plane axes (across, up), as indices 0..3.
     axes: (usize, usize),
+    /// Each legend entry's row and offset from the plot's left (`legend::layout`): the rect was
+    /// allocated as wide as the widest row.
+    legend_places: Vec<(usize, f32)>,
 }
 
 impl Canvas {
@@ -309,21 +313,19 @@ impl Canvas {
     /// The swatches of the statuses that carry no value, in rows that fit the canvas.
     fn legend(&self) {
         let small = self.small();
-        let limit = self.painter.clip_rect().right() - self.plot.left();
-        let widths = legend::entry_widths(&self.painter, &small);
-        let (places, _, _) = legend::layout(&widths, self.font_px, limit);
         let top = self.plot.bottom() + self.font_px * 2.6;
-        for (status, (row, x)) in legend::STATUSES.into_iter().zip(places) {
+        for (status, &(row, x)) in legend::STATUSES.iter().zip(&self.legend_places) {
             let at = pos2(
                 self.plot.left() + x,
                 top + row as f32 * self.font_px * LEGEND_ROW_EM,
             );
             let swatch = Rect::from_min_size(at, Vec2::splat(legend::swatch_pt(&small)));
-            self.painter.rect_filled(swatch, 0.0, status_colour(status));
+            self.painter
+                .rect_filled(swatch, 0.0, status_colour(*status));
             self.label(
                 pos2(swatch.right() + legend::SWATCH_GAP_PT, swatch.center().y),
                 Align2::LEFT_CENTER,
-                legend::name(status),
+                legend::name(*status),
             );
         }
     }
