@@ -85,16 +85,27 @@ fn shared_state_and_presentation_snapshot() {
     assert_eq!(settings.duration_s, 0.8);
     assert_eq!(settings.cases[1].to_string(), "com-line/s-curve:0.3");
     assert!(harness.state().message().is_none());
-    // The headline names both cases on the line of its percentages: a long profile name used
-    // to wrap the names onto a line of their own.
+    // The headline keeps one row: the case names stand on the line of its percentages where
+    // they fit, and are otherwise left to the readout right under it, which names both cases
+    // in their colours (a long profile name used to wrap them onto a row of their own).
     let percent = harness.get_by_label_contains("peak force").rect();
-    let names = harness
-        .get_by_label("com-line/s-curve:0.3 against platform-line/quintic")
-        .rect();
+    if let Some(names) =
+        harness.query_by_label("com-line/s-curve:0.3 against platform-line/quintic")
+    {
+        let names = names.rect();
+        assert!(
+            names.top() >= percent.top() && names.bottom() <= percent.bottom(),
+            "the names {names:?} are not on the headline's line {percent:?}"
+        );
+    }
+    let now = harness.get_by_label("|F| now:").rect();
     assert!(
-        names.top() >= percent.top() && names.bottom() <= percent.bottom(),
-        "the names {names:?} are not on the headline's line {percent:?}"
+        now.top() >= percent.bottom() - 1.0 && now.top() <= percent.bottom() + 12.0,
+        "the readout {now:?} is not right under the headline {percent:?}"
     );
+    for name in ["platform-line/quintic 1.", "com-line/s-curve:0.3 1."] {
+        harness.get_by_label_contains(name);
+    }
     harness.snapshot_options("app_presentation", &options());
 }
 

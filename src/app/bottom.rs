@@ -85,8 +85,10 @@ impl OrthoglideApp {
     }
 
     /// The headline: case 2's peak force and moment against case 1's, and both cases' names in
-    /// their colours, the force at `size` points.
-    pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32) {
+    /// their colours, the force at `size` points. With `names_said_below`, names too long for
+    /// the rest of the row are left out rather than given a row of their own (a projector's
+    /// readout under the headline names both cases in their colours, larger).
+    pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
         let (force, moment) = (
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),
@@ -115,12 +117,20 @@ impl OrthoglideApp {
                 // with its parameter) shrink to the rest of the row rather than wrap
                 // the baseline's name onto a line of its own.
                 let names = format!("{} against {}", balanced.name, baseline.name);
+                // 13 pt where it fits: on a phone this line is the charts' only legend, and at
+                // 11 pt it was the smallest text on the screen.
                 let least_pt = 11.0;
-                let font_size = fitted_size(ui, &names, (size * 0.45).max(least_pt), least_pt);
+                let wanted_pt = (size * 0.45).max(13.0);
+                let mut font_size = fitted_size(ui, &names, wanted_pt, least_pt);
                 // Still too long at the least size: a line of its own, not split after
                 // "against".
                 if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
+                    if names_said_below {
+                        return;
+                    }
                     ui.end_row();
+                    // A row of their own: as large as it allows.
+                    font_size = fitted_size(ui, &names, wanted_pt, least_pt);
                 }
                 // Each name in its case's colour: for a chart without a legend (a phone's, a
                 // narrow one's, a projector's) this line is the legend.
@@ -181,7 +191,7 @@ impl OrthoglideApp {
         } else {
             26.0
         };
-        self.reductions(ui, headline);
+        self.reductions(ui, headline, false);
         let mut reset = false;
         ui.horizontal_wrapped(|ui| {
             // On a phone the seven checkboxes took three rows of finger-sized controls and
@@ -280,7 +290,9 @@ impl OrthoglideApp {
         self.screen.report.force_time_axis =
             force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         drop(cases);
-        self.telemetry.charts_ms = started.elapsed().as_secs_f64() * 1e3;
+        self.telemetry
+            .charts_ms
+            .push(started.elapsed().as_secs_f64() * 1e3);
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
             self.view.playing = false;
@@ -329,7 +341,7 @@ impl OrthoglideApp {
     /// cursor's value, to the millinewton like its labels (at t = 0 both cases have 0.003 N,
     /// which two decimals showed as a bare 0.00).
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
-        self.reductions(ui, 30.0);
+        self.reductions(ui, 30.0, true);
         let readings: Vec<String> = self
             .solution
             .cases

@@ -22,15 +22,6 @@ use crate::ui::{axes, colour32, overlay};
 /// The 3D view's share of the width when presentation mode puts the chart beside it.
 const VIEW_SHARE_BESIDE_CHART: f32 = 0.55;
 
-/// The first look: what can be dragged.
-const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the target. \
-    Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
-    keys nudge the target.";
-
-/// The same on a phone: no right button, no Shift, no wheel, no arrow keys there.
-const TOUCH_HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the \
-    target. Drag elsewhere to orbit, two fingers to pan, pinch to zoom.";
-
 /// The share of the view the robot's motion fills when the camera frames it.
 const FRAME_FILL: f32 = 0.8;
 
@@ -117,13 +108,16 @@ impl OrthoglideApp {
             .collect()
     }
 
-    /// A camera that fits the whole motion into the view, keeping the user's angles.
-    fn framed_camera(&self, aspect: f32) -> OrbitCamera {
+    /// A camera that fits the whole motion into the view under its top `covered_share` (of
+    /// the height), keeping the user's angles.
+    fn framed_camera(&self, aspect: f32, covered_share: f32) -> OrbitCamera {
         let duration = self.settings.duration_s;
         let points: Vec<glam::Vec3> = (0..=4)
             .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
             .collect();
-        self.view.camera.framing(&points, aspect, FRAME_FILL)
+        self.view
+            .camera
+            .framing_below(&points, aspect, FRAME_FILL, covered_share)
     }
 
     fn status_line(&self, ui: &mut egui::Ui) {
@@ -182,17 +176,29 @@ impl OrthoglideApp {
         }
         let available = ui.available_rect_before_wrap();
         let aspect = available.width() / available.height().max(1.0);
-        // A projector always sees the whole motion; a phone is framed once, when it gets the
-        // narrow layout, and may zoom from there.
-        let reframe = match self.screen.layout {
-            Layout::Presentation => true,
-            Layout::Narrow => self.screen.framed_layout != Some(Layout::Narrow),
-            Layout::Wide => false,
+        // A projector always sees the whole motion. A phone is framed when it gets the narrow
+        // layout, under the first-look hint (which spans its view's width and covered the top
+        // slider), and again for the whole view once the hint has gone; not in mid-drag (a drag
+        // on a handle dismisses the hint), and it may zoom from there.
+        let framing = (self.screen.layout, self.screen.hint_cover_pt.round() as i32);
+        let (reframe, settled) = match self.screen.layout {
+            Layout::Presentation => (true, true),
+            Layout::Narrow => {
+                let dragging = self.viewport.is_dragging();
+                (
+                    self.screen.framed_for != Some(framing) && !dragging,
+                    !dragging,
+                )
+            }
+            Layout::Wide => (false, true),
         };
         if reframe {
-            self.view.camera = self.framed_camera(aspect);
+            let covered_share = self.screen.hint_cover_pt / available.height().max(1.0);
+            self.view.camera = self.framed_camera(aspect, covered_share);
         }
-        self.screen.framed_layout = Some(self.screen.layout);
+        if settled {
+            self.screen.framed_for = Some(framing);
+        }
         let interval_s = self.telemetry.frame_interval_s.last();
         // A press counts as motion from its first frame: a drag only starts once the pointer
         // has travelled a few points, and full-quality frames meanwhile would stall it.
@@ -307,24 +313,7 @@ impl OrthoglideApp {
             let camera = &self.view.camera;
             axes::paint_axes(&ui.painter_at(rect), rect, camera, 14.0, scene.background);
         }
-        if hinting {
-            egui::Area::new(egui::Id::unique("first look hint"))
-                .fixed_pos(rect.left_top() + Vec2::splat(8.0))
-                .order(egui::Order::Foreground)
-                .show(&ctx, |ui| {
-                    egui::Frame::popup(ui.style()).show(ui, |ui| {
-                        ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
-                        ui.label(if self.screen.layout == Layout::Narrow {
-                            TOUCH_HINT
-                        } else {
-                            HINT
-                        });
-                        if ui.button("Got it").clicked() {
-                            self.screen.show_hint = false;
-                        }
-                    });
-                });
-        }
+        self.first_look_hint(&ctx, rect, hinting);
         // On a phone the legend would cover the robot; its colours are in the charts' legends.
         // On a projector a short key says which robot is which, in the view's top left corner:
         // the camera frames the robot in the middle, and a strip along the bottom covered its

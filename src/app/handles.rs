@@ -14,10 +14,19 @@ fn project(camera: &OrbitCamera, rect: Rect, world: Vec3) -> Option<Pos2> {
         .map(|[x, y]| rect.min + Vec2::new(x, y))
 }
 
-/// How close the pointer must come to a handle to grab it.
-const GRAB_DISTANCE_PT: f32 = 12.0;
-/// Length of a target handle.
+/// How close a mouse pointer must come to a handle to grab it.
+pub(super) const GRAB_DISTANCE_PT: f32 = 12.0;
+/// How close a finger must come: a fingertip covers about 44 pt (Apple's and Material's
+/// least touch target), and on a phone a handle's shaft is 3 px wide and 25-34 px long.
+pub(super) const TOUCH_GRAB_DISTANCE_PT: f32 = 22.0;
+/// Length of a target handle, where that is at least `MIN_HANDLE_PT` on screen.
 pub(super) const HANDLE_LENGTH_M: f32 = 0.08;
+/// The least screen length of the longest handle: on a phone 0.08 m came to 25-34 pt, under
+/// a fingertip's 44, and the arrows hid under the COM ball and the platform.
+const MIN_HANDLE_PT: f32 = 40.0;
+/// How far the handles grow to keep `MIN_HANDLE_PT`: past it the robot is too small to drag
+/// anything on, and the arrows would dwarf it.
+const MAX_HANDLE_SCALE: f32 = 3.0;
 const HANDLE_RADIUS_M: f32 = 0.0035;
 /// The arrow heads: long and wide enough to read as arrows at the default zoom.
 const HANDLE_TIP_LENGTH_M: f32 = 0.022;
@@ -37,23 +46,32 @@ pub(super) struct HandlesOnScreen {
 }
 
 impl HandlesOnScreen {
-    pub(super) fn project(camera: &OrbitCamera, rect: Rect, target_m: Vec3) -> Self {
+    /// Where handles `length_m` long at `target_m` are on screen.
+    pub(super) fn project(camera: &OrbitCamera, rect: Rect, target_m: Vec3, length_m: f32) -> Self {
         Self {
             origin: project(camera, rect, target_m),
             tips: std::array::from_fn(|axis| {
-                project(camera, rect, target_m + Vec3::AXES[axis] * HANDLE_LENGTH_M)
+                project(camera, rect, target_m + Vec3::AXES[axis] * length_m)
             }),
         }
     }
 
-    /// The handle nearest a point, if the point is close enough to grab it.
-    pub(super) fn at(&self, point: Pos2) -> Option<usize> {
+    /// The longest handle's screen length, in points (zero where none is on screen).
+    fn longest_pt(&self) -> f32 {
+        (0..3)
+            .filter_map(|axis| self.screen_axis(axis))
+            .map(Vec2::length)
+            .fold(0.0, f32::max)
+    }
+
+    /// The handle nearest a point, if the point is within `reach_pt` of it.
+    pub(super) fn at(&self, point: Pos2, reach_pt: f32) -> Option<usize> {
         let origin = self.origin?;
         (0..3)
             .filter_map(|axis| {
                 self.tips[axis].map(|tip| (axis, distance_to_segment(point, origin, tip)))
             })
-            .filter(|(_, distance)| *distance < GRAB_DISTANCE_PT)
+            .filter(|(_, distance)| *distance < reach_pt)
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map(|(axis, _)| axis)
     }
@@ -64,33 +82,49 @@ impl HandlesOnScreen {
     }
 }
 
+/// How long the handles at `target_m` are in the world: `HANDLE_LENGTH_M`, or as much more
+/// (up to `MAX_HANDLE_SCALE` times) as keeps the longest one `MIN_HANDLE_PT` on screen, as a
+/// 3D editor's gizmo keeps its size when the view zooms out.
+pub(super) fn handle_length_m(camera: &OrbitCamera, rect: Rect, target_m: Vec3) -> f32 {
+    let longest_pt = HandlesOnScreen::project(camera, rect, target_m, HANDLE_LENGTH_M).longest_pt();
+    if longest_pt <= 0.0 {
+        return HANDLE_LENGTH_M;
+    }
+    HANDLE_LENGTH_M * (MIN_HANDLE_PT / longest_pt).clamp(1.0, MAX_HANDLE_SCALE)
+}
+
 /// The coordinate a handle drag asks for: the pointer's travel along the handle's screen
-/// direction, in handle lengths, added to where the drag started, in millimetre steps (readable
-/// numbers, and links that stay short). None while the handle is too short on screen to tell.
+/// direction, in handle lengths (`length_m` each), added to where the drag started, in
+/// millimetre steps (readable numbers, and links that stay short). None while the handle is
+/// too short on screen to tell.
 pub(super) fn dragged_coordinate_m(
     start_coordinate_m: f64,
     start_pointer: Pos2,
     pointer: Pos2,
     screen_axis: Vec2,
+    length_m: f32,
 ) -> Option<f64> {
     let length = screen_axis.length();
     if length <= 1.0 {
         return None;
     }
     let along = (pointer - start_pointer).dot(screen_axis) / (length * length);
-    let moved_m = f64::from(along * HANDLE_LENGTH_M);
+    let moved_m = f64::from(along * length_m);
     Some(to_millimetres(start_coordinate_m + moved_m))
 }
 
 const AXIS_COLOURS: [palette::Colour; 3] = [palette::AXIS_X, palette::AXIS_Y, palette::AXIS_Z];
 
-/// The handles as solids, drawn over everything so they can always be grabbed.
+/// The handles, `length_m` long, as solids drawn over everything so they can always be
+/// grabbed; their thickness grows with their length.
 pub(super) fn add_handles(
     scene: &mut Scene,
     origin: Vec3,
+    length_m: f32,
     highlighted: Option<usize>,
     refused: bool,
 ) {
+    let scale = length_m / HANDLE_LENGTH_M;
     for (axis, colour) in AXIS_COLOURS.iter().enumerate() {
         let colour = if refused {
             palette::REFUSED
@@ -99,14 +133,20 @@ pub(super) fn add_handles(
         } else {
             *colour
         };
-        let tip = origin + Vec3::AXES[axis] * HANDLE_LENGTH_M;
+        let tip = origin + Vec3::AXES[axis] * length_m;
         for solid in [
-            Solid::segment(Shape::Cylinder, origin, tip, HANDLE_RADIUS_M, colour),
+            Solid::segment(
+                Shape::Cylinder,
+                origin,
+                tip,
+                HANDLE_RADIUS_M * scale,
+                colour,
+            ),
             Solid::segment(
                 Shape::Cone,
                 tip,
-                tip + Vec3::AXES[axis] * HANDLE_TIP_LENGTH_M,
-                HANDLE_TIP_RADIUS_M,
+                tip + Vec3::AXES[axis] * HANDLE_TIP_LENGTH_M * scale,
+                HANDLE_TIP_RADIUS_M * scale,
                 colour,
             ),
         ] {
@@ -116,7 +156,7 @@ pub(super) fn add_handles(
         }
     }
     scene.solids.push(
-        Solid::sphere(origin, HANDLE_ORIGIN_RADIUS_M, palette::COM_OUTLINE)
+        Solid::sphere(origin, HANDLE_ORIGIN_RADIUS_M * scale, palette::COM_OUTLINE)
             .with_layer(Layer::Overlay)
             .with_emissive(1.0),
     );
@@ -131,16 +171,64 @@ mod tests {
         let axis = Vec2::new(40.0, -30.0); // 50 px long on screen
         let start = Pos2::new(100.0, 100.0);
         // Half the handle's screen length along it: half of HANDLE_LENGTH_M, in mm steps.
-        let half = dragged_coordinate_m(0.1, start, start + axis * 0.5, axis).unwrap();
+        let half =
+            dragged_coordinate_m(0.1, start, start + axis * 0.5, axis, HANDLE_LENGTH_M).unwrap();
         assert!((half - (0.1 + 0.5 * f64::from(HANDLE_LENGTH_M))).abs() < 5e-4);
+        // A handle grown twice as long moves the target twice as far for the same travel
+        // along it: its tip follows the pointer.
+        let grown = dragged_coordinate_m(0.1, start, start + axis * 0.5, axis, 0.16).unwrap();
+        assert!((grown - (0.1 + 0.5 * 0.16)).abs() < 5e-4);
         assert_eq!((half * 1000.0).round() / 1000.0, half);
         // Across the handle: no movement.
-        let across = dragged_coordinate_m(0.1, start, start + Vec2::new(30.0, 40.0), axis);
+        let across = dragged_coordinate_m(
+            0.1,
+            start,
+            start + Vec2::new(30.0, 40.0),
+            axis,
+            HANDLE_LENGTH_M,
+        );
         assert_eq!(across, Some(0.1));
         // A handle seen end-on cannot be dragged.
         assert_eq!(
-            dragged_coordinate_m(0.1, start, start, Vec2::new(0.5, 0.0)),
+            dragged_coordinate_m(0.1, start, start, Vec2::new(0.5, 0.0), HANDLE_LENGTH_M),
             None
+        );
+    }
+
+    #[test]
+    fn handles_keep_a_fingers_length_on_screen_as_the_view_zooms_out() {
+        let target = Vec3::new(0.0, 0.0, 0.0);
+        let camera = |distance_m: f32| OrbitCamera {
+            target,
+            distance_m,
+            ..OrbitCamera::default()
+        };
+        let rect = Rect::from_min_size(Pos2::ZERO, Vec2::new(390.0, 360.0));
+        // The longest arrow's screen length, straight from the camera's projection.
+        let longest_pt = |camera: &OrbitCamera, length_m: f32| {
+            let origin = camera.project(target, 390.0, 360.0).unwrap();
+            (0..3)
+                .map(|axis| {
+                    let tip = camera
+                        .project(target + Vec3::AXES[axis] * length_m, 390.0, 360.0)
+                        .unwrap();
+                    Vec2::new(tip[0] - origin[0], tip[1] - origin[1]).length()
+                })
+                .fold(0.0, f32::max)
+        };
+        // Close up the handles are long enough as they are.
+        let near = camera(0.3);
+        assert!(longest_pt(&near, HANDLE_LENGTH_M) > MIN_HANDLE_PT);
+        assert_eq!(handle_length_m(&near, rect, target), HANDLE_LENGTH_M);
+        // Far off they grow until the longest is 40 pt again.
+        let far = camera(1.5);
+        assert!(longest_pt(&far, HANDLE_LENGTH_M) < 0.9 * MIN_HANDLE_PT);
+        let grown = handle_length_m(&far, rect, target);
+        assert!((longest_pt(&far, grown) - MIN_HANDLE_PT).abs() < 1.0);
+        // No further than three times: a robot that small is zoomed out of use.
+        assert_eq!(
+            handle_length_m(&camera(19.0), rect, target),
+            3.0 * HANDLE_LENGTH_M
         );
     }
 
@@ -154,8 +242,19 @@ mod tests {
                 None,
             ],
         };
-        assert_eq!(handles.at(Pos2::new(60.0, 5.0)), Some(0));
-        assert_eq!(handles.at(Pos2::new(4.0, 70.0)), Some(1));
-        assert_eq!(handles.at(Pos2::new(60.0, 60.0)), None);
+        let mouse = GRAB_DISTANCE_PT;
+        assert_eq!(handles.at(Pos2::new(60.0, 5.0), mouse), Some(0));
+        assert_eq!(handles.at(Pos2::new(4.0, 70.0), mouse), Some(1));
+        assert_eq!(handles.at(Pos2::new(60.0, 60.0), mouse), None);
+        // A finger 18 pt beside the x shaft (its pad's middle, 44 pt across) grabs it; a
+        // mouse pointer there orbits.
+        let beside = Pos2::new(60.0, 18.0);
+        assert_eq!(handles.at(beside, mouse), None);
+        assert_eq!(handles.at(beside, TOUCH_GRAB_DISTANCE_PT), Some(0));
+        // Between two shafts a finger takes the nearer one.
+        assert_eq!(
+            handles.at(Pos2::new(15.0, 10.0), TOUCH_GRAB_DISTANCE_PT),
+            Some(0)
+        );
     }
 }

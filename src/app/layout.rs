@@ -159,8 +159,12 @@ pub(super) struct Screen {
     pub(super) layout: Layout,
     /// In presentation, the force chart is beside the 3D view this frame (else below it).
     pub(super) chart_beside: bool,
-    /// The layout the camera was last framed for (phones are framed once, on arrival).
-    pub(super) framed_layout: Option<Layout>,
+    /// The layout the camera was last framed for, and the points the hint covered at the
+    /// view's top then (phones are framed on arrival, and again once the hint has gone).
+    pub(super) framed_for: Option<(Layout, i32)>,
+    /// How far down the view the first-look hint reaches on a phone, in points (0 elsewhere,
+    /// or once dismissed), as last drawn.
+    pub(super) hint_cover_pt: f32,
     /// Where the parts are, for `summary()`.
     pub(super) report: LayoutReport,
     /// The first-look hint over the 3D view, until dismissed.
@@ -180,7 +184,8 @@ impl Default for Screen {
         Self {
             layout: Layout::Wide,
             chart_beside: false,
-            framed_layout: None,
+            framed_for: None,
+            hint_cover_pt: 0.0,
             report: LayoutReport::default(),
             show_hint: true,
             legend_open: None,

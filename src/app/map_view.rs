@@ -160,7 +160,7 @@ impl OrthoglideApp {
         } else {
             22.0
         };
-        self.reductions(ui, headline_pt);
+        self.reductions(ui, headline_pt, false);
         ui.add_space(8.0);
         self.payload_panel(ui);
     }

@@ -6,6 +6,7 @@ mod buttons;
 mod central;
 mod controls;
 mod fields;
+mod first_look;
 mod handles;
 mod kiosk;
 mod layout;

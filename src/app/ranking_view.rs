@@ -23,7 +23,7 @@ const HEADERS: [&str; 8] = [
     "F vs case 1",
     "peak |M| [N m]",
     "M vs case 1",
-    "peak actuator\n|f| [N]",
+    "peak actuator\nforce [N]",
     "peak actuator\npower [W]",
 ];
 

@@ -91,21 +91,31 @@ impl OrthoglideApp {
         self.screen.report.record_button_px =
             Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
         let clicked = button.clicked();
-        // Not on a phone: its wrapping bar put "for 1 loop" at the start of a row of its own,
+        // Not on a phone: its wrapping bar put the count at the start of a row of its own,
         // away from the button it belongs to, and the bar keeps two rows without it.
         if self.screen.layout != Layout::Narrow {
-            ui.add(
-                // "for 1 loop" beside *Record* reads as what the button records; "1 loop" alone
-                // read as a button of its own.
-                egui::DragValue::new(&mut self.record.loops)
-                    .range(1..=20)
-                    .prefix("for ")
-                    .custom_formatter(|loops, _| loops_label(loops))
-                    .custom_parser(parse_loops),
-            )
-            .on_hover_text(
-                "How many loops of the motion a recording holds: drag or type to change",
-            );
+            // A drop-down, whose arrow says "choose": as a drag value, "for 1 loop" read as a
+            // fragment of a sentence, and "1 loop" alone as a button of its own.
+            let chosen = loops_label(self.record.loops);
+            // "length": "1 loop" alone read as the playback's *loop* setting.
+            let response = egui::ComboBox::from_id_salt("record loops")
+                .selected_text(format!("length: {chosen}"))
+                .width(0.0)
+                .show_ui(ui, |ui| {
+                    for loops in LOOP_CHOICES {
+                        ui.selectable_value(&mut self.record.loops, loops, loops_label(loops));
+                    }
+                })
+                .response;
+            // Named for a screen reader, which otherwise heard "1 loop" with nothing to say of
+            // what.
+            response.widget_info(|| {
+                let mut info = egui::WidgetInfo::new(egui::accesskit::Role::ComboBox);
+                info.label = Some("recording length".to_string());
+                info.current_text_value = Some(chosen.clone());
+                info
+            });
+            response.on_hover_text("How many loops of the motion a recording holds");
         }
         if clicked {
             self.start_recording(now_s);
@@ -176,22 +186,16 @@ impl OrthoglideApp {
     }
 }
 
+/// The recording lengths offered, in loops of the motion.
+const LOOP_CHOICES: [u32; 5] = [1, 2, 3, 5, 10];
+
 /// "1 loop", "3 loops": the recording's length beside its button.
-fn loops_label(loops: f64) -> String {
-    if loops == 1.0 {
+fn loops_label(loops: u32) -> String {
+    if loops == 1 {
         "1 loop".to_string()
     } else {
         format!("{loops} loops")
     }
-}
-
-/// A typed loop count: its number, with or without the word ("3", "3 loops").
-fn parse_loops(text: &str) -> Option<f64> {
-    let number = text
-        .trim()
-        .trim_end_matches("loops")
-        .trim_end_matches("loop");
-    number.trim().parse().ok()
 }
 
 #[cfg(test)]
@@ -215,13 +219,8 @@ mod tests {
     }
 
     #[test]
-    fn the_loop_count_reads_as_words_and_parses_back() {
-        assert_eq!(loops_label(1.0), "1 loop");
-        assert_eq!(loops_label(3.0), "3 loops");
-        for loops in [1.0, 3.0, 20.0] {
-            assert_eq!(parse_loops(&loops_label(loops)), Some(loops));
-        }
-        assert_eq!(parse_loops(" 4 "), Some(4.0));
-        assert_eq!(parse_loops("four loops"), None);
+    fn the_loop_count_reads_as_words() {
+        assert_eq!(loops_label(1), "1 loop");
+        assert_eq!(loops_label(3), "3 loops");
     }
 }

@@ -70,7 +70,7 @@ pub struct Summary {
     pub frame_ms: f64,
     /// Mean time of the recent re-solves of both cases.
     pub solve_ms: f64,
-    /// Building the charts in the last frame.
+    /// Mean time to build the charts over recent frames.
     pub charts_ms: f64,
     /// Frames drawn since the start.
     pub frames: u64,
@@ -219,7 +219,7 @@ impl OrthoglideApp {
             moment_reduction_percent: self.solution.moment_reduction_percent(1),
             frame_ms: self.telemetry.frame_ms.mean(),
             solve_ms: self.telemetry.solve_ms.mean(),
-            charts_ms: self.telemetry.charts_ms,
+            charts_ms: self.telemetry.charts_ms.mean(),
             frames: self.telemetry.frames,
             time_s: self.view.time_s,
             map_ms: self.map.last_map_ms,

@@ -35,7 +35,7 @@ impl RollingMean {
     }
 }
 
-/// Values averaged for the frame and re-solve means.
+/// Values averaged for the frame, re-solve and chart means.
 const WINDOW: usize = 60;
 
 /// The app's timings.
@@ -45,8 +45,9 @@ pub(super) struct Telemetry {
     pub frame_ms: RollingMean,
     /// Re-solves of both cases.
     pub solve_ms: RollingMean,
-    /// The last build of the charts.
-    pub charts_ms: f64,
+    /// Builds of the charts (one frame's reading ran from 0.7 to 5.8 ms across runs of the
+    /// same drag: a garbage collection or a hot-code compile lands in one frame).
+    pub charts_ms: RollingMean,
     /// Wall-clock time between frames.
     pub frame_interval_s: RollingMean,
     /// egui's input time at the last frame: playback follows the wall clock, not frame counts.
@@ -64,7 +65,7 @@ impl Default for Telemetry {
         Self {
             frame_ms: RollingMean::new(WINDOW),
             solve_ms: RollingMean::new(WINDOW),
-            charts_ms: 0.0,
+            charts_ms: RollingMean::new(WINDOW),
             frame_interval_s: RollingMean::new(WINDOW),
             last_frame_time_s: None,
             frames: 0,

@@ -6,7 +6,10 @@ use std::sync::Arc;
 use egui::{Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 
-use super::handles::{HandlesOnScreen, add_handles, dragged_coordinate_m};
+use super::handles::{
+    GRAB_DISTANCE_PT, HandlesOnScreen, TOUCH_GRAB_DISTANCE_PT, add_handles, dragged_coordinate_m,
+    handle_length_m,
+};
 use super::quality::{FULL, Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
@@ -129,6 +132,8 @@ enum Drag {
         /// The target's coordinate on this axis at the start, in full precision.
         start_coordinate_m: f64,
         screen_axis: Vec2,
+        /// The handle's length in the world at the start (it grows as the view zooms out).
+        length_m: f32,
     },
     Orbit,
     Pan,
@@ -195,7 +200,8 @@ impl Viewport {
     ) -> ViewportOutput {
         let target_m = Vec3::new(target.x as f32, target.y as f32, target.z as f32);
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
-        let handles = HandlesOnScreen::project(camera, rect, target_m);
+        let length_m = handle_length_m(camera, rect, target_m);
+        let handles = HandlesOnScreen::project(camera, rect, target_m, length_m);
         let relative = |p: Pos2| [p.x - rect.min.x, p.y - rect.min.y];
         let mut output = ViewportOutput {
             rect: Some(rect),
@@ -207,10 +213,11 @@ impl Viewport {
             self.hovered_axis = response
                 .hover_pos()
                 .filter(|_| editable)
-                .and_then(|p| handles.at(p));
+                .and_then(|p| handles.at(p, GRAB_DISTANCE_PT));
         }
         if response.drag_started() {
-            self.drag = Some(start_drag(ui, &response, &handles, target, editable));
+            let handles = (&handles, length_m);
+            self.drag = Some(start_drag(ui, &response, handles, target, editable));
         }
         if response.dragged() {
             output.proposed_coordinate_m = self.follow_drag(&response, camera, rect);
@@ -232,6 +239,7 @@ impl Viewport {
             add_handles(
                 &mut scene,
                 target_m,
+                length_m,
                 highlighted,
                 refusal.is_some() && dragging_handle,
             );
@@ -266,9 +274,16 @@ impl Viewport {
                 start_pointer,
                 start_coordinate_m,
                 screen_axis,
+                length_m,
             }) => response.interact_pointer_pos().and_then(|pointer| {
-                dragged_coordinate_m(*start_coordinate_m, *start_pointer, pointer, *screen_axis)
-                    .map(|coordinate| (*axis, coordinate))
+                dragged_coordinate_m(
+                    *start_coordinate_m,
+                    *start_pointer,
+                    pointer,
+                    *screen_axis,
+                    *length_m,
+                )
+                .map(|coordinate| (*axis, coordinate))
             }),
             Some(Drag::Orbit) => {
                 camera.orbit(-delta.x * ORBIT_DEG_PER_PT, delta.y * ORBIT_DEG_PER_PT);
@@ -287,7 +302,7 @@ impl Viewport {
 fn start_drag(
     ui: &egui::Ui,
     response: &egui::Response,
-    handles: &HandlesOnScreen,
+    (handles, length_m): (&HandlesOnScreen, f32),
     target: &crate::physics::Vec3,
     editable: bool,
 ) -> Drag {
@@ -297,15 +312,22 @@ fn start_drag(
     let pan = response.dragged_by(egui::PointerButton::Secondary)
         || response.dragged_by(egui::PointerButton::Middle)
         || ui.input(|i| i.modifiers.shift);
+    // A finger's press reaches further than a mouse pointer's.
+    let reach_pt = if ui.input(egui::InputState::any_touches) {
+        TOUCH_GRAB_DISTANCE_PT
+    } else {
+        GRAB_DISTANCE_PT
+    };
     let grabbed = press
         .filter(|_| editable && !pan)
-        .and_then(|p| handles.at(p).map(|axis| (axis, p)));
+        .and_then(|p| handles.at(p, reach_pt).map(|axis| (axis, p)));
     let handle = grabbed.and_then(|(axis, start_pointer)| {
         handles.screen_axis(axis).map(|screen_axis| Drag::Handle {
             axis,
             start_pointer,
             start_coordinate_m: target[axis],
             screen_axis,
+            length_m,
         })
     });
     match handle {

@@ -80,9 +80,23 @@ impl OrbitCamera {
     /// The same view direction, aimed at the middle of `points` and as close as it can come
     /// while every point stays within the central `fill` share (0 to 1) of an `aspect` view.
     pub fn framing(self, points: &[Vec3], aspect: f32, fill: f32) -> Self {
+        self.framing_below(points, aspect, fill, 0.0)
+    }
+
+    /// `framing` into the part of the view under its top `covered_share` (0 to 1 of its
+    /// height), which something drawn over the view hides: the points fill the central `fill`
+    /// of what is left.
+    pub fn framing_below(
+        self,
+        points: &[Vec3],
+        aspect: f32,
+        fill: f32,
+        covered_share: f32,
+    ) -> Self {
         let Some(first) = points.first() else {
             return self;
         };
+        let window = Window::below(covered_share, fill);
         let (lo, hi) = points
             .iter()
             .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
@@ -93,17 +107,17 @@ impl OrbitCamera {
         // Perspective makes the picture of the box's middle off-centre: fit, re-centre on what
         // the picture shows, and fit again.
         for _ in 0..3 {
-            camera.distance_m = camera.fitting_distance_m(points, aspect, fill);
+            camera.distance_m = camera.fitting_distance_m(points, aspect, window);
             let Some((centre_x, centre_y)) = camera.picture_centre(points, aspect) else {
                 break;
             };
             let view = camera.view();
             let (right, up) = (view.row(0).xyz(), view.row(1).xyz());
             let half_height_m = camera.distance_m * (camera.fov_y_deg.to_radians() * 0.5).tan();
-            camera.target +=
-                right * centre_x * half_height_m * aspect + up * centre_y * half_height_m;
+            camera.target += right * centre_x * half_height_m * aspect
+                + up * (centre_y - window.centre_y) * half_height_m;
         }
-        camera.distance_m = camera.fitting_distance_m(points, aspect, fill);
+        camera.distance_m = camera.fitting_distance_m(points, aspect, window);
         camera
     }
 
@@ -130,15 +144,15 @@ impl OrbitCamera {
         Some((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])))
     }
 
-    /// The least distance at which every point lies within the central `fill` of the view.
-    fn fitting_distance_m(&self, points: &[Vec3], aspect: f32, fill: f32) -> f32 {
+    /// The least distance at which every point lies within `window`.
+    fn fitting_distance_m(&self, points: &[Vec3], aspect: f32, window: Window) -> f32 {
         let fits = |distance_m: f32| {
             Self {
                 distance_m,
                 ..*self
             }
             .ndc(points, aspect)
-            .is_some_and(|ndc| ndc.iter().all(|[x, y]| x.abs() <= fill && y.abs() <= fill))
+            .is_some_and(|ndc| ndc.iter().all(|&[x, y]| window.holds(x, y)))
         };
         // Whether the points fit only grows with the distance, so bisect on it.
         let (mut near, mut far) = (MIN_DISTANCE_M, MAX_DISTANCE_M);
@@ -209,9 +223,43 @@ impl OrbitCamera {
     }
 }
 
+/// Where framed points must lie, in normalised device coordinates: the full width's central
+/// `half_width`, and a band of the height round `centre_y`.
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    half_width: f32,
+    centre_y: f32,
+    half_height: f32,
+}
+
+impl Window {
+    /// The central `fill` of the view under its top `covered_share` of the height.
+    fn below(covered_share: f32, fill: f32) -> Self {
+        let covered = covered_share.clamp(0.0, 0.9);
+        // NDC y runs from -1 at the bottom to 1 at the top; the free band is [-1, 1 - 2c].
+        Self {
+            half_width: fill,
+            centre_y: -covered,
+            half_height: fill * (1.0 - covered),
+        }
+    }
+
+    fn holds(&self, x: f32, y: f32) -> bool {
+        x.abs() <= self.half_width && (y - self.centre_y).abs() <= self.half_height
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sliders' reach along each axis and the paper's target: what a framing must show.
+    const FRAMED_POINTS: [Vec3; 4] = [
+        Vec3::new(0.31, 0.0, 0.0),
+        Vec3::new(0.0, 0.31, 0.0),
+        Vec3::new(0.0, 0.0, 0.31),
+        Vec3::new(-0.1, 0.07, -0.11),
+    ];
 
     #[test]
     fn target_projects_to_the_centre() {
@@ -222,12 +270,7 @@ mod tests {
 
     #[test]
     fn framing_fills_the_view_with_the_points_and_no_more() {
-        let points = [
-            Vec3::new(0.31, 0.0, 0.0),
-            Vec3::new(0.0, 0.31, 0.0),
-            Vec3::new(0.0, 0.0, 0.31),
-            Vec3::new(-0.1, 0.07, -0.11),
-        ];
+        let points = FRAMED_POINTS;
         for aspect in [0.46, 16.0 / 9.0] {
             let camera = OrbitCamera::default().framing(&points, aspect, 0.8);
             let (width, height) = (1000.0 * aspect, 1000.0);
@@ -258,6 +301,53 @@ mod tests {
                 "{top} {bottom}"
             );
         }
+    }
+
+    #[test]
+    fn framing_below_a_cover_keeps_the_points_in_the_part_left_free() {
+        let points = FRAMED_POINTS;
+        let (width, height, covered_px) = (390.0, 360.0, 90.0);
+        let camera =
+            OrbitCamera::default().framing_below(&points, width / height, 0.8, covered_px / height);
+        let ys: Vec<f32> = points
+            .iter()
+            .map(|p| camera.project(*p, width, height).unwrap()[1])
+            .collect();
+        let (top, bottom) = ys
+            .iter()
+            .fold((f32::INFINITY, 0.0_f32), |(t, b), y| (t.min(*y), b.max(*y)));
+        // The free band is 270 px tall from y = 90; its central 80 % runs from 117 to 333 px.
+        let free = height - covered_px;
+        let (band_top, band_bottom) = (covered_px + 0.1 * free, covered_px + 0.9 * free);
+        assert!(
+            top >= band_top - 0.5 && bottom <= band_bottom + 0.5,
+            "{top} {bottom}"
+        );
+        assert!(
+            ((top - band_top) - (band_bottom - bottom)).abs() < 0.05 * free,
+            "centred in the band: {top} {bottom}"
+        );
+        // Nothing wasted: the picture reaches the band's frame, or the frame's sides.
+        assert!(
+            top - band_top < 1.0
+                || band_bottom - bottom < 1.0
+                || projected_width_fills(&camera, &points, width, height),
+            "{top} {bottom}"
+        );
+    }
+
+    /// Whether the picture is as wide as the frame allows (then it need not fill the height).
+    fn projected_width_fills(
+        camera: &OrbitCamera,
+        points: &[Vec3],
+        width: f32,
+        height: f32,
+    ) -> bool {
+        let xs = points
+            .iter()
+            .map(|p| camera.project(*p, width, height).unwrap()[0]);
+        let (left, right) = xs.fold((f32::INFINITY, 0.0_f32), |(l, r), x| (l.min(x), r.max(x)));
+        left <= 0.1 * width + 1.0 || right >= 0.9 * width - 1.0
     }
 
     #[test]

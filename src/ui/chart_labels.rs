@@ -6,7 +6,7 @@ use egui_plot::PlotPoint;
 
 use super::chart_marks::{CursorValue, Extreme, PEAK_MARKER_RADIUS_PT};
 use super::charts::{CaseSeries, ChartKind};
-use super::plate_label::PlateLabel;
+use super::halo_label::HaloLabel;
 use super::{colour32, wording};
 use crate::physics::Sample;
 
@@ -31,8 +31,8 @@ pub(super) fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
     f64::from(width_pt) * plot.transform().dvalue_dpos()[0].abs()
 }
 
-/// A label's height in plot units: the small text the plates write, with its line spacing and
-/// the plate's margin. (Measured on body text, a larger size, a low cursor value's label found
+/// A label's height in plot units: the small text the labels write, with its line spacing and
+/// the halo. (Measured on body text, a larger size, a low cursor value's label found
 /// no room above and hung below the plot's edge.)
 pub(super) fn label_height(plot: &egui_plot::PlotUi) -> f64 {
     let small_pt = plot
@@ -41,7 +41,7 @@ pub(super) fn label_height(plot: &egui_plot::PlotUi) -> f64 {
         .text_styles
         .get(&egui::TextStyle::Small)
         .map_or(10.5, |font| font.size);
-    let height_pt = 1.3 * small_pt + 2.0 * super::plate_label::PLATE_PAD_PT;
+    let height_pt = 1.3 * small_pt + 2.0 * super::halo_label::HALO_PT;
     f64::from(height_pt) * plot.transform().dvalue_dpos()[1].abs()
 }
 
@@ -106,7 +106,7 @@ impl CursorLabels {
     /// they would run past the plot's edge (`time_s`) there and fit on the other side: at the
     /// middle of a narrow chart, "peak 0.03282 N m" lost its unit at the right edge. Where they
     /// fit on neither, on the side with more room, moved in to end at the plot's edge (over the
-    /// cursor's line, which the plates hide less than a cut unit would).
+    /// cursor's line, which the halos interrupt less than a cut unit would).
     pub(super) fn beside(t_s: f64, duration_s: f64, width_s: f64, time_s: (f64, f64)) -> Self {
         let (room_left, room_right) = (t_s - time_s.0, time_s.1 - t_s);
         let right = match (room_right >= width_s, room_left >= width_s) {
@@ -168,10 +168,10 @@ fn peak_label_place(
     beside.unwrap_or(over_marker)
 }
 
-/// A case's peak (or constant) label, on its plate: drawn after every case's curves, so that no
+/// A case's peak (or constant) label, with its halo: drawn after every case's curves, so that no
 /// curve runs through its words.
 pub(super) fn draw_label(plot: &mut egui_plot::PlotUi, case: &CaseSeries, label: PeakLabel) {
-    plot.add(PlateLabel::new(
+    plot.add(HaloLabel::new(
         ("peak label", case.name),
         PlotPoint::new(label.time_s, label.value),
         label.text,
@@ -229,8 +229,8 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
 
 /// Every case's peak (or constant) label on one chart, kept clear of the cursor's labels, of
 /// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
-/// chart and frame, not once per case drawn. A case whose cursor value reads its peak gets
-/// none: the cursor's label says "peak" for it.
+/// chart and frame, not once per case drawn. A case whose cursor value reads its peak, or whose
+/// curve is constant, gets none: the cursor's label says "peak" or "constant" for it.
 pub(super) fn peak_labels(
     plot: &egui_plot::PlotUi,
     (kind, legend_pt): (ChartKind, f32),
@@ -243,7 +243,12 @@ pub(super) fn peak_labels(
         .and_then(|(values, labels)| CursorZone::around(labels, values.iter().map(|v| v.value)));
     let read_at_cursor: Vec<usize> = cursor_values
         .iter()
-        .flat_map(|(values, _)| values.iter().filter(|v| v.reads_peak).map(|v| v.case_index))
+        .flat_map(|(values, _)| {
+            values
+                .iter()
+                .filter(|v| v.reads_extreme)
+                .map(|v| v.case_index)
+        })
         .collect();
     let placing = Placing {
         kind,

@@ -5,7 +5,7 @@ use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, VLi
 
 use super::chart_labels::{CursorLabels, label_height, label_width_s, near_cursor};
 use super::charts::{CaseSeries, ChartKind};
-use super::plate_label::PlateLabel;
+use super::halo_label::HaloLabel;
 use super::{colour32, wording};
 use crate::physics::Sample;
 
@@ -174,7 +174,7 @@ pub(super) fn draw_peak_marker(
 }
 
 /// The time cursor: thick and dark, so it does not read as a grid line. Drawn before the labels,
-/// whose plates then interrupt the line rather than the line their words.
+/// whose halos then interrupt the line rather than the line their words.
 pub(super) fn draw_cursor_line(plot: &mut egui_plot::PlotUi, t_s: f64) {
     plot.vline(
         VLine::new("", t_s)
@@ -190,13 +190,17 @@ pub(super) struct CursorValue<'a> {
     /// The case's place among the chart's cases.
     pub(super) case_index: usize,
     pub(super) value: f64,
-    /// Whether the label says "peak" (`cursor_reads_peak`): the peak's own label is then left out.
-    pub(super) reads_peak: bool,
+    /// Whether the label says what the chart's own label of this case would, "peak" where the
+    /// cursor reads the peak (`cursor_reads_peak`) or "constant" on a constant curve: that
+    /// label is then left out (a flat curve read "1.314 N" at the cursor and "constant 1.314 N"
+    /// a little further along, twice the same figure).
+    pub(super) reads_extreme: bool,
     text: String,
 }
 
 /// Each case's value at the cursor at `t_s` on a magnitude chart (none on a chart of
-/// components), its label saying "peak" where the cursor reads the peak.
+/// components), its label saying "peak" where the cursor reads the peak, and "constant" on a
+/// constant curve.
 pub(super) fn cursor_values<'a>(
     kind: ChartKind,
     cases: &'a [CaseSeries<'a>],
@@ -214,16 +218,22 @@ pub(super) fn cursor_values<'a>(
         .filter_map(|(case_index, (case, extreme))| {
             let value = value_at(case.samples, kind, t_s)?;
             let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
-            let reads_peak = extreme.is_some_and(|extreme| {
-                cursor_reads_peak(case.samples, kind, extreme, Some(t_s), duration_s)
-            });
-            let word = if reads_peak { "peak " } else { "" };
+            let word = match *extreme {
+                Some(Extreme::Constant { .. }) => "constant ",
+                Some(peak)
+                    if cursor_reads_peak(case.samples, kind, peak, Some(t_s), duration_s) =>
+                {
+                    "peak "
+                }
+                _ => "",
+            };
+            let reads_extreme = !word.is_empty();
             let text = format!("{word}{} {unit}", wording::measured(value));
             Some(CursorValue {
                 case,
                 case_index,
                 value,
-                reads_peak,
+                reads_extreme,
                 text,
             })
         })
@@ -300,7 +310,7 @@ pub(super) fn draw_cursor_values(
                 .radius(5.0)
                 .color(colour32(case.colour)),
         );
-        plot.add(PlateLabel::new(
+        plot.add(HaloLabel::new(
             ("cursor label", case.name),
             PlotPoint::new(
                 label_s,

@@ -319,7 +319,7 @@ impl Chart {
 }
 
 /// The cases' peak labels and markers. A label that found no place clear of the markers is
-/// drawn over them, so that no diamond hides its digits; the others under them, whose plates
+/// drawn over them, so that no diamond hides its digits; the others under them, whose halos
 /// would otherwise hide another case's diamond on a crowded chart.
 fn draw_labels_and_markers(
     plot: &mut egui_plot::PlotUi,

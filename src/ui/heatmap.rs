@@ -5,7 +5,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2, pos2, vec2}
 
 use super::colour32;
 use crate::physics::Vec3;
-use crate::physics::map::ReductionMap;
+use crate::physics::map::{MapSpec, ReductionMap};
 use crate::physics::sweep::Status;
 use crate::scene::palette;
 
@@ -222,7 +222,8 @@ impl Canvas {
                 .circle_stroke(at, font_px * 0.45, Stroke::new(2.5, Color32::BLACK));
             self.painter
                 .circle_stroke(at, font_px * 0.45, Stroke::new(1.0, Color32::WHITE));
-            self.label(at + vec2(font_px * 0.6, 0.0), Align2::LEFT_CENTER, "start");
+            let name = start_name(&map.spec, &map.from_m);
+            self.label(at + vec2(font_px * 0.6, 0.0), Align2::LEFT_CENTER, name);
         }
         if let Some(target) = target_m.filter(|t| inside(t)) {
             let at = self.to_screen(target[u], target[v]);
@@ -331,6 +332,19 @@ impl Canvas {
     }
 }
 
+/// The start's name on a map of `spec`: with its height where it lies off the slice. Drawn in
+/// the plane, a bare "start" read as a point of the slice's (the paper's start is at z = 0, its
+/// target's slice at z = -0.11).
+fn start_name(spec: &MapSpec, from_m: &Vec3) -> String {
+    let (_, _, normal) = spec.plane.axes();
+    // Off the slice by less than the name's last digit shows is on it.
+    if (from_m[normal] - spec.at_m).abs() < 0.5e-3 {
+        "start".to_string()
+    } else {
+        format!("start ({} = {:.3} m)", AXIS_NAMES[normal], from_m[normal])
+    }
+}
+
 /// The font of the axes' and legend's text for a map whose text is `font_px`.
 fn small_font(font_px: f32) -> FontId {
     FontId::proportional(font_px * 0.9)
@@ -349,4 +363,40 @@ fn cell_at(map: &ReductionMap, plot: Rect, pos: Pos2) -> Option<usize> {
     let row_from_top = (((pos.y - plot.top()) / plot.height()) * n as f32).floor() as usize;
     let row = n - 1 - row_from_top.min(n - 1);
     Some(row * n + column.min(n - 1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::map::Plane;
+
+    fn spec(plane: Plane, at_m: f64) -> MapSpec {
+        MapSpec {
+            plane,
+            at_m,
+            extent_m: 0.15,
+            resolution: 25,
+        }
+    }
+
+    #[test]
+    fn the_start_says_its_height_where_it_lies_off_the_slice() {
+        let home = Vec3::new(0.0, 0.0, 0.0);
+        // The paper's motion: from home to a target 0.11 m below it.
+        assert_eq!(
+            start_name(&spec(Plane::Xy, -0.11), &home),
+            "start (z = 0.000 m)"
+        );
+        // The slice's normal is the axis named: y for the zx plane.
+        assert_eq!(
+            start_name(&spec(Plane::Zx, 0.05), &Vec3::new(0.0, 0.02, 0.3)),
+            "start (y = 0.020 m)"
+        );
+        // On the slice, to within the last digit shown.
+        assert_eq!(start_name(&spec(Plane::Yz, 0.0), &home), "start");
+        assert_eq!(
+            start_name(&spec(Plane::Yz, 0.0), &Vec3::new(0.0002, 0.1, 0.1)),
+            "start"
+        );
+    }
 }

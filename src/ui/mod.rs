@@ -4,9 +4,9 @@ pub mod axes;
 mod chart_labels;
 mod chart_marks;
 pub mod charts;
+mod halo_label;
 pub mod heatmap;
 pub mod overlay;
-mod plate_label;
 #[cfg(test)]
 mod test_curves;
 pub mod ticks;

@@ -6,14 +6,15 @@ use crate::scene::{Colour, palette};
 const UNCHANGED_PERCENT: f64 = 0.05;
 
 /// `what` of case 2 against the baseline, from a reduction in %, with the colour to show it in:
-/// "peak force −32.1 %", "peak force unchanged", or "peak force +89.1 % (worse than the
-/// baseline)" in the refusal colour.
+/// "peak force 32.1 % lower", "peak force unchanged", or "peak force +89.1 % (worse than the
+/// baseline)" in the refusal colour. The word, not a minus sign, says which way: "−32.1 %"
+/// left a newcomer asking whether less was the aim.
 pub fn reduction(what: &str, reduction_percent: f64) -> (String, Colour) {
     if reduction_percent.abs() < UNCHANGED_PERCENT {
         (format!("{what} unchanged"), palette::TEXT)
     } else if reduction_percent > 0.0 {
         (
-            format!("{what} \u{2212}{reduction_percent:.1} %"),
+            format!("{what} {reduction_percent:.1} % lower"),
             palette::TEXT,
         )
     } else {
@@ -119,10 +120,7 @@ mod tests {
 
     #[test]
     fn lower_is_lower_higher_is_worse_and_nothing_is_unchanged() {
-        assert_eq!(
-            reduction("peak force", 32.14).0,
-            "peak force \u{2212}32.1 %"
-        );
+        assert_eq!(reduction("peak force", 32.14).0, "peak force 32.1 % lower");
         let (text, colour) = reduction("peak moment", -89.1);
         assert_eq!(text, "peak moment +89.1 % (worse than the baseline)");
         assert_eq!(colour, palette::REFUSED);

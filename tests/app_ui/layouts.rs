@@ -28,6 +28,20 @@ fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
             "handle {handle} at ({px}, {py}) is outside the view {x} {y} {w} {h}"
         );
     }
+    // Long enough for a fingertip: 0.08 m came to 25-30 px here, under the COM ball.
+    let at = |handle: &str| {
+        let point = summary["handles"][handle].as_array().unwrap();
+        (point[0].as_f64().unwrap(), point[1].as_f64().unwrap())
+    };
+    let origin = at("origin");
+    let longest = ["x", "y", "z"]
+        .map(|axis| {
+            let tip = at(axis);
+            (tip.0 - origin.0).hypot(tip.1 - origin.1)
+        })
+        .into_iter()
+        .fold(0.0, f64::max);
+    assert!(longest >= 39.5, "the longest handle is {longest:.0} px");
     let [_, charts_y, _, charts_h] = rect(&summary["charts_px"]);
     assert!(charts_y >= y + h - 1.0, "the charts sit below the view");
     // The charts' scrolling area lies on the screen and holds a whole chart (110 pt at least;
@@ -42,6 +56,53 @@ fn a_phone_gets_the_view_above_the_charts_with_every_handle_on_it() {
 }
 
 #[test]
+fn a_phone_frames_its_robot_under_the_first_look_hint_and_fills_the_view_once_it_goes() {
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("", (390.0, 844.0), Some(sink.clone()));
+    harness.run_steps(6);
+    let hint_bottom = harness.get_by_label("Got it").rect().bottom();
+    let [_, view_y, _, view_h] = rect(&summary(&sink)["viewport_px"]);
+    let [_, robot_y, _, robot_h] = rect(&summary(&sink)["robot_px"]);
+    // The hint spans the view's width: the robot's picture must start below it (it covered the
+    // top slider), and still take most of what the hint leaves.
+    assert!(
+        robot_y >= f64::from(hint_bottom),
+        "the robot starts at {robot_y:.0} px, under the hint that ends at {hint_bottom:.0} px"
+    );
+    let free_h = view_y + view_h - f64::from(hint_bottom);
+    assert!(
+        robot_h >= 0.6 * free_h,
+        "the robot is {robot_h:.0} px tall in {free_h:.0} px"
+    );
+    harness.get_by_label("Got it").click();
+    harness.run_steps(4);
+    assert!(harness.query_by_label("Got it").is_none());
+    // Framed for the whole view again: the picture moves up into the room the hint had (by
+    // half of it, where the view's width is what limits the picture's size).
+    let [_, robot_y_after, _, robot_h_after] = rect(&summary(&sink)["robot_px"]);
+    let (centre_before, centre_after) =
+        (robot_y + 0.5 * robot_h, robot_y_after + 0.5 * robot_h_after);
+    let covered = f64::from(hint_bottom) - view_y;
+    assert!(
+        centre_after < centre_before - 0.25 * covered && robot_h_after >= robot_h - 1.0,
+        "the robot's middle from {centre_before:.0} to {centre_after:.0} px, its height from \
+         {robot_h:.0} to {robot_h_after:.0} px, once the hint covering {covered:.0} px went"
+    );
+}
+
+#[test]
+fn a_laptop_chooses_the_recording_length_from_a_drop_down() {
+    let mut harness = sized_harness("", (1024.0, 768.0), None);
+    harness.run_steps(6);
+    let length = || By::new().label("recording length");
+    harness.get(length().value("1 loop")).click();
+    harness.run_steps(2);
+    harness.get_by_label("5 loops").click();
+    harness.run_steps(2);
+    harness.get(length().value("5 loops"));
+}
+
+#[test]
 fn a_phone_chooses_its_charts_from_a_menu() {
     let mut harness = sized_harness("", (390.0, 844.0), None);
     harness.run_steps(6);
@@ -49,7 +110,7 @@ fn a_phone_chooses_its_charts_from_a_menu() {
     // its loop count there, which wrapped to a row of its own.
     assert!(harness.query_by_label("F x, y, z").is_none());
     harness.get_by_label("Record");
-    assert!(harness.query(By::new().value("for 1 loop")).is_none());
+    assert!(harness.query_by_label("recording length").is_none());
     harness.get_by_label("Choose charts (3 of 7)").click();
     harness.run_steps(2);
     harness.get_by_label("F x, y, z").click();
@@ -170,11 +231,13 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
             "{reading:?} is not on the line of {now:?}"
         );
     }
-    // The names fit on one line, a line of their own if need be, never split after "against".
-    let names = harness
-        .get_by_label("com-line/bang-bang against platform-line/quintic")
-        .rect();
-    assert!(names.height() < 1.5 * now.height(), "{names:?}");
+    // The names, where they stand beside the figures, on one line, never split after
+    // "against"; where they do not fit there, the readout is the line that names the cases.
+    if let Some(names) = harness.query_by_label("com-line/bang-bang against platform-line/quintic")
+    {
+        let names = names.rect();
+        assert!(names.height() < 1.5 * now.height(), "{names:?}");
+    }
 }
 
 /// The right edge of the widget furthest right, in points.

@@ -9,7 +9,7 @@ use super::{CursorLabels, PeakLabel};
 /// plot's time range).
 /// It goes beside its marker, on its other side; otherwise a label's height above what it covers,
 /// or above the cursor's labels; and where none of those stays under `top` (the plot's upper
-/// bound less the legend), covers nothing and is held, it is left out: on a plate, a label
+/// bound less the legend), covers nothing and is held, it is left out: even with its halo, a label
 /// half under another read as "0365 N m". The markers give way last: where no place clears
 /// them, a label is placed as if they were not there and drawn over them (`over_markers`),
 /// since a crowded chart otherwise lost the compared case's peak moment.

@@ -55,6 +55,33 @@ fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not(
 }
 
 #[test]
+fn the_cursor_on_a_constant_curve_says_constant_and_on_a_humped_one_its_value() {
+    // The paper's cases: com-line/bang-bang's |F| is M s'' with |s''| constant, the quintic's
+    // rises and falls; at t = 0.3 s neither is at its peak.
+    let comparison = crate::physics::Comparison::run(
+        &crate::physics::RobotParams::default(),
+        &crate::physics::MotionRequest::paper(),
+        &crate::physics::CaseSpec::PAPER,
+    )
+    .unwrap();
+    let cases = crate::ui::charts::case_series(&comparison);
+    let kind = ChartKind::ForceMagnitude;
+    let extremes = extremes(kind, &cases);
+    let values = cursor_values(kind, &cases, &extremes, 0.3, 1.0);
+    let [quintic, bang_bang] = values.as_slice() else {
+        panic!("two cursor values");
+    };
+    assert!(!quintic.reads_extreme);
+    assert!(quintic.text.ends_with(" N") && !quintic.text.contains("peak"));
+    assert!(bang_bang.reads_extreme);
+    assert!(
+        bang_bang.text.starts_with("constant 1.3"),
+        "{}",
+        bang_bang.text
+    );
+}
+
+#[test]
 fn a_low_value_label_stands_above_its_point_only_where_there_is_room() {
     let height = 0.1;
     // The highest always above; a middling one below.

@@ -14,9 +14,9 @@ const MIN_HEADROOM: f64 = 0.6;
 /// labels sit there: at 0.6 a projector's force chart left two fifths of its height empty above
 /// the peak.
 const MIN_HEADROOM_WITHOUT_LEGEND: f64 = 0.25;
-/// A peak label as it stands above its marker, in points: its plate at the largest small text
-/// (a projector's 12.5 pt, at 1.3 lines and 1.5 pt of padding each side: 19.25 pt) and its lift
-/// off the diamond (its 6 pt radius and 3 pt).
+/// A peak label as it stands above its marker, in points: its text and halo at the largest
+/// small text (a projector's 12.5 pt, at 1.3 lines and 1.5 pt of halo each side: 19.25 pt) and
+/// its lift off the diamond (its 6 pt radius and 3 pt).
 const LIFTED_LABEL_PT: f32 = 28.25;
 /// A legend row's height and what the legend's frame adds, in points (measured on egui_plot's
 /// legend: two rows take about 41 pt).
@@ -32,23 +32,22 @@ const PEAK_LABEL_PT: f32 = 18.0;
 /// What the time axis, its numbers and its title take of a chart's height, in points.
 const TIME_AXIS_PT: f32 = 34.0;
 
-/// The time axis's label, with the key to a component chart's line styles in as many words as
-/// the chart's width allows (the long form was cut off on narrow charts).
+/// The time axis's label, with the key to a component chart's line styles where the chart is wide
+/// enough for it.
 pub(super) fn x_axis_label(ui: &egui::Ui, kind: ChartKind) -> &'static str {
     if !kind.has_components() {
         return "t [s]";
     }
     // The label is centred under the plot, which is narrower than the chart by the y axis.
     let room = ui.available_width() - 2.0 * Y_AXIS_ALLOWANCE_PT;
-    [
-        "t [s]      lines: x solid, y dashed, z dotted",
-        "t [s]   x solid, y dashed, z dotted",
-        // The line styles drawn in text: a long dash, two short ones, dots.
-        "t [s]   x ——  y – –  z ···",
-    ]
-    .into_iter()
-    .find(|text| axis_text_width_pt(ui, text) <= room)
-    .unwrap_or("t [s]")
+    // One wording at every width, the line styles drawn in text (a long dash, two short ones,
+    // dots): a newcomer moving between a laptop and a projector met three keys for one chart.
+    const KEYED: &str = "t [s]   x ——  y – –  z ···";
+    if axis_text_width_pt(ui, KEYED) <= room {
+        KEYED
+    } else {
+        "t [s]"
+    }
 }
 
 /// How wide an axis title is in body text, in points (egui caches the layout).
@@ -166,7 +165,7 @@ mod tests {
 
     #[test]
     fn a_chart_without_a_legend_keeps_room_for_one_label_only() {
-        // A peak label on a projector: 12.5 pt text at 1.3 lines with 1.5 pt of plate padding
+        // A peak label on a projector: 12.5 pt text at 1.3 lines with 1.5 pt of halo
         // above and below, standing 9 pt over its diamond.
         let label_pt = 1.3 * 12.5 + 2.0 * 1.5 + 9.0;
         for height_pt in [100.0_f32, 145.0, 200.0, 330.0, 600.0] {
