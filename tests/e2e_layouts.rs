@@ -250,6 +250,7 @@ fn presentation_playback_follows_the_wall_clock() {
             "render_scale": summary["render_scale"],
             "msaa_samples": summary["msaa_samples"],
             "mesh_detail": summary["mesh_detail"],
+            "quality_trials": summary["quality_trials"],
         }));
     }
     assert_no_console_errors(&session, "playback");

@@ -241,6 +241,7 @@ fn the_app_against_a_bare_eframe_app() {
             "app_render_scale_after_dragging": dragged["render_scale"],
             "app_msaa_samples_after_dragging": dragged["msaa_samples"],
             "app_mesh_detail_after_dragging": dragged["mesh_detail"],
+            "app_quality_trials_after_dragging": dragged["quality_trials"],
             "app_frame_ms_while_dragging": dragged["frame_ms"],
             "size": format!("{w}x{h}"),
             "bare_eframe_fps": minimal_fps,
@@ -249,6 +250,7 @@ fn the_app_against_a_bare_eframe_app() {
             "app_render_scale": summary["render_scale"],
             "app_msaa_samples": summary["msaa_samples"],
             "app_mesh_detail": summary["mesh_detail"],
+            "app_quality_trials": summary["quality_trials"],
             "app_frame_ms": summary["frame_ms"],
         }));
     }

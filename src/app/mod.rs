@@ -35,6 +35,7 @@ use crate::physics::{Comparison, kinematics};
 use crate::ui::charts::ChartKind;
 use fields::FieldTexts;
 use layout::{CENTRAL_MIN_PT, CONTROLS_MIN_PT, Layout, Screen, TEACHING_MIN_PT, TEACHING_PT};
+pub use quality::StepTrial;
 use ranking::RankRow;
 use refusal::{Cause, Refusal};
 use settings::{Settings, View};

@@ -6,8 +6,11 @@
 //! 640x360 frame on SwiftShader, measured by leaving the 3D pass out) and its samples (four per
 //! pixel with multisampling, then the resolve). The first step down draws the round shapes with
 //! a quarter of the triangles, the paths with a quarter of the pieces, and one sample per pixel
-//! at full resolution; fewer pixels follow. A still picture is drawn at full quality again.
+//! at full resolution; fewer pixels follow, each step kept only if it makes the frames faster:
+//! where the time goes elsewhere (egui's own pixels on a large screen), the view stays sharper.
+//! A still picture is drawn at full quality again.
 
+use super::telemetry::RollingMean;
 use crate::render::MeshDetail;
 use crate::scene::build::PATH_SEGMENTS;
 
@@ -70,12 +73,49 @@ const FAST_STREAK: u32 = 8;
 /// A frame slower than this (under 6 frames a second) steps down at once: waiting for a streak
 /// of them would cost the first second of every drag on a software renderer.
 const VERY_SLOW_INTERVAL_S: f64 = 1.0 / 6.0;
+/// Frames a step down in render scale is measured over before it has to show that it pays, after
+/// one more left out (the first frame at a new size allocates the view's textures anew): six, as
+/// four frames' means were seen to swing by a fifth on this VM.
+const TRIAL_FRAMES: u32 = 6;
+/// A step down is kept only where its frames take at most this share of the step above's. Where
+/// a frame's time goes to the page's own pixels (egui's, on a projector's 1080p), fewer pixels in
+/// the 3D view would make it blocky and the frames no faster.
+const KEPT_BELOW_SHARE: f64 = 0.9;
+/// Frames of motion after which a step down that did not pay is tried again: the load may have
+/// changed (another window size, another layout).
+const RETRY_AFTER_FRAMES: u32 = 240;
+
+/// How the latest try of a step down in render scale fared, for `summary()`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct StepTrial {
+    /// The render scale tried.
+    pub render_scale: f32,
+    /// The samples per pixel tried.
+    pub msaa_samples: u32,
+    /// The mean frame interval at the step above, in milliseconds.
+    pub before_ms: f64,
+    /// The mean frame interval at the step tried, in milliseconds.
+    pub after_ms: f64,
+    /// Whether the step paid (`after_ms` at most `KEPT_BELOW_SHARE` of `before_ms`) and stayed.
+    pub kept: bool,
+}
+
+/// A step down being measured.
+#[derive(Debug, Clone)]
+struct Trial {
+    /// The mean interval at the step above.
+    before_s: f64,
+    /// The next interval spans the step's first frame, which is left out.
+    settling: bool,
+    sum_s: f64,
+    frames: u32,
+}
 
 /// The controller: the step of `STEPS` that motion is drawn at, and the current streaks.
 ///
 /// The step outlives a still picture: the machine that needed it for one drag needs it for the
 /// next, which then starts fluid instead of spending a second of slow frames finding it again.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub(super) struct QualityControl {
     step: usize,
     slow_frames: u32,
@@ -83,6 +123,28 @@ pub(super) struct QualityControl {
     /// Whether the last frame moved: only then is the interval to this one a frame of motion
     /// (after a still picture it spans idle time and the still frame's full-quality draw).
     was_moving: bool,
+    /// The recent frame intervals at the current step: a trial's yardstick.
+    at_step_s: RollingMean,
+    trial: Option<Trial>,
+    /// A step that lowering past did not pay, and the motion frames until it is tried again.
+    floor: Option<(usize, u32)>,
+    /// The latest trial of each step (index: the step tried).
+    trials: [Option<StepTrial>; STEPS.len()],
+}
+
+impl Default for QualityControl {
+    fn default() -> Self {
+        Self {
+            step: 0,
+            slow_frames: 0,
+            fast_frames: 0,
+            was_moving: false,
+            at_step_s: RollingMean::new(SLOW_STREAK as usize),
+            trial: None,
+            floor: None,
+            trials: [None; STEPS.len()],
+        }
+    }
 }
 
 impl QualityControl {
@@ -97,8 +159,26 @@ impl QualityControl {
             return FULL;
         }
         if !measured {
+            if let Some(trial) = &mut self.trial {
+                // The frame back at the tried step may rebuild its renderer again.
+                trial.settling = true;
+            }
             return STEPS[self.step];
         }
+        if let Some((_, frames_left)) = &mut self.floor {
+            *frames_left = frames_left.saturating_sub(1);
+            if *frames_left == 0 {
+                self.floor = None;
+            }
+        }
+        if let Some(trial) = &mut self.trial {
+            if std::mem::take(&mut trial.settling) {
+                return STEPS[self.step];
+            }
+            trial.sum_s += interval_s;
+            trial.frames += 1;
+        }
+        self.at_step_s.push(interval_s);
         self.slow_frames = if interval_s > SLOW_INTERVAL_S {
             self.slow_frames + 1
         } else {
@@ -109,91 +189,61 @@ impl QualityControl {
         } else {
             0
         };
-        let step_down = self.slow_frames >= SLOW_STREAK || interval_s > VERY_SLOW_INTERVAL_S;
-        if step_down && self.step + 1 < STEPS.len() {
-            self.step += 1;
-            self.slow_frames = 0;
+        if let Some(trial) = &self.trial {
+            if trial.frames < TRIAL_FRAMES {
+                return STEPS[self.step];
+            }
+            let after_s = trial.sum_s / f64::from(trial.frames);
+            let kept = after_s <= KEPT_BELOW_SHARE * trial.before_s;
+            let tried = STEPS[self.step];
+            self.trials[self.step] = Some(StepTrial {
+                render_scale: tried.render_scale,
+                msaa_samples: tried.msaa_samples(),
+                before_ms: trial.before_s * 1e3,
+                after_ms: after_s * 1e3,
+                kept,
+            });
+            self.trial = None;
+            if !kept {
+                self.change_step(self.step - 1);
+                self.floor = Some((self.step, RETRY_AFTER_FRAMES));
+                return STEPS[self.step];
+            }
+            // Kept: its frames count as a streak, so a step still slow goes on down at once.
         }
-        if self.fast_frames >= FAST_STREAK && self.step > 0 {
-            self.step -= 1;
-            self.fast_frames = 0;
+        let may_lower = self.floor.is_none_or(|(floor, _)| self.step < floor);
+        let step_down = self.slow_frames >= SLOW_STREAK || interval_s > VERY_SLOW_INTERVAL_S;
+        if step_down && may_lower && self.step == 0 {
+            // One sample per pixel and coarse meshes take work away whatever the bottleneck, and
+            // blur nothing: not tried. (Tried, the first frames of the other renderer, slow on
+            // SwiftShader, made it look slower at 1280x720 in one run of two.)
+            self.change_step(1);
+        } else if step_down && may_lower && self.step + 1 < STEPS.len() {
+            self.trial = Some(Trial {
+                before_s: self.at_step_s.mean(),
+                settling: true,
+                sum_s: 0.0,
+                frames: 0,
+            });
+            self.change_step(self.step + 1);
+        } else if self.fast_frames >= FAST_STREAK && self.step > 0 {
+            self.change_step(self.step - 1);
         }
         STEPS[self.step]
+    }
+
+    /// The latest trial of each step down, best step first.
+    pub(super) fn trials(&self) -> impl Iterator<Item = StepTrial> + '_ {
+        self.trials.iter().flatten().copied()
+    }
+
+    fn change_step(&mut self, step: usize) {
+        self.step = step;
+        self.slow_frames = 0;
+        self.fast_frames = 0;
+        self.at_step_s = RollingMean::new(SLOW_STREAK as usize);
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn slow_motion_drops_multisampling_then_pixels_and_stillness_restores() {
-        // 10 frames a second: slow, not very slow.
-        let slow_s = 0.1;
-        let mut control = QualityControl::default();
-        let best = FULL;
-        assert_eq!(control.update(slow_s, true), best);
-        let mut seen = vec![best];
-        for _ in 0..SLOW_STREAK * 4 {
-            let now = control.update(slow_s, true);
-            if seen.last() != Some(&now) {
-                seen.push(now);
-            }
-        }
-        // Coarse meshes and one sample per pixel first, at full resolution; then fewer pixels,
-        // down to half.
-        let coarse = |render_scale| Quality {
-            render_scale,
-            multisampled: false,
-            mesh_detail: MeshDetail::Coarse,
-            path_segments: PATH_SEGMENTS / 4,
-        };
-        assert_eq!(seen, [best, coarse(1.0), coarse(0.75), coarse(0.5)]);
-        assert_eq!(best.mesh_detail, MeshDetail::Fine);
-        assert_eq!(best.path_segments, PATH_SEGMENTS);
-        assert!(best.multisampled && best.render_scale == 1.0);
-        // Frames at an ordinary rate hold the quality where it is.
-        for _ in 0..FAST_STREAK * 2 {
-            assert_eq!(control.update(0.03, true), coarse(0.5));
-        }
-        // A still picture is drawn at full quality, and the next motion resumes at half scale
-        // at once instead of spending slow frames on the way down.
-        assert_eq!(control.update(slow_s, false), best);
-        assert_eq!(control.update(slow_s, true), coarse(0.5));
-        // A run of fast frames steps back up, one step at a time.
-        for _ in 0..FAST_STREAK - 1 {
-            assert_eq!(control.update(0.01, true), coarse(0.5));
-        }
-        assert_eq!(control.update(0.01, true), coarse(0.75));
-        for _ in 0..FAST_STREAK * 3 {
-            control.update(0.01, true);
-        }
-        assert_eq!(control.update(0.01, true), best);
-        // A short hiccup does not step down.
-        for _ in 0..SLOW_STREAK - 1 {
-            assert_eq!(control.update(slow_s, true), best);
-        }
-        assert_eq!(control.update(0.03, true), best);
-    }
-
-    #[test]
-    fn a_very_slow_frame_steps_down_at_once_but_idle_time_does_not() {
-        let mut control = QualityControl::default();
-        // The first frame of a motion follows a still picture (or seconds of idle time): its
-        // interval says nothing about the motion's frames.
-        assert_eq!(control.update(3.0, true), FULL);
-        // Then each frame under 6 a second steps down without waiting for a streak.
-        assert_eq!(control.update(0.3, true), lowered(1.0));
-        assert_eq!(control.update(0.3, true), lowered(0.75));
-        assert_eq!(control.update(0.3, true), lowered(0.5));
-        assert_eq!(control.update(0.3, true), lowered(0.5));
-        // Still, then moving again after a long pause: the pause is not a slow frame.
-        assert_eq!(control.update(0.3, false), FULL);
-        assert_eq!(control.update(5.0, true), lowered(0.5));
-        for _ in 0..FAST_STREAK {
-            control.update(0.01, true);
-        }
-        assert_eq!(control.update(0.05, false), FULL);
-        assert_eq!(control.update(5.0, true), lowered(0.75));
-    }
-}
+mod tests;

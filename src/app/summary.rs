@@ -120,6 +120,9 @@ pub struct Summary {
     /// How finely the 3D view's round shapes are drawn this frame: "fine", or "coarse" while
     /// slow frames move.
     pub mesh_detail: &'static str,
+    /// The latest try of each step down in quality, with the frame intervals before and at it:
+    /// a step that does not make the frames faster is not kept.
+    pub quality_trials: Vec<super::StepTrial>,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,
     /// egui's glyph atlas, `[width, height]` in pixels of 4 bytes, held in the app's memory: a
@@ -249,6 +252,7 @@ impl OrthoglideApp {
                 crate::render::MeshDetail::Fine => "fine",
                 crate::render::MeshDetail::Coarse => "coarse",
             },
+            quality_trials: self.viewport.quality_trials(),
             kiosk_phase: self.kiosk.as_ref().map(|k| k.phase_name()),
             font_atlas_px: ctx.fonts(|fonts| fonts.font_image_size()),
         };

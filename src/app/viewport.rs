@@ -170,6 +170,11 @@ impl Viewport {
         self.quality = self.control.update(interval_s, moving);
     }
 
+    /// The latest try of each step down in quality.
+    pub(super) fn quality_trials(&self) -> Vec<super::StepTrial> {
+        self.control.trials().collect()
+    }
+
     /// Whether the user is dragging anything in the view.
     pub(super) fn is_dragging(&self) -> bool {
         self.drag.is_some()
