@@ -290,7 +290,9 @@ impl OrthoglideApp {
                 add("\ntranslucent: ", palette::TEXT);
                 add(baseline, palette::case_text_colour(0));
                 add(
-                    "\nmagenta ball: the COM\narrows: each case's shaking force",
+                    // Each robot carries its own ball (the translucent one's smaller): "the COM"
+                    // left a newcomer asking whose.
+                    "\nmagenta balls: each robot's COM\narrows: each case's shaking force",
                     palette::TEXT,
                 );
             }
