@@ -16,6 +16,7 @@ fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
         left_x: axis.left_x * zoom,
         right_x: axis.right_x * zoom,
         middle_y: axis.middle_y * zoom,
+        plot_height: axis.plot_height * zoom,
         ..axis
     }
 }
@@ -34,6 +35,22 @@ const NARROW_CHART_TOP_ROOM_PT: f32 = 6.0;
 /// Charts take a share of the window's height.
 pub(super) fn chart_height(ui: &egui::Ui) -> f32 {
     (ui.ctx().content_rect().height() * 0.26).clamp(120.0, 320.0)
+}
+
+/// A phone's charts, as tall as what its panel shows below the controls (`shown_below_pt`),
+/// from `NARROW_CHART_MIN_PT` to a fifth of the screen held upright; beside the view, on a
+/// phone on its side, the first chart takes all of it: at a fifth of 390 px it was a 70 px plot
+/// with two ticks.
+fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
+    // The choice goes by the window's aspect: points or CSS pixels alike.
+    let window = ui.ctx().content_rect();
+    let tallest = if Layout::chart_fits_beside((window.width(), window.height())) {
+        shown_below_pt
+    } else {
+        window.height() * 0.2
+    };
+    shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest.max(NARROW_CHART_MIN_PT))
+        - NARROW_CHART_TOP_ROOM_PT
 }
 
 impl OrthoglideApp {
@@ -228,18 +245,16 @@ impl OrthoglideApp {
         } else {
             ui.available_width() / kinds.len() as f32 - 8.0
         };
-        // On a phone the charts are as tall as what the panel shows below the controls (when
-        // scrolled to its top), between 110 points and a fifth of the screen, and scroll inside
-        // that height: one chart is seen whole unless the controls leave under 110 points.
-        // Measured in the panel's content, from its top, so that scrolling it changes nothing
+        // On a phone the charts scroll inside what the panel shows below the controls (when
+        // scrolled to its top): one chart is seen whole unless the controls leave under 110
+        // points. Measured in the panel's content, from its top, so that scrolling it changes nothing
         // (the clip rect stays while the content moves).
         let used_pt = ui.cursor().top() - ui.max_rect().top();
         let shown_below_pt = Some(ui.clip_rect().height() - used_pt)
             .filter(|pt| pt.is_finite())
             .unwrap_or(NARROW_CHART_MIN_PT);
         let height = if narrow {
-            let tallest = (ui.ctx().content_rect().height() * 0.2).max(NARROW_CHART_MIN_PT);
-            shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest) - NARROW_CHART_TOP_ROOM_PT
+            narrow_chart_height_pt(ui, shown_below_pt)
         } else {
             chart_height(ui)
         };

@@ -311,6 +311,7 @@ impl Chart {
                 left_x: transform.position_from_point_x(bounds.min()[0]),
                 right_x: transform.position_from_point_x(bounds.max()[0]),
                 middle_y: frame.center().y,
+                plot_height: frame.height(),
                 start_s: bounds.min()[0],
                 end_s: bounds.max()[0],
             },
@@ -353,6 +354,8 @@ pub struct TimeAxis {
     pub right_x: f32,
     /// A screen y inside the plot.
     pub middle_y: f32,
+    /// The plot's height, without the axes' labels.
+    pub plot_height: f32,
     /// The time at the plot's left edge.
     pub start_s: f64,
     /// The time at the plot's right edge.

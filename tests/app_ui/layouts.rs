@@ -383,3 +383,27 @@ fn a_phone_gets_a_map_it_can_tap() {
         harness.get_by_label("At the target");
     }
 }
+
+#[test]
+fn a_phone_on_its_side_shows_one_chart_it_can_read() {
+    // Beside the view the charts column leaves about 165 px under the controls at 844x390;
+    // capped at a fifth of the screen's height, the first chart was a 70 px plot with two ticks.
+    for (width, height) in [(844.0, 390.0), (932.0, 430.0)] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("", (width, height), Some(sink.clone()));
+        harness.run_steps(6);
+        let axis = &summary(&sink)["force_chart_time_axis"];
+        let plot_height = axis["plot_height"].as_f64().expect("the |F| plot's height");
+        let middle_y = axis["middle_y"].as_f64().expect("the |F| plot's middle");
+        assert!(
+            plot_height >= 110.0,
+            "at {width}x{height} the |F| plot is {plot_height:.0} px tall"
+        );
+        // Whole on screen, not under the window's bottom edge.
+        assert!(
+            middle_y + plot_height / 2.0 <= f64::from(height),
+            "at {width}x{height} the |F| plot ends at {:.0} px",
+            middle_y + plot_height / 2.0
+        );
+    }
+}
