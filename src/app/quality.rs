@@ -160,7 +160,7 @@ impl QualityControl {
         }
         if !measured {
             if let Some(trial) = &mut self.trial {
-                // The frame back at the tried step may rebuild its renderer again.
+                // The first frame back at the tried step resizes the view's textures again.
                 trial.settling = true;
             }
             return STEPS[self.step];
