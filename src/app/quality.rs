@@ -10,7 +10,7 @@
 //! where the time goes elsewhere (egui's own pixels on a large screen), the view stays sharper.
 //! A still picture is drawn at full quality again.
 
-use super::telemetry::RollingMean;
+use super::telemetry::{RollingMean, median};
 use crate::render::MeshDetail;
 use crate::scene::build::PATH_SEGMENTS;
 
@@ -74,10 +74,13 @@ const FAST_STREAK: u32 = 8;
 /// of them would cost the first second of every drag on a software renderer.
 const VERY_SLOW_INTERVAL_S: f64 = 1.0 / 6.0;
 /// Frames a step down in render scale is measured over before it has to show that it pays, after
-/// one more left out (the first frame at a new size allocates the view's textures anew): six, as
-/// four frames' means were seen to swing by a fifth on this VM.
-const TRIAL_FRAMES: u32 = 6;
-/// A step down is kept only where its frames take at most this share of the step above's. Where
+/// one more left out (the first frame at a new size allocates the view's textures anew). Their
+/// median is what counts: on SwiftShader the next frame or two are slow too, and their mean made
+/// half the pixels at 640x360 look slower in two runs of three (123 against 144 and 156 ms),
+/// where the run that kept them played at 10.8 frames/s against 8.4 and 7.4 at three quarters.
+const TRIAL_FRAMES: usize = 6;
+/// A step down is kept only where its frames' median is at most this share of the step above's
+/// (the median of its last four). Where
 /// a frame's time goes to the page's own pixels (egui's, on a projector's 1080p), fewer pixels in
 /// the 3D view would make it blocky and the frames no faster.
 const KEPT_BELOW_SHARE: f64 = 0.9;
@@ -92,9 +95,9 @@ pub struct StepTrial {
     pub render_scale: f32,
     /// The samples per pixel tried.
     pub msaa_samples: u32,
-    /// The mean frame interval at the step above, in milliseconds.
+    /// The median frame interval at the step above, in milliseconds.
     pub before_ms: f64,
-    /// The mean frame interval at the step tried, in milliseconds.
+    /// The median frame interval at the step tried, in milliseconds.
     pub after_ms: f64,
     /// Whether the step paid (`after_ms` at most `KEPT_BELOW_SHARE` of `before_ms`) and stayed.
     pub kept: bool,
@@ -103,12 +106,11 @@ pub struct StepTrial {
 /// A step down being measured.
 #[derive(Debug, Clone)]
 struct Trial {
-    /// The mean interval at the step above.
+    /// The median interval at the step above.
     before_s: f64,
     /// The next interval spans the step's first frame, which is left out.
     settling: bool,
-    sum_s: f64,
-    frames: u32,
+    intervals_s: Vec<f64>,
 }
 
 /// The controller: the step of `STEPS` that motion is drawn at, and the current streaks.
@@ -175,8 +177,7 @@ impl QualityControl {
             if std::mem::take(&mut trial.settling) {
                 return STEPS[self.step];
             }
-            trial.sum_s += interval_s;
-            trial.frames += 1;
+            trial.intervals_s.push(interval_s);
         }
         self.at_step_s.push(interval_s);
         self.slow_frames = if interval_s > SLOW_INTERVAL_S {
@@ -190,10 +191,10 @@ impl QualityControl {
             0
         };
         if let Some(trial) = &self.trial {
-            if trial.frames < TRIAL_FRAMES {
+            if trial.intervals_s.len() < TRIAL_FRAMES {
                 return STEPS[self.step];
             }
-            let after_s = trial.sum_s / f64::from(trial.frames);
+            let after_s = median(trial.intervals_s.clone());
             let kept = after_s <= KEPT_BELOW_SHARE * trial.before_s;
             let tried = STEPS[self.step];
             self.trials[self.step] = Some(StepTrial {
@@ -209,7 +210,7 @@ impl QualityControl {
                 self.floor = Some((self.step, RETRY_AFTER_FRAMES));
                 return STEPS[self.step];
             }
-            // Kept: its frames count as a streak, so a step still slow goes on down at once.
+            // Kept: its frames counted as a streak, so a step still slow goes on down at once.
         }
         let may_lower = self.floor.is_none_or(|(floor, _)| self.step < floor);
         let step_down = self.slow_frames >= SLOW_STREAK || interval_s > VERY_SLOW_INTERVAL_S;
@@ -220,10 +221,9 @@ impl QualityControl {
             self.change_step(1);
         } else if step_down && may_lower && self.step + 1 < STEPS.len() {
             self.trial = Some(Trial {
-                before_s: self.at_step_s.mean(),
+                before_s: self.at_step_s.median(),
                 settling: true,
-                sum_s: 0.0,
-                frames: 0,
+                intervals_s: Vec::with_capacity(TRIAL_FRAMES),
             });
             self.change_step(self.step + 1);
         } else if self.fast_frames >= FAST_STREAK && self.step > 0 {

@@ -33,6 +33,21 @@ impl RollingMean {
     pub(super) fn mean(&self) -> f64 {
         self.values.iter().sum::<f64>() / self.values.len().max(1) as f64
     }
+
+    /// The middle value (the mean of the middle two for an even count); zero before the first.
+    pub(super) fn median(&self) -> f64 {
+        median(self.values.iter().copied().collect())
+    }
+}
+
+/// The middle of `values` (the mean of the middle two for an even count); zero for none.
+pub(super) fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    match values.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => values[n / 2],
+        n => (values[n / 2 - 1] + values[n / 2]) / 2.0,
+    }
 }
 
 /// Values averaged for the frame, re-solve and chart means.
@@ -95,5 +110,18 @@ mod tests {
             mean.push(value);
         }
         assert_eq!(mean.mean(), 2.0);
+    }
+
+    #[test]
+    fn the_median_ignores_a_few_outliers() {
+        assert_eq!(median(vec![]), 0.0);
+        assert_eq!(median(vec![0.4, 0.2, 0.9]), 0.4);
+        assert_eq!(median(vec![0.9, 0.2, 0.2, 0.3]), 0.25);
+        let mut window = RollingMean::new(4);
+        for value in [5.0, 0.1, 0.3, 0.2, 3.0] {
+            window.push(value);
+        }
+        // The window holds 0.1, 0.3, 0.2 and 3.0.
+        assert_eq!(window.median(), 0.25);
     }
 }

@@ -80,7 +80,7 @@ fn where_the_view_costs_the_frame_every_step_down_pays_and_is_kept() {
     // Down from full quality at the first very slow frame, then each step measured over its
     // trial before the next: one frame left out, then `TRIAL_FRAMES`.
     let first_at_half = qualities.iter().position(|q| *q == coarse(0.5));
-    assert_eq!(first_at_half, Some(2 + 1 + TRIAL_FRAMES as usize));
+    assert_eq!(first_at_half, Some(2 + 1 + TRIAL_FRAMES));
 }
 
 #[test]
@@ -144,8 +144,8 @@ fn a_trial_cut_by_a_still_picture_leaves_out_the_frame_that_resizes_the_view() {
     }
     assert_eq!(control.update(0.1325, false), FULL);
     assert_eq!(control.update(5.0, true), lowered(0.75));
-    // Back at the step tried: its first frame resizes the view again and is left out too;
-    // counted, 0.9 s would make the trial's mean 0.26 s, more than 0.9 of 0.22.
+    // Back at the step tried: its first frame resizes the view again and is left out too
+    // (counted, it would end the trial a frame early).
     assert_eq!(control.update(0.9, true), lowered(0.75));
     for _ in 2..TRIAL_FRAMES - 1 {
         assert_eq!(control.update(0.1325, true), lowered(0.75));
@@ -155,4 +155,24 @@ fn a_trial_cut_by_a_still_picture_leaves_out_the_frame_that_resizes_the_view() {
     let trials: Vec<_> = control.trials().collect();
     assert_eq!(trials.len(), 1);
     assert_trial(trials[0], 0.75, 0.22, 0.1325, true);
+}
+
+#[test]
+fn a_slow_frame_or_two_after_the_step_does_not_hide_that_it_pays() {
+    let mut control = QualityControl::default();
+    assert_eq!(control.update(0.3, true), FULL);
+    assert_eq!(control.update(0.3, true), lowered(1.0));
+    // Very slow: three quarters of the pixels are tried at once; their first frame is left out.
+    assert_eq!(control.update(0.25, true), lowered(0.75));
+    assert_eq!(control.update(0.9, true), lowered(0.75));
+    // Two more slow frames, then the step's own pace, a fifth faster than 0.25 s: the trial's
+    // mean (0.267 s) would be slower than the step above, its median is 0.2 s.
+    let mut trial_s = vec![0.4, 0.4];
+    trial_s.resize(TRIAL_FRAMES, 0.2);
+    for interval_s in trial_s {
+        control.update(interval_s, true);
+    }
+    let trials: Vec<_> = control.trials().collect();
+    assert_eq!(trials.len(), 1);
+    assert_trial(trials[0], 0.75, 0.25, 0.2, true);
 }
