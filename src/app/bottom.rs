@@ -45,12 +45,11 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
     // The choice goes by the window's aspect: points or CSS pixels alike.
     let window = ui.ctx().content_rect();
     let tallest = if Layout::chart_fits_beside((window.width(), window.height())) {
-        shown_below_pt
+        f32::INFINITY
     } else {
-        window.height() * 0.2
+        (window.height() * 0.2).max(NARROW_CHART_MIN_PT)
     };
-    shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest.max(NARROW_CHART_MIN_PT))
-        - NARROW_CHART_TOP_ROOM_PT
+    shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest) - NARROW_CHART_TOP_ROOM_PT
 }
 
 impl OrthoglideApp {
@@ -247,8 +246,8 @@ impl OrthoglideApp {
         };
         // On a phone the charts scroll inside what the panel shows below the controls (when
         // scrolled to its top): one chart is seen whole unless the controls leave under 110
-        // points. Measured in the panel's content, from its top, so that scrolling it changes nothing
-        // (the clip rect stays while the content moves).
+        // points. Measured in the panel's content, from its top, so that scrolling it changes
+        // nothing (the clip rect stays while the content moves).
         let used_pt = ui.cursor().top() - ui.max_rect().top();
         let shown_below_pt = Some(ui.clip_rect().height() - used_pt)
             .filter(|pt| pt.is_finite())

@@ -80,9 +80,8 @@ const VERY_SLOW_INTERVAL_S: f64 = 1.0 / 6.0;
 /// where the run that kept them played at 10.8 frames/s against 8.4 and 7.4 at three quarters.
 const TRIAL_FRAMES: usize = 6;
 /// A step down is kept only where its frames' median is at most this share of the step above's
-/// (the median of its last four). Where
-/// a frame's time goes to the page's own pixels (egui's, on a projector's 1080p), fewer pixels in
-/// the 3D view would make it blocky and the frames no faster.
+/// (the median of its last four). Where a frame's time goes to the page's own pixels (egui's, on
+/// a projector's 1080p), fewer pixels in the 3D view would make it blocky and the frames no faster.
 const KEPT_BELOW_SHARE: f64 = 0.9;
 /// Frames of motion after which a step down that did not pay is tried again: the load may have
 /// changed (another window size, another layout).
@@ -190,11 +189,15 @@ impl QualityControl {
         } else {
             0
         };
-        if let Some(trial) = &self.trial {
-            if trial.intervals_s.len() < TRIAL_FRAMES {
-                return STEPS[self.step];
-            }
-            let after_s = median(trial.intervals_s.clone());
+        if self
+            .trial
+            .as_ref()
+            .is_some_and(|trial| trial.intervals_s.len() < TRIAL_FRAMES)
+        {
+            return STEPS[self.step];
+        }
+        if let Some(trial) = self.trial.take() {
+            let after_s = median(trial.intervals_s);
             let kept = after_s <= KEPT_BELOW_SHARE * trial.before_s;
             let tried = STEPS[self.step];
             self.trials[self.step] = Some(StepTrial {
@@ -204,7 +207,6 @@ impl QualityControl {
                 after_ms: after_s * 1e3,
                 kept,
             });
-            self.trial = None;
             if !kept {
                 self.change_step(self.step - 1);
                 self.floor = Some((self.step, RETRY_AFTER_FRAMES));
@@ -214,18 +216,20 @@ impl QualityControl {
         }
         let may_lower = self.floor.is_none_or(|(floor, _)| self.step < floor);
         let step_down = self.slow_frames >= SLOW_STREAK || interval_s > VERY_SLOW_INTERVAL_S;
-        if step_down && may_lower && self.step == 0 {
-            // One sample per pixel and coarse meshes take work away whatever the bottleneck, and
-            // blur nothing: not tried. (Tried, the first frames of the other renderer, slow on
-            // SwiftShader, made it look slower at 1280x720 in one run of two.)
-            self.change_step(1);
-        } else if step_down && may_lower && self.step + 1 < STEPS.len() {
-            self.trial = Some(Trial {
-                before_s: self.at_step_s.median(),
-                settling: true,
-                intervals_s: Vec::with_capacity(TRIAL_FRAMES),
-            });
-            self.change_step(self.step + 1);
+        if step_down && may_lower && self.step + 1 < STEPS.len() {
+            let next = self.step + 1;
+            // Fewer pixels blur the picture: tried. One sample per pixel and coarse meshes take
+            // work away whatever the bottleneck and blur nothing: taken. (Tried, the other
+            // renderer's first frames, slow on SwiftShader, made that step look slower at
+            // 1280x720 in one run of two.)
+            if STEPS[next].render_scale < STEPS[self.step].render_scale {
+                self.trial = Some(Trial {
+                    before_s: self.at_step_s.median(),
+                    settling: true,
+                    intervals_s: Vec::with_capacity(TRIAL_FRAMES),
+                });
+            }
+            self.change_step(next);
         } else if self.fast_frames >= FAST_STREAK && self.step > 0 {
             self.change_step(self.step - 1);
         }

@@ -120,8 +120,8 @@ pub struct Summary {
     /// How finely the 3D view's round shapes are drawn this frame: "fine", or "coarse" while
     /// slow frames move.
     pub mesh_detail: &'static str,
-    /// The latest try of each step down in quality, with the frame intervals before and at it:
-    /// a step that does not make the frames faster is not kept.
+    /// The latest try of each step down in render scale, with the median frame intervals before
+    /// and at it: a step that does not make the frames faster is not kept.
     pub quality_trials: Vec<super::StepTrial>,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,

@@ -170,7 +170,7 @@ impl Viewport {
         self.quality = self.control.update(interval_s, moving);
     }
 
-    /// The latest try of each step down in quality.
+    /// The latest try of each step down in render scale.
     pub(super) fn quality_trials(&self) -> Vec<super::StepTrial> {
         self.control.trials().collect()
     }

@@ -130,15 +130,23 @@ fn a_still_picture_is_drawn_sharp_and_the_next_motion_resumes_where_it_was() {
     assert_eq!(control.update(0.03, true), FULL);
 }
 
+/// A controller whose frames at full quality took `full_s` and at one sample per pixel
+/// `single_sample_s`, both very slow: down at once, first to one sample per pixel without a
+/// trial, then to three quarters of the pixels, whose first frame (0.9 s, the next interval) is
+/// left out.
+fn trying_three_quarters(full_s: f64, single_sample_s: f64) -> QualityControl {
+    let mut control = QualityControl::default();
+    assert_eq!(control.update(full_s, true), FULL);
+    assert_eq!(control.update(full_s, true), lowered(1.0));
+    assert_eq!(control.update(single_sample_s, true), lowered(0.75));
+    assert_eq!(control.update(0.9, true), lowered(0.75));
+    assert_eq!(control.trials().count(), 0);
+    control
+}
+
 #[test]
 fn a_trial_cut_by_a_still_picture_leaves_out_the_frame_that_resizes_the_view() {
-    let mut control = QualityControl::default();
-    assert_eq!(control.update(0.42, true), FULL);
-    // Very slow: down at once, first to one sample per pixel without a trial, then to three
-    // quarters of the pixels, whose first frame (the next interval) is left out.
-    assert_eq!(control.update(0.42, true), lowered(1.0));
-    assert_eq!(control.update(0.22, true), lowered(0.75));
-    assert_eq!(control.update(0.9, true), lowered(0.75));
+    let mut control = trying_three_quarters(0.42, 0.22);
     for _ in 0..2 {
         assert_eq!(control.update(0.1325, true), lowered(0.75));
     }
@@ -159,12 +167,7 @@ fn a_trial_cut_by_a_still_picture_leaves_out_the_frame_that_resizes_the_view() {
 
 #[test]
 fn a_slow_frame_or_two_after_the_step_does_not_hide_that_it_pays() {
-    let mut control = QualityControl::default();
-    assert_eq!(control.update(0.3, true), FULL);
-    assert_eq!(control.update(0.3, true), lowered(1.0));
-    // Very slow: three quarters of the pixels are tried at once; their first frame is left out.
-    assert_eq!(control.update(0.25, true), lowered(0.75));
-    assert_eq!(control.update(0.9, true), lowered(0.75));
+    let mut control = trying_three_quarters(0.3, 0.25);
     // Two more slow frames, then the step's own pace, a fifth faster than 0.25 s: the trial's
     // mean (0.267 s) would be slower than the step above, its median is 0.2 s.
     let mut trial_s = vec![0.4, 0.4];
