@@ -167,6 +167,8 @@ pub(super) struct Screen {
     pub(super) hint_cover_pt: f32,
     /// Where the parts are, for `summary()`.
     pub(super) report: LayoutReport,
+    /// Where they were in the frame before, to tell a layout still moving from one at rest.
+    pub(super) report_before: LayoutReport,
     /// The first-look hint over the 3D view, until dismissed.
     pub(super) show_hint: bool,
     /// The 3D key folded or open by the user's choice; `None` follows the view's height.
@@ -187,6 +189,7 @@ impl Default for Screen {
             framed_for: None,
             hint_cover_pt: 0.0,
             report: LayoutReport::default(),
+            report_before: LayoutReport::default(),
             show_hint: true,
             legend_open: None,
             drawer_open: false,
@@ -213,6 +216,19 @@ pub(super) struct LayoutReport {
     pub(super) handles: HandlePositions,
     /// The |F| chart's time axis, in CSS pixels.
     pub(super) force_time_axis: Option<TimeAxis>,
+}
+
+impl LayoutReport {
+    /// Whether the panels, the view and the charts are where they were in `before`. The robot
+    /// and the handles are left out: they move with the playback and the camera, which ask for
+    /// their own frames.
+    pub(super) fn same_places_as(&self, before: &Self) -> bool {
+        self.viewport_px == before.viewport_px
+            && self.charts_px == before.charts_px
+            && self.map_plot_px == before.map_plot_px
+            && self.record_button_px == before.record_button_px
+            && self.force_time_axis == before.force_time_axis
+    }
 }
 
 #[cfg(test)]
@@ -246,5 +262,40 @@ mod tests {
             assert!((27.5..=32.0).contains(&row_pt), "{window:?}: {row_pt} pt");
         }
         assert_eq!(Layout::Wide.control_height_pt((1024.0, 844.0)), 20.0);
+    }
+
+    #[test]
+    fn a_plot_axis_that_moved_alone_is_a_layout_still_moving() {
+        // In Chromium at 1400x900 the third frame had the |F| plot's left edge at 400.6 px and
+        // the fourth at 390.1, with the panels and the charts' area unchanged.
+        let axis = TimeAxis {
+            left_x: 400.625,
+            right_x: 693.34375,
+            middle_y: 764.0,
+            plot_height: 200.0,
+            start_s: -0.05,
+            end_s: 1.05,
+        };
+        let before = LayoutReport {
+            viewport_px: Some([340.0, 26.0, 1060.0, 520.0]),
+            charts_px: Some([340.0, 640.0, 1060.0, 260.0]),
+            force_time_axis: Some(axis),
+            ..LayoutReport::default()
+        };
+        assert!(before.same_places_as(&before.clone()));
+        let moved = LayoutReport {
+            force_time_axis: Some(TimeAxis {
+                left_x: 390.09375,
+                ..axis
+            }),
+            ..before.clone()
+        };
+        assert!(!moved.same_places_as(&before));
+        // The robot moves with the playback, which asks for its own frames.
+        let playing = LayoutReport {
+            robot_px: Some([600.0, 100.0, 300.0, 300.0]),
+            ..before.clone()
+        };
+        assert!(playing.same_places_as(&before));
     }
 }

@@ -125,6 +125,9 @@ pub struct Summary {
     pub quality_trials: Vec<super::StepTrial>,
     /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
     pub force_chart_time_axis: Option<TimeAxis>,
+    /// The view, the charts and the |F| chart's axis are where they were in the frame before:
+    /// what a tool reads now is what the screen keeps showing.
+    pub layout_settled: bool,
     /// egui's glyph atlas, `[width, height]` in pixels of 4 bytes, held in the app's memory: a
     /// cache that doubles its height when new glyphs fill it and is emptied at 80 % full, so a
     /// soak counts it apart from the rest.
@@ -208,6 +211,17 @@ impl OrthoglideApp {
             platform::announce(&self.announced.0);
             self.announced.2 = true;
         }
+        // egui sizes a panel by the content of the frame before, and egui_plot its axes by the
+        // tick labels of the frame before: a frame whose layout moved is not yet what the next
+        // one shows. At rest the next one would wait a second for the heartbeat, with the plot
+        // under a scrubbing pointer about to shift by a tick label's width.
+        let layout_settled = self
+            .screen
+            .report
+            .same_places_as(&self.screen.report_before);
+        if !layout_settled {
+            ctx.request_repaint();
+        }
         let Some(sink) = &self.summary_sink else {
             return;
         };
@@ -246,6 +260,7 @@ impl OrthoglideApp {
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
             force_chart_time_axis: self.screen.report.force_time_axis,
+            layout_settled,
             render_scale: self.viewport.quality.render_scale,
             msaa_samples: self.viewport.quality.msaa_samples(),
             mesh_detail: match self.viewport.quality.mesh_detail {

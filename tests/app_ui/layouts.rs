@@ -407,3 +407,37 @@ fn a_phone_on_its_side_shows_one_chart_it_can_read() {
         );
     }
 }
+
+#[test]
+fn a_layout_said_to_be_settled_is_the_one_the_next_frame_shows() {
+    // egui lays a panel out by the content of the frame before, and egui_plot its axes by the
+    // tick labels of the frame before, so after a resize the |F| plot's left edge moves for a
+    // few frames; a tool that reads it (or a pointer that aims by it) needs to know when it
+    // stops.
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("", (1400.0, 900.0), Some(sink.clone()));
+    harness.run_steps(4);
+    for size in [(1024.0, 768.0), (1920.0, 1080.0), (1400.0, 900.0)] {
+        harness.set_size(egui::vec2(size.0, size.1));
+        let mut axes = Vec::new();
+        let settled = (0..8).find_map(|_| {
+            harness.step();
+            let now = summary(&sink);
+            axes.push(now["force_chart_time_axis"].clone());
+            (now["layout_settled"] == true).then_some(now)
+        });
+        let now = settled.unwrap_or_else(|| panic!("at {size:?} never settled: {axes:?}"));
+        assert!(
+            axes.len() > 1,
+            "at {size:?} the resized frame was called settled"
+        );
+        harness.step();
+        let next = summary(&sink);
+        for key in ["force_chart_time_axis", "charts_px", "viewport_px"] {
+            assert_eq!(
+                now[key], next[key],
+                "at {size:?} {key} moved after a settled frame"
+            );
+        }
+    }
+}

@@ -92,13 +92,18 @@ pub fn wait_for_full_quality(session: &Session) -> Value {
     )
 }
 
-/// The summary once the handles stop moving between frames (the first frames lay out panels).
+/// The summary once the handles stop moving between frames and the app says its layout is where
+/// it was in the frame before (the first frames lay out panels, and a plot's axes follow the
+/// tick labels of the frame before).
 pub fn settled_summary(session: &Session) -> Value {
     let mut previous = session.execute("return window.orthoglide.summary();");
     for _ in 0..20 {
         std::thread::sleep(Duration::from_millis(1100));
         let current = session.execute("return window.orthoglide.summary();");
-        if current["handles"] == previous["handles"] && current["frames"] != previous["frames"] {
+        if current["handles"] == previous["handles"]
+            && current["frames"] != previous["frames"]
+            && current["layout_settled"] == true
+        {
             return current;
         }
         previous = current;
