@@ -12,9 +12,14 @@ use crate::physics::Sample;
 /// Points drawn per line: more than a chart is pixels wide buys nothing but frame time.
 const MAX_POINTS_PER_LINE: usize = 500;
 
+/// How many samples apart the drawn points of `count` samples are.
+pub(super) fn thinning_stride(count: usize) -> usize {
+    count.div_ceil(MAX_POINTS_PER_LINE).max(1)
+}
+
 /// Every k-th sample and the last one, so a line never has more than `MAX_POINTS_PER_LINE`.
 fn thinned(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
-    let stride = samples.len().div_ceil(MAX_POINTS_PER_LINE).max(1);
+    let stride = thinning_stride(samples.len());
     let last = samples.len().checked_sub(1).filter(|&i| i % stride != 0);
     samples
         .iter()

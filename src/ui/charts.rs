@@ -4,7 +4,7 @@ use egui_plot::{Legend, Plot};
 
 pub use super::chart_marks::value_at;
 
-use super::{chart_labels, chart_marks};
+use super::{chart_labels, chart_marks, component_labels};
 
 mod layout;
 
@@ -286,6 +286,7 @@ impl Chart {
             if let Some(t_s) = self.cursor_s {
                 chart_marks::draw_cursor_line(plot, t_s);
             }
+            component_labels::draw_letters(plot, kind, cases, legend_pt);
             // After every curve and the cursor's line, so that none runs through a label; the
             // cursor's values last.
             draw_labels_and_markers(plot, cases, labels, &extremes);

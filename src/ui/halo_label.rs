@@ -41,6 +41,7 @@ pub(super) struct HaloLabel {
     text: egui::WidgetText,
     colour: Color32,
     anchor: Align2,
+    style: egui::TextStyle,
 }
 
 impl HaloLabel {
@@ -61,7 +62,13 @@ impl HaloLabel {
             text: egui::RichText::new(text).strong().color(colour).into(),
             colour,
             anchor,
+            style: egui::TextStyle::Small,
         }
+    }
+
+    /// In `style` instead of the small text.
+    pub(super) fn in_style(self, style: egui::TextStyle) -> Self {
+        Self { style, ..self }
     }
 }
 
@@ -71,7 +78,7 @@ impl PlotItem for HaloLabel {
             ui,
             Some(egui::TextWrapMode::Extend),
             f32::INFINITY,
-            egui::TextStyle::Small,
+            self.style.clone(),
         );
         let position = transform.position_from_point(&self.at);
         let rect = self.anchor.anchor_size(position, galley.size());

@@ -4,6 +4,7 @@ pub mod axes;
 mod chart_labels;
 mod chart_marks;
 pub mod charts;
+mod component_labels;
 mod halo_label;
 pub mod heatmap;
 pub mod overlay;
