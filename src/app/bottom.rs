@@ -21,10 +21,6 @@ fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
     }
 }
 
-/// The least width of a chart that keeps its legend, in points: the legend's longest entry
-/// ("platform-line/quintic" and its dot) takes about 150.
-const LEGEND_MIN_CHART_WIDTH_PT: f32 = 300.0;
-
 /// The least height of a chart on a phone, in points.
 const NARROW_CHART_MIN_PT: f32 = 110.0;
 
@@ -266,16 +262,13 @@ impl OrthoglideApp {
                 .cursor(self.view.time_s)
                 .height(height)
                 .scrubbable()
-                .reset_bounds(reset);
-            // A phone's short chart, or a narrow one (three side by side at 1024 px), keeps its
-            // plot: the line above names the cases in their colours, and a legend covered a
-            // third to half of the curves.
-            let chart = if narrow || width < LEGEND_MIN_CHART_WIDTH_PT {
-                chart.without_legend()
-            } else {
-                chart
-            };
-            let chart = chart.show(ui, &cases);
+                .reset_bounds(reset)
+                // No legend: the line above names the cases in their colours. A legend covered
+                // a third to half of a narrow chart's curves, on a wide one it held a third of
+                // the plot's height above the data for itself, and its dot for each case matched
+                // only the dotted z curves.
+                .without_legend()
+                .show(ui, &cases);
             if kind == ChartKind::ForceMagnitude {
                 force_axis = Some(chart.time_axis);
             }

@@ -119,14 +119,14 @@ fn a_phone_chooses_its_charts_from_a_menu() {
 }
 
 #[test]
-fn narrow_charts_leave_their_legends_to_the_coloured_names_above() {
-    // Three charts of about 330 pt side by side at 1400 px keep their legends; at 1024 px, about
-    // 220 pt each, the legends covered half their curves and give way.
-    for (width, legends) in [(1400.0, 3), (1024.0, 0)] {
+fn the_charts_leave_their_legends_to_the_coloured_names_above() {
+    // At 1024 px, three charts of about 220 pt, the legends covered half their curves; at
+    // 1400 px, about 330 pt each, they held a third of the plots' height above the data.
+    for width in [1400.0, 1024.0] {
         let mut harness = sized_harness("", (width, 900.0), None);
         harness.run_steps(6);
         let entries = harness.query_all_by_label("platform-line/quintic").count();
-        assert_eq!(entries, legends, "at {width} px");
+        assert_eq!(entries, 0, "at {width} px, legends");
         harness.get_by_label("com-line/bang-bang against platform-line/quintic");
     }
 }
