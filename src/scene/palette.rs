@@ -55,14 +55,18 @@ pub const BACKGROUND: Colour = Colour::srgb(0xF5, 0xF4, 0xF0);
 pub const GRID: Colour = Colour::srgb(0xC9, 0xC8, 0xC2);
 /// The ground grid's major lines.
 pub const GRID_MAJOR: Colour = Colour::srgb(0xA3, 0xA2, 0x9C);
+// The machine in neutral greys: colour in the view belongs to the cases (and the COM and axes).
+// In slate greys, the solid robot's legs read as navy beside the blue baseline's ghost, and a
+// newcomer took the solid robot for the blue case.
+
 /// The fixed rails the sliders run along.
-pub const RAIL: Colour = Colour::srgb(0x3A, 0x3F, 0x47);
+pub const RAIL: Colour = Colour::srgb(0x40, 0x3F, 0x3D);
 /// The sliders (the actuated input links).
-pub const SLIDER: Colour = Colour::srgb(0x9C, 0xA6, 0xB0);
+pub const SLIDER: Colour = Colour::srgb(0xA9, 0xA7, 0xA3);
 /// The parallelogram legs.
-pub const LEG: Colour = Colour::srgb(0x5F, 0x6B, 0x78);
+pub const LEG: Colour = Colour::srgb(0x6E, 0x6C, 0x68);
 /// The joints at either end of the legs.
-pub const JOINT: Colour = Colour::srgb(0x2B, 0x2F, 0x35);
+pub const JOINT: Colour = Colour::srgb(0x2E, 0x2D, 0x2B);
 /// The common centre of mass: its marker and its path.
 pub const COM: Colour = Colour::srgb(0xE0, 0x1A, 0x84);
 /// The dark ring around the COM marker and its dashed drop line.

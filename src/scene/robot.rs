@@ -35,6 +35,20 @@ const PLATFORM_HALF_SIDE_M: f32 = 0.024;
 pub const COM_RADIUS_M: f32 = 0.017;
 pub(crate) const COM_OUTLINE_RADIUS_M: f32 = 0.0215;
 const GHOST_ALPHA: u8 = 110;
+/// A ghost's parts are thinner than the solid robot's by this factor. Where the two robots
+/// stand in the same place (they start and end together), the see-through ghost's bars lay
+/// over the solid robot's and tinted them in the baseline's blue, and a newcomer took the solid
+/// robot for the blue case. Thinner, the ghost hides inside the solid robot there and shows
+/// only where its pose differs, which is what it is drawn for.
+const GHOST_THICKNESS: f32 = 0.7;
+
+/// How thick `look`'s parts are against the solid robot's.
+fn thickness(look: RobotLook) -> f32 {
+    match look {
+        RobotLook::Solid => 1.0,
+        RobotLook::Ghost => GHOST_THICKNESS,
+    }
+}
 
 fn unit(axis: usize) -> Vec3 {
     Vec3::AXES[axis]
@@ -58,12 +72,13 @@ fn tint(part: Colour, look: RobotLook, accent: Colour) -> Colour {
 /// Adds the moving parts of one robot (rails are shared and added once by the builder).
 pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: RobotLook) {
     let p = pose.platform;
+    let scale = thickness(look);
     for axis in 0..3 {
         let b = unit(axis) * pose.actuators[axis];
         scene.solids.push(Solid::cuboid(
             b,
             Mat3::IDENTITY,
-            swizzle_half_extents(axis),
+            swizzle_half_extents(axis) * scale,
             tint(palette::SLIDER, look, accent),
         ));
         let w = crossbar_direction(axis) * PARALLELOGRAM_HALF_WIDTH_M;
@@ -72,7 +87,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
                 Shape::Cylinder,
                 b + side * w,
                 p + side * w,
-                BAR_RADIUS_M,
+                BAR_RADIUS_M * scale,
                 tint(palette::LEG, look, accent),
             ));
         }
@@ -81,7 +96,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
                 Shape::Cylinder,
                 end - w,
                 end + w,
-                CROSSBAR_RADIUS_M,
+                CROSSBAR_RADIUS_M * scale,
                 tint(palette::LEG, look, accent),
             ));
             if look == RobotLook::Solid {
@@ -98,7 +113,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
     scene.solids.push(Solid::cuboid(
         p,
         Mat3::IDENTITY,
-        Vec3::splat(PLATFORM_HALF_SIDE_M),
+        Vec3::splat(PLATFORM_HALF_SIDE_M * scale),
         tint(accent, look, accent),
     ));
     add_com_marker(scene, pose.com, look);
