@@ -31,6 +31,8 @@ const LEGEND_MIN_VIEW_PT: f32 = 480.0;
 /// Below this 3D-view height (points) presentation shows no key: its four lines took a third
 /// of a 70 pt view. The headline names the cases in their colours.
 const PRESENTATION_KEY_MIN_VIEW_PT: f32 = 150.0;
+/// The phone's short key, in points: egui's body text, as the rest of the phone's words.
+const NARROW_KEY_PT: f32 = 14.0;
 
 impl OrthoglideApp {
     /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
@@ -265,10 +267,11 @@ impl OrthoglideApp {
         )
     }
 
-    /// The projector's key to the picture, one line per thing shown, each case's name in its
-    /// colour: the robots themselves are grey, so the names tie each to its curve and arrow.
-    fn presentation_key(&self) -> egui::text::LayoutJob {
-        let font = egui::FontId::proportional(Layout::Presentation.small_text_pt());
+    /// The short key to the picture (a projector's, a phone's), one line per thing shown, each
+    /// case's name in its colour: the robots themselves are grey, so the names tie each to its
+    /// curve and arrow.
+    fn short_key(&self, font_pt: f32) -> egui::text::LayoutJob {
+        let font = egui::FontId::proportional(font_pt);
         let mut job = egui::text::LayoutJob::default();
         let mut add = |text: &str, colour: palette::Colour| {
             job.append(
@@ -304,6 +307,38 @@ impl OrthoglideApp {
         job
     }
 
+    /// A phone's key: a button at the view's bottom left that opens the short key above it.
+    fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect) {
+        let open = self.screen.legend_open.unwrap_or(false);
+        let mut toggled = false;
+        egui::Area::new(egui::Id::unique("phone key"))
+            .pivot(Align2::LEFT_BOTTOM)
+            .fixed_pos(rect.left_bottom() + Vec2::new(6.0, -6.0))
+            .order(egui::Order::Middle)
+            .show(ctx, |ui| {
+                if open {
+                    let key = self.short_key(NARROW_KEY_PT);
+                    egui::Frame::new()
+                        .fill(egui::Color32::from_white_alpha(220))
+                        .corner_radius(4.0)
+                        .inner_margin(4.0)
+                        .show(ui, |ui| {
+                            // One line per thing: wrapped to the area's first guess at its
+                            // width, the key came out a word per line.
+                            ui.add(egui::Label::new(key).wrap_mode(egui::TextWrapMode::Extend))
+                        });
+                }
+                let label = if open { "Hide key" } else { "Key" };
+                toggled = ui
+                    .button(label)
+                    .on_hover_text("Show or hide which robot is which case")
+                    .clicked();
+            });
+        if toggled {
+            self.screen.legend_open = Some(!open);
+        }
+    }
+
     /// The dismissable hint at the top left, the axes at the top right and the legend at the
     /// bottom left of the view.
     fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
@@ -316,17 +351,18 @@ impl OrthoglideApp {
             axes::paint_axes(&ui.painter_at(rect), rect, camera, 14.0, scene.background);
         }
         self.first_look_hint(&ctx, rect, hinting);
-        // On a phone the legend would cover the robot; its colours are in the charts' legends.
         // On a projector a short key says which robot is which, in the view's top left corner:
         // the camera frames the robot in the middle, and a strip along the bottom covered its
-        // base.
+        // base. On a phone the full legend would cover the robot: the short key waits behind a
+        // button, as nothing else on a phone says which robot is which case.
         match self.screen.layout {
-            Layout::Narrow => {}
+            Layout::Narrow => self.narrow_key(&ctx, rect),
             // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley = painter.layout_job(self.presentation_key());
+                let galley =
+                    painter.layout_job(self.short_key(Layout::Presentation.small_text_pt()));
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));

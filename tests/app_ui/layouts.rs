@@ -441,3 +441,42 @@ fn a_layout_said_to_be_settled_is_the_one_the_next_frame_shows() {
         }
     }
 }
+
+#[test]
+fn a_phone_opens_a_key_to_which_robot_is_which() {
+    // Without it nothing on a phone said which robot was which case: the wide layout's legend
+    // would cover the robot, and the charts' colour line names curves, not robots.
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("", (390.0, 844.0), Some(sink.clone()));
+    harness.run_steps(6);
+    let said = "solid: com-line/bang-bang";
+    assert!(
+        harness.query_by_label_contains(said).is_none(),
+        "open at first"
+    );
+    harness.get_by_label("Key").click();
+    harness.run_steps(3);
+    let key = harness.get_by_label_contains(said).rect();
+    assert!(
+        harness
+            .get_by_label_contains("translucent: platform-line/quintic")
+            .rect()
+            == key
+    );
+    // Inside the view, and wholly on the phone's screen.
+    let [x, y, w, h] = rect(&summary(&sink)["viewport_px"]);
+    assert!(
+        f64::from(key.left()) >= x
+            && f64::from(key.right()) <= (x + w).min(390.0)
+            && f64::from(key.top()) >= y
+            && f64::from(key.bottom()) <= y + h,
+        "the key {key:?} outside the view {:?}",
+        [x, y, w, h]
+    );
+    harness.get_by_label("Hide key").click();
+    harness.run_steps(3);
+    assert!(
+        harness.query_by_label_contains(said).is_none(),
+        "closed again"
+    );
+}
