@@ -89,14 +89,14 @@ fn room_beside(bands: &Bands, component: usize, value_range: (f64, f64)) -> (f64
 /// Each component's letter place, or `None` where a chart has no samples in `room`'s times.
 ///
 /// A component's best sample is the one with the most room on both sides of its curves (up to
-/// a letter and a half's worth each): on the letter's side for the letter, and on the other side so
-/// that no curve near below a letter written above its own reads as the letter's. A tie goes
-/// to the sample nearer four fifths of the way, where a reader's eye ends a curve, and not the
-/// middle, where the time cursor stands when the app opens; room is rounded to a tenth of a
-/// letter for the tie, so that a flat stretch does not hand the letter to the plot's edge by a
-/// rounding error. Each letter takes a
-/// time of its own, a letter and a half wide apart, so that no two share a gap between curves;
-/// the component with the least room chooses first, as it has the fewest good places.
+/// a letter and a half's worth each): on the letter's side for the letter, and on the other
+/// side so that no curve close under a letter written above its own reads as the letter's.
+/// A tie goes to the sample nearer four fifths of the way, where a reader's eye ends a curve,
+/// and not the middle, where the time cursor stands when the app opens; room is rounded to a
+/// tenth of a letter for the tie, so that a flat stretch does not hand the letter to the plot's
+/// edge by a rounding error. Each letter takes a time of its own, a letter and a half wide
+/// apart, so that no two share a gap between curves; the component with the least room chooses
+/// first, as it has the fewest good places.
 pub(super) fn letter_places(samples: &[Bands], room: LetterRoom) -> [Option<LetterPlace>; 3] {
     let (width, height) = room.size;
     let cap = 1.5 * (height + room.lift);
