@@ -281,7 +281,9 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         }
     }
     scene.legend.push(LegendEntry {
-        text: "common centre of mass".into(),
+        // Named as the view labels it: "COM" over the ball, and "common centre of mass" here,
+        // left a newcomer to match the two.
+        text: "COM: the common centre of mass".into(),
         colour: palette::COM,
         swatch: Swatch::Marker,
     });
