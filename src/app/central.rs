@@ -310,30 +310,27 @@ impl OrthoglideApp {
     /// A phone's key: a button at the view's bottom left that opens the short key above it.
     fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect) {
         let open = self.screen.legend_open.unwrap_or(false);
-        let mut toggled = false;
-        egui::Area::new(egui::Id::unique("phone key"))
-            .pivot(Align2::LEFT_BOTTOM)
-            .fixed_pos(rect.left_bottom() + Vec2::new(6.0, -6.0))
-            .order(egui::Order::Middle)
-            .show(ctx, |ui| {
-                if open {
-                    let key = self.short_key(NARROW_KEY_PT);
-                    egui::Frame::new()
-                        .fill(egui::Color32::from_white_alpha(220))
-                        .corner_radius(4.0)
-                        .inner_margin(4.0)
-                        .show(ui, |ui| {
-                            // One line per thing: wrapped to the area's first guess at its
-                            // width, the key came out a word per line.
-                            ui.add(egui::Label::new(key).wrap_mode(egui::TextWrapMode::Extend))
-                        });
-                }
-                let label = if open { "Hide key" } else { "Key" };
-                toggled = ui
-                    .button(label)
-                    .on_hover_text("Show or hide which robot is which case")
-                    .clicked();
-            });
+        let key = open.then(|| self.short_key(NARROW_KEY_PT));
+        let button = FoldingKey {
+            id: "phone key",
+            corner: rect.left_bottom() + Vec2::new(6.0, -6.0),
+            closed_label: "Key",
+            hover: "Show or hide which robot is which case",
+            // A finger's button, as the phone's other controls.
+            small: false,
+        };
+        let toggled = button.show(ctx, open, |ui| {
+            let Some(key) = key else { return };
+            egui::Frame::new()
+                .fill(egui::Color32::from_white_alpha(220))
+                .corner_radius(4.0)
+                .inner_margin(4.0)
+                .show(ui, |ui| {
+                    // One line per thing: wrapped to the area's first guess at its width, the
+                    // key came out a word per line.
+                    ui.add(egui::Label::new(key).wrap_mode(egui::TextWrapMode::Extend))
+                });
+        });
         if toggled {
             self.screen.legend_open = Some(!open);
         }
@@ -374,29 +371,48 @@ impl OrthoglideApp {
                     .screen
                     .legend_open
                     .unwrap_or(rect.height() >= LEGEND_MIN_VIEW_PT);
-                let mut toggled = false;
-                egui::Area::new(egui::Id::unique("3d legend"))
-                    .pivot(Align2::LEFT_BOTTOM)
-                    .fixed_pos(rect.left_bottom() + Vec2::new(8.0, -8.0))
-                    .order(egui::Order::Middle)
-                    .show(&ctx, |ui| {
-                        if open {
-                            overlay::legend(ui, scene, 11.0);
-                        }
-                        let label = if open {
-                            "Hide key"
-                        } else {
-                            "Key: what the colours mean"
-                        };
-                        toggled = ui
-                            .small_button(label)
-                            .on_hover_text("Show or hide what the colours, beads and tube are")
-                            .clicked();
-                    });
+                let button = FoldingKey {
+                    id: "3d legend",
+                    corner: rect.left_bottom() + Vec2::new(8.0, -8.0),
+                    closed_label: "Key: what the colours mean",
+                    hover: "Show or hide what the colours, beads and tube are",
+                    small: true,
+                };
+                let toggled = button.show(&ctx, open, |ui| overlay::legend(ui, scene, 11.0));
                 if toggled {
                     self.screen.legend_open = Some(!open);
                 }
             }
         }
+    }
+}
+
+/// A key to the 3D view folded behind a button at its bottom left, the key above the button
+/// while open.
+struct FoldingKey {
+    id: &'static str,
+    corner: egui::Pos2,
+    closed_label: &'static str,
+    hover: &'static str,
+    small: bool,
+}
+
+impl FoldingKey {
+    /// Draws the button, and `key` above it when `open`; whether the button was pressed.
+    fn show(self, ctx: &egui::Context, open: bool, key: impl FnOnce(&mut egui::Ui)) -> bool {
+        egui::Area::new(egui::Id::unique(self.id))
+            .pivot(Align2::LEFT_BOTTOM)
+            .fixed_pos(self.corner)
+            .order(egui::Order::Middle)
+            .show(ctx, |ui| {
+                if open {
+                    key(ui);
+                }
+                let label = if open { "Hide key" } else { self.closed_label };
+                let button = egui::Button::new(label);
+                let button = if self.small { button.small() } else { button };
+                ui.add(button).on_hover_text(self.hover).clicked()
+            })
+            .inner
     }
 }

@@ -486,18 +486,18 @@ fn every_screen_at_rest_stops_asking_for_frames() {
     // A frame whose layout moved asks for the next one at once; were some screen never to
     // settle (a scroll bar that comes and goes, a panel that feeds back on its content), the
     // app would draw without end on a still picture, a laptop's battery the cost.
-    let screens: [(&str, (f32, f32), Option<&str>); 7] = [
-        ("", (1400.0, 900.0), None),
-        ("", (1400.0, 900.0), Some("Compare all profiles")),
-        ("", (1400.0, 900.0), Some("Map")),
-        ("", (1024.0, 768.0), Some("Explain")),
-        ("", (390.0, 844.0), None),
-        ("", (390.0, 844.0), Some("Parameters")),
-        ("", (844.0, 390.0), None),
+    let screens: [((f32, f32), Option<&str>); 7] = [
+        ((1400.0, 900.0), None),
+        ((1400.0, 900.0), Some("Compare all profiles")),
+        ((1400.0, 900.0), Some("Map")),
+        ((1024.0, 768.0), Some("Explain")),
+        ((390.0, 844.0), None),
+        ((390.0, 844.0), Some("Parameters")),
+        ((844.0, 390.0), None),
     ];
-    for (query, size, click) in screens {
+    for (size, click) in screens {
         let sink = SummarySink::default();
-        let mut harness = sized_harness(query, size, Some(sink.clone()));
+        let mut harness = sized_harness("", size, Some(sink.clone()));
         harness.run_steps(4);
         if let Some(label) = click {
             harness.get_by_label(label).click();
