@@ -11,7 +11,7 @@ use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
 use crate::ui::{colour32, wording};
 
 /// A chart's time axis in CSS pixels: a point is `zoom` of them.
-fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
+pub(super) fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
     TimeAxis {
         left_x: axis.left_x * zoom,
         right_x: axis.right_x * zoom,
@@ -161,67 +161,25 @@ impl OrthoglideApp {
         });
     }
 
-    /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
-    /// beside the 3D view.
-    pub(super) fn presentation_bottom(&mut self, ui: &mut egui::Ui) {
-        let beside = self.screen.chart_beside;
-        egui::Panel::bottom("playback").show(ui, |ui| {
-            self.playback_bar(ui);
-            if !beside {
-                let height = chart_height(ui);
-                self.presentation_chart(ui, height);
-            }
-        });
-    }
-
-    /// The one chart a projector audience needs, `height` points tall: |F|(t) of both cases,
-    /// with the cursor.
-    pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui, height: f32) {
-        let cases = charts::case_series(&self.solution);
-        let top = ui.cursor().min;
-        // The headline above names both cases in their colours.
-        let chart = Chart::new(ChartKind::ForceMagnitude)
-            .cursor(self.view.time_s)
-            .height(height)
-            .scrubbable()
-            .without_legend()
-            .show(ui, &cases);
-        self.screen.report.force_time_axis =
-            Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
-        let scrubbed = chart.scrubbed_s;
-        let area = egui::Rect::from_min_max(top, ui.min_rect().max);
-        self.screen.report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
-        drop(cases);
-        if let Some(t) = scrubbed {
-            self.view.time_s = t.clamp(0.0, self.settings.duration_s);
-        }
-    }
-
-    fn charts(&mut self, ui: &mut egui::Ui) {
-        let headline = if self.screen.layout == Layout::Narrow {
-            18.0
-        } else {
-            26.0
-        };
+    /// The charts, with `reset` (the tab row's *Reset zoom* clicked) showing the whole motion
+    /// again.
+    fn charts(&mut self, ui: &mut egui::Ui, mut reset: bool) {
+        let narrow = self.screen.layout == Layout::Narrow;
+        let headline = if narrow { 18.0 } else { 26.0 };
         self.reductions(ui, headline, false);
-        let mut reset = false;
         ui.horizontal_wrapped(|ui| {
             // On a phone the seven checkboxes took three rows of finger-sized controls and
-            // pushed the first chart below the panel's fold: there they wait in a menu.
-            if self.screen.layout == Layout::Narrow {
+            // pushed the first chart below the panel's fold: there they wait in a menu, and
+            // *Reset zoom* follows it (the tab row has no room left for it).
+            if narrow {
                 let (shown, all) = (self.bottom.chart_kinds.len(), ChartKind::ALL.len());
                 ui.menu_button(format!("Choose charts ({shown} of {all})"), |ui| {
                     self.chart_checkboxes(ui);
                 });
+                reset |= reset_zoom_button(ui);
             } else {
                 self.chart_checkboxes(ui);
             }
-            reset = ui
-                .button("Reset zoom")
-                .on_hover_text(
-                    "Click or drag in a chart to scrub; Ctrl + wheel zooms; this shows the whole motion again",
-                )
-                .clicked();
         });
         let cases = charts::case_series(&self.solution);
         let kinds: Vec<ChartKind> = ChartKind::ALL
@@ -234,7 +192,6 @@ impl OrthoglideApp {
         // Side by side (stacked on a phone), sharing the time axis and cursor. The height follows
         // the window, not the panel: a panel sized by charts sized by the panel would feed back
         // on itself.
-        let narrow = self.screen.layout == Layout::Narrow;
         let width = if narrow {
             ui.available_width()
         } else {
@@ -326,89 +283,39 @@ impl OrthoglideApp {
 
     pub(super) fn bottom(&mut self, ui: &mut egui::Ui) {
         self.playback_bar(ui);
+        let mut reset_zoom = false;
         ui.horizontal(|ui| {
-            let tab = &mut self.view.tab;
-            choice(ui, tab, BottomTab::Charts, "Charts")
-                .on_hover_text("Shaking force, moment and actuators over time");
-            choice(ui, tab, BottomTab::Ranking, "Compare all profiles").on_hover_text(
-                "Rank every profile in both planning modes by peak force and moment",
-            );
-            choice(ui, tab, BottomTab::Map, "Map").on_hover_text(
-                "Where in the workspace balancing pays off, and what an unplanned payload costs",
-            );
+            // At the row's far end, where the tabs leave room: under the checkboxes, at 1024 px
+            // it took a row of its own from the charts.
+            if self.view.tab == BottomTab::Charts && self.screen.layout != Layout::Narrow {
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    reset_zoom = reset_zoom_button(ui);
+                    ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                        self.tabs(ui);
+                    });
+                });
+            } else {
+                self.tabs(ui);
+            }
         });
         match self.view.tab {
-            BottomTab::Charts => self.charts(ui),
+            BottomTab::Charts => self.charts(ui, reset_zoom),
             BottomTab::Ranking => self.ranking_view(ui),
             BottomTab::Map => self.map_view(ui),
         }
     }
 
-    /// The headline and a live readout of |F| of each case at the playback time: the chart
-    /// cursor's value, to the millinewton like its labels (at t = 0 both cases have 0.003 N,
-    /// which two decimals showed as a bare 0.00).
-    pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
-        self.reductions(ui, 30.0, true);
-        let readings: Vec<String> = self
-            .solution
-            .cases
-            .iter()
-            .map(|case| {
-                let force =
-                    charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
-                        .unwrap_or(0.0);
-                format!("{} {} N   ", case.name, wording::measured(force))
-            })
-            .collect();
-        // One line at any width: smaller type rather than a value wrapped away from its name.
-        let line = format!("|F| now: {}", readings.concat());
-        let wanted_pt = 20.0;
-        // The labels' spacing does not shrink with the type.
-        let spacing_pt = ui.spacing().item_spacing.x * readings.len() as f32;
-        let line_pt = text_width_pt(ui, &line, wanted_pt);
-        let size = shrunk_to(wanted_pt, line_pt, room_pt(ui) - spacing_pt, 9.0);
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("|F| now:").size(size));
-            for (index, reading) in readings.into_iter().enumerate() {
-                ui.label(
-                    RichText::new(reading)
-                        .size(size)
-                        .strong()
-                        .color(colour32(palette::case_text_colour(index))),
-                );
-            }
-        });
-        // A stand has no one to say what the method is: the kiosk says it in a line, where both
-        // robots it speaks of are shown and the line fits (on two lines it took from the view).
-        let caption = (self.view.kiosk && self.view.show_both)
-            .then(|| kiosk_caption(&self.settings))
-            .flatten();
-        if let Some(caption) = caption {
-            let (wanted_pt, least_pt, room) = (16.0, 10.0, room_pt(ui));
-            // One layout: a line's width scales with its type size.
-            let width_pt = text_width_pt(ui, caption, wanted_pt);
-            if width_pt * least_pt / wanted_pt <= room {
-                let size = shrunk_to(wanted_pt, width_pt, room, least_pt);
-                ui.label(
-                    RichText::new(caption)
-                        .size(size)
-                        .color(colour32(palette::TEXT)),
-                );
-            }
-        }
+    /// The bottom panel's tabs.
+    fn tabs(&mut self, ui: &mut egui::Ui) {
+        let tab = &mut self.view.tab;
+        choice(ui, tab, BottomTab::Charts, "Charts")
+            .on_hover_text("Shaking force, moment and actuators over time");
+        choice(ui, tab, BottomTab::Ranking, "Compare all profiles")
+            .on_hover_text("Rank every profile in both planning modes by peak force and moment");
+        choice(ui, tab, BottomTab::Map, "Map").on_hover_text(
+            "Where in the workspace balancing pays off, and what an unplanned payload costs",
+        );
     }
-}
-
-/// The kiosk's line on the method, where the cases are the paper's two planning modes: the
-/// baseline moves its platform on a line, the compared case its centre of mass.
-fn kiosk_caption(settings: &super::settings::Settings) -> Option<&'static str> {
-    use crate::physics::PlanningMode;
-    let [baseline, compared] = &settings.cases;
-    (baseline.mode == PlanningMode::PlatformLine && compared.mode == PlanningMode::ComLine)
-        .then_some(
-            "The solid robot moves its centre of mass (the magenta ball) on a straight line, the \
-         translucent one its platform: the lower |F|, the less the robot shakes its base.",
-        )
 }
 
 /// The font size at which `text` fits the rest of the row: `wanted_pt`, or smaller down to
@@ -423,7 +330,7 @@ fn fitted_size(ui: &egui::Ui, text: &str, wanted_pt: f32, least_pt: f32) -> f32 
 }
 
 /// The size at which text `width_pt` wide at `wanted_pt` fits `room_pt`, not under `least_pt`.
-fn shrunk_to(wanted_pt: f32, width_pt: f32, room_pt: f32, least_pt: f32) -> f32 {
+pub(super) fn shrunk_to(wanted_pt: f32, width_pt: f32, room_pt: f32, least_pt: f32) -> f32 {
     if width_pt <= room_pt || width_pt <= 0.0 {
         wanted_pt
     } else {
@@ -433,7 +340,7 @@ fn shrunk_to(wanted_pt: f32, width_pt: f32, room_pt: f32, least_pt: f32) -> f32 
 }
 
 /// `text`'s width on one line at `size_pt`, in points.
-fn text_width_pt(ui: &egui::Ui, text: &str, size_pt: f32) -> f32 {
+pub(super) fn text_width_pt(ui: &egui::Ui, text: &str, size_pt: f32) -> f32 {
     ui.painter()
         .layout_no_wrap(
             text.to_owned(),
@@ -446,6 +353,15 @@ fn text_width_pt(ui: &egui::Ui, text: &str, size_pt: f32) -> f32 {
 
 /// The rest of the current row, in points (a wrapping layout offers the next row's whole width
 /// as available).
-fn room_pt(ui: &egui::Ui) -> f32 {
+pub(super) fn room_pt(ui: &egui::Ui) -> f32 {
     ui.max_rect().right() - ui.cursor().left()
+}
+
+/// *Reset zoom*, which shows the whole motion again in every chart; whether it was clicked.
+fn reset_zoom_button(ui: &mut egui::Ui) -> bool {
+    ui.button("Reset zoom")
+        .on_hover_text(
+            "Click or drag in a chart to scrub; Ctrl + wheel zooms; this shows the whole motion again",
+        )
+        .clicked()
 }

@@ -13,6 +13,7 @@ mod layout;
 mod map_view;
 pub mod platform;
 mod playback;
+mod presentation;
 mod quality;
 pub mod ranking;
 mod ranking_view;

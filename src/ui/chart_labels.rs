@@ -4,7 +4,7 @@
 
 use egui_plot::PlotPoint;
 
-use super::chart_marks::{CursorValue, Extreme, PEAK_MARKER_RADIUS_PT};
+use super::chart_marks::{self, CursorValue, Extreme, PEAK_MARKER_RADIUS_PT};
 use super::charts::{CaseSeries, ChartKind};
 use super::halo_label::HaloLabel;
 use super::{colour32, wording};
@@ -13,7 +13,7 @@ use crate::physics::Sample;
 mod constant;
 mod stacking;
 
-use constant::{Side, constant_label_place};
+use constant::{ConstantCurve, LabelWidths, Side, constant_label_place};
 use stacking::{CursorZone, LabelRoom, MarkerBox, stack_labels};
 
 /// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
@@ -114,6 +114,22 @@ impl CursorLabels {
             (false, false) => room_right >= room_left,
             (fits_right, _) => fits_right,
         };
+        Self::moved_in(t_s, right, width_s, time_s)
+    }
+
+    /// On the `right` (or left) side of the cursor, where they fit there inside the plot's
+    /// `time_s`; `None` where they would run past its edge.
+    pub(super) fn on_side(t_s: f64, right: bool, width_s: f64, time_s: (f64, f64)) -> Option<Self> {
+        let room_s = if right {
+            time_s.1 - t_s
+        } else {
+            t_s - time_s.0
+        };
+        (room_s >= width_s).then(|| Self::moved_in(t_s, right, width_s, time_s))
+    }
+
+    /// On the given side, moved in to end at the plot's edge where they would run past it.
+    fn moved_in(t_s: f64, right: bool, width_s: f64, time_s: (f64, f64)) -> Self {
         let from_s = if right {
             t_s.min(time_s.1 - width_s)
         } else {
@@ -193,6 +209,9 @@ pub(super) struct PeakLabel {
     /// Whether it was placed with the peak markers left out of account (no place cleared
     /// them), and is drawn over them.
     over_markers: bool,
+    /// Its lines of text: two for a constant curve's label that no other curve left room for on
+    /// one.
+    lines: u32,
 }
 
 impl PeakLabel {
@@ -207,13 +226,24 @@ impl PeakLabel {
         label_span_s(self.time_s, self.anchor, self.width_s)
     }
 
-    /// Its lower edge, for a label `height` tall: its anchor's value, or a height under it for a
-    /// label that hangs below its curve.
+    /// Its lower edge, for lines `height` tall: its anchor's value, or its height under it for
+    /// a label that hangs below its curve.
     fn bottom(&self, height: f64) -> f64 {
         match self.anchor.y() {
-            egui::Align::Min => self.value - height,
+            egui::Align::Min => self.value - self.height(height),
             _ => self.value,
         }
+    }
+
+    /// Its upper edge, for lines `height` tall.
+    fn top(&self, height: f64) -> f64 {
+        self.bottom(height) + self.height(height)
+    }
+
+    /// Its height, for lines `height` tall (each with its halo: a little more than two lines
+    /// take).
+    fn height(&self, height: f64) -> f64 {
+        f64::from(self.lines) * height
     }
 }
 
@@ -229,8 +259,8 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
 
 /// Every case's peak (or constant) label on one chart, kept clear of the cursor's labels, of
 /// each other and of the legend, `legend_pt` tall at the plot's top (`stack_labels`): once per
-/// chart and frame, not once per case drawn. A case whose cursor value reads its peak, or whose
-/// curve is constant, gets none: the cursor's label says "peak" or "constant" for it.
+/// chart and frame, not once per case drawn. A case whose cursor value reads its peak gets none:
+/// the cursor's label says "peak" for it.
 pub(super) fn peak_labels(
     plot: &egui_plot::PlotUi,
     (kind, legend_pt): (ChartKind, f32),
@@ -239,21 +269,22 @@ pub(super) fn peak_labels(
     duration_s: f64,
     cursor_values: Option<(&[CursorValue], CursorLabels)>,
 ) -> Vec<Option<PeakLabel>> {
-    let cursor = cursor_values
-        .and_then(|(values, labels)| CursorZone::around(labels, values.iter().map(|v| v.value)));
+    let cursor = cursor_values.and_then(|(values, labels)| {
+        let labelled = values.iter().filter(|v| v.labelled());
+        CursorZone::around(labels, labelled.map(|v| v.value))
+    });
     let read_at_cursor: Vec<usize> = cursor_values
         .iter()
-        .flat_map(|(values, _)| {
-            values
-                .iter()
-                .filter(|v| v.reads_extreme)
-                .map(|v| v.case_index)
-        })
+        .flat_map(|(values, _)| values.iter().filter(|v| v.reads_peak).map(|v| v.case_index))
         .collect();
+    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
+    let widest_curve_pt = chart_marks::curve_width_pt(kind, 0, cases.len());
     let placing = Placing {
         kind,
         duration_s,
         cursor: cursor.map(|zone| zone.labels),
+        curve_half_width: 0.5 * f64::from(widest_curve_pt) * per_pt_value,
+        stroke_s: f64::from(widest_curve_pt) * per_pt_s,
     };
     let mut labels: Vec<Option<PeakLabel>> = cases
         .iter()
@@ -274,7 +305,6 @@ pub(super) fn peak_labels(
         })
         .collect();
     let bounds = plot.plot_bounds();
-    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
     let legend = f64::from(legend_pt) * per_pt_value;
     // A point's margin round each diamond.
     let marker_half_pt = PEAK_MARKER_RADIUS_PT + 1.0;
@@ -309,6 +339,9 @@ struct Placing {
     kind: ChartKind,
     duration_s: f64,
     cursor: Option<CursorLabels>,
+    /// Half the widest curve's width, in values, and its width in seconds.
+    curve_half_width: f64,
+    stroke_s: f64,
 }
 
 /// A case's peak label above its marker (a constant curve's where no other curve crosses it),
@@ -324,27 +357,41 @@ fn peak_label(
         kind,
         duration_s,
         cursor,
+        ..
     } = *placing;
     let (_, value, unit) = kind.peak(case.summary)?;
-    let (marker_s, text, width_s, side) = match extreme {
+    let (label_s, anchor, text, width_s, side, lines) = match extreme {
         Extreme::Peak { time_s, value } => {
             let text = format!("peak {} {unit}", wording::measured(value));
             let width_s = label_width_s(plot, &text);
-            (time_s, text, width_s, Side::Above)
+            let (label_s, anchor) = peak_label_place(time_s, cursor, duration_s);
+            (label_s, anchor, text, width_s, Side::Above, 1)
         }
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
-        // and the cursor is not.
+        // and the cursor is not (so it is not moved from the cursor's way as a peak's is).
         Extreme::Constant { value } => {
-            let text = format!("constant {} {unit}", wording::measured(value));
-            let width_s = label_width_s(plot, &text);
-            let floor = plot.plot_bounds().min()[1].max(0.0);
-            let curve = (value, label_height(plot), floor);
-            let (place, side) =
-                constant_label_place(kind, others, curve, width_s, cursor, duration_s);
-            (place, text, width_s, side)
+            let (word, figure) = ("constant", format!("{} {unit}", wording::measured(value)));
+            let widths = LabelWidths {
+                one_line_s: label_width_s(plot, &format!("{word} {figure}")),
+                two_lines_s: label_width_s(plot, word).max(label_width_s(plot, &figure)),
+            };
+            let curve = ConstantCurve {
+                value,
+                height: label_height(plot),
+                floor: plot.plot_bounds().min()[1].max(0.0),
+                curve_half_width: placing.curve_half_width,
+                stroke_s: placing.stroke_s,
+            };
+            let place = constant_label_place(kind, others, curve, widths, cursor, duration_s);
+            let anchor = egui::Align2([place.anchor_x, egui::Align::Max]);
+            let (text, width_s) = if place.lines == 2 {
+                (format!("{word}\n{figure}"), widths.two_lines_s)
+            } else {
+                (format!("{word} {figure}"), widths.one_line_s)
+            };
+            (place.time_s, anchor, text, width_s, place.side, place.lines)
         }
     };
-    let (label_s, anchor) = peak_label_place(marker_s, cursor, duration_s);
     let bounds = plot.plot_bounds();
     let anchor = kept_inside(label_s, anchor, width_s, (bounds.min()[0], bounds.max()[0]));
     // Clear of the marker by screen points, not by a share of the value: the larger type of a
@@ -361,6 +408,7 @@ fn peak_label(
         value,
         anchor,
         over_markers: false,
+        lines,
     })
 }
 

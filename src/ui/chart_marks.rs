@@ -9,6 +9,10 @@ use super::halo_label::HaloLabel;
 use super::{colour32, wording};
 use crate::physics::Sample;
 
+mod cursor_sides;
+
+use cursor_sides::{LabelRoom, ValueLabel, place_beside};
+
 /// Points drawn per line: more than a chart is pixels wide buys nothing but frame time.
 const MAX_POINTS_PER_LINE: usize = 500;
 
@@ -189,22 +193,32 @@ pub(super) fn draw_cursor_line(plot: &mut egui_plot::PlotUi, t_s: f64) {
     );
 }
 
-/// One case's value at the cursor and the words of its label.
+/// One case's value at the cursor and the words of its label, if it has one.
 pub(super) struct CursorValue<'a> {
     case: &'a CaseSeries<'a>,
     /// The case's place among the chart's cases.
     pub(super) case_index: usize,
     pub(super) value: f64,
-    /// Whether the label says what the chart's own label of this case would, "peak" where the
-    /// cursor reads the peak (`cursor_reads_peak`) or "constant" on a constant curve: that
-    /// label is then left out (a flat curve read "1.314 N" at the cursor and "constant 1.314 N"
-    /// a little further along, twice the same figure).
-    pub(super) reads_extreme: bool,
-    text: String,
+    /// Whether the label says "peak", as the chart's own label of this case would where the
+    /// cursor reads the peak (`cursor_reads_peak`): that label is then left out.
+    pub(super) reads_peak: bool,
+    /// None on a constant curve: its value is the same all along, and its "constant" label
+    /// says it where no other curve crosses. Written beside the cursor, it had to stand where
+    /// the cursor was, and a steep curve ran through "constant 1.314 N" there.
+    text: Option<String>,
+    /// Whether its label stands above its point (`cursor_labels` decides).
+    above: bool,
+}
+
+impl CursorValue<'_> {
+    /// Whether a label is written beside its dot.
+    pub(super) fn labelled(&self) -> bool {
+        self.text.is_some()
+    }
 }
 
 /// Each case's value at the cursor at `t_s` on a magnitude chart (none on a chart of
-/// components), its label saying "peak" where the cursor reads the peak, and "constant" on a
+/// components), its label saying "peak" where the cursor reads the peak, and none on a
 /// constant curve.
 pub(super) fn cursor_values<'a>(
     kind: ChartKind,
@@ -223,75 +237,90 @@ pub(super) fn cursor_values<'a>(
         .filter_map(|(case_index, (case, extreme))| {
             let value = value_at(case.samples, kind, t_s)?;
             let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
-            let word = match *extreme {
-                Some(Extreme::Constant { .. }) => "constant ",
-                Some(peak)
-                    if cursor_reads_peak(case.samples, kind, peak, Some(t_s), duration_s) =>
-                {
-                    "peak "
-                }
-                _ => "",
-            };
-            let reads_extreme = !word.is_empty();
-            let text = format!("{word}{} {unit}", wording::measured(value));
+            let constant = matches!(extreme, Some(Extreme::Constant { .. }));
+            let reads_peak = extreme.is_some_and(|peak| {
+                cursor_reads_peak(case.samples, kind, peak, Some(t_s), duration_s)
+            });
+            let word = if reads_peak { "peak " } else { "" };
+            let text = (!constant).then(|| format!("{word}{} {unit}", wording::measured(value)));
             Some(CursorValue {
                 case,
                 case_index,
                 value,
-                reads_extreme,
+                reads_peak,
                 text,
+                above: true,
             })
         })
         .collect()
 }
 
-/// Where `values`' labels go beside the cursor at `t_s`: as wide as the widest, clear of the
-/// line, on the side where they fit inside the plot.
+/// Where `values`' labels go beside the cursor at `t_s`: clear of the line, on a side where
+/// they fit inside the plot, each above or below its point, where the curves cross them least
+/// (`cursor_sides::place_beside`); each value's `above` is set here.
 pub(super) fn cursor_labels(
     plot: &egui_plot::PlotUi,
-    values: &[CursorValue],
+    (kind, cases): (ChartKind, &[CaseSeries]),
+    values: &mut [CursorValue],
     t_s: f64,
     duration_s: f64,
 ) -> CursorLabels {
-    let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
-    // Measured with every digit as 0 (a text face's digits are about one width): the value
-    // changes every frame of a playback, and laying out a new text each frame only to measure
-    // it cost 8.5 MB of wasm memory in the kiosk soak (13.1 MB before, 21.6 MB after).
-    let widest_s = values
+    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
+    let bounds = plot.plot_bounds();
+    let height = label_height(plot);
+    let floor = bounds.min()[1].max(0.0);
+    let highest = values
         .iter()
-        .map(|v| {
-            let template: String = v
-                .text
+        .filter(|v| v.labelled())
+        .map(|v| v.value)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let labels: Vec<ValueLabel> = values
+        .iter()
+        .filter_map(|v| Some((v, v.text.as_ref()?)))
+        .map(|(v, text)| {
+            // Measured with every digit as 0 (a text face's digits are about one width): the
+            // value changes every frame of a playback, and laying out a new text each frame only
+            // to measure it cost 8.5 MB of wasm memory in the kiosk soak (13.1 MB before, 21.6
+            // MB after).
+            let template: String = text
                 .chars()
                 .map(|c| if c.is_ascii_digit() { '0' } else { c })
                 .collect();
-            label_width_s(plot, &template)
+            ValueLabel {
+                value: v.value,
+                width_s: label_width_s(plot, &template),
+                above_by_default: label_goes_above(v.value, highest, floor, height),
+            }
         })
-        .fold(0.0, f64::max);
-    let bounds = plot.plot_bounds();
-    CursorLabels::beside(
-        t_s,
-        duration_s,
-        clearance_s + widest_s,
-        (bounds.min()[0], bounds.max()[0]),
-    )
+        .collect();
+    // The first drawn is the widest.
+    let widest_curve_pt = curve_width_pt(kind, 0, cases.len());
+    let room = LabelRoom {
+        height,
+        lift: CURSOR_LABEL_LIFT_PT * per_pt_value,
+        clearance_s: CURSOR_LABEL_CLEARANCE_PT * per_pt_s,
+        curve_half_width: 0.5 * f64::from(widest_curve_pt) * per_pt_value,
+        stroke_s: f64::from(widest_curve_pt) * per_pt_s,
+        time_s: (bounds.min()[0], bounds.max()[0]),
+        values: (floor, bounds.max()[1]),
+    };
+    let curves: Vec<&[Sample]> = cases.iter().map(|case| case.samples).collect();
+    let placement = place_beside(kind, &curves, &labels, (t_s, duration_s), room);
+    let labelled = values.iter_mut().filter(|v| v.labelled());
+    for (value, above) in labelled.zip(placement.above) {
+        value.above = above;
+    }
+    placement.labels
 }
 
-/// Each case's value at the cursor: a dot on its curve and its label on `labels`' side.
+/// Each case's value at the cursor: a dot on its curve and its label on `labels`' side, above
+/// or below its point as `cursor_labels` set.
 pub(super) fn draw_cursor_values(
     plot: &mut egui_plot::PlotUi,
     values: &[CursorValue],
     labels: CursorLabels,
 ) {
     let t_s = labels.t_s;
-    let highest = values
-        .iter()
-        .map(|v| v.value)
-        .fold(f64::NEG_INFINITY, f64::max);
-    // The line a label must not reach: these are magnitudes, so the x axis at zero (or the
-    // plot's bottom edge, were it higher). A label hung below a point near zero sat on the axis.
-    let label_height = label_height(plot);
-    let floor = plot.plot_bounds().min()[1].max(0.0);
     // Clear of the cursor's dot and of the thick cursor line, by screen points: a label
     // anchored at the point had its first digit under the dot.
     let clearance_s = CURSOR_LABEL_CLEARANCE_PT * plot.transform().dvalue_dpos()[0].abs();
@@ -305,21 +334,25 @@ pub(super) fn draw_cursor_values(
         to_s - clearance_s
     };
     for CursorValue {
-        case, value, text, ..
+        case,
+        value,
+        text,
+        above,
+        ..
     } in values
     {
-        let above = label_goes_above(*value, highest, floor, label_height);
         plot.points(
             Points::new("", vec![[t_s, *value]])
                 .id(("cursor value", case.name))
                 .radius(5.0)
                 .color(colour32(case.colour)),
         );
+        let Some(text) = text else { continue };
         plot.add(HaloLabel::new(
             ("cursor label", case.name),
             PlotPoint::new(
                 label_s,
-                if above {
+                if *above {
                     value + clear_y
                 } else {
                     value - clear_y
@@ -327,7 +360,7 @@ pub(super) fn draw_cursor_values(
             ),
             text.clone(),
             colour32(case.text_colour),
-            cursor_label_anchor(labels, above),
+            cursor_label_anchor(labels, *above),
         ));
     }
 }
@@ -353,17 +386,16 @@ pub(super) fn cursor_reads_peak(
             .is_some_and(|at_cursor| wording::measured(at_cursor) == wording::measured(value))
 }
 
-/// Whether a cursor value's label stands above its point: the highest value's does, the others
-/// hang below so that two close values never write over each other, unless hanging below would
-/// reach `floor` (the x axis) and the highest value is far enough above to leave room: the
-/// highest's label starts above its own point, so a label of `label_height` above `value` stays
-/// under it while the two values are a label's height apart.
+/// Whether a cursor value's label stands above its point by default: the highest value's does,
+/// the others hang below so that two close values never write over each other, unless hanging
+/// below would reach `floor` (the x axis) and the highest value is far enough above to leave
+/// room: the highest's label starts above its own point, so a label of `label_height` above
+/// `value` stays under it while the two values are a label's height apart.
 fn label_goes_above(value: f64, highest: f64, floor: f64, label_height: f64) -> bool {
     value >= highest || (value - floor < label_height && highest - value >= label_height)
 }
 
-/// A cursor value's label: beside the cursor on `labels`' side, above or below its point as
-/// `label_goes_above` says.
+/// A cursor value's label: beside the cursor on `labels`' side, above or below its point.
 pub(super) fn cursor_label_anchor(labels: CursorLabels, above: bool) -> egui::Align2 {
     match (!labels.right, above) {
         (false, true) => egui::Align2::LEFT_BOTTOM,

@@ -265,8 +265,10 @@ impl Chart {
         let extremes = chart_marks::extremes(kind, cases);
         let response = plot.show(ui, |plot| {
             let cursor = self.cursor_s.map(|t_s| {
-                let values = chart_marks::cursor_values(kind, cases, &extremes, t_s, duration_s);
-                let labels = chart_marks::cursor_labels(plot, &values, t_s, duration_s);
+                let mut values =
+                    chart_marks::cursor_values(kind, cases, &extremes, t_s, duration_s);
+                let labels =
+                    chart_marks::cursor_labels(plot, (kind, cases), &mut values, t_s, duration_s);
                 (values, labels)
             });
             let labels = chart_labels::peak_labels(

@@ -9,6 +9,7 @@ use crate::physics::map::{MapSpec, ReductionMap};
 use crate::physics::sweep::Status;
 use crate::scene::palette;
 
+mod colour_bar;
 mod colours;
 mod legend;
 
@@ -49,7 +50,8 @@ pub fn show(
             .size(font_px)
             .color(colour32(palette::TEXT)),
     );
-    let bar_width = font_px * 5.5;
+    let scale = ColourScale::of(map, quantity);
+    let bar_width = colour_bar::width(ui, &scale, font_px);
     let margin = font_px * 2.6;
     let available = ui.available_size();
     // The legend may run under the colour bar, to the column's edge, and wraps there.
@@ -82,7 +84,6 @@ pub fn show(
         axes: (u, v),
         legend_places,
     };
-    let scale = ColourScale::of(map, quantity);
     canvas.cells(map, quantity, &scale);
     canvas.axes();
     canvas.markers(map, target_m);
@@ -210,6 +211,31 @@ impl Canvas {
         );
     }
 
+    /// A marker's name, `gap` right of its centre `at`, or left of it where it would run past
+    /// the square's right edge (a start near the edge had "0.000 m)" over the colour bar's gap),
+    /// or under it where neither side has room.
+    fn marker_label(&self, at: Pos2, gap: f32, text: &str) {
+        let width = self
+            .painter
+            .layout_no_wrap(text.to_string(), self.small(), self.text)
+            .size()
+            .x;
+        let plot = self.plot;
+        if at.x + gap + width <= plot.right() {
+            self.label(at + vec2(gap, 0.0), Align2::LEFT_CENTER, text);
+        } else if at.x - gap - width >= plot.left() {
+            self.label(at - vec2(gap, 0.0), Align2::RIGHT_CENTER, text);
+        } else {
+            // On neither side: under the marker, moved in to stay inside the square.
+            let half = 0.5 * width;
+            let x = at.x.clamp(
+                plot.left() + half,
+                (plot.right() - half).max(plot.left() + half),
+            );
+            self.label(pos2(x, at.y + gap), Align2::CENTER_TOP, text);
+        }
+    }
+
     /// The start (a ring) and the current target (a cross), where they lie in the square.
     fn markers(&self, map: &ReductionMap, target_m: Option<Vec3>) {
         let (u, v) = self.axes;
@@ -223,7 +249,7 @@ impl Canvas {
             self.painter
                 .circle_stroke(at, font_px * 0.45, Stroke::new(1.0, Color32::WHITE));
             let name = start_name(&map.spec, &map.from_m);
-            self.label(at + vec2(font_px * 0.6, 0.0), Align2::LEFT_CENTER, name);
+            self.marker_label(at, font_px * 0.6, &name);
         }
         if let Some(target) = target_m.filter(|t| inside(t)) {
             let at = self.to_screen(target[u], target[v]);
@@ -240,75 +266,9 @@ impl Canvas {
             // Named as the start is: an unnamed cross read as a cursor. At the start itself the
             // start's label says where it is.
             if !inside(&map.from_m) || (target - map.from_m).norm() > 1e-9 {
-                self.label(at + vec2(arm * 1.2, 0.0), Align2::LEFT_CENTER, "target");
+                self.marker_label(at, arm * 1.2, "target");
             }
         }
-    }
-
-    /// The colour bar: the largest reduction (the deepest green, the lowest peaks) on top.
-    fn colour_bar(&self, scale: &ColourScale) {
-        let side = self.side;
-        let bar = Rect::from_min_size(
-            pos2(self.plot.right() + self.margin * 0.5, self.plot.top()),
-            vec2(self.font_px * 0.9, side),
-        );
-        let steps = 48;
-        for k in 0..steps {
-            let f = k as f32 / steps as f32;
-            let value = scale.at(1.0 - (f64::from(f) + 0.5 / f64::from(steps)));
-            let y0 = bar.top() + f * side;
-            self.painter.rect_filled(
-                Rect::from_min_max(
-                    pos2(bar.left(), y0),
-                    pos2(bar.right(), y0 + side / steps as f32 + 0.5),
-                ),
-                0.0,
-                scale.colour(value),
-            );
-        }
-        // A reduction is a fall of the peak: shown with a minus, as in the headline.
-        let signed = |v: f64| {
-            if v > 0.0 {
-                format!("\u{2212}{v:.0} %")
-            } else if v < 0.0 {
-                format!("+{:.0} %", -v)
-            } else {
-                "0 %".to_string()
-            }
-        };
-        let x = bar.right() + 4.0;
-        for fraction in [0.0, 0.5, 1.0] {
-            self.label(
-                pos2(x, bar.bottom() - fraction as f32 * side),
-                Align2::LEFT_CENTER,
-                signed(scale.at(fraction)),
-            );
-        }
-        if side < self.font_px * 9.0 {
-            // Too short for words between the numbers.
-            return;
-        }
-        // One vocabulary at both ends, that of the map's title ("peak force reduction").
-        let top = if scale.high_percent > 0.0 {
-            "largest\nreduction"
-        } else {
-            "smallest\nincrease"
-        };
-        self.label(
-            pos2(x, bar.top() + self.font_px * 1.2),
-            Align2::LEFT_TOP,
-            top,
-        );
-        let bottom = if scale.low_percent >= 0.0 {
-            "smallest\nreduction"
-        } else {
-            "largest\nincrease"
-        };
-        self.label(
-            pos2(x, bar.bottom() - self.font_px * 1.2),
-            Align2::LEFT_BOTTOM,
-            bottom,
-        );
     }
 
     /// The swatches of the statuses that carry no value, in rows that fit the canvas.
@@ -398,5 +358,64 @@ mod tests {
             start_name(&spec(Plane::Yz, 0.0), &Vec3::new(0.0002, 0.1, 0.1)),
             "start"
         );
+    }
+
+    /// Every text shape the map paints, with where it lies, for a map shown `width_pt` wide.
+    fn painted_words(map: &ReductionMap, width_pt: f32) -> (Rect, Vec<(String, Rect)>) {
+        let ctx = egui::Context::default();
+        crate::ui::install_fonts(&ctx);
+        let mut canvas = Rect::NOTHING;
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(width_pt, 900.0))),
+            ..Default::default()
+        };
+        let mut output = ctx.run_ui(input, |ui| {
+            let target_m = Some(map.cells[0].target_m);
+            show(ui, map, MapQuantity::Force, target_m, 14.0);
+            // The title and the canvas the map allocated, and nothing to their right.
+            canvas = ui.min_rect();
+        });
+        // No renderer takes the font atlas here.
+        output.textures_delta.clear();
+        let words = output
+            .shapes
+            .iter()
+            .filter_map(|clipped| match &clipped.shape {
+                egui::Shape::Text(text) => Some((
+                    text.galley.text().to_string(),
+                    Rect::from_min_size(text.pos, text.galley.size()),
+                )),
+                _ => None,
+            })
+            .collect();
+        (canvas, words)
+    }
+
+    #[test]
+    fn the_colour_bar_and_the_markers_keep_their_words_inside_the_map() {
+        let params = crate::physics::RobotParams::default();
+        let request = crate::physics::MotionRequest::paper();
+        let map = crate::physics::map::map_plane(
+            &params,
+            &params,
+            &request,
+            &crate::physics::CaseSpec::PAPER,
+            &MapSpec {
+                resolution: 9,
+                ..spec(Plane::Xy, request.to_m.z)
+            },
+        )
+        .expect("the paper's slice maps");
+        // A phone's column and a laptop's half.
+        for width_pt in [370.0, 340.0, 600.0] {
+            let (canvas, words) = painted_words(&map, width_pt);
+            assert!(words.iter().any(|(text, _)| text.ends_with("% lower")));
+            for (text, rect) in &words {
+                assert!(
+                    canvas.expand(0.5).contains_rect(*rect),
+                    "{width_pt} pt: {text:?} at {rect:?} leaves {canvas:?}"
+                );
+            }
+        }
     }
 }

@@ -28,6 +28,20 @@ pub fn reduction(what: &str, reduction_percent: f64) -> (String, Colour) {
     }
 }
 
+/// A reduction in whole % as a colour bar's tick writes it, in the headline's words: "36 %
+/// lower", "5 % higher", "unchanged". A map's "\u{2212}36 %" beside a headline's "32.1 % lower"
+/// read as two different measures.
+pub fn reduction_tick(reduction_percent: f64) -> String {
+    let whole = reduction_percent.round();
+    if whole == 0.0 {
+        "unchanged".to_string()
+    } else if whole > 0.0 {
+        format!("{whole:.0} % lower")
+    } else {
+        format!("{:.0} % higher", -whole)
+    }
+}
+
 /// A signed change in % for tables: "−32.1 %", "+4.0 %", "0.0 %" (never "−0.0 %").
 pub fn signed_change(change_percent: f64) -> String {
     if change_percent.abs() < UNCHANGED_PERCENT {
@@ -125,6 +139,10 @@ mod tests {
         assert_eq!(text, "peak moment +89.1 % (worse than the baseline)");
         assert_eq!(colour, palette::REFUSED);
         assert_eq!(reduction("peak force", -0.01).0, "peak force unchanged");
+        assert_eq!(reduction_tick(35.6), "36 % lower");
+        assert_eq!(reduction_tick(-4.6), "5 % higher");
+        assert_eq!(reduction_tick(0.4), "unchanged");
+        assert_eq!(reduction_tick(-0.4), "unchanged");
         assert_eq!(signed_change(-0.04), "0.0 %");
         assert_eq!(signed_change(-27.46), "\u{2212}27.5 %");
         assert_eq!(signed_change(3.0), "+3.0 %");

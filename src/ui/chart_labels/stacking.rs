@@ -41,25 +41,25 @@ pub(super) fn stack_labels(
     }
 }
 
-/// The labels already placed, `height` tall.
+/// The labels already placed, `height` tall a line.
 struct Earlier<'a> {
     labels: &'a [Option<PeakLabel>],
     height: f64,
 }
 
 impl Earlier<'_> {
-    /// The first of them that `label` covers: their times overlap, and their lower edges stand
-    /// less than a height apart. A hair under a height apart still counts as apart: a label
-    /// just lifted a height above another must not count as covering it again when rounding
-    /// leaves them closer (2.291 + 0.186 - 2.291 < 0.186), which once kept a frame lifting the
-    /// same label for ever.
+    /// The first of them that `label` covers: their times overlap, and so do their values. A
+    /// thousandth of a height of overlap still counts as apart: a label just lifted a height
+    /// above another must not count as covering it again when rounding leaves them closer
+    /// (2.291 + 0.186 - 2.291 < 0.186), which once kept a frame lifting the same label for ever.
     fn covered_by(&self, label: &PeakLabel) -> Option<&PeakLabel> {
         let height = self.height;
         self.labels.iter().flatten().find(|other| {
             let ((a0, a1), (b0, b1)) = (label.span_s(), other.span_s());
             a0 < b1
                 && b0 < a1
-                && (label.bottom(height) - other.bottom(height)).abs() < 0.999 * height
+                && label.bottom(height) < other.top(height) - 1e-3 * height
+                && other.bottom(height) < label.top(height) - 1e-3 * height
         })
     }
 }
@@ -78,9 +78,7 @@ fn place(
         return Some(label.clone());
     }
     let fits = |moved: &PeakLabel| {
-        room.holds(moved, height)
-            && earlier.covered_by(moved).is_none()
-            && moved.bottom(height) + height <= top
+        room.holds(moved, height) && earlier.covered_by(moved).is_none() && moved.top(height) <= top
     };
     let beside = [egui::Align::Max, egui::Align::Min, egui::Align::Center].map(|x| PeakLabel {
         anchor: egui::Align2([x, label.anchor.y()]),
@@ -92,7 +90,7 @@ fn place(
     for _ in 0..earlier.labels.len() + room.markers.len() {
         let covered_top = earlier
             .covered_by(&lifted)
-            .map(|other| other.bottom(height) + height)
+            .map(|other| other.top(height))
             .or_else(|| {
                 room.markers
                     .iter()
@@ -164,7 +162,7 @@ impl MarkerBox {
         from_s < self.time_s + self.half_s
             && to_s > self.time_s - self.half_s
             && bottom < self.value + self.half_value - slack
-            && bottom + height > self.value - self.half_value + slack
+            && label.top(height) > self.value - self.half_value + slack
     }
 }
 
@@ -190,7 +188,7 @@ impl LabelRoom<'_> {
             let bottom = label.bottom(height);
             let apart_in_time = to_s <= zone_from || from_s >= zone_to;
             let apart_in_value =
-                bottom >= cursor.high + height || bottom + height <= cursor.low - height;
+                bottom >= cursor.high + height || label.top(height) <= cursor.low - height;
             apart_in_time || apart_in_value
         });
         from_s >= self.time_s.0 && to_s <= self.time_s.1 && clear_of_cursor && clear_of_markers

@@ -5,6 +5,25 @@ use super::*;
 use crate::ui::chart_marks::cursor_label_anchor;
 use crate::ui::test_curves::force_curve;
 
+/// A constant curve at `value` with labels 0.143 N tall and curves of no width, over the x axis.
+fn constant_curve(value: f64) -> ConstantCurve {
+    ConstantCurve {
+        value,
+        height: 0.143,
+        floor: 0.0,
+        curve_half_width: 0.0,
+        stroke_s: 0.0,
+    }
+}
+
+/// A label as wide on two lines as on one: two lines then never pay.
+fn one_width(width_s: f64) -> LabelWidths {
+    LabelWidths {
+        one_line_s: width_s,
+        two_lines_s: width_s,
+    }
+}
+
 #[test]
 fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
     // The other case's |F| humps as the quintic's does (1.86 N at t = 0.25 and 0.75), so it
@@ -12,12 +31,20 @@ fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
     let other = force_curve(|t_s| 1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs());
     // A constant 1.314 N, labels 0.143 N tall: the band above is 1.314..1.6 N, below
     // 1.028..1.314 N.
-    let curve = (1.314, 0.143, 0.0);
     let kind = ChartKind::ForceMagnitude;
     // The cursor's labels as wide as this one, as in the reasoning below.
     let place = |others: &[&[Sample]], width_s, cursor_s: Option<f64>| {
         let cursor = cursor_s.map(|t_s| CursorLabels::beside(t_s, 1.0, width_s, (-0.1, 1.1)));
-        constant_label_place(kind, others, curve, width_s, cursor, 1.0)
+        let place = constant_label_place(
+            kind,
+            others,
+            constant_curve(1.314),
+            one_width(width_s),
+            cursor,
+            1.0,
+        );
+        assert_eq!(place.lines, 1);
+        (place.time_s, place.side)
     };
     assert_eq!(place(&[&other], 0.2, None), (0.5, Side::Above));
     // Alone, it keeps its place near the start; with the cursor there, it moves on.
@@ -26,18 +53,92 @@ fn a_constant_curves_label_goes_where_no_other_curve_crosses_it() {
     // A label 0.3 s wide near the start (0.03..0.33) would reach the cursor's value labels
     // (0.3..0.6 with the cursor at 0.3 s), though its place is 0.27 s from the cursor.
     assert_eq!(place(&[], 0.3, Some(0.3)), (0.97, Side::Above));
-    // The hump lies in the band above for t in [0.125, 0.164] and [0.336, 0.375] (sin(2 pi
-    // t) in [0.706, 0.860]) and mirrored about 0.5, so a label 0.3 s wide is crossed above
-    // at every place (centred mid-way it spans 0.35..0.65), by four samples or more. Below,
-    // the band holds t in [0.093, 0.125] (sin in [0.553, 0.706]): near the start, 0.03..0.33,
-    // three samples (t = 0.10, 0.11, 0.12) cross it, as few as anywhere.
-    assert_eq!(place(&[&other], 0.3, None), (0.03, Side::Below));
     // Another curve at 1.5 N all along crosses every place above and none below.
     let level = force_curve(|_| 1.5);
     assert_eq!(place(&[&level], 0.2, None), (0.03, Side::Below));
     // Unless below would reach the x axis: a constant 0.2 N keeps its label above.
-    let low = constant_label_place(kind, &[&level], (0.2, 0.143, 0.0), 0.2, None, 1.0);
-    assert_eq!(low.1, Side::Above);
+    let low = constant_label_place(
+        kind,
+        &[&level],
+        constant_curve(0.2),
+        one_width(0.2),
+        None,
+        1.0,
+    );
+    assert_eq!(low.side, Side::Above);
+}
+
+#[test]
+fn a_constant_curves_label_finds_the_one_clear_stretch_between_the_usual_places() {
+    // Another curve swings through a constant 1.0 N ten times a second, except from 0.395 to
+    // 0.665 s, where it drops to 0.2 N: the only stretch where a label 0.22 s wide is clear.
+    // With the cursor's labels over 0.15..0.395 s, the middle's usual place (0.39..0.61)
+    // reaches them, and the places a quarter either side are crossed.
+    let swinging = |t_s: f64| {
+        if (0.395..0.665).contains(&t_s) {
+            0.2
+        } else {
+            1.0 + 0.5 * (20.0 * std::f64::consts::PI * t_s).sin()
+        }
+    };
+    let other = force_curve(swinging);
+    let cursor = CursorLabels::beside(0.15, 1.0, 0.245, (-0.1, 1.1));
+    assert!(cursor.right);
+    let width_s = 0.22;
+    let place = constant_label_place(
+        ChartKind::ForceMagnitude,
+        &[&other],
+        constant_curve(1.0),
+        one_width(width_s),
+        Some(cursor),
+        1.0,
+    );
+    let (from_s, to_s) = place.span_s(width_s);
+    let band = match place.side {
+        Side::Above => 1.0..=1.0 + 2.0 * 0.143,
+        Side::Below => 1.0 - 2.0 * 0.143..=1.0,
+    };
+    // The swinging curve, evaluated on a grid a hundred times finer than its samples, stays out
+    // of the label's band over its span; the span is off the cursor's labels and in the plot.
+    for k in 0..=1000 {
+        let t_s = from_s + (to_s - from_s) * f64::from(k) / 1000.0;
+        assert!(!band.contains(&swinging(t_s)), "{place:?} crossed at {t_s}");
+    }
+    assert!(from_s >= cursor.span_s().1 && to_s <= 1.0, "{place:?}");
+}
+
+#[test]
+fn a_constant_curves_label_with_no_room_on_one_line_takes_two_where_they_are_clear() {
+    // The humps of 1.86 N cross a constant 1.314 N at t = 0.125, 0.375, 0.625 and 0.875
+    // (sin(2 pi t) = 0.706), and lie in the band below (1.028..1.314 N) or above (1.314..1.6 N)
+    // at least every 0.25 s: a label 0.3 s wide on one line finds no clear place. On two lines,
+    // 0.15 s wide, it fits between the humps, above the curve, where the humps stay under
+    // 1.314 N for 0.375..0.625 s.
+    let hump = |t_s: f64| 1.86 * (2.0 * std::f64::consts::PI * t_s).sin().abs();
+    let other = force_curve(hump);
+    let widths = LabelWidths {
+        one_line_s: 0.3,
+        two_lines_s: 0.15,
+    };
+    let place = constant_label_place(
+        ChartKind::ForceMagnitude,
+        &[&other],
+        constant_curve(1.314),
+        widths,
+        None,
+        1.0,
+    );
+    assert_eq!(place.lines, 2, "{place:?}");
+    let (from_s, to_s) = place.span_s(widths.two_lines_s);
+    // Two lines and the lift: three label heights from the curve.
+    let band = match place.side {
+        Side::Above => 1.314..=1.314 + 3.0 * 0.143,
+        Side::Below => 1.314 - 3.0 * 0.143..=1.314,
+    };
+    for k in 0..=1000 {
+        let t_s = from_s + (to_s - from_s) * f64::from(k) / 1000.0;
+        assert!(!band.contains(&hump(t_s)), "{place:?} crossed at {t_s}");
+    }
 }
 
 /// A plot of a 1 s motion, with egui_plot's margins on either side, and no cursor.
@@ -64,7 +165,37 @@ fn centred_label(time_s: f64, value: f64) -> PeakLabel {
         anchor: egui::Align2::CENTER_BOTTOM,
         width_s: 0.2,
         over_markers: false,
+        lines: 1,
     }
+}
+
+#[test]
+fn a_label_on_two_lines_is_kept_off_what_its_second_line_would_cover() {
+    let height = 0.1;
+    // A first label over 1.0..1.1 N, and a constant's label on two lines below it at 0.85 N,
+    // over the same times: one line (0.85..0.95) would be clear, two (0.85..1.05) reach it.
+    let one_line = centred_label(0.5, 0.85);
+    let mut labels = vec![Some(centred_label(0.5, 1.0)), Some(one_line.clone())];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    assert_eq!(labels[1].as_ref(), Some(&one_line));
+    let two_lines = PeakLabel {
+        lines: 2,
+        ..one_line
+    };
+    let mut labels = vec![Some(centred_label(0.5, 1.0)), Some(two_lines)];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    let moved = labels[1].clone().expect("kept");
+    // Beside its place, anchored on its right (0.3..0.5) or its left (0.5..0.7), it still
+    // shares times with the first (0.4..0.6): it is lifted onto the first's top, 1.1 N.
+    assert_eq!(moved.anchor, egui::Align2::CENTER_BOTTOM);
+    assert!((moved.value - 1.1).abs() < 1e-12, "{moved:?}");
+    // And hung below its point, a two-line label's lower edge is two heights down.
+    let hung = PeakLabel {
+        anchor: egui::Align2::CENTER_TOP,
+        ..moved
+    };
+    assert!((hung.top(height) - hung.value).abs() < 1e-12);
+    assert!((hung.bottom(height) - (hung.value - 0.2)).abs() < 1e-12);
 }
 
 #[test]
@@ -270,6 +401,7 @@ fn a_peak_just_before_the_cursor_near_the_end_keeps_its_label_above_the_cursors(
         anchor,
         width_s: 0.12,
         over_markers: false,
+        lines: 1,
     };
     // It spans 0.73..0.85 s, over the cursor's labels in time (0.757..0.857 s); its bottom at
     // 1.984 N stands above theirs, which reach a height over 1.774 N (1.904 N): it stays.
@@ -329,6 +461,7 @@ fn a_label_keeps_off_the_peak_markers() {
     assert_eq!(
         PeakLabel {
             over_markers: false,
+            lines: 1,
             ..kept
         },
         label(0.5, 1.0)

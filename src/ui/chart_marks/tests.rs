@@ -55,7 +55,7 @@ fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not(
 }
 
 #[test]
-fn the_cursor_on_a_constant_curve_says_constant_and_on_a_humped_one_its_value() {
+fn the_cursor_labels_a_humped_curve_with_its_value_and_leaves_a_constant_one_to_its_own_label() {
     // The paper's cases: com-line/bang-bang's |F| is M s'' with |s''| constant, the quintic's
     // rises and falls; at t = 0.3 s neither is at its peak.
     let comparison = crate::physics::Comparison::run(
@@ -71,14 +71,14 @@ fn the_cursor_on_a_constant_curve_says_constant_and_on_a_humped_one_its_value() 
     let [quintic, bang_bang] = values.as_slice() else {
         panic!("two cursor values");
     };
-    assert!(!quintic.reads_extreme);
-    assert!(quintic.text.ends_with(" N") && !quintic.text.contains("peak"));
-    assert!(bang_bang.reads_extreme);
-    assert!(
-        bang_bang.text.starts_with("constant 1.3"),
-        "{}",
-        bang_bang.text
-    );
+    assert!(!quintic.reads_peak);
+    let text = quintic.text.as_deref().unwrap_or_default();
+    assert!(text.ends_with(" N") && !text.contains("peak"), "{text}");
+    // The bang-bang case's dot is drawn, with its value, but no label: the chart's "constant"
+    // label says it.
+    assert!(!bang_bang.reads_peak && !bang_bang.labelled());
+    assert!(matches!(extremes[1], Some(Extreme::Constant { .. })));
+    assert!((bang_bang.value - comparison.cases[1].summary.peak_force_n).abs() < 1e-9);
 }
 
 #[test]

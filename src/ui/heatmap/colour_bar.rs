@@ -1,0 +1,89 @@
+//! The map's colour bar: the largest reduction (the deepest green) on top, its ends and middle
+//! in the headline's words, and how much room that takes beside the square.
+
+use egui::{Align2, Color32, Rect, pos2, vec2};
+
+use super::colours::ColourScale;
+use super::{Canvas, small_font};
+use crate::ui::wording::reduction_tick;
+
+/// The colour bar's width, in the map's type size, and the gap from it to its words, in points.
+const BAR_EM: f32 = 0.9;
+const BAR_GAP_PT: f32 = 4.0;
+
+/// The width the bar and its words take beside the square, for text sized from `font_px`:
+/// "36 % lower" ran past a phone's edge in a fixed share of the type size.
+pub(super) fn width(ui: &egui::Ui, scale: &ColourScale, font_px: f32) -> f32 {
+    let small = small_font(font_px);
+    let widest_word_pt = [0.0, 0.5, 1.0]
+        .map(|fraction| reduction_tick(scale.at(fraction)))
+        .iter()
+        .map(String::as_str)
+        .chain(["largest", "smallest", "reduction", "increase"])
+        .map(|text| {
+            let galley =
+                ui.painter()
+                    .layout_no_wrap(text.to_string(), small.clone(), Color32::BLACK);
+            galley.size().x
+        })
+        .fold(0.0, f32::max);
+    (font_px * BAR_EM + BAR_GAP_PT + widest_word_pt + font_px * 0.3).max(font_px * 5.5)
+}
+
+impl Canvas {
+    /// The colour bar: the largest reduction (the deepest green, the lowest peaks) on top.
+    pub(super) fn colour_bar(&self, scale: &ColourScale) {
+        let side = self.side;
+        let bar = Rect::from_min_size(
+            pos2(self.plot.right() + self.margin * 0.5, self.plot.top()),
+            vec2(self.font_px * BAR_EM, side),
+        );
+        let steps = 48;
+        for k in 0..steps {
+            let f = k as f32 / steps as f32;
+            let value = scale.at(1.0 - (f64::from(f) + 0.5 / f64::from(steps)));
+            let y0 = bar.top() + f * side;
+            self.painter.rect_filled(
+                Rect::from_min_max(
+                    pos2(bar.left(), y0),
+                    pos2(bar.right(), y0 + side / steps as f32 + 0.5),
+                ),
+                0.0,
+                scale.colour(value),
+            );
+        }
+        let x = bar.right() + BAR_GAP_PT;
+        for fraction in [0.0, 0.5, 1.0] {
+            self.label(
+                pos2(x, bar.bottom() - fraction as f32 * side),
+                Align2::LEFT_CENTER,
+                reduction_tick(scale.at(fraction)),
+            );
+        }
+        if side < self.font_px * 9.0 {
+            // Too short for words between the numbers.
+            return;
+        }
+        // One vocabulary at both ends, that of the map's title ("peak force reduction").
+        let top = if scale.high_percent > 0.0 {
+            "largest\nreduction"
+        } else {
+            "smallest\nincrease"
+        };
+        self.label(
+            pos2(x, bar.top() + self.font_px * 1.2),
+            Align2::LEFT_TOP,
+            top,
+        );
+        let bottom = if scale.low_percent >= 0.0 {
+            "smallest\nreduction"
+        } else {
+            "largest\nincrease"
+        };
+        self.label(
+            pos2(x, bar.bottom() - self.font_px * 1.2),
+            Align2::LEFT_BOTTOM,
+            bottom,
+        );
+    }
+}
