@@ -14,8 +14,8 @@ staging=dist.partial
 rm -rf "$staging"
 mkdir -p "$staging"
 
-# One build of the app: cargo, the JS glue named NAME.js, and wasm-opt on NAME_bg.wasm.
-build_variant() {
+# One build of the app: cargo, and the JS glue named NAME.js beside NAME_bg.wasm.
+compile_variant() {
   local name=$1
   shift
   step "cargo build --profile wasm-release --target wasm32-unknown-unknown $*"
@@ -23,6 +23,10 @@ build_variant() {
   step "wasm-bindgen --target web ($name)"
   "$WASM_BINDGEN" --target web --no-typescript --out-dir "$staging" --out-name "$name" \
     target/wasm32-unknown-unknown/wasm-release/orthoglide.wasm
+}
+# wasm-opt on NAME_bg.wasm.
+optimise_variant() {
+  local name=$1
   step "wasm-opt -Oz ($name)"
   # The features the wasm uses (rustc's defaults for wasm32, and SIMD from .cargo/config.toml).
   "$wasm_opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
@@ -32,13 +36,17 @@ build_variant() {
 }
 # One build per browser backend, each without the other's code: index.html loads the WebGPU
 # one where the browser offers an adapter, the WebGL2 one elsewhere (and in the offline file).
-build_variant orthoglide --no-default-features --features webgl
-build_variant orthoglide-webgpu --no-default-features --features webgpu
+# The first one's wasm-opt runs while the second compiles: rustc's fat LTO ends in one codegen
+# unit on one core, and wasm-opt takes the other.
+compile_variant orthoglide --no-default-features --features webgl
+optimise_variant orthoglide &
+optimising=$!
+compile_variant orthoglide-webgpu --no-default-features --features webgpu
+wait "$optimising"
+# And the second's while the offline file, which holds the first, is put together.
+optimise_variant orthoglide-webgpu &
+optimising=$!
 cp index.html web/style.css web/manifest.webmanifest web/icon.svg "$staging/"
-# The service worker's cache is named after the build, so an update never serves old files.
-build=$(sha256sum "$staging"/orthoglide*_bg.wasm "$staging"/orthoglide*.js index.html web/style.css \
-  docs/model.md web/manifest.webmanifest web/icon.svg | sha256sum | cut -c1-16)
-sed "s/@BUILD@/$build/" web/sw.js > "$staging/sw.js"
 # The model document, linked from the app's Explain panel.
 cp docs/model.md "$staging/model.md"
 
@@ -95,6 +103,11 @@ if ! grep -q 'const WASM_GZIP_BASE64' "$offline" \
   echo "index.html or the glue no longer has the lines the offline file replaces" >&2
   exit 1
 fi
+wait "$optimising"
+# The service worker's cache is named after the build, so an update never serves old files.
+build=$(sha256sum "$staging"/orthoglide*_bg.wasm "$staging"/orthoglide*.js index.html web/style.css \
+  docs/model.md web/manifest.webmanifest web/icon.svg | sha256sum | cut -c1-16)
+sed "s/@BUILD@/$build/" web/sw.js > "$staging/sw.js"
 # Precompressed twins: `orthoglide serve` sends the brotli one to browsers that take it (the
 # WebGL2 wasm travels as 1.4 MB instead of 4.2) and the gzip one to the others. A twin is never
 # older than its original, which the server checks. The two run side by side: brotli -q 11

@@ -80,17 +80,37 @@ pub fn wait_until_running(session: &Session) -> Value {
     )
 }
 
-/// Waits for the still picture after a drag's release to be drawn at full quality, by the next
-/// frame rather than the 1 s heartbeat (the frame that sees the release still draws the drag's
-/// quality), and returns that summary. Just under the heartbeat: at 800 ms a slow VM's
-/// full-quality frame once missed it.
+/// Waits for the still picture after a drag's release to be drawn at full quality, and checks
+/// that its frame began within a second of the release by the page's clock: the frame that
+/// sees the release still draws the drag's quality, and the next must follow it rather than
+/// wait for the 1 s heartbeat. A wait of 950 ms by the test's own clock also counted the
+/// full-quality frame's drawing and the polls, and on a loaded machine timed out one run in
+/// three with the same build (0.4 to 1.1 s); from the release to the start of that frame the
+/// same machine took 0.72 to 0.94 s, while the heartbeat leaves a second after the release's
+/// frame.
 pub fn wait_for_full_quality(session: &Session) -> Value {
-    session.wait_for(
+    let summary = session.wait_for(
         "const s = window.orthoglide.summary(); \
          return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1 ? s : null;",
-        Duration::from_millis(950),
-    )
+        Duration::from_secs(10),
+    );
+    let released_ms = session
+        .released_at_ms()
+        .expect("the page saw the drag's release");
+    let began_ms = summary["frame_clock_s"]
+        .as_f64()
+        .expect("the summary has its frame's clock")
+        * 1e3;
+    assert!(
+        began_ms - released_ms < HEARTBEAT_MS,
+        "the full-quality frame began {:.0} ms after the release",
+        began_ms - released_ms
+    );
+    summary
 }
+
+/// The app's heartbeat at rest, in ms.
+const HEARTBEAT_MS: f64 = 1000.0;
 
 /// The summary once the handles stop moving between frames and the app says its layout is where
 /// it was in the frame before (the first frames lay out panels, and a plot's axes follow the

@@ -231,6 +231,13 @@ impl<'a> Session<'a> {
 
     /// Presses the primary button at `from`, moves through `steps` to `to`, releases (CSS px).
     pub fn drag(&self, from: [f64; 2], to: [f64; 2], steps: usize) {
+        // When the page saw the release, by its own clock (`released_at_ms`).
+        self.execute(
+            "window.releasedAtMs = null; \
+             window.addEventListener('pointerup', () => { window.releasedAtMs = performance.now(); }, \
+               { capture: true, once: true }); \
+             return true;",
+        );
         let mut actions = vec![
             json!({"type": "pointerMove", "duration": 0, "x": from[0].round() as i64, "y": from[1].round() as i64}),
             json!({"type": "pointerDown", "button": 0}),
@@ -249,6 +256,11 @@ impl<'a> Session<'a> {
             "actions",
             json!({"actions": [{"type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"}, "actions": actions}]}),
         );
+    }
+
+    /// The page's `performance.now()` when the last `drag` released its button, if it has.
+    pub fn released_at_ms(&self) -> Option<f64> {
+        self.execute("return window.releasedAtMs;").as_f64()
     }
 
     /// Resizes the window (CSS pixels; headless Chromium has no frame around the page).
