@@ -36,8 +36,9 @@ optimise_variant() {
 }
 # One build per browser backend, each without the other's code: index.html loads the WebGPU
 # one where the browser offers an adapter, the WebGL2 one elsewhere (and in the offline file).
-# The first one's wasm-opt runs while the second compiles: rustc's fat LTO ends in one codegen
-# unit on one core, and wasm-opt takes the other.
+# The first one's wasm-opt runs while the second compiles. That pays in an incremental build,
+# whose compile is mostly fat LTO in one codegen unit on one core (5.4 -> 3.7 min here); from a
+# fresh clone both cores compile dependencies and the overlap bought nothing measurable.
 compile_variant orthoglide --no-default-features --features webgl
 optimise_variant orthoglide &
 optimising=$!

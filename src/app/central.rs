@@ -310,7 +310,6 @@ impl OrthoglideApp {
     /// A phone's key: a button at the view's bottom left that opens the short key above it.
     fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect) {
         let open = self.screen.legend_open.unwrap_or(false);
-        let key = open.then(|| self.short_key(NARROW_KEY_PT));
         let button = FoldingKey {
             id: "phone key",
             corner: rect.left_bottom() + Vec2::new(6.0, -6.0),
@@ -320,7 +319,7 @@ impl OrthoglideApp {
             small: false,
         };
         let toggled = button.show(ctx, open, |ui| {
-            let Some(key) = key else { return };
+            let key = self.short_key(NARROW_KEY_PT);
             egui::Frame::new()
                 .fill(egui::Color32::from_white_alpha(220))
                 .corner_radius(4.0)

@@ -16,9 +16,11 @@ mod stacking;
 use constant::{ConstantCurve, LabelWidths, Side, constant_label_place};
 use stacking::{CursorZone, LabelRoom, MarkerBox, stack_labels};
 
-/// A label's width in plot units, as egui_plot lays out its text (in the small text style): a
-/// fixed share of the duration was too little on a narrow chart, where a constant label then
-/// counted no crossing under text that a curve did cross.
+/// A label's width in plot units, as egui_plot lays out its text (in the small text style), with
+/// its halo each side (as `label_height` counts it): a fixed share of the duration was too
+/// little on a narrow chart, where a constant label then counted no crossing under text that a
+/// curve did cross; without the halo, "peak 0.03282 N m" at the middle of a laptop's moment
+/// chart ran 2 points past its edge.
 pub(super) fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
     let ctx = plot.ctx();
     let font = egui::TextStyle::Small.resolve(&ctx.global_style());
@@ -27,7 +29,7 @@ pub(super) fn label_width_s(plot: &egui_plot::PlotUi, text: &str) -> f64 {
             .layout_no_wrap(text.to_owned(), font, egui::Color32::PLACEHOLDER)
             .size()
             .x
-    });
+    }) + 2.0 * super::halo_label::HALO_PT;
     f64::from(width_pt) * plot.transform().dvalue_dpos()[0].abs()
 }
 
@@ -277,14 +279,13 @@ pub(super) fn peak_labels(
         .iter()
         .flat_map(|(values, _)| values.iter().filter(|v| v.reads_peak).map(|v| v.case_index))
         .collect();
-    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
-    let widest_curve_pt = chart_marks::curve_width_pt(kind, 0, cases.len());
+    let (curve_half_width, stroke_s) = chart_marks::widest_curve_extent(plot, kind, cases.len());
     let placing = Placing {
         kind,
         duration_s,
         cursor: cursor.map(|zone| zone.labels),
-        curve_half_width: 0.5 * f64::from(widest_curve_pt) * per_pt_value,
-        stroke_s: f64::from(widest_curve_pt) * per_pt_s,
+        curve_half_width,
+        stroke_s,
     };
     let mut labels: Vec<Option<PeakLabel>> = cases
         .iter()
@@ -305,6 +306,7 @@ pub(super) fn peak_labels(
         })
         .collect();
     let bounds = plot.plot_bounds();
+    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
     let legend = f64::from(legend_pt) * per_pt_value;
     // A point's margin round each diamond.
     let marker_half_pt = PEAK_MARKER_RADIUS_PT + 1.0;

@@ -114,6 +114,18 @@ pub(super) fn curve_width_pt(kind: ChartKind, order: usize, count: usize) -> f32
     top_pt + 2.0 * count.saturating_sub(order + 1) as f32
 }
 
+/// The widest curve (the first drawn) at `plot`'s scale: its half width in values and its width
+/// in seconds, which a label keeps clear of so that no curve grazes it.
+pub(super) fn widest_curve_extent(
+    plot: &egui_plot::PlotUi,
+    kind: ChartKind,
+    count: usize,
+) -> (f64, f64) {
+    let [per_pt_s, per_pt_value] = plot.transform().dvalue_dpos().map(f64::abs);
+    let widest_pt = f64::from(curve_width_pt(kind, 0, count));
+    (0.5 * widest_pt * per_pt_value, widest_pt * per_pt_s)
+}
+
 /// A case's curves, `width_pt` wide. Drawn as lines, not as egui_plot's bands: where a curve
 /// has more than a sample per point of width, egui_plot draws each point's column as one
 /// vertical bar from its lowest to its highest sample, widened by the line width, so a steep
@@ -293,14 +305,13 @@ pub(super) fn cursor_labels(
             }
         })
         .collect();
-    // The first drawn is the widest.
-    let widest_curve_pt = curve_width_pt(kind, 0, cases.len());
+    let (curve_half_width, stroke_s) = widest_curve_extent(plot, kind, cases.len());
     let room = LabelRoom {
         height,
         lift: CURSOR_LABEL_LIFT_PT * per_pt_value,
         clearance_s: CURSOR_LABEL_CLEARANCE_PT * per_pt_s,
-        curve_half_width: 0.5 * f64::from(widest_curve_pt) * per_pt_value,
-        stroke_s: f64::from(widest_curve_pt) * per_pt_s,
+        curve_half_width,
+        stroke_s,
         time_s: (bounds.min()[0], bounds.max()[0]),
         values: (floor, bounds.max()[1]),
     };

@@ -373,3 +373,6 @@ pub struct ChartResponse {
     /// The chart's time axis on screen.
     pub time_axis: TimeAxis,
 }
+
+#[cfg(test)]
+mod tests;

@@ -104,12 +104,13 @@ pub(super) fn constant_label_place(
             duration_s,
         )
     };
+    // On a tie the one-line place wins: `min_by` keeps the first of equal ones.
     let best = match one_line {
         Some(place) if clear(&place) => Some(place),
-        one_line => match (one_line, two_lines()) {
-            (Some(one), Some(two)) => Some(if two.1 < one.1 { two } else { one }),
-            (one, two) => one.or(two),
-        },
+        one_line => [one_line, two_lines()]
+            .into_iter()
+            .flatten()
+            .min_by(|(_, a), (_, b)| a.total_cmp(b)),
     };
     best.map_or(
         ConstantPlace {
@@ -148,10 +149,13 @@ fn best_place(
             .map(|samples| TimesInside::of(kind, samples, all_times, values))
             .collect()
     };
-    let (above, below) = (
-        inside((value, value + reach)),
-        inside((value - reach, value)),
-    );
+    let below_fits = value - f64::from(lines + 1) * height >= floor;
+    let above = inside((value, value + reach));
+    let below = if below_fits {
+        inside((value - reach, value))
+    } else {
+        Vec::new()
+    };
     let covered_s = |place: &ConstantPlace| {
         let span_s = place.span_s(width_s);
         match place.side {
@@ -171,7 +175,6 @@ fn best_place(
         .filter(|time_s| time_s + width_s <= duration_s)
         .map(|time_s| (time_s, egui::Align::Min));
     let places: Vec<(f64, egui::Align)> = first.into_iter().chain(grid).collect();
-    let below_fits = value - f64::from(lines + 1) * height >= floor;
     [Side::Above, Side::Below]
         .into_iter()
         .filter(|&side| side == Side::Above || below_fits)

@@ -96,7 +96,7 @@ pub(super) fn place_beside(
                 .flat_map(|label| {
                     let rectangle = Rectangle {
                         time_s: label.time_s,
-                        values: label.reach,
+                        values: label.reach(room.curve_half_width),
                     };
                     curves
                         .iter()
@@ -120,8 +120,6 @@ pub(super) fn place_beside(
 struct LabelBox {
     time_s: (f64, f64),
     values: (f64, f64),
-    /// The rectangle's values widened by a curve's half width, for the crossings.
-    reach: (f64, f64),
 }
 
 impl LabelBox {
@@ -143,15 +141,16 @@ impl LabelBox {
             let top = value.value - room.lift;
             (top - room.height, top)
         };
-        let reach = (
-            values.0 - room.curve_half_width,
-            values.1 + room.curve_half_width,
-        );
-        Self {
-            time_s,
-            values,
-            reach,
-        }
+        Self { time_s, values }
+    }
+
+    /// The rectangle's values widened by a curve's half width: a curve whose centre line passes
+    /// that close already covers the label with its stroke.
+    fn reach(self, curve_half_width: f64) -> (f64, f64) {
+        (
+            self.values.0 - curve_half_width,
+            self.values.1 + curve_half_width,
+        )
     }
 }
 
