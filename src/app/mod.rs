@@ -77,6 +77,8 @@ struct BottomPanel {
     chart_kinds: Vec<ChartKind>,
     /// Recomputed only when the settings change: it solves ten cases.
     ranking: Option<(Settings, Vec<RankRow>)>,
+    /// The Explain panel's lesson, likewise: it solves the two bang-bang cases.
+    lesson: Option<(Settings, Option<ranking::Lesson>)>,
 }
 
 impl Default for BottomPanel {
@@ -88,6 +90,7 @@ impl Default for BottomPanel {
                 ChartKind::ActuatorForces,
             ],
             ranking: None,
+            lesson: None,
         }
     }
 }
@@ -310,7 +313,8 @@ impl OrthoglideApp {
                             ui.weak("the parameters come back when this closes");
                         });
                     }
-                    egui::ScrollArea::vertical().show(ui, teaching::show)
+                    let lesson = self.explain_lesson();
+                    egui::ScrollArea::vertical().show(ui, |ui| teaching::show(ui, lesson))
                 });
         }
         true
@@ -366,7 +370,8 @@ impl eframe::App for OrthoglideApp {
                     if self.screen.drawer_open {
                         self.controls(ui);
                     } else {
-                        egui::ScrollArea::vertical().show(ui, teaching::show);
+                        let lesson = self.explain_lesson();
+                        egui::ScrollArea::vertical().show(ui, |ui| teaching::show(ui, lesson));
                     }
                 });
                 self.publish(&ctx, started, pressed);

@@ -3,6 +3,7 @@
 use super::settings::Settings;
 use crate::physics::summary::reduction_percent;
 use crate::physics::{CaseResult, CaseSpec, CaseSummary, PlanningMode, Profile};
+use crate::ui::wording;
 
 /// One row of the ranking.
 #[derive(Debug, Clone, PartialEq)]
@@ -13,18 +14,22 @@ pub struct RankRow {
     pub summary: Result<CaseSummary, String>,
 }
 
+/// `case` for `settings`' motion and robot.
+fn row(settings: &Settings, case: CaseSpec) -> RankRow {
+    RankRow {
+        case,
+        summary: CaseResult::simulate(&settings.params, &settings.request(), &case)
+            .map(|result| result.summary)
+            .map_err(|err| err.to_string()),
+    }
+}
+
 /// Rows sorted by peak force; unplannable cases last.
 pub fn rank(settings: &Settings) -> Vec<RankRow> {
-    let request = settings.request();
     let mut rows: Vec<RankRow> = PlanningMode::ALL
         .iter()
         .flat_map(|&mode| Profile::catalogue().map(move |profile| CaseSpec { mode, profile }))
-        .map(|case| RankRow {
-            case,
-            summary: CaseResult::simulate(&settings.params, &request, &case)
-                .map(|result| result.summary)
-                .map_err(|err| err.to_string()),
-        })
+        .map(|case| row(settings, case))
         .collect();
     rows.sort_by(|a, b| match (&a.summary, &b.summary) {
         (Ok(sa), Ok(sb)) => sa.peak_force_n.total_cmp(&sb.peak_force_n),
@@ -50,6 +55,33 @@ impl Lesson {
     pub fn planning_points(&self) -> f64 {
         self.total_percent - self.profile_percent
     }
+
+    /// The lesson in the headline's words: "com-line/bang-bang lowers the peak force by 32.1 %;
+    /// the bang-bang profile alone (platform-line/bang-bang) lowers it by 27.5 %, so planning in
+    /// COM space adds 4.6 points." ("Of com-line/bang-bang's \u{2212}32.1 % peak force, ..."
+    /// left a newcomer parsing signs.)
+    pub fn sentence(&self) -> String {
+        format!(
+            "com-line/bang-bang {}; the bang-bang profile alone (platform-line/bang-bang) {}, so \
+             planning in COM space {}.",
+            wording::lowers_by("the peak force", self.total_percent),
+            wording::lowers_by("it", self.profile_percent),
+            wording::points_added(self.planning_points()),
+        )
+    }
+}
+
+/// The lesson for `settings`' motion and robot from its two bang-bang cases alone, for the
+/// Explain panel, which has no ranking to take them from.
+pub fn lesson_for(settings: &Settings, baseline_peak_force_n: f64) -> Option<Lesson> {
+    let rows: Vec<RankRow> = PlanningMode::ALL
+        .iter()
+        .map(|&mode| {
+            let profile = Profile::BangBang;
+            row(settings, CaseSpec { mode, profile })
+        })
+        .collect();
+    lesson(&rows, baseline_peak_force_n)
 }
 
 /// The lesson the ranking holds, against `baseline_peak_force_n`; None where either bang-bang
@@ -99,5 +131,36 @@ mod tests {
         assert!((lesson.profile_percent - 27.5).abs() < 0.05, "{lesson:?}");
         assert!((lesson.total_percent - 32.1).abs() < 0.05, "{lesson:?}");
         assert!((lesson.planning_points() - 4.6).abs() < 0.1);
+        // The two bang-bang cases alone tell the same.
+        assert_eq!(lesson_for(&settings, baseline), Some(lesson));
+        assert_eq!(
+            lesson.sentence(),
+            "com-line/bang-bang lowers the peak force by 32.1 %; the bang-bang profile alone \
+             (platform-line/bang-bang) lowers it by 27.5 %, so planning in COM space adds 4.6 \
+             points."
+        );
+    }
+
+    #[test]
+    fn a_lesson_the_other_way_is_worded_the_other_way() {
+        let worse = Lesson {
+            profile_percent: 3.0,
+            total_percent: -5.04,
+        };
+        assert_eq!(
+            worse.sentence(),
+            "com-line/bang-bang raises the peak force by 5.0 %; the bang-bang profile alone \
+             (platform-line/bang-bang) lowers it by 3.0 %, so planning in COM space costs 8.0 \
+             points."
+        );
+        let even = Lesson {
+            profile_percent: 0.01,
+            total_percent: 0.03,
+        };
+        assert_eq!(
+            even.sentence(),
+            "com-line/bang-bang leaves the peak force unchanged; the bang-bang profile alone \
+             (platform-line/bang-bang) leaves it unchanged, so planning in COM space adds nothing."
+        );
     }
 }

@@ -31,6 +31,24 @@ const HEADERS: [&str; 8] = [
 const BAR_WIDTH_PT: f32 = 64.0;
 
 impl OrthoglideApp {
+    /// The Explain panel's words on this motion: against which baseline, and the lesson. Taken
+    /// from the ranking where it is fresh, otherwise from the two bang-bang cases, solved once
+    /// per change of the settings.
+    pub(super) fn explain_lesson(&mut self) -> Option<(String, String)> {
+        let baseline = self.solution.cases.first()?.summary.peak_force_n;
+        let fresh = |cached: &super::Settings| *cached == self.settings;
+        let lesson = match (&self.bottom.ranking, &self.bottom.lesson) {
+            (Some((settings, rows)), _) if fresh(settings) => ranking::lesson(rows, baseline),
+            (_, Some((settings, lesson))) if fresh(settings) => *lesson,
+            _ => {
+                let lesson = ranking::lesson_for(&self.settings, baseline);
+                self.bottom.lesson = Some((self.settings.clone(), lesson));
+                lesson
+            }
+        };
+        Some((self.settings.cases[0].to_string(), lesson?.sentence()))
+    }
+
     pub(super) fn ranking_view(&mut self, ui: &mut egui::Ui) {
         let stale = self
             .bottom
@@ -52,16 +70,7 @@ impl OrthoglideApp {
             self.settings.cases[0]
         ));
         if let Some(lesson) = ranking::lesson(rows, baseline.peak_force_n) {
-            ui.label(
-                RichText::new(format!(
-                    "Of com-line/bang-bang's {} peak force, the bang-bang profile alone \
-                     (platform-line/bang-bang) gives {}; planning in COM space adds {:.1} points.",
-                    wording::signed_change(-lesson.total_percent),
-                    wording::signed_change(-lesson.profile_percent),
-                    lesson.planning_points(),
-                ))
-                .strong(),
-            );
+            ui.label(RichText::new(lesson.sentence()).strong());
         }
         // Tall enough for every row where the window allows (at 900 px the charts' height held
         // nine of the ten, the tenth behind a faint scroll bar): a row is a framed button's

@@ -35,10 +35,19 @@ const MODEL_DOCUMENT: &str = if cfg!(target_arch = "wasm32") {
     "docs/model.md"
 };
 
-pub(super) fn show(ui: &mut egui::Ui) {
+/// The panel; `lesson` is the baseline's name and how the current motion's reduction splits
+/// between the profile and planning in COM space (`ranking::Lesson::sentence`).
+pub(super) fn show(ui: &mut egui::Ui, lesson: Option<(String, String)>) {
     ui.heading("How it works");
     for (index, sentence) in METHOD.iter().enumerate() {
         ui.label(format!("{}. {sentence}", index + 1));
+    }
+    if let Some((baseline, sentence)) = lesson {
+        ui.add_space(6.0);
+        ui.label(RichText::new("This motion").strong());
+        ui.label(format!(
+            "Against case 1 ({baseline}), {sentence} Compare all profiles ranks the ten."
+        ));
     }
     ui.add_space(6.0);
     ui.label(RichText::new("Equations").strong());

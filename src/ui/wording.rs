@@ -42,6 +42,30 @@ pub fn reduction_tick(reduction_percent: f64) -> String {
     }
 }
 
+/// A reduction of `what` as a verb phrase, for a sentence that explains one: "lowers the peak
+/// force by 32.1 %", "raises it by 5.0 %", "leaves it unchanged".
+pub fn lowers_by(what: &str, reduction_percent: f64) -> String {
+    if reduction_percent.abs() < UNCHANGED_PERCENT {
+        format!("leaves {what} unchanged")
+    } else if reduction_percent > 0.0 {
+        format!("lowers {what} by {reduction_percent:.1} %")
+    } else {
+        format!("raises {what} by {:.1} %", -reduction_percent)
+    }
+}
+
+/// What a step adds to a reduction, in percentage points: "adds 4.6 points", "costs 8.0 points",
+/// "adds nothing".
+pub fn points_added(points: f64) -> String {
+    if points.abs() < UNCHANGED_PERCENT {
+        "adds nothing".to_string()
+    } else if points > 0.0 {
+        format!("adds {points:.1} points")
+    } else {
+        format!("costs {:.1} points", -points)
+    }
+}
+
 /// A signed change in % for tables: "−32.1 %", "+4.0 %", "0.0 %" (never "−0.0 %").
 pub fn signed_change(change_percent: f64) -> String {
     if change_percent.abs() < UNCHANGED_PERCENT {
