@@ -85,19 +85,15 @@ fn shared_state_and_presentation_snapshot() {
     assert_eq!(settings.duration_s, 0.8);
     assert_eq!(settings.cases[1].to_string(), "com-line/s-curve:0.3");
     assert!(harness.state().message().is_none());
-    // The headline keeps one row: the case names stand on the line of its percentages where
-    // they fit, and are otherwise left to the readout right under it, which names both cases
-    // in their colours (a long profile name used to wrap them onto a row of their own).
+    // The headline keeps one row, its percentages: the readout right under it names both cases
+    // in their colours, larger (a long profile name used to wrap the headline's names onto a
+    // row of their own).
     let percent = harness.get_by_label_contains("peak force").rect();
-    if let Some(names) =
-        harness.query_by_label("com-line/s-curve:0.3 against platform-line/quintic")
-    {
-        let names = names.rect();
-        assert!(
-            names.top() >= percent.top() && names.bottom() <= percent.bottom(),
-            "the names {names:?} are not on the headline's line {percent:?}"
-        );
-    }
+    assert!(
+        harness
+            .query_by_label("com-line/s-curve:0.3 against platform-line/quintic")
+            .is_none()
+    );
     let now = harness.get_by_label("|F| now:").rect();
     assert!(
         now.top() >= percent.bottom() - 1.0 && now.top() <= percent.bottom() + 12.0,

@@ -96,10 +96,11 @@ impl OrthoglideApp {
         }
     }
 
-    /// The headline: case 2's peak force and moment against case 1's, and both cases' names in
-    /// their colours, the force at `size` points. With `names_said_below`, names too long for
-    /// the rest of the row are left out rather than given a row of their own (a projector's
-    /// readout under the headline names both cases in their colours, larger).
+    /// The headline: case 2's peak force and moment against case 1's, the force at `size`
+    /// points, and both cases' names in their colours unless `names_said_below` (a projector's
+    /// readout under the headline says "com-line/bang-bang 1.314 N against platform-line/quintic
+    /// 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the smallest
+    /// text on the projected screen, and said it again).
     pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
         let (force, moment) = (
             self.solution.force_reduction_percent(1),
@@ -124,6 +125,9 @@ impl OrthoglideApp {
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
             }
+            if names_said_below {
+                return;
+            }
             if let [baseline, balanced, ..] = self.solution.cases.as_slice() {
                 // Short enough for the paper's cases at 1280 px; longer names (a profile
                 // with its parameter) shrink to the rest of the row rather than wrap
@@ -137,9 +141,6 @@ impl OrthoglideApp {
                 // Still too long at the least size: a line of its own, not split after
                 // "against".
                 if font_size <= least_pt && text_width_pt(ui, &names, least_pt) > room_pt(ui) {
-                    if names_said_below {
-                        return;
-                    }
                     ui.end_row();
                     // A row of their own: as large as it allows.
                     font_size = fitted_size(ui, &names, wanted_pt, least_pt);

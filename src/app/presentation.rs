@@ -47,32 +47,40 @@ impl OrthoglideApp {
         }
     }
 
-    /// The headline and a live readout of |F| of each case at the playback time: the chart
-    /// cursor's value, to the millinewton like its labels (at t = 0 both cases have 0.003 N,
-    /// which two decimals showed as a bare 0.00).
+    /// The headline and a live readout of |F| of each case at the playback time, case 2 against
+    /// case 1 as the headline's percentages read: the chart cursor's value, to the millinewton
+    /// like its labels (at t = 0 both cases have 0.003 N, which two decimals showed as a bare
+    /// 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
-        let readings: Vec<String> = self
-            .solution
-            .cases
-            .iter()
-            .map(|case| {
+        let reading = |index: usize| {
+            self.solution.cases.get(index).map(|case| {
                 let force =
                     charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
                         .unwrap_or(0.0);
-                format!("{} {} N   ", case.name, wording::measured(force))
+                (
+                    index,
+                    format!("{} {} N", case.name, wording::measured(force)),
+                )
             })
-            .collect();
+        };
+        let readings: Vec<(usize, String)> =
+            [reading(1), reading(0)].into_iter().flatten().collect();
+        const AGAINST: &str = "against";
         // One line at any width: smaller type rather than a value wrapped away from its name.
-        let line = format!("|F| now: {}", readings.concat());
+        let texts: Vec<&str> = readings.iter().map(|(_, text)| text.as_str()).collect();
+        let line = format!("|F| now: {}", texts.join(&format!(" {AGAINST} ")));
         let wanted_pt = 20.0;
         // The labels' spacing does not shrink with the type.
-        let spacing_pt = ui.spacing().item_spacing.x * readings.len() as f32;
+        let spacing_pt = ui.spacing().item_spacing.x * (2 * readings.len()) as f32;
         let line_pt = text_width_pt(ui, &line, wanted_pt);
         let size = shrunk_to(wanted_pt, line_pt, room_pt(ui) - spacing_pt, 9.0);
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("|F| now:").size(size));
-            for (index, reading) in readings.into_iter().enumerate() {
+            for (order, (index, reading)) in readings.into_iter().enumerate() {
+                if order > 0 {
+                    ui.label(RichText::new(AGAINST).size(size));
+                }
                 ui.label(
                     RichText::new(reading)
                         .size(size)

@@ -220,24 +220,28 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
     let mut harness = sized_harness("present=1", (640.0, 360.0), None);
     harness.run_steps(6);
     let now = harness.get_by_label("|F| now:").rect();
-    let readings: Vec<egui::Rect> = harness
-        .get_all_by_label_contains(" N   ")
-        .map(|node| node.rect())
-        .collect();
-    assert_eq!(readings.len(), 2);
+    // Case 2's reading, then case 1's: the headline's percentages are case 2's against case 1.
+    let readings: Vec<egui::Rect> = [
+        "com-line/bang-bang 1.",
+        "against",
+        "platform-line/quintic 1.",
+    ]
+    .into_iter()
+    .map(|text| harness.get_by_label_contains(text).rect())
+    .collect();
+    assert!(readings[0].right() < readings[1].left() && readings[1].right() < readings[2].left());
     for reading in &readings {
         assert!(
             reading.top() >= now.top() - 1.0 && reading.bottom() <= now.bottom() + 1.0,
             "{reading:?} is not on the line of {now:?}"
         );
     }
-    // The names, where they stand beside the figures, on one line, never split after
-    // "against"; where they do not fit there, the readout is the line that names the cases.
-    if let Some(names) = harness.query_by_label("com-line/bang-bang against platform-line/quintic")
-    {
-        let names = names.rect();
-        assert!(names.height() < 1.5 * now.height(), "{names:?}");
-    }
+    // The readout names the cases; the headline does not say them again.
+    assert!(
+        harness
+            .query_by_label("com-line/bang-bang against platform-line/quintic")
+            .is_none()
+    );
 }
 
 /// The right edge of the widget furthest right, in points.
