@@ -73,13 +73,20 @@ impl OrthoglideApp {
         let workspace = self.view.show_workspace.then(|| self.workspace_box());
         let reachable = self.view.show_reachable.then(|| self.reachable_surface());
         let options = SceneOptions {
-            robots: self.robots(),
             workspace,
             reachable,
             path_segments: self.viewport.quality.path_segments,
-            ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
+            ..self.legend_options()
         };
         scene::comparison_scene_with(&self.settings.params, &self.solution, &options)
+    }
+
+    /// What the frame shows that its legend speaks of: the robots drawn, at the playback time.
+    pub(super) fn legend_options(&self) -> SceneOptions {
+        SceneOptions {
+            robots: self.robots(),
+            ..SceneOptions::for_cases(self.solution.cases.len(), self.view.time_s)
+        }
     }
 
     fn robots(&self) -> Vec<(usize, RobotLook)> {
@@ -364,6 +371,8 @@ impl OrthoglideApp {
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
                 painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
             }
+            // The parameters panel shows it.
+            Layout::Wide if self.screen.key_in_panel => {}
             Layout::Wide => {
                 // Open by default where the view is tall enough to keep the robot clear of it.
                 let open = self

@@ -3,6 +3,7 @@
 use egui::RichText;
 
 use super::fields::shown;
+use super::layout::Layout;
 use super::refusal::{Cause, Refusal, Typed};
 use super::settings::Settings;
 use super::{OrthoglideApp, Status};
@@ -266,6 +267,7 @@ impl OrthoglideApp {
 
     /// The left panel's contents.
     pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
+        let panel_bottom = ui.max_rect().bottom();
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.label(RichText::new("Motion").strong());
             // A grid cell offers a text field the column's width of the frame before, so
@@ -340,6 +342,44 @@ impl OrthoglideApp {
                     "Every pose the robot reaches in its working mode: all legs reach, short of \
                      the parallel singularity",
                 );
+            if self.screen.layout == Layout::Wide {
+                self.panel_key(ui, panel_bottom);
+            }
         });
+    }
+
+    /// The key to the 3D view under the panel's last row, where the panel's height leaves room
+    /// for all of it: a desktop's panel ended a third of the way up the window, while the key
+    /// covered the view's bottom left (or waited behind a button there).
+    fn panel_key(&mut self, ui: &mut egui::Ui, panel_bottom: f32) {
+        let options = self.legend_options();
+        let rows = crate::scene::comparison_legend(&self.solution, &options);
+        let font_pt = egui::TextStyle::Small.resolve(ui.style()).size + 1.0;
+        let spacing = ui.spacing().item_spacing;
+        let words_width_pt = ui.available_width() - 2.2 * font_pt - spacing.x;
+        let rows_pt: f32 = rows
+            .iter()
+            .map(|row| {
+                let words = ui.fonts_mut(|fonts| {
+                    fonts.layout(
+                        row.text.clone(),
+                        egui::FontId::proportional(font_pt),
+                        egui::Color32::PLACEHOLDER,
+                        words_width_pt,
+                    )
+                });
+                words.size().y.max(font_pt) + spacing.y
+            })
+            .sum();
+        // The separator and the heading, with a few points' margin for the scroll bar's sake:
+        // a key that only just overflowed would bring one, and rewrap.
+        let heading_pt = 2.0 * ui.text_style_height(&egui::TextStyle::Body) + 3.0 * spacing.y;
+        let room_pt = panel_bottom - ui.cursor().top() - 8.0;
+        self.screen.key_in_panel = heading_pt + rows_pt <= room_pt;
+        if self.screen.key_in_panel {
+            ui.separator();
+            ui.label(RichText::new("Key to the 3D view").strong());
+            crate::ui::overlay::legend_rows(ui, &rows, font_pt, true);
+        }
     }
 }

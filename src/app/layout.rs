@@ -173,6 +173,9 @@ pub(super) struct Screen {
     pub(super) show_hint: bool,
     /// The 3D key folded or open by the user's choice; `None` follows the view's height.
     pub(super) legend_open: Option<bool>,
+    /// This frame's key stands in the parameters panel, under its last row (where the panel
+    /// had that much room left), and not over the 3D view.
+    pub(super) key_in_panel: bool,
     /// The parameters drawer of the narrow layout.
     pub(super) drawer_open: bool,
     /// The explanation panel.
@@ -192,6 +195,7 @@ impl Default for Screen {
             report_before: LayoutReport::default(),
             show_hint: true,
             legend_open: None,
+            key_in_panel: false,
             drawer_open: false,
             show_teaching: false,
             refusal_beside_field: false,

@@ -346,6 +346,7 @@ impl eframe::App for OrthoglideApp {
             .layout
             .apply_text_and_controls(&ctx, window_css_px);
         self.screen.refusal_beside_field = false;
+        self.screen.key_in_panel = false;
         self.screen.report_before = self.screen.report.clone();
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;

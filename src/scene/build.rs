@@ -280,7 +280,19 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             }
         }
     }
-    scene.legend.push(LegendEntry {
+    scene.legend = legend_rows(cases, options, arrow_scale);
+    scene
+}
+
+/// The legend's rows for `cases` drawn with `options` (the arrows at `arrow_scale` m per N):
+/// what the picture's marks mean.
+fn legend_rows(
+    cases: &[CaseView],
+    options: &SceneOptions,
+    arrow_scale: Option<f32>,
+) -> Vec<LegendEntry> {
+    let mut rows = Vec::new();
+    rows.push(LegendEntry {
         // Named as the view labels it: "COM" over the ball, and "common centre of mass" here,
         // left a newcomer to match the two.
         text: "COM: the common centre of mass".into(),
@@ -289,7 +301,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     });
     if let Some(scale) = arrow_scale {
         let colour_of = |index: usize| cases.get(index).map_or(palette::TEXT, |c| c.colour);
-        scene.legend.push(LegendEntry {
+        rows.push(LegendEntry {
             text: format!(
                 "arrows at each COM, in the case's colour: shaking force F ({:.0} mm per N)",
                 1000.0 * scale
@@ -304,27 +316,34 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             .iter()
             .any(|&(i, look)| i == index && look == RobotLook::Ghost);
         let suffix = if ghost { " (translucent robot)" } else { "" };
-        scene.legend.push(LegendEntry {
+        rows.push(LegendEntry {
             text: format!("{}: platform path{suffix}", case.name),
             colour: case.colour,
             swatch: Swatch::Line,
         });
-        scene.legend.push(LegendEntry {
+        rows.push(LegendEntry {
             text: format!("{}: COM path", case.name),
             colour: case.colour,
             swatch: Swatch::Dots,
         });
     }
-    scene
+    rows
 }
 
-/// A frame of a comparison with the given options, the cases coloured by the palette in order.
-pub fn comparison_scene_with(
-    params: &RobotParams,
-    comparison: &Comparison,
-    options: &SceneOptions,
-) -> Scene {
-    let views: Vec<CaseView> = comparison
+/// The legend a frame of `comparison` drawn with `options` would carry, without building the
+/// frame: for a key shown outside the 3D view.
+pub fn comparison_legend(comparison: &Comparison, options: &SceneOptions) -> Vec<LegendEntry> {
+    let views = case_views(comparison);
+    let arrow_scale = options
+        .show_force_arrows
+        .then(|| arrows::scale_m_per_n(&views, &options.robots))
+        .flatten();
+    legend_rows(&views, options, arrow_scale)
+}
+
+/// Each case of `comparison` as a frame draws it, coloured by the palette in order.
+fn case_views(comparison: &Comparison) -> Vec<CaseView<'_>> {
+    comparison
         .cases
         .iter()
         .enumerate()
@@ -333,8 +352,16 @@ pub fn comparison_scene_with(
             samples: &case.samples,
             colour: palette::case_colour(index),
         })
-        .collect();
-    build_scene(params, &views, options)
+        .collect()
+}
+
+/// A frame of a comparison with the given options, the cases coloured by the palette in order.
+pub fn comparison_scene_with(
+    params: &RobotParams,
+    comparison: &Comparison,
+    options: &SceneOptions,
+) -> Scene {
+    build_scene(params, &case_views(comparison), options)
 }
 
 /// The usual frame of a comparison: every case's paths, the last case's robot solid and the
@@ -350,4 +377,37 @@ pub fn comparison_scene(
         ..SceneOptions::for_cases(comparison.cases.len(), time_s)
     };
     comparison_scene_with(params, comparison, &options)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{CaseSpec, MotionRequest};
+
+    #[test]
+    fn the_legend_without_a_frame_is_the_frames_legend() {
+        let params = RobotParams::default();
+        let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
+            .expect("the paper's motion solves");
+        let both = SceneOptions::for_cases(2, 0.3);
+        let one = SceneOptions {
+            robots: vec![(1, RobotLook::Solid)],
+            ..SceneOptions::for_cases(2, 0.3)
+        };
+        for options in [both, one] {
+            let rows = comparison_legend(&comparison, &options);
+            assert_eq!(
+                rows,
+                comparison_scene_with(&params, &comparison, &options).legend
+            );
+            // The COM, the arrows, and each case's two paths.
+            assert_eq!(rows.len(), 2 + 2 * comparison.cases.len());
+            assert!(rows[1].text.ends_with("mm per N)"), "{:?}", rows[1]);
+            let ghosts = rows
+                .iter()
+                .filter(|r| r.text.contains("translucent"))
+                .count();
+            assert_eq!(ghosts, usize::from(options.robots.len() == 2));
+        }
+    }
 }

@@ -3,7 +3,7 @@
 use egui::{Color32, FontId, Pos2, Rect, Stroke, Vec2};
 
 use super::colour32;
-use crate::scene::{Label, OrbitCamera, Scene, Swatch, palette};
+use crate::scene::{Label, LegendEntry, OrbitCamera, Scene, Swatch, palette};
 
 /// Draws every scene label near its anchor's projection inside `rect` (projection depends only
 /// on the aspect ratio, so points and pixels give the same place), none over another. The
@@ -198,29 +198,38 @@ fn paint_arrow(
     ));
 }
 
-/// The legend rows as a framed block.
+/// The legend rows as a framed block, as the 3D view and the headless frames show them.
 pub fn legend(ui: &mut egui::Ui, scene: &Scene, font_size: f32) {
     egui::Frame::new()
         .fill(Color32::from_rgba_unmultiplied(255, 255, 255, 225))
         .stroke(Stroke::new(1.0, Color32::from_gray(200)))
         .corner_radius(6.0)
         .inner_margin(egui::Margin::same((font_size * 0.6) as i8))
-        .show(ui, |ui| {
-            for entry in &scene.legend {
-                ui.horizontal(|ui| {
-                    let (rect, _) = ui.allocate_exact_size(
-                        Vec2::new(font_size * 2.2, font_size),
-                        egui::Sense::hover(),
-                    );
-                    paint_swatch(ui.painter(), rect, entry.swatch, colour32(entry.colour));
-                    ui.label(
-                        egui::RichText::new(&entry.text)
-                            .font(FontId::proportional(font_size))
-                            .color(colour32(palette::TEXT)),
-                    );
-                });
-            }
-        });
+        .show(ui, |ui| legend_rows(ui, &scene.legend, font_size, false));
+}
+
+/// Each legend row: its swatch, then its words, wrapped to the width `ui` offers where `wrap`
+/// (a side panel's; an area over the view has no width to wrap to, and keeps each on a line).
+pub fn legend_rows(ui: &mut egui::Ui, rows: &[LegendEntry], font_size: f32, wrap: bool) {
+    for entry in rows {
+        let row = |ui: &mut egui::Ui| {
+            let (rect, _) =
+                ui.allocate_exact_size(Vec2::new(font_size * 2.2, font_size), egui::Sense::hover());
+            paint_swatch(ui.painter(), rect, entry.swatch, colour32(entry.colour));
+            let words = egui::Label::new(
+                egui::RichText::new(&entry.text)
+                    .font(FontId::proportional(font_size))
+                    .color(colour32(palette::TEXT)),
+            );
+            ui.add(if wrap { words.wrap() } else { words.extend() });
+        };
+        // A wrapped row's swatch stands by its first line.
+        if wrap {
+            ui.horizontal_top(row);
+        } else {
+            ui.horizontal(row);
+        }
+    }
 }
 
 #[cfg(test)]

@@ -530,3 +530,48 @@ fn every_screen_at_rest_stops_asking_for_frames() {
         }
     }
 }
+
+#[test]
+fn a_desktop_keeps_the_key_in_the_panel_under_its_rows_and_off_the_view() {
+    // Tall enough: the key under the View rows, inside the window, left of the 3D view.
+    for size in [(1400.0, 900.0), (1280.0, 720.0), (1024.0, 768.0)] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("", size, Some(sink.clone()));
+        harness.run_steps(6);
+        let heading = harness.get_by_label("Key to the 3D view").rect();
+        let last_row = harness.get_by_label("com-line/bang-bang: COM path").rect();
+        let last_view_row = harness.get_by_label("reachable set").rect();
+        let [view_x, ..] = rect(&summary(&sink)["viewport_px"]);
+        assert!(
+            heading.top() > last_view_row.bottom()
+                && f64::from(last_row.right()) <= view_x
+                && last_row.bottom() <= size.1,
+            "at {size:?} the key from {heading:?} to {last_row:?}, the view from x = {view_x}"
+        );
+        assert!(
+            harness
+                .query_by_label("Key: what the colours mean")
+                .is_none()
+                && harness.query_by_label("Hide key").is_none(),
+            "at {size:?} the view has a key of its own too"
+        );
+    }
+    // Too short for it, or the panel given to the explanation: the key folds over the view.
+    for (size, click) in [((1280.0, 560.0), None), ((1024.0, 768.0), Some("Explain"))] {
+        let mut harness = sized_harness("", size, None);
+        harness.run_steps(6);
+        if let Some(label) = click {
+            harness.get_by_label(label).click();
+            harness.run_steps(4);
+        }
+        assert!(
+            harness.query_by_label("Key to the 3D view").is_none(),
+            "at {size:?} {click:?}"
+        );
+        let folded = harness
+            .query_by_label("Key: what the colours mean")
+            .is_some();
+        let open = harness.query_by_label("Hide key").is_some();
+        assert!(folded || open, "at {size:?} {click:?} no key anywhere");
+    }
+}
