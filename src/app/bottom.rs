@@ -118,10 +118,15 @@ impl OrthoglideApp {
                         .color(colour32(force_colour)),
                 )
                 .on_hover_text("Peak shaking force of case 2 relative to case 1");
-                ui.label(
-                    RichText::new(moment_text)
-                        .size(size * 0.7)
-                        .color(colour32(moment_colour)),
+                // Whole, on the next row where the rest of this one is too short: at 360 pt its
+                // "lower" wrapped alone onto the next line.
+                ui.add(
+                    egui::Label::new(
+                        RichText::new(moment_text)
+                            .size(size * 0.7)
+                            .color(colour32(moment_colour)),
+                    )
+                    .wrap_mode(egui::TextWrapMode::Extend),
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
             }

@@ -18,89 +18,138 @@ type Download = (
 
 impl OrthoglideApp {
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
+        let narrow = self.screen.layout == Layout::Narrow;
         ui.horizontal_wrapped(|ui| {
             // The backend matters to whoever debugs a slow page, not to the audience: on hover.
-            ui.label(RichText::new("Orthoglide Balance Lab").strong().size(18.0))
-                .on_hover_text(format!("Drawn with {}", self.backend));
+            // A phone's bar has room for the short name only, and for one row of buttons.
+            let title = if narrow {
+                "Orthoglide"
+            } else {
+                "Orthoglide Balance Lab"
+            };
+            ui.label(RichText::new(title).strong().size(18.0))
+                .on_hover_text(format!(
+                    "Orthoglide Balance Lab, drawn with {}",
+                    self.backend
+                ));
             ui.separator();
-            let presenting = self.view.presentation;
-            if toggle(ui, presenting, "Presentation")
-                .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
-                .clicked()
-            {
-                self.view.presentation = !presenting;
-                self.view.playing = self.view.presentation || self.view.playing;
-                platform::set_fullscreen(ui.ctx(), self.view.presentation);
+            if narrow {
+                self.narrow_bar(ui);
+                return;
             }
+            self.presentation_toggle(ui);
             self.record_control(ui);
-            if ui
-                .button("Reset view")
-                .on_hover_text("Back to the default camera")
-                .clicked()
-            {
-                self.view.camera = Default::default();
-            }
-            if self.screen.layout == Layout::Narrow
-                && toggle(ui, self.screen.drawer_open, "Parameters")
-                    .on_hover_text("Start, target, duration, cases and the robot")
-                    .clicked()
-            {
-                self.screen.drawer_open = !self.screen.drawer_open;
-            }
-            if !presenting {
-                if toggle(ui, self.screen.show_teaching, "Explain")
-                    .on_hover_text(
-                        "The method in five sentences, its equations, and how to read the charts",
-                    )
-                    .clicked()
-                {
-                    self.screen.show_teaching = !self.screen.show_teaching;
-                }
-                let downloads: [Download; 2] = [
-                    (
-                        "Download CSV: both cases' samples",
-                        "Download both cases' samples as CSV",
-                        "orthoglide.csv",
-                        "text/csv",
-                        |c, out| export::csv::write(c, out).map_err(|e| e.to_string()),
-                    ),
-                    (
-                        "Download JSON: the summary and samples",
-                        "Download the summary and samples as JSON",
-                        "orthoglide.json",
-                        "application/json",
-                        |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
-                    ),
-                ];
-                // One menu for the link and both formats: as three buttons they made a phone's
-                // bar wrap onto a third row.
-                ui.menu_button("Share", |ui| {
-                    if ui
-                        .button("Copy link")
-                        .on_hover_text("Copy a link that opens exactly this state")
-                        .clicked()
-                    {
-                        let query = url::to_query(&self.settings, &self.view);
-                        ui.ctx().copy_text(platform::share_link(&query));
-                        self.inform("link copied".into());
-                    }
-                    for (label, tooltip, file_name, mime, write) in downloads {
-                        if ui.button(label).on_hover_text(tooltip).clicked() {
-                            let mut bytes = Vec::new();
-                            self.inform(match write(&self.solution, &mut bytes) {
-                                Ok(()) => platform::download(file_name, mime, &bytes)
-                                    .unwrap_or_else(|e| e),
-                                Err(err) => format!("{file_name} export failed: {err}"),
-                            });
-                        }
-                    }
-                })
-                .response
-                .on_hover_text(
-                    "A link that opens this state; both cases' samples as CSV, or the summary \
-                     and samples as JSON",
-                );
+            self.reset_view_button(ui);
+            if !self.view.presentation {
+                self.explain_toggle(ui);
+                self.share_menu(ui);
             }
         });
+    }
+
+    /// A phone's bar in one row: the parameters and the explanation, and the rest behind
+    /// *More*. In two rows it took 44 of the 3D view's 390 points on a 390 x 844 phone. A
+    /// recording keeps its *Stop* button in sight.
+    fn narrow_bar(&mut self, ui: &mut egui::Ui) {
+        if toggle(ui, self.screen.drawer_open, "Parameters")
+            .on_hover_text("Start, target, duration, cases and the robot")
+            .clicked()
+        {
+            self.screen.drawer_open = !self.screen.drawer_open;
+        }
+        self.explain_toggle(ui);
+        let recording = self.record.is_recording();
+        if recording {
+            self.record_control(ui);
+        }
+        ui.menu_button("More", |ui| {
+            self.presentation_toggle(ui);
+            if !recording {
+                self.record_control(ui);
+            }
+            self.reset_view_button(ui);
+            self.share_menu(ui);
+        })
+        .response
+        .on_hover_text("Presentation, recording, the camera's reset, and sharing");
+    }
+
+    fn presentation_toggle(&mut self, ui: &mut egui::Ui) {
+        let presenting = self.view.presentation;
+        if toggle(ui, presenting, "Presentation")
+            .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
+            .clicked()
+        {
+            self.view.presentation = !presenting;
+            self.view.playing = self.view.presentation || self.view.playing;
+            platform::set_fullscreen(ui.ctx(), self.view.presentation);
+        }
+    }
+
+    fn reset_view_button(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Reset view")
+            .on_hover_text("Back to the default camera")
+            .clicked()
+        {
+            self.view.camera = Default::default();
+        }
+    }
+
+    fn explain_toggle(&mut self, ui: &mut egui::Ui) {
+        if toggle(ui, self.screen.show_teaching, "Explain")
+            .on_hover_text(
+                "The method in five sentences, its equations, and how to read the charts",
+            )
+            .clicked()
+        {
+            self.screen.show_teaching = !self.screen.show_teaching;
+        }
+    }
+
+    /// One menu for the link and both formats: as three buttons they made a phone's bar wrap
+    /// onto a third row.
+    fn share_menu(&mut self, ui: &mut egui::Ui) {
+        let downloads: [Download; 2] = [
+            (
+                "Download CSV: both cases' samples",
+                "Download both cases' samples as CSV",
+                "orthoglide.csv",
+                "text/csv",
+                |c, out| export::csv::write(c, out).map_err(|e| e.to_string()),
+            ),
+            (
+                "Download JSON: the summary and samples",
+                "Download the summary and samples as JSON",
+                "orthoglide.json",
+                "application/json",
+                |c, out| export::json::write(c, out).map_err(|e| e.to_string()),
+            ),
+        ];
+        ui.menu_button("Share", |ui| {
+            if ui
+                .button("Copy link")
+                .on_hover_text("Copy a link that opens exactly this state")
+                .clicked()
+            {
+                let query = url::to_query(&self.settings, &self.view);
+                ui.ctx().copy_text(platform::share_link(&query));
+                self.inform("link copied".into());
+            }
+            for (label, tooltip, file_name, mime, write) in downloads {
+                if ui.button(label).on_hover_text(tooltip).clicked() {
+                    let mut bytes = Vec::new();
+                    self.inform(match write(&self.solution, &mut bytes) {
+                        Ok(()) => platform::download(file_name, mime, &bytes).unwrap_or_else(|e| e),
+                        Err(err) => format!("{file_name} export failed: {err}"),
+                    });
+                }
+            }
+        })
+        .response
+        .on_hover_text(
+            "A link that opens this state; both cases' samples as CSV, or the summary and \
+             samples as JSON",
+        );
     }
 }

@@ -78,13 +78,15 @@ fn a_phone_frames_its_robot_under_the_first_look_hint_and_fills_the_view_once_it
     harness.run_steps(4);
     assert!(harness.query_by_label("Got it").is_none());
     // Framed for the whole view again: the picture moves up into the room the hint had (by
-    // half of it, where the view's width is what limits the picture's size).
+    // half of it, where the view's width is what limits the picture's size), no smaller but
+    // for perspective (the framing fits the whole motion's points, and the picture measured is
+    // at t = 0.5 s, seen from the moved camera: 207 then 202 px with the one-row phone bar).
     let [_, robot_y_after, _, robot_h_after] = rect(&summary(&sink)["robot_px"]);
     let (centre_before, centre_after) =
         (robot_y + 0.5 * robot_h, robot_y_after + 0.5 * robot_h_after);
     let covered = f64::from(hint_bottom) - view_y;
     assert!(
-        centre_after < centre_before - 0.25 * covered && robot_h_after >= robot_h - 1.0,
+        centre_after < centre_before - 0.25 * covered && robot_h_after >= 0.97 * robot_h,
         "the robot's middle from {centre_before:.0} to {centre_after:.0} px, its height from \
          {robot_h:.0} to {robot_h_after:.0} px, once the hint covering {covered:.0} px went"
     );
@@ -109,8 +111,12 @@ fn a_phone_chooses_its_charts_from_a_menu() {
     // Folded away: the checkboxes are not on the panel until the menu opens. Nor has *Record*
     // its loop count there, which wrapped to a row of its own.
     assert!(harness.query_by_label("F x, y, z").is_none());
+    harness.get_by_label("More").click();
+    harness.run_steps(2);
     harness.get_by_label("Record");
     assert!(harness.query_by_label("recording length").is_none());
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
     harness.get_by_label("Choose charts (3 of 7)").click();
     harness.run_steps(2);
     harness.get_by_label("F x, y, z").click();
@@ -573,5 +579,29 @@ fn a_desktop_keeps_the_key_in_the_panel_under_its_rows_and_off_the_view() {
             .is_some();
         let open = harness.query_by_label("Hide key").is_some();
         assert!(folded || open, "at {size:?} {click:?} no key anywhere");
+    }
+}
+
+#[test]
+fn a_phone_keeps_its_bar_to_one_row_and_the_rest_behind_more() {
+    // In two rows the bar took 44 of the 3D view's points at 390 x 844.
+    for size in [(390.0, 844.0), (360.0, 740.0)] {
+        let mut harness = sized_harness("", size, None);
+        harness.run_steps(6);
+        let title = harness.get_by_label("Orthoglide").rect();
+        for label in ["Parameters", "Explain", "More"] {
+            let button = harness.get_by_label(label).rect();
+            assert!(
+                button.top() < title.bottom() && button.bottom() > title.top(),
+                "at {size:?} {label} {button:?} is not on the title's row {title:?}"
+            );
+            assert!(button.right() <= size.0, "at {size:?} {label} runs off");
+        }
+        assert!(harness.query_by_label("Presentation").is_none());
+        harness.get_by_label("More").click();
+        harness.run_steps(2);
+        for label in ["Presentation", "Record", "Reset view", "Share"] {
+            harness.get_by_label(label);
+        }
     }
 }
