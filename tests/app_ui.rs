@@ -125,6 +125,7 @@ fn bad_field_input_is_refused_with_a_message() {
     let mut harness = harness("");
     harness.run_steps(4);
     let huge = "9".repeat(10_000);
+    let mut last_typed = "-0.1";
     for (typed, mentions) in [
         ("abc", "not a number"),
         ("NaN", "not a finite number"),
@@ -132,7 +133,12 @@ fn bad_field_input_is_refused_with_a_message() {
         // (0.3, 0.07, -0.11): x^2 + z^2 > L^2, beyond the y leg's reach.
         ("0.3", "too far: the y leg cannot reach it"),
     ] {
-        retype(&mut harness, "-0.1", typed);
+        // The marked field keeps what was typed, to be corrected, until it is.
+        let current = harness
+            .query(field("-0.1"))
+            .map_or_else(|| last_typed.to_string(), |_| "-0.1".to_string());
+        retype(&mut harness, &current, typed);
+        last_typed = typed;
         let message = harness.state().message().unwrap_or_default().to_string();
         assert!(
             message.contains(mentions),
@@ -146,11 +152,13 @@ fn bad_field_input_is_refused_with_a_message() {
             "typed {:.20}",
             typed
         );
-        // The field shows the accepted value again.
-        harness.get(field("-0.1"));
+        // The field shows what was refused, marked, and the words under it what was kept.
+        harness.get(field(typed));
+        assert!(harness.query(field("-0.1")).is_none(), "typed {typed:.20}");
     }
-    // A good value goes through and clears the message.
-    retype(&mut harness, "-0.1", "-0.05");
+    // A good value goes through, clears the message, and the field shows it.
+    retype(&mut harness, last_typed, "-0.05");
+    harness.get(field("-0.05"));
     assert_eq!(
         harness.state().settings().to_m.x,
         -0.05,
@@ -209,12 +217,16 @@ fn arrow_keys_nudge_the_target() {
 fn a_refusal_is_worded_beside_its_field_and_snapshotted() {
     let mut harness = harness("");
     harness.run_steps(4);
+    let ones = harness.query_all(field("1")).count();
     retype(&mut harness, "1", "0");
     let message = harness.state().message().unwrap_or_default().to_string();
     assert_eq!(
         message,
         "\u{201c}0\u{201d} refused: duration must lie in [0.001, 10000] s; kept 1 s"
     );
+    // The marked field reads the refused "0", not the kept 1 (which looked like the value at
+    // fault, marked red).
+    assert_eq!(harness.query_all(field("1")).count(), ones - 1);
     assert_eq!(harness.state().settings(), &Settings::default());
     // The words stand once, under the field in the panel, not again over the 3D view.
     assert_said_once_under(&harness, &message, "duration [s]");

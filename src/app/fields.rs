@@ -8,11 +8,19 @@ use crate::parse::parse_number;
 /// A refused field's background: light enough to read the text on it.
 const REFUSED_FILL: egui::Color32 = egui::Color32::from_rgb(0xF6, 0xD5, 0xD5);
 
-/// The text of each field, by field id, and whether the user has typed in it since its last
-/// commit (so that a commit happens once, however many frames report the lost focus).
+/// The text of each field, by field id.
 #[derive(Default)]
 pub(super) struct FieldTexts {
-    texts: HashMap<&'static str, (String, bool)>,
+    texts: HashMap<&'static str, FieldText>,
+}
+
+/// A field's text, whether the user has typed in it since its last commit (so that a commit
+/// happens once, however many frames report the lost focus), and the text last committed.
+#[derive(Default)]
+struct FieldText {
+    text: String,
+    edited: bool,
+    committed: Option<String>,
 }
 
 /// A number as a field shows it.
@@ -25,7 +33,9 @@ pub(super) fn shown(value: f64) -> String {
 
 impl FieldTexts {
     /// A one-line field for `value`; returns the parsed number when the user commits a change,
-    /// or the reason it cannot be a number.
+    /// or the reason it cannot be a number. While `refused`, it shows the text that was refused,
+    /// marked, rather than the value kept: a marked field that read the kept "1" looked as if 1
+    /// were the value at fault (the refusal's words under it say what was kept).
     pub(super) fn number(
         &mut self,
         ui: &mut egui::Ui,
@@ -35,10 +45,14 @@ impl FieldTexts {
         tooltip: &str,
         refused: bool,
     ) -> Option<Result<f64, String>> {
-        let (text, edited) = self
-            .texts
-            .entry(id)
-            .or_insert_with(|| (shown(value), false));
+        let FieldText {
+            text,
+            edited,
+            committed,
+        } = self.texts.entry(id).or_insert_with(|| FieldText {
+            text: shown(value),
+            ..FieldText::default()
+        });
         let response = ui
             .add(
                 egui::TextEdit::singleline(text)
@@ -58,11 +72,21 @@ impl FieldTexts {
         if response.has_focus() {
             return None;
         }
-        let committed = std::mem::take(edited).then(|| text.clone());
+        let newly_committed = std::mem::take(edited).then(|| text.clone());
+        if newly_committed.is_some() {
+            committed.clone_from(&newly_committed);
+        }
         // Not being edited: show the value (the caller decides whether a commit sticks, and the
-        // value may also change by dragging or from the URL).
-        *text = shown(value);
-        committed.map(|typed| parse_number(&typed))
+        // value may also change by dragging or from the URL), or the refused text while this
+        // field is the one at fault (from the frame after the commit, once the caller has said).
+        match committed.as_ref().filter(|_| refused) {
+            Some(refused_text) if newly_committed.is_none() => text.clone_from(refused_text),
+            _ => *text = shown(value),
+        }
+        if !refused && newly_committed.is_none() {
+            *committed = None;
+        }
+        newly_committed.map(|typed| parse_number(&typed))
     }
 }
 

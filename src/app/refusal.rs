@@ -29,7 +29,8 @@ pub(crate) struct Refusal {
     pub(crate) plain: String,
     /// The physics' own message, with its formula and numbers.
     pub(crate) detail: String,
-    /// The value typed into a field and the last valid one, which the field shows again.
+    /// The value typed into a field, which the marked field goes on showing, and the last
+    /// valid one, which the app keeps.
     pub(crate) typed: Option<Typed>,
 }
 
@@ -64,8 +65,8 @@ impl Refusal {
         }
     }
 
-    /// The words on screen: with the typed value, which the field no longer shows, and the
-    /// value it shows instead (a field reading "1" under "0 refused" looked like a contradiction).
+    /// The words on screen: with the typed value and the value kept instead ("kept 1 s": the
+    /// marked field goes on showing the refused "0", and the app runs on 1 s).
     pub(crate) fn shown(&self) -> String {
         match &self.typed {
             // Quoted: "0 refused" read as "nothing was refused".
