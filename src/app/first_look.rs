@@ -3,12 +3,16 @@
 use egui::Vec2;
 
 use super::OrthoglideApp;
+use super::bottom::text_width_pt;
 use super::layout::Layout;
 
 /// The first look: what can be dragged.
 const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the target. \
     Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
     keys nudge the target.";
+
+/// The button that dismisses the hint.
+const GOT_IT: &str = "Got it";
 
 /// The same on a phone: no right button, no Shift, no wheel, no arrow keys there.
 const TOUCH_HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} to move the \
@@ -32,20 +36,29 @@ impl OrthoglideApp {
                         // view is short, and every line the hint takes is framed around.
                         let width = (rect.width() - 32.0).max(160.0);
                         ui.set_width(width);
-                        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                            if ui.button("Got it").clicked() {
-                                self.screen.show_hint = false;
-                            }
-                            ui.add(
-                                egui::Label::new(TOUCH_HINT)
-                                    .wrap()
-                                    .halign(egui::Align::LEFT),
-                            );
+                        // The words from the row's left edge, wrapped short of the button: laid
+                        // out from the right, they stood right of a gap as wide as their lines
+                        // were short of the row (40 px on a tablet).
+                        let body_pt = egui::TextStyle::Button.resolve(ui.style()).size;
+                        let button_pt = text_width_pt(ui, GOT_IT, body_pt)
+                            + 2.0 * ui.spacing().button_padding.x;
+                        let words_pt = width - button_pt - ui.spacing().item_spacing.x;
+                        ui.horizontal_top(|ui| {
+                            ui.allocate_ui(egui::vec2(words_pt.max(80.0), 0.0), |ui| {
+                                ui.add(egui::Label::new(TOUCH_HINT).wrap());
+                            });
+                            // At the row's right end, however short the words' lines came.
+                            let to_the_end = egui::Layout::right_to_left(egui::Align::Center);
+                            ui.with_layout(to_the_end, |ui| {
+                                if ui.button(GOT_IT).clicked() {
+                                    self.screen.show_hint = false;
+                                }
+                            });
                         });
                     } else {
                         ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
                         ui.label(HINT);
-                        if ui.button("Got it").clicked() {
+                        if ui.button(GOT_IT).clicked() {
                             self.screen.show_hint = false;
                         }
                     }
