@@ -170,7 +170,8 @@ impl OrthoglideApp {
         ui.heading("Payload");
         let mut carried_kg = self.settings.params.masses.payload_kg;
         ui.horizontal(|ui| {
-            ui.label("carried:");
+            // One value with the parameters' payload, which a newcomer took for a second one.
+            ui.label("carried (the robot's payload):");
             let changed = ui
                 .add(
                     egui::DragValue::new(&mut carried_kg)
