@@ -301,13 +301,20 @@ fn legend_rows(
     });
     if let Some(scale) = arrow_scale {
         let colour_of = |index: usize| cases.get(index).map_or(palette::TEXT, |c| c.colour);
-        rows.push(LegendEntry {
-            text: format!(
-                "arrows at each COM, in the case's colour: shaking force F ({:.0} mm per N)",
-                1000.0 * scale
+        // An arrow per robot drawn: with one robot, "arrows at each COM" over a single arrow
+        // spoke of a second one nowhere to be seen.
+        let (text, first, last) = match options.robots.as_slice() {
+            [(only, _)] => ("arrow at the COM, in the case's colour", *only, *only),
+            _ => (
+                "arrows at each COM, in the case's colour",
+                0,
+                cases.len().saturating_sub(1),
             ),
-            colour: colour_of(0),
-            swatch: Swatch::Arrows(colour_of(cases.len().saturating_sub(1))),
+        };
+        rows.push(LegendEntry {
+            text: format!("{text}: shaking force F ({:.0} mm per N)", 1000.0 * scale),
+            colour: colour_of(first),
+            swatch: Swatch::Arrows(colour_of(last)),
         });
     }
     for (index, case) in cases.iter().enumerate() {
@@ -408,6 +415,16 @@ mod tests {
                 .filter(|r| r.text.contains("translucent"))
                 .count();
             assert_eq!(ghosts, usize::from(options.robots.len() == 2));
+            // One arrow row, in the drawn robots' colours: one arrow for one robot.
+            let Swatch::Arrows(second) = rows[1].swatch else {
+                panic!("{:?}", rows[1]);
+            };
+            let one = options.robots.len() == 1;
+            assert_eq!(rows[1].text.starts_with("arrow at the COM"), one);
+            assert_eq!(second == rows[1].colour, one);
+            if one {
+                assert_eq!(second, palette::case_colour(1));
+            }
         }
     }
 }
