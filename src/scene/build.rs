@@ -295,7 +295,13 @@ fn legend_rows(
     rows.push(LegendEntry {
         // Named as the view labels it: "COM" over the ball, and "common centre of mass" here,
         // left a newcomer to match the two.
-        text: "COM: the common centre of mass".into(),
+        // Each robot drawn carries its ball (the translucent one's smaller): "the" centre of
+        // mass beside two balls read as one.
+        text: if options.robots.len() > 1 {
+            "COM: each robot's common centre of mass".into()
+        } else {
+            "COM: the common centre of mass".into()
+        },
         colour: palette::COM,
         swatch: Swatch::Marker,
     });
