@@ -29,12 +29,15 @@ const LATTICE: usize = 9;
 fn lattice_is_good(geometry: &Geometry, half_side_m: f64, min_inverse_condition: f64) -> bool {
     let step = 2.0 * half_side_m / (LATTICE - 1) as f64;
     let coordinate = |k: usize| -half_side_m + step * k as f64;
-    (0..LATTICE * LATTICE * LATTICE).all(|n| {
-        let pose = Vec3::new(
-            coordinate(n % LATTICE),
-            coordinate(n / LATTICE % LATTICE),
-            coordinate(n / (LATTICE * LATTICE)),
-        );
+    // The cube's corners first, where the conditioning is worst: a cube too large is then
+    // found out in a few poses rather than after most of the lattice (half the bisection's
+    // steps are such cubes; the app's first frame waited for all of it).
+    let last = LATTICE - 1;
+    let corners = (0..8_usize).map(|c| [c & 1, c >> 1 & 1, c >> 2 & 1].map(|bit| bit * last));
+    let lattice = (0..LATTICE * LATTICE * LATTICE)
+        .map(|n| [n % LATTICE, n / LATTICE % LATTICE, n / (LATTICE * LATTICE)]);
+    corners.chain(lattice).all(|[i, j, k]| {
+        let pose = Vec3::new(coordinate(i), coordinate(j), coordinate(k));
         kinematics::inverse_condition_number(geometry, &pose)
             .is_ok_and(|c| c >= min_inverse_condition)
     })
@@ -44,7 +47,9 @@ fn lattice_is_good(geometry: &Geometry, half_side_m: f64, min_inverse_condition:
 /// condition number of at least `min_inverse_condition` (for the Orthoglide, a "regular" workspace).
 pub fn conditioned_cube(geometry: &Geometry, min_inverse_condition: f64) -> WorkspaceBox {
     let (mut good, mut bad) = (0.0, geometry.leg_length_m);
-    for _ in 0..24 {
+    // L / 2^16: 5 micrometres for the prototype, a thousandth of a pixel in any frame drawn;
+    // 24 steps took 10 ms natively on every change of the geometry, the first frame's included.
+    for _ in 0..16 {
         let mid = 0.5 * (good + bad);
         if lattice_is_good(geometry, mid, min_inverse_condition) {
             good = mid;
@@ -75,5 +80,39 @@ mod tests {
         // The default cube holds the paper's end pose.
         let paper = conditioned_cube(&g, DEFAULT_MIN_INVERSE_CONDITION);
         assert!(paper.contains(&Vec3::new(-0.1, 0.07, -0.11)));
+    }
+
+    #[test]
+    fn the_cube_is_found_to_the_stated_resolution() {
+        // Against a bisection run to the float's end, its lattice checked pose by pose in the
+        // plain order (no corners first).
+        let g = Geometry::default();
+        let plain_is_good = |half: f64| {
+            let step = 2.0 * half / (LATTICE - 1) as f64;
+            (0..LATTICE).all(|i| {
+                (0..LATTICE).all(|j| {
+                    (0..LATTICE).all(|k| {
+                        let at = |n: usize| -half + step * n as f64;
+                        let pose = Vec3::new(at(i), at(j), at(k));
+                        kinematics::inverse_condition_number(&g, &pose)
+                            .is_ok_and(|c| c >= DEFAULT_MIN_INVERSE_CONDITION)
+                    })
+                })
+            })
+        };
+        let (mut good, mut bad) = (0.0, g.leg_length_m);
+        for _ in 0..50 {
+            let mid = 0.5 * (good + bad);
+            if plain_is_good(mid) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        let half = conditioned_cube(&g, DEFAULT_MIN_INVERSE_CONDITION).max_m.x;
+        assert!(
+            half <= good && good - half <= g.leg_length_m / 65536.0,
+            "{half} {good}"
+        );
     }
 }
