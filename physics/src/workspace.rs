@@ -29,9 +29,8 @@ const LATTICE: usize = 9;
 fn lattice_is_good(geometry: &Geometry, half_side_m: f64, min_inverse_condition: f64) -> bool {
     let step = 2.0 * half_side_m / (LATTICE - 1) as f64;
     let coordinate = |k: usize| -half_side_m + step * k as f64;
-    // The cube's corners first, where the conditioning is worst: a cube too large is then
-    // found out in a few poses rather than after most of the lattice (half the bisection's
-    // steps are such cubes; the app's first frame waited for all of it).
+    // The cube's corners first, its extremes: a cube too large often fails there, in a few
+    // poses rather than after much of the lattice (10.0 -> 7.0 ms natively for the cube).
     let last = LATTICE - 1;
     let corners = (0..8_usize).map(|c| [c & 1, c >> 1 & 1, c >> 2 & 1].map(|bit| bit * last));
     let lattice = (0..LATTICE * LATTICE * LATTICE)
@@ -47,7 +46,7 @@ fn lattice_is_good(geometry: &Geometry, half_side_m: f64, min_inverse_condition:
 /// condition number of at least `min_inverse_condition` (for the Orthoglide, a "regular" workspace).
 pub fn conditioned_cube(geometry: &Geometry, min_inverse_condition: f64) -> WorkspaceBox {
     let (mut good, mut bad) = (0.0, geometry.leg_length_m);
-    // L / 2^16: 5 micrometres for the prototype, a thousandth of a pixel in any frame drawn;
+    // L / 2^16: 5 micrometres for the prototype, under a hundredth of a pixel in a frame;
     // 24 steps took 10 ms natively on every change of the geometry, the first frame's included.
     for _ in 0..16 {
         let mid = 0.5 * (good + bad);
