@@ -73,19 +73,18 @@ impl FieldTexts {
             return None;
         }
         let newly_committed = std::mem::take(edited).then(|| text.clone());
-        if newly_committed.is_some() {
-            committed.clone_from(&newly_committed);
+        match &newly_committed {
+            Some(typed) => *committed = Some(typed.clone()),
+            None if !refused => *committed = None,
+            None => {}
         }
         // Not being edited: show the value (the caller decides whether a commit sticks, and the
         // value may also change by dragging or from the URL), or the refused text while this
         // field is the one at fault (from the frame after the commit, once the caller has said).
-        match committed.as_ref().filter(|_| refused) {
-            Some(refused_text) if newly_committed.is_none() => text.clone_from(refused_text),
-            _ => *text = shown(value),
-        }
-        if !refused && newly_committed.is_none() {
-            *committed = None;
-        }
+        let refused_text = committed
+            .as_ref()
+            .filter(|_| refused && newly_committed.is_none());
+        *text = refused_text.cloned().unwrap_or_else(|| shown(value));
         newly_committed.map(|typed| parse_number(&typed))
     }
 }

@@ -291,27 +291,29 @@ fn legend_rows(
     options: &SceneOptions,
     arrow_scale: Option<f32>,
 ) -> Vec<LegendEntry> {
-    let mut rows = Vec::new();
-    rows.push(LegendEntry {
+    // Each robot drawn carries its ball and its arrow: with two, "the" centre of mass beside
+    // two balls read as one; with one, "arrows at each COM" spoke of a second arrow nowhere to
+    // be seen.
+    let only_robot = match options.robots.as_slice() {
+        [(only, _)] => Some(*only),
+        _ => None,
+    };
+    let mut rows = vec![LegendEntry {
         // Named as the view labels it: "COM" over the ball, and "common centre of mass" here,
         // left a newcomer to match the two.
-        // Each robot drawn carries its ball (the translucent one's smaller): "the" centre of
-        // mass beside two balls read as one.
-        text: if options.robots.len() > 1 {
-            "COM: each robot's common centre of mass".into()
-        } else {
+        text: if only_robot.is_some() {
             "COM: the common centre of mass".into()
+        } else {
+            "COM: each robot's common centre of mass".into()
         },
         colour: palette::COM,
         swatch: Swatch::Marker,
-    });
+    }];
     if let Some(scale) = arrow_scale {
         let colour_of = |index: usize| cases.get(index).map_or(palette::TEXT, |c| c.colour);
-        // An arrow per robot drawn: with one robot, "arrows at each COM" over a single arrow
-        // spoke of a second one nowhere to be seen.
-        let (text, first, last) = match options.robots.as_slice() {
-            [(only, _)] => ("arrow at the COM, in the case's colour", *only, *only),
-            _ => (
+        let (text, first, last) = match only_robot {
+            Some(only) => ("arrow at the COM, in the case's colour", only, only),
+            None => (
                 "arrows at each COM, in the case's colour",
                 0,
                 cases.len().saturating_sub(1),

@@ -362,31 +362,16 @@ mod tests {
 
     /// Every text shape the map paints, with where it lies, for a map shown `width_pt` wide.
     fn painted_words(map: &ReductionMap, width_pt: f32) -> (Rect, Vec<(String, Rect)>) {
-        let ctx = egui::Context::default();
-        crate::ui::install_fonts(&ctx);
         let mut canvas = Rect::NOTHING;
-        let input = egui::RawInput {
-            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(width_pt, 900.0))),
-            ..Default::default()
-        };
-        let mut output = ctx.run_ui(input, |ui| {
+        let words = crate::ui::test_paint::painted_words(vec2(width_pt, 900.0), 1, |ui| {
             let target_m = Some(map.cells[0].target_m);
             show(ui, map, MapQuantity::Force, target_m, 14.0);
             // The title and the canvas the map allocated, and nothing to their right.
             canvas = ui.min_rect();
         });
-        // No renderer takes the font atlas here.
-        output.textures_delta.clear();
-        let words = output
-            .shapes
-            .iter()
-            .filter_map(|clipped| match &clipped.shape {
-                egui::Shape::Text(text) => Some((
-                    text.galley.text().to_string(),
-                    Rect::from_min_size(text.pos, text.galley.size()),
-                )),
-                _ => None,
-            })
+        let words = words
+            .into_iter()
+            .map(|word| (word.text, word.rect))
             .collect();
         (canvas, words)
     }

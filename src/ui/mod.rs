@@ -11,6 +11,8 @@ pub mod heatmap;
 pub mod overlay;
 #[cfg(test)]
 mod test_curves;
+#[cfg(test)]
+mod test_paint;
 pub mod ticks;
 pub mod wording;
 

@@ -5,26 +5,40 @@ use crate::scene::{Colour, palette};
 /// Below this a change is shown as none: figures printed to 0.1 % would otherwise read "-0.0 %".
 const UNCHANGED_PERCENT: f64 = 0.05;
 
+/// Which way a change in % goes, with its size: the one rule every wording here tells it by.
+enum Way {
+    /// Under `UNCHANGED_PERCENT` either way.
+    Unchanged,
+    /// Up by the size given.
+    Up(f64),
+    /// Down by the size given.
+    Down(f64),
+}
+
+impl Way {
+    fn of(percent: f64) -> Self {
+        if percent.abs() < UNCHANGED_PERCENT {
+            Way::Unchanged
+        } else if percent > 0.0 {
+            Way::Up(percent)
+        } else {
+            Way::Down(-percent)
+        }
+    }
+}
+
 /// `what` of case 2 against the baseline, from a reduction in %, with the colour to show it in:
 /// "peak force 32.1 % lower", "peak force unchanged", or "peak force +89.1 % (worse than the
 /// baseline)" in the refusal colour. The word, not a minus sign, says which way: "−32.1 %"
 /// left a newcomer asking whether less was the aim.
 pub fn reduction(what: &str, reduction_percent: f64) -> (String, Colour) {
-    if reduction_percent.abs() < UNCHANGED_PERCENT {
-        (format!("{what} unchanged"), palette::TEXT)
-    } else if reduction_percent > 0.0 {
-        (
-            format!("{what} {reduction_percent:.1} % lower"),
-            palette::TEXT,
-        )
-    } else {
-        (
-            format!(
-                "{what} +{:.1} % (worse than the baseline)",
-                -reduction_percent
-            ),
+    match Way::of(reduction_percent) {
+        Way::Unchanged => (format!("{what} unchanged"), palette::TEXT),
+        Way::Up(lower) => (format!("{what} {lower:.1} % lower"), palette::TEXT),
+        Way::Down(worse) => (
+            format!("{what} +{worse:.1} % (worse than the baseline)"),
             palette::REFUSED,
-        )
+        ),
     }
 }
 
@@ -32,48 +46,39 @@ pub fn reduction(what: &str, reduction_percent: f64) -> (String, Colour) {
 /// lower", "5 % higher", "unchanged". A map's "\u{2212}36 %" beside a headline's "32.1 % lower"
 /// read as two different measures.
 pub fn reduction_tick(reduction_percent: f64) -> String {
-    let whole = reduction_percent.round();
-    if whole == 0.0 {
-        "unchanged".to_string()
-    } else if whole > 0.0 {
-        format!("{whole:.0} % lower")
-    } else {
-        format!("{:.0} % higher", -whole)
+    match Way::of(reduction_percent.round()) {
+        Way::Unchanged => "unchanged".to_string(),
+        Way::Up(lower) => format!("{lower:.0} % lower"),
+        Way::Down(higher) => format!("{higher:.0} % higher"),
     }
 }
 
 /// A reduction of `what` as a verb phrase, for a sentence that explains one: "lowers the peak
 /// force by 32.1 %", "raises it by 5.0 %", "leaves it unchanged".
 pub fn lowers_by(what: &str, reduction_percent: f64) -> String {
-    if reduction_percent.abs() < UNCHANGED_PERCENT {
-        format!("leaves {what} unchanged")
-    } else if reduction_percent > 0.0 {
-        format!("lowers {what} by {reduction_percent:.1} %")
-    } else {
-        format!("raises {what} by {:.1} %", -reduction_percent)
+    match Way::of(reduction_percent) {
+        Way::Unchanged => format!("leaves {what} unchanged"),
+        Way::Up(lower) => format!("lowers {what} by {lower:.1} %"),
+        Way::Down(higher) => format!("raises {what} by {higher:.1} %"),
     }
 }
 
 /// What a step adds to a reduction, in percentage points: "adds 4.6 points", "costs 8.0 points",
 /// "adds nothing".
 pub fn points_added(points: f64) -> String {
-    if points.abs() < UNCHANGED_PERCENT {
-        "adds nothing".to_string()
-    } else if points > 0.0 {
-        format!("adds {points:.1} points")
-    } else {
-        format!("costs {:.1} points", -points)
+    match Way::of(points) {
+        Way::Unchanged => "adds nothing".to_string(),
+        Way::Up(added) => format!("adds {added:.1} points"),
+        Way::Down(lost) => format!("costs {lost:.1} points"),
     }
 }
 
 /// A signed change in % for tables: "−32.1 %", "+4.0 %", "0.0 %" (never "−0.0 %").
 pub fn signed_change(change_percent: f64) -> String {
-    if change_percent.abs() < UNCHANGED_PERCENT {
-        "0.0 %".to_string()
-    } else if change_percent < 0.0 {
-        format!("\u{2212}{:.1} %", -change_percent)
-    } else {
-        format!("+{change_percent:.1} %")
+    match Way::of(change_percent) {
+        Way::Unchanged => "0.0 %".to_string(),
+        Way::Up(up) => format!("+{up:.1} %"),
+        Way::Down(down) => format!("\u{2212}{down:.1} %"),
     }
 }
 

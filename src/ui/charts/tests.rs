@@ -1,6 +1,6 @@
 //! Tests of the drawn charts: what they paint, measured on egui's shapes.
 
-use egui::{Pos2, Rect, vec2};
+use egui::{Rect, vec2};
 
 use super::{Chart, ChartKind, case_series};
 
@@ -15,44 +15,24 @@ fn words_in_the_plot(kind: ChartKind, width_pt: f32, cursor_s: f64) -> (Rect, Ve
     )
     .expect("the paper's motion solves");
     let cases = case_series(&comparison);
-    let ctx = egui::Context::default();
-    crate::ui::install_fonts(&ctx);
-    let input = egui::RawInput {
-        screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(width_pt, 400.0))),
-        ..Default::default()
-    };
     let mut frame = Rect::NOTHING;
-    // egui_plot sizes its axes from the ticks it drew the frame before.
-    let mut output = egui::FullOutput::default();
-    for _ in 0..3 {
-        output = ctx.run_ui(input.clone(), |ui| {
-            let axis = Chart::new(kind)
-                .without_legend()
-                .cursor(cursor_s)
-                .height(190.0)
-                .show(ui, &cases)
-                .time_axis;
-            let half_height = 0.5 * axis.plot_height;
-            frame = Rect::from_x_y_ranges(
-                axis.left_x..=axis.right_x,
-                axis.middle_y - half_height..=axis.middle_y + half_height,
-            );
-        });
-        // No renderer takes the font atlas here.
-        output.textures_delta.clear();
-    }
-    let words = output
-        .shapes
-        .iter()
-        .filter_map(|clipped| match &clipped.shape {
-            // The y axis's title, turned on its side.
-            egui::Shape::Text(text) if text.angle == 0.0 => Some((
-                text.galley.text().to_string(),
-                Rect::from_min_size(text.pos, text.galley.size()),
-            )),
-            _ => None,
-        })
-        .filter(|(_, rect)| frame.contains(rect.center()))
+    let words = crate::ui::test_paint::painted_words(vec2(width_pt, 400.0), 3, |ui| {
+        let axis = Chart::new(kind)
+            .without_legend()
+            .cursor(cursor_s)
+            .height(190.0)
+            .show(ui, &cases)
+            .time_axis;
+        let half_height = 0.5 * axis.plot_height;
+        frame = Rect::from_x_y_ranges(
+            axis.left_x..=axis.right_x,
+            axis.middle_y - half_height..=axis.middle_y + half_height,
+        );
+    });
+    let words = words
+        .into_iter()
+        .filter(|word| word.upright && frame.contains(word.rect.center()))
+        .map(|word| (word.text, word.rect))
         .collect();
     (frame, words)
 }
