@@ -7,6 +7,7 @@ pub use orthoglide_physics as physics;
 pub mod render;
 pub mod scene;
 pub mod ui;
+pub mod units;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figure;

@@ -275,7 +275,7 @@ impl OrthoglideApp {
             let mut shown = self.bottom.chart_kinds.contains(&kind);
             if ui
                 .checkbox(&mut shown, kind.short_name())
-                .on_hover_text(format!("Show or hide: {}", kind.title()))
+                .on_hover_text(format!("Show or hide: {}", kind.quantity()))
                 .changed()
             {
                 if shown {

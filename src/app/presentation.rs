@@ -8,7 +8,7 @@ use super::bottom::{chart_height, css_axis, room_pt, shrunk_to, text_width_pt};
 use super::layout::css_rect;
 use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind};
-use crate::ui::{colour32, wording};
+use crate::ui::colour32;
 
 impl OrthoglideApp {
     /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
@@ -53,15 +53,17 @@ impl OrthoglideApp {
     /// 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
+        // In the chart's unit, so that "3.285 mN" here is "3.285 mN" on the chart.
+        let unit = charts::chart_unit(
+            ChartKind::ForceMagnitude,
+            &charts::case_series(&self.solution),
+        );
         let reading = |index: usize| {
             self.solution.cases.get(index).map(|case| {
                 let force =
                     charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
                         .unwrap_or(0.0);
-                (
-                    index,
-                    format!("{} {} N", case.name, wording::measured(force)),
-                )
+                (index, format!("{} {}", case.name, unit.write(force)))
             })
         };
         let readings: Vec<(usize, String)> =

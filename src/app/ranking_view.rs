@@ -12,20 +12,35 @@ use crate::physics::summary::{Figure, reduction_percent};
 use crate::physics::{CaseSpec, CaseSummary};
 use crate::scene::palette;
 use crate::ui::{colour32, wording};
+use crate::units::{DisplayUnit, measured};
+
+/// A measured column: its base unit and the figure it shows.
+type MeasuredColumn = (&'static str, fn(&CaseSummary) -> f64);
+
+/// The table's four measured columns, in order.
+const MEASURED_COLUMNS: [MeasuredColumn; 4] = [
+    ("N", |s| s.peak_force_n),
+    ("N m", |s| s.peak_moment_nm),
+    ("N", CaseSummary::max_peak_actuator_force_n),
+    ("W", |s| s.peak_actuator_power_w),
+];
 
 /// Each figure beside its change against case 1, so that a laptop's 1024 px window, which
 /// cuts the table off, still shows the reductions: the changes used to come last, off screen
-/// there. The long headers take two lines.
-const HEADERS: [&str; 8] = [
-    "#",
-    "case (click: use as case 2)",
-    "peak |F| [N]",
-    "F vs case 1",
-    "peak |M| [N m]",
-    "M vs case 1",
-    "peak actuator\nforce [N]",
-    "peak actuator\npower [W]",
-];
+/// there. The long headers take two lines. `units` are the measured columns', in order.
+fn headers(units: [String; 4]) -> [String; 8] {
+    let [force, moment, actuator_force, actuator_power] = units;
+    [
+        "#".into(),
+        "case (click: use as case 2)".into(),
+        format!("peak |F| [{force}]"),
+        "F vs case 1".into(),
+        format!("peak |M| [{moment}]"),
+        "M vs case 1".into(),
+        format!("peak actuator\nforce [{actuator_force}]"),
+        format!("peak actuator\npower [{actuator_power}]"),
+    ]
+}
 
 /// The width of a full bar: the worst row's peak force.
 const BAR_WIDTH_PT: f32 = 64.0;
@@ -109,6 +124,21 @@ fn ranking_table(
         .filter_map(|row| row.summary.as_ref().ok())
         .map(|s| s.peak_force_n)
         .fold(0.0, f64::max);
+    // One unit per column, prefixed where the whole column is small (a slow motion's forces in
+    // mN), as the charts write them.
+    let units = MEASURED_COLUMNS.map(|(base, figure)| {
+        let largest = rows
+            .iter()
+            .filter_map(|row| row.summary.as_ref().ok())
+            .map(figure)
+            .fold(0.0, f64::max);
+        DisplayUnit::for_largest(base, largest)
+    });
+    let headers = headers(units.map(DisplayUnit::name));
+    let cell = |column: usize, summary: &CaseSummary| {
+        let (_, figure) = MEASURED_COLUMNS[column];
+        measured(units[column].of(figure(summary)))
+    };
     let mut chosen = None;
     // At least that tall (or all of the table): a scroll area takes the height its panel had
     // in the frame before, so without a least height the panel never grew for the table.
@@ -122,9 +152,9 @@ fn ranking_table(
             egui::Grid::new("ranking")
                 .striped(true)
                 .spacing([18.0, 4.0])
-                .num_columns(HEADERS.len())
+                .num_columns(headers.len())
                 .show(ui, |ui| {
-                    for header in HEADERS {
+                    for header in &headers {
                         ui.label(RichText::new(header).strong());
                     }
                     ui.end_row();
@@ -156,17 +186,17 @@ fn ranking_table(
                                         summary.peak_force_n / worst.max(1e-300),
                                         shown_as,
                                     );
-                                    ui.label(wording::measured(summary.peak_force_n));
+                                    ui.label(cell(0, summary));
                                 });
                                 ui.label(versus(Figure::PeakForce, summary));
-                                ui.label(wording::measured(summary.peak_moment_nm));
+                                ui.label(cell(1, summary));
                                 ui.label(versus(Figure::PeakMoment, summary));
-                                ui.label(wording::measured(summary.max_peak_actuator_force_n()));
-                                ui.label(wording::measured(summary.peak_actuator_power_w));
+                                ui.label(cell(2, summary));
+                                ui.label(cell(3, summary));
                             }
                             Err(reason) => {
                                 ui.label("not plannable").on_hover_text(reason);
-                                for _ in 0..HEADERS.len() - 3 {
+                                for _ in 0..headers.len() - 3 {
                                     ui.label("-").on_hover_text(reason);
                                 }
                             }

@@ -13,6 +13,7 @@ use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace;
 use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
+use crate::units::DisplayUnit;
 
 /// The paper's end pose, the default target of the renderers.
 pub(super) fn paper_target() -> Vec3 {
@@ -167,13 +168,20 @@ pub(super) fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
 }
 
 fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
+    // The unit the app's force chart would write these peaks in.
+    let largest_n = comparison
+        .cases
+        .iter()
+        .map(|case| case.summary.peak_force_n)
+        .fold(0.0, f64::max);
+    let unit = DisplayUnit::for_largest("N", largest_n);
     let mut lines = vec![format!(
         "t = {time_s:.3} s of {} s; peak |F|: {}",
         comparison.request.duration_s,
         comparison
             .cases
             .iter()
-            .map(|case| format!("{} {:.3} N", case.name, case.summary.peak_force_n))
+            .map(|case| format!("{} {}", case.name, unit.write(case.summary.peak_force_n)))
             .collect::<Vec<_>>()
             .join(", ")
     )];

@@ -7,6 +7,7 @@ use super::palette::Colour;
 use super::robot::{self, RobotLook};
 use super::{Layer, Scene, Shape, Solid};
 use crate::physics::Sample;
+use crate::units::{DisplayUnit, measured};
 
 /// The longest force arrow in a frame; every arrow in it shares the scale.
 const FORCE_ARROW_MAX_M: f32 = 0.12;
@@ -23,6 +24,16 @@ pub(super) fn scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -
         .map(|s| s.force_n.norm())
         .fold(0.0, f64::max);
     (peak > 0.0).then(|| FORCE_ARROW_MAX_M / peak as f32)
+}
+
+/// The key's words for `scale_m_per_n`, in the unit the charts write the largest peak in (the one
+/// that gets the longest arrow): "62.05 mm per N", and for a 20 s motion "24.82 mm per mN"
+/// rather than "24818 mm per N".
+pub(super) fn scale_text(scale_m_per_n: f32) -> String {
+    let largest_n = f64::from(FORCE_ARROW_MAX_M / scale_m_per_n);
+    let unit = DisplayUnit::for_largest("N", largest_n);
+    let mm_per_unit = 1000.0 * f64::from(scale_m_per_n) / unit.scale();
+    format!("{} mm per {}", measured(mm_per_unit), unit.name())
 }
 
 /// The shaking force at time t, interpolated between samples.
@@ -105,5 +116,15 @@ mod tests {
                 assert!(r <= 2.2 * FORCE_ARROW_RADIUS_M + 1e-7);
             }
         }
+    }
+
+    #[test]
+    fn the_key_writes_the_scale_per_unit_of_the_largest_peak() {
+        // The longest arrow, 120 mm, is the largest peak: the paper's 1.934 N over 1 s, and
+        // 1.934 N / 400 = 4.835 mN over 20 s (forces go as 1/T^2).
+        assert_eq!(scale_text(0.12 / 1.934), "62.05 mm per N");
+        assert_eq!(scale_text(0.12 / (1.934 / 400.0)), "24.82 mm per mN");
+        // Over 1000 s: 1.934 µN.
+        assert_eq!(scale_text(0.12 / 1.934e-6), "62.05 mm per \u{b5}N");
     }
 }

@@ -320,7 +320,7 @@ fn legend_rows(
             ),
         };
         rows.push(LegendEntry {
-            text: format!("{text}: shaking force F ({:.0} mm per N)", 1000.0 * scale),
+            text: format!("{text}: shaking force F ({})", arrows::scale_text(scale)),
             colour: colour_of(first),
             swatch: Swatch::Arrows(colour_of(last)),
         });
@@ -417,7 +417,20 @@ mod tests {
             );
             // The COM, the arrows, and each case's two paths.
             assert_eq!(rows.len(), 2 + 2 * comparison.cases.len());
-            assert!(rows[1].text.ends_with("mm per N)"), "{:?}", rows[1]);
+            // The largest peak of the drawn robots (the quintic's 1.934 N with both, the
+            // bang-bang's 1.314 N alone) gets the 120 mm arrow.
+            let largest_n = options
+                .robots
+                .iter()
+                .map(|&(index, _)| comparison.cases[index].summary.peak_force_n)
+                .fold(0.0, f64::max);
+            let mm_per_n: f64 = rows[1]
+                .text
+                .rsplit_once('(')
+                .and_then(|(_, scale)| scale.strip_suffix(" mm per N)"))
+                .and_then(|number| number.parse().ok())
+                .unwrap_or_else(|| panic!("no scale in {:?}", rows[1]));
+            assert!((mm_per_n - 120.0 / largest_n).abs() < 0.01, "{mm_per_n}");
             let ghosts = rows
                 .iter()
                 .filter(|r| r.text.contains("translucent"))

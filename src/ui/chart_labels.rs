@@ -6,9 +6,10 @@ use egui_plot::PlotPoint;
 
 use super::chart_marks::{self, CursorValue, Extreme, PEAK_MARKER_RADIUS_PT};
 use super::charts::{CaseSeries, ChartKind};
+use super::colour32;
 use super::halo_label::HaloLabel;
-use super::{colour32, wording};
 use crate::physics::Sample;
+use crate::units::DisplayUnit;
 
 mod constant;
 mod stacking;
@@ -265,7 +266,7 @@ fn label_span_s(time_s: f64, anchor: egui::Align2, width_s: f64) -> (f64, f64) {
 /// the cursor's label says "peak" for it.
 pub(super) fn peak_labels(
     plot: &egui_plot::PlotUi,
-    (kind, legend_pt): (ChartKind, f32),
+    (kind, unit, legend_pt): (ChartKind, DisplayUnit, f32),
     cases: &[CaseSeries],
     extremes: &[Option<Extreme>],
     duration_s: f64,
@@ -282,6 +283,7 @@ pub(super) fn peak_labels(
     let (curve_half_width, stroke_s) = chart_marks::widest_curve_extent(plot, kind, cases.len());
     let placing = Placing {
         kind,
+        unit,
         duration_s,
         cursor: cursor.map(|zone| zone.labels),
         curve_half_width,
@@ -339,6 +341,8 @@ pub(super) fn peak_labels(
 /// What every label of a chart is placed against.
 struct Placing {
     kind: ChartKind,
+    /// The unit the labels write their values in.
+    unit: DisplayUnit,
     duration_s: f64,
     cursor: Option<CursorLabels>,
     /// Half the widest curve's width, in values, and its width in seconds.
@@ -357,14 +361,16 @@ fn peak_label(
 ) -> Option<PeakLabel> {
     let Placing {
         kind,
+        unit,
         duration_s,
         cursor,
         ..
     } = *placing;
-    let (_, value, unit) = kind.peak(case.summary)?;
+    // Only a magnitude chart has peaks to label.
+    let (_, value) = kind.peak(case.summary)?;
     let (label_s, anchor, text, width_s, side, lines) = match extreme {
         Extreme::Peak { time_s, value } => {
-            let text = format!("peak {} {unit}", wording::measured(value));
+            let text = format!("peak {}", unit.write(value));
             let width_s = label_width_s(plot, &text);
             let (label_s, anchor) = peak_label_place(time_s, cursor, duration_s);
             (label_s, anchor, text, width_s, Side::Above, 1)
@@ -372,7 +378,7 @@ fn peak_label(
         // No point is the peak of a flat curve: the label goes where no other curve crosses it
         // and the cursor is not (so it is not moved from the cursor's way as a peak's is).
         Extreme::Constant { value } => {
-            let (word, figure) = ("constant", format!("{} {unit}", wording::measured(value)));
+            let (word, figure) = ("constant", unit.write(value));
             let widths = LabelWidths {
                 one_line_s: label_width_s(plot, &format!("{word} {figure}")),
                 two_lines_s: label_width_s(plot, word).max(label_width_s(plot, &figure)),

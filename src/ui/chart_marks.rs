@@ -5,9 +5,10 @@ use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, VLi
 
 use super::chart_labels::{CursorLabels, label_height, label_width_s, near_cursor};
 use super::charts::{CaseSeries, ChartKind};
+use super::colour32;
 use super::halo_label::HaloLabel;
-use super::{colour32, wording};
 use crate::physics::Sample;
+use crate::units::DisplayUnit;
 
 mod cursor_sides;
 
@@ -57,7 +58,7 @@ pub(super) fn extremes(kind: ChartKind, cases: &[CaseSeries]) -> Vec<Option<Extr
     cases
         .iter()
         .map(|case| {
-            let (time_s, value, _) = kind.peak(case.summary).filter(|_| !kind.has_components())?;
+            let (time_s, value) = kind.peak(case.summary).filter(|_| !kind.has_components())?;
             Some(Extreme::of(case.samples, kind, (time_s, value)))
         })
         .collect()
@@ -230,10 +231,10 @@ impl CursorValue<'_> {
 }
 
 /// Each case's value at the cursor at `t_s` on a magnitude chart (none on a chart of
-/// components), its label saying "peak" where the cursor reads the peak, and none on a
-/// constant curve.
+/// components), its label in `unit` saying "peak" where the cursor reads the peak, and none on
+/// a constant curve.
 pub(super) fn cursor_values<'a>(
-    kind: ChartKind,
+    (kind, unit): (ChartKind, DisplayUnit),
     cases: &'a [CaseSeries<'a>],
     extremes: &[Option<Extreme>],
     t_s: f64,
@@ -248,13 +249,12 @@ pub(super) fn cursor_values<'a>(
         .enumerate()
         .filter_map(|(case_index, (case, extreme))| {
             let value = value_at(case.samples, kind, t_s)?;
-            let unit = kind.peak(case.summary).map_or("", |(_, _, unit)| unit);
             let constant = matches!(extreme, Some(Extreme::Constant { .. }));
             let reads_peak = extreme.is_some_and(|peak| {
-                cursor_reads_peak(case.samples, kind, peak, Some(t_s), duration_s)
+                cursor_reads_peak(case.samples, (kind, unit), peak, Some(t_s), duration_s)
             });
             let word = if reads_peak { "peak " } else { "" };
-            let text = (!constant).then(|| format!("{word}{} {unit}", wording::measured(value)));
+            let text = (!constant).then(|| format!("{word}{}", unit.write(value)));
             Some(CursorValue {
                 case,
                 case_index,
@@ -383,7 +383,7 @@ pub(super) fn draw_cursor_values(
 /// value may read as the peak too; there it stays a plain value, the peak labelled at its marker.
 pub(super) fn cursor_reads_peak(
     samples: &[Sample],
-    kind: ChartKind,
+    (kind, unit): (ChartKind, DisplayUnit),
     extreme: Extreme,
     cursor_s: Option<f64>,
     duration_s: f64,
@@ -394,7 +394,7 @@ pub(super) fn cursor_reads_peak(
     near_cursor(time_s, cursor_s, duration_s)
         && cursor_s
             .and_then(|t_s| value_at(samples, kind, t_s))
-            .is_some_and(|at_cursor| wording::measured(at_cursor) == wording::measured(value))
+            .is_some_and(|at_cursor| unit.write(at_cursor) == unit.write(value))
 }
 
 /// Whether a cursor value's label stands above its point by default: the highest value's does,

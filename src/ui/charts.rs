@@ -5,6 +5,7 @@ use egui_plot::{Legend, Plot};
 pub use super::chart_marks::value_at;
 
 use super::{chart_labels, chart_marks, component_labels};
+use crate::units::DisplayUnit;
 
 mod layout;
 
@@ -87,30 +88,53 @@ impl ChartKind {
         }
     }
 
-    /// The axis label, with its unit; also the chart's id.
-    pub fn title(self) -> &'static str {
+    /// What the chart plots, without its unit: also the chart's id.
+    pub fn quantity(self) -> &'static str {
         match self {
-            ChartKind::ForceMagnitude => "shaking force |F| [N]",
-            ChartKind::ForceComponents => "force components [N]",
-            ChartKind::MomentMagnitude => "shaking moment |M| [N m]",
-            ChartKind::ActuatorPositions => "actuators rho [m]",
-            ChartKind::ActuatorSpeeds => "actuator speeds [m/s]",
-            ChartKind::ActuatorForces => "actuator forces [N]",
-            ChartKind::ActuatorPowers => "actuator powers [W]",
+            ChartKind::ForceMagnitude => "shaking force |F|",
+            ChartKind::ForceComponents => "force components",
+            ChartKind::MomentMagnitude => "shaking moment |M|",
+            ChartKind::ActuatorPositions => "actuators rho",
+            ChartKind::ActuatorSpeeds => "actuator speeds",
+            ChartKind::ActuatorForces => "actuator forces",
+            ChartKind::ActuatorPowers => "actuator powers",
         }
     }
 
-    /// The title in a few characters, for a chart too short for `title` along its y axis.
-    pub fn short_title(self) -> &'static str {
+    /// The quantity in a few characters, for a chart too short for `quantity` along its y axis.
+    fn short_quantity(self) -> &'static str {
         match self {
-            ChartKind::ForceMagnitude => "|F| [N]",
-            ChartKind::ForceComponents => "F [N]",
-            ChartKind::MomentMagnitude => "|M| [N m]",
-            ChartKind::ActuatorPositions => "rho [m]",
-            ChartKind::ActuatorSpeeds => "rho' [m/s]",
-            ChartKind::ActuatorForces => "f [N]",
-            ChartKind::ActuatorPowers => "P [W]",
+            ChartKind::ForceMagnitude => "|F|",
+            ChartKind::ForceComponents => "F",
+            ChartKind::MomentMagnitude => "|M|",
+            ChartKind::ActuatorPositions => "rho",
+            ChartKind::ActuatorSpeeds => "rho'",
+            ChartKind::ActuatorForces => "f",
+            ChartKind::ActuatorPowers => "P",
         }
+    }
+
+    /// The SI unit of what the chart plots, before any prefix.
+    pub fn base_unit(self) -> &'static str {
+        match self {
+            ChartKind::ForceMagnitude | ChartKind::ForceComponents | ChartKind::ActuatorForces => {
+                "N"
+            }
+            ChartKind::MomentMagnitude => "N m",
+            ChartKind::ActuatorPositions => "m",
+            ChartKind::ActuatorSpeeds => "m/s",
+            ChartKind::ActuatorPowers => "W",
+        }
+    }
+
+    /// The axis label in `unit`: "shaking force |F| [mN]".
+    pub fn title(self, unit: DisplayUnit) -> String {
+        format!("{} [{}]", self.quantity(), unit.name())
+    }
+
+    /// The short axis label in `unit`: "|F| [mN]".
+    pub fn short_title(self, unit: DisplayUnit) -> String {
+        format!("{} [{}]", self.short_quantity(), unit.name())
     }
 
     /// x, y and z lines per case rather than one magnitude.
@@ -136,13 +160,12 @@ impl ChartKind {
         }
     }
 
-    pub(super) fn peak(self, summary: &CaseSummary) -> Option<(f64, f64, &'static str)> {
+    /// The time and value of a magnitude chart's peak, from the case's figures.
+    pub(super) fn peak(self, summary: &CaseSummary) -> Option<(f64, f64)> {
         match self {
-            ChartKind::ForceMagnitude => {
-                Some((summary.peak_force_time_s, summary.peak_force_n, "N"))
-            }
+            ChartKind::ForceMagnitude => Some((summary.peak_force_time_s, summary.peak_force_n)),
             ChartKind::MomentMagnitude => {
-                Some((summary.peak_moment_time_s, summary.peak_moment_nm, "N m"))
+                Some((summary.peak_moment_time_s, summary.peak_moment_nm))
             }
             _ => None,
         }
@@ -213,22 +236,11 @@ impl Chart {
         Self { reset, ..self }
     }
 
-    /// The lowest and highest value the chart plots, for the headroom.
-    fn data_range(&self, cases: &[CaseSeries]) -> (f64, f64) {
-        let kind = self.kind;
-        cases
-            .iter()
-            .flat_map(|case| case.samples.iter())
-            .fold((0.0_f64, 0.0_f64), |(lo, hi), s| match kind.components(s) {
-                Some(v) => (lo.min(v.min()), hi.max(v.max())),
-                None => (lo, hi.max(kind.magnitude(s))),
-            })
-    }
-
     /// Draws the chart; reports the time under a click or drag when it is scrubbable.
     pub fn show(self, ui: &mut egui::Ui, cases: &[CaseSeries]) -> ChartResponse {
         let kind = self.kind;
-        let (low, high) = self.data_range(cases);
+        let (low, high) = data_range(kind, cases);
+        let unit = unit_for_range(kind, low, high);
         let duration_s = cases
             .iter()
             .filter_map(|case| case.samples.last())
@@ -240,7 +252,7 @@ impl Chart {
         } else {
             0.0
         };
-        let mut plot = Plot::new(kind.title()).height(self.height);
+        let mut plot = Plot::new(kind.quantity()).height(self.height);
         if self.legend {
             // Case order, as the headline's readout and the key list them (egui_plot sorts by
             // name, which put com-line/... first).
@@ -249,7 +261,7 @@ impl Chart {
         let mut plot = with_ticks(
             plot,
             x_axis_label(ui, kind),
-            y_axis_label(ui, kind, self.height),
+            (y_axis_label(ui, kind, unit, self.height), unit),
         )
         .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
         .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])
@@ -266,14 +278,14 @@ impl Chart {
         let response = plot.show(ui, |plot| {
             let cursor = self.cursor_s.map(|t_s| {
                 let mut values =
-                    chart_marks::cursor_values(kind, cases, &extremes, t_s, duration_s);
+                    chart_marks::cursor_values((kind, unit), cases, &extremes, t_s, duration_s);
                 let labels =
                     chart_marks::cursor_labels(plot, (kind, cases), &mut values, t_s, duration_s);
                 (values, labels)
             });
             let labels = chart_labels::peak_labels(
                 plot,
-                (kind, legend_pt),
+                (kind, unit, legend_pt),
                 cases,
                 &extremes,
                 duration_s,
@@ -320,6 +332,30 @@ impl Chart {
             },
         }
     }
+}
+
+/// The lowest and highest value a chart of `kind` plots (0 among them), for the headroom and
+/// the unit.
+fn data_range(kind: ChartKind, cases: &[CaseSeries]) -> (f64, f64) {
+    cases
+        .iter()
+        .flat_map(|case| case.samples.iter())
+        .fold((0.0_f64, 0.0_f64), |(lo, hi), s| match kind.components(s) {
+            Some(v) => (lo.min(v.min()), hi.max(v.max())),
+            None => (lo, hi.max(kind.magnitude(s))),
+        })
+}
+
+fn unit_for_range(kind: ChartKind, low: f64, high: f64) -> DisplayUnit {
+    DisplayUnit::for_largest(kind.base_unit(), low.abs().max(high.abs()))
+}
+
+/// The unit a chart of `kind` writes its axis and values in for `cases`: prefixed where its
+/// values are small (`DisplayUnit::for_largest`), so that a readout beside the chart can write
+/// its figures as the chart does.
+pub fn chart_unit(kind: ChartKind, cases: &[CaseSeries]) -> DisplayUnit {
+    let (low, high) = data_range(kind, cases);
+    unit_for_range(kind, low, high)
 }
 
 /// The cases' peak labels and markers. A label that found no place clear of the markers is

@@ -97,23 +97,6 @@ pub fn signed_number(value: f64, decimals: usize) -> String {
     text.replace('-', "\u{2212}")
 }
 
-/// The most decimals `measured` writes: a value near zero (a force component crossing zero)
-/// would otherwise run to a dozen digits.
-const MOST_DECIMALS: i32 = 5;
-
-/// A measured value as the charts, their readouts and the profile table all write it: four
-/// significant digits, so that "1.314" N and "0.03282" N m carry the same precision and a
-/// figure reads the same wherever it appears. At most five decimals.
-pub fn measured(value: f64) -> String {
-    let magnitude = if value.is_finite() && value != 0.0 {
-        value.abs().log10().floor() as i32
-    } else {
-        0
-    };
-    let decimals = (3 - magnitude).clamp(0, MOST_DECIMALS) as usize;
-    format!("{value:.decimals$}")
-}
-
 /// The parameter table's ASCII spellings with the symbols a reader expects on screen: "leg
 /// fraction lambda" as "leg fraction λ", "m/s^2" as "m/s²". The table keeps ASCII for the CLI's
 /// messages and files; only whole words are replaced ("mu" in "μ", not inside another word).
@@ -144,21 +127,6 @@ mod tests {
             with_symbols("muscle mass [kg m^3]"),
             "muscle mass [kg m\u{b3}]"
         );
-    }
-
-    #[test]
-    fn measured_values_have_four_significant_digits() {
-        // The paper's figures as the table lists them: peak force, moment, actuator force and
-        // power of com-line/bang-bang.
-        assert_eq!(measured(1.313_79), "1.314");
-        assert_eq!(measured(0.032_819), "0.03282");
-        assert_eq!(measured(21.460_9), "21.46");
-        assert_eq!(measured(5.419_9), "5.420");
-        assert_eq!(measured(1234.56), "1235");
-        assert_eq!(measured(-0.5), "-0.5000");
-        // Near zero the decimals stop at five; zero itself reads as the charts' zero.
-        assert_eq!(measured(0.000_012_34), "0.00001");
-        assert_eq!(measured(0.0), "0.000");
     }
 
     #[test]

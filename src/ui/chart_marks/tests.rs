@@ -30,7 +30,7 @@ fn the_cursor_at_a_peak_says_peak_and_elsewhere_or_on_a_constant_curve_does_not(
     let reads = |samples: &[Sample], peak, cursor_s| {
         cursor_reads_peak(
             samples,
-            kind,
+            (kind, DisplayUnit::base("N")),
             Extreme::of(samples, kind, peak),
             cursor_s,
             1.0,
@@ -67,7 +67,7 @@ fn the_cursor_labels_a_humped_curve_with_its_value_and_leaves_a_constant_one_to_
     let cases = crate::ui::charts::case_series(&comparison);
     let kind = ChartKind::ForceMagnitude;
     let extremes = extremes(kind, &cases);
-    let values = cursor_values(kind, &cases, &extremes, 0.3, 1.0);
+    let values = cursor_values((kind, DisplayUnit::base("N")), &cases, &extremes, 0.3, 1.0);
     let [quintic, bang_bang] = values.as_slice() else {
         panic!("two cursor values");
     };

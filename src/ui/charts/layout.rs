@@ -6,6 +6,7 @@ use egui_plot::AxisHints;
 
 use super::ChartKind;
 use crate::ui::ticks;
+use crate::units::DisplayUnit;
 
 /// Space above the data, as a share of its range, where the legend and the labels sit clear of
 /// the curves: at least this much, more on a short chart (`headroom_share`).
@@ -59,14 +60,20 @@ fn axis_text_width_pt(ui: &egui::Ui, text: &str) -> f32 {
         .x
 }
 
-/// The y axis's title, short where the long one would run past a chart `height_pt` tall (on a
-/// projector it ran into the playback row above).
-pub(super) fn y_axis_label(ui: &egui::Ui, kind: ChartKind, height_pt: f32) -> &'static str {
+/// The y axis's title in `unit`, short where the long one would run past a chart `height_pt`
+/// tall (on a projector it ran into the playback row above).
+pub(super) fn y_axis_label(
+    ui: &egui::Ui,
+    kind: ChartKind,
+    unit: DisplayUnit,
+    height_pt: f32,
+) -> String {
+    let title = kind.title(unit);
     // The title is centred beside the plot, which leaves room for the x axis below it.
-    if axis_text_width_pt(ui, kind.title()) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
-        kind.title()
+    if axis_text_width_pt(ui, &title) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
+        title
     } else {
-        kind.short_title()
+        kind.short_title(unit)
     }
 }
 
@@ -81,19 +88,22 @@ const Y_LABEL_PX: f64 = 30.0;
 /// `plot` with 1-2-5 ticks and the axes' titles: a grid line at least egui_plot's 8 px apart, a
 /// label where its axis has room for one at full strength (80 px across, 30 px up), and none
 /// where it has not: egui_plot faded in the labels of the next finer step from 60 px (20 up),
-/// and those grey labels between the others read as disabled text.
+/// and those grey labels between the others read as disabled text. The values stay in base
+/// units; the y axis's labels are written in `y_unit`.
 pub(super) fn with_ticks<'a>(
     plot: egui_plot::Plot<'a>,
     x_title: &'static str,
-    y_title: &'static str,
+    (y_title, y_unit): (String, DisplayUnit),
 ) -> egui_plot::Plot<'a> {
     let spacer = |labelled_px: f64| {
         move |input: egui_plot::GridInput| {
             ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
         }
     };
-    let tick_label = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
-        ticks::label(mark.value, mark.step_size)
+    let tick_label = |scale: f64| {
+        move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+            ticks::label(mark.value * scale, mark.step_size * scale)
+        }
     };
     let labels_from = |labelled_px: f64| {
         let labelled_px = labelled_px as f32;
@@ -104,13 +114,13 @@ pub(super) fn with_ticks<'a>(
         .y_grid_spacer(egui_plot::uniform_grid_spacer(spacer(Y_LABEL_PX)))
         .custom_x_axes(vec![
             AxisHints::new_x()
-                .formatter(tick_label)
+                .formatter(tick_label(1.0))
                 .label(x_title)
                 .label_spacing(labels_from(X_LABEL_PX)),
         ])
         .custom_y_axes(vec![
             AxisHints::new_y()
-                .formatter(tick_label)
+                .formatter(tick_label(y_unit.scale()))
                 .label(y_title)
                 .label_spacing(labels_from(Y_LABEL_PX)),
         ])

@@ -3,14 +3,24 @@
 use egui::{Rect, vec2};
 
 use super::{Chart, ChartKind, case_series};
+use crate::ui::test_paint::PaintedWord;
+use crate::units::measured;
 
-/// The plot's frame, and every text egui paints whose middle lies in it (the labels, their
-/// halo copies and the curves' letters; the ticks and the axes' titles lie outside), for the
-/// paper's comparison charted `width_pt` wide with the cursor at `cursor_s`.
-fn words_in_the_plot(kind: ChartKind, width_pt: f32, cursor_s: f64) -> (Rect, Vec<(String, Rect)>) {
+/// The plot's frame and every text egui paints, for the paper's comparison over `duration_s`
+/// charted `width_pt` wide with the cursor at `cursor_s`.
+fn painted_chart(
+    kind: ChartKind,
+    width_pt: f32,
+    cursor_s: f64,
+    duration_s: f64,
+) -> (Rect, Vec<PaintedWord>) {
+    let request = crate::physics::MotionRequest {
+        duration_s,
+        ..crate::physics::MotionRequest::paper()
+    };
     let comparison = crate::physics::Comparison::run(
         &crate::physics::RobotParams::default(),
-        &crate::physics::MotionRequest::paper(),
+        &request,
         &crate::physics::CaseSpec::PAPER,
     )
     .expect("the paper's motion solves");
@@ -29,6 +39,14 @@ fn words_in_the_plot(kind: ChartKind, width_pt: f32, cursor_s: f64) -> (Rect, Ve
             axis.middle_y - half_height..=axis.middle_y + half_height,
         );
     });
+    (frame, words)
+}
+
+/// The plot's frame, and every text egui paints whose middle lies in it (the labels, their
+/// halo copies and the curves' letters; the ticks and the axes' titles lie outside), for the
+/// paper's comparison charted `width_pt` wide with the cursor at `cursor_s`.
+fn words_in_the_plot(kind: ChartKind, width_pt: f32, cursor_s: f64) -> (Rect, Vec<(String, Rect)>) {
+    let (frame, words) = painted_chart(kind, width_pt, cursor_s, 1.0);
     let words = words
         .into_iter()
         .filter(|word| word.upright && frame.contains(word.rect.center()))
@@ -57,6 +75,58 @@ fn the_cursor_and_peak_labels_stay_inside_the_plot_halo_and_all() {
                     );
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn a_slow_motion_reads_in_smaller_units_on_its_axis_its_ticks_and_its_labels() {
+    // The same path over 20 s instead of 1: every acceleration, so every force, is 400 times
+    // smaller (s(t) = S(t / T) gives s'' = S'' / T^2), so the 1 s peaks give the 20 s ones.
+    let peak_at_1_s = |kind| {
+        let (_, words) = painted_chart(kind, 380.0, 0.1, 1.0);
+        words
+            .iter()
+            .find_map(|word| word.text.strip_prefix("peak ").map(str::to_string))
+            .expect("a peak label at 1 s")
+    };
+    // 1.934 N / 400 is 4.835 mN; 0.04135 N m / 400 is 103.4 µN m.
+    for (kind, base, (smaller, scale)) in [
+        (ChartKind::ForceMagnitude, " N", (" mN", 1e3)),
+        (ChartKind::MomentMagnitude, " N m", (" \u{b5}N m", 1e6)),
+    ] {
+        let at_1_s = peak_at_1_s(kind);
+        let figure: f64 = at_1_s
+            .strip_suffix(base)
+            .and_then(|number| number.parse().ok())
+            .unwrap_or_else(|| panic!("{kind:?}: {at_1_s:?} is not in{base}"));
+        let (_, words) = painted_chart(kind, 380.0, 0.1 * 20.0, 20.0);
+        let texts: Vec<&str> = words.iter().map(|word| word.text.as_str()).collect();
+        // Four digits of a figure rounded to four digits, divided by 400: the last digit may
+        // differ by one from the exact peak's.
+        let expected = scale * figure / 400.0;
+        let peak = texts
+            .iter()
+            .find_map(|text| text.strip_prefix("peak ")?.strip_suffix(smaller))
+            .unwrap_or_else(|| panic!("{kind:?}: no peak in{smaller} in {texts:?}"));
+        let written: f64 = peak.parse().expect("a number");
+        assert!(
+            (written - expected).abs() <= 0.002 * expected,
+            "{kind:?}: peak {peak} against {expected} from {at_1_s} at 1 s"
+        );
+        assert_eq!(peak, measured(written), "four significant digits");
+        let title = words
+            .iter()
+            .find(|word| !word.upright && word.text.contains('['))
+            .map(|word| word.text.as_str());
+        assert!(
+            title.is_some_and(|title| title.ends_with(&format!("[{}]", smaller.trim()))),
+            "{kind:?}: the y axis says {title:?}"
+        );
+        // No figure left in the unit's thousandths: the ticks read 0, 2, 4 mN or 0, 50,
+        // 100 µN m.
+        for text in &texts {
+            assert!(!text.contains("0.00"), "{kind:?}: {text:?} in {texts:?}");
         }
     }
 }
