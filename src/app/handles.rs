@@ -5,7 +5,7 @@ use egui::{Pos2, Rect, Vec2};
 use glam::Vec3;
 
 use super::settings::to_millimetres;
-use crate::scene::{Layer, OrbitCamera, Scene, Shape, Solid, palette};
+use crate::scene::{Label, Layer, OrbitCamera, Scene, Shape, Solid, palette};
 
 /// A world point's place on screen, inside `rect`.
 fn project(camera: &OrbitCamera, rect: Rect, world: Vec3) -> Option<Pos2> {
@@ -32,6 +32,8 @@ const HANDLE_RADIUS_M: f32 = 0.0035;
 const HANDLE_TIP_LENGTH_M: f32 = 0.022;
 const HANDLE_TIP_RADIUS_M: f32 = 0.009;
 const HANDLE_ORIGIN_RADIUS_M: f32 = 0.008;
+/// Between a handle's tip and its letter's anchor.
+const HANDLE_NAME_GAP_M: f32 = 0.012;
 fn distance_to_segment(point: Pos2, a: Pos2, b: Pos2) -> f32 {
     let ab = b - a;
     let t = ((point - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
@@ -115,8 +117,12 @@ pub(super) fn dragged_coordinate_m(
 
 const AXIS_COLOURS: [palette::Colour; 3] = [palette::AXIS_X, palette::AXIS_Y, palette::AXIS_Z];
 
+/// The handles' letters, as the corner triad names its axes: without them a newcomer took the
+/// blue (z) handle at "end" for the baseline case's blue force arrow.
+const HANDLE_NAMES: [&str; 3] = ["+x", "+y", "+z"];
+
 /// The handles, `length_m` long, as solids drawn over everything so they can always be
-/// grabbed; their thickness grows with their length.
+/// grabbed, their thickness growing with their length, each named beyond its tip.
 pub(super) fn add_handles(
     scene: &mut Scene,
     origin: Vec3,
@@ -154,6 +160,14 @@ pub(super) fn add_handles(
                 .solids
                 .push(solid.with_layer(Layer::Overlay).with_emissive(0.3));
         }
+        // Past the cone, so the letter sits off the arrow; it gives way to the motion's labels.
+        let beyond_m = (HANDLE_TIP_LENGTH_M + HANDLE_NAME_GAP_M) * scale;
+        scene.labels.push(Label {
+            anchor: tip + Vec3::AXES[axis] * beyond_m,
+            text: HANDLE_NAMES[axis].into(),
+            colour,
+            context: true,
+        });
     }
     scene.solids.push(
         Solid::sphere(origin, HANDLE_ORIGIN_RADIUS_M * scale, palette::COM_OUTLINE)
@@ -165,6 +179,33 @@ pub(super) fn add_handles(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_handle_is_named_past_its_arrow_head_on_its_own_axis() {
+        let mut scene = Scene::default();
+        let origin = Vec3::new(-0.1, 0.07, -0.11);
+        // Grown to twice the length, as on a phone.
+        let length_m = 2.0 * HANDLE_LENGTH_M;
+        add_handles(&mut scene, origin, length_m, None, false);
+        for (axis, name) in ["+x", "+y", "+z"].into_iter().enumerate() {
+            let label = scene
+                .labels
+                .iter()
+                .find(|label| label.text == name)
+                .unwrap_or_else(|| panic!("no {name} label"));
+            let offset = label.anchor - origin;
+            let along = offset.dot(Vec3::AXES[axis]);
+            // On the handle's axis, beyond the shaft and its head, both grown with the handle.
+            assert!(
+                (offset - Vec3::AXES[axis] * along).length() < 1e-6,
+                "{offset}"
+            );
+            assert!(along > length_m + 2.0 * HANDLE_TIP_LENGTH_M, "{along}");
+            assert_eq!(label.colour, AXIS_COLOURS[axis]);
+            // It gives way to the motion's own labels ("end", "COM").
+            assert!(label.context);
+        }
+    }
 
     #[test]
     fn a_drag_along_the_handle_moves_the_coordinate_by_handle_lengths() {
