@@ -293,21 +293,25 @@ impl OrthoglideApp {
             .iter()
             .map(|c| c.name.as_str())
             .collect();
+        // The arrows' scale changes with the motion (the largest peak gets the longest arrow):
+        // without it a 20 s motion's milli-newtons looked as large as a 1 s motion's newtons.
+        let scale = crate::scene::arrow_scale_text(&self.solution, &self.legend_options())
+            .map_or(String::new(), |scale| format!(", {scale}"));
         match (self.view.show_both, names.as_slice()) {
             (true, [baseline, balanced, ..]) => {
                 add("solid: ", palette::TEXT);
                 add(balanced, palette::case_text_colour(1));
                 add("\ntranslucent: ", palette::TEXT);
                 add(baseline, palette::case_text_colour(0));
+                // Each robot carries its own ball (the translucent one's smaller): "the COM"
+                // left a newcomer asking whose.
                 add(
-                    // Each robot carries its own ball (the translucent one's smaller): "the COM"
-                    // left a newcomer asking whose.
-                    "\nmagenta balls: each robot's COM\narrows: each case's shaking force",
+                    &format!("\nmagenta balls: each robot's COM\narrows: shaking force{scale}"),
                     palette::TEXT,
                 );
             }
             _ => add(
-                "magenta ball: the COM\narrow: the shaking force",
+                &format!("magenta ball: the COM\narrow: the shaking force{scale}"),
                 palette::TEXT,
             ),
         }

@@ -11,8 +11,8 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 
 pub use arrows::force_at;
 pub use build::{
-    CaseView, RobotLook, SceneOptions, build_scene, comparison_legend, comparison_scene,
-    comparison_scene_with,
+    CaseView, RobotLook, SceneOptions, arrow_scale_text, build_scene, comparison_legend,
+    comparison_scene, comparison_scene_with,
 };
 pub use camera::OrbitCamera;
 pub use palette::Colour;
