@@ -38,7 +38,8 @@ pub fn show(
     let (u, v, normal) = map.spec.plane.axes();
     let title = format!(
         // "Against case 1", not "reduction": a reduction of "−36 %" read as a double negative.
-        "peak {} against case 1, {} slice at {} = {} m",
+        // Case 2 named: "peak force against case 1" left a newcomer asking whose.
+        "peak {} of case 2 against case 1, {} slice at {} = {} m",
         quantity.name(),
         map.spec.plane.name(),
         AXIS_NAMES[normal],
@@ -56,8 +57,9 @@ pub fn show(
     let available = ui.available_size();
     // The legend may run under the colour bar, to the column's edge, and wraps there.
     let small = small_font(font_px);
+    let legend_texts = legend::entry_texts(&map.cells);
     let (legend_places, legend_rows, legend_width) = legend::layout(
-        &legend::entry_widths(ui.painter(), &small),
+        &legend::entry_widths(ui.painter(), &small, &legend_texts),
         font_px,
         available.x - margin,
     );
@@ -83,6 +85,7 @@ pub fn show(
         extent_m: map.spec.extent_m,
         axes: (u, v),
         legend_places,
+        legend_texts,
     };
     canvas.cells(map, quantity, &scale);
     canvas.axes();
@@ -134,6 +137,8 @@ struct Canvas {
     /// Each legend entry's row and offset from the plot's left (`legend::layout`): the rect was
     /// allocated as wide as the widest row.
     legend_places: Vec<(usize, f32)>,
+    /// Each legend entry's words, in `legend::STATUSES`' order.
+    legend_texts: [String; 3],
 }
 
 impl Canvas {
@@ -275,7 +280,8 @@ impl Canvas {
     fn legend(&self) {
         let small = self.small();
         let top = self.plot.bottom() + self.font_px * 2.6;
-        for (status, &(row, x)) in legend::STATUSES.iter().zip(&self.legend_places) {
+        let entries = legend::STATUSES.iter().zip(&self.legend_texts);
+        for ((status, text), &(row, x)) in entries.zip(&self.legend_places) {
             let at = pos2(
                 self.plot.left() + x,
                 top + row as f32 * self.font_px * LEGEND_ROW_EM,
@@ -286,7 +292,7 @@ impl Canvas {
             self.label(
                 pos2(swatch.right() + legend::SWATCH_GAP_PT, swatch.center().y),
                 Align2::LEFT_CENTER,
-                legend::name(*status),
+                text,
             );
         }
     }
@@ -402,5 +408,55 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_legend_counts_the_cells_of_each_status() {
+        let params = crate::physics::RobotParams::default();
+        let request = crate::physics::MotionRequest::paper();
+        let map_of = |extent_m: f64| {
+            crate::physics::map::map_plane(
+                &params,
+                &params,
+                &request,
+                &crate::physics::CaseSpec::PAPER,
+                &MapSpec {
+                    resolution: 9,
+                    extent_m,
+                    ..spec(Plane::Xy, request.to_m.z)
+                },
+            )
+            .expect("the slice maps")
+        };
+        // Around the paper's target every cell runs.
+        let (_, words) = painted_words(&map_of(0.12), 600.0);
+        for entry in [
+            "unreachable: none",
+            "leaves reachable set: none",
+            "singular: none",
+        ] {
+            assert!(words.iter().any(|(text, _)| text == entry), "{entry}");
+        }
+        // Twice the leg length across: a target is out of reach where a leg's L^2 - p_j^2 - p_k^2
+        // is not positive (eq. 1-3), counted here from the targets alone.
+        let map = map_of(0.3);
+        let leg_m = params.geometry.leg_length_m;
+        let out_of_reach = map
+            .cells
+            .iter()
+            .filter(|cell| {
+                let p = cell.target_m;
+                let squared = [p.x * p.x, p.y * p.y, p.z * p.z];
+                let others = |i: usize| squared.iter().sum::<f64>() - squared[i];
+                (0..3).any(|i| leg_m * leg_m - others(i) <= 0.0)
+            })
+            .count();
+        assert!(out_of_reach > 0);
+        let (_, words) = painted_words(&map, 600.0);
+        let expected = format!("unreachable: {out_of_reach} cells");
+        assert!(
+            words.iter().any(|(text, _)| *text == expected),
+            "{expected} not in {words:?}"
+        );
     }
 }

@@ -3,6 +3,7 @@
 
 use egui::{FontId, Painter};
 
+use crate::physics::map::MapCell;
 use crate::physics::sweep::Status;
 
 /// The statuses the legend names, in its order.
@@ -12,15 +13,30 @@ pub(super) const STATUSES: [Status; 3] = [
     Status::Singular,
 ];
 
-/// The name the legend writes for `status`.
-pub(super) fn name(status: Status) -> String {
-    status.name().replace('-', " ")
+/// What the legend writes for `status` on a map of `cells`: its name and how many cells have
+/// it. A swatch alone left a newcomer looking for grey and purple cells that were not there.
+pub(super) fn entry_text(status: Status, cells: &[MapCell]) -> String {
+    let name = status.name().replace('-', " ");
+    match cells
+        .iter()
+        .filter(|cell| cell.point.status == status)
+        .count()
+    {
+        0 => format!("{name}: none"),
+        1 => format!("{name}: 1 cell"),
+        count => format!("{name}: {count} cells"),
+    }
 }
 
-/// Each entry's width (swatch, its gap and name) in `font`, whose size sets the swatch.
-pub(super) fn entry_widths(painter: &Painter, font: &FontId) -> [f32; 3] {
-    STATUSES.map(|status| {
-        let text = painter.layout_no_wrap(name(status), font.clone(), egui::Color32::BLACK);
+/// Each entry's text on a map of `cells`, in the legend's order.
+pub(super) fn entry_texts(cells: &[MapCell]) -> [String; 3] {
+    STATUSES.map(|status| entry_text(status, cells))
+}
+
+/// Each entry's width (swatch, its gap and `texts`) in `font`, whose size sets the swatch.
+pub(super) fn entry_widths(painter: &Painter, font: &FontId, texts: &[String; 3]) -> [f32; 3] {
+    std::array::from_fn(|index| {
+        let text = painter.layout_no_wrap(texts[index].clone(), font.clone(), egui::Color32::BLACK);
         swatch_pt(font) + SWATCH_GAP_PT + text.size().x
     })
 }
