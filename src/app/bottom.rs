@@ -219,6 +219,8 @@ impl OrthoglideApp {
         let mut scrubbed = None;
         let started = web_time::Instant::now();
         let mut force_axis = None;
+        let shared_time_scale = self.bottom.narrowest_time_pt_per_s;
+        let mut narrowest_time_pt_per_s = None::<f64>;
         let mut show = |ui: &mut egui::Ui, kind: ChartKind| {
             ui.set_width(width);
             let chart = Chart::new(kind)
@@ -226,6 +228,7 @@ impl OrthoglideApp {
                 .height(height)
                 .scrubbable()
                 .reset_bounds(reset)
+                .time_scale_pt_per_s(shared_time_scale)
                 // No legend: the line above names the cases in their colours. A legend covered
                 // a third to half of a narrow chart's curves, on a wide one it held a third of
                 // the plot's height above the data for itself, and its dot for each case matched
@@ -235,6 +238,9 @@ impl OrthoglideApp {
             if kind == ChartKind::ForceMagnitude {
                 force_axis = Some(chart.time_axis);
             }
+            let pt_per_s = chart.time_axis.pt_per_s();
+            narrowest_time_pt_per_s =
+                Some(narrowest_time_pt_per_s.map_or(pt_per_s, |least| least.min(pt_per_s)));
             chart.scrubbed_s
         };
         let area = if narrow {
@@ -259,6 +265,10 @@ impl OrthoglideApp {
         self.screen.report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
         self.screen.report.force_time_axis =
             force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
+        // Charts side by side differ in width by their value axes' labels ("0.0" against
+        // "0.000"): by their own widths, a 3 s motion's time axis read 0, 2 on one and 0, 1, 2, 3
+        // on the next. The next frame labels all of them by the narrowest.
+        self.bottom.narrowest_time_pt_per_s = narrowest_time_pt_per_s.filter(|v| v.is_finite());
         drop(cases);
         self.telemetry
             .charts_ms

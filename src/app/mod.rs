@@ -79,6 +79,9 @@ struct BottomPanel {
     ranking: Option<(Settings, Vec<RankRow>)>,
     /// The Explain panel's lesson, likewise: it solves the two bang-bang cases.
     lesson: Option<(Settings, Option<ranking::Lesson>)>,
+    /// The narrowest time axis of the last frame's charts, in points per second: every chart
+    /// of a row labels its time axis by it (`Chart::time_scale_pt_per_s`).
+    narrowest_time_pt_per_s: Option<f64>,
 }
 
 impl Default for BottomPanel {
@@ -91,6 +94,7 @@ impl Default for BottomPanel {
             ],
             ranking: None,
             lesson: None,
+            narrowest_time_pt_per_s: None,
         }
     }
 }

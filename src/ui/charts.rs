@@ -185,6 +185,7 @@ pub struct Chart {
     scrub: bool,
     reset: bool,
     legend: bool,
+    time_scale_pt_per_s: Option<f64>,
 }
 
 impl Chart {
@@ -197,6 +198,7 @@ impl Chart {
             scrub: false,
             reset: false,
             legend: true,
+            time_scale_pt_per_s: None,
         }
     }
 
@@ -231,6 +233,16 @@ impl Chart {
         }
     }
 
+    /// Labels the time axis as a time axis `pt_per_s` points per second would be (none: by
+    /// this chart's own), so that charts side by side, sharing their time axis, label the same
+    /// instants; give the narrowest's, so that no label comes closer to the next than allowed.
+    pub fn time_scale_pt_per_s(self, pt_per_s: Option<f64>) -> Self {
+        Self {
+            time_scale_pt_per_s: pt_per_s,
+            ..self
+        }
+    }
+
     /// Forgets any zoom this frame.
     pub fn reset_bounds(self, reset: bool) -> Self {
         Self { reset, ..self }
@@ -260,7 +272,7 @@ impl Chart {
         }
         let mut plot = with_ticks(
             plot,
-            x_axis_label(ui, kind),
+            (x_axis_label(ui, kind), self.time_scale_pt_per_s),
             (y_axis_label(ui, kind, unit, self.height), unit),
         )
         .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
@@ -399,6 +411,13 @@ pub struct TimeAxis {
     pub start_s: f64,
     /// The time at the plot's right edge.
     pub end_s: f64,
+}
+
+impl TimeAxis {
+    /// How many points a second of time takes across the plot.
+    pub fn pt_per_s(&self) -> f64 {
+        f64::from(self.right_x - self.left_x) / (self.end_s - self.start_s)
+    }
 }
 
 /// What a drawn chart reports.

@@ -89,10 +89,11 @@ const Y_LABEL_PX: f64 = 30.0;
 /// label where its axis has room for one at full strength (80 px across, 30 px up), and none
 /// where it has not: egui_plot faded in the labels of the next finer step from 60 px (20 up),
 /// and those grey labels between the others read as disabled text. The values stay in base
-/// units; the y axis's labels are written in `y_unit`.
+/// units; the y axis's labels are written in `y_unit`. The time axis is labelled as one of
+/// `x_scale` points per second would be, where given (a row's narrowest), by its own otherwise.
 pub(super) fn with_ticks<'a>(
     plot: egui_plot::Plot<'a>,
-    x_title: &'static str,
+    (x_title, x_scale_pt_per_s): (&'static str, Option<f64>),
     (y_title, y_unit): (String, DisplayUnit),
 ) -> egui_plot::Plot<'a> {
     let spacer = |labelled_px: f64| {
@@ -100,27 +101,43 @@ pub(super) fn with_ticks<'a>(
             ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
         }
     };
-    let tick_label = |scale: f64| {
-        move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
-            ticks::label(mark.value * scale, mark.step_size * scale)
-        }
+    let shared_steps = x_scale_pt_per_s
+        .filter(|pt_per_s| *pt_per_s > 0.0)
+        .map(|pt_per_s| ticks::steps(X_LABEL_PX / pt_per_s));
+    let time_spacer = move |input: egui_plot::GridInput| match shared_steps {
+        Some(steps) => steps,
+        None => spacer(X_LABEL_PX)(input),
+    };
+    // egui_plot labels every level whose lines stand far enough apart in this plot: a plot a
+    // little wider than the narrowest would label a finer level too. Only the shared coarse
+    // level is labelled then.
+    let shared_labelled_s = shared_steps.map(|[_, _, coarse]| coarse);
+    let time_label =
+        move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| match shared_labelled_s
+        {
+            Some(coarse) if mark.step_size < coarse * (1.0 - 1e-9) => String::new(),
+            _ => ticks::label(mark.value, mark.step_size),
+        };
+    let value_label = move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+        let scale = y_unit.scale();
+        ticks::label(mark.value * scale, mark.step_size * scale)
     };
     let labels_from = |labelled_px: f64| {
         let labelled_px = labelled_px as f32;
         egui::Rangef::new(labelled_px - 0.5, labelled_px)
     };
     plot.grid_spacing(egui::Rangef::new(GRID_LINE_MIN_PX as f32, 300.0))
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(spacer(X_LABEL_PX)))
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(time_spacer))
         .y_grid_spacer(egui_plot::uniform_grid_spacer(spacer(Y_LABEL_PX)))
         .custom_x_axes(vec![
             AxisHints::new_x()
-                .formatter(tick_label(1.0))
+                .formatter(time_label)
                 .label(x_title)
                 .label_spacing(labels_from(X_LABEL_PX)),
         ])
         .custom_y_axes(vec![
             AxisHints::new_y()
-                .formatter(tick_label(y_unit.scale()))
+                .formatter(value_label)
                 .label(y_title)
                 .label_spacing(labels_from(Y_LABEL_PX)),
         ])

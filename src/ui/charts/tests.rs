@@ -130,3 +130,72 @@ fn a_slow_motion_reads_in_smaller_units_on_its_axis_its_ticks_and_its_labels() {
         }
     }
 }
+
+#[test]
+fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
+    // A 3 s motion's force and moment charts in a 1280 px window's row: the moment's value axis
+    // ("0.000") is wider than the force's ("0.0"), so the plots differ in width, and by their
+    // own widths one labelled 0, 2 and the other 0, 1, 2, 3.
+    let request = crate::physics::MotionRequest {
+        duration_s: 3.0,
+        ..crate::physics::MotionRequest::paper()
+    };
+    let comparison = crate::physics::Comparison::run(
+        &crate::physics::RobotParams::default(),
+        &request,
+        &crate::physics::CaseSpec::PAPER,
+    )
+    .expect("the paper's motion solves");
+    let cases = case_series(&comparison);
+    let kinds = [ChartKind::ForceMagnitude, ChartKind::MomentMagnitude];
+    for width_pt in [250.0_f32, 262.0, 300.0] {
+        let mut narrowest: Option<f64> = None;
+        let mut frames = [Rect::NOTHING; 2];
+        let words =
+            crate::ui::test_paint::painted_words(vec2(2.0 * width_pt + 20.0, 400.0), 4, |ui| {
+                let mut least = None::<f64>;
+                ui.horizontal(|ui| {
+                    for (index, kind) in kinds.into_iter().enumerate() {
+                        ui.vertical(|ui| {
+                            ui.set_width(width_pt);
+                            let axis = Chart::new(kind)
+                                .without_legend()
+                                .height(190.0)
+                                .time_scale_pt_per_s(narrowest)
+                                .show(ui, &cases)
+                                .time_axis;
+                            let half_height = 0.5 * axis.plot_height;
+                            frames[index] = Rect::from_x_y_ranges(
+                                axis.left_x..=axis.right_x,
+                                axis.middle_y - half_height..=axis.middle_y + half_height,
+                            );
+                            least = Some(
+                                least.map_or(axis.pt_per_s(), |l: f64| l.min(axis.pt_per_s())),
+                            );
+                        });
+                    }
+                });
+                narrowest = least;
+            });
+        // The numbers painted under each plot, left to right.
+        let time_labels = |frame: Rect| {
+            let mut labels: Vec<(f32, String)> = words
+                .iter()
+                .filter(|word| {
+                    word.upright
+                        && word.rect.top() >= frame.bottom() - 1.0
+                        && word.rect.center().x >= frame.left() - 10.0
+                        && word.rect.center().x <= frame.right() + 10.0
+                        && word.text.parse::<f64>().is_ok()
+                })
+                .map(|word| (word.rect.center().x, word.text.clone()))
+                .collect();
+            labels.sort_by(|a, b| a.0.total_cmp(&b.0));
+            labels.into_iter().map(|(_, text)| text).collect::<Vec<_>>()
+        };
+        let (force, moment) = (time_labels(frames[0]), time_labels(frames[1]));
+        assert!(force.len() >= 2, "{width_pt} pt: {force:?}");
+        assert_eq!(force, moment, "{width_pt} pt: {frames:?}");
+        assert!(frames[0].width() != frames[1].width(), "{frames:?}");
+    }
+}
