@@ -299,9 +299,11 @@ impl OrthoglideApp {
             .map_or(String::new(), |scale| format!(", {scale}"));
         match (self.view.show_both, names.as_slice()) {
             (true, [baseline, balanced, ..]) => {
-                add("solid: ", palette::TEXT);
+                // In the parameters' words (case 1, the baseline; case 2, compared): a projector
+                // showed only the cases' names, and the back row asked which was the usual way.
+                add("solid, compared: ", palette::TEXT);
                 add(balanced, palette::case_text_colour(1));
-                add("\ntranslucent: ", palette::TEXT);
+                add("\ntranslucent, baseline: ", palette::TEXT);
                 add(baseline, palette::case_text_colour(0));
                 // Each robot carries its own ball (the translucent one's smaller): "the COM"
                 // left a newcomer asking whose.
