@@ -162,10 +162,17 @@ pub(super) fn add_handles(
         }
         // Past the cone, so the letter sits off the arrow; it gives way to the motion's labels.
         let beyond_m = (HANDLE_TIP_LENGTH_M + HANDLE_NAME_GAP_M) * scale;
+        // Red while refused, as the arrow is; under the pointer the arrow's yellow would not
+        // read as text, so the name keeps its axis's colour.
+        let text_colour = if refused {
+            palette::REFUSED
+        } else {
+            palette::AXIS_TEXTS[axis]
+        };
         scene.labels.push(Label {
             anchor: tip + Vec3::AXES[axis] * beyond_m,
             text: HANDLE_NAMES[axis].into(),
-            colour,
+            colour: text_colour,
             context: true,
         });
     }
@@ -201,7 +208,7 @@ mod tests {
                 "{offset}"
             );
             assert!(along > length_m + 2.0 * HANDLE_TIP_LENGTH_M, "{along}");
-            assert_eq!(label.colour, AXIS_COLOURS[axis]);
+            assert_eq!(label.colour, palette::AXIS_TEXTS[axis]);
             // It gives way to the motion's own labels ("end", "COM").
             assert!(label.context);
         }

@@ -85,6 +85,14 @@ pub const AXIS_Y: Colour = Colour::srgb(0x3C, 0x9A, 0x48);
 pub const AXIS_Z: Colour = Colour::srgb(0x3C, 0x64, 0xC8);
 /// Labels and legend text.
 pub const TEXT: Colour = Colour::srgb(0x22, 0x24, 0x28);
+/// The words written in the colour of a line they name ("workspace", "reachable set", the axes'
+/// "+x", "+y", "+z"), darkened where the line's colour is too light for text: "workspace" in
+/// the cube's green stood at 2.8:1 against the background, "+y" at 3.2:1.
+pub const WORKSPACE_TEXT: Colour = Colour::srgb(0x3E, 0x6E, 0x4B);
+/// The reachable set's label.
+pub const REACHABLE_TEXT: Colour = Colour::srgb(0x4E, 0x5E, 0x7A);
+/// The axes' labels, x, y, z.
+pub const AXIS_TEXTS: [Colour; 3] = [AXIS_X, Colour::srgb(0x2A, 0x74, 0x35), AXIS_Z];
 /// A refused input: its message and the handles while the refusal stands.
 pub const REFUSED: Colour = Colour::srgb(0xB0, 0x10, 0x10);
 /// The handle under the pointer.
@@ -163,6 +171,19 @@ mod tests {
         };
         let (la, lb) = (luminance(a), luminance(b));
         (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+    }
+
+    #[test]
+    fn words_in_a_lines_colour_read_against_the_background() {
+        // The lines' own colours are too light for text...
+        for line in [WORKSPACE, REACHABLE, AXIS_Y] {
+            assert!(contrast(line, BACKGROUND) < 4.5, "{line:?}");
+        }
+        // ...their words are not.
+        for text in [WORKSPACE_TEXT, REACHABLE_TEXT].iter().chain(&AXIS_TEXTS) {
+            let ratio = contrast(*text, BACKGROUND);
+            assert!(ratio >= 4.5, "{text:?}: {ratio:.2}");
+        }
     }
 
     #[test]

@@ -61,7 +61,7 @@ pub(super) fn add_reachable(scene: &mut Scene, surface: &RadialSurface) {
     scene.context_label(
         top + Vec3::new(0.0, 0.0, 0.015),
         "reachable set",
-        palette::REACHABLE,
+        palette::REACHABLE_TEXT,
     );
 }
 
@@ -82,5 +82,9 @@ pub(super) fn add_workspace(scene: &mut Scene, workspace: &WorkspaceBox) {
             }
         }
     }
-    scene.context_label(Vec3::new(hi.x, lo.y, hi.z), "workspace", palette::WORKSPACE);
+    scene.context_label(
+        Vec3::new(hi.x, lo.y, hi.z),
+        "workspace",
+        palette::WORKSPACE_TEXT,
+    );
 }

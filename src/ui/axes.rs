@@ -38,6 +38,7 @@ pub fn paint_axes(
         (palette::AXIS_Y, "+y"),
         (palette::AXIS_Z, "+z"),
     ];
+    let texts = palette::AXIS_TEXTS;
     let on_screen = screen_axes(camera);
     // The axis pointing away is drawn first, so the nearer ones cross over it.
     let mut order = [0, 1, 2];
@@ -70,7 +71,7 @@ pub fn paint_axes(
             Align2::CENTER_CENTER,
             name,
             font.clone(),
-            colour32(colour),
+            colour32(texts[axis]),
         );
     }
 }
