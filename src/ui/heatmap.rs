@@ -382,21 +382,27 @@ mod tests {
         (canvas, words)
     }
 
-    #[test]
-    fn the_colour_bar_and_the_markers_keep_their_words_inside_the_map() {
+    /// The paper's motion mapped on a 9 × 9 xy slice through its target, `extent_m` each way.
+    fn paper_map(extent_m: f64) -> ReductionMap {
         let params = crate::physics::RobotParams::default();
         let request = crate::physics::MotionRequest::paper();
-        let map = crate::physics::map::map_plane(
+        crate::physics::map::map_plane(
             &params,
             &params,
             &request,
             &crate::physics::CaseSpec::PAPER,
             &MapSpec {
                 resolution: 9,
+                extent_m,
                 ..spec(Plane::Xy, request.to_m.z)
             },
         )
-        .expect("the paper's slice maps");
+        .expect("the slice maps")
+    }
+
+    #[test]
+    fn the_colour_bar_and_the_markers_keep_their_words_inside_the_map() {
+        let map = paper_map(0.15);
         // A phone's column and a laptop's half.
         for width_pt in [370.0, 340.0, 600.0] {
             let (canvas, words) = painted_words(&map, width_pt);
@@ -412,24 +418,8 @@ mod tests {
 
     #[test]
     fn the_legend_counts_the_cells_of_each_status() {
-        let params = crate::physics::RobotParams::default();
-        let request = crate::physics::MotionRequest::paper();
-        let map_of = |extent_m: f64| {
-            crate::physics::map::map_plane(
-                &params,
-                &params,
-                &request,
-                &crate::physics::CaseSpec::PAPER,
-                &MapSpec {
-                    resolution: 9,
-                    extent_m,
-                    ..spec(Plane::Xy, request.to_m.z)
-                },
-            )
-            .expect("the slice maps")
-        };
         // Around the paper's target every cell runs.
-        let (_, words) = painted_words(&map_of(0.12), 600.0);
+        let (_, words) = painted_words(&paper_map(0.12), 600.0);
         for entry in [
             "unreachable: none",
             "leaves reachable set: none",
@@ -439,8 +429,8 @@ mod tests {
         }
         // Twice the leg length across: a target is out of reach where a leg's L^2 - p_j^2 - p_k^2
         // is not positive (eq. 1-3), counted here from the targets alone.
-        let map = map_of(0.3);
-        let leg_m = params.geometry.leg_length_m;
+        let map = paper_map(0.3);
+        let leg_m = crate::physics::RobotParams::default().geometry.leg_length_m;
         let out_of_reach = map
             .cells
             .iter()

@@ -6,6 +6,20 @@ use super::{Chart, ChartKind, case_series};
 use crate::ui::test_paint::PaintedWord;
 use crate::units::measured;
 
+/// The paper's two cases, their motion taking `duration_s`.
+fn paper_motion_over(duration_s: f64) -> crate::physics::Comparison {
+    let request = crate::physics::MotionRequest {
+        duration_s,
+        ..crate::physics::MotionRequest::paper()
+    };
+    crate::physics::Comparison::run(
+        &crate::physics::RobotParams::default(),
+        &request,
+        &crate::physics::CaseSpec::PAPER,
+    )
+    .expect("the paper's motion solves")
+}
+
 /// The plot's frame and every text egui paints, for the paper's comparison over `duration_s`
 /// charted `width_pt` wide with the cursor at `cursor_s`.
 fn painted_chart(
@@ -14,16 +28,7 @@ fn painted_chart(
     cursor_s: f64,
     duration_s: f64,
 ) -> (Rect, Vec<PaintedWord>) {
-    let request = crate::physics::MotionRequest {
-        duration_s,
-        ..crate::physics::MotionRequest::paper()
-    };
-    let comparison = crate::physics::Comparison::run(
-        &crate::physics::RobotParams::default(),
-        &request,
-        &crate::physics::CaseSpec::PAPER,
-    )
-    .expect("the paper's motion solves");
+    let comparison = paper_motion_over(duration_s);
     let cases = case_series(&comparison);
     let mut frame = Rect::NOTHING;
     let words = crate::ui::test_paint::painted_words(vec2(width_pt, 400.0), 3, |ui| {
@@ -136,16 +141,7 @@ fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
     // A 3 s motion's force and moment charts in a 1280 px window's row: the moment's value axis
     // ("0.000") is wider than the force's ("0.0"), so the plots differ in width, and by their
     // own widths one labelled 0, 2 and the other 0, 1, 2, 3.
-    let request = crate::physics::MotionRequest {
-        duration_s: 3.0,
-        ..crate::physics::MotionRequest::paper()
-    };
-    let comparison = crate::physics::Comparison::run(
-        &crate::physics::RobotParams::default(),
-        &request,
-        &crate::physics::CaseSpec::PAPER,
-    )
-    .expect("the paper's motion solves");
+    let comparison = paper_motion_over(3.0);
     let cases = case_series(&comparison);
     let kinds = [ChartKind::ForceMagnitude, ChartKind::MomentMagnitude];
     for width_pt in [250.0_f32, 262.0, 300.0] {
