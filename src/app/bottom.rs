@@ -267,8 +267,17 @@ impl OrthoglideApp {
             force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         // Charts side by side differ in width by their value axes' labels ("0.0" against
         // "0.000"): by their own widths, a 3 s motion's time axis read 0, 2 on one and 0, 1, 2, 3
-        // on the next. The next frame labels all of them by the narrowest.
-        self.bottom.narrowest_time_pt_per_s = narrowest_time_pt_per_s.filter(|v| v.is_finite());
+        // on the next. The next frame labels all of them by the narrowest, and is asked for
+        // where the narrowest changed, so that a screen at rest does not keep this frame's.
+        let narrowest = narrowest_time_pt_per_s.filter(|v| v.is_finite());
+        let moved = match (narrowest, shared_time_scale) {
+            (Some(now), Some(before)) => (now - before).abs() > 1e-3 * before,
+            (now, before) => now.is_some() != before.is_some(),
+        };
+        if moved {
+            ui.ctx().request_repaint();
+        }
+        self.bottom.narrowest_time_pt_per_s = narrowest;
         drop(cases);
         self.telemetry
             .charts_ms
