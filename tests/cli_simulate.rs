@@ -35,6 +35,53 @@ fn table_summarises_the_paper_comparison() {
 }
 
 #[test]
+fn a_slow_motions_table_reads_in_smaller_units() {
+    let table = |duration: &str| {
+        let output = orthoglide(&[
+            "simulate",
+            "--to",
+            "-0.1,0.07,-0.11",
+            "--duration",
+            duration,
+        ]);
+        assert!(output.status.success());
+        String::from_utf8(output.stdout).unwrap()
+    };
+    // The first figure of a case's row: its peak |F|.
+    let peak_force = |text: &str, case: &str| -> f64 {
+        let row = text
+            .lines()
+            .find(|line| line.starts_with(case))
+            .unwrap_or_else(|| panic!("no {case} row in\n{text}"));
+        row[case.len()..]
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (fast, slow) = (table("1"), table("20"));
+    assert!(
+        fast.contains("peak|F| [N]") && fast.contains("peak|M| [N m]"),
+        "{fast}"
+    );
+    // Over 20 s the accelerations, so the forces, are 400 times smaller: 4.835 mN, 103.4 µN m.
+    assert!(slow.contains("peak|F| [mN]"), "{slow}");
+    assert!(slow.contains("peak|M| [\u{b5}N m]"), "{slow}");
+    for case in ["platform-line/quintic", "com-line/bang-bang"] {
+        let (in_n, in_mn) = (peak_force(&fast, case), peak_force(&slow, case));
+        let expected_mn = 1000.0 * in_n / 400.0;
+        assert!(
+            (in_mn - expected_mn).abs() <= 1e-3 * expected_mn,
+            "{case}: {in_mn} mN against {in_n} N / 400"
+        );
+    }
+    // The actuator effort changes by under a twentieth of a percent between the two cases
+    // there: it reads as no change, not as a loss.
+    assert!(!slow.contains("-0.0 %"), "{slow}");
+}
+
+#[test]
 fn json_contract_keys_and_values() {
     let doc = json(&[
         "simulate",

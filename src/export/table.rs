@@ -3,14 +3,57 @@
 use std::fmt::Write as _;
 
 use crate::physics::summary::Figure;
-use crate::physics::{Comparison, Vec3};
+use crate::physics::{CaseSummary, Comparison, Vec3};
+use crate::units::{DisplayUnit, measured};
 
 fn vector(v: &Vec3) -> String {
     format!("({:>10.6}, {:>10.6}, {:>10.6})", v.x, v.y, v.z)
 }
 
+/// A reduction to a tenth of a percent; one that rounds to zero carries no sign ("-0.0 %" read
+/// as a loss).
 fn percent(value: Option<f64>) -> String {
-    value.map_or_else(|| "-".to_string(), |p| format!("{p:.1} %"))
+    value.map_or_else(
+        || "-".to_string(),
+        |p| {
+            let text = format!("{p:.1}");
+            let text = text
+                .strip_prefix('-')
+                .filter(|t| *t == "0.0")
+                .unwrap_or(&text);
+            format!("{text} %")
+        },
+    )
+}
+
+/// A column of figures: its name, its base unit and the figure of a case.
+type Column = (&'static str, &'static str, fn(&CaseSummary) -> f64);
+
+/// A column with the unit its cases' figures read in, as the app writes them: "peak|F| [mN]"
+/// over a slow motion, whose four decimals of newtons kept two digits.
+struct InUnit {
+    header: String,
+    unit: DisplayUnit,
+    figure: fn(&CaseSummary) -> f64,
+}
+
+impl InUnit {
+    fn cell(&self, summary: &CaseSummary) -> String {
+        measured(self.unit.of((self.figure)(summary)))
+    }
+}
+
+fn in_unit((name, base, figure): Column, summaries: &[&CaseSummary]) -> InUnit {
+    let largest = summaries
+        .iter()
+        .map(|s| figure(s).abs())
+        .fold(0.0, f64::max);
+    let unit = DisplayUnit::for_largest(base, largest);
+    InUnit {
+        header: format!("{name} [{}]", unit.name()),
+        unit,
+        figure,
+    }
 }
 
 /// The summary as lines of text, ready to print.
@@ -42,15 +85,24 @@ pub fn render(comparison: &Comparison) -> String {
         let _ = writeln!(out, "{label:<18} {:<38} {}", vector(&a), vector(&b));
     }
     let _ = writeln!(out);
+    let summaries: Vec<&CaseSummary> = comparison.cases.iter().map(|c| &c.summary).collect();
+    let loads: [Column; 5] = [
+        ("peak|F|", "N", |s| s.peak_force_n),
+        ("peak|M|", "N m", |s| s.peak_moment_nm),
+        ("RMS|F|", "N", |s| s.rms_force_n),
+        ("peak rho'", "m/s", |s| s.peak_actuator_speed_mps),
+        ("peak rho''", "m/s2", |s| s.peak_actuator_accel_mps2),
+    ];
+    let loads = loads.map(|column| in_unit(column, &summaries));
     let _ = writeln!(
         out,
-        "{:<26} {:>12} {:>14} {:>11} {:>15} {:>18} {:>11} {:>11}",
+        "{:<26} {:>13} {:>15} {:>12} {:>16} {:>19} {:>11} {:>11}",
         "case",
-        "peak|F| [N]",
-        "peak|M| [N m]",
-        "RMS|F| [N]",
-        "peak rho' [m/s]",
-        "peak rho'' [m/s2]",
+        loads[0].header,
+        loads[1].header,
+        loads[2].header,
+        loads[3].header,
+        loads[4].header,
         "F reduced",
         "M reduced"
     );
@@ -65,13 +117,13 @@ pub fn render(comparison: &Comparison) -> String {
         let s = &case.summary;
         let _ = writeln!(
             out,
-            "{:<26} {:>12.4} {:>14.5} {:>11.4} {:>15.4} {:>18.4} {:>11} {:>11}",
+            "{:<26} {:>13} {:>15} {:>12} {:>16} {:>19} {:>11} {:>11}",
             case.name,
-            s.peak_force_n,
-            s.peak_moment_nm,
-            s.rms_force_n,
-            s.peak_actuator_speed_mps,
-            s.peak_actuator_accel_mps2,
+            loads[0].cell(s),
+            loads[1].cell(s),
+            loads[2].cell(s),
+            loads[3].cell(s),
+            loads[4].cell(s),
             reduction(index, Figure::PeakForce),
             reduction(index, Figure::PeakMoment),
         );
@@ -83,29 +135,42 @@ pub fn render(comparison: &Comparison) -> String {
         "actuator effort, gravity ({}, {}, {}) m/s2, no friction",
         g[0], g[1], g[2]
     );
+    let effort: [Column; 4] = [
+        (
+            "peak|f| x, y, z",
+            "N",
+            CaseSummary::max_peak_actuator_force_n,
+        ),
+        ("RMS f", "N", CaseSummary::max_rms_actuator_force_n),
+        ("peak power", "W", |s| s.peak_actuator_power_w),
+        ("work+", "J", |s| s.positive_work_j),
+    ];
+    let effort = effort.map(|column| in_unit(column, &summaries));
     let _ = writeln!(
         out,
         "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
         "case",
-        "peak|f| x, y, z [N]",
-        "RMS f [N]",
-        "peak power [W]",
-        "work+ [J]",
+        effort[0].header,
+        effort[1].header,
+        effort[2].header,
+        effort[3].header,
         "f reduced",
         "P reduced",
         "W reduced"
     );
     for (index, case) in comparison.cases.iter().enumerate() {
         let s = &case.summary;
-        let [fx, fy, fz] = s.peak_actuator_force_n;
+        let forces = s
+            .peak_actuator_force_n
+            .map(|force_n| measured(effort[0].unit.of(force_n)));
         let _ = writeln!(
             out,
-            "{:<26} {:>26} {:>12.4} {:>15.4} {:>10.4} {:>11} {:>11} {:>11}",
+            "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
             case.name,
-            format!("{fx:.3}, {fy:.3}, {fz:.3}"),
-            s.max_rms_actuator_force_n(),
-            s.peak_actuator_power_w,
-            s.positive_work_j,
+            forces.join(", "),
+            effort[1].cell(s),
+            effort[2].cell(s),
+            effort[3].cell(s),
             reduction(index, Figure::PeakActuatorForce),
             reduction(index, Figure::PeakActuatorPower),
             reduction(index, Figure::PositiveWork),
