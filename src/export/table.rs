@@ -85,6 +85,23 @@ pub fn render(comparison: &Comparison) -> String {
         let _ = writeln!(out, "{label:<18} {:<38} {}", vector(&a), vector(&b));
     }
     let _ = writeln!(out);
+    loads_block(&mut out, comparison);
+    let _ = writeln!(out);
+    effort_block(&mut out, comparison);
+    out
+}
+
+/// A case's reduction of `figure` against case 1 ("-" for case 1 itself).
+fn reduction(comparison: &Comparison, index: usize, figure: Figure) -> String {
+    percent(
+        (index > 0)
+            .then(|| comparison.reduction_percent(index, figure))
+            .flatten(),
+    )
+}
+
+/// The shaking loads and the actuators' motion, a row per case.
+fn loads_block(out: &mut String, comparison: &Comparison) {
     let summaries: Vec<&CaseSummary> = comparison.cases.iter().map(|c| &c.summary).collect();
     let loads: [Column; 5] = [
         ("peak|F|", "N", |s| s.peak_force_n),
@@ -106,13 +123,6 @@ pub fn render(comparison: &Comparison) -> String {
         "F reduced",
         "M reduced"
     );
-    let reduction = |index: usize, figure| {
-        percent(
-            (index > 0)
-                .then(|| comparison.reduction_percent(index, figure))
-                .flatten(),
-        )
-    };
     for (index, case) in comparison.cases.iter().enumerate() {
         let s = &case.summary;
         let _ = writeln!(
@@ -124,12 +134,16 @@ pub fn render(comparison: &Comparison) -> String {
             loads[2].cell(s),
             loads[3].cell(s),
             loads[4].cell(s),
-            reduction(index, Figure::PeakForce),
-            reduction(index, Figure::PeakMoment),
+            reduction(comparison, index, Figure::PeakForce),
+            reduction(comparison, index, Figure::PeakMoment),
         );
     }
-    let g = &params.environment.gravity_mps2;
-    let _ = writeln!(out);
+}
+
+/// What the actuators exert, gravity included, a row per case.
+fn effort_block(out: &mut String, comparison: &Comparison) {
+    let summaries: Vec<&CaseSummary> = comparison.cases.iter().map(|c| &c.summary).collect();
+    let g = &comparison.params.environment.gravity_mps2;
     let _ = writeln!(
         out,
         "actuator effort, gravity ({}, {}, {}) m/s2, no friction",
@@ -171,10 +185,9 @@ pub fn render(comparison: &Comparison) -> String {
             effort[1].cell(s),
             effort[2].cell(s),
             effort[3].cell(s),
-            reduction(index, Figure::PeakActuatorForce),
-            reduction(index, Figure::PeakActuatorPower),
-            reduction(index, Figure::PositiveWork),
+            reduction(comparison, index, Figure::PeakActuatorForce),
+            reduction(comparison, index, Figure::PeakActuatorPower),
+            reduction(comparison, index, Figure::PositiveWork),
         );
     }
-    out
 }
