@@ -20,9 +20,10 @@ pub fn measured(value: f64) -> String {
     format!("{value:.decimals$}")
 }
 
-/// Values under this share of their unit read in the next unit down. A hundredth, not one: the
-/// paper's moments (0.03282 N m) keep their newton metres, as the literature writes them, and
-/// only values that four significant digits would push past the fifth decimal change unit.
+/// Values under this share of their unit read in a smaller one (`for_largest`). A hundredth,
+/// not one: the paper's moments (0.03282 N m) keep their newton metres, as the literature writes
+/// them, and only values that four significant digits would push past the fifth decimal change
+/// unit.
 const STEP_DOWN_BELOW: f64 = 0.01;
 
 /// The prefixes a value can take, largest first, with their scales.
