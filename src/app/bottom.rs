@@ -24,6 +24,21 @@ pub(super) fn css_axis(axis: TimeAxis, zoom: f32) -> TimeAxis {
 /// The least height of a chart on a phone, in points.
 const NARROW_CHART_MIN_PT: f32 = 110.0;
 
+/// A narrow screen's headline takes a point of type for this many points of the panel's width:
+/// 18 pt (its least) on a phone, 26 pt (the desktop's) from about 730 points, a tablet upright.
+const NARROW_HEADLINE_WIDTH_PER_PT: f32 = 28.0;
+
+/// The charts' headline size over a panel `width_pt` wide: on a narrow screen as large as the
+/// width allows, from a phone's 18 pt up to the desktop's 26 pt (at 18 pt a tablet held upright
+/// read its headline as a footnote).
+fn headline_pt(narrow: bool, width_pt: f32) -> f32 {
+    if narrow {
+        (width_pt / NARROW_HEADLINE_WIDTH_PER_PT).clamp(18.0, 26.0)
+    } else {
+        26.0
+    }
+}
+
 /// Room above a phone's charts, in points: the top tick's label stands half above its plot, and
 /// the charts' scroll area cut it in half.
 const NARROW_CHART_TOP_ROOM_PT: f32 = 6.0;
@@ -171,8 +186,7 @@ impl OrthoglideApp {
     /// again.
     fn charts(&mut self, ui: &mut egui::Ui, mut reset: bool) {
         let narrow = self.screen.layout == Layout::Narrow;
-        let headline = if narrow { 18.0 } else { 26.0 };
-        self.reductions(ui, headline, false);
+        self.reductions(ui, headline_pt(narrow, ui.available_width()), false);
         ui.horizontal_wrapped(|ui| {
             // On a phone the seven checkboxes took three rows of finger-sized controls and
             // pushed the first chart below the panel's fold: there they wait in a menu, and

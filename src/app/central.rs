@@ -370,8 +370,9 @@ impl OrthoglideApp {
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley =
-                    painter.layout_job(self.short_key(Layout::Presentation.small_text_pt()));
+                let galley = painter.layout_job(
+                    self.short_key(Layout::Presentation.small_text_pt(rect.size().into())),
+                );
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));

@@ -34,6 +34,9 @@ const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 /// charts beside the 3D view.
 const CHART_BESIDE_ASPECT: f32 = 1.4;
 
+/// From this width a narrow window held upright is a tablet's, whose charts span its width.
+const TABLET_FROM_CSS_PX: f32 = 600.0;
+
 /// The arrangement of the window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Layout {
@@ -58,13 +61,19 @@ impl Layout {
         }
     }
 
-    /// egui's small text style, in points: on a projector it is body-sized, since the charts'
-    /// peak and cursor labels use it (at egui's 9 pt they were 20 px at 1080p, 13.5 px at 720p;
-    /// now 28 px and 19 px). Elsewhere a little over egui's 9 pt, at which a newcomer found the
-    /// charts' values too small to read.
-    pub(super) fn small_text_pt(self) -> f32 {
+    /// egui's small text style, in points, in a window of `(width, height)` CSS pixels. On a
+    /// projector it is body-sized, since the charts' peak and cursor labels use it (at egui's
+    /// 9 pt they were 20 px at 1080p, 13.5 px at 720p; now 28 px and 19 px). Elsewhere a little
+    /// over egui's 9 pt, at which a newcomer found the charts' values too small to read; on a
+    /// tablet held upright, whose charts span its width, a little more (a review read its
+    /// labels as about 10 px under a 26 pt headline). Not on a phone: there the larger labels
+    /// found no place off the curves of its short charts.
+    pub(super) fn small_text_pt(self, window_css_px: (f32, f32)) -> f32 {
+        let tablet_upright =
+            window_css_px.0 >= TABLET_FROM_CSS_PX && !Self::chart_fits_beside(window_css_px);
         match self {
             Layout::Presentation => 12.5,
+            Layout::Narrow if tablet_upright => 12.0,
             Layout::Wide | Layout::Narrow => 10.5,
         }
     }
@@ -114,7 +123,7 @@ impl Layout {
     /// `(width, height)` CSS pixels; called every frame, it writes only what differs.
     pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, window_css_px: (f32, f32)) {
         let height_css_px = window_css_px.1;
-        let small_pt = self.small_text_pt();
+        let small_pt = self.small_text_pt(window_css_px);
         let small = egui::TextStyle::Small;
         let small_now = ctx
             .global_style()
