@@ -11,13 +11,20 @@ const MOST_DECIMALS: i32 = 5;
 /// significant digits, so that "1.314" N and "0.03282" N m carry the same precision and a
 /// figure reads the same wherever it appears. At most five decimals.
 pub fn measured(value: f64) -> String {
-    let magnitude = if value.is_finite() && value != 0.0 {
-        value.abs().log10().floor() as i32
+    let decimals_at = |magnitude: i32| (3 - magnitude).clamp(0, MOST_DECIMALS) as usize;
+    if !(value.is_finite() && value != 0.0) {
+        return format!("{value:.3}");
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    let text = format!("{value:.*}", decimals_at(magnitude));
+    // Rounding may carry into the next power of ten (9.9996 to "10.000", five digits): then
+    // the value has that power's decimals.
+    let rounded: f64 = text.parse().unwrap_or(value);
+    if rounded.abs() >= 10f64.powi(magnitude + 1) {
+        format!("{value:.*}", decimals_at(magnitude + 1))
     } else {
-        0
-    };
-    let decimals = (3 - magnitude).clamp(0, MOST_DECIMALS) as usize;
-    format!("{value:.decimals$}")
+        text
+    }
 }
 
 /// Values under this share of their unit read in a smaller one (`for_largest`). A hundredth,
@@ -58,6 +65,12 @@ impl DisplayUnit {
             prefix,
             scale,
         }
+    }
+
+    /// `base` as written for `values` (in `base`), by their largest magnitude (`for_largest`).
+    pub fn for_values(base: &'static str, values: impl IntoIterator<Item = f64>) -> Self {
+        let largest = values.into_iter().map(f64::abs).fold(0.0, f64::max);
+        Self::for_largest(base, largest)
     }
 
     /// The unit itself: `base`, unprefixed.
@@ -104,6 +117,10 @@ mod tests {
         // Near zero the decimals stop at five; zero itself reads as the charts' zero.
         assert_eq!(measured(0.000_012_34), "0.00001");
         assert_eq!(measured(0.0), "0.000");
+        // A value that rounds up into the next power of ten keeps four digits.
+        assert_eq!(measured(9.9996), "10.00");
+        assert_eq!(measured(999.99), "1000");
+        assert_eq!(measured(-0.099_999), "-0.1000");
     }
 
     #[test]
@@ -142,6 +159,14 @@ mod tests {
         assert_eq!(DisplayUnit::for_largest("N", 1e-15).name(), "nN");
         // A negative largest value counts by its magnitude.
         assert_eq!(DisplayUnit::for_largest("N", -0.004).name(), "mN");
+    }
+
+    #[test]
+    fn a_set_of_values_reads_in_the_unit_of_its_largest_magnitude() {
+        // A force component swinging between -4.835 mN and +1 mN reads in mN.
+        let unit = DisplayUnit::for_values("N", [0.001, -0.004_835, 0.0]);
+        assert_eq!(unit.name(), "mN");
+        assert_eq!(DisplayUnit::for_values("N", []).name(), "N");
     }
 
     #[test]

@@ -233,8 +233,8 @@ impl OrthoglideApp {
         let mut scrubbed = None;
         let started = web_time::Instant::now();
         let mut force_axis = None;
-        let shared_time_scale = self.bottom.narrowest_time_pt_per_s;
-        let mut narrowest_time_pt_per_s = None::<f64>;
+        let mut time_scale = self.bottom.time_scale;
+        let shared_time_pt_per_s = time_scale.pt_per_s();
         let mut show = |ui: &mut egui::Ui, kind: ChartKind| {
             ui.set_width(width);
             let chart = Chart::new(kind)
@@ -242,7 +242,7 @@ impl OrthoglideApp {
                 .height(height)
                 .scrubbable()
                 .reset_bounds(reset)
-                .time_scale_pt_per_s(shared_time_scale)
+                .time_scale_pt_per_s(shared_time_pt_per_s)
                 // No legend: the line above names the cases in their colours. A legend covered
                 // a third to half of a narrow chart's curves, on a wide one it held a third of
                 // the plot's height above the data for itself, and its dot for each case matched
@@ -252,9 +252,7 @@ impl OrthoglideApp {
             if kind == ChartKind::ForceMagnitude {
                 force_axis = Some(chart.time_axis);
             }
-            let pt_per_s = chart.time_axis.pt_per_s();
-            narrowest_time_pt_per_s =
-                Some(narrowest_time_pt_per_s.map_or(pt_per_s, |least| least.min(pt_per_s)));
+            time_scale.saw(&chart.time_axis);
             chart.scrubbed_s
         };
         let area = if narrow {
@@ -281,17 +279,11 @@ impl OrthoglideApp {
             force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         // Charts side by side differ in width by their value axes' labels ("0.0" against
         // "0.000"): by their own widths, a 3 s motion's time axis read 0, 2 on one and 0, 1, 2, 3
-        // on the next. The next frame labels all of them by the narrowest, and is asked for
-        // where the narrowest changed, so that a screen at rest does not keep this frame's.
-        let narrowest = narrowest_time_pt_per_s.filter(|v| v.is_finite());
-        let moved = match (narrowest, shared_time_scale) {
-            (Some(now), Some(before)) => (now - before).abs() > 1e-3 * before,
-            (now, before) => now.is_some() != before.is_some(),
-        };
-        if moved {
+        // on the next. The next frame labels all of them by the narrowest.
+        if time_scale.end_frame() {
             ui.ctx().request_repaint();
         }
-        self.bottom.narrowest_time_pt_per_s = narrowest;
+        self.bottom.time_scale = time_scale;
         drop(cases);
         self.telemetry
             .charts_ms

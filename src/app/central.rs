@@ -3,12 +3,13 @@
 
 use std::sync::Arc;
 
-use egui::{Align2, RichText, Vec2};
+use egui::{RichText, Vec2};
 
-use super::layout::{Layout, css_rect};
+use super::layout::{Layout, PRESENTATION_SMALL_TEXT_PT, css_rect};
 use super::quality::FULL;
 use super::refusal::Cause;
 use super::summary::HandlePositions;
+use super::view_keys::FoldingKey;
 use super::{OrthoglideApp, Status};
 use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace::{self, WorkspaceBox};
@@ -31,8 +32,6 @@ const LEGEND_MIN_VIEW_PT: f32 = 480.0;
 /// Below this 3D-view height (points) presentation shows no key: its four lines took a third
 /// of a 70 pt view. The headline names the cases in their colours.
 const PRESENTATION_KEY_MIN_VIEW_PT: f32 = 150.0;
-/// The phone's short key, in points: egui's body text, as the rest of the phone's words.
-const NARROW_KEY_PT: f32 = 14.0;
 
 impl OrthoglideApp {
     /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
@@ -274,80 +273,6 @@ impl OrthoglideApp {
         )
     }
 
-    /// The short key to the picture (a projector's, a phone's), one line per thing shown, each
-    /// case's name in its colour: the robots themselves are grey, so the names tie each to its
-    /// curve and arrow.
-    fn short_key(&self, font_pt: f32) -> egui::text::LayoutJob {
-        let font = egui::FontId::proportional(font_pt);
-        let mut job = egui::text::LayoutJob::default();
-        let mut add = |text: &str, colour: palette::Colour| {
-            job.append(
-                text,
-                0.0,
-                egui::TextFormat::simple(font.clone(), colour32(colour)),
-            );
-        };
-        let names: Vec<&str> = self
-            .solution
-            .cases
-            .iter()
-            .map(|c| c.name.as_str())
-            .collect();
-        // The arrows' scale changes with the motion (the largest peak gets the longest arrow):
-        // without it a 20 s motion's milli-newtons looked as large as a 1 s motion's newtons.
-        let scale = crate::scene::arrow_scale_text(&self.solution, &self.legend_options())
-            .map_or(String::new(), |scale| format!(", {scale}"));
-        match (self.view.show_both, names.as_slice()) {
-            (true, [baseline, balanced, ..]) => {
-                // In the parameters' words (case 1, the baseline; case 2, compared): a projector
-                // showed only the cases' names, and the back row asked which was the usual way.
-                add("solid, compared: ", palette::TEXT);
-                add(balanced, palette::case_text_colour(1));
-                add("\ntranslucent, baseline: ", palette::TEXT);
-                add(baseline, palette::case_text_colour(0));
-                // Each robot carries its own ball (the translucent one's smaller): "the COM"
-                // left a newcomer asking whose.
-                add(
-                    &format!("\nmagenta balls: each robot's COM\narrows: shaking force{scale}"),
-                    palette::TEXT,
-                );
-            }
-            _ => add(
-                &format!("magenta ball: the COM\narrow: the shaking force{scale}"),
-                palette::TEXT,
-            ),
-        }
-        job
-    }
-
-    /// A phone's key: a button at the view's bottom left that opens the short key above it.
-    fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect) {
-        let open = self.screen.legend_open.unwrap_or(false);
-        let button = FoldingKey {
-            id: "phone key",
-            corner: rect.left_bottom() + Vec2::new(6.0, -6.0),
-            closed_label: "Key",
-            hover: "Show or hide which robot is which case",
-            // A finger's button, as the phone's other controls.
-            small: false,
-        };
-        let toggled = button.show(ctx, open, |ui| {
-            let key = self.short_key(NARROW_KEY_PT);
-            egui::Frame::new()
-                .fill(egui::Color32::from_white_alpha(220))
-                .corner_radius(4.0)
-                .inner_margin(4.0)
-                .show(ui, |ui| {
-                    // One line per thing: wrapped to the area's first guess at its width, the
-                    // key came out a word per line.
-                    ui.add(egui::Label::new(key).wrap_mode(egui::TextWrapMode::Extend))
-                });
-        });
-        if toggled {
-            self.screen.legend_open = Some(!open);
-        }
-    }
-
     /// The dismissable hint at the top left, the axes at the top right and the legend at the
     /// bottom left of the view.
     fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
@@ -370,9 +295,7 @@ impl OrthoglideApp {
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley = painter.layout_job(
-                    self.short_key(Layout::Presentation.small_text_pt(rect.size().into())),
-                );
+                let galley = painter.layout_job(self.short_key(PRESENTATION_SMALL_TEXT_PT));
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
@@ -399,35 +322,5 @@ impl OrthoglideApp {
                 }
             }
         }
-    }
-}
-
-/// A key to the 3D view folded behind a button at its bottom left, the key above the button
-/// while open.
-struct FoldingKey {
-    id: &'static str,
-    corner: egui::Pos2,
-    closed_label: &'static str,
-    hover: &'static str,
-    small: bool,
-}
-
-impl FoldingKey {
-    /// Draws the button, and `key` above it when `open`; whether the button was pressed.
-    fn show(self, ctx: &egui::Context, open: bool, key: impl FnOnce(&mut egui::Ui)) -> bool {
-        egui::Area::new(egui::Id::unique(self.id))
-            .pivot(Align2::LEFT_BOTTOM)
-            .fixed_pos(self.corner)
-            .order(egui::Order::Middle)
-            .show(ctx, |ui| {
-                if open {
-                    key(ui);
-                }
-                let label = if open { "Hide key" } else { self.closed_label };
-                let button = egui::Button::new(label);
-                let button = if self.small { button.small() } else { button };
-                ui.add(button).on_hover_text(self.hover).clicked()
-            })
-            .inner
     }
 }

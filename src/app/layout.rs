@@ -34,6 +34,9 @@ const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 /// charts beside the 3D view.
 const CHART_BESIDE_ASPECT: f32 = 1.4;
 
+/// A projector's small text, in points (`Layout::small_text_pt`).
+pub(super) const PRESENTATION_SMALL_TEXT_PT: f32 = 12.5;
+
 /// From this width a narrow window held upright is a tablet's, whose charts span its width.
 const TABLET_FROM_CSS_PX: f32 = 600.0;
 
@@ -72,7 +75,7 @@ impl Layout {
         let tablet_upright =
             window_css_px.0 >= TABLET_FROM_CSS_PX && !Self::chart_fits_beside(window_css_px);
         match self {
-            Layout::Presentation => 12.5,
+            Layout::Presentation => PRESENTATION_SMALL_TEXT_PT,
             Layout::Narrow if tablet_upright => 12.0,
             Layout::Wide | Layout::Narrow => 10.5,
         }

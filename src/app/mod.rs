@@ -27,13 +27,14 @@ mod teaching;
 mod telemetry;
 mod top_bar;
 pub mod url;
+mod view_keys;
 mod viewport;
 
 use web_time::Instant;
 
 use crate::physics::workspace::WorkspaceBox;
 use crate::physics::{Comparison, kinematics};
-use crate::ui::charts::ChartKind;
+use crate::ui::charts::{ChartKind, SharedTimeScale};
 use fields::FieldTexts;
 use layout::{CENTRAL_MIN_PT, CONTROLS_MIN_PT, Layout, Screen, TEACHING_MIN_PT, TEACHING_PT};
 pub use quality::StepTrial;
@@ -79,9 +80,9 @@ struct BottomPanel {
     ranking: Option<(Settings, Vec<RankRow>)>,
     /// The Explain panel's lesson, likewise: it solves the two bang-bang cases.
     lesson: Option<(Settings, Option<ranking::Lesson>)>,
-    /// The narrowest time axis of the last frame's charts, in points per second: every chart
-    /// of a row labels its time axis by it (`Chart::time_scale_pt_per_s`).
-    narrowest_time_pt_per_s: Option<f64>,
+    /// The charts' shared time scale: every chart of a row labels its time axis by the
+    /// narrowest of the frame before.
+    time_scale: SharedTimeScale,
 }
 
 impl Default for BottomPanel {
@@ -94,7 +95,7 @@ impl Default for BottomPanel {
             ],
             ranking: None,
             lesson: None,
-            narrowest_time_pt_per_s: None,
+            time_scale: SharedTimeScale::default(),
         }
     }
 }

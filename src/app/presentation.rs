@@ -48,8 +48,8 @@ impl OrthoglideApp {
     }
 
     /// The headline and a live readout of |F| of each case at the playback time, case 2 against
-    /// case 1 as the headline's percentages read: the chart cursor's value, to the millinewton
-    /// like its labels (at t = 0 both cases have 0.003 N, which two decimals showed as a bare
+    /// case 1 as the headline's percentages read: the chart cursor's value, in the chart's unit
+    /// and to its four significant digits (two decimals showed a value near zero as a bare
     /// 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);

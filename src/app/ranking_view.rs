@@ -127,12 +127,8 @@ fn ranking_table(
     // One unit per column, prefixed where the whole column is small (a slow motion's forces in
     // mN), as the charts write them.
     let units = MEASURED_COLUMNS.map(|(base, figure)| {
-        let largest = rows
-            .iter()
-            .filter_map(|row| row.summary.as_ref().ok())
-            .map(figure)
-            .fold(0.0, f64::max);
-        DisplayUnit::for_largest(base, largest)
+        let figures = rows.iter().filter_map(|row| row.summary.as_ref().ok());
+        DisplayUnit::for_values(base, figures.map(figure))
     });
     let headers = headers(units.map(DisplayUnit::name));
     let cell = |column: usize, summary: &CaseSummary| {

@@ -169,12 +169,11 @@ pub(super) fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
 
 fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
     // The unit the app's force chart would write these peaks in.
-    let largest_n = comparison
+    let peaks_n = comparison
         .cases
         .iter()
-        .map(|case| case.summary.peak_force_n)
-        .fold(0.0, f64::max);
-    let unit = DisplayUnit::for_largest("N", largest_n);
+        .map(|case| case.summary.peak_force_n);
+    let unit = DisplayUnit::for_values("N", peaks_n);
     let mut lines = vec![format!(
         "t = {time_s:.3} s of {} s; peak |F|: {}",
         comparison.request.duration_s,

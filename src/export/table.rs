@@ -44,11 +44,7 @@ impl InUnit {
 }
 
 fn in_unit((name, base, figure): Column, summaries: &[&CaseSummary]) -> InUnit {
-    let largest = summaries
-        .iter()
-        .map(|s| figure(s).abs())
-        .fold(0.0, f64::max);
-    let unit = DisplayUnit::for_largest(base, largest);
+    let unit = DisplayUnit::for_values(base, summaries.iter().map(|s| figure(s)));
     InUnit {
         header: format!("{name} [{}]", unit.name()),
         unit,

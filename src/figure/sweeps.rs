@@ -11,6 +11,7 @@ use crate::render::headless::GpuError;
 use crate::scene::palette;
 use crate::ui::colour32;
 use crate::ui::heatmap::{self, MapQuantity};
+use crate::units::DisplayUnit;
 
 impl Figures {
     /// The reduction map of `quantity`, with its colour bar, the start and the status legend.
@@ -68,21 +69,22 @@ impl Figures {
                 ui.label(format!("not run through: {}", failed.join(", ")));
             }
             let height = (ui.available_height() - 16.0) / 2.0;
-            for (title, pick) in [
+            for (quantity, base, pick) in [
                 (
-                    "peak |F| [N]",
+                    "peak |F|",
+                    "N",
                     (|p: &crate::physics::sweep::CasePeaks| p.peak_force_n)
                         as fn(&crate::physics::sweep::CasePeaks) -> f64,
                 ),
-                ("peak |M| [N m]", |p| p.peak_moment_nm),
+                ("peak |M|", "N m", |p| p.peak_moment_nm),
             ] {
-                ui.label(title);
-                let largest = points
-                    .iter()
-                    .flat_map(|p| p.peaks.iter().map(pick))
-                    .fold(0.0, f64::max);
+                let peaks = || points.iter().flat_map(|p| p.peaks.iter().map(pick));
+                // In the unit the app's charts would take: a slow sweep's forces in mN.
+                let unit = DisplayUnit::for_values(base, peaks());
+                ui.label(format!("{quantity} [{}]", unit.name()));
+                let largest = unit.of(peaks().fold(0.0, f64::max));
                 // From zero, with headroom above the curves for the legend.
-                Plot::new(title)
+                Plot::new(quantity)
                     .height(height - 20.0)
                     .include_y(0.0)
                     .include_y(largest * 1.35)
@@ -95,7 +97,9 @@ impl Figures {
                             let line: PlotPoints = values
                                 .iter()
                                 .zip(points)
-                                .filter_map(|(v, p)| p.peaks.get(case).map(|k| [*v, pick(k)]))
+                                .filter_map(|(v, p)| {
+                                    p.peaks.get(case).map(|k| [*v, unit.of(pick(k))])
+                                })
                                 .collect();
                             let colour = palette::CASES[case % palette::CASES.len()];
                             plot.line(

@@ -26,9 +26,10 @@ pub(super) fn scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -
     (peak > 0.0).then(|| FORCE_ARROW_MAX_M / peak as f32)
 }
 
-/// The key's words for `scale_m_per_n`, in the unit the charts write the largest peak in (the one
-/// that gets the longest arrow): "62.05 mm per N", and for a 20 s motion "24.82 mm per mN"
-/// rather than "24818 mm per N".
+/// The key's words for `scale_m_per_n`, per the unit the largest drawn peak (the one that gets
+/// the longest arrow) reads in: "62.05 mm per N", and for a 20 s motion "24.82 mm per mN"
+/// rather than "24818 mm per N". With one robot drawn this is its peak's unit, which may be
+/// smaller than the force chart's, which holds both cases.
 pub(super) fn scale_text(scale_m_per_n: f32) -> String {
     let largest_n = f64::from(FORCE_ARROW_MAX_M / scale_m_per_n);
     let unit = DisplayUnit::for_largest("N", largest_n);

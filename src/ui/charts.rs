@@ -7,9 +7,14 @@ pub use super::chart_marks::value_at;
 use super::{chart_labels, chart_marks, component_labels};
 use crate::units::DisplayUnit;
 
+mod kind;
 mod layout;
+mod time_scale;
 
-use crate::physics::{CaseSummary, Sample, Vec3};
+pub use kind::ChartKind;
+pub use time_scale::SharedTimeScale;
+
+use crate::physics::{CaseSummary, Sample};
 use crate::scene::Colour;
 use layout::{headroom_share, legend_height_pt, with_ticks, x_axis_label, y_axis_label};
 
@@ -42,134 +47,6 @@ pub fn case_series(comparison: &crate::physics::Comparison) -> Vec<CaseSeries<'_
             summary: &case.summary,
         })
         .collect()
-}
-
-/// What a chart plots.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ChartKind {
-    /// |F|(t), peaks marked.
-    ForceMagnitude,
-    /// F_x, F_y, F_z.
-    ForceComponents,
-    /// |M|(t), peaks marked.
-    MomentMagnitude,
-    /// rho_x, rho_y, rho_z.
-    ActuatorPositions,
-    /// rho_x', rho_y', rho_z'.
-    ActuatorSpeeds,
-    /// f_x, f_y, f_z: what the actuators exert, gravity included.
-    ActuatorForces,
-    /// f_i rho_i' per actuator.
-    ActuatorPowers,
-}
-
-impl ChartKind {
-    /// Every chart, in the order the app offers them.
-    pub const ALL: [ChartKind; 7] = [
-        ChartKind::ForceMagnitude,
-        ChartKind::ForceComponents,
-        ChartKind::MomentMagnitude,
-        ChartKind::ActuatorPositions,
-        ChartKind::ActuatorSpeeds,
-        ChartKind::ActuatorForces,
-        ChartKind::ActuatorPowers,
-    ];
-
-    /// What the app's chart toggles say.
-    pub fn short_name(self) -> &'static str {
-        match self {
-            ChartKind::ForceMagnitude => "|F|",
-            ChartKind::ForceComponents => "F x, y, z",
-            ChartKind::MomentMagnitude => "|M|",
-            ChartKind::ActuatorPositions => "actuator positions",
-            ChartKind::ActuatorSpeeds => "actuator speeds",
-            ChartKind::ActuatorForces => "actuator forces",
-            ChartKind::ActuatorPowers => "actuator powers",
-        }
-    }
-
-    /// What the chart plots, without its unit: also the chart's id.
-    pub fn quantity(self) -> &'static str {
-        match self {
-            ChartKind::ForceMagnitude => "shaking force |F|",
-            ChartKind::ForceComponents => "force components",
-            ChartKind::MomentMagnitude => "shaking moment |M|",
-            ChartKind::ActuatorPositions => "actuators rho",
-            ChartKind::ActuatorSpeeds => "actuator speeds",
-            ChartKind::ActuatorForces => "actuator forces",
-            ChartKind::ActuatorPowers => "actuator powers",
-        }
-    }
-
-    /// The quantity in a few characters, for a chart too short for `quantity` along its y axis.
-    fn short_quantity(self) -> &'static str {
-        match self {
-            ChartKind::ForceMagnitude => "|F|",
-            ChartKind::ForceComponents => "F",
-            ChartKind::MomentMagnitude => "|M|",
-            ChartKind::ActuatorPositions => "rho",
-            ChartKind::ActuatorSpeeds => "rho'",
-            ChartKind::ActuatorForces => "f",
-            ChartKind::ActuatorPowers => "P",
-        }
-    }
-
-    /// The SI unit of what the chart plots, before any prefix.
-    pub fn base_unit(self) -> &'static str {
-        match self {
-            ChartKind::ForceMagnitude | ChartKind::ForceComponents | ChartKind::ActuatorForces => {
-                "N"
-            }
-            ChartKind::MomentMagnitude => "N m",
-            ChartKind::ActuatorPositions => "m",
-            ChartKind::ActuatorSpeeds => "m/s",
-            ChartKind::ActuatorPowers => "W",
-        }
-    }
-
-    /// The axis label in `unit`: "shaking force |F| [mN]".
-    pub fn title(self, unit: DisplayUnit) -> String {
-        format!("{} [{}]", self.quantity(), unit.name())
-    }
-
-    /// The short axis label in `unit`: "|F| [mN]".
-    pub fn short_title(self, unit: DisplayUnit) -> String {
-        format!("{} [{}]", self.short_quantity(), unit.name())
-    }
-
-    /// x, y and z lines per case rather than one magnitude.
-    pub(super) fn has_components(self) -> bool {
-        self.components(&Sample::default()).is_some()
-    }
-
-    pub(super) fn components(self, sample: &Sample) -> Option<Vec3> {
-        match self {
-            ChartKind::ForceComponents => Some(sample.force_n),
-            ChartKind::ActuatorPositions => Some(sample.actuators_m),
-            ChartKind::ActuatorSpeeds => Some(sample.actuator_speed_mps),
-            ChartKind::ActuatorForces => Some(sample.actuator_forces_n),
-            ChartKind::ActuatorPowers => Some(sample.actuator_powers_w),
-            ChartKind::ForceMagnitude | ChartKind::MomentMagnitude => None,
-        }
-    }
-
-    pub(super) fn magnitude(self, sample: &Sample) -> f64 {
-        match self {
-            ChartKind::MomentMagnitude => sample.moment_nm.norm(),
-            _ => sample.force_n.norm(),
-        }
-    }
-
-    /// The time and value of a magnitude chart's peak, from the case's figures.
-    pub(super) fn peak(self, summary: &CaseSummary) -> Option<(f64, f64)> {
-        match self {
-            ChartKind::ForceMagnitude => Some((summary.peak_force_time_s, summary.peak_force_n)),
-            ChartKind::MomentMagnitude => {
-                Some((summary.peak_moment_time_s, summary.peak_moment_nm))
-            }
-            _ => None,
-        }
-    }
 }
 
 /// One chart: what it plots, where the cursor is, and whether a click or drag scrubs time.
@@ -359,7 +236,7 @@ fn data_range(kind: ChartKind, cases: &[CaseSeries]) -> (f64, f64) {
 }
 
 fn unit_for_range(kind: ChartKind, low: f64, high: f64) -> DisplayUnit {
-    DisplayUnit::for_largest(kind.base_unit(), low.abs().max(high.abs()))
+    DisplayUnit::for_values(kind.base_unit(), [low, high])
 }
 
 /// The unit a chart of `kind` writes its axis and values in for `cases`: prefixed where its

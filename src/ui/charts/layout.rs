@@ -101,20 +101,22 @@ pub(super) fn with_ticks<'a>(
             ticks::steps(input.base_step_size * labelled_px / GRID_LINE_MIN_PX)
         }
     };
-    let shared_steps = x_scale_pt_per_s
+    let shared_labelled_s = x_scale_pt_per_s
         .filter(|pt_per_s| *pt_per_s > 0.0)
-        .map(|pt_per_s| ticks::steps(X_LABEL_PX / pt_per_s));
-    let time_spacer = move |input: egui_plot::GridInput| match shared_steps {
-        Some(steps) => steps,
-        None => spacer(X_LABEL_PX)(input),
+        .map(|pt_per_s| X_LABEL_PX / pt_per_s);
+    // The shared scale is the last frame's: never finer than this plot's own, so that a frame
+    // after a zoom out (or Reset zoom after a deep zoom) does not ask egui_plot for a mark every
+    // half millisecond over 20 s. Fresh, the narrowest plot's is the coarser anyway.
+    let time_spacer = move |input: egui_plot::GridInput| {
+        let own_labelled_s = input.base_step_size * X_LABEL_PX / GRID_LINE_MIN_PX;
+        ticks::steps(shared_labelled_s.map_or(own_labelled_s, |s| s.max(own_labelled_s)))
     };
     // egui_plot labels every level whose lines stand far enough apart in this plot: a plot a
     // little wider than the narrowest would label a finer level too. Only the shared coarse
     // level is labelled then.
-    let shared_labelled_s = shared_steps.map(|[_, _, coarse]| coarse);
+    let shared_coarse_s = shared_labelled_s.map(|s| ticks::steps(s)[2]);
     let time_label =
-        move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| match shared_labelled_s
-        {
+        move |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| match shared_coarse_s {
             Some(coarse) if mark.step_size < coarse * (1.0 - 1e-9) => String::new(),
             _ => ticks::label(mark.value, mark.step_size),
         };

@@ -145,34 +145,31 @@ fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
     let cases = case_series(&comparison);
     let kinds = [ChartKind::ForceMagnitude, ChartKind::MomentMagnitude];
     for width_pt in [250.0_f32, 262.0, 300.0] {
-        let mut narrowest: Option<f64> = None;
+        let mut time_scale = super::SharedTimeScale::default();
         let mut frames = [Rect::NOTHING; 2];
-        let words =
-            crate::ui::test_paint::painted_words(vec2(2.0 * width_pt + 20.0, 400.0), 4, |ui| {
-                let mut least = None::<f64>;
-                ui.horizontal(|ui| {
-                    for (index, kind) in kinds.into_iter().enumerate() {
-                        ui.vertical(|ui| {
-                            ui.set_width(width_pt);
-                            let axis = Chart::new(kind)
-                                .without_legend()
-                                .height(190.0)
-                                .time_scale_pt_per_s(narrowest)
-                                .show(ui, &cases)
-                                .time_axis;
-                            let half_height = 0.5 * axis.plot_height;
-                            frames[index] = Rect::from_x_y_ranges(
-                                axis.left_x..=axis.right_x,
-                                axis.middle_y - half_height..=axis.middle_y + half_height,
-                            );
-                            least = Some(
-                                least.map_or(axis.pt_per_s(), |l: f64| l.min(axis.pt_per_s())),
-                            );
-                        });
-                    }
-                });
-                narrowest = least;
+        let window = vec2(2.0 * width_pt + 20.0, 400.0);
+        let words = crate::ui::test_paint::painted_words(window, 4, |ui| {
+            ui.horizontal(|ui| {
+                for (index, kind) in kinds.into_iter().enumerate() {
+                    ui.vertical(|ui| {
+                        ui.set_width(width_pt);
+                        let axis = Chart::new(kind)
+                            .without_legend()
+                            .height(190.0)
+                            .time_scale_pt_per_s(time_scale.pt_per_s())
+                            .show(ui, &cases)
+                            .time_axis;
+                        let half_height = 0.5 * axis.plot_height;
+                        frames[index] = Rect::from_x_y_ranges(
+                            axis.left_x..=axis.right_x,
+                            axis.middle_y - half_height..=axis.middle_y + half_height,
+                        );
+                        time_scale.saw(&axis);
+                    });
+                }
             });
+            time_scale.end_frame();
+        });
         // The numbers painted under each plot, left to right.
         let time_labels = |frame: Rect| {
             let mut labels: Vec<(f32, String)> = words
