@@ -27,6 +27,17 @@ pub fn measured(value: f64) -> String {
     }
 }
 
+/// `value` with `decimals` decimals, without a sign where it rounds to zero: a tiny negative
+/// value wrote "-0.000", which reads as a different figure from "0.000". ASCII, for the CLI's
+/// files; the screen's words put a true minus in (`ui::wording::signed_number`).
+pub fn fixed(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
 /// Values under this share of their unit read in a smaller one (`for_largest`). A hundredth,
 /// not one: the paper's moments (0.03282 N m) keep their newton metres, as the literature writes
 /// them, and only values that four significant digits would push past the fifth decimal change
@@ -159,6 +170,14 @@ mod tests {
         assert_eq!(DisplayUnit::for_largest("N", 1e-15).name(), "nN");
         // A negative largest value counts by its magnitude.
         assert_eq!(DisplayUnit::for_largest("N", -0.004).name(), "mN");
+    }
+
+    #[test]
+    fn a_value_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(fixed(-0.04, 1), "0.0");
+        assert_eq!(fixed(-0.0, 3), "0.000");
+        assert_eq!(fixed(-0.06, 1), "-0.1");
+        assert_eq!(fixed(7.25, 0), "7");
     }
 
     #[test]

@@ -290,12 +290,12 @@ impl OrthoglideApp {
         // base. On a phone the full legend would cover the robot: the short key waits behind a
         // button, as nothing else on a phone says which robot is which case.
         match self.screen.layout {
-            Layout::Narrow => self.narrow_key(&ctx, rect),
+            Layout::Narrow => self.narrow_key(&ctx, rect, scene),
             // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley = painter.layout_job(self.short_key(PRESENTATION_SMALL_TEXT_PT));
+                let galley = painter.layout_job(self.short_key(scene, PRESENTATION_SMALL_TEXT_PT));
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));

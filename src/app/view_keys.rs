@@ -4,7 +4,7 @@
 use egui::{Align2, Vec2};
 
 use super::OrthoglideApp;
-use crate::scene::palette;
+use crate::scene::{Scene, palette};
 use crate::ui::colour32;
 
 /// The phone's short key, in points: egui's body text, as the rest of the phone's words.
@@ -14,7 +14,7 @@ impl OrthoglideApp {
     /// The short key to the picture (a projector's, a phone's), one line per thing shown, each
     /// case's name in its colour: the robots themselves are grey, so the names tie each to its
     /// curve and arrow.
-    pub(super) fn short_key(&self, font_pt: f32) -> egui::text::LayoutJob {
+    pub(super) fn short_key(&self, scene: &Scene, font_pt: f32) -> egui::text::LayoutJob {
         let font = egui::FontId::proportional(font_pt);
         let mut job = egui::text::LayoutJob::default();
         let mut add = |text: &str, colour: palette::Colour| {
@@ -32,7 +32,8 @@ impl OrthoglideApp {
             .collect();
         // The arrows' scale changes with the motion (the largest peak gets the longest arrow):
         // without it a 20 s motion's milli-newtons looked as large as a 1 s motion's newtons.
-        let scale = crate::scene::arrow_scale_text(&self.solution, &self.legend_options())
+        let scale = scene
+            .force_arrow_scale_text()
             .map_or(String::new(), |scale| format!(", {scale}"));
         match (self.view.show_both, names.as_slice()) {
             (true, [baseline, balanced, ..]) => {
@@ -58,7 +59,7 @@ impl OrthoglideApp {
     }
 
     /// A phone's key: a button at the view's bottom left that opens the short key above it.
-    pub(super) fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect) {
+    pub(super) fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect, scene: &Scene) {
         let open = self.screen.legend_open.unwrap_or(false);
         let button = FoldingKey {
             id: "phone key",
@@ -69,7 +70,7 @@ impl OrthoglideApp {
             small: false,
         };
         let toggled = button.show(ctx, open, |ui| {
-            let key = self.short_key(NARROW_KEY_PT);
+            let key = self.short_key(scene, NARROW_KEY_PT);
             egui::Frame::new()
                 .fill(egui::Color32::from_white_alpha(220))
                 .corner_radius(4.0)

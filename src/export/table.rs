@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use crate::physics::summary::Figure;
 use crate::physics::{CaseSummary, Comparison, Vec3};
-use crate::units::{DisplayUnit, measured};
+use crate::units::{DisplayUnit, fixed, measured};
 
 fn vector(v: &Vec3) -> String {
     format!("({:>10.6}, {:>10.6}, {:>10.6})", v.x, v.y, v.z)
@@ -13,17 +13,7 @@ fn vector(v: &Vec3) -> String {
 /// A reduction to a tenth of a percent; one that rounds to zero carries no sign ("-0.0 %" read
 /// as a loss).
 fn percent(value: Option<f64>) -> String {
-    value.map_or_else(
-        || "-".to_string(),
-        |p| {
-            let text = format!("{p:.1}");
-            let text = text
-                .strip_prefix('-')
-                .filter(|t| *t == "0.0")
-                .unwrap_or(&text);
-            format!("{text} %")
-        },
-    )
+    value.map_or_else(|| "-".to_string(), |p| format!("{} %", fixed(p, 1)))
 }
 
 /// A column of figures: its name, its base unit and the figure of a case.

@@ -281,6 +281,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         }
     }
     scene.legend = legend_rows(cases, options, arrow_scale);
+    scene.force_arrow_m_per_n = arrow_scale;
     scene
 }
 
@@ -354,17 +355,6 @@ pub fn comparison_legend(comparison: &Comparison, options: &SceneOptions) -> Vec
         .then(|| arrows::scale_m_per_n(&views, &options.robots))
         .flatten();
     legend_rows(&views, options, arrow_scale)
-}
-
-/// How long the force arrows of a frame of `comparison` drawn with `options` are, in the key's
-/// words ("62.05 mm per N"), without building the frame; none where no arrow is drawn.
-pub fn arrow_scale_text(comparison: &Comparison, options: &SceneOptions) -> Option<String> {
-    let views = case_views(comparison);
-    options
-        .show_force_arrows
-        .then(|| arrows::scale_m_per_n(&views, &options.robots))
-        .flatten()
-        .map(arrows::scale_text)
 }
 
 /// Each case of `comparison` as a frame draws it, coloured by the palette in order.

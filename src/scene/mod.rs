@@ -11,8 +11,8 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 
 pub use arrows::force_at;
 pub use build::{
-    CaseView, RobotLook, SceneOptions, arrow_scale_text, build_scene, comparison_legend,
-    comparison_scene, comparison_scene_with,
+    CaseView, RobotLook, SceneOptions, build_scene, comparison_legend, comparison_scene,
+    comparison_scene_with,
 };
 pub use camera::OrbitCamera;
 pub use palette::Colour;
@@ -198,11 +198,18 @@ pub struct Scene {
     pub label_keep_clear: Vec<(Vec3, f32)>,
     /// The legend's rows, top to bottom.
     pub legend: Vec<LegendEntry>,
+    /// The force arrows' length per newton of shaking force, where arrows are drawn.
+    pub force_arrow_m_per_n: Option<f32>,
     /// The clear colour behind everything.
     pub background: Colour,
 }
 
 impl Scene {
+    /// The force arrows' scale in the key's words ("62.04 mm per N"), where arrows are drawn.
+    pub fn force_arrow_scale_text(&self) -> Option<String> {
+        self.force_arrow_m_per_n.map(arrows::scale_text)
+    }
+
     /// Adds a one-pixel line from `from` to `to`.
     pub fn line(&mut self, from: Vec3, to: Vec3, colour: Colour) {
         self.lines.push(LineSegment { from, to, colour });

@@ -55,14 +55,8 @@ pub fn decimals(step: f64) -> usize {
 
 /// A tick's label: its value with the decimals of its step, and a true minus.
 pub fn label(value: f64, step: f64) -> String {
-    let decimals = decimals(step);
-    let text = format!("{value:.decimals$}");
-    // "-0.000" from a value a rounding error below zero reads as a different tick.
-    match text.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        Some(rest) => format!("\u{2212}{rest}"),
-        None => text,
-    }
+    // "-0.000" from a value a rounding error below zero would read as a different tick.
+    super::wording::signed_number(value, decimals(step))
 }
 
 #[cfg(test)]

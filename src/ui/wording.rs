@@ -85,16 +85,7 @@ pub fn signed_change(change_percent: f64) -> String {
 /// A number with `decimals` decimals and a true minus sign, as the results write it: "0.050",
 /// and for -0.11 with 3 decimals "\u{2212}0.110".
 pub fn signed_number(value: f64, decimals: usize) -> String {
-    let text = format!("{value:.decimals$}");
-    // A tiny negative value rounds to "-0.000": no sign for what reads as zero.
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        return text.trim_start_matches('-').to_string();
-    }
-    text.replace('-', "\u{2212}")
+    crate::units::fixed(value, decimals).replace('-', "\u{2212}")
 }
 
 /// The parameter table's ASCII spellings with the symbols a reader expects on screen: "leg

@@ -15,10 +15,11 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
     };
     for options in [both, one] {
         let rows = comparison_legend(&comparison, &options);
-        assert_eq!(
-            rows,
-            comparison_scene_with(&params, &comparison, &options).legend
-        );
+        let frame = comparison_scene_with(&params, &comparison, &options);
+        assert_eq!(rows, frame.legend);
+        // The short keys take the frame's scale: the same words as the full key's.
+        let scale = frame.force_arrow_scale_text().expect("arrows are drawn");
+        assert!(rows[1].text.ends_with(&format!("({scale})")), "{scale}");
         // The COM, the arrows, and each case's two paths.
         assert_eq!(rows.len(), 2 + 2 * comparison.cases.len());
         // The largest peak of the drawn robots (the quintic's 1.934 N with both, the
