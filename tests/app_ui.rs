@@ -6,6 +6,8 @@
 mod common;
 #[path = "app_ui/layouts.rs"]
 mod layouts;
+#[path = "app_ui/presentation.rs"]
+mod presentation;
 #[path = "app_ui/units.rs"]
 mod units;
 

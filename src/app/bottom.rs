@@ -3,7 +3,7 @@
 use egui::RichText;
 
 use super::buttons::choice;
-use super::layout::{Layout, css_rect};
+use super::layout::{CENTRAL_MIN_PT, Layout, css_rect};
 use super::settings::{MAX_SPEED, MIN_SPEED};
 use super::{BottomTab, OrthoglideApp};
 use crate::scene::palette;
@@ -63,8 +63,21 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
     shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest) - NARROW_CHART_TOP_ROOM_PT
 }
 
+/// The least width of presentation's playback bar on one row, in points: with the chart's
+/// choice in it.
+const PRESENTATION_ONE_ROW_PT: f32 = 600.0;
+
 impl OrthoglideApp {
     pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
+        // On a phone the time slider (and in presentation the chart's choice) gets a row of its
+        // own, as where the row would not fit.
+        let one_row_least_pt = if self.view.presentation {
+            PRESENTATION_ONE_ROW_PT
+        } else {
+            CENTRAL_MIN_PT
+        };
+        let two_rows =
+            self.screen.layout == Layout::Narrow || ui.available_width() < one_row_least_pt;
         ui.horizontal(|ui| {
             let label = if self.view.playing { "Pause" } else { "Play" };
             if ui
@@ -84,13 +97,16 @@ impl OrthoglideApp {
                     .suffix("×"),
             )
             .on_hover_text("Playback speed relative to real time");
-            // On a phone the time slider gets a row of its own.
-            if self.screen.layout != Layout::Narrow {
+            if !two_rows {
+                self.presented_selector(ui);
                 self.time_slider(ui);
             }
         });
-        if self.screen.layout == Layout::Narrow {
-            ui.horizontal(|ui| self.time_slider(ui));
+        if two_rows {
+            ui.horizontal(|ui| {
+                self.presented_selector(ui);
+                self.time_slider(ui);
+            });
         }
     }
 

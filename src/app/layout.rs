@@ -34,6 +34,10 @@ const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 /// charts beside the 3D view.
 const CHART_BESIDE_ASPECT: f32 = 1.4;
 
+/// The least width presentation mode is laid out for, in points: a 4:3 projector's (1024x768 at
+/// its zoom of 1.6).
+const PRESENTATION_MIN_WIDTH_PT: f32 = 640.0;
+
 /// A projector's small text, in points (`Layout::small_text_pt`).
 pub(super) const PRESENTATION_SMALL_TEXT_PT: f32 = 12.5;
 
@@ -114,10 +118,15 @@ impl Layout {
     }
 
     /// egui's zoom: presentation text grows with the screen's height, so a 1080p projector gets
-    /// the type a 720p one does, scaled (body text about 28 px there, nothing under 24 px).
-    pub(super) fn zoom_factor(self, height_css_px: f32) -> f32 {
+    /// the type a 720p one does, scaled (body text about 28 px there, nothing under 24 px). But
+    /// never so far that the window is left narrower than a 4:3 projector's 640 pt: by its height
+    /// alone a phone held upright (390x844) got a zoom of 1.76, 222 pt of width, and the
+    /// headline, the 3D view and the chart ran off its right edge.
+    pub(super) fn zoom_factor(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         match self {
-            Layout::Presentation => (1.5 * height_css_px / 720.0).clamp(1.0, 4.0),
+            Layout::Presentation => (1.5 * height_css_px / 720.0)
+                .min(width_css_px / PRESENTATION_MIN_WIDTH_PT)
+                .clamp(1.0, 4.0),
             Layout::Wide | Layout::Narrow => 1.0,
         }
     }
@@ -125,7 +134,6 @@ impl Layout {
     /// Sets egui's small text, least control height and zoom for this layout in a window of
     /// `(width, height)` CSS pixels; called every frame, it writes only what differs.
     pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, window_css_px: (f32, f32)) {
-        let height_css_px = window_css_px.1;
         let small_pt = self.small_text_pt(window_css_px);
         let small = egui::TextStyle::Small;
         let small_now = ctx
@@ -144,7 +152,7 @@ impl Layout {
         if ctx.global_style().spacing.interact_size.y != control_height_pt {
             ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
         }
-        let zoom = self.zoom_factor(height_css_px);
+        let zoom = self.zoom_factor(window_css_px);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
@@ -265,9 +273,13 @@ mod tests {
         assert!(!Layout::teaching_fits_beside_controls(1024.0));
         assert!(Layout::teaching_fits_beside_controls(1280.0));
         assert_eq!(Layout::choose((390.0, 844.0), true), Layout::Presentation);
-        assert_eq!(Layout::Presentation.zoom_factor(720.0), 1.5);
-        assert_eq!(Layout::Presentation.zoom_factor(1080.0), 2.25);
-        assert_eq!(Layout::Wide.zoom_factor(1080.0), 1.0);
+        assert_eq!(Layout::Presentation.zoom_factor((1280.0, 720.0)), 1.5);
+        assert_eq!(Layout::Presentation.zoom_factor((1920.0, 1080.0)), 2.25);
+        // A 4:3 projector keeps the zoom its height gives it; a phone held upright none.
+        assert_eq!(Layout::Presentation.zoom_factor((1024.0, 768.0)), 1.6);
+        assert_eq!(Layout::Presentation.zoom_factor((390.0, 844.0)), 1.0);
+        assert_eq!(Layout::Presentation.zoom_factor((768.0, 1024.0)), 1.2);
+        assert_eq!(Layout::Wide.zoom_factor((1920.0, 1080.0)), 1.0);
         // A finger's width on an upright phone, egui's own on a short or a wide screen.
         assert_eq!(Layout::Narrow.control_height_pt((390.0, 844.0)), 40.0);
         assert_eq!(Layout::Narrow.control_height_pt((480.0, 360.0)), 20.0);

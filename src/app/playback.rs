@@ -1,7 +1,7 @@
-//! Playback on the wall clock, and the keyboard: Space plays, Esc leaves presentation, the
-//! arrow keys nudge the target.
+//! Playback on the wall clock, and the keyboard: Space plays, Esc leaves presentation, F and M
+//! pick presentation's chart, the arrow keys nudge the target.
 
-use super::settings::to_millimetres;
+use super::settings::{Presented, to_millimetres};
 use super::{OrthoglideApp, platform};
 
 /// A frame later than this after the last one (a hidden tab, a debugger) does not jump the
@@ -62,6 +62,11 @@ impl OrthoglideApp {
             platform::set_fullscreen(ctx, false);
         }
         if self.view.presentation {
+            for presented in Presented::ALL {
+                if ctx.input(|i| i.key_pressed(presented.key())) {
+                    self.view.presented = presented;
+                }
+            }
             return;
         }
         let step = if ctx.input(|i| i.modifiers.shift) {

@@ -1,13 +1,14 @@
-//! Presentation mode's panels: the headline with a live |F| readout for the back row, the one
-//! force chart, and the kiosk's line on the method.
+//! Presentation mode's panels: the headline with a live |F| (or |M|) readout for the back row,
+//! the one chart (force or moment), and the kiosk's line on the method.
 
 use egui::RichText;
 
 use super::OrthoglideApp;
 use super::bottom::{chart_height, css_axis, room_pt, shrunk_to, text_width_pt};
 use super::layout::css_rect;
+use super::settings::Presented;
 use crate::scene::palette;
-use crate::ui::charts::{self, Chart, ChartKind};
+use crate::ui::charts::{self, Chart};
 use crate::ui::colour32;
 
 impl OrthoglideApp {
@@ -24,13 +25,13 @@ impl OrthoglideApp {
         });
     }
 
-    /// The one chart a projector audience needs, `height` points tall: |F|(t) of both cases,
-    /// with the cursor.
+    /// The one chart a projector audience needs, `height` points tall: |F|(t) of both cases
+    /// (or |M|(t), as chosen), with the cursor.
     pub(super) fn presentation_chart(&mut self, ui: &mut egui::Ui, height: f32) {
         let cases = charts::case_series(&self.solution);
         let top = ui.cursor().min;
         // The headline above names both cases in their colours.
-        let chart = Chart::new(ChartKind::ForceMagnitude)
+        let chart = Chart::new(self.view.presented.chart_kind())
             .cursor(self.view.time_s)
             .height(height)
             .scrubbable()
@@ -47,50 +48,80 @@ impl OrthoglideApp {
         }
     }
 
-    /// The headline and a live readout of |F| of each case at the playback time, case 2 against
-    /// case 1 as the headline's percentages read: the chart cursor's value, in the chart's unit
-    /// and to its four significant digits (two decimals showed a value near zero as a bare
-    /// 0.00). The readout names the cases; the headline does not again.
+    /// Presentation's choice of chart, in the playback bar: "|F|" or "|M|", as the chart's title
+    /// and the readout name them, short enough to leave the bar one row on a 640 pt window;
+    /// also the F and M keys. Not in a kiosk, whose tour is about the force, nor outside
+    /// presentation.
+    pub(super) fn presented_selector(&mut self, ui: &mut egui::Ui) {
+        if !self.view.presentation || self.view.kiosk {
+            return;
+        }
+        for presented in Presented::ALL {
+            let kind = presented.chart_kind();
+            ui.selectable_value(&mut self.view.presented, presented, kind.short_name())
+                .on_hover_text(format!(
+                    "Chart the {} of both cases ({:?})",
+                    kind.quantity(),
+                    presented.key()
+                ));
+        }
+    }
+
+    /// The headline and a live readout of |F| (or |M|) of each case at the playback time, case 2
+    /// against case 1 as the headline's percentages read: the chart cursor's value, in the
+    /// chart's unit and to its four significant digits (two decimals showed a value near zero as
+    /// a bare 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
+        let kind = self.view.presented.chart_kind();
         // In the chart's unit, so that "3.285 mN" here is "3.285 mN" on the chart.
-        let unit = charts::chart_unit(
-            ChartKind::ForceMagnitude,
-            &charts::case_series(&self.solution),
-        );
+        let unit = charts::chart_unit(kind, &charts::case_series(&self.solution));
         let reading = |index: usize| {
             self.solution.cases.get(index).map(|case| {
-                let force =
-                    charts::value_at(&case.samples, ChartKind::ForceMagnitude, self.view.time_s)
-                        .unwrap_or(0.0);
-                (index, format!("{} {}", case.name, unit.write(force)))
+                let value = charts::value_at(&case.samples, kind, self.view.time_s).unwrap_or(0.0);
+                (index, format!("{} {}", case.name, unit.write(value)))
             })
         };
         let readings: Vec<(usize, String)> =
             [reading(1), reading(0)].into_iter().flatten().collect();
         const AGAINST: &str = "against";
-        // One line at any width: smaller type rather than a value wrapped away from its name.
-        let texts: Vec<&str> = readings.iter().map(|(_, text)| text.as_str()).collect();
-        let line = format!("|F| now: {}", texts.join(&format!(" {AGAINST} ")));
-        let wanted_pt = 20.0;
-        // The labels' spacing does not shrink with the type.
-        let spacing_pt = ui.spacing().item_spacing.x * (2 * readings.len()) as f32;
-        let line_pt = text_width_pt(ui, &line, wanted_pt);
-        let size = shrunk_to(wanted_pt, line_pt, room_pt(ui) - spacing_pt, 9.0);
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("|F| now:").size(size));
-            for (order, (index, reading)) in readings.into_iter().enumerate() {
-                if order > 0 {
-                    ui.label(RichText::new(AGAINST).size(size));
-                }
-                ui.label(
-                    RichText::new(reading)
-                        .size(size)
-                        .strong()
-                        .color(colour32(palette::case_text_colour(index))),
-                );
+        // Each part with its case, where it names one: "|F| now:", case 2's reading, "against",
+        // case 1's.
+        let now = format!("{} now:", kind.short_name());
+        let mut parts: Vec<(String, Option<usize>)> = vec![(now, None)];
+        for (order, (index, reading)) in readings.into_iter().enumerate() {
+            if order > 0 {
+                parts.push((AGAINST.to_string(), None));
             }
-        });
+            parts.push((reading, Some(index)));
+        }
+        // One line where it reads at 14 pt or more: smaller type rather than a value wrapped
+        // away from its name. Narrower (a phone held upright shrank it to 9 pt), a line per
+        // case, each reading still whole on its line.
+        let wanted_pt = 20.0;
+        let room = room_pt(ui);
+        let one_line = [parts.as_slice()];
+        let per_case = parts.split_at(parts.len().min(2));
+        let per_case = [per_case.0, per_case.1];
+        let mut lines: &[&[(String, Option<usize>)]] = &one_line;
+        let mut size = lines_size_pt(ui, lines, wanted_pt, room);
+        if size < ONE_LINE_LEAST_PT && parts.len() > 2 {
+            lines = &per_case;
+            size = lines_size_pt(ui, lines, wanted_pt, room);
+        }
+        for line in lines {
+            ui.horizontal_wrapped(|ui| {
+                for (text, case) in line.iter() {
+                    let text = RichText::new(text.as_str()).size(size);
+                    ui.label(match case {
+                        Some(index) => text
+                            .strong()
+                            .color(colour32(palette::case_text_colour(*index))),
+                        None => text,
+                    });
+                }
+            });
+        }
         // A stand has no one to say what the method is: the kiosk says it in a line, where both
         // robots it speaks of are shown and the line fits (on two lines it took from the view).
         let caption = (self.view.kiosk && self.view.show_both)
@@ -110,6 +141,28 @@ impl OrthoglideApp {
             }
         }
     }
+}
+
+/// The least type size of the readout on one line, in points; below it, a line per case.
+const ONE_LINE_LEAST_PT: f32 = 14.0;
+
+/// The type size at which every line of parts fits `room_pt`, at most `wanted_pt` and at least
+/// 9 pt: the widest line decides. The labels' spacing does not shrink with the type.
+fn lines_size_pt(
+    ui: &egui::Ui,
+    lines: &[&[(String, Option<usize>)]],
+    wanted_pt: f32,
+    room_pt: f32,
+) -> f32 {
+    lines
+        .iter()
+        .map(|parts| {
+            let texts: Vec<&str> = parts.iter().map(|(text, _)| text.as_str()).collect();
+            let spacing_pt = ui.spacing().item_spacing.x * parts.len() as f32;
+            let width_pt = text_width_pt(ui, &texts.join(" "), wanted_pt);
+            shrunk_to(wanted_pt, width_pt, room_pt - spacing_pt, 9.0)
+        })
+        .fold(wanted_pt, f32::min)
 }
 
 /// The kiosk's line on the method, where the cases are the paper's two planning modes: the

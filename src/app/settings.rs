@@ -71,6 +71,8 @@ pub struct View {
     pub presentation: bool,
     /// A stand's tour of the workspace (presentation, driven by itself; kiosk.rs).
     pub kiosk: bool,
+    /// What presentation mode's one chart and its readout show.
+    pub presented: Presented,
     /// The 3D view's camera.
     pub camera: OrbitCamera,
 }
@@ -89,7 +91,48 @@ impl Default for View {
             tab: super::BottomTab::Charts,
             presentation: false,
             kiosk: false,
+            presented: Presented::Force,
             camera: OrbitCamera::default(),
+        }
+    }
+}
+
+/// Presentation mode's one chart: the shaking force, which the method lowers, or the moment,
+/// which it does not balance and a lecturer may want to show as honestly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Presented {
+    /// |F|(t), the default: what the headline leads with.
+    Force,
+    /// |M|(t) about O.
+    Moment,
+}
+
+impl Presented {
+    /// Both, in the order the selector shows them.
+    pub const ALL: [Presented; 2] = [Presented::Force, Presented::Moment];
+
+    /// The chart that shows it.
+    pub fn chart_kind(self) -> crate::ui::charts::ChartKind {
+        use crate::ui::charts::ChartKind;
+        match self {
+            Presented::Force => ChartKind::ForceMagnitude,
+            Presented::Moment => ChartKind::MomentMagnitude,
+        }
+    }
+
+    /// Its word, in links (`chart=moment`) and the selector's tooltip.
+    pub fn name(self) -> &'static str {
+        match self {
+            Presented::Force => "force",
+            Presented::Moment => "moment",
+        }
+    }
+
+    /// The key that selects it in presentation mode.
+    pub fn key(self) -> egui::Key {
+        match self {
+            Presented::Force => egui::Key::F,
+            Presented::Moment => egui::Key::M,
         }
     }
 }

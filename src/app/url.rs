@@ -3,7 +3,7 @@
 //! Each key is parsed on its own; a bad value is reported and leaves that part of the state
 //! as it was, so a mangled link still opens the app.
 
-use super::settings::{MAX_SPEED, MIN_SPEED, Settings, View};
+use super::settings::{MAX_SPEED, MIN_SPEED, Presented, Settings, View};
 use crate::parse::{parse_number, parse_vector, quote};
 use crate::physics::error::shown_number;
 use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS, RobotField};
@@ -52,6 +52,9 @@ pub fn to_query(settings: &Settings, view: &View) -> String {
     }
     if view.tab != super::BottomTab::Charts {
         pairs.push(("tab", view.tab.name().into()));
+    }
+    if view.presented != Presented::Force {
+        pairs.push(("chart", view.presented.name().into()));
     }
     pairs
         .iter()
@@ -194,6 +197,12 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
                         .ok_or_else(|| format!("tab '{value}' is not charts, ranking or map"))?;
                 }
                 "present" => view.presentation = boolean(&value)?,
+                "chart" => {
+                    view.presented = Presented::ALL
+                        .into_iter()
+                        .find(|presented| presented.name() == value)
+                        .ok_or_else(|| format!("chart {} is not force or moment", quote(&value)))?;
+                }
                 // Read, never written: a link copied at a stand opens the app, not the tour.
                 "kiosk" => view.kiosk = boolean(&value)?,
                 "az" | "el" | "dist" => {
@@ -241,6 +250,7 @@ mod tests {
         let mut view = View {
             speed: 0.5,
             presentation: true,
+            presented: Presented::Moment,
             ..View::default()
         };
         view.camera.azimuth_deg = 120.0;
@@ -250,6 +260,7 @@ mod tests {
         assert_eq!(back, settings);
         assert_eq!(back_view.speed, 0.5);
         assert!(back_view.presentation);
+        assert_eq!(back_view.presented, Presented::Moment);
         assert_eq!(back_view.camera.azimuth_deg, 120.0);
     }
 

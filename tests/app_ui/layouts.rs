@@ -251,7 +251,9 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
 }
 
 /// The right edge of the widget furthest right, in points.
-fn rightmost_widget_pt(harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>) -> f64 {
+pub(super) fn rightmost_widget_pt(
+    harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>,
+) -> f64 {
     use egui_kittest::kittest::NodeT;
     harness
         .query_all(By::new())

@@ -1,0 +1,148 @@
+//! Presentation mode's one chart: the force by default, the moment on request (M, or the bar's
+//! *moment*), with the readout and the link following.
+
+use egui_kittest::kittest::Queryable;
+use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
+use orthoglide::units::measured;
+
+use super::{harness, sized_harness, summary};
+
+/// Each case's name, |F| and |M| at `t_s` of the paper's motion, each drawn straight between
+/// the samples either side.
+fn readings_at(t_s: f64) -> Vec<(String, f64, f64)> {
+    let comparison = Comparison::run(
+        &RobotParams::default(),
+        &MotionRequest::paper(),
+        &CaseSpec::PAPER,
+    )
+    .expect("the paper's motion solves");
+    comparison
+        .cases
+        .iter()
+        .map(|case| {
+            let after = case
+                .samples
+                .iter()
+                .position(|sample| sample.t_s > t_s)
+                .expect("t is inside the motion");
+            let (a, b) = (&case.samples[after - 1], &case.samples[after]);
+            let along = (t_s - a.t_s) / (b.t_s - a.t_s);
+            let between = |from: f64, to: f64| from + along * (to - from);
+            (
+                case.name.clone(),
+                between(a.force_n.norm(), b.force_n.norm()),
+                between(a.moment_nm.norm(), b.moment_nm.norm()),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_m_key_charts_the_moment_and_the_readout_follows() {
+    let sink = orthoglide::app::SummarySink::default();
+    let mut harness = sized_harness("present=1&t=0.3", (1280.0, 720.0), Some(sink.clone()));
+    // Presentation plays as it opens; held still, the readout has one time to be read at.
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(4);
+    assert_eq!(summary(&sink)["playing"], false);
+    let t_s = summary(&sink)["time_s"].as_f64().expect("a time");
+    let cases = readings_at(t_s);
+    harness.get_by_label("|F| now:");
+    for (name, force_n, _) in &cases {
+        harness.get_by_label(&format!("{name} {} N", measured(*force_n)));
+    }
+
+    harness.key_press(egui::Key::M);
+    harness.run_steps(4);
+    harness.get_by_label("|M| now:");
+    assert!(harness.query_by_label("|F| now:").is_none());
+    for (name, force_n, moment_nm) in &cases {
+        // The two would read alike if the readout had kept the force.
+        assert_ne!(measured(*force_n), measured(*moment_nm));
+        harness.get_by_label(&format!("{name} {} N m", measured(*moment_nm)));
+    }
+    // The link carries the choice, and opens on it.
+    let query = summary(&sink)["query"]
+        .as_str()
+        .expect("a query")
+        .to_string();
+    assert!(query.contains("chart=moment"), "{query}");
+    let reopened = harness_at(&query);
+    reopened.get_by_label("|M| now:");
+
+    harness.key_press(egui::Key::F);
+    harness.run_steps(4);
+    harness.get_by_label("|F| now:");
+    let query = summary(&sink)["query"]
+        .as_str()
+        .expect("a query")
+        .to_string();
+    assert!(
+        !query.contains("chart="),
+        "the default is not written: {query}"
+    );
+}
+
+fn harness_at(query: &str) -> egui_kittest::Harness<'static, orthoglide::app::OrthoglideApp> {
+    let mut harness = harness(query);
+    harness.run_steps(4);
+    harness
+}
+
+#[test]
+fn the_bar_offers_both_charts_and_a_bad_link_keeps_the_force() {
+    let mut harness = harness_at("present=1&chart=torque");
+    // The link's bad value is named and the rest of it applies.
+    harness.get_by_label_contains("'chart': chart 'torque' is not force or moment");
+    harness.get_by_label("|F| now:");
+    // The bar's choice names the quantity as the chart's title and the readout do.
+    harness.get_by_label("|M|").click();
+    harness.run_steps(4);
+    harness.get_by_label("|M| now:");
+}
+
+#[test]
+fn presentation_fits_a_phone_a_tablet_and_every_projector() {
+    // By its height alone a phone held upright got a zoom of 1.76: 222 pt of width, and the
+    // headline, the view and the chart ran off its right edge.
+    for (width, height) in [
+        (390.0, 844.0),
+        (768.0, 1024.0),
+        (640.0, 360.0),
+        (844.0, 390.0),
+        (1024.0, 768.0),
+        (1280.0, 720.0),
+        (1920.0, 1080.0),
+    ] {
+        let mut harness = sized_harness("present=1", (width, height), None);
+        harness.run_steps(6);
+        let rightmost = super::layouts::rightmost_widget_pt(&harness);
+        assert!(
+            rightmost <= f64::from(width) + 0.5,
+            "at {width}x{height} a widget ends at {rightmost:.0}"
+        );
+        let compared = harness
+            .get_by_label_contains("com-line/bang-bang 1.")
+            .rect();
+        let baseline = harness
+            .get_by_label_contains("platform-line/quintic ")
+            .rect();
+        // On a phone each case's reading gets a line, rather than type too small to read.
+        if width < 500.0 {
+            assert!(
+                baseline.top() >= compared.bottom() - 1.0,
+                "at {width}x{height} {baseline:?} is not under {compared:?}"
+            );
+        } else {
+            assert!(
+                baseline.left() > compared.right(),
+                "at {width}x{height} {baseline:?} is not right of {compared:?}"
+            );
+        }
+        assert!(
+            compared.height() >= 14.0,
+            "at {width}x{height} the reading is {:.1} tall",
+            compared.height()
+        );
+    }
+}
