@@ -74,7 +74,7 @@ mod tests {
         // A chart 130 px tall over 0..0.007 N, labels 30 px apart: 0.0016 N, so labels every
         // 0.002 N (37 px), lines every 0.001 and 0.0005.
         assert!(close(steps(0.0016), [0.0005, 0.001, 0.002]));
-        // A 1 s axis 290 px wide, labels 80 px apart: 0.276 s, so 0.5, 0.1, 0.05.
+        // A 1 s axis 217 px wide, labels 60 px apart: 0.276 s, so 0.5, 0.1, 0.05.
         assert!(close(steps(0.276), [0.05, 0.1, 0.5]));
         // A 20 s axis 1200 px wide: 1.33 s, so 2, 1, 0.5 (a 5 s level under 2 would write
         // "5" between "4" and "6").

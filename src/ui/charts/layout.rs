@@ -80,13 +80,15 @@ pub(super) fn y_axis_label(
 /// The least distance between grid lines, in points (egui_plot's default).
 const GRID_LINE_MIN_PX: f64 = 8.0;
 
-/// How far apart, in pixels, the tick labels of the time axis stand at the least.
-const X_LABEL_PX: f64 = 80.0;
+/// How far apart, in pixels, the tick labels of the time axis stand at the least: twice the
+/// widest ("0.05", "12.5"). At 80 px a laptop's three charts labelled a 1 s motion 0 and 1 only,
+/// and a 3 s one 0 and 2, its end unlabelled.
+const X_LABEL_PX: f64 = 60.0;
 /// How far apart, in pixels, the tick labels of a value axis stand at the least.
 const Y_LABEL_PX: f64 = 30.0;
 
 /// `plot` with 1-2-5 ticks and the axes' titles: a grid line at least egui_plot's 8 px apart, a
-/// label where its axis has room for one at full strength (80 px across, 30 px up), and none
+/// label where its axis has room for one at full strength (60 px across, 30 px up), and none
 /// where it has not: egui_plot faded in the labels of the next finer step from 60 px (20 up),
 /// and those grey labels between the others read as disabled text. The values stay in base
 /// units; the y axis's labels are written in `y_unit`. The time axis is labelled as one of

@@ -140,11 +140,12 @@ fn a_slow_motion_reads_in_smaller_units_on_its_axis_its_ticks_and_its_labels() {
 fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
     // A 3 s motion's force and moment charts in a 1280 px window's row: the moment's value axis
     // ("0.000") is wider than the force's ("0.0"), so the plots differ in width, and by their
-    // own widths one labelled 0, 2 and the other 0, 1, 2, 3.
+    // own widths one labelled 0, 2 and the other 0, 1, 2, 3 (at 237 pt; at 300 pt with labels
+    // 80 px apart).
     let comparison = paper_motion_over(3.0);
     let cases = case_series(&comparison);
     let kinds = [ChartKind::ForceMagnitude, ChartKind::MomentMagnitude];
-    for width_pt in [250.0_f32, 262.0, 300.0] {
+    for width_pt in [200.0_f32, 212.0, 225.0, 237.0, 250.0, 262.0, 300.0] {
         let mut time_scale = super::SharedTimeScale::default();
         let mut frames = [Rect::NOTHING; 2];
         let window = vec2(2.0 * width_pt + 20.0, 400.0);
