@@ -4,6 +4,8 @@
 //! Regenerate the snapshots with `UPDATE_SNAPSHOTS=1 cargo test --test app_ui`.
 
 mod common;
+#[path = "app_ui/first_look.rs"]
+mod first_look;
 #[path = "app_ui/layouts.rs"]
 mod layouts;
 #[path = "app_ui/presentation.rs"]

@@ -11,6 +11,9 @@ const HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{201d} t
     Drag elsewhere to orbit, right-drag or Shift-drag to pan, scroll or pinch to zoom; the arrow \
     keys nudge the target.";
 
+/// How much of the view's width the hint may take outside a phone's.
+const HINT_SHARE_OF_VIEW: f32 = 0.4;
+
 /// The button that dismisses the hint.
 const GOT_IT: &str = "Got it";
 
@@ -56,7 +59,12 @@ impl OrthoglideApp {
                             });
                         });
                     } else {
-                        ui.set_max_width((rect.width() - 40.0).clamp(160.0, 420.0));
+                        // The left two fifths of the view at most: the camera centres the
+                        // robot, and at 420 pt wide on a 1024 px laptop the hint hid its upright
+                        // slider, the robot looking two-legged. At the bottom it hid the handles
+                        // it speaks of, in a short view.
+                        let width_pt = (HINT_SHARE_OF_VIEW * rect.width()).clamp(160.0, 420.0);
+                        ui.set_max_width(width_pt);
                         ui.label(HINT);
                         if ui.button(GOT_IT).clicked() {
                             self.screen.show_hint = false;
