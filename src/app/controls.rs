@@ -269,13 +269,20 @@ impl OrthoglideApp {
     pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
         let panel_bottom = ui.max_rect().bottom();
         egui::ScrollArea::vertical().show(ui, |ui| {
-            ui.label(RichText::new("Motion").strong());
             // A grid cell offers a text field the column's width of the frame before, so
             // without a minimum the first fields never grew to their desired width.
             egui::Grid::new("motion")
                 .num_columns(4)
                 .min_col_width(POSE_FIELD_WIDTH)
                 .show(ui, |ui| {
+                    // The heading's row names the columns: a newcomer saw three numbers a
+                    // row and no coordinate (a row of their own cost the key its place under
+                    // the panel at 1280x720).
+                    ui.label(RichText::new("Motion").strong());
+                    for axis in AXES {
+                        ui.centered_and_justified(|ui| ui.label(axis));
+                    }
+                    ui.end_row();
                     self.vector_row(ui, "start [m]", FROM_IDS, false);
                     self.vector_row(ui, "target [m]", TO_IDS, true);
                 });
