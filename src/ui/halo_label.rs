@@ -18,8 +18,9 @@ use egui_plot::{PlotBounds, PlotGeometry, PlotItem, PlotItemBase, PlotPoint, Plo
 pub(super) const HALO_PT: f32 = 1.5;
 
 /// How much of the background the plate lays over what is behind the words: the curve keeps
-/// the rest, 40 %, faint beside the words' full colour.
-const PLATE_OPACITY: f32 = 0.6;
+/// the rest, 20 %, faint beside the words' full colour. At 40 % a review still read a curve or
+/// the cursor through the digits where a small chart left a label no place off them.
+const PLATE_OPACITY: f32 = 0.8;
 
 /// Where the halo's copies of the words stand round them, as unit steps: eight directions.
 const HALO_DIRECTIONS: [(f32, f32); 8] = [
@@ -188,10 +189,10 @@ mod tests {
         let band = (7 * width / 16)..(9 * width / 16);
         band.flat_map(|x| (0..height).map(move |y| (x, y)))
             .filter(|&(x, y)| {
-                // The curve's blue, at full strength or dimmed by the plate; the background
-                // and the halo are grey.
+                // The curve's blue, at full strength or dimmed by the plate (to a fifth: a
+                // light blue-grey); the background and the halo are grey.
                 let [r, g, b, _] = image.get_pixel(x, y).0;
-                i32::from(b) - i32::from(r.max(g)) > 60
+                i32::from(b) - i32::from(r.max(g)) > 8
             })
             .count()
     }
@@ -201,8 +202,9 @@ mod tests {
         let bare = curve_pixels_under_the_words(false);
         let labelled = curve_pixels_under_the_words(true);
         // The words and their halo take part of the curve; between the letters and over the
-        // small ones it stays in sight, dimmed (35 % of its pixels here). An opaque plate kept
-        // only the curve's pixels above and below it: 11 %.
+        // small ones it stays in sight, dimmed (41 % of its pixels here, counting every pixel
+        // bluer than the greys round it). An opaque plate kept only the curve's pixels above
+        // and below it: 12 %.
         assert!(bare > 100, "the curve drew {bare} pixels in the band");
         assert!(
             labelled < bare && labelled * 4 > bare,
