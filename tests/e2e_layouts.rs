@@ -1,7 +1,7 @@
 //! End to end, the sizes people use: a phone (390x844, and 844x390 on its side), a tablet held
 //! upright (768x1024), a laptop (1024x768), a projector in presentation mode (1280x720,
-//! 1920x1080); scrubbing in the force chart; keyboard nudges; the live region; the *Map* tab;
-//! *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
+//! 1920x1080) and a phone in it; scrubbing in the force chart; keyboard nudges; the live
+//! region; the *Map* tab; *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
 //! Screenshots go to target/e2e/.
 
 mod common;
@@ -118,6 +118,26 @@ fn the_app_at_the_sizes_people_use() {
         );
         assert_eq!(projector["presentation"], true);
     }
+    // Presentation on a phone, charting the moment: by its height alone the zoom left the page
+    // 222 pt wide, and the view and the chart ran off its right edge.
+    let pocket = open(
+        &session,
+        &server,
+        "&present=1&chart=moment",
+        (390, 844),
+        "presentation_390x844",
+    );
+    for key in ["viewport_px", "charts_px"] {
+        let [x, _, width, _] = rect(&pocket[key]);
+        assert!(x >= 0.0 && x + width <= 390.5, "{key} {:?}", pocket[key]);
+    }
+    assert!(
+        pocket["query"]
+            .as_str()
+            .is_some_and(|query| query.contains("chart=moment")),
+        "{}",
+        pocket["query"]
+    );
     assert_no_console_errors(&session, "layouts");
 }
 
