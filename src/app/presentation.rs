@@ -58,7 +58,7 @@ impl OrthoglideApp {
         }
         for presented in Presented::ALL {
             let kind = presented.chart_kind();
-            ui.selectable_value(&mut self.view.presented, presented, kind.short_name())
+            super::buttons::choice(ui, &mut self.view.presented, presented, kind.short_name())
                 .on_hover_text(format!(
                     "Chart the {} of both cases ({:?})",
                     kind.quantity(),
