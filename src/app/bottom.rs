@@ -3,8 +3,7 @@
 use egui::RichText;
 
 use super::buttons::choice;
-use super::layout::{CENTRAL_MIN_PT, Layout, css_rect};
-use super::settings::{MAX_SPEED, MIN_SPEED};
+use super::layout::{Layout, css_rect};
 use super::{BottomTab, OrthoglideApp};
 use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
@@ -63,70 +62,7 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
     shown_below_pt.clamp(NARROW_CHART_MIN_PT, tallest) - NARROW_CHART_TOP_ROOM_PT
 }
 
-/// The least width of presentation's playback bar on one row, in points: with the chart's
-/// choice in it.
-const PRESENTATION_ONE_ROW_PT: f32 = 600.0;
-
 impl OrthoglideApp {
-    pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
-        // On a phone the time slider (and in presentation the chart's choice) gets a row of its
-        // own, as where the row would not fit.
-        let one_row_least_pt = if self.view.presentation {
-            PRESENTATION_ONE_ROW_PT
-        } else {
-            CENTRAL_MIN_PT
-        };
-        let two_rows =
-            self.screen.layout == Layout::Narrow || ui.available_width() < one_row_least_pt;
-        ui.horizontal(|ui| {
-            let label = if self.view.playing { "Pause" } else { "Play" };
-            if ui
-                .button(label)
-                .on_hover_text("Play or pause the motion (space)")
-                .clicked()
-            {
-                self.toggle_play();
-            }
-            ui.checkbox(&mut self.view.looping, "loop")
-                .on_hover_text("Start again at the end");
-            ui.label("speed");
-            ui.add(
-                egui::Slider::new(&mut self.view.speed, MIN_SPEED..=MAX_SPEED)
-                    .logarithmic(true)
-                    .fixed_decimals(2)
-                    .suffix("×"),
-            )
-            .on_hover_text("Playback speed relative to real time");
-            if !two_rows {
-                self.presented_selector(ui);
-                self.time_slider(ui);
-            }
-        });
-        if two_rows {
-            ui.horizontal(|ui| {
-                self.presented_selector(ui);
-                self.time_slider(ui);
-            });
-        }
-    }
-
-    /// The scrubber, as wide as what is left of its row.
-    fn time_slider(&mut self, ui: &mut egui::Ui) {
-        ui.label("t");
-        let duration = self.settings.duration_s;
-        ui.spacing_mut().slider_width = (ui.available_width() - 70.0).max(80.0);
-        let scrub = ui
-            .add(
-                egui::Slider::new(&mut self.view.time_s, 0.0..=duration)
-                    .suffix(" s")
-                    .max_decimals(3),
-            )
-            .on_hover_text("Scrub through the motion");
-        if scrub.dragged() {
-            self.view.playing = false;
-        }
-    }
-
     /// The headline: case 2's peak force and moment against case 1's, the force at `size`
     /// points, and both cases' names in their colours unless `names_said_below` (a projector's
     /// readout under the headline says "com-line/bang-bang 1.314 N against platform-line/quintic

@@ -1,7 +1,8 @@
-//! Playback on the wall clock, and the keyboard: Space plays, Esc leaves presentation, F and M
-//! pick presentation's chart, the arrow keys nudge the target.
+//! Playback on the wall clock, its bar (play, loop, speed, time), and the keyboard: Space plays,
+//! Esc leaves presentation, F and M pick presentation's chart, the arrow keys nudge the target.
 
-use super::settings::{Presented, to_millimetres};
+use super::layout::{CENTRAL_MIN_PT, Layout};
+use super::settings::{MAX_SPEED, MIN_SPEED, Presented, to_millimetres};
 use super::{OrthoglideApp, platform};
 
 /// A frame later than this after the last one (a hidden tab, a debugger) does not jump the
@@ -11,6 +12,10 @@ const MAX_STEP_S: f64 = 5.0;
 /// One arrow-key press moves the target by a millimetre; with Shift, by a centimetre.
 const NUDGE_M: f64 = 0.001;
 const SHIFT_NUDGE_M: f64 = 0.01;
+
+/// The least width of presentation's playback bar on one row, in points: with the chart's
+/// choice in it.
+const PRESENTATION_ONE_ROW_PT: f32 = 600.0;
 
 impl OrthoglideApp {
     pub(super) fn toggle_play(&mut self) {
@@ -89,6 +94,65 @@ impl OrthoglideApp {
                 target[axis] = to_millimetres(target[axis] + delta);
                 self.propose_target(target);
             }
+        }
+    }
+
+    pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
+        // On a phone the time slider (and in presentation the chart's choice) gets a row of its
+        // own, as where the row would not fit.
+        let one_row_least_pt = if self.view.presentation {
+            PRESENTATION_ONE_ROW_PT
+        } else {
+            CENTRAL_MIN_PT
+        };
+        let two_rows =
+            self.screen.layout == Layout::Narrow || ui.available_width() < one_row_least_pt;
+        ui.horizontal(|ui| {
+            let label = if self.view.playing { "Pause" } else { "Play" };
+            if ui
+                .button(label)
+                .on_hover_text("Play or pause the motion (space)")
+                .clicked()
+            {
+                self.toggle_play();
+            }
+            ui.checkbox(&mut self.view.looping, "loop")
+                .on_hover_text("Start again at the end");
+            ui.label("speed");
+            ui.add(
+                egui::Slider::new(&mut self.view.speed, MIN_SPEED..=MAX_SPEED)
+                    .logarithmic(true)
+                    .fixed_decimals(2)
+                    .suffix("×"),
+            )
+            .on_hover_text("Playback speed relative to real time");
+            if !two_rows {
+                self.presented_selector(ui);
+                self.time_slider(ui);
+            }
+        });
+        if two_rows {
+            ui.horizontal(|ui| {
+                self.presented_selector(ui);
+                self.time_slider(ui);
+            });
+        }
+    }
+
+    /// The scrubber, as wide as what is left of its row.
+    fn time_slider(&mut self, ui: &mut egui::Ui) {
+        ui.label("t");
+        let duration = self.settings.duration_s;
+        ui.spacing_mut().slider_width = (ui.available_width() - 70.0).max(80.0);
+        let scrub = ui
+            .add(
+                egui::Slider::new(&mut self.view.time_s, 0.0..=duration)
+                    .suffix(" s")
+                    .max_decimals(3),
+            )
+            .on_hover_text("Scrub through the motion");
+        if scrub.dragged() {
+            self.view.playing = false;
         }
     }
 }
