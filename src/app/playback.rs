@@ -97,6 +97,7 @@ impl OrthoglideApp {
         }
     }
 
+    /// The bar under the view: play, loop, speed, presentation's chart and the time.
     pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
         // On a phone the time slider (and in presentation the chart's choice) gets a row of its
         // own, as where the row would not fit.
