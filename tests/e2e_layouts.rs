@@ -1,8 +1,8 @@
 //! End to end, the sizes people use: a phone (390x844, and 844x390 on its side), a tablet held
 //! upright (768x1024), a laptop (1024x768), a projector in presentation mode (1280x720,
 //! 1920x1080) and a phone in it; scrubbing in the force chart; keyboard nudges; the live
-//! region; the *Map* tab; *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the browser blocklists.
-//! Screenshots go to target/e2e/.
+//! region; the *Map* tab; *Record*. WebGL2 on SwiftShader, as on a machine whose GPU the
+//! browser blocklists. Screenshots go to target/e2e/.
 
 mod common;
 mod support;

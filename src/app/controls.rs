@@ -279,8 +279,10 @@ impl OrthoglideApp {
                     // row and no coordinate (a row of their own cost the key its place under
                     // the panel at 1280x720).
                     ui.label(RichText::new("Motion").strong());
+                    // Each over its field: the grid's last cell spans the rest of the row.
+                    let heading = egui::vec2(POSE_FIELD_WIDTH, ui.spacing().interact_size.y);
                     for axis in AXES {
-                        ui.centered_and_justified(|ui| ui.label(axis));
+                        ui.add_sized(heading, egui::Label::new(axis));
                     }
                     ui.end_row();
                     self.vector_row(ui, "start [m]", FROM_IDS, false);

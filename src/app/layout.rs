@@ -34,9 +34,9 @@ const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 /// charts beside the 3D view.
 const CHART_BESIDE_ASPECT: f32 = 1.4;
 
-/// The least width presentation mode is laid out for, in points: a 4:3 projector's (1024x768 at
-/// its zoom of 1.6).
-const PRESENTATION_MIN_WIDTH_PT: f32 = 640.0;
+/// The width, in points, that presentation's zoom leaves at the least where it zooms at all: a
+/// 4:3 projector's (1024x768 at its zoom of 1.6). A window narrower than this gets no zoom.
+const PRESENTATION_ZOOM_LEAST_WIDTH_PT: f32 = 640.0;
 
 /// A projector's small text, in points (`Layout::small_text_pt`).
 pub(super) const PRESENTATION_SMALL_TEXT_PT: f32 = 12.5;
@@ -52,7 +52,7 @@ pub(super) enum Layout {
     /// A phone or a tablet held upright: the 3D view above the charts, the parameters in a
     /// drawer.
     Narrow,
-    /// A projector: large type, the 3D view and the force chart only.
+    /// A projector: large type, the 3D view and one chart (the force, or the moment).
     Presentation,
 }
 
@@ -125,7 +125,7 @@ impl Layout {
     pub(super) fn zoom_factor(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         match self {
             Layout::Presentation => (1.5 * height_css_px / 720.0)
-                .min(width_css_px / PRESENTATION_MIN_WIDTH_PT)
+                .min(width_css_px / PRESENTATION_ZOOM_LEAST_WIDTH_PT)
                 .clamp(1.0, 4.0),
             Layout::Wide | Layout::Narrow => 1.0,
         }
@@ -177,7 +177,7 @@ pub(super) fn css_rect(rect: egui::Rect, zoom: f32) -> CssRect {
 pub(super) struct Screen {
     /// The arrangement this frame, chosen from the window's width and presentation mode.
     pub(super) layout: Layout,
-    /// In presentation, the force chart is beside the 3D view this frame (else below it).
+    /// In presentation, the chart is beside the 3D view this frame (else below it).
     pub(super) chart_beside: bool,
     /// The layout the camera was last framed for, and the points the hint covered at the
     /// view's top then (phones are framed on arrival, and again once the hint has gone).

@@ -1,7 +1,7 @@
 //! Playback on the wall clock, its bar (play, loop, speed, time), and the keyboard: Space plays,
 //! Esc leaves presentation, F and M pick presentation's chart, the arrow keys nudge the target.
 
-use super::layout::{CENTRAL_MIN_PT, Layout};
+use super::layout::Layout;
 use super::settings::{MAX_SPEED, MIN_SPEED, Presented, to_millimetres};
 use super::{OrthoglideApp, platform};
 
@@ -67,8 +67,12 @@ impl OrthoglideApp {
             platform::set_fullscreen(ctx, false);
         }
         if self.view.presentation {
+            // Bare keys only: Ctrl+F is the browser's find. Not in a kiosk, whose tour is about
+            // the force and which offers no way back by touch.
             for presented in Presented::ALL {
-                if ctx.input(|i| i.key_pressed(presented.key())) {
+                if !self.view.kiosk
+                    && ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, presented.key()))
+                {
                     self.view.presented = presented;
                 }
             }
@@ -100,14 +104,9 @@ impl OrthoglideApp {
     /// The bar under the view: play, loop, speed, presentation's chart and the time.
     pub(super) fn playback_bar(&mut self, ui: &mut egui::Ui) {
         // On a phone the time slider (and in presentation the chart's choice) gets a row of its
-        // own, as where the row would not fit.
-        let one_row_least_pt = if self.view.presentation {
-            PRESENTATION_ONE_ROW_PT
-        } else {
-            CENTRAL_MIN_PT
-        };
-        let two_rows =
-            self.screen.layout == Layout::Narrow || ui.available_width() < one_row_least_pt;
+        // own, as in presentation where the row would not fit.
+        let two_rows = self.screen.layout == Layout::Narrow
+            || (self.view.presentation && ui.available_width() < PRESENTATION_ONE_ROW_PT);
         ui.horizontal(|ui| {
             let label = if self.view.playing { "Pause" } else { "Play" };
             if ui

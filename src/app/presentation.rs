@@ -12,8 +12,8 @@ use crate::ui::charts::{self, Chart};
 use crate::ui::colour32;
 
 impl OrthoglideApp {
-    /// Presentation mode's bottom panel: the playback bar, and the force chart unless it sits
-    /// beside the 3D view.
+    /// Presentation mode's bottom panel: the playback bar, and the chart unless it sits beside
+    /// the 3D view.
     pub(super) fn presentation_bottom(&mut self, ui: &mut egui::Ui) {
         let beside = self.screen.chart_beside;
         egui::Panel::bottom("playback").show(ui, |ui| {
@@ -31,12 +31,13 @@ impl OrthoglideApp {
         let cases = charts::case_series(&self.solution);
         let top = ui.cursor().min;
         // The headline above names both cases in their colours.
-        let chart = Chart::new(self.view.presented.chart_kind())
+        let chart = Chart::new(self.presented_kind())
             .cursor(self.view.time_s)
             .height(height)
             .scrubbable()
             .without_legend()
             .show(ui, &cases);
+        // Reported as the force chart's: the moment's has the same time axis.
         self.screen.report.force_time_axis =
             Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
         let scrubbed = chart.scrubbed_s;
@@ -45,6 +46,15 @@ impl OrthoglideApp {
         drop(cases);
         if let Some(t) = scrubbed {
             self.view.time_s = t.clamp(0.0, self.settings.duration_s);
+        }
+    }
+
+    /// The quantity presentation charts and reads out: the chosen one, the force in a kiosk.
+    fn presented_kind(&self) -> crate::ui::charts::ChartKind {
+        if self.view.kiosk {
+            Presented::Force.chart_kind()
+        } else {
+            self.view.presented.chart_kind()
         }
     }
 
@@ -60,9 +70,9 @@ impl OrthoglideApp {
             let kind = presented.chart_kind();
             super::buttons::choice(ui, &mut self.view.presented, presented, kind.short_name())
                 .on_hover_text(format!(
-                    "Chart the {} of both cases ({:?})",
+                    "Chart the {} of both cases ({})",
                     kind.quantity(),
-                    presented.key()
+                    presented.key().name()
                 ));
         }
     }
@@ -73,7 +83,7 @@ impl OrthoglideApp {
     /// a bare 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
-        let kind = self.view.presented.chart_kind();
+        let kind = self.presented_kind();
         // In the chart's unit, so that "3.285 mN" here is "3.285 mN" on the chart.
         let unit = charts::chart_unit(kind, &charts::case_series(&self.solution));
         let reading = |index: usize| {
@@ -99,15 +109,15 @@ impl OrthoglideApp {
         // away from its name. Narrower (a phone held upright shrank it to 9 pt), a line per
         // case, each reading still whole on its line.
         let wanted_pt = 20.0;
-        let room = room_pt(ui);
+        let room_width_pt = room_pt(ui);
         let one_line = [parts.as_slice()];
         let per_case = parts.split_at(parts.len().min(2));
         let per_case = [per_case.0, per_case.1];
         let mut lines: &[&[(String, Option<usize>)]] = &one_line;
-        let mut size = lines_size_pt(ui, lines, wanted_pt, room);
+        let mut size = lines_size_pt(ui, lines, wanted_pt, room_width_pt);
         if size < ONE_LINE_LEAST_PT && parts.len() > 2 {
             lines = &per_case;
-            size = lines_size_pt(ui, lines, wanted_pt, room);
+            size = lines_size_pt(ui, lines, wanted_pt, room_width_pt);
         }
         for line in lines {
             ui.horizontal_wrapped(|ui| {

@@ -120,7 +120,7 @@ impl Presented {
         }
     }
 
-    /// Its word, in links (`chart=moment`) and the selector's tooltip.
+    /// Its word in links (`chart=moment`).
     pub fn name(self) -> &'static str {
         match self {
             Presented::Force => "force",

@@ -149,7 +149,7 @@ mod tests {
     /// The pixels of the curve's colour in the middle eighth of a plot with a thick rising curve
     /// through its middle and, if `labelled`, a label centred on that curve, wider than the
     /// eighth: a curve crosses a peak label at a slant, as the other case's curve does.
-    fn curve_pixels_under_the_words(labelled: bool) -> usize {
+    fn curve_pixels_under_the_words(labelled: bool) -> CurvePixels {
         let mut harness = egui_kittest::Harness::builder()
             .with_size(egui::vec2(400.0, 120.0))
             .wgpu()
@@ -187,28 +187,53 @@ mod tests {
         let image = harness.render().expect("the software adapter renders");
         let (width, height) = image.dimensions();
         let band = (7 * width / 16)..(9 * width / 16);
-        band.flat_map(|x| (0..height).map(move |y| (x, y)))
-            .filter(|&(x, y)| {
-                // The curve's blue, at full strength or dimmed by the plate (to a fifth: a
-                // light blue-grey); the background and the halo are grey.
+        // How much bluer than the greys round it (the background, the halo) each pixel is.
+        let blueness: Vec<i32> = band
+            .flat_map(|x| (0..height).map(move |y| (x, y)))
+            .map(|(x, y)| {
                 let [r, g, b, _] = image.get_pixel(x, y).0;
-                i32::from(b) - i32::from(r.max(g)) > 8
+                i32::from(b) - i32::from(r.max(g))
             })
-            .count()
+            .collect();
+        // The curve at full strength, and at a fifth of it through the plate (a blue-grey).
+        let count = |least: i32| blueness.iter().filter(|&&blue| blue > least).count();
+        CurvePixels {
+            in_sight: count(8),
+            at_full_strength: count(60),
+        }
+    }
+
+    /// The curve's pixels in the band: any trace of it, and those at full strength.
+    struct CurvePixels {
+        in_sight: usize,
+        at_full_strength: usize,
     }
 
     #[test]
     fn a_curve_under_a_label_stays_in_sight_dimmed() {
         let bare = curve_pixels_under_the_words(false);
         let labelled = curve_pixels_under_the_words(true);
-        // The words and their halo take part of the curve; between the letters and over the
-        // small ones it stays in sight, dimmed (41 % of its pixels here, counting every pixel
-        // bluer than the greys round it). An opaque plate kept only the curve's pixels above
-        // and below it: 12 %.
-        assert!(bare > 100, "the curve drew {bare} pixels in the band");
         assert!(
-            labelled < bare && labelled * 4 > bare,
-            "{labelled} of the curve's {bare} pixels are in sight under the label"
+            bare.in_sight > 100,
+            "the curve drew {} pixels",
+            bare.in_sight
+        );
+        // The words and their halo take part of the curve; between the letters and over the
+        // small ones it stays in sight (41 % of its pixels here; an opaque plate kept only
+        // those above and below it, 12 %)...
+        assert!(
+            labelled.in_sight < bare.in_sight && labelled.in_sight * 4 > bare.in_sight,
+            "{} of the curve's {} pixels are in sight under the label",
+            labelled.in_sight,
+            bare.in_sight
+        );
+        // ...but dimmed where it passes behind the words: at full strength only outside the
+        // plate (11 % here; 35 % with the plate at 60 %, 43 % with none).
+        assert!(
+            labelled.at_full_strength * 4 < bare.at_full_strength,
+            "{} of the curve's {} pixels keep their full strength under the label",
+            labelled.at_full_strength,
+            bare.at_full_strength
         );
     }
 }

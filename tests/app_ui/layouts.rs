@@ -250,8 +250,8 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
     );
 }
 
-/// The right edge of the widget furthest right, in points.
-pub(super) fn rightmost_widget_pt(
+/// The right edge of the widget furthest right, in pixels (accesskit scales points by the zoom).
+pub(super) fn rightmost_widget_px(
     harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>,
 ) -> f64 {
     use egui_kittest::kittest::NodeT;
@@ -294,7 +294,7 @@ fn from_a_phone_to_a_desktop_nothing_runs_off_the_window() {
         let sink = SummarySink::default();
         let mut harness = sized_harness("", (width, height), Some(sink.clone()));
         harness.run_steps(6);
-        let rightmost = rightmost_widget_pt(&harness);
+        let rightmost = rightmost_widget_px(&harness);
         assert!(
             rightmost <= f64::from(width) + 0.5,
             "at {width}x{height} a widget ends at {rightmost:.0} pt"

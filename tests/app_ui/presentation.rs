@@ -116,7 +116,7 @@ fn presentation_fits_a_phone_a_tablet_and_every_projector() {
     ] {
         let mut harness = sized_harness("present=1", (width, height), None);
         harness.run_steps(6);
-        let rightmost = super::layouts::rightmost_widget_pt(&harness);
+        let rightmost = super::layouts::rightmost_widget_px(&harness);
         assert!(
             rightmost <= f64::from(width) + 0.5,
             "at {width}x{height} a widget ends at {rightmost:.0}"
@@ -139,10 +139,26 @@ fn presentation_fits_a_phone_a_tablet_and_every_projector() {
                 "at {width}x{height} {baseline:?} is not right of {compared:?}"
             );
         }
+        // Type of 14 pt or more: its row, in points, is 1.15 times as tall (23 pt for 20 pt).
         assert!(
-            compared.height() >= 14.0,
-            "at {width}x{height} the reading is {:.1} tall",
+            compared.height() >= 1.15 * 14.0,
+            "at {width}x{height} the reading's row is {:.1} pt tall",
             compared.height()
         );
     }
+}
+
+#[test]
+fn a_kiosk_charts_the_force_whatever_its_link_or_a_visitor_asks() {
+    // Its tour is about the force, and it offers no way back by touch.
+    let mut harness = harness_at("kiosk=1&chart=moment");
+    harness.get_by_label("|F| now:");
+    assert!(
+        harness.query_by_label("|M|").is_none(),
+        "a kiosk offers no choice"
+    );
+    harness.key_press(egui::Key::M);
+    harness.run_steps(4);
+    harness.get_by_label("|F| now:");
+    assert!(harness.query_by_label("|M| now:").is_none());
 }
