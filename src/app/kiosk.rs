@@ -180,8 +180,6 @@ impl super::OrthoglideApp {
             self.view.presentation = true;
             self.view.playing = true;
             self.view.looping = true;
-            // The tour is about the force, whatever a link or a visitor chose.
-            self.view.presented = super::settings::Presented::Force;
         }
         if let Some(target) = next {
             self.propose_target(target);
