@@ -227,7 +227,7 @@ fn the_app_against_a_bare_eframe_app() {
         wait_until_running(&session);
         std::thread::sleep(Duration::from_secs(3));
         let (app_drag_fps, app_drag_frames_fps) = app_fps_while_dragging(&session);
-        let dragged = wait_for_full_quality(&session);
+        let (dragged, _) = wait_for_full_quality(&session);
         assert_no_console_errors(&session, "the app while dragging");
         assert!(
             minimal_drag_fps > 0.0 && app_drag_fps > 0.0,

@@ -98,7 +98,7 @@ impl Default for View {
 }
 
 /// Presentation mode's one chart: the shaking force, which the method lowers, or the moment,
-/// which it does not balance and a lecturer may want to show as honestly.
+/// which it does not aim at and a lecturer may want to show as honestly.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Presented {
     /// |F|(t), the default: what the headline leads with.

@@ -88,7 +88,8 @@ pub fn wait_until_running(session: &Session) -> Value {
 /// three with the same build (0.4 to 1.1 s); from the release to the start of that frame the
 /// same machine took 0.72 to 0.94 s, while the heartbeat leaves a second after the release's
 /// frame.
-pub fn wait_for_full_quality(session: &Session) -> Value {
+/// Returns the frame's summary and how long after the release it began, in milliseconds.
+pub fn wait_for_full_quality(session: &Session) -> (Value, f64) {
     let summary = session.wait_for(
         "const s = window.orthoglide.summary(); \
          return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1 ? s : null;",
@@ -101,12 +102,12 @@ pub fn wait_for_full_quality(session: &Session) -> Value {
         .as_f64()
         .expect("the summary has its frame's clock")
         * 1e3;
+    let after_release_ms = began_ms - released_ms;
     assert!(
-        began_ms - released_ms < HEARTBEAT_MS,
-        "the full-quality frame began {:.0} ms after the release",
-        began_ms - released_ms
+        after_release_ms < HEARTBEAT_MS,
+        "the full-quality frame began {after_release_ms:.0} ms after the release"
     );
-    summary
+    (summary, after_release_ms)
 }
 
 /// The app's heartbeat at rest, in ms.
