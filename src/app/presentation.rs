@@ -83,27 +83,23 @@ impl OrthoglideApp {
     /// a bare 0.00). The readout names the cases; the headline does not again.
     pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
+        const AGAINST: &str = "against";
         let kind = self.presented_kind();
         // In the chart's unit, so that "3.285 mN" here is "3.285 mN" on the chart.
         let unit = charts::chart_unit(kind, &charts::case_series(&self.solution));
-        let reading = |index: usize| {
-            self.solution.cases.get(index).map(|case| {
-                let value = charts::value_at(&case.samples, kind, self.view.time_s).unwrap_or(0.0);
-                (index, format!("{} {}", case.name, unit.write(value)))
-            })
-        };
-        let readings: Vec<(usize, String)> =
-            [reading(1), reading(0)].into_iter().flatten().collect();
-        const AGAINST: &str = "against";
         // Each part with its case, where it names one: "|F| now:", case 2's reading, "against",
         // case 1's.
-        let now = format!("{} now:", kind.short_name());
-        let mut parts: Vec<(String, Option<usize>)> = vec![(now, None)];
-        for (order, (index, reading)) in readings.into_iter().enumerate() {
-            if order > 0 {
+        let mut parts: Vec<(String, Option<usize>)> =
+            vec![(format!("{} now:", kind.short_name()), None)];
+        for index in [1, 0] {
+            let Some(case) = self.solution.cases.get(index) else {
+                continue;
+            };
+            if parts.len() > 1 {
                 parts.push((AGAINST.to_string(), None));
             }
-            parts.push((reading, Some(index)));
+            let value = charts::value_at(&case.samples, kind, self.view.time_s).unwrap_or(0.0);
+            parts.push((format!("{} {}", case.name, unit.write(value)), Some(index)));
         }
         // One line where it reads at 14 pt or more: smaller type rather than a value wrapped
         // away from its name. Narrower (a phone held upright shrank it to 9 pt), a line per

@@ -1,5 +1,5 @@
-//! Presentation mode's one chart: the force by default, the moment on request (M, or the bar's
-//! *moment*), with the readout and the link following.
+//! Presentation mode's one chart: the force by default, the moment on request (the M key, or
+//! the bar's *|M|*), with the readout and the link following; its fit from a phone to 1080p.
 
 use egui_kittest::kittest::Queryable;
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
