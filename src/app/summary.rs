@@ -82,6 +82,9 @@ pub struct Summary {
     /// `performance.now()` in seconds), so a test can compare playback with the wall clock
     /// without the up-to-one-frame lag of reading it between frames.
     pub frame_clock_s: Option<f64>,
+    /// From the clock of the frame before to this frame's, in milliseconds: a test can tell a
+    /// frame that followed its predecessor from one that waited for the heartbeat.
+    pub frame_interval_ms: Option<f64>,
     /// Whether the playback runs.
     pub playing: bool,
     /// Whether presentation mode is on.
@@ -241,6 +244,8 @@ impl OrthoglideApp {
             time_s: self.view.time_s,
             map_ms: self.map.last_map_ms,
             frame_clock_s: self.telemetry.last_frame_time_s,
+            frame_interval_ms: (self.telemetry.frames > 1)
+                .then(|| self.telemetry.frame_interval_s.last() * 1e3),
             playing: self.view.playing,
             presentation: self.view.presentation,
             recording: self.record.is_recording(),

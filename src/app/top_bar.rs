@@ -16,13 +16,18 @@ type Download = (
     fn(&crate::physics::Comparison, &mut Vec<u8>) -> Result<(), String>,
 );
 
+/// The narrow bar's width that holds the whole title and its three buttons in one row (about
+/// 450 points; a phone upright has 390).
+const FULL_TITLE_LEAST_WIDTH_PT: f32 = 520.0;
+
 impl OrthoglideApp {
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
         let narrow = self.screen.layout == Layout::Narrow;
         ui.horizontal_wrapped(|ui| {
             // The backend matters to whoever debugs a slow page, not to the audience: on hover.
-            // A phone's bar has room for the short name only, and for one row of buttons.
-            let title = if narrow {
+            // A phone's bar has room for the short name only, and for one row of buttons; a
+            // tablet's has room for the whole name.
+            let title = if narrow && ui.available_width() < FULL_TITLE_LEAST_WIDTH_PT {
                 "Orthoglide"
             } else {
                 "Orthoglide Balance Lab"

@@ -7,7 +7,7 @@ use super::palette::Colour;
 use super::robot::{self, RobotLook};
 use super::{Layer, Scene, Shape, Solid};
 use crate::physics::Sample;
-use crate::units::{DisplayUnit, measured};
+use crate::units::DisplayUnit;
 
 /// The longest force arrow in a frame; every arrow in it shares the scale.
 const FORCE_ARROW_MAX_M: f32 = 0.12;
@@ -15,26 +15,66 @@ const FORCE_ARROW_RADIUS_M: f32 = 0.0045;
 const FORCE_ARROW_HEAD_M: f32 = 0.022;
 
 /// Metres of arrow per newton: the largest peak |F| of the drawn cases gets the longest arrow,
-/// so the cases compare at a glance and the arrows stay readable for any motion.
+/// or a little less, so the cases compare at a glance and the arrows stay readable for any
+/// motion. The scale is a round number of millimetres per unit of the largest peak (60 mm per
+/// N, not 62.05): the key reads at a glance, and nearby targets share a scale, so their arrows
+/// compare between frames too.
 pub(super) fn scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Option<f32> {
-    let peak = robots
+    let peak_n = robots
         .iter()
         .filter_map(|&(index, _)| cases.get(index))
         .flat_map(|case| case.samples.iter())
         .map(|s| s.force_n.norm())
         .fold(0.0, f64::max);
-    (peak > 0.0).then(|| FORCE_ARROW_MAX_M / peak as f32)
+    if !(peak_n > 0.0 && peak_n.is_finite()) {
+        return None;
+    }
+    let unit = DisplayUnit::for_largest("N", peak_n);
+    let mm_per_unit = 1000.0 * f64::from(FORCE_ARROW_MAX_M) / (peak_n * unit.scale());
+    let rounded = round_down(mm_per_unit)?;
+    Some((rounded * unit.scale() / 1000.0) as f32)
+}
+
+/// Steps of at most a third: the longest arrow keeps at least three quarters of its length.
+const ROUND_MANTISSAS: [f64; 10] = [1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0];
+
+/// The largest round number (a `ROUND_MANTISSAS` times a power of ten) not above `value`.
+fn round_down(value: f64) -> Option<f64> {
+    if !(value > 0.0 && value.is_finite()) {
+        return None;
+    }
+    let power = 10f64.powf(value.log10().floor());
+    ROUND_MANTISSAS
+        .iter()
+        .rev()
+        .map(|mantissa| mantissa * power)
+        // Slack for f32's digits: 120 mm for 0.1 N lands a hair under 1200.
+        .find(|&round| round <= value * (1.0 + 1e-6))
 }
 
 /// The key's words for `scale_m_per_n`, per the unit the largest drawn peak (the one that gets
-/// the longest arrow) reads in: "62.05 mm per N", and for a 20 s motion "24.82 mm per mN"
-/// rather than "24818 mm per N". With one robot drawn this is its peak's unit, which may be
-/// smaller than the force chart's, which holds both cases.
+/// the longest arrow) reads in: "60 mm per N", and for a 20 s motion "20 mm per mN" rather
+/// than "20000 mm per N". With one robot drawn this is its peak's unit, which may be smaller
+/// than the force chart's, which holds both cases.
 pub(super) fn scale_text(scale_m_per_n: f32) -> String {
+    // The longest arrow's peak lies within a third below this.
     let largest_n = f64::from(FORCE_ARROW_MAX_M / scale_m_per_n);
-    let unit = DisplayUnit::for_largest("N", largest_n);
+    let unit = DisplayUnit::for_largest("N", 0.9 * largest_n);
     let mm_per_unit = 1000.0 * f64::from(scale_m_per_n) / unit.scale();
-    format!("{} mm per {}", measured(mm_per_unit), unit.name())
+    format!("{} mm per {}", round_text(mm_per_unit), unit.name())
+}
+
+/// A round number as written: "60", "2.5", "1200", "0.15"; f32's digits rounded away.
+fn round_text(value: f64) -> String {
+    let magnitude = value.abs().log10().floor() as i32;
+    // One digit after the leading one covers every mantissa (1.2, 2.5).
+    let decimals = (1 - magnitude).max(0) as usize;
+    let text = format!("{value:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        text
+    }
 }
 
 /// The shaking force at time t, interpolated between samples.
@@ -121,11 +161,57 @@ mod tests {
 
     #[test]
     fn the_key_writes_the_scale_per_unit_of_the_largest_peak() {
-        // The longest arrow, 120 mm, is the largest peak: the paper's 1.934 N over 1 s, and
-        // 1.934 N / 400 = 4.835 mN over 20 s (forces go as 1/T^2).
-        assert_eq!(scale_text(0.12 / 1.934), "62.05 mm per N");
-        assert_eq!(scale_text(0.12 / (1.934 / 400.0)), "24.82 mm per mN");
-        // Over 1000 s: 1.934 µN.
-        assert_eq!(scale_text(0.12 / 1.934e-6), "62.05 mm per \u{b5}N");
+        // The longest arrow, 120 mm, is the largest peak: the paper's 1.934 N over 1 s (62.05
+        // mm per N, written 60), and 1.934 N / 400 = 4.835 mN over 20 s (forces go as 1/T^2;
+        // 24.82 mm per mN, written 20). Over 1000 s: 1.934 µN.
+        let views = |peak_n: f64| scale_for_peak(peak_n).map(scale_text);
+        assert_eq!(views(1.934).as_deref(), Some("60 mm per N"));
+        assert_eq!(views(1.934 / 400.0).as_deref(), Some("20 mm per mN"));
+        assert_eq!(views(1.934e-6).as_deref(), Some("60 mm per \u{b5}N"));
+        // 120 mm for 0.5 N is 240 mm per N, just under 250; 0.1 N makes 1200.
+        assert_eq!(views(0.5).as_deref(), Some("200 mm per N"));
+        assert_eq!(views(0.1).as_deref(), Some("1200 mm per N"));
+        assert_eq!(views(0.0), None);
+    }
+
+    #[test]
+    fn the_round_scale_keeps_the_longest_arrow_between_three_quarters_and_all_of_its_length() {
+        // Peaks from 10 µN to 100 N, 97 per decade.
+        for step in 0..=680 {
+            let peak_n = 1e-5 * 10f64.powf(f64::from(step) / 97.0);
+            let scale = scale_for_peak(peak_n).expect("a positive peak has a scale");
+            let longest_m = peak_n * f64::from(scale);
+            let most = f64::from(FORCE_ARROW_MAX_M);
+            assert!(
+                longest_m <= most * (1.0 + 1e-6) && longest_m >= 0.75 * most,
+                "{peak_n} N: {longest_m} m"
+            );
+            // The key's number is one of the round mantissas times a power of ten.
+            let text = scale_text(scale);
+            let number: f64 = text
+                .split(' ')
+                .next()
+                .and_then(|n| n.parse().ok())
+                .unwrap_or_else(|| panic!("{text}"));
+            let mantissa = number / 10f64.powf(number.log10().floor());
+            assert!(
+                ROUND_MANTISSAS.iter().any(|m| (m - mantissa).abs() < 1e-6),
+                "{peak_n} N: {text}"
+            );
+        }
+    }
+
+    /// The scale for one case whose largest |F| is `peak_n`.
+    fn scale_for_peak(peak_n: f64) -> Option<f32> {
+        let samples = [crate::physics::Sample {
+            force_n: nalgebra::Vector3::new(0.0, 0.6 * peak_n, 0.8 * peak_n),
+            ..crate::physics::Sample::default()
+        }];
+        let case = CaseView {
+            samples: &samples,
+            name: "test/case",
+            colour: super::super::palette::case_colour(0),
+        };
+        scale_m_per_n(&[case], &[(0, RobotLook::Solid)])
     }
 }

@@ -301,11 +301,12 @@ fn legend_rows(
     };
     let mut rows = vec![LegendEntry {
         // Named as the view labels it: "COM" over the ball, and "common centre of mass" here,
-        // left a newcomer to match the two.
+        // left a newcomer to match the two; "each robot's common centre" read as a
+        // contradiction.
         text: if only_robot.is_some() {
-            "COM: the common centre of mass".into()
+            "COM: the centre of mass of all moving parts".into()
         } else {
-            "COM: each robot's common centre of mass".into()
+            "COM: each robot's centre of mass (all moving parts)".into()
         },
         colour: palette::COM,
         swatch: Swatch::Marker,

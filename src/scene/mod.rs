@@ -205,7 +205,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// The force arrows' scale in the key's words ("62.04 mm per N"), where arrows are drawn.
+    /// The force arrows' scale in the key's words ("60 mm per N", a round number), where arrows are drawn.
     pub fn force_arrow_scale_text(&self) -> Option<String> {
         self.force_arrow_m_per_n.map(arrows::scale_text)
     }

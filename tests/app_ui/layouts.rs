@@ -586,11 +586,18 @@ fn a_desktop_keeps_the_key_in_the_panel_under_its_rows_and_off_the_view() {
 
 #[test]
 fn a_phone_keeps_its_bar_to_one_row_and_the_rest_behind_more() {
-    // In two rows the bar took 44 of the 3D view's points at 390 x 844.
-    for size in [(390.0, 844.0), (360.0, 740.0)] {
+    // In two rows the bar took 44 of the 3D view's points at 390 x 844. A phone's bar has room
+    // for the short title only; a tablet's held upright for the whole (it was cut to the short
+    // one with half the bar empty at 768 x 1024).
+    for (size, title) in [
+        ((390.0, 844.0), "Orthoglide"),
+        ((360.0, 740.0), "Orthoglide"),
+        ((540.0, 960.0), "Orthoglide Balance Lab"),
+        ((768.0, 1024.0), "Orthoglide Balance Lab"),
+    ] {
         let mut harness = sized_harness("", size, None);
         harness.run_steps(6);
-        let title = harness.get_by_label("Orthoglide").rect();
+        let title = harness.get_by_label(title).rect();
         for label in ["Parameters", "Explain", "More"] {
             let button = harness.get_by_label(label).rect();
             assert!(

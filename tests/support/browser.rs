@@ -81,13 +81,13 @@ pub fn wait_until_running(session: &Session) -> Value {
 }
 
 /// Waits for the still picture after a drag's release to be drawn at full quality, and checks
-/// that its frame began within a second of the release by the page's clock: the frame that
-/// sees the release still draws the drag's quality, and the next must follow it rather than
-/// wait for the 1 s heartbeat. A wait of 950 ms by the test's own clock also counted the
-/// full-quality frame's drawing and the polls, and on a loaded machine timed out one run in
-/// three with the same build (0.4 to 1.1 s); from the release to the start of that frame the
-/// same machine took 0.72 to 0.94 s, while the heartbeat leaves a second after the release's
-/// frame.
+/// that its frame followed the frame before it instead of waiting for the 1 s heartbeat: the
+/// frame that sees the release still draws the drag's quality, and the next must be asked for
+/// at once. From the release to the full-quality frame is up to two drag frames plus the wait
+/// for the next animation frame (0.6 to 1.03 s on this 2-core VM with the same build, which
+/// made a bound on it flaky); from the frame before's start to the full-quality frame's it is
+/// one drag frame, while the heartbeat would leave a whole second after that frame. From the
+/// release, two seconds leave room for two slow drag frames but not for a third.
 /// Returns the frame's summary and how long after the release it began, in milliseconds.
 pub fn wait_for_full_quality(session: &Session) -> (Value, f64) {
     let summary = session.wait_for(
@@ -103,8 +103,16 @@ pub fn wait_for_full_quality(session: &Session) -> (Value, f64) {
         .expect("the summary has its frame's clock")
         * 1e3;
     let after_release_ms = began_ms - released_ms;
+    let after_previous_ms = summary["frame_interval_ms"]
+        .as_f64()
+        .expect("the summary has the time since the frame before");
     assert!(
-        after_release_ms < HEARTBEAT_MS,
+        after_previous_ms < HEARTBEAT_MS,
+        "the full-quality frame began {after_previous_ms:.0} ms after the frame before it \
+         ({after_release_ms:.0} ms after the release)"
+    );
+    assert!(
+        after_release_ms < 2.0 * HEARTBEAT_MS,
         "the full-quality frame began {after_release_ms:.0} ms after the release"
     );
     (summary, after_release_ms)

@@ -23,7 +23,8 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
         // The COM, the arrows, and each case's two paths.
         assert_eq!(rows.len(), 2 + 2 * comparison.cases.len());
         // The largest peak of the drawn robots (the quintic's 1.934 N with both, the
-        // bang-bang's 1.314 N alone) gets the 120 mm arrow.
+        // bang-bang's 1.314 N alone) gets the 120 mm arrow, or a little less for a round
+        // scale: 62.05 mm per N written 60, 91.32 written 80.
         let largest_n = options
             .robots
             .iter()
@@ -35,7 +36,8 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
             .and_then(|(_, scale)| scale.strip_suffix(" mm per N)"))
             .and_then(|number| number.parse().ok())
             .unwrap_or_else(|| panic!("no scale in {:?}", rows[1]));
-        assert!((mm_per_n - 120.0 / largest_n).abs() < 0.01, "{mm_per_n}");
+        let round_mm_per_n = if largest_n > 1.5 { 60.0 } else { 80.0 };
+        assert_eq!(mm_per_n, round_mm_per_n);
         let ghosts = rows
             .iter()
             .filter(|r| r.text.contains("translucent"))
