@@ -149,7 +149,7 @@ fn scrubbing_the_force_chart_and_nudging_the_target() {
     let profile = common::scratch_dir("scrub");
     let session = driver.session(WEBGL_FLAGS, &profile);
     let before = open(&session, &server, "", (1400, 900), "scrub_before");
-    let axis = &before["force_chart_time_axis"];
+    let axis = &before["chart_time_axis"];
     let x_at = |t: f64| {
         let (left, right) = (
             axis["left_x"].as_f64().unwrap(),
@@ -171,8 +171,8 @@ fn scrubbing_the_force_chart_and_nudging_the_target() {
     // The plot did not pan: the same times at the same places.
     for key in ["start_s", "end_s", "left_x", "right_x"] {
         let (a, b) = (
-            before["force_chart_time_axis"][key].as_f64().unwrap(),
-            after["force_chart_time_axis"][key].as_f64().unwrap(),
+            before["chart_time_axis"][key].as_f64().unwrap(),
+            after["chart_time_axis"][key].as_f64().unwrap(),
         );
         assert!((a - b).abs() < 1e-6, "{key}: {a} -> {b}");
     }

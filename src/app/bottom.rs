@@ -227,7 +227,7 @@ impl OrthoglideApp {
             .rect
         };
         self.screen.report.charts_px = Some(css_rect(area, ui.ctx().zoom_factor()));
-        self.screen.report.force_time_axis =
+        self.screen.report.chart_time_axis =
             force_axis.map(|axis| css_axis(axis, ui.ctx().zoom_factor()));
         // Charts side by side differ in width by their value axes' labels ("0.0" against
         // "0.000"): by their own widths, a 3 s motion's time axis read 0, 2 on one and 0, 1, 2, 3

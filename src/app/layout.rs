@@ -238,8 +238,8 @@ pub(super) struct LayoutReport {
     pub(super) robot_px: Option<CssRect>,
     /// The target handles, in CSS pixels.
     pub(super) handles: HandlePositions,
-    /// The |F| chart's time axis, in CSS pixels.
-    pub(super) force_time_axis: Option<TimeAxis>,
+    /// The |F| chart's time axis, or presentation's one chart's, in CSS pixels.
+    pub(super) chart_time_axis: Option<TimeAxis>,
 }
 
 impl LayoutReport {
@@ -251,7 +251,7 @@ impl LayoutReport {
             && self.charts_px == before.charts_px
             && self.map_plot_px == before.map_plot_px
             && self.record_button_px == before.record_button_px
-            && self.force_time_axis == before.force_time_axis
+            && self.chart_time_axis == before.chart_time_axis
     }
 }
 
@@ -307,12 +307,12 @@ mod tests {
         let before = LayoutReport {
             viewport_px: Some([340.0, 26.0, 1060.0, 520.0]),
             charts_px: Some([340.0, 640.0, 1060.0, 260.0]),
-            force_time_axis: Some(axis),
+            chart_time_axis: Some(axis),
             ..LayoutReport::default()
         };
         assert!(before.same_places_as(&before.clone()));
         let moved = LayoutReport {
-            force_time_axis: Some(TimeAxis {
+            chart_time_axis: Some(TimeAxis {
                 left_x: 390.09375,
                 ..axis
             }),

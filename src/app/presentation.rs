@@ -37,8 +37,7 @@ impl OrthoglideApp {
             .scrubbable()
             .without_legend()
             .show(ui, &cases);
-        // Reported as the force chart's: the moment's has the same time axis.
-        self.screen.report.force_time_axis =
+        self.screen.report.chart_time_axis =
             Some(css_axis(chart.time_axis, ui.ctx().zoom_factor()));
         let scrubbed = chart.scrubbed_s;
         let area = egui::Rect::from_min_max(top, ui.min_rect().max);

@@ -126,9 +126,10 @@ pub struct Summary {
     /// The latest try of each step down in render scale, with the median frame intervals before
     /// and at it: a step that does not make the frames faster is not kept.
     pub quality_trials: Vec<super::StepTrial>,
-    /// The |F| chart's time axis in CSS pixels (`left_x` etc. are CSS pixels here).
-    pub force_chart_time_axis: Option<TimeAxis>,
-    /// The view, the charts and the |F| chart's axis are where they were in the frame before:
+    /// The time axis of the |F| chart, or of the one chart presentation shows (|F| or |M|), in
+    /// CSS pixels (`left_x` etc. are CSS pixels here): where a click or a drag scrubs.
+    pub chart_time_axis: Option<TimeAxis>,
+    /// The view, the charts and that time axis are where they were in the frame before:
     /// what a tool reads now is what the screen keeps showing.
     pub layout_settled: bool,
     /// egui's glyph atlas, `[width, height]` in pixels of 4 bytes, held in the app's memory: a
@@ -264,7 +265,7 @@ impl OrthoglideApp {
             record_button_px: self.screen.report.record_button_px,
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
-            force_chart_time_axis: self.screen.report.force_time_axis,
+            chart_time_axis: self.screen.report.chart_time_axis,
             layout_settled,
             render_scale: self.viewport.quality.render_scale,
             msaa_samples: self.viewport.quality.msaa_samples(),

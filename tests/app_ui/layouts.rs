@@ -410,7 +410,7 @@ fn a_phone_on_its_side_shows_one_chart_it_can_read() {
         let sink = SummarySink::default();
         let mut harness = sized_harness("", (width, height), Some(sink.clone()));
         harness.run_steps(6);
-        let axis = &summary(&sink)["force_chart_time_axis"];
+        let axis = &summary(&sink)["chart_time_axis"];
         let plot_height = axis["plot_height"].as_f64().expect("the |F| plot's height");
         let middle_y = axis["middle_y"].as_f64().expect("the |F| plot's middle");
         assert!(
@@ -441,7 +441,7 @@ fn a_layout_said_to_be_settled_is_the_one_the_next_frame_shows() {
         let settled = (0..8).find_map(|_| {
             harness.step();
             let now = summary(&sink);
-            axes.push(now["force_chart_time_axis"].clone());
+            axes.push(now["chart_time_axis"].clone());
             (now["layout_settled"] == true).then_some(now)
         });
         let now = settled.unwrap_or_else(|| panic!("at {size:?} never settled: {axes:?}"));
@@ -451,7 +451,7 @@ fn a_layout_said_to_be_settled_is_the_one_the_next_frame_shows() {
         );
         harness.step();
         let next = summary(&sink);
-        for key in ["force_chart_time_axis", "charts_px", "viewport_px"] {
+        for key in ["chart_time_axis", "charts_px", "viewport_px"] {
             assert_eq!(
                 now[key], next[key],
                 "at {size:?} {key} moved after a settled frame"
