@@ -35,6 +35,27 @@ fn table_summarises_the_paper_comparison() {
 }
 
 #[test]
+fn a_motion_that_stays_put_writes_its_zero_forces_alike_in_every_row() {
+    // From home to home nothing moves: each actuator holds only its share of gravity, which
+    // pulls along z alone, so the x and y actuators exert exactly nothing in both cases.
+    let output = orthoglide(&["simulate", "--to", "0,0,0"]);
+    assert!(output.status.success());
+    let text = String::from_utf8(output.stdout).unwrap();
+    let effort_rows: Vec<&str> = text
+        .lines()
+        .skip_while(|line| !line.starts_with("actuator effort"))
+        .filter(|line| line.starts_with("platform-line/") || line.starts_with("com-line/"))
+        .collect();
+    assert_eq!(effort_rows.len(), 2, "{text}");
+    for row in effort_rows {
+        assert!(
+            row.contains(" 0.000, 0.000, "),
+            "the x and y forces of {row:?} are not written as zeros"
+        );
+    }
+}
+
+#[test]
 fn a_slow_motions_table_reads_in_smaller_units() {
     let table = |duration: &str| {
         let output = orthoglide(&[

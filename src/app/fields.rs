@@ -25,6 +25,15 @@ struct FieldText {
 
 /// A number as a field shows it.
 pub(super) fn shown(value: f64) -> String {
+    // Outside what six decimals write well (a link may carry 1e-7 kg, which read "0", or 1e300
+    // m, 301 digits), in powers of ten, to seven significant digits.
+    if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
+        let text = format!("{value:.6e}");
+        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+        let mantissa = mantissa.trim_end_matches('0');
+        let mantissa = mantissa.strip_suffix('.').unwrap_or(mantissa);
+        return format!("{mantissa}e{exponent}");
+    }
     // Enough digits for the paper's figures, none of the float noise.
     let text = format!("{value:.6}");
     let text = text.trim_end_matches('0');
@@ -99,5 +108,22 @@ mod tests {
         assert_eq!(shown(0.31), "0.31");
         assert_eq!(shown(1.0), "1");
         assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(0.0001), "0.0001");
+    }
+
+    #[test]
+    fn very_small_and_very_large_values_show_in_powers_of_ten() {
+        assert_eq!(shown(1e-7), "1e-7");
+        assert_eq!(shown(-2.5e-5), "-2.5e-5");
+        assert_eq!(shown(1e300), "1e300");
+        assert_eq!(shown(1234567.0), "1.234567e6");
+        // What a field shows reads back as the value, to seven significant digits.
+        for value in [3.14159e-9, 6.02214e23, -9.81e-12] {
+            let back: f64 = shown(value).parse().expect("a number");
+            assert!(
+                (back - value).abs() <= 1e-6 * value.abs(),
+                "{value}: {back}"
+            );
+        }
     }
 }

@@ -11,8 +11,21 @@ use crate::physics::params::check;
 use crate::physics::{CaseSpec, RobotParams, Vec3};
 use crate::scene::OrbitCamera;
 
+/// A number as the link writes it: exactly, in as few characters as Rust's shortest
+/// round-trip forms allow. The plain form alone wrote 1e-300 as 302 characters, which the link
+/// then refused as too long.
+fn number(value: f64) -> String {
+    let plain = value.to_string();
+    let exponent = format!("{value:e}");
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
 fn vector(v: &Vec3) -> String {
-    format!("{},{},{}", v.x, v.y, v.z)
+    format!("{},{},{}", number(v.x), number(v.y), number(v.z))
 }
 
 fn flag(on: bool) -> &'static str {
@@ -24,20 +37,20 @@ pub fn to_query(settings: &Settings, view: &View) -> String {
     let mut pairs = vec![
         ("from", vector(&settings.from_m)),
         ("to", vector(&settings.to_m)),
-        (DURATION.url_key, settings.duration_s.to_string()),
+        (DURATION.url_key, number(settings.duration_s)),
         ("case1", settings.cases[0].to_string()),
         ("case2", settings.cases[1].to_string()),
     ];
     pairs.extend(ROBOT_FIELDS.iter().map(|field| {
         let value = match field.access {
-            Access::Scalar { get, .. } => get(&settings.params).to_string(),
+            Access::Scalar { get, .. } => number(get(&settings.params)),
             Access::Vector { get, .. } => vector(&Vec3::from(get(&settings.params))),
         };
         (field.spec.url_key, value)
     }));
     pairs.extend([
         ("t", format!("{:.4}", view.time_s)),
-        ("speed", view.speed.to_string()),
+        ("speed", number(view.speed)),
         ("loop", flag(view.looping).into()),
         ("both", flag(view.show_both).into()),
         ("workspace", flag(view.show_workspace).into()),

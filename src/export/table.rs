@@ -158,11 +158,24 @@ fn effort_block(out: &mut String, comparison: &Comparison) {
         "P reduced",
         "W reduced"
     );
+    // A component left at round-off (1e-17 N beside gravity's 19.08 N on an axis that does
+    // not move) is a zero, written as the exact zeros of the other rows are.
+    let round_off_n = 1e-9
+        * summaries
+            .iter()
+            .flat_map(|s| s.peak_actuator_force_n)
+            .map(f64::abs)
+            .fold(0.0, f64::max);
     for (index, case) in comparison.cases.iter().enumerate() {
         let s = &case.summary;
-        let forces = s
-            .peak_actuator_force_n
-            .map(|force_n| measured(effort[0].unit.of(force_n)));
+        let forces = s.peak_actuator_force_n.map(|force_n| {
+            let force_n = if force_n.abs() <= round_off_n {
+                0.0
+            } else {
+                force_n
+            };
+            measured(effort[0].unit.of(force_n))
+        });
         let _ = writeln!(
             out,
             "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
