@@ -8,6 +8,8 @@ mod common;
 mod first_look;
 #[path = "app_ui/layouts.rs"]
 mod layouts;
+#[path = "app_ui/monkey.rs"]
+mod monkey;
 #[path = "app_ui/presentation.rs"]
 mod presentation;
 #[path = "app_ui/units.rs"]
@@ -350,21 +352,28 @@ fn a_click_on_the_map_moves_the_target_to_that_cell() {
     let [x, y, w, h] = rect(&summary_now["map_plot_px"]);
     assert!(w > 150.0 && (w - h).abs() < 1.0, "a square plot: {w} x {h}");
     // The live map is 25 x 25 over [-0.15, 0.15] m on the xy slice through the target (the
-    // paper's, z = -0.11). A click a quarter of the way across and up from the bottom-left
-    // corner falls in column floor(25 / 4) = 6 and row 6: (-0.15 + 0.3 * 6 / 24) on both axes.
-    let click = egui::pos2((x + 0.26 * w) as f32, (y + 0.74 * h) as f32);
+    // paper's, z = -0.11). A click 30 % of the way across and up from the bottom-left corner
+    // falls in column floor(25 * 0.3) = 7 and row 7: -0.15 + 0.3 * 7 / 24 = -0.0625 on both
+    // axes, which the grid's arithmetic makes -0.062499999999999986.
+    let click = egui::pos2((x + 0.30 * w) as f32, (y + 0.70 * h) as f32);
     harness.hover_at(click);
     harness.run_steps(1);
     harness.drag_at(click);
     harness.run_steps(1);
     harness.drop_at(click);
     harness.run_steps(4);
-    let expected = -0.15 + 0.3 * 6.0 / 24.0;
+    let expected = -0.0625;
     let to = harness.state().settings().to_m;
     assert!(
         (to - Vec3::new(expected, expected, -0.11)).amax() < 1e-12,
         "{to:?}"
     );
+    // The link writes it as a person would.
+    let query = summary(&sink)["query"]
+        .as_str()
+        .unwrap_or_default()
+        .to_owned();
+    assert!(query.contains("to=-0.0625,-0.0625,-0.11&"), "{query}");
     assert!(summary(&sink)["map_ms"].as_f64().is_some());
     harness.snapshot_options("app_map", &options());
 }

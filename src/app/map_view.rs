@@ -146,7 +146,9 @@ impl OrthoglideApp {
             ui.ctx().zoom_factor(),
         ));
         if let Some(target) = response.clicked_target_m {
-            self.propose_target(target);
+            // To the micrometre: a cell's centre carries the grid's float noise, which a link
+            // then wrote in seventeen digits ("to=0.12499999999999997").
+            self.propose_target(target.map(|c| (c * 1e6).round() / 1e6));
         }
     }
 
