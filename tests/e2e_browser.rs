@@ -31,7 +31,7 @@ fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> u
 /// that the drag built no shaders or pipelines and rewrote the address bar at most twice, that
 /// the released picture is drawn at full quality again, and that the address bar holds the new
 /// target after the release.
-fn drag_the_x_handle(session: &Session, name: &str) -> (Value, [f64; 2]) {
+fn drag_the_x_handle(session: &Session, name: &str) -> (Value, FullQualityAfter) {
     let settled = settled_summary(session);
     let (grab, direction) = x_handle_grip(&settled);
     let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
@@ -50,10 +50,7 @@ fn drag_the_x_handle(session: &Session, name: &str) -> (Value, [f64; 2]) {
          return true;",
     );
     session.drag(grab, drop, 30);
-    let (full_quality, full_quality_after_release_ms) = wait_for_full_quality(session);
-    let after_previous_frame_ms = full_quality["frame_interval_ms"]
-        .as_f64()
-        .unwrap_or(f64::NAN);
+    let (_, [after_release_ms, after_previous_frame_ms]) = wait_for_full_quality(session);
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
         Duration::from_secs(20),
@@ -79,8 +76,19 @@ fn drag_the_x_handle(session: &Session, name: &str) -> (Value, [f64; 2]) {
     );
     (
         after,
-        [full_quality_after_release_ms, after_previous_frame_ms],
+        FullQualityAfter {
+            release_ms: after_release_ms,
+            previous_frame_ms: after_previous_frame_ms,
+        },
     )
+}
+
+/// When the frame drawn at full quality again after a drag began.
+struct FullQualityAfter {
+    /// From the release.
+    release_ms: f64,
+    /// From the start of the frame before it.
+    previous_frame_ms: f64,
 }
 
 struct BackendRun {
@@ -90,9 +98,7 @@ struct BackendRun {
     /// What the first frame waited for: entry point, app set-up began and ended (page clock).
     startup_ms: [f64; 3],
     drag_frame_ms: f64,
-    /// From a drag's release to the start of the frame drawn at full quality again, and from
-    /// the start of the frame before it.
-    full_quality_after_ms: [f64; 2],
+    full_quality_after: FullQualityAfter,
     solve_ms: f64,
     charts_ms: f64,
 }
@@ -158,7 +164,7 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         "{name}: the 3D viewport looks blank"
     );
 
-    let (after, full_quality_after_ms) = drag_the_x_handle(&session, name);
+    let (after, full_quality_after) = drag_the_x_handle(&session, name);
     let (to_before, to_after) = (vec3(&before["to"]), vec3(&after["to"]));
     assert!(
         to_after[0] > to_before[0] + 0.005,
@@ -198,7 +204,7 @@ fn run_backend(driver: &Driver, server: &Server, name: &'static str, flags: &[&s
         first_frame_ms: before["first_frame_ms"].as_f64().unwrap_or(f64::NAN),
         startup_ms,
         drag_frame_ms,
-        full_quality_after_ms,
+        full_quality_after,
         solve_ms: after["solve_ms"].as_f64().unwrap(),
         charts_ms: after["charts_ms"].as_f64().unwrap(),
     }
@@ -315,8 +321,8 @@ fn write_figures(runs: &[BackendRun]) {
                 "app_new_began_ms": run.startup_ms[1],
                 "app_new_ended_ms": run.startup_ms[2],
                 "frame_ms_while_dragging": run.drag_frame_ms,
-                "full_quality_after_release_ms": run.full_quality_after_ms[0],
-                "full_quality_after_previous_frame_ms": run.full_quality_after_ms[1],
+                "full_quality_after_release_ms": run.full_quality_after.release_ms,
+                "full_quality_after_previous_frame_ms": run.full_quality_after.previous_frame_ms,
                 "solve_ms_both_cases": run.solve_ms,
                 "charts_ms": run.charts_ms,
             })

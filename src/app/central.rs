@@ -211,7 +211,17 @@ impl OrthoglideApp {
         // A press counts as motion from its first frame: a drag only starts once the pointer
         // has travelled a few points, and full-quality frames meanwhile would stall it.
         let moving = self.view.playing || self.viewport.is_dragging() || pressed;
+        let lowered_before = self.viewport.quality != FULL;
         self.viewport.update_quality(interval_s, moving);
+        if lowered_before && self.viewport.quality == FULL {
+            self.telemetry.full_quality_restored =
+                self.telemetry
+                    .last_frame_time_s
+                    .map(|clock_s| super::summary::QualityRestored {
+                        frame_clock_s: clock_s,
+                        after_previous_frame_ms: interval_s * 1e3,
+                    });
+        }
         if self.viewport.quality != FULL && !pressed {
             // Released (the drag ends in this very frame, at the drag's quality): the next frame
             // must come to draw the still picture at full quality, and nothing else asks for it.

@@ -25,19 +25,34 @@ struct FieldText {
 
 /// A number as a field shows it.
 pub(super) fn shown(value: f64) -> String {
-    // Outside what six decimals write well (a link may carry 1e-7 kg, which read "0", or 1e300
-    // m, 301 digits), in powers of ten, to seven significant digits.
+    if !value.is_finite() {
+        return value.to_string();
+    }
+    // Outside what plain decimals write well (a link may carry 1e-7 kg, which read "0", or
+    // 1e300 m, 301 digits), in powers of ten, to seven significant digits.
     if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
         let text = format!("{value:.6e}");
         let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-        let mantissa = mantissa.trim_end_matches('0');
-        let mantissa = mantissa.strip_suffix('.').unwrap_or(mantissa);
-        return format!("{mantissa}e{exponent}");
+        return format!("{}e{exponent}", without_trailing_zeros(mantissa));
     }
-    // Enough digits for the paper's figures, none of the float noise.
-    let text = format!("{value:.6}");
+    // Six decimals for the paper's figures, none of the float noise, and seven significant
+    // digits below 1 (0.00012345 read "0.000123", and a commit of it changed the value).
+    let magnitude = if value == 0.0 {
+        0
+    } else {
+        value.abs().log10().floor() as i32
+    };
+    let decimals = (6 - magnitude).clamp(6, 10) as usize;
+    without_trailing_zeros(&format!("{value:.decimals$}")).to_string()
+}
+
+/// "0.3100" as "0.31", "2.000" as "2"; a whole number as it is.
+fn without_trailing_zeros(text: &str) -> &str {
+    if !text.contains('.') {
+        return text;
+    }
     let text = text.trim_end_matches('0');
-    text.strip_suffix('.').unwrap_or(text).to_string()
+    text.strip_suffix('.').unwrap_or(text)
 }
 
 impl FieldTexts {
@@ -109,6 +124,10 @@ mod tests {
         assert_eq!(shown(1.0), "1");
         assert_eq!(shown(0.0), "0");
         assert_eq!(shown(0.0001), "0.0001");
+        assert_eq!(shown(0.00012345), "0.00012345");
+        assert_eq!(shown(0.1 + 0.2), "0.3");
+        assert_eq!(shown(100.0), "100");
+        assert_eq!(shown(f64::NAN), "NaN");
     }
 
     #[test]

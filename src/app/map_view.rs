@@ -145,10 +145,15 @@ impl OrthoglideApp {
             response.plot_rect,
             ui.ctx().zoom_factor(),
         ));
-        if let Some(target) = response.clicked_target_m {
-            // To the micrometre: a cell's centre carries the grid's float noise, which a link
-            // then wrote in seventeen digits ("to=0.12499999999999997").
-            self.propose_target(target.map(|c| (c * 1e6).round() / 1e6));
+        if let Some(mut target) = response.clicked_target_m {
+            // The map's two axes to the micrometre: a cell's centre carries the grid's float
+            // noise, which a link then wrote in seventeen digits ("to=0.12499999999999997").
+            // The slice's own coordinate is the target's, as typed.
+            let (first, second, _) = self.map.plane.plane().axes();
+            for axis in [first, second] {
+                target[axis] = super::settings::to_micrometres(target[axis]);
+            }
+            self.propose_target(target);
         }
     }
 

@@ -145,5 +145,11 @@ pub const MIN_SPEED: f64 = 0.05;
 pub(crate) fn to_millimetres(coordinate_m: f64) -> f64 {
     (coordinate_m * 1000.0).round() / 1000.0
 }
+
+/// A coordinate rounded to the micrometre, without a sign on zero: a map cell's target, which a
+/// link and the panel then write as a person would ("-0.0625", "0", not "-0").
+pub(crate) fn to_micrometres(coordinate_m: f64) -> f64 {
+    (coordinate_m * 1e6).round() / 1e6 + 0.0
+}
 /// The fastest playback.
 pub const MAX_SPEED: f64 = 8.0;

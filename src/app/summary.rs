@@ -49,6 +49,18 @@ pub struct HandlePositions {
     pub z: Option<[f32; 2]>,
 }
 
+/// The latest frame drawn at full quality again after frames at a lowered one (a drag's or a
+/// playback's end): when it began, and how long after the frame before it, so that a test can
+/// tell a frame that followed at once from one that waited for the heartbeat, however late it
+/// reads the summary.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct QualityRestored {
+    /// The frame's clock (egui's input time; on the web `performance.now()` in seconds).
+    pub frame_clock_s: f64,
+    /// From the frame before's clock to this one's.
+    pub after_previous_frame_ms: f64,
+}
+
 /// The app's state and figures, as JSON for `window.orthoglide.summary()`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
@@ -82,9 +94,8 @@ pub struct Summary {
     /// `performance.now()` in seconds), so a test can compare playback with the wall clock
     /// without the up-to-one-frame lag of reading it between frames.
     pub frame_clock_s: Option<f64>,
-    /// From the clock of the frame before to this frame's, in milliseconds: a test can tell a
-    /// frame that followed its predecessor from one that waited for the heartbeat.
-    pub frame_interval_ms: Option<f64>,
+    /// The latest frame drawn at full quality again after lowered ones.
+    pub full_quality_restored: Option<QualityRestored>,
     /// Whether the playback runs.
     pub playing: bool,
     /// Whether presentation mode is on.
@@ -245,8 +256,7 @@ impl OrthoglideApp {
             time_s: self.view.time_s,
             map_ms: self.map.last_map_ms,
             frame_clock_s: self.telemetry.last_frame_time_s,
-            frame_interval_ms: (self.telemetry.frames > 1)
-                .then(|| self.telemetry.frame_interval_s.last() * 1e3),
+            full_quality_restored: self.telemetry.full_quality_restored,
             playing: self.view.playing,
             presentation: self.view.presentation,
             recording: self.record.is_recording(),

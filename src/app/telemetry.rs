@@ -70,6 +70,8 @@ pub(super) struct Telemetry {
     pub frames: u64,
     /// From the start of the page load to the end of the first frame (browser only).
     pub first_frame_ms: Option<f64>,
+    /// The latest frame drawn at full quality again after lowered ones.
+    pub full_quality_restored: Option<super::summary::QualityRestored>,
     /// The same clock when `OrthoglideApp::new` began and ended (browser only): what the first
     /// frame waits for, split into loading, the graphics set-up, our own set-up and the frame.
     pub app_created_ms: (Option<f64>, Option<f64>),
@@ -85,6 +87,7 @@ impl Default for Telemetry {
             last_frame_time_s: None,
             frames: 0,
             first_frame_ms: None,
+            full_quality_restored: None,
             app_created_ms: (None, None),
         }
     }

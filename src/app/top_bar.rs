@@ -16,8 +16,8 @@ type Download = (
     fn(&crate::physics::Comparison, &mut Vec<u8>) -> Result<(), String>,
 );
 
-/// The narrow bar's width that holds the whole title and its three buttons in one row (about
-/// 450 points; a phone upright has 390).
+/// The narrow bar's width from which it shows the whole title: with its three buttons it takes
+/// about 450 points, and this leaves a margin (a phone upright has 390).
 const FULL_TITLE_LEAST_WIDTH_PT: f32 = 520.0;
 
 impl OrthoglideApp {

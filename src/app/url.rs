@@ -11,16 +11,17 @@ use crate::physics::params::check;
 use crate::physics::{CaseSpec, RobotParams, Vec3};
 use crate::scene::OrbitCamera;
 
-/// A number as the link writes it: exactly, in as few characters as Rust's shortest
-/// round-trip forms allow. The plain form alone wrote 1e-300 as 302 characters, which the link
-/// then refused as too long.
+/// A number as the link writes it: exactly (Rust's shortest round-trip digits), plainly where
+/// that is short ("0.001", "10000") and in a power of ten where the plain form runs long: it
+/// wrote 1e-300 as 302 characters, which the link then refused as too long.
 fn number(value: f64) -> String {
+    /// Longer than any plain number a person types (-0.062499999999999986 is 21).
+    const PLAIN_AT_MOST: usize = 24;
     let plain = value.to_string();
-    let exponent = format!("{value:e}");
-    if exponent.len() < plain.len() {
-        exponent
-    } else {
+    if plain.len() <= PLAIN_AT_MOST {
         plain
+    } else {
+        format!("{value:e}")
     }
 }
 
@@ -238,6 +239,8 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
             warnings.push(format!("URL: {}: {reason}; ignored", quote(key)));
         }
     }
+    // A time past the end shows the end (`t=1e300` was written back as 306 characters).
+    view.time_s = view.time_s.min(settings.duration_s);
     // Each value was in range alone; this catches what only the whole set can refuse.
     if let Err(err) = settings.params.validate() {
         warnings.push(format!("URL: {err}; using the prototype's parameters"));
@@ -289,6 +292,33 @@ mod tests {
         assert!(warnings.iter().all(|w| w.len() < 200));
         assert_eq!(settings, Settings::default());
         assert!(!view.presentation);
+    }
+
+    #[test]
+    fn a_time_past_the_end_reads_as_the_end() {
+        let (mut settings, mut view) = (Settings::default(), View::default());
+        assert!(apply_query("duration=2&t=1e300", &mut settings, &mut view).is_empty());
+        assert_eq!(view.time_s, 2.0);
+    }
+
+    #[test]
+    fn numbers_are_written_exactly_and_plainly_where_short() {
+        assert_eq!(number(0.001), "0.001");
+        assert_eq!(number(10000.0), "10000");
+        assert_eq!(number(-0.062499999999999986), "-0.062499999999999986");
+        assert_eq!(number(1e-300), "1e-300");
+        assert_eq!(number(1.5e300), "1.5e300");
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn every_finite_number_reads_back_to_the_bit(value in proptest::num::f64::NORMAL
+            | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
+            let written = number(value);
+            let back: f64 = written.parse().expect("a number");
+            proptest::prop_assert_eq!(back.to_bits(), value.to_bits(), "{}", written);
+            proptest::prop_assert!(written.len() <= 24, "{}", written);
+        }
     }
 
     #[test]

@@ -10,16 +10,27 @@ use crate::physics::Sample;
 use crate::units::DisplayUnit;
 
 /// The longest force arrow in a frame; every arrow in it shares the scale.
-const FORCE_ARROW_MAX_M: f32 = 0.12;
+const FORCE_ARROW_MAX_M: f64 = 0.12;
 const FORCE_ARROW_RADIUS_M: f32 = 0.0045;
 const FORCE_ARROW_HEAD_M: f32 = 0.022;
 
-/// Metres of arrow per newton: the largest peak |F| of the drawn cases gets the longest arrow,
-/// or a little less, so the cases compare at a glance and the arrows stay readable for any
-/// motion. The scale is a round number of millimetres per unit of the largest peak (60 mm per
-/// N, not 62.05): the key reads at a glance, and nearby targets share a scale, so their arrows
-/// compare between frames too.
-pub(super) fn scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Option<f32> {
+/// A frame's force arrows: their length per newton, and the unit their key writes it in (the
+/// largest drawn peak's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArrowScale {
+    /// Metres of arrow per newton.
+    pub m_per_n: f32,
+    /// The unit the key writes the scale per.
+    pub unit: DisplayUnit,
+}
+
+/// The arrows' scale: the largest peak |F| of the drawn cases gets the longest arrow, or a
+/// little less, so the cases compare at a glance and the arrows stay readable for any motion.
+/// The scale is a round number of millimetres per unit of the largest peak (60 mm per N, not
+/// 62.05): the key reads at a glance, and nearby targets share a scale, so their arrows compare
+/// between frames too. None where nothing is drawn to scale (no force, or a peak so small that
+/// its scale overflows f32: a link may carry masses of 1e-300 kg).
+pub(super) fn scale_for(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Option<ArrowScale> {
     let peak_n = robots
         .iter()
         .filter_map(|&(index, _)| cases.get(index))
@@ -30,45 +41,47 @@ pub(super) fn scale_m_per_n(cases: &[CaseView], robots: &[(usize, RobotLook)]) -
         return None;
     }
     let unit = DisplayUnit::for_largest("N", peak_n);
-    let mm_per_unit = 1000.0 * f64::from(FORCE_ARROW_MAX_M) / (peak_n * unit.scale());
-    let rounded = round_down(mm_per_unit)?;
-    Some((rounded * unit.scale() / 1000.0) as f32)
+    let mm_per_unit = 1000.0 * FORCE_ARROW_MAX_M / (peak_n * unit.scale());
+    let m_per_n = (round_down(mm_per_unit)? * unit.scale() / 1000.0) as f32;
+    (m_per_n.is_finite() && m_per_n > 0.0).then_some(ArrowScale { m_per_n, unit })
 }
 
 /// Steps of at most a third: the longest arrow keeps at least three quarters of its length.
 const ROUND_MANTISSAS: [f64; 10] = [1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0];
 
-/// The largest round number (a `ROUND_MANTISSAS` times a power of ten) not above `value`.
+/// The largest round number (a `ROUND_MANTISSAS` times a power of ten) not above `value`,
+/// give or take a millionth: 120 mm for 0.1 N is 1200 mm per N, whatever the last digit says.
 fn round_down(value: f64) -> Option<f64> {
     if !(value > 0.0 && value.is_finite()) {
         return None;
     }
-    let power = 10f64.powf(value.log10().floor());
+    // Nudged before the decade is taken, so 1200 does not fall into the decade below.
+    let nudged = value * (1.0 + 1e-9);
+    let power = 10f64.powf(nudged.log10().floor());
     ROUND_MANTISSAS
         .iter()
         .rev()
         .map(|mantissa| mantissa * power)
-        // Slack for f32's digits: 120 mm for 0.1 N lands a hair under 1200.
-        .find(|&round| round <= value * (1.0 + 1e-6))
+        .find(|&round| round <= nudged)
 }
 
-/// The key's words for `scale_m_per_n`, per the unit the largest drawn peak (the one that gets
-/// the longest arrow) reads in: "60 mm per N", and for a 20 s motion "20 mm per mN" rather
-/// than "20000 mm per N". With one robot drawn this is its peak's unit, which may be smaller
-/// than the force chart's, which holds both cases.
-pub(super) fn scale_text(scale_m_per_n: f32) -> String {
-    // The longest arrow's peak lies within a third below this.
-    let largest_n = f64::from(FORCE_ARROW_MAX_M / scale_m_per_n);
-    let unit = DisplayUnit::for_largest("N", 0.9 * largest_n);
-    let mm_per_unit = 1000.0 * f64::from(scale_m_per_n) / unit.scale();
-    format!("{} mm per {}", round_text(mm_per_unit), unit.name())
+/// The key's words for a frame's arrows, in the unit of the largest drawn peak (the one that
+/// gets the longest arrow): "60 mm per N", and for a 20 s motion "20 mm per mN" rather than
+/// "20000 mm per N". With one robot drawn this is its peak's unit, which may be smaller than
+/// the force chart's, which holds both cases.
+pub(super) fn scale_text(scale: ArrowScale) -> String {
+    let mm_per_unit = 1000.0 * f64::from(scale.m_per_n) / scale.unit.scale();
+    format!("{} mm per {}", round_text(mm_per_unit), scale.unit.name())
 }
 
 /// A round number as written: "60", "2.5", "1200", "0.15"; f32's digits rounded away.
 fn round_text(value: f64) -> String {
+    if !(value.is_finite() && value != 0.0) {
+        return format!("{value}");
+    }
     let magnitude = value.abs().log10().floor() as i32;
     // One digit after the leading one covers every mantissa (1.2, 2.5).
-    let decimals = (1 - magnitude).max(0) as usize;
+    let decimals = (1 - magnitude).clamp(0, 20) as usize;
     let text = format!("{value:.decimals$}");
     if text.contains('.') {
         text.trim_end_matches('0').trim_end_matches('.').to_owned()
@@ -87,9 +100,10 @@ pub fn force_at(samples: &[Sample], time_s: f64) -> Option<Vec3> {
 }
 
 /// F as an arrow from the COM, drawn through the robot like the COM marker.
-pub(super) fn add(scene: &mut Scene, com: Vec3, force_n: Vec3, scale_m_per_n: f32, colour: Colour) {
-    let length = force_n.length() * scale_m_per_n;
-    if length < 1e-4 {
+pub(super) fn add(scene: &mut Scene, com: Vec3, force_n: Vec3, scale: ArrowScale, colour: Colour) {
+    let length = force_n.length() * scale.m_per_n;
+    // Not drawn where too short to see, nor where a force is not a number.
+    if length.is_nan() || length < 1e-4 {
         return;
     }
     let direction = force_n / force_n.length();
@@ -168,10 +182,17 @@ mod tests {
         assert_eq!(views(1.934).as_deref(), Some("60 mm per N"));
         assert_eq!(views(1.934 / 400.0).as_deref(), Some("20 mm per mN"));
         assert_eq!(views(1.934e-6).as_deref(), Some("60 mm per \u{b5}N"));
-        // 120 mm for 0.5 N is 240 mm per N, just under 250; 0.1 N makes 1200.
+        // 120 mm for 0.5 N is 240 mm per N, just under 250; 0.1 N makes 1200, 1.2 N exactly
+        // 100 (not the decade below's 80).
         assert_eq!(views(0.5).as_deref(), Some("200 mm per N"));
         assert_eq!(views(0.1).as_deref(), Some("1200 mm per N"));
+        assert_eq!(views(1.2).as_deref(), Some("100 mm per N"));
+        // The chart's unit at a prefix's edge: 10 mN reads in newtons (a hundredth of one).
+        assert_eq!(views(0.01).as_deref(), Some("12000 mm per N"));
+        assert_eq!(views(0.0099).as_deref(), Some("12 mm per mN"));
+        // No force, or one whose scale overflows f32: no arrows.
         assert_eq!(views(0.0), None);
+        assert_eq!(views(1e-300), None);
     }
 
     #[test]
@@ -180,11 +201,16 @@ mod tests {
         for step in 0..=680 {
             let peak_n = 1e-5 * 10f64.powf(f64::from(step) / 97.0);
             let scale = scale_for_peak(peak_n).expect("a positive peak has a scale");
-            let longest_m = peak_n * f64::from(scale);
-            let most = f64::from(FORCE_ARROW_MAX_M);
+            let longest_m = peak_n * f64::from(scale.m_per_n);
             assert!(
-                longest_m <= most * (1.0 + 1e-6) && longest_m >= 0.75 * most,
+                (0.75 * FORCE_ARROW_MAX_M..=FORCE_ARROW_MAX_M * (1.0 + 1e-6)).contains(&longest_m),
                 "{peak_n} N: {longest_m} m"
+            );
+            // In the unit the charts write that peak in.
+            assert_eq!(
+                scale.unit,
+                DisplayUnit::for_largest("N", peak_n),
+                "{peak_n} N"
             );
             // The key's number is one of the round mantissas times a power of ten.
             let text = scale_text(scale);
@@ -202,7 +228,7 @@ mod tests {
     }
 
     /// The scale for one case whose largest |F| is `peak_n`.
-    fn scale_for_peak(peak_n: f64) -> Option<f32> {
+    fn scale_for_peak(peak_n: f64) -> Option<ArrowScale> {
         let samples = [crate::physics::Sample {
             force_n: nalgebra::Vector3::new(0.0, 0.6 * peak_n, 0.8 * peak_n),
             ..crate::physics::Sample::default()
@@ -212,6 +238,6 @@ mod tests {
             name: "test/case",
             colour: super::super::palette::case_colour(0),
         };
-        scale_m_per_n(&[case], &[(0, RobotLook::Solid)])
+        scale_for(&[case], &[(0, RobotLook::Solid)])
     }
 }

@@ -262,7 +262,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
     }
     let arrow_scale = options
         .show_force_arrows
-        .then(|| arrows::scale_m_per_n(cases, &options.robots))
+        .then(|| arrows::scale_for(cases, &options.robots))
         .flatten();
     for &(index, look) in &options.robots {
         let Some(case) = cases.get(index) else {
@@ -281,16 +281,16 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         }
     }
     scene.legend = legend_rows(cases, options, arrow_scale);
-    scene.force_arrow_m_per_n = arrow_scale;
+    scene.force_arrow_scale = arrow_scale;
     scene
 }
 
-/// The legend's rows for `cases` drawn with `options` (the arrows at `arrow_scale` m per N):
+/// The legend's rows for `cases` drawn with `options` (the arrows at `arrow_scale`):
 /// what the picture's marks mean.
 fn legend_rows(
     cases: &[CaseView],
     options: &SceneOptions,
-    arrow_scale: Option<f32>,
+    arrow_scale: Option<arrows::ArrowScale>,
 ) -> Vec<LegendEntry> {
     // Each robot drawn carries its ball and its arrow: with two, "the" centre of mass beside
     // two balls read as one; with one, "arrows at each COM" spoke of a second arrow nowhere to
@@ -353,7 +353,7 @@ pub fn comparison_legend(comparison: &Comparison, options: &SceneOptions) -> Vec
     let views = case_views(comparison);
     let arrow_scale = options
         .show_force_arrows
-        .then(|| arrows::scale_m_per_n(&views, &options.robots))
+        .then(|| arrows::scale_for(&views, &options.robots))
         .flatten();
     legend_rows(&views, options, arrow_scale)
 }

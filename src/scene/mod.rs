@@ -9,7 +9,7 @@ mod stage;
 
 use glam::{Mat3, Mat4, Quat, Vec3};
 
-pub use arrows::force_at;
+pub use arrows::{ArrowScale, force_at};
 pub use build::{
     CaseView, RobotLook, SceneOptions, build_scene, comparison_legend, comparison_scene,
     comparison_scene_with,
@@ -198,16 +198,17 @@ pub struct Scene {
     pub label_keep_clear: Vec<(Vec3, f32)>,
     /// The legend's rows, top to bottom.
     pub legend: Vec<LegendEntry>,
-    /// The force arrows' length per newton of shaking force, where arrows are drawn.
-    pub force_arrow_m_per_n: Option<f32>,
+    /// The force arrows' length per newton of shaking force and the unit of their key, where
+    /// arrows are drawn.
+    pub force_arrow_scale: Option<ArrowScale>,
     /// The clear colour behind everything.
     pub background: Colour,
 }
 
 impl Scene {
-    /// The force arrows' scale in the key's words ("60 mm per N", a round number), where arrows are drawn.
+    /// The force arrows' scale in the key's words ("60 mm per N"), where arrows are drawn.
     pub fn force_arrow_scale_text(&self) -> Option<String> {
-        self.force_arrow_m_per_n.map(arrows::scale_text)
+        self.force_arrow_scale.map(arrows::scale_text)
     }
 
     /// Adds a one-pixel line from `from` to `to`.

@@ -585,7 +585,7 @@ fn a_desktop_keeps_the_key_in_the_panel_under_its_rows_and_off_the_view() {
 }
 
 #[test]
-fn a_phone_keeps_its_bar_to_one_row_and_the_rest_behind_more() {
+fn a_narrow_bar_keeps_one_row_with_the_title_that_fits_and_the_rest_behind_more() {
     // In two rows the bar took 44 of the 3D view's points at 390 x 844. A phone's bar has room
     // for the short title only; a tablet's held upright for the whole (it was cut to the short
     // one with half the bar empty at 768 x 1024).

@@ -119,6 +119,10 @@ fn act(harness: &mut Harness<'static, OrthoglideApp>, dice: &mut Dice, size: (f3
 
 #[test]
 fn a_monkey_at_the_app_never_breaks_it() {
+    // A click on *Share*'s downloads saves into the working directory: what the monkey saves
+    // goes again at the end.
+    let downloads = ["orthoglide.csv", "orthoglide.json"];
+    let there_before = downloads.map(|name| std::path::Path::new(name).exists());
     for (seed, query, size) in [
         (1_u64, "", (1280.0, 800.0)),
         (2, "", (390.0, 844.0)),
@@ -150,15 +154,21 @@ fn a_monkey_at_the_app_never_breaks_it() {
             .iter()
             .filter_map(serde_json::Value::as_f64)
             .collect();
-        // The link writes the target to the millimetre's thousandth.
+        assert_eq!(to.len(), 3, "seed {seed}: {to:?}");
+        // serde_json reads a float to within an ulp or so; the link itself is exact.
         for (shown, linked) in to
             .iter()
             .zip([settings.to_m.x, settings.to_m.y, settings.to_m.z])
         {
             assert!(
-                (shown - linked).abs() < 1e-6,
+                (shown - linked).abs() < 1e-12,
                 "seed {seed}: {to:?} against {query}"
             );
+        }
+    }
+    for (name, before) in downloads.into_iter().zip(there_before) {
+        if !before {
+            let _ = std::fs::remove_file(name);
         }
     }
 }

@@ -82,30 +82,36 @@ pub fn wait_until_running(session: &Session) -> Value {
 
 /// Waits for the still picture after a drag's release to be drawn at full quality, and checks
 /// that its frame followed the frame before it instead of waiting for the 1 s heartbeat: the
-/// frame that sees the release still draws the drag's quality, and the next must be asked for
-/// at once. From the release to the full-quality frame is up to two drag frames plus the wait
-/// for the next animation frame (0.6 to 1.03 s on this 2-core VM with the same build, which
-/// made a bound on it flaky); from the frame before's start to the full-quality frame's it is
-/// one drag frame, while the heartbeat would leave a whole second after that frame. From the
-/// release, two seconds leave room for two slow drag frames but not for a third.
-/// Returns the frame's summary and how long after the release it began, in milliseconds.
-pub fn wait_for_full_quality(session: &Session) -> (Value, f64) {
-    let summary = session.wait_for(
-        "const s = window.orthoglide.summary(); \
-         return s.msaa_samples === 4 && s.mesh_detail === 'fine' && s.render_scale === 1 ? s : null;",
-        Duration::from_secs(10),
-    );
+/// frame that sees the release still draws the drag's quality, and the next must come at once.
+/// The app records that frame (`full_quality_restored`), so a poll held up past the next
+/// heartbeat still reads it. From the release to it is up to two drag frames plus the wait for
+/// the next animation frame (0.43 to 1.03 s on this 2-core VM with the same build, which made a
+/// bound of 1 s from the release flaky); from the frame before's start it is one drag frame,
+/// while the heartbeat would leave a whole second after that frame. From the release, two
+/// seconds leave room for two slow drag frames but not for a third.
+/// Returns the frame's summary, and how long after the release and after the frame before it
+/// that frame began, in milliseconds.
+pub fn wait_for_full_quality(session: &Session) -> (Value, [f64; 2]) {
     let released_ms = session
         .released_at_ms()
         .expect("the page saw the drag's release");
-    let began_ms = summary["frame_clock_s"]
+    let summary = session.wait_for(
+        &format!(
+            "const s = window.orthoglide.summary(); const r = s.full_quality_restored; \
+             return r && r.frame_clock_s * 1e3 >= {released_ms} && s.msaa_samples === 4 \
+               && s.mesh_detail === 'fine' && s.render_scale === 1 ? s : null;"
+        ),
+        Duration::from_secs(10),
+    );
+    let restored = &summary["full_quality_restored"];
+    let after_release_ms = restored["frame_clock_s"]
         .as_f64()
-        .expect("the summary has its frame's clock")
-        * 1e3;
-    let after_release_ms = began_ms - released_ms;
-    let after_previous_ms = summary["frame_interval_ms"]
+        .expect("the restored frame has its clock")
+        * 1e3
+        - released_ms;
+    let after_previous_ms = restored["after_previous_frame_ms"]
         .as_f64()
-        .expect("the summary has the time since the frame before");
+        .expect("the restored frame has the time since the frame before");
     assert!(
         after_previous_ms < HEARTBEAT_MS,
         "the full-quality frame began {after_previous_ms:.0} ms after the frame before it \
@@ -115,7 +121,7 @@ pub fn wait_for_full_quality(session: &Session) -> (Value, f64) {
         after_release_ms < 2.0 * HEARTBEAT_MS,
         "the full-quality frame began {after_release_ms:.0} ms after the release"
     );
-    (summary, after_release_ms)
+    (summary, [after_release_ms, after_previous_ms])
 }
 
 /// The app's heartbeat at rest, in ms.
