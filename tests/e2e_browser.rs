@@ -9,8 +9,9 @@ use std::time::Duration;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors, assert_peaks_match_cli,
-    dist, settled_summary, vec3, wait_for_full_quality, wait_until_running, x_handle_grip,
+    FullQualityTimes, Server, WEBGL_FLAGS, WEBGPU_FLAGS, artifacts, assert_no_console_errors,
+    assert_peaks_match_cli, dist, settled_summary, vec3, wait_for_full_quality, wait_until_running,
+    x_handle_grip,
 };
 use support::webdriver::{Driver, Session};
 
@@ -31,7 +32,7 @@ fn distinct_colours(image: &image::RgbaImage, region: (u32, u32, u32, u32)) -> u
 /// that the drag built no shaders or pipelines and rewrote the address bar at most twice, that
 /// the released picture is drawn at full quality again, and that the address bar holds the new
 /// target after the release.
-fn drag_the_x_handle(session: &Session, name: &str) -> (Value, FullQualityAfter) {
+fn drag_the_x_handle(session: &Session, name: &str) -> (Value, FullQualityTimes) {
     let settled = settled_summary(session);
     let (grab, direction) = x_handle_grip(&settled);
     let drop = [grab[0] + direction[0] * 80.0, grab[1] + direction[1] * 80.0];
@@ -50,7 +51,7 @@ fn drag_the_x_handle(session: &Session, name: &str) -> (Value, FullQualityAfter)
          return true;",
     );
     session.drag(grab, drop, 30);
-    let (_, [after_release_ms, after_previous_frame_ms]) = wait_for_full_quality(session);
+    let (_, full_quality_after) = wait_for_full_quality(session);
     let after = session.wait_for(
         "const s = window.orthoglide.summary(); return s.to[0] != -0.1 ? s : null;",
         Duration::from_secs(20),
@@ -74,21 +75,7 @@ fn drag_the_x_handle(session: &Session, name: &str) -> (Value, FullQualityAfter)
         "{name}: the address bar was rewritten {} times during one drag of 30 moves",
         address_x[1]
     );
-    (
-        after,
-        FullQualityAfter {
-            release_ms: after_release_ms,
-            previous_frame_ms: after_previous_frame_ms,
-        },
-    )
-}
-
-/// When the frame drawn at full quality again after a drag began.
-struct FullQualityAfter {
-    /// From the release.
-    release_ms: f64,
-    /// From the start of the frame before it.
-    previous_frame_ms: f64,
+    (after, full_quality_after)
 }
 
 struct BackendRun {
@@ -98,7 +85,7 @@ struct BackendRun {
     /// What the first frame waited for: entry point, app set-up began and ended (page clock).
     startup_ms: [f64; 3],
     drag_frame_ms: f64,
-    full_quality_after: FullQualityAfter,
+    full_quality_after: FullQualityTimes,
     solve_ms: f64,
     charts_ms: f64,
 }
@@ -321,8 +308,9 @@ fn write_figures(runs: &[BackendRun]) {
                 "app_new_began_ms": run.startup_ms[1],
                 "app_new_ended_ms": run.startup_ms[2],
                 "frame_ms_while_dragging": run.drag_frame_ms,
-                "full_quality_after_release_ms": run.full_quality_after.release_ms,
-                "full_quality_after_previous_frame_ms": run.full_quality_after.previous_frame_ms,
+                "full_quality_after_release_ms": run.full_quality_after.after_release_ms,
+                "full_quality_after_previous_frame_began_ms": run.full_quality_after.after_previous_began_ms,
+                "full_quality_after_previous_work_ms": run.full_quality_after.after_previous_work_ms,
                 "solve_ms_both_cases": run.solve_ms,
                 "charts_ms": run.charts_ms,
             })

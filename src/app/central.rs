@@ -214,17 +214,19 @@ impl OrthoglideApp {
         let lowered_before = self.viewport.quality != FULL;
         self.viewport.update_quality(interval_s, moving);
         if lowered_before && self.viewport.quality == FULL {
+            let previous_frame_ms = self.telemetry.frame_ms.last();
             self.telemetry.full_quality_restored =
                 self.telemetry
                     .last_frame_time_s
                     .map(|clock_s| super::summary::QualityRestored {
                         frame_clock_s: clock_s,
                         after_previous_frame_ms: interval_s * 1e3,
+                        previous_frame_ms,
                     });
         }
         if self.viewport.quality != FULL && !pressed {
             // Released (the drag ends in this very frame, at the drag's quality): the next frame
-            // must come to draw the still picture at full quality, and nothing else asks for it.
+            // must come to draw the still picture at full quality, whatever else asks for one.
             // Not while pressed: a drag draws when the pointer moves, not every frame.
             ui.ctx().request_repaint();
         }

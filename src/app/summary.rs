@@ -59,6 +59,9 @@ pub struct QualityRestored {
     pub frame_clock_s: f64,
     /// From the frame before's clock to this one's.
     pub after_previous_frame_ms: f64,
+    /// How long the frame before's own work took (solve, scene, charts and layout, not its
+    /// painting): what of `after_previous_frame_ms` was that frame rather than a wait.
+    pub previous_frame_ms: f64,
 }
 
 /// The app's state and figures, as JSON for `window.orthoglide.summary()`.

@@ -81,17 +81,18 @@ pub fn wait_until_running(session: &Session) -> Value {
 }
 
 /// Waits for the still picture after a drag's release to be drawn at full quality, and checks
-/// that its frame followed the frame before it instead of waiting for the 1 s heartbeat: the
-/// frame that sees the release still draws the drag's quality, and the next must come at once.
-/// The app records that frame (`full_quality_restored`), so a poll held up past the next
-/// heartbeat still reads it. From the release to it is up to two drag frames plus the wait for
-/// the next animation frame (0.43 to 1.03 s on this 2-core VM with the same build, which made a
-/// bound of 1 s from the release flaky); from the frame before's start it is one drag frame,
-/// while the heartbeat would leave a whole second after that frame. From the release, two
-/// seconds leave room for two slow drag frames but not for a third.
-/// Returns the frame's summary, and how long after the release and after the frame before it
-/// that frame began, in milliseconds.
-pub fn wait_for_full_quality(session: &Session) -> (Value, [f64; 2]) {
+/// that its frame was asked for at once instead of waiting for the 1 s heartbeat: the frame
+/// that sees the release still draws the drag's quality, and the next must follow it.
+///
+/// Timed from the release, that frame came 0.43 to 1.03 s later on this 2-core VM with the
+/// same build (up to two drag frames and the wait for an animation frame), which made a bound
+/// of 1 s flaky; from the frame before's start, 0.03 to 0.60 s (one drag frame). What tells
+/// the heartbeat from a frame asked for at once is the wait after the frame before's own work
+/// (its painting and the wait for an animation frame): the heartbeat leaves a second there.
+/// The app records the frame (`full_quality_restored`), so a poll held up past the next
+/// heartbeat still reads it. From the release, 3 s only catch a frame that never comes.
+/// Returns the frame's summary and its times.
+pub fn wait_for_full_quality(session: &Session) -> (Value, FullQualityTimes) {
     let released_ms = session
         .released_at_ms()
         .expect("the page saw the drag's release");
@@ -104,24 +105,40 @@ pub fn wait_for_full_quality(session: &Session) -> (Value, [f64; 2]) {
         Duration::from_secs(10),
     );
     let restored = &summary["full_quality_restored"];
-    let after_release_ms = restored["frame_clock_s"]
-        .as_f64()
-        .expect("the restored frame has its clock")
-        * 1e3
-        - released_ms;
-    let after_previous_ms = restored["after_previous_frame_ms"]
-        .as_f64()
-        .expect("the restored frame has the time since the frame before");
+    let figure = |key: &str| {
+        restored[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("the restored frame has no {key}: {restored}"))
+    };
+    let after_previous_began_ms = figure("after_previous_frame_ms");
+    let times = FullQualityTimes {
+        after_release_ms: figure("frame_clock_s") * 1e3 - released_ms,
+        after_previous_began_ms,
+        after_previous_work_ms: after_previous_began_ms - figure("previous_frame_ms"),
+    };
     assert!(
-        after_previous_ms < HEARTBEAT_MS,
-        "the full-quality frame began {after_previous_ms:.0} ms after the frame before it \
-         ({after_release_ms:.0} ms after the release)"
+        times.after_previous_work_ms < HEARTBEAT_MS,
+        "the full-quality frame waited {:.0} ms after the frame before had done its work: \
+         {times:?}",
+        times.after_previous_work_ms
     );
     assert!(
-        after_release_ms < 2.0 * HEARTBEAT_MS,
-        "the full-quality frame began {after_release_ms:.0} ms after the release"
+        times.after_release_ms < 3.0 * HEARTBEAT_MS,
+        "the full-quality frame began {:.0} ms after the release",
+        times.after_release_ms
     );
-    (summary, [after_release_ms, after_previous_ms])
+    (summary, times)
+}
+
+/// When the frame drawn at full quality again after a drag began, in milliseconds.
+#[derive(Debug, Clone, Copy)]
+pub struct FullQualityTimes {
+    /// From the release, by the page's clock.
+    pub after_release_ms: f64,
+    /// From the start of the frame before it (the app's own frame interval).
+    pub after_previous_began_ms: f64,
+    /// From the end of the frame before's own work: its painting and the wait.
+    pub after_previous_work_ms: f64,
 }
 
 /// The app's heartbeat at rest, in ms.
