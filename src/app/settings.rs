@@ -151,5 +151,6 @@ pub(crate) fn to_millimetres(coordinate_m: f64) -> f64 {
 pub(crate) fn to_micrometres(coordinate_m: f64) -> f64 {
     (coordinate_m * 1e6).round() / 1e6 + 0.0
 }
+
 /// The fastest playback.
 pub const MAX_SPEED: f64 = 8.0;

@@ -50,7 +50,7 @@ pub(super) fn scale_for(cases: &[CaseView], robots: &[(usize, RobotLook)]) -> Op
 const ROUND_MANTISSAS: [f64; 10] = [1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0];
 
 /// The largest round number (a `ROUND_MANTISSAS` times a power of ten) not above `value`,
-/// give or take a millionth: 120 mm for 0.1 N is 1200 mm per N, whatever the last digit says.
+/// give or take a billionth: 120 mm for 0.1 N is 1200 mm per N, whatever f64's last digit says.
 fn round_down(value: f64) -> Option<f64> {
     if !(value > 0.0 && value.is_finite()) {
         return None;
