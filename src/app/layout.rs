@@ -28,6 +28,10 @@ pub(super) const SHORT_BELOW_CSS_PX: f32 = 520.0;
 
 /// The least height of a control on a phone on its side, in points, from 416 px of height up
 /// (less below, where the charts beside the view would be left too short).
+/// How visible a scroll handle is at rest on a touch screen's layout (egui's floating bars
+/// show only under a hovering pointer).
+const NARROW_DORMANT_SCROLL_OPACITY: f32 = 0.6;
+
 const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 
 /// A window (a projector's, a phone's on its side) at least this much wider than tall gets its
@@ -131,7 +135,7 @@ impl Layout {
         }
     }
 
-    /// Sets egui's small text, least control height and zoom for this layout in a window of
+    /// Sets egui's small text, least control height, scroll bars and zoom for this layout in a window of
     /// `(width, height)` CSS pixels; called every frame, it writes only what differs.
     pub(super) fn apply_text_and_controls(self, ctx: &egui::Context, window_css_px: (f32, f32)) {
         let small_pt = self.small_text_pt(window_css_px);
@@ -151,6 +155,17 @@ impl Layout {
         let control_height_pt = self.control_height_pt(window_css_px);
         if ctx.global_style().spacing.interact_size.y != control_height_pt {
             ctx.all_styles_mut(|style| style.spacing.interact_size.y = control_height_pt);
+        }
+        // A finger never hovers: egui's floating scroll bars, unseen until hovered, left a phone
+        // no sign that more charts lie below the first. A faint handle shows where one scrolls.
+        let dormant_opacity = match self {
+            Layout::Narrow => NARROW_DORMANT_SCROLL_OPACITY,
+            Layout::Wide | Layout::Presentation => 0.0,
+        };
+        if ctx.global_style().spacing.scroll.dormant_handle_opacity != dormant_opacity {
+            ctx.all_styles_mut(|style| {
+                style.spacing.scroll.dormant_handle_opacity = dormant_opacity
+            });
         }
         let zoom = self.zoom_factor(window_css_px);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {

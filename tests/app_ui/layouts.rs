@@ -614,3 +614,20 @@ fn a_narrow_bar_keeps_one_row_with_the_title_that_fits_and_the_rest_behind_more(
         }
     }
 }
+
+#[test]
+fn a_touch_screen_shows_where_it_scrolls_without_a_hovering_pointer() {
+    // egui's floating scroll bars show only under a hovering pointer, which a finger never is:
+    // a phone had no sign that more charts lie below the first. Its layouts show a faint
+    // handle at rest; a desktop's, which a mouse hovers, keep egui's.
+    for (size, at_rest) in [
+        ((390.0, 844.0), true),
+        ((844.0, 390.0), true),
+        ((1280.0, 800.0), false),
+    ] {
+        let mut harness = sized_harness("", size, None);
+        harness.run_steps(4);
+        let opacity = harness.ctx.global_style().spacing.scroll.dormant_handle_opacity;
+        assert_eq!(opacity > 0.0, at_rest, "at {size:?}: {opacity}");
+    }
+}
