@@ -280,6 +280,33 @@ mod tests {
         assert_eq!(resolve(&root, "/missing"), None);
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+
+        /// Whatever path a client sends, the file served lies inside the root.
+        #[test]
+        fn no_path_climbs_out_of_the_root(
+            segments in proptest::collection::vec(proptest::sample::select(&[
+                "..", ".", "", "sub", "a.js", "index.html", "%2e%2e", "..\\..", "...", "~",
+                "secret.txt", "sub/..", "?x=../..", "#..",
+            ][..]), 0..8)
+        ) {
+            // A file beside the root, which "/../secret.txt" would reach.
+            let outside = std::env::temp_dir()
+                .join(format!("orthoglide-serve-fuzz-{}", std::process::id()));
+            let root = outside.join("site");
+            std::fs::create_dir_all(root.join("sub")).unwrap();
+            std::fs::write(outside.join("secret.txt"), "x").unwrap();
+            std::fs::write(root.join("index.html"), "x").unwrap();
+            std::fs::write(root.join("sub/a.js"), "x").unwrap();
+            let url = format!("/{}", segments.join("/"));
+            if let Some(file) = resolve(&root, &url) {
+                let (file, root) = (file.canonicalize().unwrap(), root.canonicalize().unwrap());
+                proptest::prop_assert!(file.starts_with(&root), "{url} served {}", file.display());
+            }
+        }
+    }
+
     #[test]
     fn accept_encoding_is_read_with_its_weights() {
         assert!(accepts("gzip", "gzip"));

@@ -627,7 +627,12 @@ fn a_touch_screen_shows_where_it_scrolls_without_a_hovering_pointer() {
     ] {
         let mut harness = sized_harness("", size, None);
         harness.run_steps(4);
-        let opacity = harness.ctx.global_style().spacing.scroll.dormant_handle_opacity;
+        let opacity = harness
+            .ctx
+            .global_style()
+            .spacing
+            .scroll
+            .dormant_handle_opacity;
         assert_eq!(opacity > 0.0, at_rest, "at {size:?}: {opacity}");
     }
 }
