@@ -180,13 +180,7 @@ impl OrthoglideApp {
             // One value with the parameters' payload, which a newcomer took for a second one.
             ui.label("carried (the robot's payload):");
             let changed = ui
-                .add(
-                    egui::DragValue::new(&mut carried_kg)
-                        .range(0.0..=100.0)
-                        .speed(0.01)
-                        .fixed_decimals(2)
-                        .suffix(" kg"),
-                )
+                .add(payload_value(&mut carried_kg))
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
                 .changed();
             if changed {
@@ -199,13 +193,7 @@ impl OrthoglideApp {
         });
         ui.horizontal(|ui| {
             ui.label("planned for:");
-            ui.add(
-                egui::DragValue::new(&mut self.map.planned_payload_kg)
-                    .range(0.0..=100.0)
-                    .speed(0.01)
-                    .fixed_decimals(2)
-                    .suffix(" kg"),
-            );
+            ui.add(payload_value(&mut self.map.planned_payload_kg));
         });
         let planned_kg = self.map.planned_payload_kg;
         let fresh = self
@@ -262,4 +250,15 @@ impl OrthoglideApp {
             ));
         }
     }
+}
+/// A payload's drag value, written as the Robot panel's field writes it ("0 kg", "0.125 kg": two
+/// fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12") and over the panel's
+/// range, so the two read as one value.
+fn payload_value(kg: &mut f64) -> egui::DragValue<'_> {
+    let range = param_table::spec(ParamId::Payload).range;
+    egui::DragValue::new(kg)
+        .range(range.low..=range.high)
+        .speed(0.01)
+        .custom_formatter(|value, _| super::fields::shown(value))
+        .suffix(" kg")
 }

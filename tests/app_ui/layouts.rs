@@ -636,3 +636,16 @@ fn a_touch_screen_shows_where_it_scrolls_without_a_hovering_pointer() {
         assert_eq!(opacity > 0.0, at_rest, "at {size:?}: {opacity}");
     }
 }
+
+#[test]
+fn the_map_tabs_payload_reads_as_the_robot_panels() {
+    // Two fixed decimals wrote the panel's 0.125 kg as "0.12 kg" and its 0 as "0.00 kg".
+    let mut harness = sized_harness("payload_kg=0.125&tab=map", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    let carried = harness
+        .get_all_by_role(Role::SpinButton)
+        .filter_map(|node| node.value())
+        .filter(|value| value.contains("kg"))
+        .collect::<Vec<_>>();
+    assert_eq!(carried, ["0.125 kg", "0 kg"], "{carried:?}");
+}
