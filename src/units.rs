@@ -27,6 +27,16 @@ pub fn measured(value: f64) -> String {
     }
 }
 
+/// A decimal number's text without the zeros its fixed decimals left: "0.3100" as "0.31",
+/// "2.000" as "2"; a whole number as it is.
+pub fn without_trailing_zeros(text: &str) -> &str {
+    if !text.contains('.') {
+        return text;
+    }
+    let text = text.trim_end_matches('0');
+    text.strip_suffix('.').unwrap_or(text)
+}
+
 /// `value` with `decimals` decimals, without a sign where it rounds to zero: a tiny negative
 /// value wrote "-0.000", which reads as a different figure from "0.000". ASCII, for the CLI's
 /// files; the screen's words put a true minus in (`ui::wording::signed_number`).
@@ -114,6 +124,14 @@ impl DisplayUnit {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn trailing_zeros_go_but_a_whole_numbers_stay() {
+        assert_eq!(without_trailing_zeros("0.3100"), "0.31");
+        assert_eq!(without_trailing_zeros("2.000"), "2");
+        assert_eq!(without_trailing_zeros("1200"), "1200");
+        assert_eq!(without_trailing_zeros("-0.50"), "-0.5");
+    }
 
     #[test]
     fn measured_values_have_four_significant_digits() {

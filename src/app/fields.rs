@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 use crate::parse::parse_number;
+use crate::units::without_trailing_zeros;
 
 /// A refused field's background: light enough to read the text on it.
 const REFUSED_FILL: egui::Color32 = egui::Color32::from_rgb(0xF6, 0xD5, 0xD5);
@@ -44,15 +45,6 @@ pub(super) fn shown(value: f64) -> String {
     };
     let decimals = (6 - magnitude).clamp(6, 10) as usize;
     without_trailing_zeros(&format!("{value:.decimals$}")).to_string()
-}
-
-/// "0.3100" as "0.31", "2.000" as "2"; a whole number as it is.
-fn without_trailing_zeros(text: &str) -> &str {
-    if !text.contains('.') {
-        return text;
-    }
-    let text = text.trim_end_matches('0');
-    text.strip_suffix('.').unwrap_or(text)
 }
 
 impl FieldTexts {

@@ -7,7 +7,7 @@ use super::palette::Colour;
 use super::robot::{self, RobotLook};
 use super::{Layer, Scene, Shape, Solid};
 use crate::physics::Sample;
-use crate::units::DisplayUnit;
+use crate::units::{DisplayUnit, without_trailing_zeros};
 
 /// The longest force arrow in a frame; every arrow in it shares the scale.
 const FORCE_ARROW_MAX_M: f64 = 0.12;
@@ -82,12 +82,7 @@ fn round_text(value: f64) -> String {
     let magnitude = value.abs().log10().floor() as i32;
     // One digit after the leading one covers every mantissa (1.2, 2.5).
     let decimals = (1 - magnitude).clamp(0, 20) as usize;
-    let text = format!("{value:.decimals$}");
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        text
-    }
+    without_trailing_zeros(&format!("{value:.decimals$}")).to_owned()
 }
 
 /// The shaking force at time t, interpolated between samples.
