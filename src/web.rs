@@ -9,7 +9,8 @@ use wasm_bindgen::prelude::*;
 
 use crate::app::{OrthoglideApp, SummarySink};
 
-const CANVAS_ID: &str = "orthoglide_canvas";
+/// The page's canvas, which eframe draws into.
+pub(crate) const CANVAS_ID: &str = "orthoglide_canvas";
 
 fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()

@@ -1,6 +1,6 @@
 //! End to end, without a network: the one-file build opened from disk (file://) in headless
-//! Chromium and in Firefox ESR, and the served site reloaded by its service worker after the
-//! server has stopped. WebGL2 throughout.
+//! Chromium and in Firefox ESR (whose colours are checked against the palette's), and the
+//! served site reloaded by its service worker after the server has stopped. WebGL2 throughout.
 
 mod common;
 mod support;
@@ -8,8 +8,8 @@ mod support;
 use std::time::Duration;
 
 use support::browser::{
-    Server, VirtualDisplay, WEBGL_FLAGS, assert_no_console_errors, assert_peaks_match_cli, dist,
-    vec3, wait_until_running,
+    Server, VirtualDisplay, WEBGL_FLAGS, artifacts, assert_no_console_errors,
+    assert_peaks_match_cli, dist, page_size, settled_summary, vec3, wait_until_running,
 };
 use support::marionette::Firefox;
 use support::webdriver::Driver;
@@ -119,6 +119,104 @@ fn a_site_opened_once_keeps_working_with_the_server_stopped() {
     assert_eq!(vec3(&offline["to"]), [0.05, -0.06, 0.04]);
 }
 
+/// The colour most pixels of `rect` (`[x, y, width, height]` in image pixels) have.
+fn commonest_colour(image: &image::RgbaImage, rect: [f64; 4]) -> [u8; 3] {
+    let mut counts = std::collections::HashMap::new();
+    let [x, y, width, height] = rect.map(|v| v.max(0.0) as u32);
+    for py in y..(y + height).min(image.height()) {
+        for px in x..(x + width).min(image.width()) {
+            let [r, g, b, _] = image.get_pixel(px, py).0;
+            *counts.entry([r, g, b]).or_insert(0_u32) += 1;
+        }
+    }
+    counts
+        .into_iter()
+        .max_by_key(|&(_, count)| count)
+        .map(|(colour, _)| colour)
+        .expect("pixels in the rectangle")
+}
+
+/// Firefox's WebGL2 (Mesa's, not Chromium's SwiftShader) shows the sRGB colours the app asks
+/// for: the 3D view's background (the palette's), the plots' and the panel's (egui's light
+/// theme), each the commonest colour of its area, and both cases' curves in their colours. A
+/// screenshot goes to target/e2e/firefox_offline.png.
+fn assert_colours_are_the_palettes(session: &support::webdriver::Session) {
+    let summary = settled_summary(session);
+    let png = session.screenshot();
+    std::fs::write(artifacts().join("firefox_offline.png"), &png).unwrap();
+    let image = image::load_from_memory(&png).unwrap().to_rgba8();
+    let (width, height) = page_size(session);
+    assert_eq!(
+        (f64::from(image.width()), f64::from(image.height())),
+        (width, height),
+        "a screenshot of the page at one pixel per CSS pixel"
+    );
+    let rect = |key: &str| -> [f64; 4] {
+        let r = summary[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key}: {summary}"));
+        std::array::from_fn(|i| r[i].as_f64().unwrap())
+    };
+    let view = rect("viewport_px");
+    let background = orthoglide::scene::palette::BACKGROUND;
+    let visuals = egui::Visuals::light();
+    let egui_colour = |colour: egui::Color32| [colour.r(), colour.g(), colour.b()];
+    // The plots' own background, and the parameters' panel left of the 3D view (the wide
+    // layout, which the window's 1400 px give).
+    let charts = rect("charts_px");
+    let controls = [0.0, view[1], view[0] - 4.0, view[3]];
+    assert!(
+        controls[2] > 200.0,
+        "the parameters beside the view: {view:?}"
+    );
+    for (what, area, expected) in [
+        (
+            "the 3D view's background",
+            view,
+            [background.r, background.g, background.b],
+        ),
+        (
+            "the plots' background",
+            charts,
+            egui_colour(visuals.extreme_bg_color),
+        ),
+        (
+            "the parameters' panel",
+            controls,
+            egui_colour(visuals.panel_fill),
+        ),
+    ] {
+        let colour = commonest_colour(&image, area);
+        let gap = (0..3)
+            .map(|c| colour[c].abs_diff(expected[c]))
+            .max()
+            .unwrap();
+        assert!(
+            gap <= 3,
+            "Firefox: {what} is {colour:?}, the palette's {expected:?}"
+        );
+    }
+    // Near-white hardly moves under a wrong gamma; the curves' mid-tones do (sRGB-encoded
+    // twice, 0x1F4E9C comes out as 0x6296CD). Each case's curve is drawn in its colour,
+    // so the charts hold runs of pixels of exactly that colour, give or take 3 levels.
+    for (case, colour) in orthoglide::scene::palette::CASES[..2].iter().enumerate() {
+        let expected = [colour.r, colour.g, colour.b];
+        let [x, y, w, h] = charts.map(|v| v.max(0.0) as u32);
+        let matching = (y..(y + h).min(image.height()))
+            .flat_map(|py| (x..(x + w).min(image.width())).map(move |px| (px, py)))
+            .filter(|&(px, py)| {
+                let pixel = image.get_pixel(px, py).0;
+                (0..3).all(|c| pixel[c].abs_diff(expected[c]) <= 3)
+            })
+            .count();
+        assert!(
+            matching >= 500,
+            "Firefox: {matching} pixels of case {}'s colour {expected:?} in the charts",
+            case + 1
+        );
+    }
+}
+
 #[test]
 fn the_offline_file_runs_from_disk_in_firefox() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
@@ -138,6 +236,7 @@ fn the_offline_file_runs_from_disk_in_firefox() {
     assert!(summary["message"].is_null(), "{}", summary["message"]);
     // Firefox's arithmetic gives the CLI's peaks, as Chromium's does.
     assert_peaks_match_cli(&summary);
+    assert_colours_are_the_palettes(&session);
     session.navigate(&format!("{file_url}?backend=webgl#to=0.02,0.03,-0.04"));
     let fragment = wait_until_running(&session);
     assert_eq!(vec3(&fragment["to"]), [0.02, 0.03, -0.04]);

@@ -7,6 +7,7 @@ use egui::{RichText, Vec2};
 
 use super::layout::{Layout, PRESENTATION_SMALL_TEXT_PT, css_rect};
 use super::quality::FULL;
+use super::quality::page_pixels::SWITCHED_PX_PER_CSS_PX;
 use super::refusal::Cause;
 use super::summary::HandlePositions;
 use super::view_keys::FoldingKey;
@@ -212,7 +213,24 @@ impl OrthoglideApp {
         // has travelled a few points, and full-quality frames meanwhile would stall it.
         let moving = self.view.playing || self.viewport.is_dragging() || pressed;
         let lowered_before = self.viewport.quality != FULL;
-        self.viewport.update_quality(interval_s, moving);
+        // Where the platform cannot draw fewer pixels than the screen has, as if it had one.
+        let px_per_css_px = ui
+            .ctx()
+            .input(|i| i.viewport().native_pixels_per_point)
+            .filter(|_| super::platform::CAN_DRAW_FEWER_PAGE_PIXELS)
+            .unwrap_or(1.0);
+        let counts =
+            self.view.playing && !self.record.is_recording() && super::platform::page_visible();
+        if let Some(fewer) = self
+            .viewport
+            .update_quality(interval_s, moving, counts, px_per_css_px)
+            && super::platform::draw_page_at(ui.ctx(), fewer)
+        {
+            self.viewport.page_pixels_switched(px_per_css_px);
+        }
+        if self.viewport.page_pixels_switched_from().is_some() {
+            super::platform::keep_page_at(ui.ctx(), SWITCHED_PX_PER_CSS_PX);
+        }
         if lowered_before && self.viewport.quality == FULL {
             let previous_frame_ms = self.telemetry.frame_ms.last();
             self.telemetry.full_quality_restored =

@@ -14,6 +14,8 @@ use super::telemetry::{RollingMean, median};
 use crate::render::MeshDetail;
 use crate::scene::build::PATH_SEGMENTS;
 
+pub(super) mod page_pixels;
+
 /// Path pieces in a lowered step: a quarter, still smooth on a moving picture.
 const LOWERED_PATH_SEGMENTS: usize = PATH_SEGMENTS / 4;
 
@@ -234,6 +236,13 @@ impl QualityControl {
             self.change_step(self.step - 1);
         }
         STEPS[self.step]
+    }
+
+    /// Whether motion is drawn at the lowest step it will take: the last one, or the one above
+    /// a step that did not pay, with no trial under way.
+    pub(super) fn at_lowest(&self) -> bool {
+        let may_lower = self.floor.is_none_or(|(floor, _)| self.step < floor);
+        self.trial.is_none() && (self.step + 1 == STEPS.len() || !may_lower)
     }
 
     /// The latest trial of each step down, best step first.

@@ -140,6 +140,12 @@ pub struct Summary {
     /// The latest try of each step down in render scale, with the median frame intervals before
     /// and at it: a step that does not make the frames faster is not kept.
     pub quality_trials: Vec<super::StepTrial>,
+    /// The device pixels per CSS pixel the page is drawn at: the screen's own, or 1 once it
+    /// switched to fewer.
+    pub page_pixels_per_css_px: f32,
+    /// The screen's device pixels per CSS pixel when the page switched to one per CSS pixel
+    /// (frames very slow with the 3D view at its lowest quality), if it has.
+    pub page_pixels_switched_from: Option<f32>,
     /// The time axis of the |F| chart, or of the one chart presentation shows (|F| or |M|), in
     /// CSS pixels (`left_x` etc. are CSS pixels here): where a click or a drag scrubs.
     pub chart_time_axis: Option<TimeAxis>,
@@ -287,6 +293,10 @@ impl OrthoglideApp {
                 crate::render::MeshDetail::Coarse => "coarse",
             },
             quality_trials: self.viewport.quality_trials(),
+            page_pixels_per_css_px: ctx
+                .input(|i| i.viewport().native_pixels_per_point)
+                .unwrap_or(1.0),
+            page_pixels_switched_from: self.viewport.page_pixels_switched_from(),
             kiosk_phase: self.kiosk.as_ref().map(|k| k.phase_name()),
             font_atlas_px: ctx.fonts(|fonts| fonts.font_image_size()),
         };

@@ -10,10 +10,13 @@ use super::handles::{
     GRAB_DISTANCE_PT, HandlesOnScreen, TOUCH_GRAB_DISTANCE_PT, add_handles, dragged_coordinate_m,
     handle_length_m,
 };
+use super::quality::page_pixels::PagePixels;
 use super::quality::{FULL, Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
 use crate::scene::{OrbitCamera, Scene, palette};
 use crate::ui::overlay;
+
+mod drawing_quality;
 
 /// Renderer state that lives in egui-wgpu's callback resources, as the paint callback needs it.
 pub struct ViewportResources {
@@ -147,6 +150,8 @@ pub(super) struct Viewport {
     control: QualityControl,
     /// How the scene is drawn this frame.
     pub(super) quality: Quality,
+    /// When the page draws fewer pixels than the screen has.
+    page_pixels: PagePixels,
     /// The frame (egui's count, not its passes) the view was first drawn in: the spare renderer
     /// waits for a later one.
     first_frame_nr: Option<u64>,
@@ -159,22 +164,13 @@ impl Default for Viewport {
             hovered_axis: None,
             control: QualityControl::default(),
             quality: FULL,
+            page_pixels: PagePixels::default(),
             first_frame_nr: None,
         }
     }
 }
 
 impl Viewport {
-    /// Chooses this frame's quality from the last frame's interval.
-    pub(super) fn update_quality(&mut self, interval_s: f64, moving: bool) {
-        self.quality = self.control.update(interval_s, moving);
-    }
-
-    /// The latest try of each step down in render scale.
-    pub(super) fn quality_trials(&self) -> Vec<super::StepTrial> {
-        self.control.trials().collect()
-    }
-
     /// Whether the user is dragging anything in the view.
     pub(super) fn is_dragging(&self) -> bool {
         self.drag.is_some()

@@ -215,18 +215,32 @@ impl<'a> Session<'a> {
 
     /// A PNG of the viewport.
     pub fn screenshot(&self) -> Vec<u8> {
-        let (driver, url) = self.chromedriver("screenshot");
-        let response = driver
-            .agent
-            .get(&format!("{url}/screenshot"))
-            .call()
-            .and_then(|mut r| r.body_mut().read_json::<Value>())
-            .expect("a screenshot");
+        self.try_screenshot()
+            .unwrap_or_else(|refusal| panic!("a screenshot, not {refusal}"))
+    }
+
+    /// A PNG of the viewport, or what the browser said instead (chromedriver gives up after
+    /// 10 s without a frame from the page, as a very slow software renderer can take).
+    pub fn try_screenshot(&self) -> Result<Vec<u8>, Value> {
+        let encoded = match &self.link {
+            Link::WebDriver { driver, url } => driver
+                .agent
+                .get(&format!("{url}/screenshot"))
+                .call()
+                .and_then(|mut r| r.body_mut().read_json::<Value>())
+                .expect("an answer to a screenshot")["value"]
+                .clone(),
+            // The same picture under Marionette's name: the page's viewport, not the window.
+            Link::Marionette(firefox) => firefox.command(
+                "WebDriver:TakeScreenshot",
+                json!({"full": false, "hash": false, "scroll": false}),
+            ),
+        };
         use base64::Engine;
-        let encoded = response["value"].as_str().expect("base64 PNG");
-        base64::engine::general_purpose::STANDARD
-            .decode(encoded)
-            .expect("valid base64")
+        let text = encoded.as_str().ok_or_else(|| encoded.clone())?;
+        Ok(base64::engine::general_purpose::STANDARD
+            .decode(text)
+            .expect("valid base64"))
     }
 
     /// Presses the primary button at `from`, moves through `steps` to `to`, releases (CSS px).

@@ -37,6 +37,22 @@ pub fn entry_time_ms() -> Option<f64> {
     None
 }
 
+/// Never asked for natively (`CAN_DRAW_FEWER_PAGE_PIXELS`); the window keeps its pixels.
+pub fn draw_page_at(_ctx: &egui::Context, _pixels_per_css_px: f32) -> bool {
+    false
+}
+
+/// A window keeps the screen's own pixels: natively the GPU (or lavapipe) draws them.
+pub const CAN_DRAW_FEWER_PAGE_PIXELS: bool = false;
+
+/// Nothing to keep natively.
+pub fn keep_page_at(_ctx: &egui::Context, _px_per_css_px: f32) {}
+
+/// A window that draws counts as seen (winit stops drawing a minimised one).
+pub fn page_visible() -> bool {
+    true
+}
+
 /// Full screen for presentation mode.
 pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
     ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));

@@ -81,6 +81,35 @@ fn where_the_view_costs_the_frame_every_step_down_pays_and_is_kept() {
     // trial before the next: one frame left out, then `TRIAL_FRAMES`.
     let first_at_half = qualities.iter().position(|q| *q == coarse(0.5));
     assert_eq!(first_at_half, Some(2 + 1 + TRIAL_FRAMES));
+    // At half the pixels with its trial over, nothing lower is left for the view.
+    assert!(control.at_lowest());
+}
+
+#[test]
+fn the_view_is_at_its_lowest_only_once_no_step_down_is_left_to_try() {
+    let mut control = QualityControl::default();
+    assert!(!control.at_lowest(), "full quality can step down");
+    let (mut interval_s, mut first_at_half, mut lowest_from) =
+        (VIEW_BOUND.frame_s(FULL), None, None);
+    for frame in 0..40 {
+        let quality = control.update(interval_s, true);
+        interval_s = VIEW_BOUND.frame_s(quality);
+        if quality == lowered(0.5) {
+            first_at_half.get_or_insert(frame);
+        }
+        if control.at_lowest() {
+            lowest_from.get_or_insert(frame);
+        } else {
+            assert!(
+                lowest_from.is_none(),
+                "at its lowest, then not, at frame {frame}"
+            );
+        }
+    }
+    // Half the pixels is the last step, but only once its trial (a frame left out, then
+    // `TRIAL_FRAMES`) has shown that it pays: until then it may still go back up.
+    let first_at_half = first_at_half.expect("half the pixels reached");
+    assert_eq!(lowest_from, Some(first_at_half + 1 + TRIAL_FRAMES));
 }
 
 #[test]
@@ -93,6 +122,9 @@ fn where_the_page_costs_the_frame_the_view_stays_sharp_until_a_retry_pays() {
     let trials: Vec<_> = control.trials().collect();
     assert_eq!(trials.len(), 1);
     assert_trial(trials[0], 0.75, 0.25, 0.2 + 0.05 * 0.5625, false);
+    // Back above the step that did not pay, which it will not try again for a while: as low as
+    // it goes.
+    assert!(control.at_lowest());
     let reverted_at = qualities.iter().rposition(|q| *q == lowered(0.75));
     let reverted_at = reverted_at.expect("three quarters was tried") + 1;
     // It holds for the retry's frames of motion, however slow they stay.

@@ -1,0 +1,262 @@
+//! End to end, screens with more than one device pixel per CSS pixel, as most laptops and every
+//! phone have: the page draws at the screen's own resolution, reports its layout in CSS
+//! pixels, and a drag moves the target as it does on a plain screen; where frames stay very
+//! slow with the 3D view at its lowest quality, the page switches to a pixel per CSS pixel and
+//! keeps its layout and its pointer. WebGL2 on SwiftShader; screenshots and figures go to
+//! target/e2e/.
+
+mod common;
+mod support;
+
+use serde_json::Value;
+use support::browser::{
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point,
+    set_page_size, settled_summary, vec3, wait_until_running, x_handle_grip,
+};
+use support::webdriver::{Driver, Session};
+
+/// One browser at a time: the machine has two cores.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// How far the x handle is dragged along its own direction on screen, in CSS pixels.
+const DRAG_CSS_PX: f64 = 60.0;
+
+/// Where one screen's drag took the target from and to, and its handles on the page (CSS px).
+struct Dragged {
+    from_m: [f64; 3],
+    to_m: [f64; 3],
+    handles_css_px: [[f64; 2]; 4],
+}
+
+fn rect(value: &Value) -> [f64; 4] {
+    let r = value
+        .as_array()
+        .unwrap_or_else(|| panic!("not a rectangle: {value}"));
+    std::array::from_fn(|i| r[i].as_f64().unwrap())
+}
+
+/// A WebGL2 browser session on a screen of `scale` device pixels per CSS pixel.
+fn dense_session<'a>(driver: &'a Driver, scale: f64, name: &str) -> Session<'a> {
+    let profile = common::scratch_dir(name);
+    let scale_flag = format!("--force-device-scale-factor={scale}");
+    let flags: Vec<&str> = WEBGL_FLAGS.iter().copied().chain([&*scale_flag]).collect();
+    driver.session(&flags, &profile)
+}
+
+/// The canvas's drawing buffer, its size in CSS pixels, and the page's `devicePixelRatio`.
+fn canvas(session: &Session) -> [f64; 5] {
+    let canvas = session.execute(
+        "const c = document.querySelector('canvas'); const r = c.getBoundingClientRect(); \
+         return [c.width, c.height, r.width, r.height, window.devicePixelRatio];",
+    );
+    std::array::from_fn(|i| canvas[i].as_f64().unwrap())
+}
+
+/// Keeps a screenshot as target/e2e/NAME.png where the browser gives one: at 3x a phone's page is
+/// 3 million pixels, and with the machine's two cores busy a frame can take longer than
+/// chromedriver waits for one.
+fn keep_screenshot(session: &Session, name: &str) {
+    match session.try_screenshot() {
+        Ok(png) => std::fs::write(artifacts().join(format!("{name}.png")), png).unwrap(),
+        Err(refusal) => eprintln!("{name}: no screenshot: {}", refusal["message"]),
+    }
+}
+
+/// The page's frames per second over the next `seconds`, by its own frame count and clock.
+fn frames_per_second(session: &Session, seconds: u64) -> f64 {
+    let read =
+        || session.execute("return [window.orthoglide.summary().frames, performance.now()];");
+    let first = read();
+    std::thread::sleep(std::time::Duration::from_secs(seconds));
+    let last = read();
+    let value = |v: &Value, i: usize| v[i].as_f64().unwrap();
+    (value(&last, 0) - value(&first, 0)) / (value(&last, 1) - value(&first, 1)) * 1e3
+}
+
+/// Whether a canvas holds `scale` pixels per CSS pixel each way (to the pixel).
+fn holds(canvas: [f64; 5], scale: f64) -> bool {
+    (canvas[0] - canvas[2] * scale).abs() <= 1.0 && (canvas[1] - canvas[3] * scale).abs() <= 1.0
+}
+
+/// Opens the app at `size` CSS pixels on a screen of `scale` device pixels per CSS pixel,
+/// checks its canvas and layout, drags the x handle and reports the move.
+fn drag_on(driver: &Driver, server: &Server, scale: f64, size: (u32, u32)) -> Dragged {
+    let name = format!("hidpi_{scale}x_{}x{}", size.0, size.1);
+    let session = dense_session(driver, scale, &name);
+    set_page_size(&session, size);
+    session.navigate(&format!("{}?backend=webgl", server.url));
+    wait_until_running(&session);
+    let before = settled_summary(&session);
+    keep_screenshot(&session, &name);
+
+    // The canvas holds a device pixel per device pixel: text and edges as sharp as the
+    // screen's own (a canvas at CSS resolution would be stretched and blurred).
+    let (width, height) = page_size(&session);
+    let canvas = canvas(&session);
+    assert_eq!(canvas[4], scale, "{name}: the page's devicePixelRatio");
+    assert!(holds(canvas, scale), "{name}: a canvas of {canvas:?}");
+    // The layout in CSS pixels: the 3D view on the page, every handle in the view.
+    let view = rect(&before["viewport_px"]);
+    assert!(
+        view[0] >= 0.0
+            && view[1] >= 0.0
+            && view[0] + view[2] <= width + 0.5
+            && view[1] + view[3] <= height + 0.5,
+        "{name}: the 3D view {view:?} on a {width}x{height} page"
+    );
+    for handle in ["origin", "x", "y", "z"] {
+        let [x, y] = point(&before["handles"][handle]);
+        assert!(
+            x >= view[0] && x <= view[0] + view[2] && y >= view[1] && y <= view[1] + view[3],
+            "{name}: handle {handle} at [{x}, {y}] outside the view {view:?}"
+        );
+    }
+
+    let (grab, direction) = x_handle_grip(&before);
+    let drop = [
+        grab[0] + direction[0] * DRAG_CSS_PX,
+        grab[1] + direction[1] * DRAG_CSS_PX,
+    ];
+    session.drag(grab, drop, 20);
+    let from_x_m = vec3(&before["to"])[0];
+    session.wait_for(
+        &format!("return window.orthoglide.summary().to[0] != {from_x_m};"),
+        std::time::Duration::from_secs(20),
+    );
+    // Read once the handles stand still: the first frame with a new target may be one of the
+    // drag's last, not its end.
+    let after = settled_summary(&session);
+    assert_no_console_errors(&session, &name);
+    Dragged {
+        from_m: vec3(&before["to"]),
+        to_m: vec3(&after["to"]),
+        handles_css_px: ["origin", "x", "y", "z"].map(|handle| point(&after["handles"][handle])),
+    }
+}
+
+#[test]
+fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    // A laptop's 2x screen and a phone's 3x, each against the same page at 1x: the layout is
+    // the same in CSS pixels, so the same gesture must ask for the same target and leave the
+    // handles in the same place. (A pointer read in device pixels would move the target two or
+    // three times as far, or the handles would be drawn off their place.)
+    for (size, scale) in [((1280, 800), 2.0), ((390, 844), 3.0)] {
+        let plain = drag_on(&driver, &server, 1.0, size);
+        let dense = drag_on(&driver, &server, scale, size);
+        assert!(
+            plain.to_m[0] > plain.from_m[0] + 0.01 && dense.from_m == plain.from_m,
+            "{size:?}: the drag along +x moved the target to {:?}",
+            plain.to_m
+        );
+        let moved_m = |d: &Dragged| d.to_m[0] - d.from_m[0];
+        assert!(
+            (moved_m(&dense) - moved_m(&plain)).abs() <= 0.01 * moved_m(&plain)
+                && dense.to_m[1..] == plain.to_m[1..],
+            "{size:?}: the same drag took the target to {:?} at {scale}x, {:?} at 1x",
+            dense.to_m,
+            plain.to_m
+        );
+        for (k, handle) in ["origin", "x", "y", "z"].iter().enumerate() {
+            let ([xd, yd], [xp, yp]) = (dense.handles_css_px[k], plain.handles_css_px[k]);
+            assert!(
+                (xd - xp).hypot(yd - yp) <= 1.0,
+                "{size:?}: handle {handle} at [{xd}, {yd}] at {scale}x, [{xp}, {yp}] at 1x"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_and_keeps_its_layout() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let name = "hidpi_switch_2x_1280x720";
+    let session = dense_session(&driver, 2.0, name);
+    set_page_size(&session, (1280, 720));
+    // Presentation playback of a 20 s motion: on SwiftShader at 2560x1440 device pixels about
+    // a frame a second, however low the 3D view's quality goes.
+    session.navigate(&format!(
+        "{}?backend=webgl&present=1&duration=20&t=0",
+        server.url
+    ));
+    wait_until_running(&session);
+    // The layout once settled (the first frames move the panels), still at the screen's pixels.
+    let before = settled_summary(&session);
+    assert_eq!(before["page_pixels_per_css_px"], 2.0, "{before}");
+    assert!(before["page_pixels_switched_from"].is_null(), "{before}");
+    let dense = canvas(&session);
+    assert!(holds(dense, 2.0), "{dense:?}");
+    // The frame rate at the screen's pixels, unless the switch came within the measurement.
+    let dense_fps = frames_per_second(&session, 6);
+    let still_dense =
+        session.execute("return window.orthoglide.summary().page_pixels_per_css_px == 2;");
+    let dense_fps = (still_dense == true).then_some(dense_fps);
+    let switched = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.page_pixels_switched_from != null && s.page_pixels_per_css_px == 1 \
+           && s.layout_settled ? s : null;",
+        std::time::Duration::from_secs(150),
+    );
+    assert_eq!(switched["page_pixels_switched_from"], 2.0);
+    // The 3D view stepped down first, as far as a step paid: a step in pixels was tried.
+    let trials = switched["quality_trials"].as_array().map_or(0, Vec::len);
+    assert!(trials > 0, "no step of the 3D view tried: {switched}");
+    let after = canvas(&session);
+    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
+    // The same layout in CSS pixels: the view and the chart where they were.
+    for key in ["viewport_px", "charts_px"] {
+        let (a, b) = (rect(&before[key]), rect(&switched[key]));
+        assert!(
+            (0..4).all(|i| (a[i] - b[i]).abs() <= 1.0),
+            "{key}: {a:?} before the switch, {b:?} after"
+        );
+    }
+    keep_screenshot(&session, name);
+    let switched_fps = frames_per_second(&session, 6);
+    // The pointer still lands where the page says things are: a drag in the chart from 5 s to
+    // 15 s of the 20 s motion scrubs to 15 s (a pixel is about 0.03 s of it).
+    let axis = &switched["chart_time_axis"];
+    let number = |key: &str| {
+        axis[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key}: {axis}"))
+    };
+    let x_at = |t: f64| {
+        number("left_x")
+            + (t - number("start_s")) / (number("end_s") - number("start_s"))
+                * (number("right_x") - number("left_x"))
+    };
+    let y = number("middle_y");
+    // Paused first (space): presentation's playback goes on from a scrubbed time.
+    session.press_key(" ");
+    session.wait_for(
+        "return window.orthoglide.summary().playing == false;",
+        std::time::Duration::from_secs(30),
+    );
+    session.drag([x_at(5.0), y], [x_at(15.0), y], 20);
+    let scrubbed = session.wait_for(
+        "const s = window.orthoglide.summary(); return Math.abs(s.time_s - 15) < 0.1 ? s : null;",
+        std::time::Duration::from_secs(30),
+    );
+    assert_eq!(
+        scrubbed["page_pixels_per_css_px"], 1.0,
+        "the switch is kept"
+    );
+    assert_no_console_errors(&session, name);
+    let figures = serde_json::json!({
+        "screen_pixels_per_css_px": 2.0,
+        "size_css_px": [1280, 720],
+        "presentation_playback_fps_before_the_switch": dense_fps,
+        "presentation_playback_fps_after_the_switch": switched_fps,
+        "render_scale_at_the_switch": switched["render_scale"],
+    });
+    std::fs::write(
+        artifacts().join("hidpi_figures.json"),
+        serde_json::to_string_pretty(&figures).unwrap(),
+    )
+    .unwrap();
+}
