@@ -4,7 +4,7 @@
 //!
 //! On a software renderer most of such a frame is the page's pixels, not the 3D view's: in
 //! presentation playback at 1280x720 on SwiftShader, 1.0 frames/s at two device pixels per CSS
-//! pixel against 4.0 at one, the view at half its pixels in both; the switch roughly doubled the
+//! pixel against 4.0 at one, the view at half its pixels in both; the switch roughly tripled the
 //! frames there (the browser still composites the screen's pixels). Text drawn at one pixel per
 //! CSS pixel and stretched is softer, which beats a demo at one frame a second. The switch is
 //! kept for the visit: the machine that needed it once needs it again, and each switch makes
