@@ -2,7 +2,8 @@
 //! phone have: the page draws at the screen's own resolution, reports its layout in CSS
 //! pixels, and a drag moves the target as it does on a plain screen; where frames stay very
 //! slow with the 3D view at its lowest quality, the page switches to a pixel per CSS pixel and
-//! keeps its layout and its pointer. WebGL2 on SwiftShader; screenshots and figures go to
+//! keeps its layout and its pointer, takes the screen's pixels back once the picture is still,
+//! and leaves them again when playback resumes. WebGL2 on SwiftShader; screenshots and figures go to
 //! target/e2e/.
 
 mod common;
@@ -10,7 +11,7 @@ mod support;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point,
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point, rect,
     set_page_size, settled_summary, vec3, wait_until_running, x_handle_grip,
 };
 use support::webdriver::{Driver, Session};
@@ -26,13 +27,6 @@ struct Dragged {
     from_m: [f64; 3],
     to_m: [f64; 3],
     handles_css_px: [[f64; 2]; 4],
-}
-
-fn rect(value: &Value) -> [f64; 4] {
-    let r = value
-        .as_array()
-        .unwrap_or_else(|| panic!("not a rectangle: {value}"));
-    std::array::from_fn(|i| r[i].as_f64().unwrap())
 }
 
 /// A WebGL2 browser session on a screen of `scale` device pixels per CSS pixel.
@@ -71,6 +65,18 @@ fn frames_per_second(session: &Session, seconds: u64) -> f64 {
     let last = read();
     let value = |v: &Value, i: usize| v[i].as_f64().unwrap();
     (value(&last, 0) - value(&first, 0)) / (value(&last, 1) - value(&first, 1)) * 1e3
+}
+
+/// The same layout in CSS pixels in two summaries: the view and the chart where they were, to
+/// the pixel.
+fn assert_same_layout(before: &serde_json::Value, after: &serde_json::Value, what: &str) {
+    for key in ["viewport_px", "charts_px"] {
+        let (a, b) = (rect(&before[key]), rect(&after[key]));
+        assert!(
+            (0..4).all(|i| (a[i] - b[i]).abs() <= 1.0),
+            "{key}: {a:?} before {what}, {b:?} after"
+        );
+    }
 }
 
 /// Whether a canvas holds `scale` pixels per CSS pixel each way (to the pixel).
@@ -184,8 +190,48 @@ fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
     open_checked(&driver, &server, 3.0, (390, 844));
 }
 
+/// After a switch, with the page paused: back at the screen's pixels once still, and at fewer
+/// again as soon as playback resumes; the layout as it was in `before` each time. The seconds
+/// each took, from the scrub's end as the test sees it and from the key.
+fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
+    // Still from there on: back at the screen's pixels two seconds after the release (the
+    // paused picture a lecturer talks over is as sharp as the screen), the layout as it was.
+    let released = std::time::Instant::now();
+    let sharp = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.page_pixels_per_css_px == 2 && s.layout_settled ? s : null;",
+        std::time::Duration::from_secs(60),
+    );
+    let restored_after_s = released.elapsed().as_secs_f64();
+    let restored = canvas(session);
+    assert!(
+        holds(restored, 2.0),
+        "the screen's pixels again: {restored:?}"
+    );
+    assert_eq!(sharp["page_pixels_switched_from"], 2.0, "{sharp}");
+    assert!(
+        (sharp["time_s"].as_f64().unwrap() - 15.0).abs() < 0.1,
+        "still at 15 s: {sharp}"
+    );
+    assert_same_layout(before, &sharp, "the restore");
+    keep_screenshot(session, "hidpi_switch_restored_2x_1280x720");
+    // Playback again: fewer pixels at once, without four slow frames first.
+    session.press_key(" ");
+    let played = std::time::Instant::now();
+    let fewer_again = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.playing && s.page_pixels_per_css_px == 1 ? s : null;",
+        std::time::Duration::from_secs(30),
+    );
+    let fewer_again_after_s = played.elapsed().as_secs_f64();
+    let again = canvas(session);
+    assert!(holds(again, 1.0), "a pixel per CSS pixel again: {again:?}");
+    assert_same_layout(before, &fewer_again, "the second switch");
+    (restored_after_s, fewer_again_after_s)
+}
+
 #[test]
-fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_and_keeps_its_layout() {
+fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_keeps_its_layout() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let server = Server::start(&dist());
     let driver = Driver::start();
@@ -222,14 +268,7 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_and_keeps_its_layout
     assert!(trials > 0, "no step of the 3D view tried: {switched}");
     let after = canvas(&session);
     assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
-    // The same layout in CSS pixels: the view and the chart where they were.
-    for key in ["viewport_px", "charts_px"] {
-        let (a, b) = (rect(&before[key]), rect(&switched[key]));
-        assert!(
-            (0..4).all(|i| (a[i] - b[i]).abs() <= 1.0),
-            "{key}: {a:?} before the switch, {b:?} after"
-        );
-    }
+    assert_same_layout(&before, &switched, "the switch");
     keep_screenshot(&session, name);
     let switched_fps = frames_per_second(&session, 6);
     // The pointer still lands where the page says things are: a drag in the chart from 5 s to
@@ -253,14 +292,11 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_and_keeps_its_layout
         std::time::Duration::from_secs(30),
     );
     session.drag([x_at(5.0), y], [x_at(15.0), y], 20);
-    let scrubbed = session.wait_for(
+    session.wait_for(
         "const s = window.orthoglide.summary(); return Math.abs(s.time_s - 15) < 0.1 ? s : null;",
         std::time::Duration::from_secs(30),
     );
-    assert_eq!(
-        scrubbed["page_pixels_per_css_px"], 1.0,
-        "the switch is kept"
-    );
+    let (restored_after_s, fewer_again_after_s) = back_and_forth(&session, &before);
     assert_no_console_errors(&session, name);
     let figures = serde_json::json!({
         "screen_pixels_per_css_px": 2.0,
@@ -268,6 +304,8 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_and_keeps_its_layout
         "presentation_playback_fps_before_the_switch": dense_fps,
         "presentation_playback_fps_after_the_switch": switched_fps,
         "render_scale_at_the_switch": switched["render_scale"],
+        "screen_pixels_back_after_release_s": restored_after_s,
+        "fewer_pixels_again_after_play_s": fewer_again_after_s,
     });
     std::fs::write(
         artifacts().join("hidpi_figures.json"),

@@ -11,17 +11,10 @@ use std::time::Duration;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point,
+    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point, rect,
     set_page_size, settled_summary, vec3, wait_until_running,
 };
 use support::webdriver::{Driver, Session};
-
-fn rect(value: &Value) -> [f64; 4] {
-    let a = value
-        .as_array()
-        .unwrap_or_else(|| panic!("not a rectangle: {value}"));
-    std::array::from_fn(|i| a[i].as_f64().unwrap())
-}
 
 fn inside(p: [f64; 2], r: [f64; 4]) -> bool {
     p[0] >= r[0] && p[0] <= r[0] + r[2] && p[1] >= r[1] && p[1] <= r[1] + r[3]

@@ -151,12 +151,7 @@ fn assert_colours_are_the_palettes(session: &support::webdriver::Session) {
         (width, height),
         "a screenshot of the page at one pixel per CSS pixel"
     );
-    let rect = |key: &str| -> [f64; 4] {
-        let r = summary[key]
-            .as_array()
-            .unwrap_or_else(|| panic!("{key}: {summary}"));
-        std::array::from_fn(|i| r[i].as_f64().unwrap())
-    };
+    let rect = |key: &str| support::browser::rect(&summary[key]);
     let view = rect("viewport_px");
     let background = orthoglide::scene::palette::BACKGROUND;
     let visuals = egui::Visuals::light();

@@ -6,8 +6,6 @@ use std::sync::Arc;
 use egui::{RichText, Vec2};
 
 use super::layout::{Layout, PRESENTATION_SMALL_TEXT_PT, css_rect};
-use super::quality::FULL;
-use super::quality::page_pixels::SWITCHED_PX_PER_CSS_PX;
 use super::refusal::Cause;
 use super::summary::HandlePositions;
 use super::view_keys::FoldingKey;
@@ -208,46 +206,7 @@ impl OrthoglideApp {
         if settled {
             self.screen.framed_for = Some(framing);
         }
-        let interval_s = self.telemetry.frame_interval_s.last();
-        // A press counts as motion from its first frame: a drag only starts once the pointer
-        // has travelled a few points, and full-quality frames meanwhile would stall it.
-        let moving = self.view.playing || self.viewport.is_dragging() || pressed;
-        let lowered_before = self.viewport.quality != FULL;
-        // Where the platform cannot draw fewer pixels than the screen has, as if it had one.
-        let px_per_css_px = ui
-            .ctx()
-            .input(|i| i.viewport().native_pixels_per_point)
-            .filter(|_| super::platform::CAN_DRAW_FEWER_PAGE_PIXELS)
-            .unwrap_or(1.0);
-        let counts =
-            self.view.playing && !self.record.is_recording() && super::platform::page_visible();
-        if let Some(fewer) = self
-            .viewport
-            .update_quality(interval_s, moving, counts, px_per_css_px)
-            && super::platform::draw_page_at(ui.ctx(), fewer)
-        {
-            self.viewport.page_pixels_switched(px_per_css_px);
-        }
-        if self.viewport.page_pixels_switched_from().is_some() {
-            super::platform::keep_page_at(ui.ctx(), SWITCHED_PX_PER_CSS_PX);
-        }
-        if lowered_before && self.viewport.quality == FULL {
-            let previous_frame_ms = self.telemetry.frame_ms.last();
-            self.telemetry.full_quality_restored =
-                self.telemetry
-                    .last_frame_time_s
-                    .map(|clock_s| super::summary::QualityRestored {
-                        frame_clock_s: clock_s,
-                        after_previous_frame_ms: interval_s * 1e3,
-                        previous_frame_ms,
-                    });
-        }
-        if self.viewport.quality != FULL && !pressed {
-            // Released (the drag ends in this very frame, at the drag's quality): the next frame
-            // must come to draw the still picture at full quality, whatever else asks for one.
-            // Not while pressed: a drag draws when the pointer moves, not every frame.
-            ui.ctx().request_repaint();
-        }
+        self.update_drawing_quality(ui.ctx(), pressed);
         let scene = self.scene();
         let legend = scene.clone();
         let target = self.settings.to_m;

@@ -5,6 +5,7 @@ mod bottom;
 mod buttons;
 mod central;
 mod controls;
+mod drawing_quality;
 mod fields;
 mod first_look;
 mod handles;

@@ -163,22 +163,30 @@ pub fn settled_summary(session: &Session) -> Value {
     panic!("the handles never settled: {}", previous["handles"]);
 }
 
-pub fn vec3(value: &Value) -> [f64; 3] {
-    let a = value
+/// A summary's array of `N` numbers: a vector, a point or a rectangle (`what`, for the panic).
+fn numbers<const N: usize>(value: &Value, what: &str) -> [f64; N] {
+    let array = value
         .as_array()
-        .unwrap_or_else(|| panic!("not a vector: {value}"));
-    [
-        a[0].as_f64().unwrap(),
-        a[1].as_f64().unwrap(),
-        a[2].as_f64().unwrap(),
-    ]
+        .filter(|a| a.len() == N)
+        .unwrap_or_else(|| panic!("not a {what}: {value}"));
+    std::array::from_fn(|i| {
+        array[i]
+            .as_f64()
+            .unwrap_or_else(|| panic!("not a {what}: {value}"))
+    })
+}
+
+pub fn vec3(value: &Value) -> [f64; 3] {
+    numbers(value, "vector")
 }
 
 pub fn point(value: &Value) -> [f64; 2] {
-    let a = value
-        .as_array()
-        .unwrap_or_else(|| panic!("not a point: {value}"));
-    [a[0].as_f64().unwrap(), a[1].as_f64().unwrap()]
+    numbers(value, "point")
+}
+
+/// A rectangle as the summary writes one: `[x, y, width, height]` in CSS pixels.
+pub fn rect(value: &Value) -> [f64; 4] {
+    numbers(value, "rectangle")
 }
 
 /// Where to grab the target's x handle (CSS px, 60 % along it) and its unit screen direction,

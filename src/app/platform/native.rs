@@ -37,16 +37,16 @@ pub fn entry_time_ms() -> Option<f64> {
     None
 }
 
-/// Never asked for natively (`CAN_DRAW_FEWER_PAGE_PIXELS`); the window keeps its pixels.
+/// A window keeps the screen's own pixels: natively the GPU (or lavapipe) draws them.
 pub fn draw_page_at(_ctx: &egui::Context, _pixels_per_css_px: f32) -> bool {
     false
 }
 
-/// A window keeps the screen's own pixels: natively the GPU (or lavapipe) draws them.
-pub const CAN_DRAW_FEWER_PAGE_PIXELS: bool = false;
+/// Nor does a window ever leave them.
+pub fn draw_page_at_screen(_ctx: &egui::Context) {}
 
 /// Nothing to keep natively.
-pub fn keep_page_at(_ctx: &egui::Context, _px_per_css_px: f32) {}
+pub fn keep_page_at_its_ratio(_ctx: &egui::Context) {}
 
 /// A window that draws counts as seen (winit stops drawing a minimised one).
 pub fn page_visible() -> bool {

@@ -2,7 +2,9 @@
 
 use wasm_bindgen::JsCast;
 
+mod page_pixels;
 mod recorder;
+pub use page_pixels::{draw_page_at, draw_page_at_screen, keep_page_at_its_ratio};
 pub use recorder::Recorder;
 
 fn window() -> Option<web_sys::Window> {
@@ -82,115 +84,11 @@ pub fn set_fullscreen(_ctx: &egui::Context, on: bool) {
     }
 }
 
-/// A page can be drawn at fewer pixels than the screen has (`draw_page_at`).
-pub const CAN_DRAW_FEWER_PAGE_PIXELS: bool = true;
-
 /// Whether the page is on screen: a hidden tab draws about once a second, whatever the machine.
 pub fn page_visible() -> bool {
     window()
         .and_then(|w| w.document())
         .is_some_and(|d| !d.hidden())
-}
-
-/// From the next frame on, draws the page at `px_per_css_px` device pixels per CSS pixel, fewer
-/// than the screen has (`quality::page_pixels` says when). Returns whether the switch was
-/// scheduled: it runs after this frame is painted, since a frame laid out at one scale and
-/// painted at another would show the page at twice its size for a frame.
-pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) -> bool {
-    after_this_frame(ctx, move || {
-        if page_visible()
-            && let Err(what) = switch_page_pixels(f64::from(px_per_css_px))
-        {
-            log::warn!("the page keeps the screen's pixels: {what}");
-        }
-    })
-}
-
-/// Puts the canvas back at `px_per_css_px` if something resized it: eframe's handler of a
-/// change of screen density scales the canvas by the new ratio over the one at start-up, and
-/// after the switch it reads the ratio set here, so moving the window to another screen would
-/// halve the canvas where no resize follows.
-pub fn keep_page_at(ctx: &egui::Context, px_per_css_px: f32) {
-    let Some(canvas) = page_canvas() else {
-        return;
-    };
-    let ratio = f64::from(px_per_css_px);
-    if canvas_size_at(&canvas, ratio) != (canvas.width(), canvas.height()) {
-        after_this_frame(ctx, move || {
-            let (width, height) = canvas_size_at(&canvas, ratio);
-            canvas.set_width(width);
-            canvas.set_height(height);
-        });
-    }
-}
-
-/// Runs `work` once this frame is painted, then asks for a frame.
-fn after_this_frame(ctx: &egui::Context, work: impl FnOnce() + 'static) -> bool {
-    let Some(window) = window() else {
-        return false;
-    };
-    let ctx = ctx.clone();
-    let callback = wasm_bindgen::closure::Closure::once_into_js(move || {
-        work();
-        ctx.request_repaint();
-    });
-    window
-        .set_timeout_with_callback(callback.unchecked_ref())
-        .is_ok()
-}
-
-fn page_canvas() -> Option<web_sys::HtmlCanvasElement> {
-    window()?
-        .document()?
-        .get_element_by_id(crate::web::CANVAS_ID)?
-        .dyn_into()
-        .ok()
-}
-
-/// The drawing buffer's size for `ratio` device pixels per CSS pixel of the canvas's box.
-fn canvas_size_at(canvas: &web_sys::HtmlCanvasElement, ratio: f64) -> (u32, u32) {
-    let device_px = |css_px: i32| (f64::from(css_px) * ratio).round() as u32;
-    (
-        device_px(canvas.client_width()),
-        device_px(canvas.client_height()),
-    )
-}
-
-/// eframe takes egui's scale from `window.devicePixelRatio` and the canvas's size from the
-/// device-pixel box the browser's resize observer reports, or, where a browser reports none,
-/// from the CSS box times `devicePixelRatio`; it reads the pointer in CSS pixels. With the
-/// ratio set to `ratio` and the device-pixel box gone, the canvas, egui's scale and the pointer
-/// agree at `ratio`, and the layout in CSS pixels stays as it is. Each step is checked before
-/// the next, so a failure leaves the page as it was (at worst without the device-pixel box,
-/// whose fallback gives the same canvas at the screen's own ratio).
-fn switch_page_pixels(ratio: f64) -> Result<(), &'static str> {
-    use js_sys::{Object, Reflect};
-    let window = window().ok_or("no window")?;
-    let canvas = page_canvas().ok_or("no canvas")?;
-    let window_object: &Object = window.as_ref();
-    let box_name = wasm_bindgen::JsValue::from_str("devicePixelContentBoxSize");
-    let prototype = Reflect::get(window_object, &"ResizeObserverEntry".into())
-        .and_then(|entry| Reflect::get(&entry, &"prototype".into()))
-        .ok()
-        .and_then(|prototype| prototype.dyn_into::<Object>().ok())
-        .ok_or("no ResizeObserverEntry")?;
-    let _ = Reflect::delete_property(&prototype, &box_name);
-    if Reflect::has(&prototype, &box_name) != Ok(false) {
-        return Err("the resize observer's device-pixel box stays");
-    }
-    let descriptor = Object::new();
-    let described = Reflect::set(&descriptor, &"value".into(), &ratio.into())
-        .and_then(|_| Reflect::set(&descriptor, &"configurable".into(), &true.into()));
-    if described != Ok(true)
-        || Reflect::define_property(window_object, &"devicePixelRatio".into(), &descriptor)
-            != Ok(true)
-    {
-        return Err("devicePixelRatio cannot be set");
-    }
-    let (width, height) = canvas_size_at(&canvas, ratio);
-    canvas.set_width(width);
-    canvas.set_height(height);
-    Ok(())
 }
 
 /// Saves bytes for the user as a browser download.

@@ -2,26 +2,35 @@
 //! pixels on a dense screen, both chosen from the frames before.
 
 use super::Viewport;
-use crate::app::quality::page_pixels::PageFrame;
+use crate::app::quality::page_pixels::{PageDensity, PageFrame};
 
 impl Viewport {
-    /// Chooses this frame's quality from the last frame's interval. On a page drawn at
-    /// `px_per_css_px`, in a frame that `counts` towards it (`PageFrame::counts`), returns the
-    /// fewer it should be drawn at from now on, if it should.
+    /// Chooses this frame's quality from the last frame's interval (`moving`: a frame of
+    /// motion), and the page's pixels from `page` (whose `interval_s` and `view_at_lowest` are
+    /// filled in here): returns the pixels the page should be drawn at from now on, on a frame
+    /// that changes them.
     pub(in crate::app) fn update_quality(
         &mut self,
         interval_s: f64,
         moving: bool,
-        counts: bool,
-        px_per_css_px: f32,
-    ) -> Option<f32> {
+        page: PageFrame,
+    ) -> Option<PageDensity> {
         self.quality = self.control.update(interval_s, moving);
         self.page_pixels.update(PageFrame {
             interval_s,
-            counts,
             view_at_lowest: self.control.at_lowest(),
-            px_per_css_px,
+            ..page
         })
+    }
+
+    /// How long until the page, still and drawn at fewer pixels than the screen has, is due
+    /// back at the screen's.
+    pub(in crate::app) fn page_pixels_restore_due_in_s(
+        &self,
+        now_s: f64,
+        px_per_css_px: f32,
+    ) -> Option<f64> {
+        self.page_pixels.restore_due_in_s(now_s, px_per_css_px)
     }
 
     /// Notes that the page now draws fewer pixels than a screen of `px_per_css_px` has.

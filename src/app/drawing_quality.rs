@@ -1,0 +1,67 @@
+//! The app's side of how each frame is drawn: the 3D view's quality and the page's pixels,
+//! chosen from the frames before and from what moves.
+
+use super::OrthoglideApp;
+use super::quality::FULL;
+use super::quality::page_pixels::{PageDensity, PageFrame};
+
+impl OrthoglideApp {
+    /// Chooses this frame's 3D quality and the page's pixels, notes a restored full quality,
+    /// and asks for the frames the choices need (`pressed`: a pointer is down).
+    pub(super) fn update_drawing_quality(&mut self, ctx: &egui::Context, pressed: bool) {
+        let interval_s = self.telemetry.frame_interval_s.last();
+        // A press counts as motion from its first frame: a drag only starts once the pointer
+        // has travelled a few points, and full-quality frames meanwhile would stall it.
+        let moving = self.view.playing || self.viewport.is_dragging() || pressed;
+        let lowered_before = self.viewport.quality != FULL;
+        let px_per_css_px = ctx
+            .input(|i| i.viewport().native_pixels_per_point)
+            .unwrap_or(1.0);
+        let visible = super::platform::page_visible();
+        let recording = self.record.is_recording();
+        let (now_s, dragging_anything) = ctx.input(|i| (i.time, i.pointer.is_decidedly_dragging()));
+        let page = PageFrame {
+            interval_s,
+            counts: self.view.playing && !recording && visible,
+            view_at_lowest: false,
+            px_per_css_px,
+            now_s,
+            moving: self.view.playing || self.viewport.is_dragging() || dragging_anything,
+            pressed,
+            may_change: visible && !recording,
+        };
+        match self.viewport.update_quality(interval_s, moving, page) {
+            Some(PageDensity::Fewer(fewer)) if super::platform::draw_page_at(ctx, fewer) => {
+                self.viewport.page_pixels_switched(px_per_css_px);
+            }
+            Some(PageDensity::Screen) => super::platform::draw_page_at_screen(ctx),
+            _ => {}
+        }
+        if self.viewport.page_pixels_switched_from().is_some() {
+            super::platform::keep_page_at_its_ratio(ctx);
+        }
+        if let Some(due_s) = self
+            .viewport
+            .page_pixels_restore_due_in_s(now_s, px_per_css_px)
+        {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(due_s));
+        }
+        if lowered_before && self.viewport.quality == FULL {
+            let previous_frame_ms = self.telemetry.frame_ms.last();
+            self.telemetry.full_quality_restored =
+                self.telemetry
+                    .last_frame_time_s
+                    .map(|clock_s| super::summary::QualityRestored {
+                        frame_clock_s: clock_s,
+                        after_previous_frame_ms: interval_s * 1e3,
+                        previous_frame_ms,
+                    });
+        }
+        if self.viewport.quality != FULL && !pressed {
+            // Released (the drag ends in this very frame, at the drag's quality): the next frame
+            // must come to draw the still picture at full quality, whatever else asks for one.
+            // Not while pressed: a drag draws when the pointer moves, not every frame.
+            ctx.request_repaint();
+        }
+    }
+}

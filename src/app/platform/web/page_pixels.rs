@@ -1,0 +1,161 @@
+//! The page drawn at fewer pixels than the screen has, and at the screen's again: what
+//! `quality::page_pixels` decides, done to the page that eframe draws.
+
+use std::cell::RefCell;
+
+use js_sys::{Object, Reflect};
+use wasm_bindgen::{JsCast, JsValue};
+
+use super::{page_visible, window};
+
+thread_local! {
+    /// `window.devicePixelRatio` as the browser defined it (its own property's descriptor, or
+    /// `undefined` where it had none), kept by the first switch for the way back.
+    static SCREEN_RATIO: RefCell<Option<JsValue>> = const { RefCell::new(None) };
+}
+
+/// The property eframe reads egui's scale from.
+const RATIO_NAME: &str = "devicePixelRatio";
+
+/// From the next frame on, draws the page at `px_per_css_px` device pixels per CSS pixel, fewer
+/// than the screen has (`quality::page_pixels` says when). Returns whether the switch was
+/// scheduled: it runs after this frame is painted, since a frame laid out at one scale and
+/// painted at another would show the page at twice its size for a frame.
+pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) -> bool {
+    after_this_frame(ctx, move || {
+        if page_visible()
+            && let Err(what) = switch_page_pixels(f64::from(px_per_css_px))
+        {
+            log::warn!("the page keeps the screen's pixels: {what}");
+        }
+    })
+}
+
+/// Draws the page at the screen's own pixels again from the next frame on, after `draw_page_at`:
+/// the screen's `devicePixelRatio` back, and the canvas at it.
+pub fn draw_page_at_screen(ctx: &egui::Context) {
+    after_this_frame(ctx, || {
+        if page_visible()
+            && let Err(what) = restore_page_pixels()
+        {
+            log::warn!("the page keeps its fewer pixels: {what}");
+        }
+    });
+}
+
+/// Puts the canvas back at the page's `devicePixelRatio` (the one set here, or the screen's
+/// again) if something resized it: eframe's handler of a change of screen density scales the
+/// canvas by the new ratio over the one at start-up, and after a switch it reads the ratio set
+/// here, so moving the window to another screen would halve the canvas where no resize follows.
+pub fn keep_page_at_its_ratio(ctx: &egui::Context) {
+    let (Some(canvas), Some(ratio)) = (page_canvas(), window().map(|w| w.device_pixel_ratio()))
+    else {
+        return;
+    };
+    if canvas_size_at(&canvas, ratio) != (canvas.width(), canvas.height()) {
+        after_this_frame(ctx, move || {
+            let (width, height) = canvas_size_at(&canvas, ratio);
+            canvas.set_width(width);
+            canvas.set_height(height);
+        });
+    }
+}
+
+/// Runs `work` once this frame is painted, then asks for a frame.
+fn after_this_frame(ctx: &egui::Context, work: impl FnOnce() + 'static) -> bool {
+    let Some(window) = window() else {
+        return false;
+    };
+    let ctx = ctx.clone();
+    let callback = wasm_bindgen::closure::Closure::once_into_js(move || {
+        work();
+        ctx.request_repaint();
+    });
+    window
+        .set_timeout_with_callback(callback.unchecked_ref())
+        .is_ok()
+}
+
+fn page_canvas() -> Option<web_sys::HtmlCanvasElement> {
+    window()?
+        .document()?
+        .get_element_by_id(crate::web::CANVAS_ID)?
+        .dyn_into()
+        .ok()
+}
+
+/// The drawing buffer's size for `ratio` device pixels per CSS pixel of the canvas's box.
+fn canvas_size_at(canvas: &web_sys::HtmlCanvasElement, ratio: f64) -> (u32, u32) {
+    let device_px = |css_px: i32| (f64::from(css_px) * ratio).round() as u32;
+    (
+        device_px(canvas.client_width()),
+        device_px(canvas.client_height()),
+    )
+}
+
+/// eframe takes egui's scale from `window.devicePixelRatio` and the canvas's size from the
+/// device-pixel box the browser's resize observer reports, or, where a browser reports none,
+/// from the CSS box times `devicePixelRatio`; it reads the pointer in CSS pixels. With the
+/// ratio set to `ratio` and the device-pixel box gone, the canvas, egui's scale and the pointer
+/// agree at `ratio`, and the layout in CSS pixels stays as it is. Each step is checked before
+/// the next, so a failure leaves the page as it was (at worst without the device-pixel box,
+/// whose fallback gives the same canvas at the screen's own ratio).
+fn switch_page_pixels(ratio: f64) -> Result<(), &'static str> {
+    let window = window().ok_or("no window")?;
+    let canvas = page_canvas().ok_or("no canvas")?;
+    let window_object: &Object = window.as_ref();
+    let box_name = JsValue::from_str("devicePixelContentBoxSize");
+    let prototype = Reflect::get(window_object, &"ResizeObserverEntry".into())
+        .and_then(|entry| Reflect::get(&entry, &"prototype".into()))
+        .ok()
+        .and_then(|prototype| prototype.dyn_into::<Object>().ok())
+        .ok_or("no ResizeObserverEntry")?;
+    let _ = Reflect::delete_property(&prototype, &box_name);
+    if Reflect::has(&prototype, &box_name) != Ok(false) {
+        return Err("the resize observer's device-pixel box stays");
+    }
+    SCREEN_RATIO.with(|screen| {
+        screen.borrow_mut().get_or_insert_with(|| {
+            Object::get_own_property_descriptor(window_object, &RATIO_NAME.into())
+        });
+    });
+    let descriptor = Object::new();
+    let described = Reflect::set(&descriptor, &"value".into(), &ratio.into())
+        .and_then(|_| Reflect::set(&descriptor, &"configurable".into(), &true.into()));
+    if described != Ok(true)
+        || Reflect::define_property(window_object, &RATIO_NAME.into(), &descriptor) != Ok(true)
+    {
+        return Err("devicePixelRatio cannot be set");
+    }
+    let (width, height) = canvas_size_at(&canvas, ratio);
+    canvas.set_width(width);
+    canvas.set_height(height);
+    Ok(())
+}
+
+/// Puts back the browser's own `window.devicePixelRatio`, which `switch_page_pixels` replaced,
+/// and the canvas at the ratio it gives. The resize observer's device-pixel box stays gone: its
+/// fallback, the CSS box times that ratio, gives the same canvas to the pixel.
+fn restore_page_pixels() -> Result<(), &'static str> {
+    let window = window().ok_or("no window")?;
+    let canvas = page_canvas().ok_or("no canvas")?;
+    let window_object: &Object = window.as_ref();
+    let original = SCREEN_RATIO
+        .with(|screen| screen.borrow().clone())
+        .ok_or("the page never switched")?;
+    let restored = match original.dyn_into::<Object>() {
+        Ok(descriptor) => {
+            Reflect::define_property(window_object, &RATIO_NAME.into(), &descriptor) == Ok(true)
+        }
+        // Inherited, not its own: removing the one set here uncovers it.
+        Err(_) => Reflect::delete_property(window_object, &RATIO_NAME.into()) == Ok(true),
+    };
+    let ratio = window.device_pixel_ratio();
+    if !restored || !ratio.is_finite() || ratio <= 0.0 {
+        return Err("the screen's devicePixelRatio cannot be put back");
+    }
+    let (width, height) = canvas_size_at(&canvas, ratio);
+    canvas.set_width(width);
+    canvas.set_height(height);
+    Ok(())
+}
