@@ -79,6 +79,12 @@ fn assert_same_layout(before: &serde_json::Value, after: &serde_json::Value, wha
     }
 }
 
+/// Whether the browser's resize observer reports the canvas's box in device pixels (the page
+/// removes it while it draws fewer pixels than the screen has).
+fn has_device_pixel_box(session: &Session) -> bool {
+    session.execute("return 'devicePixelContentBoxSize' in ResizeObserverEntry.prototype;") == true
+}
+
 /// Whether a canvas holds `scale` pixels per CSS pixel each way (to the pixel).
 fn holds(canvas: [f64; 5], scale: f64) -> bool {
     (canvas[0] - canvas[2] * scale).abs() <= 1.0 && (canvas[1] - canvas[3] * scale).abs() <= 1.0
@@ -194,8 +200,9 @@ fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
 /// again as soon as playback resumes; the layout as it was in `before` each time. The seconds
 /// each took, from the scrub's end as the test sees it and from the key.
 fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
-    // Still from there on: back at the screen's pixels two seconds after the release (the
-    // paused picture a lecturer talks over is as sharp as the screen), the layout as it was.
+    // Still from there on: back at the screen's pixels ten seconds after the release (the
+    // paused picture a lecturer talks over is as sharp as the screen), the layout as it was,
+    // with the browser's own device-pixel box for eframe's next resize.
     let released = std::time::Instant::now();
     let sharp = session.wait_for(
         "const s = window.orthoglide.summary(); \
@@ -214,6 +221,10 @@ fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
         "still at 15 s: {sharp}"
     );
     assert_same_layout(before, &sharp, "the restore");
+    assert!(
+        has_device_pixel_box(session),
+        "the device-pixel box is back"
+    );
     keep_screenshot(session, "hidpi_switch_restored_2x_1280x720");
     // Playback again: fewer pixels at once, without four slow frames first.
     session.press_key(" ");
@@ -227,6 +238,10 @@ fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
     let again = canvas(session);
     assert!(holds(again, 1.0), "a pixel per CSS pixel again: {again:?}");
     assert_same_layout(before, &fewer_again, "the second switch");
+    assert!(
+        !has_device_pixel_box(session),
+        "the device-pixel box is gone again"
+    );
     (restored_after_s, fewer_again_after_s)
 }
 
@@ -251,6 +266,10 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
     assert!(before["page_pixels_switched_from"].is_null(), "{before}");
     let dense = canvas(&session);
     assert!(holds(dense, 2.0), "{dense:?}");
+    assert!(
+        has_device_pixel_box(&session),
+        "Chromium reports the device-pixel box"
+    );
     // The frame rate at the screen's pixels, unless the switch came within the measurement.
     let dense_fps = frames_per_second(&session, 6);
     let still_dense =
@@ -268,6 +287,10 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
     assert!(trials > 0, "no step of the 3D view tried: {switched}");
     let after = canvas(&session);
     assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
+    assert!(
+        !has_device_pixel_box(&session),
+        "the device-pixel box is gone"
+    );
     assert_same_layout(&before, &switched, "the switch");
     keep_screenshot(&session, name);
     let switched_fps = frames_per_second(&session, 6);

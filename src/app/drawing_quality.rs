@@ -19,31 +19,33 @@ impl OrthoglideApp {
             .unwrap_or(1.0);
         let visible = super::platform::page_visible();
         let recording = self.record.is_recording();
-        let (now_s, dragging_anything) = ctx.input(|i| (i.time, i.pointer.is_decidedly_dragging()));
+        let at_fewer = super::platform::page_at_fewer_pixels();
+        let (now_s, input_moves) = ctx.input(|i| {
+            let moves = i.pointer.is_decidedly_dragging()
+                || i.smooth_scroll_delta != egui::Vec2::ZERO
+                || i.zoom_delta() != 1.0;
+            (i.time, moves)
+        });
         let page = PageFrame {
             interval_s,
             counts: self.view.playing && !recording && visible,
             view_at_lowest: false,
             px_per_css_px,
+            at_fewer,
             now_s,
-            moving: self.view.playing || self.viewport.is_dragging() || dragging_anything,
+            moving: self.view.playing || self.viewport.is_dragging() || input_moves,
             pressed,
             may_change: visible && !recording,
         };
         match self.viewport.update_quality(interval_s, moving, page) {
-            Some(PageDensity::Fewer(fewer)) if super::platform::draw_page_at(ctx, fewer) => {
-                self.viewport.page_pixels_switched(px_per_css_px);
-            }
+            Some(PageDensity::Fewer(fewer)) => super::platform::draw_page_at(ctx, fewer),
             Some(PageDensity::Screen) => super::platform::draw_page_at_screen(ctx),
-            _ => {}
+            None => {}
         }
-        if self.viewport.page_pixels_switched_from().is_some() {
+        if at_fewer {
             super::platform::keep_page_at_its_ratio(ctx);
         }
-        if let Some(due_s) = self
-            .viewport
-            .page_pixels_restore_due_in_s(now_s, px_per_css_px)
-        {
+        if let Some(due_s) = self.viewport.page_pixels_restore_due_in_s(now_s) {
             ctx.request_repaint_after(std::time::Duration::from_secs_f64(due_s));
         }
         if lowered_before && self.viewport.quality == FULL {

@@ -38,15 +38,18 @@ pub fn entry_time_ms() -> Option<f64> {
 }
 
 /// A window keeps the screen's own pixels: natively the GPU (or lavapipe) draws them.
-pub fn draw_page_at(_ctx: &egui::Context, _pixels_per_css_px: f32) -> bool {
-    false
-}
+pub fn draw_page_at(_ctx: &egui::Context, _pixels_per_css_px: f32) {}
 
 /// Nor does a window ever leave them.
 pub fn draw_page_at_screen(_ctx: &egui::Context) {}
 
 /// Nothing to keep natively.
 pub fn keep_page_at_its_ratio(_ctx: &egui::Context) {}
+
+/// So a window is never at fewer.
+pub fn page_at_fewer_pixels() -> bool {
+    false
+}
 
 /// A window that draws counts as seen (winit stops drawing a minimised one).
 pub fn page_visible() -> bool {

@@ -4,7 +4,9 @@ use wasm_bindgen::JsCast;
 
 mod page_pixels;
 mod recorder;
-pub use page_pixels::{draw_page_at, draw_page_at_screen, keep_page_at_its_ratio};
+pub use page_pixels::{
+    draw_page_at, draw_page_at_screen, keep_page_at_its_ratio, page_at_fewer_pixels,
+};
 pub use recorder::Recorder;
 
 fn window() -> Option<web_sys::Window> {

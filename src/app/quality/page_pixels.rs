@@ -46,14 +46,18 @@ pub(in crate::app) enum PageDensity {
 pub(in crate::app) struct PagePixels {
     slow_frames: u32,
     was_counted: bool,
-    /// The first switch was asked for (it is asked for once, whatever came of it).
-    asked: bool,
-    /// The screen's device pixels per CSS pixel when the page first switched, once it has.
+    /// The screen's device pixels per CSS pixel when the first switch was asked for (it is
+    /// asked for once, whatever came of it).
+    asked_from: Option<f32>,
+    /// The same, once the page has been seen drawn at fewer pixels.
     switched_from: Option<f32>,
     /// Since when the picture has been still (on the frame clock), while it is.
     still_since_s: Option<f64>,
-    /// The latest change asked for after the first, and when.
+    /// The latest change asked for, and when.
     last_asked: Option<(PageDensity, f64)>,
+    /// The latest frame's `at_fewer` and `may_change`, for `restore_due_in_s`.
+    at_fewer: bool,
+    may_change: bool,
 }
 
 /// What one frame tells the decision.
@@ -69,10 +73,14 @@ pub(in crate::app) struct PageFrame {
     pub view_at_lowest: bool,
     /// The device pixels per CSS pixel the page is drawn at now.
     pub px_per_css_px: f32,
+    /// The page is drawn at fewer pixels than the screen has, as the platform reports it (not
+    /// from the ratio: the screen's own may have changed since, with the window moved to
+    /// another screen or the browser zoomed).
+    pub at_fewer: bool,
     /// The frame clock.
     pub now_s: f64,
-    /// The picture moves: playback, or a drag of anything (a handle, the camera, the chart's
-    /// time, a slider).
+    /// The picture moves: playback, a drag of anything (a handle, the camera, the chart's
+    /// time, a slider), a scroll or a pinch.
     pub moving: bool,
     /// A pointer is down: a press that may become a drag keeps the pixels as they are.
     pub pressed: bool,
@@ -94,21 +102,24 @@ impl PagePixels {
         } else {
             Some(self.still_since_s.unwrap_or(frame.now_s))
         };
-        let Some(screen_px_per_css_px) = self.switched_from else {
+        (self.at_fewer, self.may_change) = (frame.at_fewer, frame.may_change);
+        if frame.at_fewer && self.switched_from.is_none() {
+            self.switched_from = self.asked_from;
+        }
+        if self.switched_from.is_none() {
             let dense = frame.px_per_css_px >= SWITCH_FROM_PX_PER_CSS_PX;
-            if !self.asked && dense && self.slow_frames >= SWITCH_AFTER_FRAMES {
-                self.asked = true;
+            if self.asked_from.is_none() && dense && self.slow_frames >= SWITCH_AFTER_FRAMES {
+                self.asked_from = Some(frame.px_per_css_px);
                 let change = PageDensity::Fewer(SWITCHED_PX_PER_CSS_PX);
                 self.last_asked = Some((change, frame.now_s));
                 return Some(change);
             }
             return None;
-        };
+        }
         if !frame.may_change {
             return None;
         }
-        let fewer_now = frame.px_per_css_px < screen_px_per_css_px;
-        let change = if fewer_now {
+        let change = if frame.at_fewer {
             let still_s = frame.now_s - self.still_since_s?;
             (still_s >= RESTORE_AFTER_STILL_S).then_some(PageDensity::Screen)?
         } else if frame.moving {
@@ -126,21 +137,17 @@ impl PagePixels {
         Some(change)
     }
 
-    /// Notes that the page first switched to fewer pixels than a screen of `px_per_css_px` has.
-    pub(in crate::app) fn switched(&mut self, px_per_css_px: f32) {
-        self.switched_from.get_or_insert(px_per_css_px);
-    }
-
     /// The screen's device pixels per CSS pixel when the page first switched to fewer, if it
     /// has.
     pub(in crate::app) fn switched_from(&self) -> Option<f32> {
         self.switched_from
     }
 
-    /// How long until a still picture drawn at fewer pixels is due back at the screen's, if it
-    /// is still and drawn at fewer; for a frame to come then.
-    pub(in crate::app) fn restore_due_in_s(&self, now_s: f64, px_per_css_px: f32) -> Option<f64> {
-        let fewer_now = px_per_css_px < self.switched_from?;
+    /// How long from `now_s` until a still picture drawn at fewer pixels is due back at the
+    /// screen's, as of the latest frame: for a frame to come then. `None` where none is due
+    /// (moving, at the screen's pixels, or not to be changed now).
+    pub(in crate::app) fn restore_due_in_s(&self, now_s: f64) -> Option<f64> {
+        self.switched_from?;
         let still_s = now_s - self.still_since_s?;
         // A restore asked for and not come waits its turn to be asked again.
         let again_in_s = match self.last_asked {
@@ -148,7 +155,7 @@ impl PagePixels {
             _ => 0.0,
         };
         let due_in_s = (RESTORE_AFTER_STILL_S - still_s).max(again_in_s);
-        fewer_now.then_some(due_in_s.max(0.0))
+        (self.at_fewer && self.may_change).then_some(due_in_s.max(0.0))
     }
 }
 
@@ -156,14 +163,14 @@ impl PagePixels {
 mod tests {
     use super::*;
 
-    /// A frame of playback (or not) at the lowest quality or not, a second after the one
-    /// before.
+    /// A frame of playback (or not) at the lowest quality or not, at the screen's pixels.
     fn frame(interval_s: f64, counts: bool, view_at_lowest: bool, ratio: f32) -> PageFrame {
         PageFrame {
             interval_s,
             counts,
             view_at_lowest,
             px_per_css_px: ratio,
+            at_fewer: false,
             now_s: 0.0,
             moving: counts,
             pressed: false,
@@ -191,13 +198,17 @@ mod tests {
             pixels.update(frame(1.0, true, true, 2.0)),
             Some(PageDensity::Fewer(1.0))
         );
-        // Still slow, and still dense as far as the screen goes: not asked again, whether or
-        // not the switch came off.
+        // The switch did not come off: still slow and dense, but not asked again, and not
+        // noted.
         assert_eq!(run(&mut pixels, 1.0, 20, 2.0), Vec::<f32>::new());
         assert_eq!(pixels.switched_from(), None, "noted only once it came off");
-        pixels.switched(2.0);
-        assert_eq!(pixels.switched_from(), Some(2.0));
-        pixels.switched(1.0);
+        // Once the page is seen at fewer pixels, the screen's ratio when it was asked is noted.
+        let switched = PageFrame {
+            px_per_css_px: 1.0,
+            at_fewer: true,
+            ..frame(1.0, true, true, 2.0)
+        };
+        assert_eq!(pixels.update(switched), None);
         assert_eq!(
             pixels.switched_from(),
             Some(2.0),
@@ -245,38 +256,44 @@ mod tests {
         }
     }
 
-    /// A page that switched from a 2x screen and is drawn at `ratio`, at `now_s`.
-    fn after_switch(now_s: f64, ratio: f32, moving: bool, pressed: bool) -> PageFrame {
+    /// A frame of a page that switched from a 2x screen, drawn at fewer pixels or not.
+    fn after_switch(now_s: f64, at_fewer: bool, moving: bool, pressed: bool) -> PageFrame {
         PageFrame {
             now_s,
             moving,
             pressed,
-            ..frame(0.05, false, true, ratio)
+            at_fewer,
+            px_per_css_px: if at_fewer { 1.0 } else { 2.0 },
+            ..frame(0.05, false, true, 2.0)
         }
     }
 
+    /// A page seen at fewer pixels after its first switch, at 0 s.
     fn switched_page() -> PagePixels {
         let mut pixels = PagePixels::default();
-        run(&mut pixels, 1.0, 5, 2.0);
-        pixels.switched(2.0);
+        assert_eq!(run(&mut pixels, 1.0, 5, 2.0), [1.0]);
+        assert_eq!(pixels.update(after_switch(0.0, true, true, false)), None);
+        assert_eq!(pixels.switched_from(), Some(2.0));
         pixels
     }
 
+    const STILL_S: f64 = RESTORE_AFTER_STILL_S;
+
     #[test]
     fn a_switched_page_takes_the_screens_pixels_back_once_still_and_leaves_them_when_moving() {
-        const STILL_S: f64 = RESTORE_AFTER_STILL_S;
         let mut pixels = switched_page();
-        // Playing at fewer pixels: nothing to change.
+        // Playing at fewer pixels: nothing to change, nothing due.
         for step in 0..20 {
             let now_s = 0.25 * f64::from(step);
-            assert_eq!(pixels.update(after_switch(now_s, 1.0, true, false)), None);
+            assert_eq!(pixels.update(after_switch(now_s, true, true, false)), None);
+            assert_eq!(pixels.restore_due_in_s(now_s), None);
         }
         // Paused at 5 s: still, but not yet for long enough.
         let paused_s = 5.0;
         for still_s in [0.0, 0.5, 1.0, STILL_S - 0.01] {
             let now_s = paused_s + still_s;
-            assert_eq!(pixels.update(after_switch(now_s, 1.0, false, false)), None);
-            let due_s = pixels.restore_due_in_s(now_s, 1.0).expect("due");
+            assert_eq!(pixels.update(after_switch(now_s, true, false, false)), None);
+            let due_s = pixels.restore_due_in_s(now_s).expect("due");
             assert!(
                 (due_s - (STILL_S - still_s)).abs() < 1e-9,
                 "{now_s}: {due_s}"
@@ -284,47 +301,44 @@ mod tests {
         }
         let restored_s = paused_s + STILL_S;
         assert_eq!(
-            pixels.update(after_switch(restored_s, 1.0, false, false)),
+            pixels.update(after_switch(restored_s, true, false, false)),
             Some(PageDensity::Screen)
         );
         // Not asked again while the change comes, nor due once it has.
+        let coming = after_switch(restored_s + 0.1, true, false, false);
+        assert_eq!(pixels.update(coming), None);
+        let come_s = restored_s + 1.0;
         assert_eq!(
-            pixels.update(after_switch(restored_s + 0.1, 1.0, false, false)),
+            pixels.update(after_switch(come_s, false, false, false)),
             None
         );
-        assert_eq!(
-            pixels.update(after_switch(restored_s + 1.0, 2.0, false, false)),
-            None
-        );
-        assert_eq!(pixels.restore_due_in_s(restored_s + 1.0, 2.0), None);
+        assert_eq!(pixels.restore_due_in_s(come_s), None);
         // A press alone (a click on a button) keeps the screen's pixels; a drag or playback
         // goes back to fewer at once, without four slow frames.
         let pressed_s = restored_s + 1.5;
         assert_eq!(
-            pixels.update(after_switch(pressed_s, 2.0, false, true)),
+            pixels.update(after_switch(pressed_s, false, false, true)),
             None
         );
         assert_eq!(
-            pixels.update(after_switch(pressed_s + 0.1, 2.0, true, true)),
+            pixels.update(after_switch(pressed_s + 0.1, false, true, true)),
             Some(PageDensity::Fewer(1.0))
         );
-        assert_eq!(
-            pixels.update(after_switch(pressed_s + 0.2, 2.0, true, true)),
-            None
-        );
+        let coming = after_switch(pressed_s + 0.2, false, true, true);
+        assert_eq!(pixels.update(coming), None);
         // Released: still from then on, back at the screen's pixels a still moment later.
         let released_s = pressed_s + 0.5;
         assert_eq!(
-            pixels.update(after_switch(released_s, 1.0, false, false)),
+            pixels.update(after_switch(released_s, true, false, false)),
             None
         );
         let almost_s = released_s + STILL_S - 0.1;
         assert_eq!(
-            pixels.update(after_switch(almost_s, 1.0, false, false)),
+            pixels.update(after_switch(almost_s, true, false, false)),
             None
         );
         assert_eq!(
-            pixels.update(after_switch(released_s + STILL_S, 1.0, false, false)),
+            pixels.update(after_switch(released_s + STILL_S, true, false, false)),
             Some(PageDensity::Screen)
         );
     }
@@ -335,23 +349,44 @@ mod tests {
         // Held down for minutes (a press that never became a drag): no restore.
         for step in 0..100 {
             let now_s = f64::from(step);
-            assert_eq!(pixels.update(after_switch(now_s, 1.0, false, true)), None);
-            assert_eq!(pixels.restore_due_in_s(now_s, 1.0), None);
+            assert_eq!(pixels.update(after_switch(now_s, true, false, true)), None);
+            assert_eq!(pixels.restore_due_in_s(now_s), None);
         }
-        // Still, but hidden or recording: neither way.
-        for (now_s, ratio, moving) in [(200.0, 1.0, false), (300.0, 2.0, true)] {
-            let frame = PageFrame {
-                may_change: false,
-                ..after_switch(now_s, ratio, moving, false)
-            };
-            assert_eq!(pixels.update(frame), None, "{now_s}");
+        // Released at 100 s, then still past the restore's time, but hidden or recording:
+        // nothing asked and no frame due, where the same frames on a page that may change ask
+        // for the screen's pixels.
+        let at_fewer_still = |now_s, may_change| PageFrame {
+            may_change,
+            ..after_switch(now_s, true, false, false)
+        };
+        let mut held = pixels.clone();
+        for (now_s, asked) in [
+            (100.0, None),
+            (100.0 + STILL_S + 1.0, Some(PageDensity::Screen)),
+        ] {
+            assert_eq!(pixels.update(at_fewer_still(now_s, true)), asked, "{now_s}");
+            assert_eq!(held.update(at_fewer_still(now_s, false)), None, "{now_s}");
+            assert_eq!(held.restore_due_in_s(now_s), None, "no frame loop: {now_s}");
         }
+        // Nor does playback there take the page to fewer pixels.
+        let mut held = switched_page();
+        let restored = PageFrame {
+            may_change: false,
+            ..after_switch(300.0, false, true, false)
+        };
+        assert_eq!(held.update(restored), None);
+        let mut free = switched_page();
+        let restored = after_switch(300.0, false, true, false);
+        assert_eq!(free.update(restored), Some(PageDensity::Fewer(1.0)));
         // A page that never switched never restores, however still.
         let mut pixels = PagePixels::default();
         for step in 0..10 {
             let now_s = 10.0 * f64::from(step);
-            assert_eq!(pixels.update(after_switch(now_s, 2.0, false, false)), None);
-            assert_eq!(pixels.update(after_switch(now_s, 1.0, false, false)), None);
+            assert_eq!(
+                pixels.update(after_switch(now_s, false, false, false)),
+                None
+            );
+            assert_eq!(pixels.restore_due_in_s(now_s), None);
         }
     }
 
@@ -360,20 +395,33 @@ mod tests {
         let mut pixels = switched_page();
         // The page stays at fewer pixels whatever is asked: the still picture's restore is
         // asked once it is due, then every two seconds, not on the frames between.
-        let first_s = RESTORE_AFTER_STILL_S;
-        let asked: Vec<f64> = (0..=(4.0 * (first_s + 5.0)) as u32)
+        let asked: Vec<f64> = (0..=(4.0 * (STILL_S + 5.0)) as u32)
             .map(|step| 0.25 * f64::from(step))
             .filter(|&now_s| {
                 pixels
-                    .update(after_switch(now_s, 1.0, false, false))
+                    .update(after_switch(now_s, true, false, false))
                     .is_some()
             })
             .collect();
-        assert_eq!(asked, [first_s, first_s + 2.0, first_s + 4.0]);
+        assert_eq!(asked, [STILL_S, STILL_S + 2.0, STILL_S + 4.0]);
         // A frame is asked for when the next try is due, not before (no frame loop).
-        let due_s = pixels
-            .restore_due_in_s(first_s + 5.0, 1.0)
-            .expect("still due");
+        let due_s = pixels.restore_due_in_s(STILL_S + 5.0).expect("still due");
         assert!((due_s - 1.0).abs() < 1e-9, "{due_s}");
+    }
+
+    #[test]
+    fn a_screen_whose_ratio_changed_is_not_asked_to_restore_once_restored() {
+        // Switched on a 2x screen, then moved to a 1x one and restored there: the page's
+        // ratio is below the one noted, but it is at the screen's pixels, and stays there.
+        let mut pixels = switched_page();
+        let on_plain_screen = |now_s| PageFrame {
+            px_per_css_px: 1.0,
+            ..after_switch(now_s, false, false, false)
+        };
+        for step in 0..100 {
+            let now_s = 1.0 + f64::from(step);
+            assert_eq!(pixels.update(on_plain_screen(now_s)), None, "{now_s}");
+            assert_eq!(pixels.restore_due_in_s(now_s), None, "{now_s}");
+        }
     }
 }

@@ -23,19 +23,10 @@ impl Viewport {
         })
     }
 
-    /// How long until the page, still and drawn at fewer pixels than the screen has, is due
-    /// back at the screen's.
-    pub(in crate::app) fn page_pixels_restore_due_in_s(
-        &self,
-        now_s: f64,
-        px_per_css_px: f32,
-    ) -> Option<f64> {
-        self.page_pixels.restore_due_in_s(now_s, px_per_css_px)
-    }
-
-    /// Notes that the page now draws fewer pixels than a screen of `px_per_css_px` has.
-    pub(in crate::app) fn page_pixels_switched(&mut self, px_per_css_px: f32) {
-        self.page_pixels.switched(px_per_css_px);
+    /// How long from `now_s` until the page, still and drawn at fewer pixels than the screen
+    /// has, is due back at the screen's.
+    pub(in crate::app) fn page_pixels_restore_due_in_s(&self, now_s: f64) -> Option<f64> {
+        self.page_pixels.restore_due_in_s(now_s)
     }
 
     /// The screen's device pixels per CSS pixel when the page switched to fewer, if it has.

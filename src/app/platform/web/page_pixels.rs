@@ -8,27 +8,51 @@ use wasm_bindgen::{JsCast, JsValue};
 
 use super::{page_visible, window};
 
+/// What the first switch replaced, kept for the way back: each property's own descriptor as
+/// the browser defined it, or `undefined` where it had none of its own.
+#[derive(Clone)]
+struct ScreenPixels {
+    /// `window.devicePixelRatio`.
+    ratio: JsValue,
+    /// `ResizeObserverEntry.prototype.devicePixelContentBoxSize`.
+    content_box: JsValue,
+}
+
 thread_local! {
-    /// `window.devicePixelRatio` as the browser defined it (its own property's descriptor, or
-    /// `undefined` where it had none), kept by the first switch for the way back.
-    static SCREEN_RATIO: RefCell<Option<JsValue>> = const { RefCell::new(None) };
+    static SCREEN_PIXELS: RefCell<Option<ScreenPixels>> = const { RefCell::new(None) };
 }
 
 /// The property eframe reads egui's scale from.
 const RATIO_NAME: &str = "devicePixelRatio";
+/// The resize observer's box in device pixels, which eframe sizes the canvas by where it has it.
+const CONTENT_BOX_NAME: &str = "devicePixelContentBoxSize";
+
+/// Whether the page is drawn at the ratio `draw_page_at` set, rather than the screen's: the
+/// window's `devicePixelRatio` is then a plain value of the page's own, where the browser's is
+/// a getter (or, in a browser that keeps it elsewhere, none at all).
+pub fn page_at_fewer_pixels() -> bool {
+    let Some(window) = window() else {
+        return false;
+    };
+    SCREEN_PIXELS.with(|screen| screen.borrow().is_some())
+        && Reflect::has(
+            &Object::get_own_property_descriptor(window.as_ref(), &RATIO_NAME.into()),
+            &"value".into(),
+        ) == Ok(true)
+}
 
 /// From the next frame on, draws the page at `px_per_css_px` device pixels per CSS pixel, fewer
-/// than the screen has (`quality::page_pixels` says when). Returns whether the switch was
-/// scheduled: it runs after this frame is painted, since a frame laid out at one scale and
-/// painted at another would show the page at twice its size for a frame.
-pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) -> bool {
+/// than the screen has (`quality::page_pixels` says when). It runs after this frame is painted,
+/// since a frame laid out at one scale and painted at another would show the page at twice its
+/// size for a frame; `page_at_fewer_pixels` tells whether it came off.
+pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) {
     after_this_frame(ctx, move || {
         if page_visible()
             && let Err(what) = switch_page_pixels(f64::from(px_per_css_px))
         {
             log::warn!("the page keeps the screen's pixels: {what}");
         }
-    })
+    });
 }
 
 /// Draws the page at the screen's own pixels again from the next frame on, after `draw_page_at`:
@@ -43,10 +67,10 @@ pub fn draw_page_at_screen(ctx: &egui::Context) {
     });
 }
 
-/// Puts the canvas back at the page's `devicePixelRatio` (the one set here, or the screen's
-/// again) if something resized it: eframe's handler of a change of screen density scales the
-/// canvas by the new ratio over the one at start-up, and after a switch it reads the ratio set
-/// here, so moving the window to another screen would halve the canvas where no resize follows.
+/// While the page is at fewer pixels, puts the canvas back at the `devicePixelRatio` set here
+/// if something resized it: eframe's handler of a change of screen density scales the canvas
+/// by the new ratio over the one at start-up, and after a switch it reads the ratio set here,
+/// so moving the window to another screen would halve the canvas where no resize follows.
 pub fn keep_page_at_its_ratio(ctx: &egui::Context) {
     let (Some(canvas), Some(ratio)) = (page_canvas(), window().map(|w| w.device_pixel_ratio()))
     else {
@@ -62,18 +86,21 @@ pub fn keep_page_at_its_ratio(ctx: &egui::Context) {
 }
 
 /// Runs `work` once this frame is painted, then asks for a frame.
-fn after_this_frame(ctx: &egui::Context, work: impl FnOnce() + 'static) -> bool {
+fn after_this_frame(ctx: &egui::Context, work: impl FnOnce() + 'static) {
     let Some(window) = window() else {
-        return false;
+        return;
     };
     let ctx = ctx.clone();
     let callback = wasm_bindgen::closure::Closure::once_into_js(move || {
         work();
         ctx.request_repaint();
     });
-    window
+    if window
         .set_timeout_with_callback(callback.unchecked_ref())
-        .is_ok()
+        .is_err()
+    {
+        log::warn!("no timer for a change of the page's pixels");
+    }
 }
 
 fn page_canvas() -> Option<web_sys::HtmlCanvasElement> {
@@ -93,32 +120,38 @@ fn canvas_size_at(canvas: &web_sys::HtmlCanvasElement, ratio: f64) -> (u32, u32)
     )
 }
 
+/// `ResizeObserverEntry.prototype`, where the device-pixel box is defined.
+fn resize_entry_prototype(window: &web_sys::Window) -> Result<Object, &'static str> {
+    Reflect::get(window.as_ref(), &"ResizeObserverEntry".into())
+        .and_then(|entry| Reflect::get(&entry, &"prototype".into()))
+        .ok()
+        .and_then(|prototype| prototype.dyn_into::<Object>().ok())
+        .ok_or("no ResizeObserverEntry")
+}
+
 /// eframe takes egui's scale from `window.devicePixelRatio` and the canvas's size from the
 /// device-pixel box the browser's resize observer reports, or, where a browser reports none,
 /// from the CSS box times `devicePixelRatio`; it reads the pointer in CSS pixels. With the
 /// ratio set to `ratio` and the device-pixel box gone, the canvas, egui's scale and the pointer
 /// agree at `ratio`, and the layout in CSS pixels stays as it is. Each step is checked before
 /// the next, so a failure leaves the page as it was (at worst without the device-pixel box,
-/// whose fallback gives the same canvas at the screen's own ratio).
+/// whose fallback gives the same canvas at the screen's own ratio, to a pixel).
 fn switch_page_pixels(ratio: f64) -> Result<(), &'static str> {
     let window = window().ok_or("no window")?;
     let canvas = page_canvas().ok_or("no canvas")?;
     let window_object: &Object = window.as_ref();
-    let box_name = JsValue::from_str("devicePixelContentBoxSize");
-    let prototype = Reflect::get(window_object, &"ResizeObserverEntry".into())
-        .and_then(|entry| Reflect::get(&entry, &"prototype".into()))
-        .ok()
-        .and_then(|prototype| prototype.dyn_into::<Object>().ok())
-        .ok_or("no ResizeObserverEntry")?;
+    let prototype = resize_entry_prototype(&window)?;
+    SCREEN_PIXELS.with(|screen| {
+        screen.borrow_mut().get_or_insert_with(|| ScreenPixels {
+            ratio: Object::get_own_property_descriptor(window_object, &RATIO_NAME.into()),
+            content_box: Object::get_own_property_descriptor(&prototype, &CONTENT_BOX_NAME.into()),
+        });
+    });
+    let box_name = JsValue::from_str(CONTENT_BOX_NAME);
     let _ = Reflect::delete_property(&prototype, &box_name);
     if Reflect::has(&prototype, &box_name) != Ok(false) {
         return Err("the resize observer's device-pixel box stays");
     }
-    SCREEN_RATIO.with(|screen| {
-        screen.borrow_mut().get_or_insert_with(|| {
-            Object::get_own_property_descriptor(window_object, &RATIO_NAME.into())
-        });
-    });
     let descriptor = Object::new();
     let described = Reflect::set(&descriptor, &"value".into(), &ratio.into())
         .and_then(|_| Reflect::set(&descriptor, &"configurable".into(), &true.into()));
@@ -133,26 +166,35 @@ fn switch_page_pixels(ratio: f64) -> Result<(), &'static str> {
     Ok(())
 }
 
-/// Puts back the browser's own `window.devicePixelRatio`, which `switch_page_pixels` replaced,
-/// and the canvas at the ratio it gives. The resize observer's device-pixel box stays gone: its
-/// fallback, the CSS box times that ratio, gives the same canvas to the pixel.
+/// Defines `name` on `object` as `original` describes it, or removes the one set here where
+/// the object had none of its own. Whether it came off.
+fn put_back(object: &Object, name: &str, original: &JsValue) -> bool {
+    match original.dyn_ref::<Object>() {
+        Some(descriptor) => Reflect::define_property(object, &name.into(), descriptor) == Ok(true),
+        None => Reflect::delete_property(object, &name.into()) == Ok(true),
+    }
+}
+
+/// Puts back what `switch_page_pixels` replaced, the browser's own `window.devicePixelRatio`
+/// and the resize observer's device-pixel box, and the canvas at the ratio the browser gives.
+/// (Sized here from the CSS box, the canvas may differ from the device-pixel box by a pixel at
+/// a ratio such as 1.5; eframe's next resize sizes it by that box again.)
 fn restore_page_pixels() -> Result<(), &'static str> {
     let window = window().ok_or("no window")?;
     let canvas = page_canvas().ok_or("no canvas")?;
-    let window_object: &Object = window.as_ref();
-    let original = SCREEN_RATIO
+    let prototype = resize_entry_prototype(&window)?;
+    let original = SCREEN_PIXELS
         .with(|screen| screen.borrow().clone())
         .ok_or("the page never switched")?;
-    let restored = match original.dyn_into::<Object>() {
-        Ok(descriptor) => {
-            Reflect::define_property(window_object, &RATIO_NAME.into(), &descriptor) == Ok(true)
-        }
-        // Inherited, not its own: removing the one set here uncovers it.
-        Err(_) => Reflect::delete_property(window_object, &RATIO_NAME.into()) == Ok(true),
-    };
-    let ratio = window.device_pixel_ratio();
-    if !restored || !ratio.is_finite() || ratio <= 0.0 {
+    if !put_back(window.as_ref(), RATIO_NAME, &original.ratio) {
         return Err("the screen's devicePixelRatio cannot be put back");
+    }
+    let ratio = window.device_pixel_ratio();
+    if !ratio.is_finite() || ratio <= 0.0 {
+        return Err("the screen's devicePixelRatio is not a ratio");
+    }
+    if !put_back(&prototype, CONTENT_BOX_NAME, &original.content_box) {
+        log::warn!("the resize observer's device-pixel box stays gone");
     }
     let (width, height) = canvas_size_at(&canvas, ratio);
     canvas.set_width(width);
