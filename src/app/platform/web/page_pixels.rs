@@ -111,13 +111,14 @@ fn page_canvas() -> Option<web_sys::HtmlCanvasElement> {
         .ok()
 }
 
-/// The drawing buffer's size for `ratio` device pixels per CSS pixel of the canvas's box.
+/// The drawing buffer's size for `ratio` device pixels per CSS pixel of the canvas's box, from
+/// the box's fractional size: a box 815.5 CSS pixels tall is 816 at one pixel per CSS pixel, as
+/// eframe rounds it, and 1631 at two, as the browser's device-pixel box has it (from the whole
+/// CSS pixels, 1632: egui then saw a screen half a point taller than it was).
 fn canvas_size_at(canvas: &web_sys::HtmlCanvasElement, ratio: f64) -> (u32, u32) {
-    let device_px = |css_px: i32| (f64::from(css_px) * ratio).round() as u32;
-    (
-        device_px(canvas.client_width()),
-        device_px(canvas.client_height()),
-    )
+    let css_box = canvas.get_bounding_client_rect();
+    let device_px = |css_px: f64| (css_px * ratio).round().max(0.0) as u32;
+    (device_px(css_box.width()), device_px(css_box.height()))
 }
 
 /// `ResizeObserverEntry.prototype`, where the device-pixel box is defined.
