@@ -3,17 +3,18 @@
 //! pixels, and a drag moves the target as it does on a plain screen; where frames stay very
 //! slow with the 3D view at its lowest quality, the page switches to a pixel per CSS pixel and
 //! keeps its layout and its pointer, takes the screen's pixels back once the picture is still,
-//! and leaves them again when playback resumes. WebGL2 on SwiftShader; screenshots and figures go to
-//! target/e2e/.
+//! and leaves them again when playback resumes; in Firefox at 2x as in Chromium. WebGL2 on
+//! SwiftShader (Chromium) and llvmpipe (Firefox); screenshots and figures go to target/e2e/.
 
 mod common;
 mod support;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point, rect,
-    set_page_size, settled_summary, vec3, wait_until_running, x_handle_grip,
+    Server, VirtualDisplay, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size,
+    point, rect, set_page_size, settled_summary, vec3, wait_until_running, x_handle_grip,
 };
+use support::marionette::Firefox;
 use support::webdriver::{Driver, Session};
 
 /// One browser at a time: the machine has two cores.
@@ -196,10 +197,11 @@ fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
     open_checked(&driver, &server, 3.0, (390, 844));
 }
 
-/// After a switch, with the page paused: back at the screen's pixels once still, and at fewer
-/// again as soon as playback resumes; the layout as it was in `before` each time. The seconds
-/// each took, from the scrub's end as the test sees it and from the key.
-fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
+/// After a switch, with the page paused at `paused_at_s` of the motion: back at the screen's
+/// pixels once still, and at fewer again as soon as playback resumes; the layout as it was in
+/// `before` each time, the restored page's screenshot as `name`. The seconds each took, from
+/// the call and from the key.
+fn back_and_forth(session: &Session, before: &Value, paused_at_s: f64, name: &str) -> (f64, f64) {
     // Still from there on: back at the screen's pixels ten seconds after the release (the
     // paused picture a lecturer talks over is as sharp as the screen), the layout as it was,
     // with the browser's own device-pixel box for eframe's next resize.
@@ -217,15 +219,15 @@ fn back_and_forth(session: &Session, before: &Value) -> (f64, f64) {
     );
     assert_eq!(sharp["page_pixels_switched_from"], 2.0, "{sharp}");
     assert!(
-        (sharp["time_s"].as_f64().unwrap() - 15.0).abs() < 0.1,
-        "still at 15 s: {sharp}"
+        (sharp["time_s"].as_f64().unwrap() - paused_at_s).abs() < 0.1,
+        "still at {paused_at_s} s: {sharp}"
     );
     assert_same_layout(before, &sharp, "the restore");
     assert!(
         has_device_pixel_box(session),
         "the device-pixel box is back"
     );
-    keep_screenshot(session, "hidpi_switch_restored_2x_1280x720");
+    keep_screenshot(session, name);
     // Playback again: fewer pixels at once, without four slow frames first.
     session.press_key(" ");
     let played = std::time::Instant::now();
@@ -319,7 +321,8 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
         "const s = window.orthoglide.summary(); return Math.abs(s.time_s - 15) < 0.1 ? s : null;",
         std::time::Duration::from_secs(30),
     );
-    let (restored_after_s, fewer_again_after_s) = back_and_forth(&session, &before);
+    let (restored_after_s, fewer_again_after_s) =
+        back_and_forth(&session, &before, 15.0, "hidpi_switch_restored_2x_1280x720");
     assert_no_console_errors(&session, name);
     let figures = serde_json::json!({
         "screen_pixels_per_css_px": 2.0,
@@ -335,4 +338,55 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
         serde_json::to_string_pretty(&figures).unwrap(),
     )
     .unwrap();
+}
+
+#[test]
+fn firefox_on_a_dense_screen_switches_to_fewer_and_back_as_chromium_does() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let display = VirtualDisplay::start();
+    let profile = common::scratch_dir("firefox_hidpi");
+    let firefox = Firefox::start_at_scale(&display.name, &profile, 2.0);
+    let session = firefox.session();
+    session.navigate(&format!(
+        "{}?backend=webgl&present=1&duration=20&t=0",
+        server.url
+    ));
+    wait_until_running(&session);
+    let before = settled_summary(&session);
+    assert_eq!(before["page_pixels_per_css_px"], 2.0, "{before}");
+    let dense = canvas(&session);
+    assert!(holds(dense, 2.0), "{dense:?}");
+    assert!(
+        has_device_pixel_box(&session),
+        "Firefox reports the device-pixel box"
+    );
+    // Firefox's WebGL on llvmpipe at 2x: a few frames a second, slow enough to switch.
+    let switched = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.page_pixels_switched_from == 2 && s.page_pixels_per_css_px == 1 \
+           && s.layout_settled ? s : null;",
+        std::time::Duration::from_secs(150),
+    );
+    let after = canvas(&session);
+    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
+    assert!(
+        !has_device_pixel_box(&session),
+        "the device-pixel box is gone"
+    );
+    assert_same_layout(&before, &switched, "the switch");
+    session.press_key(" ");
+    let paused = session.wait_for(
+        "const s = window.orthoglide.summary(); return s.playing == false ? s : null;",
+        std::time::Duration::from_secs(30),
+    );
+    let paused_at_s = paused["time_s"].as_f64().unwrap();
+    back_and_forth(&session, &before, paused_at_s, "firefox_restored_2x");
+    // Marionette has no console log; the page shows any failure in its status line.
+    let status = session
+        .execute("const s = document.getElementById('status'); return s ? s.className : '';");
+    assert!(
+        !status.as_str().unwrap_or_default().contains("error"),
+        "{status}"
+    );
 }

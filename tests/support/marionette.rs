@@ -45,7 +45,18 @@ impl Firefox {
     /// Firefox ESR in a window of `display` (e.g. `:99`; headless Firefox has no WebGL here),
     /// with a fresh profile in `profile`, and a Marionette session on it.
     pub fn start(display: &str, profile: &Path) -> Self {
-        std::fs::write(profile.join("user.js"), PREFERENCES).expect("the profile's user.js");
+        Self::start_at_scale(display, profile, 1.0)
+    }
+
+    /// The same, on a screen of `scale` device pixels per CSS pixel (Firefox's own
+    /// `layout.css.devPixelsPerPx`: a dense screen on a plain virtual display).
+    pub fn start_at_scale(display: &str, profile: &Path, scale: f64) -> Self {
+        let preferences = if scale == 1.0 {
+            PREFERENCES.to_owned()
+        } else {
+            format!("{PREFERENCES}user_pref(\"layout.css.devPixelsPerPx\", \"{scale:.1}\");\n")
+        };
+        std::fs::write(profile.join("user.js"), preferences).expect("the profile's user.js");
         let process = Command::new("firefox-esr")
             .args([
                 "--marionette",
