@@ -198,10 +198,9 @@ fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
 }
 
 /// After a switch, with the page paused at `paused_at_s` of the motion: back at the screen's
-/// pixels once still, and at fewer again as soon as playback resumes; the layout as it was in
-/// `before` each time, the restored page's screenshot as `name`. The seconds each took, from
-/// the call and from the key.
-fn back_and_forth(session: &Session, before: &Value, paused_at_s: f64, name: &str) -> (f64, f64) {
+/// pixels once still, the layout as it was in `before`, the restored page's screenshot as
+/// `name`. The seconds it took from the call.
+fn restored_when_still(session: &Session, before: &Value, paused_at_s: f64, name: &str) -> f64 {
     // Still from there on: back at the screen's pixels ten seconds after the release (the
     // paused picture a lecturer talks over is as sharp as the screen), the layout as it was,
     // with the browser's own device-pixel box for eframe's next resize.
@@ -228,23 +227,36 @@ fn back_and_forth(session: &Session, before: &Value, paused_at_s: f64, name: &st
         "the device-pixel box is back"
     );
     keep_screenshot(session, name);
-    // Playback again: fewer pixels at once, without four slow frames first.
-    session.press_key(" ");
-    let played = std::time::Instant::now();
-    let fewer_again = session.wait_for(
-        "const s = window.orthoglide.summary(); \
-         return s.playing && s.page_pixels_per_css_px == 1 ? s : null;",
-        std::time::Duration::from_secs(30),
-    );
-    let fewer_again_after_s = played.elapsed().as_secs_f64();
+    restored_after_s
+}
+
+/// A page at a pixel per CSS pixel again (`now`, its summary): the canvas, the device-pixel box
+/// gone, the layout as it was in `before`.
+fn assert_at_fewer_again(session: &Session, before: &Value, now: &Value) {
+    assert_eq!(now["page_pixels_per_css_px"], 1.0, "{now}");
     let again = canvas(session);
     assert!(holds(again, 1.0), "a pixel per CSS pixel again: {again:?}");
-    assert_same_layout(before, &fewer_again, "the second switch");
+    assert_same_layout(before, now, "the second switch");
     assert!(
         !has_device_pixel_box(session),
         "the device-pixel box is gone again"
     );
-    (restored_after_s, fewer_again_after_s)
+}
+
+/// Where the chart's middle line meets `t_s` of the motion, in CSS pixels, by the chart's time
+/// axis in `summary`.
+fn chart_point(summary: &Value, t_s: f64) -> [f64; 2] {
+    let axis = &summary["chart_time_axis"];
+    let number = |key: &str| {
+        axis[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key}: {axis}"))
+    };
+    let share = (t_s - number("start_s")) / (number("end_s") - number("start_s"));
+    [
+        number("left_x") + share * (number("right_x") - number("left_x")),
+        number("middle_y"),
+    ]
 }
 
 #[test]
@@ -298,31 +310,33 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
     let switched_fps = frames_per_second(&session, 6);
     // The pointer still lands where the page says things are: a drag in the chart from 5 s to
     // 15 s of the 20 s motion scrubs to 15 s (a pixel is about 0.03 s of it).
-    let axis = &switched["chart_time_axis"];
-    let number = |key: &str| {
-        axis[key]
-            .as_f64()
-            .unwrap_or_else(|| panic!("{key}: {axis}"))
-    };
-    let x_at = |t: f64| {
-        number("left_x")
-            + (t - number("start_s")) / (number("end_s") - number("start_s"))
-                * (number("right_x") - number("left_x"))
-    };
-    let y = number("middle_y");
     // Paused first (space): presentation's playback goes on from a scrubbed time.
     session.press_key(" ");
     session.wait_for(
         "return window.orthoglide.summary().playing == false;",
         std::time::Duration::from_secs(30),
     );
-    session.drag([x_at(5.0), y], [x_at(15.0), y], 20);
+    session.drag(
+        chart_point(&switched, 5.0),
+        chart_point(&switched, 15.0),
+        20,
+    );
     session.wait_for(
         "const s = window.orthoglide.summary(); return Math.abs(s.time_s - 15) < 0.1 ? s : null;",
         std::time::Duration::from_secs(30),
     );
-    let (restored_after_s, fewer_again_after_s) =
-        back_and_forth(&session, &before, 15.0, "hidpi_switch_restored_2x_1280x720");
+    let restored_after_s =
+        restored_when_still(&session, &before, 15.0, "hidpi_switch_restored_2x_1280x720");
+    // Playback again: fewer pixels at once, without four slow frames first.
+    session.press_key(" ");
+    let played = std::time::Instant::now();
+    let fewer_again = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.playing && s.page_pixels_per_css_px == 1 ? s : null;",
+        std::time::Duration::from_secs(30),
+    );
+    let fewer_again_after_s = played.elapsed().as_secs_f64();
+    assert_at_fewer_again(&session, &before, &fewer_again);
     assert_no_console_errors(&session, name);
     let figures = serde_json::json!({
         "screen_pixels_per_css_px": 2.0,
@@ -381,7 +395,21 @@ fn firefox_on_a_dense_screen_switches_to_fewer_and_back_as_chromium_does() {
         std::time::Duration::from_secs(30),
     );
     let paused_at_s = paused["time_s"].as_f64().unwrap();
-    back_and_forth(&session, &before, paused_at_s, "firefox_restored_2x");
+    restored_when_still(&session, &before, paused_at_s, "firefox_restored_2x");
+    // A drag in the chart from there to 5 s: fewer pixels from its first frames of motion on,
+    // and the time where the pointer let go, though the canvas changed under it.
+    let sharp = session.execute("return window.orthoglide.summary();");
+    session.drag(
+        chart_point(&sharp, paused_at_s),
+        chart_point(&sharp, 5.0),
+        80,
+    );
+    let scrubbed = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return Math.abs(s.time_s - 5) < 0.1 && s.layout_settled ? s : null;",
+        std::time::Duration::from_secs(30),
+    );
+    assert_at_fewer_again(&session, &before, &scrubbed);
     // Marionette has no console log; the page shows any failure in its status line.
     let status = session
         .execute("const s = document.getElementById('status'); return s ? s.className : '';");
