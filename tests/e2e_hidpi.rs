@@ -197,6 +197,47 @@ fn a_high_density_screen_draws_sharp_and_drags_as_a_plain_one() {
     open_checked(&driver, &server, 3.0, (390, 844));
 }
 
+/// Opens presentation playback of a 20 s motion on `browser`'s dense screen (2x) and returns
+/// its summary once its layout settled, checked to be at the screen's pixels.
+fn open_dense_presentation(session: &Session, server: &Server, browser: &str) -> Value {
+    session.navigate(&format!(
+        "{}?backend=webgl&present=1&duration=20&t=0",
+        server.url
+    ));
+    wait_until_running(session);
+    // The layout once settled (the first frames move the panels), still at the screen's pixels.
+    let before = settled_summary(session);
+    assert_eq!(before["page_pixels_per_css_px"], 2.0, "{browser}: {before}");
+    assert!(before["page_pixels_switched_from"].is_null(), "{before}");
+    let dense = canvas(session);
+    assert!(holds(dense, 2.0), "{browser}: {dense:?}");
+    assert!(
+        has_device_pixel_box(session),
+        "{browser} reports the device-pixel box"
+    );
+    before
+}
+
+/// Waits for the page to switch to a pixel per CSS pixel and checks it: the canvas, the
+/// device-pixel box gone, the layout as it was in `before`. The summary after the switch.
+fn switched_to_fewer(session: &Session, before: &Value) -> Value {
+    let switched = session.wait_for(
+        "const s = window.orthoglide.summary(); \
+         return s.page_pixels_switched_from != null && s.page_pixels_per_css_px == 1 \
+           && s.layout_settled ? s : null;",
+        std::time::Duration::from_secs(150),
+    );
+    assert_eq!(switched["page_pixels_switched_from"], 2.0, "{switched}");
+    let after = canvas(session);
+    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
+    assert!(
+        !has_device_pixel_box(session),
+        "the device-pixel box is gone"
+    );
+    assert_same_layout(before, &switched, "the switch");
+    switched
+}
+
 /// After a switch, with the page paused at `paused_at_s` of the motion: back at the screen's
 /// pixels once still, the layout as it was in `before`, the restored page's screenshot as
 /// `name`. The seconds it took from the call.
@@ -269,43 +310,16 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
     set_page_size(&session, (1280, 720));
     // Presentation playback of a 20 s motion: on SwiftShader at 2560x1440 device pixels about
     // a frame a second, however low the 3D view's quality goes.
-    session.navigate(&format!(
-        "{}?backend=webgl&present=1&duration=20&t=0",
-        server.url
-    ));
-    wait_until_running(&session);
-    // The layout once settled (the first frames move the panels), still at the screen's pixels.
-    let before = settled_summary(&session);
-    assert_eq!(before["page_pixels_per_css_px"], 2.0, "{before}");
-    assert!(before["page_pixels_switched_from"].is_null(), "{before}");
-    let dense = canvas(&session);
-    assert!(holds(dense, 2.0), "{dense:?}");
-    assert!(
-        has_device_pixel_box(&session),
-        "Chromium reports the device-pixel box"
-    );
+    let before = open_dense_presentation(&session, &server, "Chromium");
     // The frame rate at the screen's pixels, unless the switch came within the measurement.
     let dense_fps = frames_per_second(&session, 6);
     let still_dense =
         session.execute("return window.orthoglide.summary().page_pixels_per_css_px == 2;");
     let dense_fps = (still_dense == true).then_some(dense_fps);
-    let switched = session.wait_for(
-        "const s = window.orthoglide.summary(); \
-         return s.page_pixels_switched_from != null && s.page_pixels_per_css_px == 1 \
-           && s.layout_settled ? s : null;",
-        std::time::Duration::from_secs(150),
-    );
-    assert_eq!(switched["page_pixels_switched_from"], 2.0);
+    let switched = switched_to_fewer(&session, &before);
     // The 3D view stepped down first, as far as a step paid: a step in pixels was tried.
     let trials = switched["quality_trials"].as_array().map_or(0, Vec::len);
     assert!(trials > 0, "no step of the 3D view tried: {switched}");
-    let after = canvas(&session);
-    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
-    assert!(
-        !has_device_pixel_box(&session),
-        "the device-pixel box is gone"
-    );
-    assert_same_layout(&before, &switched, "the switch");
     keep_screenshot(&session, name);
     let switched_fps = frames_per_second(&session, 6);
     // The pointer still lands where the page says things are: a drag in the chart from 5 s to
@@ -362,33 +376,9 @@ fn firefox_on_a_dense_screen_switches_to_fewer_and_back_as_chromium_does() {
     let profile = common::scratch_dir("firefox_hidpi");
     let firefox = Firefox::start_at_scale(&display.name, &profile, 2.0);
     let session = firefox.session();
-    session.navigate(&format!(
-        "{}?backend=webgl&present=1&duration=20&t=0",
-        server.url
-    ));
-    wait_until_running(&session);
-    let before = settled_summary(&session);
-    assert_eq!(before["page_pixels_per_css_px"], 2.0, "{before}");
-    let dense = canvas(&session);
-    assert!(holds(dense, 2.0), "{dense:?}");
-    assert!(
-        has_device_pixel_box(&session),
-        "Firefox reports the device-pixel box"
-    );
+    let before = open_dense_presentation(&session, &server, "Firefox");
     // Firefox's WebGL on llvmpipe at 2x: a few frames a second, slow enough to switch.
-    let switched = session.wait_for(
-        "const s = window.orthoglide.summary(); \
-         return s.page_pixels_switched_from == 2 && s.page_pixels_per_css_px == 1 \
-           && s.layout_settled ? s : null;",
-        std::time::Duration::from_secs(150),
-    );
-    let after = canvas(&session);
-    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
-    assert!(
-        !has_device_pixel_box(&session),
-        "the device-pixel box is gone"
-    );
-    assert_same_layout(&before, &switched, "the switch");
+    switched_to_fewer(&session, &before);
     session.press_key(" ");
     let paused = session.wait_for(
         "const s = window.orthoglide.summary(); return s.playing == false ? s : null;",

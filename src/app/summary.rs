@@ -140,11 +140,11 @@ pub struct Summary {
     /// The latest try of each step down in render scale, with the median frame intervals before
     /// and at it: a step that does not make the frames faster is not kept.
     pub quality_trials: Vec<super::StepTrial>,
-    /// The device pixels per CSS pixel the page is drawn at: the screen's own, or 1 once it
-    /// switched to fewer.
+    /// The device pixels per CSS pixel the page is drawn at: the screen's own, or 1 while it
+    /// draws fewer (after its first switch, while anything moves).
     pub page_pixels_per_css_px: f32,
-    /// The screen's device pixels per CSS pixel when the page switched to one per CSS pixel
-    /// (frames very slow with the 3D view at its lowest quality), if it has.
+    /// The screen's device pixels per CSS pixel when the page first switched to one per CSS
+    /// pixel (frames very slow with the 3D view at its lowest quality), if it has.
     pub page_pixels_switched_from: Option<f32>,
     /// The time axis of the |F| chart, or of the one chart presentation shows (|F| or |M|), in
     /// CSS pixels (`left_x` etc. are CSS pixels here): where a click or a drag scrubs.
