@@ -6,6 +6,7 @@ use std::cell::RefCell;
 use js_sys::{Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 
+use super::recorder::canvas_recording;
 use super::{page_visible, window};
 
 /// What the first switch replaced, kept for the way back: each property's own descriptor as
@@ -44,10 +45,12 @@ pub fn page_at_fewer_pixels() -> bool {
 /// From the next frame on, draws the page at `px_per_css_px` device pixels per CSS pixel, fewer
 /// than the screen has (`quality::page_pixels` says when). It runs after this frame is painted,
 /// since a frame laid out at one scale and painted at another would show the page at twice its
-/// size for a frame; `page_at_fewer_pixels` tells whether it came off.
+/// size for a frame, and not if the page is hidden or recording by then;
+/// `page_at_fewer_pixels` tells whether it came off.
 pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) {
     after_this_frame(ctx, move || {
         if page_visible()
+            && !canvas_recording()
             && let Err(what) = switch_page_pixels(f64::from(px_per_css_px))
         {
             log::warn!("the page keeps the screen's pixels: {what}");
@@ -60,6 +63,7 @@ pub fn draw_page_at(ctx: &egui::Context, px_per_css_px: f32) {
 pub fn draw_page_at_screen(ctx: &egui::Context) {
     after_this_frame(ctx, || {
         if page_visible()
+            && !canvas_recording()
             && let Err(what) = restore_page_pixels()
         {
             log::warn!("the page keeps its fewer pixels: {what}");

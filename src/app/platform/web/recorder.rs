@@ -3,6 +3,23 @@
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::Closure;
 
+thread_local! {
+    /// The latest recording's recorder, for `canvas_recording`.
+    static LATEST: std::cell::RefCell<Option<web_sys::MediaRecorder>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Whether the canvas is being recorded now, by the browser's own state of the recorder: a
+/// change of the page's pixels scheduled before a recording began must not resize it halfway.
+pub(super) fn canvas_recording() -> bool {
+    LATEST.with(|latest| {
+        latest
+            .borrow()
+            .as_ref()
+            .is_some_and(|recorder| recorder.state() != web_sys::RecordingState::Inactive)
+    })
+}
+
 /// A recording in progress; `stop` ends it and the browser downloads the file.
 pub struct Recorder {
     recorder: web_sys::MediaRecorder,
@@ -77,6 +94,7 @@ impl Recorder {
         recorder
             .start_with_time_slice(TIME_SLICE_MS)
             .map_err(|_| "the recording did not start")?;
+        LATEST.with(|latest| *latest.borrow_mut() = Some(recorder.clone()));
         Ok(Self { recorder, started })
     }
 
