@@ -219,7 +219,8 @@ fn open_dense_presentation(session: &Session, server: &Server, browser: &str) ->
 }
 
 /// Waits for the page to switch to a pixel per CSS pixel and checks it: the canvas, the
-/// device-pixel box gone, the layout as it was in `before`. The summary after the switch.
+/// device-pixel box gone, the layout as it was in `before` (`assert_at_fewer`). The summary
+/// after the switch.
 fn switched_to_fewer(session: &Session, before: &Value) -> Value {
     let switched = session.wait_for(
         "const s = window.orthoglide.summary(); \
@@ -228,13 +229,7 @@ fn switched_to_fewer(session: &Session, before: &Value) -> Value {
         std::time::Duration::from_secs(150),
     );
     assert_eq!(switched["page_pixels_switched_from"], 2.0, "{switched}");
-    let after = canvas(session);
-    assert!(holds(after, 1.0), "a pixel per CSS pixel: {after:?}");
-    assert!(
-        !has_device_pixel_box(session),
-        "the device-pixel box is gone"
-    );
-    assert_same_layout(before, &switched, "the switch");
+    assert_at_fewer(session, before, &switched);
     switched
 }
 
@@ -271,16 +266,16 @@ fn restored_when_still(session: &Session, before: &Value, paused_at_s: f64, name
     restored_after_s
 }
 
-/// A page at a pixel per CSS pixel again (`now`, its summary): the canvas, the device-pixel box
-/// gone, the layout as it was in `before`.
-fn assert_at_fewer_again(session: &Session, before: &Value, now: &Value) {
+/// A page at a pixel per CSS pixel (`now`, its summary): the canvas, the device-pixel box gone,
+/// the layout as it was in `before`.
+fn assert_at_fewer(session: &Session, before: &Value, now: &Value) {
     assert_eq!(now["page_pixels_per_css_px"], 1.0, "{now}");
-    let again = canvas(session);
-    assert!(holds(again, 1.0), "a pixel per CSS pixel again: {again:?}");
-    assert_same_layout(before, now, "the second switch");
+    let fewer = canvas(session);
+    assert!(holds(fewer, 1.0), "a pixel per CSS pixel: {fewer:?}");
+    assert_same_layout(before, now, "a switch to fewer pixels");
     assert!(
         !has_device_pixel_box(session),
-        "the device-pixel box is gone again"
+        "the device-pixel box is gone"
     );
 }
 
@@ -350,7 +345,7 @@ fn a_dense_screen_too_slow_for_its_pixels_switches_to_fewer_while_moving_and_kee
         std::time::Duration::from_secs(30),
     );
     let fewer_again_after_s = played.elapsed().as_secs_f64();
-    assert_at_fewer_again(&session, &before, &fewer_again);
+    assert_at_fewer(&session, &before, &fewer_again);
     assert_no_console_errors(&session, name);
     let figures = serde_json::json!({
         "screen_pixels_per_css_px": 2.0,
@@ -399,7 +394,7 @@ fn firefox_on_a_dense_screen_switches_to_fewer_and_back_as_chromium_does() {
          return Math.abs(s.time_s - 5) < 0.1 && s.layout_settled ? s : null;",
         std::time::Duration::from_secs(30),
     );
-    assert_at_fewer_again(&session, &before, &scrubbed);
+    assert_at_fewer(&session, &before, &scrubbed);
     // Marionette has no console log; the page shows any failure in its status line.
     let status = session
         .execute("const s = document.getElementById('status'); return s ? s.className : '';");

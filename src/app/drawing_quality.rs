@@ -29,6 +29,7 @@ impl OrthoglideApp {
         let page = PageFrame {
             interval_s,
             counts: self.view.playing && !recording && visible,
+            // Filled in by `update_quality` once it has chosen this frame's step.
             view_at_lowest: false,
             px_per_css_px,
             at_fewer,
@@ -37,7 +38,7 @@ impl OrthoglideApp {
             pressed,
             may_change: visible && !recording,
         };
-        match self.viewport.update_quality(interval_s, moving, page) {
+        match self.viewport.update_quality(moving, page) {
             Some(PageDensity::Fewer(fewer)) => super::platform::draw_page_at(ctx, fewer),
             Some(PageDensity::Screen) => super::platform::draw_page_at_screen(ctx),
             None => {}

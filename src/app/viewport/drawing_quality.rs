@@ -5,19 +5,17 @@ use super::Viewport;
 use crate::app::quality::page_pixels::{PageDensity, PageFrame};
 
 impl Viewport {
-    /// Chooses this frame's quality from the last frame's interval (`moving`: a frame of
-    /// motion), and the page's pixels from `page` (whose `interval_s` and `view_at_lowest` are
-    /// filled in here): returns the pixels the page should be drawn at from now on, on a frame
-    /// that changes them.
+    /// Chooses this frame's quality from the last frame's interval (`page.interval_s`;
+    /// `moving`: a frame of motion for the 3D view), and the page's pixels from `page` (whose
+    /// `view_at_lowest` is filled in here, after the step is chosen): returns the pixels the
+    /// page should be drawn at from now on, on a frame that changes them.
     pub(in crate::app) fn update_quality(
         &mut self,
-        interval_s: f64,
         moving: bool,
         page: PageFrame,
     ) -> Option<PageDensity> {
-        self.quality = self.control.update(interval_s, moving);
+        self.quality = self.control.update(page.interval_s, moving);
         self.page_pixels.update(PageFrame {
-            interval_s,
             view_at_lowest: self.control.at_lowest(),
             ..page
         })
