@@ -21,6 +21,9 @@ const LIVE_RESOLUTION: usize = 25;
 const LIVE_SAMPLES: usize = 101;
 /// The slice covers the conditioned workspace and a little more.
 const LIVE_EXTENT_M: f64 = 0.15;
+/// What the payload panel's one-click example carries beyond the planned payload, in kg: about
+/// half the platform's mass, enough to show in the figures.
+const DEMO_PAYLOAD_KG: f64 = 0.5;
 /// Below this width (points) the target's figures go under the map rather than beside it.
 const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 
@@ -230,6 +233,26 @@ impl OrthoglideApp {
                 "The plan knows the payload, so the COM stays on its line. Set a carried \
                  payload other than the planned one to see what a plan that ignores it loses.",
             );
+            // One click for a lecture: a part the plan was not told about.
+            let range = param_table::spec(ParamId::Payload).range;
+            let demo_kg = if planned_kg + DEMO_PAYLOAD_KG <= range.high {
+                planned_kg + DEMO_PAYLOAD_KG
+            } else {
+                planned_kg - DEMO_PAYLOAD_KG
+            };
+            let label = format!(
+                "Carry {} kg, planned for {} kg",
+                super::fields::shown(demo_kg),
+                super::fields::shown(planned_kg)
+            );
+            if ui
+                .button(label)
+                .on_hover_text("Sets the carried payload; the plan stays made for the planned one")
+                .clicked()
+            {
+                let key = param_table::spec(ParamId::Payload).key;
+                self.propose(Cause::Field(key), |s| s.params.masses.payload_kg = demo_kg);
+            }
             return;
         }
         let informed = self.solution.force_reduction_percent(1);
@@ -237,8 +260,8 @@ impl OrthoglideApp {
         if let (Some(informed), Some(actual)) = (informed, actual) {
             ui.label(RichText::new(wording::reduction("peak force", actual).0).strong());
             ui.label(format!(
-                "with the plan made for {:.2} kg; a plan that knows the payload: {}",
-                self.map.planned_payload_kg,
+                "with the plan made for {} kg; a plan that knows the payload: {}",
+                super::fields::shown(self.map.planned_payload_kg),
                 wording::reduction("", informed).0.trim()
             ));
         }

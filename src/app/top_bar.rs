@@ -24,10 +24,13 @@ impl OrthoglideApp {
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
         let narrow = self.screen.layout == Layout::Narrow;
         ui.horizontal_wrapped(|ui| {
+            let phone_wide = ui.available_width() < FULL_TITLE_LEAST_WIDTH_PT;
+            // A phone presenting: its bar wrapped to two rows, 30 points of the view.
+            let presenting_on_a_phone = self.view.presentation && phone_wide;
             // The backend matters to whoever debugs a slow page, not to the audience: on hover.
             // A phone's bar has room for the short name only, and for one row of buttons; a
             // tablet's has room for the whole name.
-            let title = if narrow && ui.available_width() < FULL_TITLE_LEAST_WIDTH_PT {
+            let title = if (narrow || presenting_on_a_phone) && phone_wide {
                 "Orthoglide"
             } else {
                 "Orthoglide Balance Lab"
@@ -40,6 +43,10 @@ impl OrthoglideApp {
             ui.separator();
             if narrow {
                 self.narrow_bar(ui);
+                return;
+            }
+            if presenting_on_a_phone {
+                self.presenting_phone_bar(ui);
                 return;
             }
             self.presentation_toggle(ui);
@@ -79,10 +86,34 @@ impl OrthoglideApp {
         .on_hover_text("Presentation, recording, the camera's reset, and sharing");
     }
 
+    /// A phone's bar while presenting, in one row: the way out of presentation in sight, and
+    /// the recording and the camera's reset behind *More* (a recording keeps *Stop* in sight).
+    fn presenting_phone_bar(&mut self, ui: &mut egui::Ui) {
+        self.presentation_toggle(ui);
+        let recording = self.record.is_recording();
+        if recording {
+            self.record_control(ui);
+        }
+        ui.menu_button("More", |ui| {
+            if !recording {
+                self.record_control(ui);
+            }
+            self.reset_view_button(ui);
+        })
+        .response
+        .on_hover_text("Recording, and the camera's reset");
+    }
+
     fn presentation_toggle(&mut self, ui: &mut egui::Ui) {
         let presenting = self.view.presentation;
+        // Lit while presenting: the way out says so, as a lit button alone did not.
+        let hint = if presenting {
+            "Click or press Esc to leave presentation"
+        } else {
+            "Large type, looping playback, editing panels hidden, full screen"
+        };
         if toggle(ui, presenting, "Presentation")
-            .on_hover_text("Large type, looping playback, editing panels hidden, full screen")
+            .on_hover_text(hint)
             .clicked()
         {
             self.view.presentation = !presenting;

@@ -154,6 +154,9 @@ impl Chart {
         )
         .link_axis(egui::Id::unique("orthoglide time axis"), [true, false])
         .link_cursor(egui::Id::unique("orthoglide time cursor"), [true, false])
+        // The crosshair's vertical half shows where a click would scrub; its horizontal half
+        // would stay across the plot wherever a presenter leaves the mouse, read as a threshold.
+        .show_y(false)
         .allow_drag(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)

@@ -12,6 +12,7 @@ use crate::scene::palette;
 mod colour_bar;
 mod colours;
 mod legend;
+mod range_line;
 
 pub use colours::{ColourScale, MapQuantity, diverging, status_colour};
 
@@ -51,6 +52,13 @@ pub fn show(
             .size(font_px)
             .color(colour32(palette::TEXT)),
     );
+    if let Some(line) = range_line::range_line(&map.cells, quantity) {
+        ui.label(
+            egui::RichText::new(line)
+                .size(font_px)
+                .color(colour32(palette::TEXT)),
+        );
+    }
     let scale = ColourScale::of(map, quantity);
     let bar_width = colour_bar::width(ui, &scale, font_px);
     let margin = font_px * 2.6;

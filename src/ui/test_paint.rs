@@ -16,21 +16,9 @@ pub(super) struct PaintedWord {
 pub(super) fn painted_words(
     size: Vec2,
     frames: usize,
-    mut draw: impl FnMut(&mut egui::Ui),
+    draw: impl FnMut(&mut egui::Ui),
 ) -> Vec<PaintedWord> {
-    let ctx = egui::Context::default();
-    super::install_fonts(&ctx);
-    let input = egui::RawInput {
-        screen_rect: Some(Rect::from_min_size(Pos2::ZERO, size)),
-        ..Default::default()
-    };
-    let mut output = egui::FullOutput::default();
-    for _ in 0..frames.max(1) {
-        output = ctx.run_ui(input.clone(), &mut draw);
-        // No renderer takes the font atlas here.
-        output.textures_delta.clear();
-    }
-    output
+    painted(size, frames, None, draw)
         .shapes
         .iter()
         .filter_map(|clipped| match &clipped.shape {
@@ -42,4 +30,49 @@ pub(super) fn painted_words(
             _ => None,
         })
         .collect()
+}
+
+/// Every straight line segment egui painted in the last of `frames` frames, with the pointer
+/// resting at `pointer` from the first (hovering, no button down).
+pub(super) fn painted_segments(
+    size: Vec2,
+    frames: usize,
+    pointer: Pos2,
+    draw: impl FnMut(&mut egui::Ui),
+) -> Vec<[Pos2; 2]> {
+    painted(size, frames, Some(pointer), draw)
+        .shapes
+        .iter()
+        .filter_map(|clipped| match &clipped.shape {
+            egui::Shape::LineSegment { points, .. } => Some(*points),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The output of the last of `frames` frames of `draw`, with the app's fonts, in a window
+/// `size` points large, the pointer resting at `pointer` where one is given.
+fn painted(
+    size: Vec2,
+    frames: usize,
+    pointer: Option<Pos2>,
+    mut draw: impl FnMut(&mut egui::Ui),
+) -> egui::FullOutput {
+    let ctx = egui::Context::default();
+    super::install_fonts(&ctx);
+    let input = egui::RawInput {
+        screen_rect: Some(Rect::from_min_size(Pos2::ZERO, size)),
+        ..Default::default()
+    };
+    let mut output = egui::FullOutput::default();
+    for frame in 0..frames.max(1) {
+        let mut input = input.clone();
+        if let Some(pointer) = pointer.filter(|_| frame == 0) {
+            input.events.push(egui::Event::PointerMoved(pointer));
+        }
+        output = ctx.run_ui(input, &mut draw);
+        // No renderer takes the font atlas here.
+        output.textures_delta.clear();
+    }
+    output
 }

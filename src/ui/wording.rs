@@ -3,7 +3,7 @@
 use crate::scene::{Colour, palette};
 
 /// Below this a change is shown as none: figures printed to 0.1 % would otherwise read "-0.0 %".
-const UNCHANGED_PERCENT: f64 = 0.05;
+pub(crate) const UNCHANGED_PERCENT: f64 = 0.05;
 
 /// Which way a change in % goes, with its size: the one rule every wording here tells it by.
 enum Way {

@@ -411,3 +411,40 @@ fn the_map_tabs_payload_reads_as_the_robot_panels() {
         .collect::<Vec<_>>();
     assert_eq!(carried, ["0.125 kg", "0 kg"], "{carried:?}");
 }
+
+#[test]
+fn one_click_shows_what_a_plan_that_ignores_the_payload_loses() {
+    let mut harness = sized_harness("tab=map", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    harness
+        .get_by_label("Carry 0.5 kg, planned for 0 kg")
+        .click();
+    harness.run_steps(4);
+    // The robot carries the payload; the plan is still made for none.
+    assert_eq!(harness.state().settings().params.masses.payload_kg, 0.5);
+    assert!(
+        harness
+            .query_by_label("Carry 0.5 kg, planned for 0 kg")
+            .is_none()
+    );
+    // AccessKit keeps a label's text as its value.
+    let labels: Vec<String> = harness
+        .get_all_by_role(Role::Label)
+        .filter_map(|node| node.value())
+        .collect();
+    assert!(
+        labels
+            .iter()
+            .any(|text| text.starts_with("with the plan made for 0 kg;")),
+        "{labels:?}"
+    );
+    // Planned for the bare robot, the carrying robot's COM leaves the line: by a tenth of a
+    // millimetre, not by the solver's 1e-12 m.
+    let strays_mm = labels
+        .iter()
+        .find_map(|text| text.split("strays up to ").nth(1))
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|number| number.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("no deviation in {labels:?}"));
+    assert!(strays_mm > 0.01, "{strays_mm} mm");
+}

@@ -162,3 +162,42 @@ fn a_kiosk_charts_the_force_whatever_its_link_or_a_visitor_asks() {
     harness.get_by_label("|F| now:");
     assert!(harness.query_by_label("|M| now:").is_none());
 }
+
+#[test]
+fn the_lit_presentation_button_says_how_to_leave() {
+    let sink = orthoglide::app::SummarySink::default();
+    let mut harness = super::sized_harness("present=1", super::SIZE, Some(sink.clone()));
+    harness.run_steps(4);
+    harness.get_by_label("Presentation").hover();
+    // egui waits a moment before it shows a tooltip.
+    for _ in 0..4 {
+        harness.step();
+        std::thread::sleep(std::time::Duration::from_millis(150));
+    }
+    harness.run_steps(2);
+    harness.get_by_label_contains("press Esc to leave presentation");
+    harness.get_by_label("Presentation").click();
+    harness.run_steps(4);
+    assert_eq!(super::summary(&sink)["presentation"], false);
+}
+
+#[test]
+fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
+    let mut harness = super::sized_harness("present=1", (390.0, 844.0), None);
+    harness.run_steps(6);
+    let toggle = harness.get_by_label("Presentation").rect();
+    let more = harness.get_by_label("More").rect();
+    let title = harness.get_by_label("Orthoglide").rect();
+    // One row: every item of the bar shares the title's line, inside the window.
+    for (name, rect) in [("Presentation", toggle), ("More", more)] {
+        assert!(
+            (rect.center().y - title.center().y).abs() < 4.0 && rect.right() <= 390.5,
+            "{name} at {rect:?}, the title at {title:?}"
+        );
+    }
+    assert!(harness.query_by_label("Record").is_none());
+    harness.get_by_label("More").click();
+    harness.run_steps(2);
+    harness.get_by_label("Record");
+    harness.get_by_label("Reset view");
+}

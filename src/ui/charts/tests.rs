@@ -193,3 +193,61 @@ fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
         assert!(frames[0].width() != frames[1].width(), "{frames:?}");
     }
 }
+
+/// The force chart's plot frame and the line segments it paints with the pointer resting at
+/// `pointer`.
+fn force_chart_segments(window: egui::Vec2, pointer: egui::Pos2) -> (Rect, Vec<[egui::Pos2; 2]>) {
+    let comparison = paper_motion_over(1.0);
+    let cases = case_series(&comparison);
+    let mut frame = Rect::NOTHING;
+    let segments = crate::ui::test_paint::painted_segments(window, 3, pointer, |ui| {
+        let axis = Chart::new(ChartKind::ForceMagnitude)
+            .without_legend()
+            .cursor(0.5)
+            .height(190.0)
+            .scrubbable()
+            .show(ui, &cases)
+            .time_axis;
+        let half_height = 0.5 * axis.plot_height;
+        frame = Rect::from_x_y_ranges(
+            axis.left_x..=axis.right_x,
+            axis.middle_y - half_height..=axis.middle_y + half_height,
+        );
+    });
+    (frame, segments)
+}
+
+#[test]
+fn a_resting_pointer_marks_where_a_click_scrubs_and_draws_no_level_across_the_plot() {
+    // A presenter leaves the mouse on the chart: egui_plot's crosshair would add a line across
+    // the plot at the pointer's height, which an audience reads as a threshold.
+    let window = vec2(400.0, 300.0);
+    let (frame, untouched) = force_chart_segments(window, egui::pos2(window.x - 1.0, 1.0));
+    // A quarter of the way in, near the top: off the cursor at 0.5 s and above the curves (at
+    // most 1.934 N under the plot's headroom) by more than egui's interaction radius.
+    let pointer = egui::pos2(
+        frame.left() + 0.27 * frame.width(),
+        frame.top() + 0.04 * frame.height(),
+    );
+    let (_, hovered) = force_chart_segments(window, pointer);
+    let added: Vec<&[egui::Pos2; 2]> = hovered
+        .iter()
+        .filter(|segment| !untouched.contains(segment))
+        .collect();
+    let across = |[a, b]: &[egui::Pos2; 2]| {
+        (a.y - b.y).abs() < 0.5 && (a.x - b.x).abs() > 0.9 * frame.width()
+    };
+    let down = |[a, b]: &[egui::Pos2; 2]| {
+        (a.x - b.x).abs() < 0.5
+            && (a.x - pointer.x).abs() < 0.5
+            && (a.y - b.y).abs() > 0.9 * frame.height()
+    };
+    assert!(
+        added.iter().any(|s| down(s)),
+        "no ruler at the pointer: {added:?}"
+    );
+    assert!(
+        !added.iter().any(|s| across(s)),
+        "a line across the plot: {added:?}"
+    );
+}

@@ -94,6 +94,13 @@ fn the_legend_counts_the_cells_of_each_status() {
     ] {
         assert!(words.iter().any(|(text, _)| text == entry), "{entry}");
     }
+    // The paper's method pays on every cell around its target (30 to 36 % on the app's slice).
+    assert!(
+        words
+            .iter()
+            .any(|(text, _)| text.starts_with("lower in every cell: by ")),
+        "no range line in {words:?}"
+    );
     // Twice the leg length across: a target is out of reach where a leg's L^2 - p_j^2 - p_k^2
     // is not positive (eq. 1-3), counted here from the targets alone.
     let map = paper_map(0.3);
