@@ -245,11 +245,17 @@ impl OrthoglideApp {
                 super::fields::shown(demo_kg),
                 super::fields::shown(planned_kg)
             );
-            if ui
-                .button(label)
-                .on_hover_text("Sets the carried payload; the plan stays made for the planned one")
-                .clicked()
-            {
+            // In a row of its own, so that the column's justified layout leaves it its width.
+            let clicked = ui
+                .horizontal(|ui| {
+                    ui.button(label)
+                        .on_hover_text(
+                            "Sets the carried payload; the plan stays made for the planned one",
+                        )
+                        .clicked()
+                })
+                .inner;
+            if clicked {
                 let key = param_table::spec(ParamId::Payload).key;
                 self.propose(Cause::Field(key), |s| s.params.masses.payload_kg = demo_kg);
             }

@@ -416,9 +416,10 @@ fn the_map_tabs_payload_reads_as_the_robot_panels() {
 fn one_click_shows_what_a_plan_that_ignores_the_payload_loses() {
     let mut harness = sized_harness("tab=map", (1400.0, 900.0), None);
     harness.run_steps(6);
-    harness
-        .get_by_label("Carry 0.5 kg, planned for 0 kg")
-        .click();
+    let button = harness.get_by_label("Carry 0.5 kg, planned for 0 kg");
+    // A button as wide as its words, not a bar across the column that reads as a field.
+    assert!(button.rect().width() < 300.0, "{:?}", button.rect());
+    button.click();
     harness.run_steps(4);
     // The robot carries the payload; the plan is still made for none.
     assert_eq!(harness.state().settings().params.masses.payload_kg, 0.5);
