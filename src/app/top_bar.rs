@@ -50,7 +50,10 @@ impl OrthoglideApp {
                 return;
             }
             self.presentation_toggle(ui);
-            self.record_control(ui);
+            // A stand's visitors have no use for a video downloaded to the stand's laptop.
+            if !self.view.kiosk {
+                self.record_control(ui);
+            }
             self.reset_view_button(ui);
             if !self.view.presentation {
                 self.explain_toggle(ui);
@@ -95,7 +98,7 @@ impl OrthoglideApp {
             self.record_control(ui);
         }
         ui.menu_button("More", |ui| {
-            if !recording {
+            if !recording && !self.view.kiosk {
                 self.record_control(ui);
             }
             self.reset_view_button(ui);

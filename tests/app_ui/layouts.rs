@@ -43,6 +43,8 @@ fn a_kiosk_says_what_the_method_is_in_a_line() {
     let now = harness.get_by_label("|F| now:").rect();
     // One line: no taller than the 20 pt readout's, in type of at most 16 pt.
     assert!(line.height() <= now.height(), "{line:?} against {now:?}");
+    // A visitor's recording would download to the stand's laptop; a presenter keeps *Record*.
+    assert!(harness.query_by_label("Record").is_none());
     harness.snapshot_options("app_kiosk", &options());
     // Not where the cases are not the two planning modes it speaks of, where one robot only is
     // drawn, where the line would not fit (640 px), nor outside a kiosk; each a presentation.
@@ -60,6 +62,9 @@ fn a_kiosk_says_what_the_method_is_in_a_line() {
             "{query} at {width}"
         );
     }
+    let mut presenting = sized_harness("present=1", (1280.0, 720.0), None);
+    presenting.run_steps(6);
+    presenting.get_by_label("Record");
 }
 
 #[test]
