@@ -20,6 +20,15 @@ fn paper_motion_over(duration_s: f64) -> crate::physics::Comparison {
     .expect("the paper's motion solves")
 }
 
+/// The plot's frame, from what the chart reports of its time axis.
+fn plot_frame(axis: &super::TimeAxis) -> Rect {
+    let half_height = 0.5 * axis.plot_height;
+    Rect::from_x_y_ranges(
+        axis.left_x..=axis.right_x,
+        axis.middle_y - half_height..=axis.middle_y + half_height,
+    )
+}
+
 /// The plot's frame and every text egui paints, for the paper's comparison over `duration_s`
 /// charted `width_pt` wide with the cursor at `cursor_s`.
 fn painted_chart(
@@ -38,11 +47,7 @@ fn painted_chart(
             .height(190.0)
             .show(ui, &cases)
             .time_axis;
-        let half_height = 0.5 * axis.plot_height;
-        frame = Rect::from_x_y_ranges(
-            axis.left_x..=axis.right_x,
-            axis.middle_y - half_height..=axis.middle_y + half_height,
-        );
+        frame = plot_frame(&axis);
     });
     (frame, words)
 }
@@ -160,11 +165,7 @@ fn charts_side_by_side_label_the_same_instants_on_their_time_axes() {
                             .time_scale_pt_per_s(time_scale.pt_per_s())
                             .show(ui, &cases)
                             .time_axis;
-                        let half_height = 0.5 * axis.plot_height;
-                        frames[index] = Rect::from_x_y_ranges(
-                            axis.left_x..=axis.right_x,
-                            axis.middle_y - half_height..=axis.middle_y + half_height,
-                        );
+                        frames[index] = plot_frame(&axis);
                         time_scale.saw(&axis);
                     });
                 }
@@ -208,11 +209,7 @@ fn force_chart_segments(window: egui::Vec2, pointer: egui::Pos2) -> (Rect, Vec<[
             .scrubbable()
             .show(ui, &cases)
             .time_axis;
-        let half_height = 0.5 * axis.plot_height;
-        frame = Rect::from_x_y_ranges(
-            axis.left_x..=axis.right_x,
-            axis.middle_y - half_height..=axis.middle_y + half_height,
-        );
+        frame = plot_frame(&axis);
     });
     (frame, segments)
 }
