@@ -376,3 +376,32 @@ fn record_downloads_a_webm_named_after_the_state() {
     );
     assert_no_console_errors(&session, "record");
 }
+
+#[test]
+fn leaving_full_screen_leaves_presentation() {
+    // A browser keeps Esc for itself while a page is full screen: the key that leaves the
+    // browser's full screen never reaches the app, so leaving full screen must leave
+    // presentation too.
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let server = Server::start(&dist());
+    let driver = Driver::start();
+    let profile = common::scratch_dir("fullscreen");
+    let session = driver.session(WEBGL_FLAGS, &profile);
+    let summary = open(&session, &server, "", (1280, 720), "fullscreen_before");
+    let button = rect(&summary["presentation_button_px"]);
+    let middle = [button[0] + 0.5 * button[2], button[1] + 0.5 * button[3]];
+    session.drag(middle, middle, 0);
+    let presenting = session.wait_for(
+        "return window.orthoglide.summary().presentation && document.fullscreenElement ? true : null;",
+        Duration::from_secs(20),
+    );
+    assert_eq!(presenting, true, "the click did not present full screen");
+    // What the browser does on Esc.
+    session.execute("document.exitFullscreen(); return true;");
+    let left = session.wait_for(
+        "return window.orthoglide.summary().presentation ? null : true;",
+        Duration::from_secs(20),
+    );
+    assert_eq!(left, true, "still presenting after leaving full screen");
+    assert_no_console_errors(&session, "fullscreen");
+}

@@ -249,6 +249,8 @@ pub(super) struct LayoutReport {
     pub(super) map_plot_px: Option<CssRect>,
     /// The *Record* button, when shown.
     pub(super) record_button_px: Option<CssRect>,
+    /// The *Presentation* button, when shown in the bar.
+    pub(super) presentation_button_px: Option<CssRect>,
     /// The screen bounding box of the moving robot (sliders, legs, platform).
     pub(super) robot_px: Option<CssRect>,
     /// The target handles, in CSS pixels.
@@ -266,6 +268,7 @@ impl LayoutReport {
             && self.charts_px == before.charts_px
             && self.map_plot_px == before.map_plot_px
             && self.record_button_px == before.record_button_px
+            && self.presentation_button_px == before.presentation_button_px
             && self.chart_time_axis == before.chart_time_axis
     }
 }

@@ -357,6 +357,7 @@ impl eframe::App for OrthoglideApp {
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;
         self.screen.report.record_button_px = None;
+        self.screen.report.presentation_button_px = None;
         self.screen.report.chart_time_axis = None;
         egui::Panel::top("top bar").show(ui, |ui| self.top_bar(ui));
         match self.screen.layout {

@@ -56,6 +56,11 @@ impl OrthoglideApp {
 
     /// Keys act only when no text field has the focus.
     pub(super) fn keyboard(&mut self, ctx: &egui::Context) {
+        // Esc leaves a browser's full screen without reaching the page: leaving full screen
+        // leaves presentation too (not a kiosk's, whose tour comes back on its own).
+        if platform::fullscreen_left() && self.view.presentation && !self.view.kiosk {
+            self.view.presentation = false;
+        }
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }

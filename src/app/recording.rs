@@ -68,8 +68,18 @@ pub fn recording_file_name(settings: &Settings) -> String {
 }
 
 impl OrthoglideApp {
-    /// The *Record* button (and the loop count beside it), or *Stop* while recording.
+    /// Whether *Record* is offered: not in a kiosk, whose visitors' videos would download to
+    /// the stand's laptop.
+    pub(super) fn can_record(&self) -> bool {
+        !self.view.kiosk
+    }
+
+    /// The *Record* button (and the loop count beside it), or *Stop* while recording; nothing in
+    /// a kiosk.
     pub(super) fn record_control(&mut self, ui: &mut egui::Ui) {
+        if !self.can_record() && !self.record.is_recording() {
+            return;
+        }
         let now_s = ui.input(|i| i.time);
         if let Some(recording) = &self.record.active {
             let left_s = recording
@@ -85,8 +95,8 @@ impl OrthoglideApp {
             return;
         }
         let button = ui.button("Record").on_hover_text(
-            "Record the screen as WebM from the start of the motion, for the loops set beside \
-             (one on a phone); the file is named after the state",
+            "Record the screen as WebM from the start of the motion, for the loops chosen \
+             beside (one where no choice is shown); the file is named after the state",
         );
         self.screen.report.record_button_px =
             Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));

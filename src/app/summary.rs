@@ -123,6 +123,8 @@ pub struct Summary {
     pub map_plot_px: Option<[f32; 4]>,
     /// The *Record* button, `[x, y, width, height]` in CSS pixels, when shown.
     pub record_button_px: Option<[f32; 4]>,
+    /// The *Presentation* button, `[x, y, width, height]` in CSS pixels, when in the bar.
+    pub presentation_button_px: Option<[f32; 4]>,
     /// The moving robot's screen bounding box.
     pub robot_px: Option<[f32; 4]>,
     /// Frames per second over the recent frames, wall clock.
@@ -282,6 +284,7 @@ impl OrthoglideApp {
             charts_px: self.screen.report.charts_px,
             map_plot_px: self.screen.report.map_plot_px,
             record_button_px: self.screen.report.record_button_px,
+            presentation_button_px: self.screen.report.presentation_button_px,
             robot_px: self.screen.report.robot_px,
             frames_per_second: self.telemetry.frames_per_second(),
             chart_time_axis: self.screen.report.chart_time_axis,

@@ -50,10 +50,7 @@ impl OrthoglideApp {
                 return;
             }
             self.presentation_toggle(ui);
-            // A stand's visitors have no use for a video downloaded to the stand's laptop.
-            if !self.view.kiosk {
-                self.record_control(ui);
-            }
+            self.record_control(ui);
             self.reset_view_button(ui);
             if !self.view.presentation {
                 self.explain_toggle(ui);
@@ -90,21 +87,25 @@ impl OrthoglideApp {
     }
 
     /// A phone's bar while presenting, in one row: the way out of presentation in sight, and
-    /// the recording and the camera's reset behind *More* (a recording keeps *Stop* in sight).
+    /// the recording and the camera's reset behind *More*. A recording shows its *Stop* in
+    /// place of *More*: with both the row was wider than a phone.
     fn presenting_phone_bar(&mut self, ui: &mut egui::Ui) {
         self.presentation_toggle(ui);
-        let recording = self.record.is_recording();
-        if recording {
+        if self.record.is_recording() {
             self.record_control(ui);
+            return;
         }
+        let can_record = self.can_record();
         ui.menu_button("More", |ui| {
-            if !recording && !self.view.kiosk {
-                self.record_control(ui);
-            }
+            self.record_control(ui);
             self.reset_view_button(ui);
         })
         .response
-        .on_hover_text("Recording, and the camera's reset");
+        .on_hover_text(if can_record {
+            "Recording, and the camera's reset"
+        } else {
+            "The camera's reset"
+        });
     }
 
     fn presentation_toggle(&mut self, ui: &mut egui::Ui) {
@@ -115,10 +116,10 @@ impl OrthoglideApp {
         } else {
             "Large type, looping playback, editing panels hidden, full screen"
         };
-        if toggle(ui, presenting, "Presentation")
-            .on_hover_text(hint)
-            .clicked()
-        {
+        let button = toggle(ui, presenting, "Presentation").on_hover_text(hint);
+        self.screen.report.presentation_button_px =
+            Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
+        if button.clicked() {
             self.view.presentation = !presenting;
             self.view.playing = self.view.presentation || self.view.playing;
             platform::set_fullscreen(ui.ctx(), self.view.presentation);

@@ -3,10 +3,10 @@
 use crate::scene::{Colour, palette};
 
 /// Below this a change is shown as none: figures printed to 0.1 % would otherwise read "-0.0 %".
-pub(crate) const UNCHANGED_PERCENT: f64 = 0.05;
+const UNCHANGED_PERCENT: f64 = 0.05;
 
 /// Which way a change in % goes, with its size: the one rule every wording here tells it by.
-enum Way {
+pub(crate) enum Way {
     /// Under `UNCHANGED_PERCENT` either way.
     Unchanged,
     /// Up by the size given.
@@ -16,7 +16,8 @@ enum Way {
 }
 
 impl Way {
-    fn of(percent: f64) -> Self {
+    /// The way `percent` goes; NaN counts as unchanged.
+    pub(crate) fn of(percent: f64) -> Self {
         if percent.abs() < UNCHANGED_PERCENT {
             Way::Unchanged
         } else if percent > 0.0 {

@@ -65,6 +65,16 @@ fn a_kiosk_says_what_the_method_is_in_a_line() {
     let mut presenting = sized_harness("present=1", (1280.0, 720.0), None);
     presenting.run_steps(6);
     presenting.get_by_label("Record");
+    // Nor on a stand's tablet that a visitor took out of presentation, where *More* holds the
+    // rest of the bar.
+    let mut tablet = sized_harness("kiosk=1", (768.0, 1024.0), None);
+    tablet.run_steps(6);
+    tablet.get_by_label("Presentation").click();
+    tablet.run_steps(4);
+    tablet.get_by_label("More").click();
+    tablet.run_steps(2);
+    tablet.get_by_label("Reset view");
+    assert!(tablet.query_by_label("Record").is_none());
 }
 
 #[test]

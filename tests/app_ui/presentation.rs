@@ -169,12 +169,8 @@ fn the_lit_presentation_button_says_how_to_leave() {
     let mut harness = super::sized_harness("present=1", super::SIZE, Some(sink.clone()));
     harness.run_steps(4);
     harness.get_by_label("Presentation").hover();
-    // egui waits a moment before it shows a tooltip.
-    for _ in 0..4 {
-        harness.step();
-        std::thread::sleep(std::time::Duration::from_millis(150));
-    }
-    harness.run_steps(2);
+    // egui waits a moment before it shows a tooltip; the harness's clock moves with its steps.
+    harness.run_steps(6);
     harness.get_by_label_contains("press Esc to leave presentation");
     harness.get_by_label("Presentation").click();
     harness.run_steps(4);

@@ -61,6 +61,12 @@ pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
     ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
 }
 
+/// Whether the window left full screen since the last call: natively Esc reaches the app, which
+/// leaves presentation itself.
+pub fn fullscreen_left() -> bool {
+    false
+}
+
 /// Recording the view is the browser's (MediaRecorder); natively `orthoglide render --gif`
 /// writes the same frames.
 pub struct Recorder;

@@ -86,6 +86,20 @@ pub fn set_fullscreen(_ctx: &egui::Context, on: bool) {
     }
 }
 
+thread_local! {
+    /// Whether the page was full screen at the last `fullscreen_left`.
+    static WAS_FULLSCREEN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the page left full screen since the last call. A browser keeps Esc for itself while
+/// a page is full screen, so the app never sees the key that was meant to leave presentation.
+pub fn fullscreen_left() -> bool {
+    let now = window()
+        .and_then(|w| w.document())
+        .is_some_and(|d| d.fullscreen_element().is_some());
+    WAS_FULLSCREEN.with(|was| was.replace(now) && !now)
+}
+
 /// Whether the page is on screen: a hidden tab draws about once a second, whatever the machine.
 pub fn page_visible() -> bool {
     window()

@@ -7,74 +7,72 @@
 
 use super::MapQuantity;
 use crate::physics::map::MapCell;
-use crate::ui::wording::UNCHANGED_PERCENT;
+use crate::ui::wording::Way;
 
 /// "lower in every cell: by 30.4 to 35.8 %", "higher in every cell that solves: by 2.0 to
-/// 9.1 %", or "lower in 40 of 81 cells (by up to 12.0 %), higher in 41 (by up to 7.3 %)";
-/// `None` where no cell solves. To 0.1 %, as the headline: inside the colour bar's ends, which
-/// are rounded outwards to whole percent. A cell the headline would call unchanged counts as
-/// neither.
+/// 9.1 %", or "of 81 cells: lower in 40 (by up to 12.0 %), higher in 38 (by up to 7.3 %),
+/// unchanged in 3" ("of the 77 that solve" where some fail); `None` where no cell has a
+/// reduction. To 0.1 %, as the headline: inside the colour bar's ends, which are rounded
+/// outwards to whole percent. Lower, higher and unchanged by the headline's own rule.
 pub(super) fn range_line(cells: &[MapCell], quantity: MapQuantity) -> Option<String> {
-    let solved: Vec<f64> = cells
-        .iter()
-        .filter_map(|cell| quantity.of(&cell.point))
-        .collect();
-    if solved.is_empty() {
+    let (mut lower, mut higher, mut unchanged) = (Vec::new(), Vec::new(), 0_usize);
+    for reduction in cells.iter().filter_map(|cell| quantity.of(&cell.point)) {
+        match Way::of(reduction) {
+            Way::Up(lower_by) => lower.push(lower_by),
+            Way::Down(higher_by) => higher.push(higher_by),
+            Way::Unchanged => unchanged += 1,
+        }
+    }
+    let solved = lower.len() + higher.len() + unchanged;
+    if solved == 0 {
         return None;
     }
-    let every = if solved.len() == cells.len() {
+    let all_solve = solved == cells.len();
+    let every = if all_solve {
         "every cell"
     } else {
         "every cell that solves"
     };
-    let lower: Vec<f64> = solved
-        .iter()
-        .copied()
-        .filter(|r| *r >= UNCHANGED_PERCENT)
-        .collect();
-    let higher: Vec<f64> = solved
-        .iter()
-        .map(|r| -r)
-        .filter(|r| *r >= UNCHANGED_PERCENT)
-        .collect();
+    let most = |values: &[f64]| values.iter().copied().fold(0.0, f64::max);
     let span = |values: &[f64]| {
         let least = values.iter().copied().fold(f64::INFINITY, f64::min);
-        let most = values.iter().copied().fold(0.0, f64::max);
+        let most = most(values);
         if format!("{least:.1}") == format!("{most:.1}") {
             format!("by {most:.1} %")
         } else {
             format!("by {least:.1} to {most:.1} %")
         }
     };
-    let most = |values: &[f64]| values.iter().copied().fold(0.0, f64::max);
-    Some(if lower.len() == solved.len() {
+    Some(if lower.len() == solved {
         format!("lower in {every}: {}", span(&lower))
-    } else if higher.len() == solved.len() {
+    } else if higher.len() == solved {
         format!("higher in {every}: {}", span(&higher))
-    } else if lower.is_empty() && higher.is_empty() {
+    } else if unchanged == solved {
         format!("unchanged in {every}")
     } else {
-        let (lower_count, higher_count) = (lower.len(), higher.len());
-        let total = solved.len();
-        let mut parts = Vec::new();
-        if lower_count > 0 {
+        let mut parts = vec![if all_solve {
+            format!("of {solved} cells:")
+        } else {
+            format!("of the {solved} cells that solve:")
+        }];
+        if !lower.is_empty() {
             parts.push(format!(
-                "lower in {lower_count} of {total} cells (by up to {:.1} %)",
+                "lower in {} (by up to {:.1} %),",
+                lower.len(),
                 most(&lower)
             ));
         }
-        if higher_count > 0 {
-            let of = if lower_count > 0 {
-                String::new()
-            } else {
-                format!(" of {total} cells")
-            };
+        if !higher.is_empty() {
             parts.push(format!(
-                "higher in {higher_count}{of} (by up to {:.1} %)",
+                "higher in {} (by up to {:.1} %),",
+                higher.len(),
                 most(&higher)
             ));
         }
-        parts.join(", ")
+        if unchanged > 0 {
+            parts.push(format!("unchanged in {unchanged},"));
+        }
+        parts.join(" ").trim_end_matches(',').to_string()
     })
 }
 
@@ -137,7 +135,9 @@ mod tests {
         let cells = [cell(8.8), cell(11.0), cell(10.3), cell(9.999)];
         assert_eq!(
             range_line(&cells, MapQuantity::Force).as_deref(),
-            Some("lower in 1 of 4 cells (by up to 12.0 %), higher in 2 (by up to 10.0 %)")
+            Some(
+                "of 4 cells: lower in 1 (by up to 12.0 %), higher in 2 (by up to 10.0 %), unchanged in 1"
+            )
         );
         assert_eq!(
             range_line(&[cell(11.0), cell(10.3)], MapQuantity::Force).as_deref(),
@@ -145,11 +145,17 @@ mod tests {
         );
         assert_eq!(
             range_line(&[cell(11.0), cell(9.999)], MapQuantity::Force).as_deref(),
-            Some("higher in 1 of 2 cells (by up to 10.0 %)")
+            Some("of 2 cells: higher in 1 (by up to 10.0 %), unchanged in 1")
         );
         assert_eq!(
             range_line(&[cell(9.9999)], MapQuantity::Force).as_deref(),
             Some("unchanged in every cell")
+        );
+        assert_eq!(
+            range_line(&[cell(8.8), cell(11.0), failed()], MapQuantity::Force).as_deref(),
+            Some(
+                "of the 2 cells that solve: lower in 1 (by up to 12.0 %), higher in 1 (by up to 10.0 %)"
+            )
         );
         assert_eq!(range_line(&[failed()], MapQuantity::Force), None);
     }
