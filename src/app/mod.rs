@@ -234,6 +234,12 @@ impl OrthoglideApp {
         &self.settings
     }
 
+    /// Whether the page offers downloads (a recording, the samples): not in a kiosk, whose
+    /// visitors' files would land on the stand's laptop.
+    fn offers_downloads(&self) -> bool {
+        !self.view.kiosk
+    }
+
     /// The message on screen, if any (a notice or a refusal).
     pub fn message(&self) -> Option<String> {
         self.status.message()

@@ -68,16 +68,10 @@ pub fn recording_file_name(settings: &Settings) -> String {
 }
 
 impl OrthoglideApp {
-    /// Whether *Record* is offered: not in a kiosk, whose visitors' videos would download to
-    /// the stand's laptop.
-    pub(super) fn can_record(&self) -> bool {
-        !self.view.kiosk
-    }
-
     /// The *Record* button (and the loop count beside it), or *Stop* while recording; nothing in
     /// a kiosk.
     pub(super) fn record_control(&mut self, ui: &mut egui::Ui) {
-        if !self.can_record() && !self.record.is_recording() {
+        if !self.offers_downloads() && !self.record.is_recording() {
             return;
         }
         let now_s = ui.input(|i| i.time);

@@ -95,7 +95,7 @@ impl OrthoglideApp {
             self.record_control(ui);
             return;
         }
-        let can_record = self.can_record();
+        let can_record = self.offers_downloads();
         ui.menu_button("More", |ui| {
             self.record_control(ui);
             self.reset_view_button(ui);
@@ -176,7 +176,12 @@ impl OrthoglideApp {
                 ui.ctx().copy_text(platform::share_link(&query));
                 self.inform("link copied".into());
             }
-            for (label, tooltip, file_name, mime, write) in downloads {
+            let offered = if self.offers_downloads() {
+                &downloads[..]
+            } else {
+                &[]
+            };
+            for &(label, tooltip, file_name, mime, write) in offered {
                 if ui.button(label).on_hover_text(tooltip).clicked() {
                     let mut bytes = Vec::new();
                     self.inform(match write(&self.solution, &mut bytes) {
@@ -187,9 +192,11 @@ impl OrthoglideApp {
             }
         })
         .response
-        .on_hover_text(
+        .on_hover_text(if self.offers_downloads() {
             "A link that opens this state; both cases' samples as CSV, or the summary and \
-             samples as JSON",
-        );
+             samples as JSON"
+        } else {
+            "A link that opens this state"
+        });
     }
 }

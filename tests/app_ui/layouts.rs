@@ -33,7 +33,7 @@ fn the_charts_leave_their_legends_to_the_coloured_names_above() {
 }
 
 #[test]
-fn a_kiosk_says_what_the_method_is_in_a_line() {
+fn a_kiosk_says_what_the_method_is_in_a_line_and_offers_no_downloads() {
     let caption = "The solid robot moves its centre of mass (the magenta ball) on a straight \
                    line, the translucent one its platform: the lower |F|, the less the robot \
                    shakes its base.";
@@ -75,6 +75,11 @@ fn a_kiosk_says_what_the_method_is_in_a_line() {
     tablet.run_steps(2);
     tablet.get_by_label("Reset view");
     assert!(tablet.query_by_label("Record").is_none());
+    // The link, but no files either.
+    tablet.get_by_label("Share").click();
+    tablet.run_steps(2);
+    tablet.get_by_label("Copy link");
+    assert!(tablet.query_by_label_contains("Download").is_none());
 }
 
 #[test]
