@@ -11,7 +11,7 @@ use crate::ui::wording::Way;
 
 /// "lower in every cell: by 30.4 to 35.8 %", "higher in every cell that solves: by 2.0 to
 /// 9.1 %", or "of 81 cells: lower in 40 (by up to 12.0 %), higher in 38 (by up to 7.3 %),
-/// unchanged in 3" ("of the 77 that solve" where some fail); `None` where no cell has a
+/// unchanged in 3" ("of the 77 cells that solve" where some fail); `None` where no cell has a
 /// reduction. To 0.1 %, as the headline: inside the colour bar's ends, which are rounded
 /// outwards to whole percent. Lower, higher and unchanged by the headline's own rule.
 pub(super) fn range_line(cells: &[MapCell], quantity: MapQuantity) -> Option<String> {
