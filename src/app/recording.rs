@@ -1,7 +1,6 @@
 //! *Record*: what is on screen as WebM, for a number of loops of the motion from its start,
 //! downloaded under a name that says the state.
 
-use super::layout::Layout;
 use super::platform::Recorder;
 use super::settings::Settings;
 use super::{OrthoglideApp, platform};
@@ -67,10 +66,21 @@ pub fn recording_file_name(settings: &Settings) -> String {
     )
 }
 
+/// Whether *Record* comes with its drop-down of loops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum RecordingLength {
+    /// Beside the button, as in a laptop's or a projector's bar.
+    Offered,
+    /// One loop, no choice shown: a phone's bar, where the count wrapped to the start of a row
+    /// of its own, away from its button, and inside a menu, where its drop-down closed the menu
+    /// before a choice could be made.
+    OneLoop,
+}
+
 impl OrthoglideApp {
-    /// The *Record* button (and the loop count beside it), or *Stop* while recording; nothing in
-    /// a kiosk.
-    pub(super) fn record_control(&mut self, ui: &mut egui::Ui) {
+    /// The *Record* button (and the loop count beside it where `length` is `Offered`), or *Stop*
+    /// while recording; nothing in a kiosk.
+    pub(super) fn record_control(&mut self, ui: &mut egui::Ui, length: RecordingLength) {
         if !self.offers_downloads() && !self.record.is_recording() {
             return;
         }
@@ -95,9 +105,7 @@ impl OrthoglideApp {
         self.screen.report.record_button_px =
             Some(super::layout::css_rect(button.rect, ui.ctx().zoom_factor()));
         let clicked = button.clicked();
-        // Not on a phone: its wrapping bar put the count at the start of a row of its own,
-        // away from the button it belongs to, and the bar keeps two rows without it.
-        if self.screen.layout != Layout::Narrow {
+        if length == RecordingLength::Offered {
             // A drop-down, whose arrow says "choose": as a drag value, "for 1 loop" read as a
             // fragment of a sentence, and "1 loop" alone as a button of its own.
             let chosen = loops_label(self.record.loops);
@@ -122,11 +130,11 @@ impl OrthoglideApp {
             response.on_hover_text("How many loops of the motion a recording holds");
         }
         if clicked {
-            self.start_recording(now_s);
+            self.start_recording(now_s, length);
         }
     }
 
-    fn start_recording(&mut self, now_s: f64) {
+    fn start_recording(&mut self, now_s: f64, length: RecordingLength) {
         let name = recording_file_name(&self.settings);
         match Recorder::start(&name) {
             Ok(recorder) => {
@@ -134,11 +142,10 @@ impl OrthoglideApp {
                 self.view.playing = true;
                 self.view.looping = true;
                 // Playback follows the wall clock, so the loops take this long on any machine.
-                // A phone shows no count: one loop there.
-                let loops = if self.screen.layout == Layout::Narrow {
-                    1
-                } else {
-                    self.record.loops
+                // A bar with no count records one loop.
+                let loops = match length {
+                    RecordingLength::Offered => self.record.loops,
+                    RecordingLength::OneLoop => 1,
                 };
                 let length_s = f64::from(loops) * self.settings.duration_s / self.view.speed;
                 self.record.active = Some(Recording {

@@ -4,6 +4,7 @@ use egui::RichText;
 
 use super::buttons::toggle;
 use super::layout::Layout;
+use super::recording::RecordingLength;
 use super::{OrthoglideApp, platform, url};
 use crate::export;
 
@@ -50,7 +51,7 @@ impl OrthoglideApp {
                 return;
             }
             self.presentation_toggle(ui);
-            self.record_control(ui);
+            self.record_control(ui, RecordingLength::Offered);
             self.reset_view_button(ui);
             if !self.view.presentation {
                 self.explain_toggle(ui);
@@ -72,12 +73,12 @@ impl OrthoglideApp {
         self.explain_toggle(ui);
         let recording = self.record.is_recording();
         if recording {
-            self.record_control(ui);
+            self.record_control(ui, RecordingLength::OneLoop);
         }
         ui.menu_button("More", |ui| {
             self.presentation_toggle(ui);
             if !recording {
-                self.record_control(ui);
+                self.record_control(ui, RecordingLength::OneLoop);
             }
             self.reset_view_button(ui);
             self.share_menu(ui);
@@ -92,12 +93,12 @@ impl OrthoglideApp {
     fn presenting_phone_bar(&mut self, ui: &mut egui::Ui) {
         self.presentation_toggle(ui);
         if self.record.is_recording() {
-            self.record_control(ui);
+            self.record_control(ui, RecordingLength::OneLoop);
             return;
         }
         let can_record = self.offers_downloads();
         ui.menu_button("More", |ui| {
-            self.record_control(ui);
+            self.record_control(ui, RecordingLength::OneLoop);
             self.reset_view_button(ui);
         })
         .response

@@ -196,4 +196,7 @@ fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
     harness.run_steps(2);
     harness.get_by_label("Record");
     harness.get_by_label("Reset view");
+    // One loop, as on a phone's own bar: a drop-down inside the menu closed the menu before a
+    // choice could be made.
+    assert!(harness.query_by_label("recording length").is_none());
 }
