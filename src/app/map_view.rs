@@ -178,6 +178,9 @@ impl OrthoglideApp {
     /// The plan made for one payload, run with the payload carried.
     fn payload_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Payload");
+        // The Robot panel's spec for the same value: its range, and its id, so that a refusal
+        // marks the panel's row too.
+        let payload = param_table::spec(ParamId::Payload);
         let mut carried_kg = self.settings.params.masses.payload_kg;
         ui.horizontal(|ui| {
             // One value with the parameters' payload, which a newcomer took for a second one.
@@ -187,9 +190,7 @@ impl OrthoglideApp {
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
                 .changed();
             if changed {
-                // The Robot panel's id for the same value, so a refusal marks its row too.
-                let key = param_table::spec(ParamId::Payload).key;
-                self.propose(Cause::Field(key), |s| {
+                self.propose(Cause::Field(payload.key), |s| {
                     s.params.masses.payload_kg = carried_kg;
                 });
             }
@@ -234,8 +235,7 @@ impl OrthoglideApp {
                  payload other than the planned one to see what a plan that ignores it loses.",
             );
             // One click for a lecture: a part the plan was not told about.
-            let range = param_table::spec(ParamId::Payload).range;
-            let demo_kg = if planned_kg + DEMO_PAYLOAD_KG <= range.high {
+            let demo_kg = if planned_kg + DEMO_PAYLOAD_KG <= payload.range.high {
                 planned_kg + DEMO_PAYLOAD_KG
             } else {
                 planned_kg - DEMO_PAYLOAD_KG
@@ -256,8 +256,9 @@ impl OrthoglideApp {
                 })
                 .inner;
             if clicked {
-                let key = param_table::spec(ParamId::Payload).key;
-                self.propose(Cause::Field(key), |s| s.params.masses.payload_kg = demo_kg);
+                self.propose(Cause::Field(payload.key), |s| {
+                    s.params.masses.payload_kg = demo_kg;
+                });
             }
             return;
         }

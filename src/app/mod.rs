@@ -345,6 +345,7 @@ impl eframe::App for OrthoglideApp {
         let pressed = ctx.input(|i| i.pointer.any_down());
         self.advance_time(&ctx);
         self.update_recording(&ctx);
+        self.follow_full_screen();
         self.keyboard(&ctx);
         self.run_kiosk(&ctx);
         // The window in CSS pixels: a point is `zoom` of them.

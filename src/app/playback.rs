@@ -54,13 +54,17 @@ impl OrthoglideApp {
         ctx.request_repaint();
     }
 
-    /// Keys act only when no text field has the focus.
-    pub(super) fn keyboard(&mut self, ctx: &egui::Context) {
-        // Esc leaves a browser's full screen without reaching the page: leaving full screen
-        // leaves presentation too (not a kiosk's, whose tour comes back on its own).
+    /// Leaves presentation where the page left full screen: a browser keeps for itself the Esc
+    /// that leaves its full screen, so `keyboard` never sees it. Not a kiosk's presentation,
+    /// whose tour comes back on its own.
+    pub(super) fn follow_full_screen(&mut self) {
         if platform::fullscreen_left() && self.view.presentation && !self.view.kiosk {
             self.view.presentation = false;
         }
+    }
+
+    /// Keys act only when no text field has the focus.
+    pub(super) fn keyboard(&mut self, ctx: &egui::Context) {
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }

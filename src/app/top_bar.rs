@@ -31,7 +31,7 @@ impl OrthoglideApp {
             // The backend matters to whoever debugs a slow page, not to the audience: on hover.
             // A phone's bar has room for the short name only, and for one row of buttons; a
             // tablet's has room for the whole name.
-            let title = if (narrow || presenting_on_a_phone) && phone_wide {
+            let title = if phone_wide && (narrow || self.view.presentation) {
                 "Orthoglide"
             } else {
                 "Orthoglide Balance Lab"
