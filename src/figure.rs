@@ -199,7 +199,7 @@ impl Figures {
                     ui.label(
                         RichText::new(format!(
                             "{} relative to {}",
-                            comparison.cases[1].name, comparison.cases[0].name
+                            comparison.cases[1].title, comparison.cases[0].title
                         ))
                         .font(FontId::proportional(14.0)),
                     );

@@ -101,7 +101,9 @@ fn shared_state_and_presentation_snapshot() {
     let percent = harness.get_by_label_contains("peak force").rect();
     assert!(
         harness
-            .query_by_label("com-line/s-curve:0.3 against platform-line/quintic")
+            .query_by_label(
+                "COM line · S-curve (jerk fraction 0.3) against platform line · quintic"
+            )
             .is_none()
     );
     let now = harness.get_by_label("|F| now:").rect();
@@ -109,7 +111,10 @@ fn shared_state_and_presentation_snapshot() {
         now.top() >= percent.bottom() - 1.0 && now.top() <= percent.bottom() + 12.0,
         "the readout {now:?} is not right under the headline {percent:?}"
     );
-    for name in ["platform-line/quintic 1.", "com-line/s-curve:0.3 1."] {
+    for name in [
+        "platform line · quintic 1.",
+        "COM line · S-curve (jerk fraction 0.3) 1.",
+    ] {
         harness.get_by_label_contains(name);
     }
     harness.snapshot_options("app_presentation", &options());
@@ -276,7 +281,7 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
     harness.run_steps(4);
     harness.get_by_label("Compare all profiles").click();
     harness.run_steps(4);
-    harness.get_by_label("platform-line/bang-bang").click();
+    harness.get_by_label("platform line · bang-bang").click();
     harness.run_steps(4);
     assert_eq!(
         harness.state().settings().cases[1].to_string(),
@@ -284,8 +289,8 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
     );
     // The rows of the current cases carry their marks, on the same line as their names.
     for (mark, case) in [
-        ("case 1", "platform-line/quintic"),
-        ("case 2", "platform-line/bang-bang"),
+        ("case 1", "platform line · quintic"),
+        ("case 2", "platform line · bang-bang"),
     ] {
         let (mark, name) = (
             harness.get_by_label(mark).rect(),
@@ -298,7 +303,7 @@ fn a_click_in_the_ranking_loads_that_case_as_case_2() {
     }
     // All ten rows on screen at 900 px, the last one included: it used to wait behind a faint
     // scroll bar, 4 pt past the window's edge.
-    let last = harness.get_by_label("platform-line/cycloidal").rect();
+    let last = harness.get_by_label("platform line · cycloidal").rect();
     assert!(
         last.bottom() <= SIZE.1,
         "the last row ends at {}",

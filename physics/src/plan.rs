@@ -29,6 +29,15 @@ impl PlanningMode {
             PlanningMode::ComLine => "com-line",
         }
     }
+
+    /// The mode as a screen or a slide writes it, e.g. `COM line`: words, where
+    /// [`name`](Self::name) is what a command line and a link take.
+    pub fn title(self) -> &'static str {
+        match self {
+            PlanningMode::PlatformLine => "platform line",
+            PlanningMode::ComLine => "COM line",
+        }
+    }
 }
 
 /// `MODE/PROFILE`, e.g. `com-line/bang-bang`.
@@ -52,6 +61,15 @@ impl CaseSpec {
             profile: Profile::BangBang,
         },
     ];
+}
+
+impl CaseSpec {
+    /// The case as a screen or a slide writes it, e.g. `COM line · bang-bang`; its
+    /// [`Display`](fmt::Display) form `com-line/bang-bang` stays what links and the command
+    /// line take.
+    pub fn title(&self) -> String {
+        format!("{} · {}", self.mode.title(), self.profile.title())
+    }
 }
 
 impl fmt::Display for CaseSpec {
@@ -177,4 +195,23 @@ pub struct Sample {
     pub actuator_powers_w: Vec3,
     /// |S(p) - S_target| of the COM solver; zero where the platform is commanded directly.
     pub solver_residual_m: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_case_is_titled_in_words_and_named_in_code() {
+        let [baseline, balanced] = CaseSpec::PAPER;
+        assert_eq!(baseline.title(), "platform line · quintic");
+        assert_eq!(balanced.title(), "COM line · bang-bang");
+        // The code name stays what links and the command line take back.
+        assert_eq!(balanced.to_string().parse::<CaseSpec>(), Ok(balanced));
+        let default_ramp: CaseSpec = "platform-line/trapezoidal".parse().expect("a case");
+        assert_eq!(default_ramp.title(), "platform line · trapezoidal");
+        // A parameter other than the default is said, as the field beside the profile names it.
+        let slow_ramp: CaseSpec = "com-line/s-curve:0.3".parse().expect("a case");
+        assert_eq!(slow_ramp.title(), "COM line · S-curve (jerk fraction 0.3)");
+    }
 }

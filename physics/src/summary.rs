@@ -176,8 +176,10 @@ pub enum Keep {
 pub struct CaseResult {
     /// The mode and profile that were simulated.
     pub spec: CaseSpec,
-    /// `MODE/PROFILE`, as every front end shows it; formatted once here.
+    /// `MODE/PROFILE`, as the command line, links and exports name it; formatted once here.
     pub name: String,
+    /// The case in words, as screens and slides show it (`COM line · bang-bang`).
+    pub title: String,
     /// Every instant of the motion, in time order; empty when only the summary was kept.
     pub samples: Vec<Sample>,
     /// The first instant (kept even when the samples are not).
@@ -234,6 +236,7 @@ impl CaseResult {
         Ok(Self {
             spec: *spec,
             name: spec.to_string(),
+            title: spec.title(),
             samples,
             start,
             end,
@@ -246,6 +249,7 @@ impl CaseResult {
         Self {
             spec: *spec,
             name: spec.to_string(),
+            title: spec.title(),
             summary: CaseSummary::of_samples(&samples),
             start: samples.first().copied().unwrap_or_default(),
             end: samples.last().copied().unwrap_or_default(),

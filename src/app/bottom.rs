@@ -65,8 +65,8 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
 impl OrthoglideApp {
     /// The headline: case 2's peak force and moment against case 1's, the force at `size`
     /// points, and both cases' names in their colours unless `names_said_below` (a projector's
-    /// readout under the headline says "com-line/bang-bang 1.314 N against platform-line/quintic
-    /// 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the smallest
+    /// readout under the headline says "COM line · bang-bang 1.314 N against platform line ·
+    /// quintic 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the smallest
     /// text on the projected screen, and said it again).
     pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
         let (force, moment) = (
@@ -104,7 +104,7 @@ impl OrthoglideApp {
                 // Short enough for the paper's cases at 1280 px; longer names (a profile
                 // with its parameter) shrink to the rest of the row rather than wrap
                 // the baseline's name onto a line of its own.
-                let names = format!("{} against {}", balanced.name, baseline.name);
+                let names = format!("{} against {}", balanced.title, baseline.title);
                 // 13 pt where it fits: on a phone this line is the charts' only legend, and at
                 // 11 pt it was the smallest text on the screen.
                 let least_pt = 11.0;
@@ -122,9 +122,9 @@ impl OrthoglideApp {
                 let mut job = egui::text::LayoutJob::default();
                 let font = egui::FontId::proportional(font_size);
                 for (text, colour) in [
-                    (balanced.name.as_str(), palette::case_text_colour(1)),
+                    (balanced.title.as_str(), palette::case_text_colour(1)),
                     (" against ", palette::TEXT),
-                    (baseline.name.as_str(), palette::case_text_colour(0)),
+                    (baseline.title.as_str(), palette::case_text_colour(0)),
                 ] {
                     let format = egui::TextFormat::simple(font.clone(), colour32(colour));
                     job.append(text, 0.0, format);

@@ -24,7 +24,7 @@ fn profile_label(profile: &Profile) -> &'static str {
         Profile::BangBang => "bang-bang",
         Profile::Trapezoidal { .. } => "trapezoidal",
         Profile::Cycloidal => "cycloidal",
-        Profile::SCurve { .. } => "s-curve (jerk-limited)",
+        Profile::SCurve { .. } => "S-curve (jerk-limited)",
     }
 }
 
@@ -150,10 +150,10 @@ impl OrthoglideApp {
         ui.label(format!("case {} ({role})", index + 1));
         ui.horizontal(|ui| {
             egui::ComboBox::from_id_salt(("mode", index))
-                .selected_text(mode.name())
+                .selected_text(mode.title())
                 .show_ui(ui, |ui| {
                     for option in PlanningMode::ALL {
-                        ui.selectable_value(&mut mode, option, option.name());
+                        ui.selectable_value(&mut mode, option, option.title());
                     }
                 })
                 .response

@@ -275,7 +275,7 @@ impl OrthoglideApp {
         if let Some(case) = run.cases.last() {
             ui.label(format!(
                 "{}: the COM strays up to {:.2} mm from its line",
-                case.name,
+                case.title,
                 case.summary.max_com_deviation_m * 1e3
             ));
         }

@@ -98,7 +98,7 @@ impl OrthoglideApp {
                 parts.push((AGAINST.to_string(), None));
             }
             let value = charts::value_at(&case.samples, kind, self.view.time_s).unwrap_or(0.0);
-            parts.push((format!("{} {}", case.name, unit.write(value)), Some(index)));
+            parts.push((format!("{} {}", case.title, unit.write(value)), Some(index)));
         }
         // One line where it reads at 14 pt or more: smaller type rather than a value wrapped
         // away from its name. Narrower (a phone held upright shrank it to 9 pt), a line per

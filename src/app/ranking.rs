@@ -56,14 +56,14 @@ impl Lesson {
         self.total_percent - self.profile_percent
     }
 
-    /// The lesson in the headline's words: "com-line/bang-bang lowers the peak force by 32.1 %;
-    /// the bang-bang profile alone (platform-line/bang-bang) lowers it by 27.5 %, so planning in
-    /// COM space adds 4.6 points." ("Of com-line/bang-bang's \u{2212}32.1 % peak force, ..."
-    /// left a newcomer parsing signs.)
+    /// The lesson in the headline's words: "bang-bang on the COM line lowers the peak force by
+    /// 32.1 %; the bang-bang profile alone, on the platform line, lowers it by 27.5 %, so
+    /// planning in COM space adds 4.6 points." ("Of com-line/bang-bang's \u{2212}32.1 % peak
+    /// force, ..." left a newcomer parsing signs, and the cases' code names read as code.)
     pub fn sentence(&self) -> String {
         format!(
-            "com-line/bang-bang {}; the bang-bang profile alone (platform-line/bang-bang) {}, so \
-             planning in COM space {}.",
+            "bang-bang on the COM line {}; the bang-bang profile alone, on the platform line, {}, \
+             so planning in COM space {}.",
             wording::lowers_by("the peak force", self.total_percent),
             wording::lowers_by("it", self.profile_percent),
             wording::points_added(self.planning_points()),
@@ -135,8 +135,8 @@ mod tests {
         assert_eq!(lesson_for(&settings, baseline), Some(lesson));
         assert_eq!(
             lesson.sentence(),
-            "com-line/bang-bang lowers the peak force by 32.1 %; the bang-bang profile alone \
-             (platform-line/bang-bang) lowers it by 27.5 %, so planning in COM space adds 4.6 \
+            "bang-bang on the COM line lowers the peak force by 32.1 %; the bang-bang profile \
+             alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6 \
              points."
         );
     }
@@ -149,8 +149,8 @@ mod tests {
         };
         assert_eq!(
             worse.sentence(),
-            "com-line/bang-bang raises the peak force by 5.0 %; the bang-bang profile alone \
-             (platform-line/bang-bang) lowers it by 3.0 %, so planning in COM space costs 8.0 \
+            "bang-bang on the COM line raises the peak force by 5.0 %; the bang-bang profile \
+             alone, on the platform line, lowers it by 3.0 %, so planning in COM space costs 8.0 \
              points."
         );
         let even = Lesson {
@@ -159,8 +159,9 @@ mod tests {
         };
         assert_eq!(
             even.sentence(),
-            "com-line/bang-bang leaves the peak force unchanged; the bang-bang profile alone \
-             (platform-line/bang-bang) leaves it unchanged, so planning in COM space adds nothing."
+            "bang-bang on the COM line leaves the peak force unchanged; the bang-bang profile \
+             alone, on the platform line, leaves it unchanged, so planning in COM space adds \
+             nothing."
         );
     }
 }

@@ -61,7 +61,7 @@ impl OrthoglideApp {
                 lesson
             }
         };
-        Some((self.settings.cases[0].to_string(), lesson?.sentence()))
+        Some((self.settings.cases[0].title(), lesson?.sentence()))
     }
 
     pub(super) fn ranking_view(&mut self, ui: &mut egui::Ui) {
@@ -82,7 +82,7 @@ impl OrthoglideApp {
         ui.label(format!(
             "Every profile in both planning modes, for this motion and robot, by peak force; \
              percentages against case 1 ({}).",
-            self.settings.cases[0]
+            self.settings.cases[0].title()
         ));
         if let Some(lesson) = ranking::lesson(rows, baseline.peak_force_n) {
             ui.label(RichText::new(lesson.sentence()).strong());
@@ -207,7 +207,7 @@ fn ranking_table(
 /// A row's case name as a framed button, so that it reads as one; case 2's row filled in a tint
 /// of case 2's colour (egui's selected blue read as case 1's).
 fn case_button(ui: &mut egui::Ui, case: &CaseSpec, is_case_2: bool) -> egui::Response {
-    let button = egui::Button::new(case.to_string()).frame_when_inactive(true);
+    let button = egui::Button::new(case.title()).frame_when_inactive(true);
     ui.add(if is_case_2 {
         button.fill(colour32(palette::case_colour(1)).gamma_multiply(0.45))
     } else {

@@ -28,7 +28,7 @@ impl OrthoglideApp {
             .solution
             .cases
             .iter()
-            .map(|c| c.name.as_str())
+            .map(|c| c.title.as_str())
             .collect();
         // The arrows' scale changes with the motion (the largest peak gets the longest arrow):
         // without it a 20 s motion's milli-newtons looked as large as a 1 s motion's newtons.

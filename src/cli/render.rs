@@ -180,7 +180,7 @@ fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
         comparison
             .cases
             .iter()
-            .map(|case| format!("{} {}", case.name, unit.write(case.summary.peak_force_n)))
+            .map(|case| format!("{} {}", case.title, unit.write(case.summary.peak_force_n)))
             .collect::<Vec<_>>()
             .join(", ")
     )];

@@ -18,7 +18,7 @@ use crate::physics::{ComModel, Comparison, RobotParams, Sample, kinematics};
 /// One solved case as the scene sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct CaseView<'a> {
-    /// The case's name, `MODE/PROFILE`.
+    /// The case in words, `COM line · bang-bang`, as the key writes it.
     pub name: &'a str,
     /// Its solved samples, in time order.
     pub samples: &'a [Sample],
@@ -365,7 +365,7 @@ fn case_views(comparison: &Comparison) -> Vec<CaseView<'_>> {
         .iter()
         .enumerate()
         .map(|(index, case)| CaseView {
-            name: &case.name,
+            name: &case.title,
             samples: &case.samples,
             colour: palette::case_colour(index),
         })

@@ -21,7 +21,7 @@ use layout::{headroom_share, legend_height_pt, with_ticks, x_axis_label, y_axis_
 /// One case as the charts see it.
 #[derive(Debug, Clone, Copy)]
 pub struct CaseSeries<'a> {
-    /// `MODE/PROFILE`, the legend entry.
+    /// The case in words (`COM line · bang-bang`), the legend entry.
     pub name: &'a str,
     /// The case's palette colour.
     pub colour: Colour,
@@ -40,7 +40,7 @@ pub fn case_series(comparison: &crate::physics::Comparison) -> Vec<CaseSeries<'_
         .iter()
         .enumerate()
         .map(|(index, case)| CaseSeries {
-            name: &case.name,
+            name: &case.title,
             colour: crate::scene::palette::case_colour(index),
             text_colour: crate::scene::palette::case_text_colour(index),
             samples: &case.samples,

@@ -26,9 +26,11 @@ fn the_charts_leave_their_legends_to_the_coloured_names_above() {
     for width in [1400.0, 1024.0] {
         let mut harness = sized_harness("", (width, 900.0), None);
         harness.run_steps(6);
-        let entries = harness.query_all_by_label("platform-line/quintic").count();
+        let entries = harness
+            .query_all_by_label("platform line · quintic")
+            .count();
         assert_eq!(entries, 0, "at {width} px, legends");
-        harness.get_by_label("com-line/bang-bang against platform-line/quintic");
+        harness.get_by_label("COM line · bang-bang against platform line · quintic");
     }
 }
 
@@ -143,9 +145,9 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
     let now = harness.get_by_label("|F| now:").rect();
     // Case 2's reading, then case 1's: the headline's percentages are case 2's against case 1.
     let readings: Vec<egui::Rect> = [
-        "com-line/bang-bang 1.",
+        "COM line · bang-bang 1.",
         "against",
-        "platform-line/quintic 1.",
+        "platform line · quintic 1.",
     ]
     .into_iter()
     .map(|text| harness.get_by_label_contains(text).rect())
@@ -160,7 +162,7 @@ fn a_small_presentation_window_keeps_each_reading_on_one_line() {
     // The readout names the cases; the headline does not say them again.
     assert!(
         harness
-            .query_by_label("com-line/bang-bang against platform-line/quintic")
+            .query_by_label("COM line · bang-bang against platform line · quintic")
             .is_none()
     );
 }
@@ -251,8 +253,8 @@ fn on_a_laptop_the_explanation_takes_the_parameters_place_until_closed() {
         // The split the ranking holds, for the paper's motion: 27.5 % from the profile, 32.1 %
         // in all (the issue's figures, from the CLI's table).
         harness.get_by_label_contains(
-            "lowers the peak force by 32.1 %; the bang-bang profile alone \
-             (platform-line/bang-bang) lowers it by 27.5 %, so planning in COM space adds 4.6",
+            "lowers the peak force by 32.1 %; the bang-bang profile alone, on the platform \
+             line, lowers it by 27.5 %, so planning in COM space adds 4.6",
         );
         // The middle keeps its width: its playback row ends left of the explanation (at
         // 1024 px, beside both panels, it ran under it).
@@ -382,7 +384,9 @@ fn a_desktop_keeps_the_key_in_the_panel_under_its_rows_and_off_the_view() {
         let mut harness = sized_harness("", size, Some(sink.clone()));
         harness.run_steps(6);
         let heading = harness.get_by_label("Key to the 3D view").rect();
-        let last_row = harness.get_by_label("com-line/bang-bang: COM path").rect();
+        let last_row = harness
+            .get_by_label("COM line · bang-bang: COM path")
+            .rect();
         let last_view_row = harness.get_by_label("reachable set").rect();
         let [view_x, ..] = rect(&summary(&sink)["viewport_px"]);
         assert!(

@@ -160,7 +160,7 @@ fn a_phone_opens_a_key_to_which_robot_is_which() {
     let sink = SummarySink::default();
     let mut harness = sized_harness("", (390.0, 844.0), Some(sink.clone()));
     harness.run_steps(6);
-    let said = "solid, compared: com-line/bang-bang";
+    let said = "solid, compared: COM line · bang-bang";
     assert!(
         harness.query_by_label_contains(said).is_none(),
         "open at first"
@@ -170,7 +170,7 @@ fn a_phone_opens_a_key_to_which_robot_is_which() {
     let key = harness.get_by_label_contains(said).rect();
     assert!(
         harness
-            .get_by_label_contains("translucent, baseline: platform-line/quintic")
+            .get_by_label_contains("translucent, baseline: platform line · quintic")
             .rect()
             == key
     );

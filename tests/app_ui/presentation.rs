@@ -29,7 +29,7 @@ fn readings_at(t_s: f64) -> Vec<(String, f64, f64)> {
             let along = (t_s - a.t_s) / (b.t_s - a.t_s);
             let between = |from: f64, to: f64| from + along * (to - from);
             (
-                case.name.clone(),
+                case.title.clone(),
                 between(a.force_n.norm(), b.force_n.norm()),
                 between(a.moment_nm.norm(), b.moment_nm.norm()),
             )
@@ -122,10 +122,10 @@ fn presentation_fits_a_phone_a_tablet_and_every_projector() {
             "at {width}x{height} a widget ends at {rightmost:.0}"
         );
         let compared = harness
-            .get_by_label_contains("com-line/bang-bang 1.")
+            .get_by_label_contains("COM line · bang-bang 1.")
             .rect();
         let baseline = harness
-            .get_by_label_contains("platform-line/quintic ")
+            .get_by_label_contains("platform line · quintic ")
             .rect();
         // On a phone each case's reading gets a line, rather than type too small to read.
         if width < 500.0 {

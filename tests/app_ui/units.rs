@@ -43,7 +43,7 @@ fn a_slow_motion_ranks_its_profiles_and_reads_its_force_in_smaller_units() {
     let mut presentation = harness("duration=20&present=1");
     presentation.run_steps(4);
     let bang_bang = format!(
-        "com-line/bang-bang {} mN",
+        "COM line · bang-bang {} mN",
         orthoglide::units::measured(1000.0 * at_20_s[1])
     );
     presentation.get_by_label(&bang_bang);
