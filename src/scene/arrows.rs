@@ -94,25 +94,48 @@ pub fn force_at(samples: &[Sample], time_s: f64) -> Option<Vec3> {
     Some(to_scene(&force))
 }
 
-/// F as an arrow from the COM, drawn through the robot like the COM marker.
-pub(super) fn add(scene: &mut Scene, com: Vec3, force_n: Vec3, scale: ArrowScale, colour: Colour) {
+/// A see-through robot's arrow is a sleeve this many times as wide as a solid robot's, in
+/// its case's colour see-through. Both robots' COMs stay close and their forces point alike
+/// (along the motion), so two arrows of one width lay one over the other, and the later hid
+/// the earlier. Drawn first, the sleeve keeps the solid robot's arrow in sight inside it, and
+/// either tip reads against the other.
+const SLEEVE_WIDTH: f32 = 2.0;
+/// The sleeve's alpha: about the see-through robot's.
+const SLEEVE_ALPHA: u8 = 140;
+
+/// F as an arrow from the COM, drawn through the robot like the COM marker; for a see-through
+/// robot, a wider see-through sleeve (to be added before the solid robot's arrow).
+pub(super) fn add(
+    scene: &mut Scene,
+    com: Vec3,
+    force_n: Vec3,
+    scale: ArrowScale,
+    (colour, look): (Colour, RobotLook),
+) {
     let length = force_n.length() * scale.m_per_n;
     // Not drawn where too short to see, nor where a force is not a number.
     if length.is_nan() || length < 1e-4 {
         return;
     }
+    let (radius_m, colour) = match look {
+        RobotLook::Solid => (FORCE_ARROW_RADIUS_M, colour),
+        RobotLook::Ghost => (
+            SLEEVE_WIDTH * FORCE_ARROW_RADIUS_M,
+            colour.with_alpha(SLEEVE_ALPHA),
+        ),
+    };
     let direction = force_n / force_n.length();
     // From the marker's rim, so the arrow never covers the COM itself.
     let base = com + direction * robot::COM_OUTLINE_RADIUS_M;
     let head = FORCE_ARROW_HEAD_M.min(0.5 * length);
     let neck = base + direction * (length - head);
     for solid in [
-        Solid::segment(Shape::Cylinder, base, neck, FORCE_ARROW_RADIUS_M, colour),
+        Solid::segment(Shape::Cylinder, base, neck, radius_m, colour),
         Solid::segment(
             Shape::Cone,
             neck,
             base + direction * length,
-            2.2 * FORCE_ARROW_RADIUS_M,
+            HEAD_WIDTH * radius_m,
             colour,
         ),
     ] {
@@ -120,15 +143,19 @@ pub(super) fn add(scene: &mut Scene, com: Vec3, force_n: Vec3, scale: ArrowScale
             .solids
             .push(solid.with_layer(Layer::Overlay).with_emissive(0.35));
     }
-    scene
-        .label_keep_clear
-        .extend(keep_clear_along(base, direction * length));
+    scene.label_keep_clear.extend(keep_clear_along(
+        base,
+        direction * length,
+        HEAD_WIDTH * radius_m,
+    ));
 }
 
-/// Spheres as wide as the arrow's head, side by side from `base` along `arrow`, which labels
-/// keep off: "COM" and "start" were drawn touching the arrow.
-fn keep_clear_along(base: Vec3, arrow: Vec3) -> impl Iterator<Item = (Vec3, f32)> {
-    let radius_m = 2.2 * FORCE_ARROW_RADIUS_M;
+/// The head's radius against the shaft's.
+const HEAD_WIDTH: f32 = 2.2;
+
+/// Spheres of `radius_m` (the arrow's head's) side by side from `base` along `arrow`, which
+/// labels keep off: "COM" and "start" were drawn touching the arrow.
+fn keep_clear_along(base: Vec3, arrow: Vec3, radius_m: f32) -> impl Iterator<Item = (Vec3, f32)> {
     let count = (arrow.length() / (2.0 * radius_m)).ceil().max(1.0) as usize;
     (0..count).map(move |k| {
         let along = (k as f32 + 0.5) / count as f32;
@@ -148,7 +175,8 @@ mod tests {
             Vec3::new(0.03, -0.02, 0.0),
             Vec3::X * 1e-3,
         ] {
-            let spheres: Vec<(Vec3, f32)> = keep_clear_along(base, arrow).collect();
+            let radius_m = HEAD_WIDTH * FORCE_ARROW_RADIUS_M;
+            let spheres: Vec<(Vec3, f32)> = keep_clear_along(base, arrow, radius_m).collect();
             // Every point of the shaft lies in a sphere (spheres of radius r every 2r at most).
             for step in 0..=200 {
                 let point = base + arrow * (step as f32 / 200.0);
@@ -163,7 +191,7 @@ mod tests {
             for &(centre, r) in &spheres {
                 let t = (centre - base).dot(arrow) / arrow.length_squared();
                 assert!((0.0..=1.0).contains(&t), "{centre} is off the arrow");
-                assert!(r <= 2.2 * FORCE_ARROW_RADIUS_M + 1e-7);
+                assert!(r <= radius_m + 1e-7);
             }
         }
     }

@@ -276,7 +276,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             if let (Some(scale), Some(force)) =
                 (arrow_scale, arrows::force_at(case.samples, options.time_s))
             {
-                arrows::add(&mut scene, pose.com, force, scale, case.colour);
+                arrows::add(&mut scene, pose.com, force, scale, (case.colour, look));
             }
         }
     }
@@ -316,7 +316,7 @@ fn legend_rows(
         let (text, first, last) = match only_robot {
             Some(only) => ("arrow at the COM, in the case's colour", only, only),
             None => (
-                "arrows at each COM, in the case's colour",
+                "arrows at each COM, in the case's colour (the translucent robot's wider)",
                 0,
                 cases.len().saturating_sub(1),
             ),

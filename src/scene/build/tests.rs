@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::physics::{CaseSpec, MotionRequest};
+use crate::scene::{Layer, Shape, Solid};
 
 #[test]
 fn the_legend_without_a_frame_is_the_frames_legend() {
@@ -40,7 +41,7 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
         assert_eq!(mm_per_n, round_mm_per_n);
         let ghosts = rows
             .iter()
-            .filter(|r| r.text.contains("translucent"))
+            .filter(|r| r.text.contains("(translucent robot)"))
             .count();
         assert_eq!(ghosts, usize::from(options.robots.len() == 2));
         // One arrow row, in the drawn robots' colours: one arrow for one robot.
@@ -53,5 +54,67 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
         if one {
             assert_eq!(second, palette::case_colour(1));
         }
+    }
+}
+
+#[test]
+fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_ones() {
+    // Mid-motion both COMs stand close and both forces point along the motion: arrows of one
+    // width lay one over the other.
+    let params = RobotParams::default();
+    let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
+        .expect("the paper's motion solves");
+    let time_s = 0.3;
+    let options = SceneOptions::for_cases(2, time_s);
+    let frame = comparison_scene_with(&params, &comparison, &options);
+    // The arrows' parts: what the frame has that the same frame without arrows has not.
+    let plain = SceneOptions {
+        show_force_arrows: false,
+        ..options
+    };
+    let plain = comparison_scene_with(&params, &comparison, &plain);
+    let arrow_parts: Vec<&Solid> = frame
+        .solids
+        .iter()
+        .filter(|s| !plain.solids.contains(s))
+        .collect();
+    assert!(arrow_parts.iter().all(|s| s.layer == Layer::Overlay));
+    let of_shape = |shape: Shape| -> Vec<&Solid> {
+        arrow_parts
+            .iter()
+            .copied()
+            .filter(|s| s.shape == shape)
+            .collect()
+    };
+    let shafts = of_shape(Shape::Cylinder);
+    let [sleeve, core] = shafts.as_slice() else {
+        panic!("two arrow shafts, found {}", shafts.len());
+    };
+    // The overlay is drawn in order: the sleeve first, so the solid robot's arrow shows on it.
+    let radius_m = |s: &Solid| s.transform.transform_vector3(glam::Vec3::X).length();
+    assert!((radius_m(sleeve) / radius_m(core) - 2.0).abs() < 1e-4);
+    assert_eq!(
+        sleeve.colour,
+        palette::case_colour(0).with_alpha(sleeve.colour.a)
+    );
+    assert!(sleeve.colour.a < 200, "{:?}", sleeve.colour);
+    assert_eq!(core.colour, palette::case_colour(1));
+    // Each arrow, shaft and head, stays |F| long at the frame's scale: the baseline's the
+    // quintic's at t, the core the bang-bang's constant 1.314 N.
+    let scale = frame.force_arrow_scale.expect("arrows are drawn").m_per_n;
+    let heads = of_shape(Shape::Cone);
+    for (index, (shaft, head)) in [(sleeve, heads[0]), (core, heads[1])]
+        .into_iter()
+        .enumerate()
+    {
+        let along = |s: &Solid| s.transform.transform_vector3(glam::Vec3::Z).length();
+        let force_n = arrows::force_at(&comparison.cases[index].samples, time_s)
+            .expect("t is inside the motion")
+            .length();
+        let length_m = along(shaft) + along(head);
+        assert!(
+            (length_m - force_n * scale).abs() < 1e-5,
+            "case {index}: {length_m} m for {force_n} N"
+        );
     }
 }
