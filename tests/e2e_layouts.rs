@@ -11,10 +11,10 @@ use std::time::Duration;
 
 use serde_json::Value;
 use support::browser::{
-    Server, WEBGL_FLAGS, artifacts, assert_no_console_errors, dist, page_size, point, rect,
-    set_page_size, settled_summary, vec3, wait_until_running,
+    Rig, Server, artifacts, assert_no_console_errors, page_size, point, rect, set_page_size,
+    settled_summary, vec3, wait_until_running,
 };
-use support::webdriver::{Driver, Session};
+use support::webdriver::Session;
 
 fn inside(p: [f64; 2], r: [f64; 4]) -> bool {
     p[0] >= r[0] && p[0] <= r[0] + r[2] && p[1] >= r[1] && p[1] <= r[1] + r[3]
@@ -41,13 +41,12 @@ static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 #[test]
 fn the_app_at_the_sizes_people_use() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("layouts");
-    let session = driver.session(WEBGL_FLAGS, &profile);
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("layouts");
 
     // A phone held upright: the 3D view above the charts, every handle on it.
-    let phone = open(&session, &server, "", (390, 844), "phone_390x844");
+    let phone = open(&session, server, "", (390, 844), "phone_390x844");
     let (width, height) = page_size(&session);
     assert_eq!((width, height), (390.0, 844.0), "the page is a phone's");
     let view = rect(&phone["viewport_px"]);
@@ -70,7 +69,7 @@ fn the_app_at_the_sizes_people_use() {
 
     // A tablet held upright: stacked too, the view as wide as the page and the charts under
     // it (beside the parameters the playback row ran off the page).
-    let tablet = open(&session, &server, "", (768, 1024), "tablet_768x1024");
+    let tablet = open(&session, server, "", (768, 1024), "tablet_768x1024");
     let (view, charts) = (rect(&tablet["viewport_px"]), rect(&tablet["charts_px"]));
     assert!(
         view[2] >= 748.0,
@@ -83,7 +82,7 @@ fn the_app_at_the_sizes_people_use() {
     );
 
     // A phone on its side: the charts beside the view, which keeps the page's height.
-    let landscape = open(&session, &server, "", (844, 390), "phone_844x390");
+    let landscape = open(&session, server, "", (844, 390), "phone_844x390");
     let (view, charts) = (
         rect(&landscape["viewport_px"]),
         rect(&landscape["charts_px"]),
@@ -94,13 +93,13 @@ fn the_app_at_the_sizes_people_use() {
     );
 
     // A laptop: the charts' legends and labels stay inside their charts.
-    let laptop = open(&session, &server, "", (1024, 768), "laptop_1024x768");
+    let laptop = open(&session, server, "", (1024, 768), "laptop_1024x768");
     assert!(laptop["charts_px"].is_array() && laptop["viewport_px"].is_array());
 
     // A projector: the robot fills the view.
     for (w, h) in [(1280, 720), (1920, 1080)] {
         let name = format!("presentation_{w}x{h}");
-        let projector = open(&session, &server, "&present=1", (w, h), &name);
+        let projector = open(&session, server, "&present=1", (w, h), &name);
         let view = rect(&projector["viewport_px"]);
         let robot = rect(&projector["robot_px"]);
         assert!(
@@ -115,7 +114,7 @@ fn the_app_at_the_sizes_people_use() {
     // 222 pt wide, and the view and the chart ran off its right edge.
     let pocket = open(
         &session,
-        &server,
+        server,
         "&present=1&chart=moment",
         (390, 844),
         "presentation_390x844",
@@ -137,11 +136,10 @@ fn the_app_at_the_sizes_people_use() {
 #[test]
 fn scrubbing_the_force_chart_and_nudging_the_target() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("scrub");
-    let session = driver.session(WEBGL_FLAGS, &profile);
-    let before = open(&session, &server, "", (1400, 900), "scrub_before");
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("scrub");
+    let before = open(&session, server, "", (1400, 900), "scrub_before");
     let axis = &before["chart_time_axis"];
     let x_at = |t: f64| {
         let (left, right) = (
@@ -219,17 +217,16 @@ fn clocks(session: &Session) -> (f64, f64, f64) {
 #[test]
 fn presentation_playback_follows_the_wall_clock() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("playback");
-    let session = driver.session(WEBGL_FLAGS, &profile);
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("playback");
     let mut figures = Vec::new();
     for (w, h) in [(640, 360), (1280, 720)] {
         // A 20 s motion does not wrap around during the measurement.
         let name = format!("playback_{w}x{h}");
         open(
             &session,
-            &server,
+            server,
             "&present=1&duration=20&t=0",
             (w, h),
             &name,
@@ -275,11 +272,10 @@ fn presentation_playback_follows_the_wall_clock() {
 #[test]
 fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("map-tab");
-    let session = driver.session(WEBGL_FLAGS, &profile);
-    let summary = open(&session, &server, "&tab=map", (1280, 800), "map_1280x800");
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("map-tab");
+    let summary = open(&session, server, "&tab=map", (1280, 800), "map_1280x800");
     let plot = rect(&summary["map_plot_px"]);
     assert!(plot[2] > 150.0, "the map is readable: {plot:?}");
     let live_map_ms = summary["map_ms"].as_f64().expect("the map was built");
@@ -324,13 +320,12 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
 #[test]
 fn record_downloads_a_webm_named_after_the_state() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("record");
-    let session = driver.session(WEBGL_FLAGS, &profile);
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("record");
     let summary = open(
         &session,
-        &server,
+        server,
         "&duration=3",
         (1280, 720),
         "record_1280x720",
@@ -383,11 +378,10 @@ fn leaving_full_screen_leaves_presentation() {
     // browser's full screen never reaches the app, so leaving full screen must leave
     // presentation too.
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let server = Server::start(&dist());
-    let driver = Driver::start();
-    let profile = common::scratch_dir("fullscreen");
-    let session = driver.session(WEBGL_FLAGS, &profile);
-    let summary = open(&session, &server, "", (1280, 720), "fullscreen_before");
+    let rig = Rig::start();
+    let server = &rig.server;
+    let session = rig.webgl_session("fullscreen");
+    let summary = open(&session, server, "", (1280, 720), "fullscreen_before");
     let button = rect(&summary["presentation_button_px"]);
     let middle = [button[0] + 0.5 * button[2], button[1] + 0.5 * button[3]];
     session.drag(middle, middle, 0);

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use serde_json::Value;
 
-use super::webdriver::Session;
+use super::webdriver::{Driver, Session};
 
 pub const WEBGPU_FLAGS: &[&str] = &[
     "--enable-unsafe-webgpu",
@@ -21,6 +21,28 @@ pub const WEBGPU_FLAGS: &[&str] = &[
 ];
 pub const WEBGL_FLAGS: &[&str] = &["--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 pub const LOAD_TIMEOUT: Duration = Duration::from_secs(60);
+
+/// The built site served and chromedriver running: what most browser tests start with.
+pub struct Rig {
+    pub server: Server,
+    pub driver: Driver,
+}
+
+impl Rig {
+    pub fn start() -> Self {
+        Self {
+            server: Server::start(&dist()),
+            driver: Driver::start(),
+        }
+    }
+
+    /// A Chromium session on WebGL2 (SwiftShader), its profile a fresh directory named after
+    /// `name`.
+    pub fn webgl_session(&self, name: &str) -> Session<'_> {
+        self.driver
+            .session(WEBGL_FLAGS, &crate::common::scratch_dir(name))
+    }
+}
 
 pub fn dist() -> PathBuf {
     let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist");
