@@ -6,12 +6,14 @@ use egui::RichText;
 use super::OrthoglideApp;
 use super::buttons::choice;
 use super::layout::Layout;
+use super::payload_sweep;
 use super::refusal::Cause;
 use super::settings::Settings;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
 use crate::physics::param_table::{self, ParamId};
 use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
 use crate::ui::heatmap::{self, MapQuantity};
+use crate::ui::payload_chart::{self, PayloadCurves};
 use crate::ui::wording;
 
 /// Grid points per side in the app: fine enough to see the pattern, coarse enough to redo
@@ -24,6 +26,8 @@ const LIVE_EXTENT_M: f64 = 0.15;
 /// What the payload panel's one-click example carries beyond the planned payload, in kg: about
 /// half the platform's mass, enough to show in the figures.
 const DEMO_PAYLOAD_KG: f64 = 0.5;
+/// The payload chart's height, in points: its two curves and their gap read at this size.
+const PAYLOAD_CHART_HEIGHT_PT: f32 = 130.0;
 /// Below this width (points) the target's figures go under the map rather than beside it.
 const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 
@@ -38,6 +42,8 @@ pub(crate) struct MapPanel {
     planned_payload_kg: f64,
     /// The settings and planned payload of the last payload comparison, and its result.
     payload_run: Option<(Settings, f64, Option<Comparison>)>,
+    /// The same for the chart against the carried payload.
+    payload_curves: Option<(Settings, f64, Option<PayloadCurves>)>,
     /// Building the last map, in milliseconds.
     pub(crate) last_map_ms: Option<f64>,
 }
@@ -199,6 +205,13 @@ impl OrthoglideApp {
             ui.label("planned for:");
             ui.add(payload_value(&mut self.map.planned_payload_kg));
         });
+        self.payload_figures(ui, payload);
+        self.payload_chart(ui, payload);
+    }
+
+    /// What the plan made for the planned payload loses on the robot carrying another, or a
+    /// button that sets such a payload.
+    fn payload_figures(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
         let planned_kg = self.map.planned_payload_kg;
         let fresh = self
             .map
@@ -280,7 +293,43 @@ impl OrthoglideApp {
             ));
         }
     }
+
+    /// The peak force reduction against the carried payload, under a plan that knows it and
+    /// under the planned payload's: where the two part is what ignoring the payload costs.
+    fn payload_chart(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
+        let planned_kg = self.map.planned_payload_kg;
+        let fresh = self
+            .map
+            .payload_curves
+            .as_ref()
+            .is_some_and(|(settings, kg, _)| *settings == self.settings && *kg == planned_kg);
+        if !fresh {
+            let max_kg = payload.range.high;
+            let curves =
+                payload_sweep::payload_curves(&self.settings, planned_kg, LIVE_SAMPLES, max_kg)
+                    .ok();
+            self.map.payload_curves = Some((self.settings.clone(), planned_kg, curves));
+        }
+        let Some((_, _, Some(curves))) = &self.map.payload_curves else {
+            return;
+        };
+        ui.add_space(6.0);
+        ui.label(format!(
+            "Peak force reduction against the payload carried: solid, a plan that knows it; \
+             dashed, the plan made for {} kg",
+            super::fields::shown(planned_kg)
+        ));
+        let failed = curves.failed_points();
+        if failed > 0 {
+            ui.label(format!(
+                "{failed} of {} payloads do not solve on this motion (gaps in the lines)",
+                curves.payloads_kg.len()
+            ));
+        }
+        payload_chart::show(ui, curves, PAYLOAD_CHART_HEIGHT_PT);
+    }
 }
+
 /// A payload's drag value, written as the Robot panel's field writes it ("0 kg", "0.125 kg": two
 /// fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12") and over the panel's
 /// range, so the two read as one value.

@@ -12,6 +12,7 @@ mod handles;
 mod kiosk;
 mod layout;
 mod map_view;
+mod payload_sweep;
 pub mod platform;
 mod playback;
 mod presentation;

@@ -43,10 +43,12 @@ impl OrthoglideApp {
                 add(balanced, palette::case_text_colour(1));
                 add("\ntranslucent, baseline: ", palette::TEXT);
                 add(baseline, palette::case_text_colour(0));
-                // Each robot carries its own ball (the translucent one's smaller): "the COM"
-                // left a newcomer asking whose.
+                // Each robot carries its own COM mark (the translucent one's a halo): "the COM"
+                // left a newcomer asking whose, and "magenta balls" showed one ball.
                 add(
-                    &format!("\nmagenta balls: each robot's COM\narrows: shaking force{scale}"),
+                    &format!(
+                        "\nmagenta ball: the COM; halo: the baseline's\narrows: shaking force{scale}"
+                    ),
                     palette::TEXT,
                 );
             }

@@ -306,7 +306,9 @@ fn legend_rows(
         text: if only_robot.is_some() {
             "COM: the centre of mass of all moving parts".into()
         } else {
-            "COM: each robot's centre of mass (all moving parts)".into()
+            "COM: the solid robot's centre of mass (all moving parts); the translucent robot's \
+             as a halo"
+                .into()
         },
         colour: palette::COM,
         swatch: Swatch::Marker,

@@ -116,7 +116,7 @@ pub fn add_robot(scene: &mut Scene, pose: &RobotPose, accent: Colour, look: Robo
         Vec3::splat(PLATFORM_HALF_SIDE_M * scale),
         tint(accent, look, accent),
     ));
-    add_com_marker(scene, pose.com, look);
+    add_com_marker(scene, pose.com, (accent, look));
 }
 
 fn swizzle_half_extents(axis: usize) -> Vec3 {
@@ -128,8 +128,18 @@ fn swizzle_half_extents(axis: usize) -> Vec3 {
     }
 }
 
-/// The COM: a large outlined marker drawn over everything, so it reads from the back of a room.
-fn add_com_marker(scene: &mut Scene, com: Vec3, look: RobotLook) {
+/// The radius of the translucent robot's COM halo: wider than the solid robot's ball, which
+/// is drawn over it.
+pub(crate) const COM_HALO_RADIUS_M: f32 = 1.4 * COM_OUTLINE_RADIUS_M;
+const COM_HALO_ALPHA: u8 = 160;
+
+/// The COM: a large outlined marker drawn over everything, so it reads from the back of a room;
+/// a translucent robot's is a halo in its case's colour. The two robots' COMs stay within a
+/// ball's width of each other, and a smaller see-through ball of the translucent robot's own
+/// lay hidden inside the solid robot's: a key that said "each robot's COM" showed one ball.
+/// Drawn first (the translucent robot is added first), the halo rings the solid ball where
+/// they meet and stands beside it where they part.
+fn add_com_marker(scene: &mut Scene, com: Vec3, (accent, look): (Colour, RobotLook)) {
     match look {
         RobotLook::Solid => {
             scene.solids.push(
@@ -144,11 +154,12 @@ fn add_com_marker(scene: &mut Scene, com: Vec3, look: RobotLook) {
             );
         }
         RobotLook::Ghost => {
-            scene.solids.push(Solid::sphere(
-                com,
-                COM_RADIUS_M * 0.8,
-                palette::COM.with_alpha(120),
-            ));
+            scene.solids.push(
+                Solid::sphere(com, COM_HALO_RADIUS_M, accent.with_alpha(COM_HALO_ALPHA))
+                    .with_layer(Layer::Overlay)
+                    .with_emissive(0.35),
+            );
+            scene.label_keep_clear.push((com, COM_HALO_RADIUS_M));
         }
     }
 }

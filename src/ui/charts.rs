@@ -12,6 +12,7 @@ mod layout;
 mod time_scale;
 
 pub use kind::ChartKind;
+pub(crate) use layout::with_ticks as with_value_ticks;
 pub use time_scale::SharedTimeScale;
 
 use crate::physics::{CaseSummary, Sample};

@@ -9,6 +9,7 @@ mod crossings;
 mod halo_label;
 pub mod heatmap;
 pub mod overlay;
+pub mod payload_chart;
 #[cfg(test)]
 mod test_curves;
 #[cfg(test)]

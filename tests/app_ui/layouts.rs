@@ -472,4 +472,10 @@ fn one_click_shows_what_a_plan_that_ignores_the_payload_loses() {
         .and_then(|number| number.parse::<f64>().ok())
         .unwrap_or_else(|| panic!("no deviation in {labels:?}"));
     assert!(strays_mm > 0.01, "{strays_mm} mm");
+    // Under the figures, the chart against the carried payload, whole in the window: 130 pt
+    // under its caption.
+    let caption = harness
+        .get_by_label_contains("against the payload carried: solid, a plan that knows it")
+        .rect();
+    assert!(caption.bottom() + 130.0 <= 900.0, "{caption:?}");
 }

@@ -118,3 +118,46 @@ fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_on
         );
     }
 }
+
+#[test]
+fn the_translucent_robots_com_is_a_halo_round_the_solid_robots_ball() {
+    let params = RobotParams::default();
+    let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
+        .expect("the paper's motion solves");
+    let time_s = 0.3;
+    let frame = comparison_scene_with(&params, &comparison, &SceneOptions::for_cases(2, time_s));
+    let com = |index: usize| {
+        pose_at(&params, &comparison.cases[index].samples, time_s)
+            .expect("t is inside the motion")
+            .com
+    };
+    let radius_m = |s: &Solid| s.transform.transform_vector3(glam::Vec3::X).length();
+    let centre = |s: &Solid| s.transform.transform_point3(glam::Vec3::ZERO);
+    let balls: Vec<(usize, &Solid)> = frame
+        .solids
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.layer == Layer::Overlay && s.shape == Shape::Sphere)
+        .collect();
+    // The largest mark at the baseline's COM (its path's bead for the instant is there too).
+    let halo = balls
+        .iter()
+        .filter(|(_, s)| centre(s).distance(com(0)) < 1e-6)
+        .max_by(|a, b| radius_m(a.1).total_cmp(&radius_m(b.1)))
+        .expect("the baseline's COM is marked");
+    let solid_ball = balls
+        .iter()
+        .find(|(_, s)| centre(s).distance(com(1)) < 1e-6 && s.colour == palette::COM)
+        .expect("the balanced robot's ball");
+    // The two COMs stand closer than a ball's width: a mark the size of the ball or smaller
+    // would hide behind it.
+    assert!(com(0).distance(com(1)) < robot::COM_OUTLINE_RADIUS_M);
+    assert!(radius_m(halo.1) > robot::COM_OUTLINE_RADIUS_M * 1.2);
+    assert_eq!(
+        halo.1.colour,
+        palette::case_colour(0).with_alpha(halo.1.colour.a)
+    );
+    assert!(halo.1.colour.a < 200);
+    // Drawn first, so the solid ball stays whole on top of it.
+    assert!(halo.0 < solid_ball.0);
+}

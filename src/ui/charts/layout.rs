@@ -93,7 +93,7 @@ const Y_LABEL_PX: f64 = 30.0;
 /// and those grey labels between the others read as disabled text. The values stay in base
 /// units; the y axis's labels are written in `y_unit`. The time axis is labelled as one of
 /// `x_scale` points per second would be, where given (a row's narrowest), by its own otherwise.
-pub(super) fn with_ticks<'a>(
+pub(crate) fn with_ticks<'a>(
     plot: egui_plot::Plot<'a>,
     (x_title, x_scale_pt_per_s): (&'static str, Option<f64>),
     (y_title, y_unit): (String, DisplayUnit),
