@@ -10,6 +10,8 @@ mod first_look;
 mod layouts;
 #[path = "app_ui/monkey.rs"]
 mod monkey;
+#[path = "app_ui/payload.rs"]
+mod payload;
 #[path = "app_ui/phone.rs"]
 mod phone;
 #[path = "app_ui/presentation.rs"]

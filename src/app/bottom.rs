@@ -63,6 +63,16 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
 }
 
 impl OrthoglideApp {
+    /// How much of a bang-bang COM line's reduction the profile alone gives, as a sentence of
+    /// its own; solved only while the headline is hovered (the Explain panel keeps its own).
+    fn headline_lesson(&self) -> Option<String> {
+        let baseline = self.solution.cases.first()?.summary.peak_force_n;
+        let sentence = super::ranking::lesson_for(&self.settings, baseline)?.sentence();
+        let mut letters = sentence.chars();
+        let first = letters.next()?;
+        Some(first.to_uppercase().chain(letters).collect())
+    }
+
     /// The headline: case 2's peak force and moment against case 1's, the force at `size`
     /// points, and both cases' names in their colours unless `names_said_below` (a projector's
     /// readout under the headline says "COM line · bang-bang 1.314 N against platform line ·
@@ -84,7 +94,14 @@ impl OrthoglideApp {
                         .strong()
                         .color(colour32(force_colour)),
                 )
-                .on_hover_text("Peak shaking force of case 2 relative to case 1");
+                .on_hover_ui(|ui| {
+                    ui.label("Peak shaking force of case 2 relative to case 1.");
+                    // Where the reduction comes from, for whoever asks: the headline credits
+                    // all of it to the method, and most of it is the profile's.
+                    if let Some(lesson) = self.headline_lesson() {
+                        ui.label(lesson);
+                    }
+                });
                 // Whole, on the next row where the rest of this one is too short: at 360 pt its
                 // "lower" wrapped alone onto the next line.
                 ui.add(

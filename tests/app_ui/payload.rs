@@ -1,0 +1,79 @@
+//! What the figures say beyond the peaks: the payload panel (what a plan that ignores the
+//! payload loses) and where the headline's reduction comes from.
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable;
+
+use super::sized_harness;
+
+#[test]
+fn the_map_tabs_payload_reads_as_the_robot_panels() {
+    // Two fixed decimals wrote the panel's 0.125 kg as "0.12 kg" and its 0 as "0.00 kg".
+    let mut harness = sized_harness("payload_kg=0.125&tab=map", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    let carried = harness
+        .get_all_by_role(Role::SpinButton)
+        .filter_map(|node| node.value())
+        .filter(|value| value.contains("kg"))
+        .collect::<Vec<_>>();
+    assert_eq!(carried, ["0.125 kg", "0 kg"], "{carried:?}");
+}
+
+#[test]
+fn one_click_shows_what_a_plan_that_ignores_the_payload_loses() {
+    let mut harness = sized_harness("tab=map", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    let button = harness.get_by_label("Carry 0.5 kg, planned for 0 kg");
+    // A button as wide as its words, not a bar across the column that reads as a field.
+    assert!(button.rect().width() < 300.0, "{:?}", button.rect());
+    button.click();
+    harness.run_steps(4);
+    // The robot carries the payload; the plan is still made for none.
+    assert_eq!(harness.state().settings().params.masses.payload_kg, 0.5);
+    assert!(
+        harness
+            .query_by_label("Carry 0.5 kg, planned for 0 kg")
+            .is_none()
+    );
+    // AccessKit keeps a label's text as its value.
+    let labels: Vec<String> = harness
+        .get_all_by_role(Role::Label)
+        .filter_map(|node| node.value())
+        .collect();
+    assert!(
+        labels
+            .iter()
+            .any(|text| text.starts_with("with the plan made for 0 kg;")),
+        "{labels:?}"
+    );
+    // Planned for the bare robot, the carrying robot's COM leaves the line: by a tenth of a
+    // millimetre, not by the solver's 1e-12 m.
+    let strays_mm = labels
+        .iter()
+        .find_map(|text| text.split("strays up to ").nth(1))
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|number| number.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("no deviation in {labels:?}"));
+    assert!(strays_mm > 0.01, "{strays_mm} mm");
+    // Under the figures, the chart against the carried payload, whole in the window: 130 pt
+    // under its caption.
+    let caption = harness
+        .get_by_label_contains("against the payload carried: solid, a plan that knows it")
+        .rect();
+    assert!(caption.bottom() + 130.0 <= 900.0, "{caption:?}");
+}
+
+#[test]
+fn the_headline_says_on_hover_how_much_of_the_reduction_is_the_profiles() {
+    let mut harness = sized_harness("", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    harness.get_by_label("peak force 32.1 % lower").hover();
+    // egui waits a moment before it shows a tooltip; the harness's clock moves with its steps.
+    harness.run_steps(6);
+    // The paper's motion: 27.5 % from the bang-bang profile alone, 32.1 % in all (the CLI's
+    // table, `simulate --case platform-line/bang-bang`).
+    harness.get_by_label_contains(
+        "Bang-bang on the COM line lowers the peak force by 32.1 %; the bang-bang profile \
+         alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6",
+    );
+}
