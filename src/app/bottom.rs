@@ -5,6 +5,7 @@ use egui::RichText;
 use super::buttons::choice;
 use super::layout::{Layout, css_rect};
 use super::{BottomTab, OrthoglideApp};
+use crate::physics::summary::Figure;
 use crate::scene::palette;
 use crate::ui::charts::{self, Chart, ChartKind, TimeAxis};
 use crate::ui::{colour32, wording};
@@ -113,6 +114,28 @@ impl OrthoglideApp {
                     .wrap_mode(egui::TextWrapMode::Extend),
                 )
                 .on_hover_text("Peak shaking moment of case 2 relative to case 1");
+                // What the balance costs the actuators, beside what it saves the frame, where
+                // the screen has the room (not a phone's, not a projector's).
+                let power = self
+                    .solution
+                    .reduction_percent(1, Figure::PeakActuatorPower);
+                if let (Some(power), Layout::Wide, false) =
+                    (power, self.screen.layout, names_said_below)
+                {
+                    ui.add(
+                        egui::Label::new(
+                            RichText::new(wording::change("peak actuator power", power))
+                                .size(size * 0.7)
+                                .color(colour32(palette::TEXT)),
+                        )
+                        .wrap_mode(egui::TextWrapMode::Extend),
+                    )
+                    .on_hover_text(
+                        "What the balance costs the actuators: the largest power |f \u{3c1}'| of \
+                         any actuator, case 2 relative to case 1 (Compare all profiles lists it \
+                         for every profile)",
+                    );
+                }
             }
             if names_said_below {
                 return;

@@ -43,6 +43,16 @@ pub fn reduction(what: &str, reduction_percent: f64) -> (String, Colour) {
     }
 }
 
+/// A change that is neither good nor bad in itself, as a cost is read: "peak actuator power
+/// 7.3 % higher", "2.0 % lower", "unchanged", in the text's colour.
+pub fn change(what: &str, reduction_percent: f64) -> String {
+    match Way::of(reduction_percent) {
+        Way::Unchanged => format!("{what} unchanged"),
+        Way::Up(lower) => format!("{what} {lower:.1} % lower"),
+        Way::Down(higher) => format!("{what} {higher:.1} % higher"),
+    }
+}
+
 /// A reduction in whole % as a colour bar's tick writes it, in the headline's words: "36 %
 /// lower", "5 % higher", "unchanged". A map's "\u{2212}36 %" beside a headline's "32.1 % lower"
 /// read as two different measures.
@@ -128,6 +138,10 @@ mod tests {
         assert_eq!(text, "peak moment +89.1 % (worse than the baseline)");
         assert_eq!(colour, palette::REFUSED);
         assert_eq!(reduction("peak force", -0.01).0, "peak force unchanged");
+        // A cost is said as it is, neither worse nor better: a reduction of -7.35 % is a rise.
+        assert_eq!(change("peak power", -7.35), "peak power 7.3 % higher");
+        assert_eq!(change("peak power", 2.04), "peak power 2.0 % lower");
+        assert_eq!(change("peak power", 0.01), "peak power unchanged");
         assert_eq!(reduction_tick(35.6), "36 % lower");
         assert_eq!(reduction_tick(-4.6), "5 % higher");
         assert_eq!(reduction_tick(0.4), "unchanged");

@@ -77,3 +77,30 @@ fn the_headline_says_on_hover_how_much_of_the_reduction_is_the_profiles() {
          alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6",
     );
 }
+
+#[test]
+fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() {
+    // The paper's motion: the most loaded actuator's peak power 5.420 W against 5.049 W (the
+    // profile table's column, from the CLI's `simulate`): 7.3 % higher.
+    let mut harness = sized_harness("", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    let power = harness
+        .get_by_label("peak actuator power 7.3 % higher")
+        .rect();
+    let force = harness.get_by_label("peak force 32.1 % lower").rect();
+    assert!(
+        (power.center().y - force.center().y).abs() < 12.0,
+        "{power:?} {force:?}"
+    );
+    // Not on a phone, whose charts have little height to give, nor on a projector.
+    for (query, size) in [("", (390.0, 844.0)), ("present=1", (1280.0, 720.0))] {
+        let mut harness = sized_harness(query, size, None);
+        harness.run_steps(6);
+        assert!(
+            harness
+                .query_by_label_contains("peak actuator power")
+                .is_none(),
+            "{query} at {size:?}"
+        );
+    }
+}
