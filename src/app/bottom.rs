@@ -77,8 +77,8 @@ impl OrthoglideApp {
     /// The headline: case 2's peak force and moment against case 1's, the force at `size`
     /// points, and both cases' names in their colours unless `names_said_below` (a projector's
     /// readout under the headline says "COM line · bang-bang 1.314 N against platform line ·
-    /// quintic 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the smallest
-    /// text on the projected screen, and said it again).
+    /// quintic 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the
+    /// smallest text on the projected screen, and said it again).
     pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
         let (force, moment) = (
             self.solution.force_reduction_percent(1),

@@ -130,7 +130,7 @@ fn swizzle_half_extents(axis: usize) -> Vec3 {
 
 /// The radius of the translucent robot's COM halo: wider than the solid robot's ball, which
 /// is drawn over it.
-pub(crate) const COM_HALO_RADIUS_M: f32 = 1.4 * COM_OUTLINE_RADIUS_M;
+const COM_HALO_RADIUS_M: f32 = 1.4 * COM_OUTLINE_RADIUS_M;
 const COM_HALO_ALPHA: u8 = 160;
 
 /// The COM: a large outlined marker drawn over everything, so it reads from the back of a room;
