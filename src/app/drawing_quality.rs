@@ -26,11 +26,12 @@ impl OrthoglideApp {
                 || i.zoom_delta() != 1.0;
             (i.time, moves)
         });
+        self.viewport.update_view_quality(interval_s, moving);
         let page = PageFrame {
             interval_s,
             counts: self.view.playing && !recording && visible,
-            // Filled in by `update_quality` once it has chosen this frame's step.
-            view_at_lowest: false,
+            // The page's pixels follow the view's quality, chosen first.
+            view_at_lowest: self.viewport.view_at_lowest(),
             px_per_css_px,
             at_fewer,
             now_s,
@@ -38,7 +39,7 @@ impl OrthoglideApp {
             pressed,
             may_change: visible && !recording,
         };
-        match self.viewport.update_quality(moving, page) {
+        match self.viewport.update_page_pixels(page) {
             Some(PageDensity::Fewer(fewer)) => super::platform::draw_page_at(ctx, fewer),
             Some(PageDensity::Screen) => super::platform::draw_page_at_screen(ctx),
             None => {}

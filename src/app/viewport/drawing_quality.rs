@@ -5,20 +5,21 @@ use super::Viewport;
 use crate::app::quality::page_pixels::{PageDensity, PageFrame};
 
 impl Viewport {
-    /// Chooses this frame's quality from the last frame's interval (`page.interval_s`;
-    /// `moving`: a frame of motion for the 3D view), and the page's pixels from `page` (whose
-    /// `view_at_lowest` is filled in here, after the step is chosen): returns the pixels the
-    /// page should be drawn at from now on, on a frame that changes them.
-    pub(in crate::app) fn update_quality(
-        &mut self,
-        moving: bool,
-        page: PageFrame,
-    ) -> Option<PageDensity> {
-        self.quality = self.control.update(page.interval_s, moving);
-        self.page_pixels.update(PageFrame {
-            view_at_lowest: self.control.at_lowest(),
-            ..page
-        })
+    /// Chooses this frame's 3D quality from the last frame's interval (`moving`: a frame of
+    /// motion for the view).
+    pub(in crate::app) fn update_view_quality(&mut self, interval_s: f64, moving: bool) {
+        self.quality = self.control.update(interval_s, moving);
+    }
+
+    /// The 3D view is at the lowest quality it will take, as this frame's step left it.
+    pub(in crate::app) fn view_at_lowest(&self) -> bool {
+        self.control.at_lowest()
+    }
+
+    /// Chooses the page's pixels from `page`: returns the pixels the page should be drawn at
+    /// from now on, on a frame that changes them.
+    pub(in crate::app) fn update_page_pixels(&mut self, page: PageFrame) -> Option<PageDensity> {
+        self.page_pixels.update(page)
     }
 
     /// How long from `now_s` until the page, still and drawn at fewer pixels than the screen
