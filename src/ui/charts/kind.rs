@@ -96,6 +96,17 @@ impl ChartKind {
         format!("{} [{}]", self.short_quantity(), unit.name())
     }
 
+    /// The axis labels in `unit`, longest first: a chart takes the first that fits beside it.
+    /// The moment's longest says about which point it is taken, which no chart said.
+    pub fn titles(self, unit: DisplayUnit) -> Vec<String> {
+        let about = (self == ChartKind::MomentMagnitude)
+            .then(|| format!("{} about O [{}]", self.quantity(), unit.name()));
+        about
+            .into_iter()
+            .chain([self.title(unit), self.short_title(unit)])
+            .collect()
+    }
+
     /// x, y and z lines per case rather than one magnitude.
     pub(in crate::ui) fn has_components(self) -> bool {
         self.components(&Sample::default()).is_some()

@@ -68,13 +68,13 @@ pub(super) fn y_axis_label(
     unit: DisplayUnit,
     height_pt: f32,
 ) -> String {
-    let title = kind.title(unit);
+    let mut titles = kind.titles(unit);
+    let shortest = titles.pop().unwrap_or_default();
     // The title is centred beside the plot, which leaves room for the x axis below it.
-    if axis_text_width_pt(ui, &title) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT {
-        title
-    } else {
-        kind.short_title(unit)
-    }
+    titles
+        .into_iter()
+        .find(|title| axis_text_width_pt(ui, title) <= height_pt - 2.0 * X_AXIS_ALLOWANCE_PT)
+        .unwrap_or(shortest)
 }
 
 /// The least distance between grid lines, in points (egui_plot's default).
@@ -220,5 +220,41 @@ mod tests {
         // legend's chart keeps three fifths.
         assert_eq!(headroom_share(600.0, 0), 0.25);
         assert_eq!(headroom_share(600.0, 2), MIN_HEADROOM);
+    }
+
+    #[test]
+    fn a_tall_moment_chart_says_about_which_point_and_a_short_one_keeps_the_symbol() {
+        let ctx = egui::Context::default();
+        crate::ui::install_fonts(&ctx);
+        let unit = DisplayUnit::base("N m");
+        let mut labels = Vec::new();
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            for height_pt in [120.0, 260.0, 600.0] {
+                labels.push(y_axis_label(
+                    ui,
+                    ChartKind::MomentMagnitude,
+                    unit,
+                    height_pt,
+                ));
+            }
+            // The force has no longer title: a tall chart keeps its usual one.
+            labels.push(y_axis_label(
+                ui,
+                ChartKind::ForceMagnitude,
+                DisplayUnit::base("N"),
+                600.0,
+            ));
+        });
+        // egui insists that a frame's font-atlas upload is taken, even in a test.
+        output.textures_delta.clear();
+        assert_eq!(
+            labels,
+            [
+                "|M| [N m]",
+                "shaking moment |M| [N m]",
+                "shaking moment |M| about O [N m]",
+                "shaking force |F| [N]",
+            ]
+        );
     }
 }
