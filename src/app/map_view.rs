@@ -40,10 +40,10 @@ pub(crate) struct MapPanel {
     computed: Option<(MapKey, Option<ReductionMap>)>,
     /// The payload the plan assumes, in kg; 0 at first: a plan that ignores the payload.
     planned_payload_kg: f64,
-    /// The settings and planned payload of the last payload comparison, and its result.
-    payload_run: Option<(Settings, f64, Option<Comparison>)>,
+    /// The last payload comparison, for its settings and planned payload.
+    payload_run: ForPlan<Comparison>,
     /// The same for the chart against the carried payload.
-    payload_curves: Option<(Settings, f64, Option<PayloadCurves>)>,
+    payload_curves: ForPlan<PayloadCurves>,
     /// Building the last map, in milliseconds.
     pub(crate) last_map_ms: Option<f64>,
 }
@@ -213,29 +213,19 @@ impl OrthoglideApp {
     /// button that sets such a payload.
     fn payload_figures(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
         let planned_kg = self.map.planned_payload_kg;
-        let fresh = self
-            .map
-            .payload_run
-            .as_ref()
-            .is_some_and(|(settings, kg, _)| *settings == self.settings && *kg == planned_kg);
-        if !fresh {
-            let mut planner = self.settings.params;
+        let settings = &self.settings;
+        let run = for_plan(&mut self.map.payload_run, settings, planned_kg, || {
+            let mut planner = settings.params;
             planner.masses.payload_kg = planned_kg;
-            let run = Comparison::run_planned(
-                &self.settings.params,
+            Comparison::run_planned(
+                &settings.params,
                 &planner,
-                &self.settings.request(),
-                &self.settings.cases,
+                &settings.request(),
+                &settings.cases,
                 Keep::Summary,
             )
-            .ok();
-            self.map.payload_run = Some((self.settings.clone(), planned_kg, run));
-        }
-        let run = self
-            .map
-            .payload_run
-            .as_ref()
-            .and_then(|(_, _, run)| run.as_ref());
+            .ok()
+        });
         let Some(run) = run else {
             ui.label("the plan for that payload does not solve on this motion");
             return;
@@ -298,19 +288,12 @@ impl OrthoglideApp {
     /// under the planned payload's: where the two part is what ignoring the payload costs.
     fn payload_chart(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
         let planned_kg = self.map.planned_payload_kg;
-        let fresh = self
-            .map
-            .payload_curves
-            .as_ref()
-            .is_some_and(|(settings, kg, _)| *settings == self.settings && *kg == planned_kg);
-        if !fresh {
-            let max_kg = payload.range.high;
-            let curves =
-                payload_sweep::payload_curves(&self.settings, planned_kg, LIVE_SAMPLES, max_kg)
-                    .ok();
-            self.map.payload_curves = Some((self.settings.clone(), planned_kg, curves));
-        }
-        let Some((_, _, Some(curves))) = &self.map.payload_curves else {
+        let settings = &self.settings;
+        let curves = for_plan(&mut self.map.payload_curves, settings, planned_kg, || {
+            payload_sweep::payload_curves(settings, planned_kg, LIVE_SAMPLES, payload.range.high)
+                .ok()
+        });
+        let Some(curves) = curves else {
             return;
         };
         ui.add_space(6.0);
@@ -328,6 +311,26 @@ impl OrthoglideApp {
         }
         payload_chart::show(ui, curves, PAYLOAD_CHART_HEIGHT_PT);
     }
+}
+
+/// What was computed for some settings and a planned payload (None where it failed), kept
+/// until either changes.
+type ForPlan<T> = Option<(Settings, f64, Option<T>)>;
+
+/// `slot`'s value for `settings` and `planned_kg`, computed again where either has changed.
+fn for_plan<'a, T>(
+    slot: &'a mut ForPlan<T>,
+    settings: &Settings,
+    planned_kg: f64,
+    compute: impl FnOnce() -> Option<T>,
+) -> Option<&'a T> {
+    let fresh = slot
+        .as_ref()
+        .is_some_and(|(kept, kg, _)| kept == settings && *kg == planned_kg);
+    if !fresh {
+        *slot = Some((settings.clone(), planned_kg, compute()));
+    }
+    slot.as_ref().and_then(|(_, _, value)| value.as_ref())
 }
 
 /// A payload's drag value, written as the Robot panel's field writes it ("0 kg", "0.125 kg": two

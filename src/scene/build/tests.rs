@@ -4,11 +4,17 @@ use super::*;
 use crate::physics::{CaseSpec, MotionRequest};
 use crate::scene::{Layer, Shape, Solid};
 
-#[test]
-fn the_legend_without_a_frame_is_the_frames_legend() {
+/// The prototype and the paper's motion, both cases solved.
+fn paper_comparison() -> (RobotParams, Comparison) {
     let params = RobotParams::default();
     let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
         .expect("the paper's motion solves");
+    (params, comparison)
+}
+
+#[test]
+fn the_legend_without_a_frame_is_the_frames_legend() {
+    let (params, comparison) = paper_comparison();
     let both = SceneOptions::for_cases(2, 0.3);
     let one = SceneOptions {
         robots: vec![(1, RobotLook::Solid)],
@@ -61,9 +67,7 @@ fn the_legend_without_a_frame_is_the_frames_legend() {
 fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_ones() {
     // Mid-motion both COMs stand close and both forces point along the motion: arrows of one
     // width lay one over the other.
-    let params = RobotParams::default();
-    let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
-        .expect("the paper's motion solves");
+    let (params, comparison) = paper_comparison();
     let time_s = 0.3;
     let options = SceneOptions::for_cases(2, time_s);
     let frame = comparison_scene_with(&params, &comparison, &options);
@@ -121,9 +125,7 @@ fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_on
 
 #[test]
 fn the_translucent_robots_com_is_a_halo_round_the_solid_robots_ball() {
-    let params = RobotParams::default();
-    let comparison = Comparison::run(&params, &MotionRequest::paper(), &CaseSpec::PAPER)
-        .expect("the paper's motion solves");
+    let (params, comparison) = paper_comparison();
     let time_s = 0.3;
     let frame = comparison_scene_with(&params, &comparison, &SceneOptions::for_cases(2, time_s));
     let com = |index: usize| {
