@@ -7,7 +7,7 @@ use crate::physics::{MotionRequest, PhysicsError};
 use crate::ui::payload_chart::PayloadCurves;
 
 /// Payloads charted, both ends included: a point every 0.1 kg over the default 2 kg.
-pub(super) const PAYLOAD_POINTS: usize = 21;
+const PAYLOAD_POINTS: usize = 21;
 /// The chart spans at least this much payload, in kg: about twice the platform's mass.
 const LEAST_TOP_KG: f64 = 2.0;
 
@@ -49,7 +49,7 @@ pub(super) fn payload_curves(
             .collect()
     };
     Ok(PayloadCurves {
-        payloads_kg: payloads.clone(),
+        payloads_kg: payloads,
         informed_percent: curve(&informed),
         fixed_plan_percent: curve(&fixed_plan),
         planned_kg,
