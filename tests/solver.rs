@@ -112,7 +112,7 @@ fn a_path_whose_com_line_leaves_the_workspace_names_the_sample() {
     CaseResult::simulate(&params, &request, &CaseSpec::PAPER[0]).unwrap();
     match CaseResult::simulate(&params, &request, &CaseSpec::PAPER[1]) {
         Err(PhysicsError::Solve { case, source }) => {
-            assert_eq!(case, "com-line/bang-bang");
+            assert_eq!(case.to_string(), "com-line/bang-bang");
             assert!(
                 source.sample_index > 0 && source.sample_index < 100,
                 "{source}"

@@ -3,6 +3,7 @@
 use std::fmt;
 
 use super::param_table::{self, ParamId, ParamSpec};
+use super::plan::CaseSpec;
 
 /// One of the three actuated axes (and the leg that hangs from it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -214,8 +215,8 @@ pub enum PhysicsError {
     /// The COM-space solver failed on a sample of a com-line case.
     #[error("case {case}: {source}")]
     Solve {
-        /// The case's name, `MODE/PROFILE`.
-        case: String,
+        /// The case (written `MODE/PROFILE`).
+        case: CaseSpec,
         /// Which sample failed, and why.
         source: SolveError,
     },
@@ -229,8 +230,8 @@ pub enum PhysicsError {
     /// A platform-line sample's pose leaves the reachable set between the two end poses.
     #[error("case {case}: sample {sample_index}: {source}")]
     Sample {
-        /// The case's name, `MODE/PROFILE`.
-        case: String,
+        /// The case (written `MODE/PROFILE`).
+        case: CaseSpec,
         /// The index of the refused sample, counting from 0.
         sample_index: usize,
         /// Why the kinematics refused that sample's pose.

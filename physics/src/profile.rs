@@ -231,27 +231,31 @@ fn s_curve_first_half(jerk_fraction: f64, tau: f64) -> ProfilePoint {
 }
 
 impl Profile {
+    /// The profile's kind as a screen or a slide writes it, without its parameter: `S-curve`.
+    pub fn kind_title(&self) -> &'static str {
+        match self {
+            Profile::Quintic => "quintic",
+            Profile::BangBang => "bang-bang",
+            Profile::Cycloidal => "cycloidal",
+            Profile::Trapezoidal { .. } => "trapezoidal",
+            Profile::SCurve { .. } => "S-curve",
+        }
+    }
+
     /// The profile as a screen or a slide writes it: its kind, and its parameter where that
     /// is not the default, e.g. `trapezoidal (accel fraction 0.25)`.
     pub fn title(&self) -> String {
+        let kind = self.kind_title();
         match *self {
-            Profile::Quintic => "quintic".into(),
-            Profile::BangBang => "bang-bang".into(),
-            Profile::Cycloidal => "cycloidal".into(),
-            Profile::Trapezoidal { accel_fraction } => {
-                if accel_fraction == Self::DEFAULT_ACCEL_FRACTION {
-                    "trapezoidal".into()
-                } else {
-                    format!("trapezoidal (accel fraction {accel_fraction})")
-                }
+            Profile::Trapezoidal { accel_fraction }
+                if accel_fraction != Self::DEFAULT_ACCEL_FRACTION =>
+            {
+                format!("{kind} (accel fraction {accel_fraction})")
             }
-            Profile::SCurve { jerk_fraction } => {
-                if jerk_fraction == Self::DEFAULT_JERK_FRACTION {
-                    "S-curve".into()
-                } else {
-                    format!("S-curve (jerk fraction {jerk_fraction})")
-                }
+            Profile::SCurve { jerk_fraction } if jerk_fraction != Self::DEFAULT_JERK_FRACTION => {
+                format!("{kind} (jerk fraction {jerk_fraction})")
             }
+            _ => kind.to_string(),
         }
     }
 }

@@ -227,7 +227,7 @@ fn run(
                 // not be: every sample is checked.
                 let ik = kinematics::evaluate(&robot.geometry, &platform).map_err(|source| {
                     PhysicsError::Sample {
-                        case: case.to_string(),
+                        case: *case,
                         sample_index: k,
                         source,
                     }
@@ -282,7 +282,7 @@ fn com_line(
         let target_velocity = displacement * (point.ds / duration);
         let target_accel = displacement * (point.dds / (duration * duration));
         let fail = |reason| PhysicsError::Solve {
-            case: case.to_string(),
+            case: *case,
             source: SolveError {
                 sample_index: k,
                 t_s,

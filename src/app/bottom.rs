@@ -65,10 +65,10 @@ fn narrow_chart_height_pt(ui: &egui::Ui, shown_below_pt: f32) -> f32 {
 
 impl OrthoglideApp {
     /// How much of a bang-bang COM line's reduction the profile alone gives, as a sentence of
-    /// its own; solved only while the headline is hovered (the Explain panel keeps its own).
-    fn headline_lesson(&self) -> Option<String> {
-        let baseline = self.solution.cases.first()?.summary.peak_force_n;
-        let sentence = super::ranking::lesson_for(&self.settings, baseline)?.sentence();
+    /// its own: the Explain panel's lesson, solved once per change of the settings and only
+    /// once asked for.
+    fn headline_lesson(&mut self) -> Option<String> {
+        let (_, sentence) = self.explain_lesson()?;
         let mut letters = sentence.chars();
         let first = letters.next()?;
         Some(first.to_uppercase().chain(letters).collect())
@@ -79,7 +79,7 @@ impl OrthoglideApp {
     /// readout under the headline says "COM line · bang-bang 1.314 N against platform line ·
     /// quintic 1.826 N" in its colours, larger: beside it, this line's 13 pt names were the
     /// smallest text on the projected screen, and said it again).
-    pub(super) fn reductions(&self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
+    pub(super) fn reductions(&mut self, ui: &mut egui::Ui, size: f32, names_said_below: bool) {
         let (force, moment) = (
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),

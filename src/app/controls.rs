@@ -20,11 +20,8 @@ const POSE_FIELD_WIDTH: f32 = 74.0;
 
 fn profile_label(profile: &Profile) -> &'static str {
     match profile {
-        Profile::Quintic => "quintic",
-        Profile::BangBang => "bang-bang",
-        Profile::Trapezoidal { .. } => "trapezoidal",
-        Profile::Cycloidal => "cycloidal",
         Profile::SCurve { .. } => "S-curve (jerk-limited)",
+        _ => profile.kind_title(),
     }
 }
 

@@ -52,7 +52,6 @@ pub(super) fn payload_curves(
         payloads_kg: payloads,
         informed_percent: curve(&informed),
         fixed_plan_percent: curve(&fixed_plan),
-        planned_kg,
         carried_kg,
     })
 }

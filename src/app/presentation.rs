@@ -80,7 +80,7 @@ impl OrthoglideApp {
     /// against case 1 as the headline's percentages read: the chart cursor's value, in the
     /// chart's unit and to its four significant digits (two decimals showed a value near zero as
     /// a bare 0.00). The readout names the cases; the headline does not again.
-    pub(super) fn presentation_overlay(&self, ui: &mut egui::Ui) {
+    pub(super) fn presentation_overlay(&mut self, ui: &mut egui::Ui) {
         self.reductions(ui, 30.0, true);
         const AGAINST: &str = "against";
         let kind = self.presented_kind();

@@ -1,7 +1,7 @@
 //! Refused input in plain words, shown beside its cause, with the precise reason kept for a
 //! tooltip.
 
-use crate::physics::{CaseSpec, Endpoint, KinematicsError, PhysicsError};
+use crate::physics::{Endpoint, KinematicsError, PhysicsError};
 
 /// Where a refused change came from, so that only that place is marked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -109,23 +109,16 @@ fn plain_physics(err: &PhysicsError) -> String {
         }
         PhysicsError::Solve { case, source } => format!(
             "{}: the COM line leaves the reachable set at t = {:.3} s",
-            case_title(case),
+            case.title(),
             source.t_s
         ),
         PhysicsError::Sample { case, source, .. } => format!(
             "{}: the straight platform path leaves the workspace ({})",
-            case_title(case),
+            case.title(),
             plain_kinematics(source)
         ),
         PhysicsError::PlanGeometry => "the plan was made for a robot with other legs".to_string(),
     }
-}
-
-/// The case an error names (by its code name, as the command line does) in the words the rest
-/// of the screen uses for it.
-fn case_title(name: &str) -> String {
-    name.parse::<CaseSpec>()
-        .map_or_else(|_| name.to_string(), |spec| spec.title())
 }
 
 #[cfg(test)]

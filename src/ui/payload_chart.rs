@@ -16,10 +16,8 @@ pub struct PayloadCurves {
     pub payloads_kg: Vec<f64>,
     /// With the COM line planned for the payload carried.
     pub informed_percent: Vec<Option<f64>>,
-    /// With the COM line planned for `planned_kg` whatever is carried.
+    /// With the COM line planned for the fixed plan's payload whatever is carried.
     pub fixed_plan_percent: Vec<Option<f64>>,
-    /// The fixed plan's payload, in kg.
-    pub planned_kg: f64,
     /// What the robot carries now, in kg.
     pub carried_kg: f64,
 }
@@ -139,7 +137,6 @@ mod tests {
             payloads_kg: kg.to_vec(),
             informed_percent: values.to_vec(),
             fixed_plan_percent: vec![Some(1.0), None, Some(1.0), Some(1.0), Some(1.0)],
-            planned_kg: 0.0,
             carried_kg: 0.5,
         };
         assert_eq!(curves.failed_points(), 2);

@@ -3,6 +3,7 @@
 
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
+use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
 
 use super::sized_harness;
 
@@ -80,12 +81,32 @@ fn the_headline_says_on_hover_how_much_of_the_reduction_is_the_profiles() {
 
 #[test]
 fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() {
-    // The paper's motion: the most loaded actuator's peak power 5.420 W against 5.049 W (the
-    // profile table's column, from the CLI's `simulate`): 7.3 % higher.
+    // The paper's motion: the largest |f_i rho_i'| of any actuator over each case's samples,
+    // taken here from the samples themselves (5.420 W against 5.049 W: 7.3 % higher).
+    let comparison = Comparison::run(
+        &RobotParams::default(),
+        &MotionRequest::paper(),
+        &CaseSpec::PAPER,
+    )
+    .expect("the paper's motion solves");
+    let peak_power_w = |case: usize| {
+        comparison.cases[case]
+            .samples
+            .iter()
+            .flat_map(|s| {
+                s.actuator_powers_w
+                    .iter()
+                    .map(|p| p.abs())
+                    .collect::<Vec<_>>()
+            })
+            .fold(0.0, f64::max)
+    };
+    let higher_percent = 100.0 * (peak_power_w(1) / peak_power_w(0) - 1.0);
+    assert!((7.0..7.6).contains(&higher_percent), "{higher_percent}");
     let mut harness = sized_harness("", (1400.0, 900.0), None);
     harness.run_steps(6);
     let power = harness
-        .get_by_label("peak actuator power 7.3 % higher")
+        .get_by_label(&format!("peak actuator power {higher_percent:.1} % higher"))
         .rect();
     let force = harness.get_by_label("peak force 32.1 % lower").rect();
     assert!(
