@@ -2,8 +2,8 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use orthoglide::export;
-use orthoglide::physics::map::{MapSpec, Plane, map_plane};
-use orthoglide::physics::sampling::simulate_into;
+use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_plane_with};
+use orthoglide::physics::sampling::{Detail, simulate_into};
 use orthoglide::physics::sweep::case_peaks;
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
 
@@ -73,6 +73,20 @@ fn sweeps(c: &mut Criterion) {
     group.throughput(Throughput::Elements((41 * 41 * 2 * 201) as u64));
     group.bench_function("41x41 x 2 cases x 201 samples", |b| {
         b.iter(|| map_plane(&params, &params, &request, &CaseSpec::PAPER, &spec).unwrap())
+    });
+    // The Map tab's actuator power colours: the full samples streamed, none stored.
+    group.bench_function("41x41 x 2 cases x 201 samples, actuator power too", |b| {
+        b.iter(|| {
+            map_plane_with(
+                &params,
+                &params,
+                &request,
+                &CaseSpec::PAPER,
+                &spec,
+                Detail::Full,
+            )
+            .unwrap()
+        })
     });
     group.finish();
 }

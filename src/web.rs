@@ -8,6 +8,7 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
 use crate::app::{OrthoglideApp, SummarySink};
+use crate::physics::sampling::Detail;
 
 /// The page's canvas, which eframe draws into.
 pub(crate) const CANVAS_ID: &str = "orthoglide_canvas";
@@ -111,18 +112,27 @@ fn expose_summary(sink: SummarySink) -> Result<(), JsValue> {
     live.forget();
     // The end-to-end run measures the map's cost in this very browser: the paper's motion from
     // home to every target of an N x N xy slice, both paper cases, `samples` samples each.
-    let time_map = Closure::<dyn Fn(u32, u32) -> JsValue>::new(|resolution: u32, samples: u32| {
-        time_paper_map(resolution as usize, samples as usize).map_or(JsValue::NULL, JsValue::from)
-    });
-    js_sys::Reflect::set(&api, &"timeMap".into(), time_map.as_ref())?;
-    time_map.forget();
+    for (name, detail) in [
+        ("timeMap", Detail::Loads),
+        // The Map tab's actuator power colours, which stream the full samples.
+        ("timeMapWithActuators", Detail::Full),
+    ] {
+        let time_map =
+            Closure::<dyn Fn(u32, u32) -> JsValue>::new(move |resolution: u32, samples: u32| {
+                time_paper_map(resolution as usize, samples as usize, detail)
+                    .map_or(JsValue::NULL, JsValue::from)
+            });
+        js_sys::Reflect::set(&api, &name.into(), time_map.as_ref())?;
+        time_map.forget();
+    }
     js_sys::Reflect::set(&window, &"orthoglide".into(), &api)?;
     Ok(())
 }
 
-/// Milliseconds for one map of the paper's robot and cases; `None` if it was refused.
-fn time_paper_map(resolution: usize, samples: usize) -> Option<f64> {
-    use crate::physics::map::{MapSpec, Plane, map_plane};
+/// Milliseconds for one map of the paper's robot and cases, with the figures `detail` asks
+/// for; `None` if it was refused.
+fn time_paper_map(resolution: usize, samples: usize, detail: Detail) -> Option<f64> {
+    use crate::physics::map::{MapSpec, Plane, map_plane_with};
     use crate::physics::{CaseSpec, MotionRequest, RobotParams};
     let params = RobotParams::default();
     let request = MotionRequest {
@@ -137,7 +147,7 @@ fn time_paper_map(resolution: usize, samples: usize) -> Option<f64> {
     };
     let performance = web_sys::window()?.performance()?;
     let started = performance.now();
-    map_plane(&params, &params, &request, &CaseSpec::PAPER, &spec).ok()?;
+    map_plane_with(&params, &params, &request, &CaseSpec::PAPER, &spec, detail).ok()?;
     Some(performance.now() - started)
 }
 

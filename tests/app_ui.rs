@@ -8,6 +8,8 @@ mod common;
 mod first_look;
 #[path = "app_ui/layouts.rs"]
 mod layouts;
+#[path = "app_ui/map.rs"]
+mod map;
 #[path = "app_ui/monkey.rs"]
 mod monkey;
 #[path = "app_ui/payload.rs"]
@@ -100,7 +102,7 @@ fn shared_state_and_presentation_snapshot() {
     // The headline keeps one row, its percentages: the readout right under it names both cases
     // in their colours, larger (a long profile name used to wrap the headline's names onto a
     // row of their own).
-    let percent = harness.get_by_label_contains("peak force").rect();
+    let percent = harness.get_by_label_contains("peak shaking force").rect();
     assert!(
         harness
             .query_by_label(

@@ -17,7 +17,7 @@ fn coordinates(value: &serde_json::Value) -> String {
 
 #[test]
 fn map_cells_agree_with_simulate_for_their_targets() {
-    let map = json(&[
+    let map_args = [
         "map",
         "--plane",
         "yz",
@@ -31,13 +31,19 @@ fn map_cells_agree_with_simulate_for_their_targets() {
         "101",
         "--from",
         "0.01,0,0",
-    ]);
+    ];
+    let map = json(&map_args);
+    // Asked for the actuator power, the same cells also hold each case's peak actuator power.
+    let with_power = json(&[&map_args[..], &["--quantity", "actuator-power"]].concat());
     assert_eq!(map["plane"], "yz");
     assert_eq!(map["at_m"], 0.02);
     let cells = map["cells"].as_array().unwrap();
     assert_eq!(cells.len(), 25);
     let mut statuses = BTreeSet::new();
-    for cell in cells {
+    for (cell, powered) in cells.iter().zip(with_power["cells"].as_array().unwrap()) {
+        // Only where it was asked for: the map's keys stay as they were.
+        assert!(cell.get("peak_actuator_power_w").is_none());
+        assert_eq!(powered["peak_force_n"], cell["peak_force_n"]);
         let status = cell["status"].as_str().unwrap().to_string();
         assert!(
             ["ok", "unreachable", "leaves-reachable-set", "singular"].contains(&status.as_str())
@@ -72,6 +78,20 @@ fn map_cells_agree_with_simulate_for_their_targets() {
                 cell["force_reduction_percent"],
                 simulated["force_reduction_percent"]
             );
+            for case in 0..2 {
+                assert_eq!(
+                    powered["peak_actuator_power_w"][case],
+                    simulated["cases"][case]["peak_actuator_power_w"],
+                    "{to}"
+                );
+            }
+            let reduction = powered["actuator_power_reduction_percent"]
+                .as_f64()
+                .unwrap();
+            let simulated_reduction = simulated["cases"][1]["actuator_power_reduction_percent"]
+                .as_f64()
+                .unwrap();
+            assert!((reduction - simulated_reduction).abs() < 1e-9, "{to}");
         } else {
             // simulate refuses the same target, and the map says why in the same words.
             assert_eq!(output.status.code(), Some(2), "{to}: {status}");
@@ -117,6 +137,35 @@ fn map_writes_csv_and_a_heatmap() {
     assert!(lines[0].starts_with("x_m,y_m,z_m,status,peak_force_n platform-line/quintic"));
     // The corners of a 0.28 m square at z = 0 are beyond the legs' reach.
     assert!(lines[1].contains(",unreachable,"), "{}", lines[1]);
+    assert!(!lines[0].contains("actuator"), "{}", lines[0]);
+    // With the actuator power: its columns last, empty where a cell failed, filled elsewhere.
+    run(&[
+        "--quantity",
+        "actuator-power",
+        "--format",
+        "csv",
+        "--out",
+        csv_path.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        lines[0].ends_with(
+            ",peak_actuator_power_w platform-line/quintic,peak_actuator_power_w com-line/bang-bang,\
+             actuator_power_reduction_percent"
+        ),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[1].ends_with(",,,"), "{}", lines[1]);
+    // Row 3, column 2 of the 7 x 7: (-0.093, 0, 0), a motion (the middle cell is the start).
+    let middle = lines[1 + 23];
+    let fields: Vec<&str> = middle.split(',').collect();
+    assert_eq!(fields[3], "ok", "{middle}");
+    assert!(
+        fields[fields.len() - 3].parse::<f64>().unwrap() > 0.0,
+        "{middle}"
+    );
     run(&[
         "--format",
         "png",

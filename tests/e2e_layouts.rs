@@ -307,11 +307,22 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
                 .expect("the map ran")
         })
         .collect();
+    // The same with the actuator power (the Map tab's third colouring), the least of three.
+    let with_actuators_ms: Vec<f64> = (0..3)
+        .map(|_| {
+            session
+                .execute("return window.orthoglide.timeMapWithActuators(41, 201);")
+                .as_f64()
+                .expect("the map with the actuators ran")
+        })
+        .collect();
     assert_no_console_errors(&session, "map tab");
+    let least = |times: &[f64]| times.iter().copied().fold(f64::INFINITY, f64::min);
     let figures = serde_json::json!({
         "live_map_25x25x2x101_ms": live_map_ms,
-        "map_41x41x2x201_least_ms": issue_map_ms.iter().copied().fold(f64::INFINITY, f64::min),
+        "map_41x41x2x201_least_ms": least(&issue_map_ms),
         "map_41x41x2x201_ms": issue_map_ms,
+        "map_41x41x2x201_actuator_power_least_ms": least(&with_actuators_ms),
     });
     std::fs::write(artifacts().join("map_figures.json"), figures.to_string()).unwrap();
     eprintln!("map figures: {figures}");

@@ -3,7 +3,8 @@
 
 use std::collections::HashMap;
 
-use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_volume};
+use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_plane_with, map_volume};
+use orthoglide::physics::sampling::Detail;
 use orthoglide::physics::sweep::{self, Status, SweepAxis};
 use orthoglide::physics::{
     CaseResult, CaseSpec, ComModel, Comparison, Keep, KinematicsError, MotionRequest, RobotParams,
@@ -39,8 +40,12 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
     ];
     let map = map_plane(&robot, &robot, &motion, &cases, &spec).unwrap();
     assert_eq!(map.cells.len(), 13 * 13);
+    // Asked for the actuators too: the same cells, each with its peak actuator power.
+    let with_actuators =
+        map_plane_with(&robot, &robot, &motion, &cases, &spec, Detail::Full).unwrap();
     let mut seen: HashMap<Status, usize> = HashMap::new();
-    for (n, cell) in map.cells.iter().enumerate() {
+    for ((n, cell), full) in map.cells.iter().enumerate().zip(&with_actuators.cells) {
+        assert_eq!(full.point.status, cell.point.status, "{:?}", cell.target_m);
         // Row-major, z across and x up for the zx plane, the offset on y.
         let (row, column) = (n / 13, n % 13);
         let coordinate = |k: usize| -0.3 + 0.6 * k as f64 / 12.0;
@@ -66,7 +71,32 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
                         peaks.peak_moment_nm, result.summary.peak_moment_nm,
                         "{case}"
                     );
+                    assert_eq!(peaks.peak_actuator_power_w, None);
                 }
+                for ((peaks, result), case) in full.point.peaks.iter().zip(&results).zip(&cases) {
+                    assert_eq!(peaks.peak_force_n, result.summary.peak_force_n, "{case}");
+                    assert_eq!(peaks.peak_moment_nm, result.summary.peak_moment_nm);
+                    // The largest |f_i rho_i'| over the stored samples, taken here.
+                    let stored_w = result
+                        .samples
+                        .iter()
+                        .flat_map(|s| {
+                            s.actuator_powers_w
+                                .iter()
+                                .map(|p| p.abs())
+                                .collect::<Vec<_>>()
+                        })
+                        .fold(0.0, f64::max);
+                    assert_eq!(peaks.peak_actuator_power_w, Some(stored_w), "{case}");
+                }
+                let (baseline_w, last_w) = (
+                    full.point.peaks[0].peak_actuator_power_w.unwrap(),
+                    full.point.peaks[2].peak_actuator_power_w.unwrap(),
+                );
+                let expected = 100.0 * (baseline_w - last_w) / baseline_w;
+                let got = full.point.actuator_power_reduction_percent().unwrap();
+                assert!((got - expected).abs() < 1e-12, "{got} vs {expected}");
+                assert_eq!(cell.point.actuator_power_reduction_percent(), None);
                 let baseline = results[0].summary.peak_force_n;
                 let last = results[2].summary.peak_force_n;
                 if baseline > 0.0 {

@@ -5,6 +5,7 @@ use super::error::PhysicsError;
 use super::kinematics::Vec3;
 use super::params::RobotParams;
 use super::plan::{CaseSpec, MotionRequest};
+use super::sampling::Detail;
 use super::sweep::{self, SweepPoint};
 
 /// The largest grid side a map accepts: 201^2 points is already a minute of work natively.
@@ -126,6 +127,19 @@ pub fn map_plane(
     cases: &[CaseSpec],
     spec: &MapSpec,
 ) -> Result<ReductionMap, MapError> {
+    map_plane_with(robot, planner, request, cases, spec, Detail::Loads)
+}
+
+/// [`map_plane`] with the figures `detail` asks for: [`Detail::Full`] adds each case's peak
+/// actuator power (about as costly as the full simulation, none of its samples stored).
+pub fn map_plane_with(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    cases: &[CaseSpec],
+    spec: &MapSpec,
+    detail: Detail,
+) -> Result<ReductionMap, MapError> {
     robot.validate().map_err(PhysicsError::from)?;
     spec.check(robot)?;
     if cases.is_empty() {
@@ -138,7 +152,7 @@ pub fn map_plane(
             to_m: *target,
             ..*request
         };
-        sweep::point(robot, planner, &to_target, cases)
+        sweep::point_with(robot, planner, &to_target, cases, detail)
     });
     Ok(ReductionMap {
         spec: spec.clone(),

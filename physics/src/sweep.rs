@@ -62,13 +62,17 @@ impl Status {
     }
 }
 
-/// The two figures a sweep keeps of each case.
+/// The figures a sweep keeps of each case.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct CasePeaks {
     /// The largest |F| over the samples, in newtons.
     pub peak_force_n: f64,
     /// The largest |M_O| over the samples, in N m.
     pub peak_moment_nm: f64,
+    /// The largest |f_i rho_i'| of any actuator over the samples, in watts, as the case's
+    /// summary has it; only where the sweep was asked for the actuators ([`Detail::Full`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_actuator_power_w: Option<f64>,
 }
 
 /// One point of a sweep: its status and, where every case ran, the cases' peaks.
@@ -94,6 +98,13 @@ impl SweepPoint {
         let (first, last) = (self.peaks.first()?, self.peaks.last()?);
         reduction_percent(first.peak_moment_nm, last.peak_moment_nm)
     }
+
+    /// How much lower the last case's peak actuator power is than the first's, in % (negative:
+    /// higher, what the balance costs the actuators); `None` unless the sweep computed it.
+    pub fn actuator_power_reduction_percent(&self) -> Option<f64> {
+        let (first, last) = (self.peaks.first()?, self.peaks.last()?);
+        reduction_percent(first.peak_actuator_power_w?, last.peak_actuator_power_w?)
+    }
 }
 
 /// The peaks of one case, sampled without storing a sample and without the actuator forces,
@@ -105,12 +116,39 @@ pub fn case_peaks(
     request: &MotionRequest,
     case: &CaseSpec,
 ) -> Result<CasePeaks, PhysicsError> {
+    case_peaks_with(robot, planner, request, case, Detail::Loads)
+}
+
+/// [`case_peaks`], and with [`Detail::Full`] the peak actuator power too, from the streamed
+/// samples of the full simulation (none stored): its force and moment peaks are those of the
+/// same samples.
+pub fn case_peaks_with(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    case: &CaseSpec,
+    detail: Detail,
+) -> Result<CasePeaks, PhysicsError> {
+    if detail == Detail::Full {
+        let (mut force_sq, mut moment_sq, mut power_w) = (0.0_f64, 0.0_f64, 0.0_f64);
+        sampling::for_each_sample(robot, planner, request, case, Detail::Full, |sample| {
+            force_sq = force_sq.max(sample.force_n.norm_squared());
+            moment_sq = moment_sq.max(sample.moment_nm.norm_squared());
+            power_w = power_w.max(sample.actuator_powers_w.amax());
+        })?;
+        return Ok(CasePeaks {
+            peak_force_n: force_sq.sqrt(),
+            peak_moment_nm: moment_sq.sqrt(),
+            peak_actuator_power_w: Some(power_w),
+        });
+    }
     // The square root is monotonic and correctly rounded, so the root of the largest square is
     // bit for bit the largest root: two square roots per case instead of two per sample.
     if let Some((force_sq, moment_sq)) = peaks::peak_squares(robot, planner, request, case) {
         return Ok(CasePeaks {
             peak_force_n: force_sq.sqrt(),
             peak_moment_nm: moment_sq.sqrt(),
+            peak_actuator_power_w: None,
         });
     }
     let (mut force_sq, mut moment_sq) = (0.0_f64, 0.0_f64);
@@ -121,6 +159,7 @@ pub fn case_peaks(
     Ok(CasePeaks {
         peak_force_n: force_sq.sqrt(),
         peak_moment_nm: moment_sq.sqrt(),
+        peak_actuator_power_w: None,
     })
 }
 
@@ -131,9 +170,20 @@ pub fn point(
     request: &MotionRequest,
     cases: &[CaseSpec],
 ) -> SweepPoint {
+    point_with(robot, planner, request, cases, Detail::Loads)
+}
+
+/// [`point`] with the figures `detail` asks for ([`case_peaks_with`]).
+pub fn point_with(
+    robot: &RobotParams,
+    planner: &RobotParams,
+    request: &MotionRequest,
+    cases: &[CaseSpec],
+    detail: Detail,
+) -> SweepPoint {
     let peaks: Result<Vec<_>, _> = cases
         .iter()
-        .map(|case| case_peaks(robot, planner, request, case))
+        .map(|case| case_peaks_with(robot, planner, request, case, detail))
         .collect();
     match peaks {
         Ok(peaks) => SweepPoint {

@@ -84,11 +84,21 @@ impl OrthoglideApp {
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),
         );
+        // None where the baseline has no peak to compare with (a motion of zero length).
+        let texts = force.zip(moment).map(|(force, moment)| {
+            let (force_text, force_colour) = wording::reduction("peak shaking force", force);
+            let (moment_text, moment_colour) = wording::reduction("peak moment", moment);
+            // The force and the moment on one row, in type up to a seventh smaller where the
+            // row is short: "shaking" made a phone's moment wrap onto a row of its own, taken
+            // from the charts' height.
+            let row_pt = text_width_pt(ui, &force_text, size)
+                + text_width_pt(ui, &moment_text, size * 0.7)
+                + ui.spacing().item_spacing.x;
+            let size = shrunk_to(size, row_pt, ui.available_width(), size * 6.0 / 7.0);
+            (size, force_text, force_colour, moment_text, moment_colour)
+        });
         ui.horizontal_wrapped(|ui| {
-            // None where the baseline has no peak to compare with (a motion of zero length).
-            if let (Some(force), Some(moment)) = (force, moment) {
-                let (force_text, force_colour) = wording::reduction("peak force", force);
-                let (moment_text, moment_colour) = wording::reduction("peak moment", moment);
+            if let Some((size, force_text, force_colour, moment_text, moment_colour)) = texts {
                 ui.label(
                     RichText::new(force_text)
                         .size(size)

@@ -13,11 +13,12 @@ use super::{OrthoglideApp, Status};
 use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace::{self, WorkspaceBox};
 
+use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
+use crate::ui::{axes, colour32, corner_key, overlay};
+
 /// The reachable set's wire surface: rings from pole to pole, and meridians.
 const REACHABLE_ROWS: usize = 17;
 const REACHABLE_COLUMNS: usize = 32;
-use crate::scene::{self, OrbitCamera, RobotLook, SceneOptions, palette};
-use crate::ui::{axes, colour32, overlay};
 
 /// The 3D view's share of the width when presentation mode puts the chart beside it.
 const VIEW_SHARE_BESIDE_CHART: f32 = 0.55;
@@ -31,6 +32,13 @@ const LEGEND_MIN_VIEW_PT: f32 = 480.0;
 /// Below this 3D-view height (points) presentation shows no key: its four lines took a third
 /// of a 70 pt view. The headline names the cases in their colours.
 const PRESENTATION_KEY_MIN_VIEW_PT: f32 = 150.0;
+
+/// How far from each slider, the platform and the COM the presentation key keeps, in m: a
+/// slider's half diagonal (34 x 26 x 26 mm half extents).
+const KEY_KEEPS_CLEAR_M: f32 = 0.05;
+
+/// The narrowest the presentation key wraps to, in points: about its longest case name.
+const KEY_LEAST_WIDTH_PT: f32 = 150.0;
 
 impl OrthoglideApp {
     /// The workspace cube, recomputed only when the geometry changes (it takes milliseconds).
@@ -284,8 +292,34 @@ impl OrthoglideApp {
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
             Layout::Presentation => {
                 let painter = ui.painter_at(rect);
-                let galley = painter.layout_job(self.short_key(scene, PRESENTATION_SMALL_TEXT_PT));
                 let corner = rect.left_top() + Vec2::splat(6.0);
+                // Wrapped short of the robot where one line per thing would cover it: the
+                // camera centres the robot, and at 1280 x 720 the key hid the z slider.
+                let duration = self.settings.duration_s;
+                let robot: Vec<(glam::Vec3, f32)> = (0..=4)
+                    .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
+                    .map(|point| (point, KEY_KEEPS_CLEAR_M))
+                    .collect();
+                let keep_clear = overlay::screen_discs(rect, &self.view.camera, &robot);
+                let one_line_each = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, false);
+                let mut galley = painter.layout_job(one_line_each);
+                if corner_key::covers(corner, galley.size(), &keep_clear) {
+                    // Each name under its label, whole: wrapped at a width, "COM line ·" and
+                    // "bang-bang" fell on two lines.
+                    let stacked = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, true);
+                    let wrapped = |width: f32| {
+                        let mut key = stacked.clone();
+                        key.wrap.max_width = width;
+                        painter.layout_job(key)
+                    };
+                    let width = corner_key::wrap_width_clear_of(
+                        corner,
+                        &keep_clear,
+                        KEY_LEAST_WIDTH_PT,
+                        |width| wrapped(width).size(),
+                    );
+                    galley = wrapped(width);
+                }
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
                 painter.galley(corner, galley, egui::Color32::PLACEHOLDER);

@@ -9,8 +9,9 @@ use super::layout::Layout;
 use super::payload_sweep;
 use super::refusal::Cause;
 use super::settings::Settings;
-use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane};
+use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane_with};
 use crate::physics::param_table::{self, ParamId};
+use crate::physics::sampling::Detail;
 use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
 use crate::ui::heatmap::{self, MapQuantity};
 use crate::ui::payload_chart::{self, PayloadCurves};
@@ -63,10 +64,12 @@ struct MapKey {
     settings: Settings,
     plane: Plane,
     at_m: f64,
+    /// Whether the map works out the actuators (the quantity shown asks for them).
+    detail: Detail,
 }
 
 impl MapKey {
-    fn of(settings: &Settings, plane: Plane) -> Self {
+    fn of(settings: &Settings, plane: Plane, detail: Detail) -> Self {
         let (_, _, normal) = plane.axes();
         let mut settings = settings.clone();
         let at_m = settings.to_m[normal];
@@ -75,6 +78,7 @@ impl MapKey {
             settings,
             plane,
             at_m,
+            detail,
         }
     }
 }
@@ -90,6 +94,21 @@ impl OrthoglideApp {
             ui.label("Colour:");
             choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
             choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
+            // What the balance costs where: the question after "where does it pay off".
+            choice(
+                ui,
+                &mut self.map.quantity,
+                MapQuantity::ActuatorPower,
+                "actuator power",
+            );
+            // Where each part of the reduction pays off, the profile's and the COM line's, on a
+            // row of its own: after the colours, its last button wrapped away from the rest.
+            ui.end_row();
+            ui.label("Compare:");
+            let cases = self.settings.cases;
+            if let Some(pair) = super::teaching::comparison_buttons(ui, &cases, false) {
+                self.propose(Cause::Other, |s| s.cases = pair);
+            }
             ui.separator();
             // In a user's words: what one cell is, then how many there are.
             ui.label(format!(
@@ -98,7 +117,11 @@ impl OrthoglideApp {
                  {LIVE_SAMPLES} samples each); click one to move the target there"
             ));
         });
-        let key = MapKey::of(&self.settings, self.map.plane.plane());
+        let key = MapKey::of(
+            &self.settings,
+            self.map.plane.plane(),
+            self.map.quantity.detail(),
+        );
         if self.map.computed.as_ref().is_none_or(|(k, _)| *k != key) {
             let started = web_time::Instant::now();
             let spec = MapSpec {
@@ -114,7 +137,15 @@ impl OrthoglideApp {
             let params = &self.settings.params;
             // The settings were solved already, so only a cell can fail, and that is its status.
             // Kept with its key even when refused, so a refusal is not recomputed every frame.
-            let map = map_plane(params, params, &request, &self.settings.cases, &spec).ok();
+            let map = map_plane_with(
+                params,
+                params,
+                &request,
+                &self.settings.cases,
+                &spec,
+                key.detail,
+            )
+            .ok();
             self.map.computed = Some((key, map));
             self.map.last_map_ms = Some(started.elapsed().as_secs_f64() * 1e3);
         }
@@ -268,7 +299,7 @@ impl OrthoglideApp {
         let informed = self.solution.force_reduction_percent(1);
         let actual = run.force_reduction_percent(1);
         if let (Some(informed), Some(actual)) = (informed, actual) {
-            ui.label(RichText::new(wording::reduction("peak force", actual).0).strong());
+            ui.label(RichText::new(wording::reduction("peak shaking force", actual).0).strong());
             ui.label(format!(
                 "with the plan made for {} kg; a plan that knows the payload: {}",
                 super::fields::shown(self.map.planned_payload_kg),

@@ -326,8 +326,7 @@ impl OrthoglideApp {
                             ui.weak("the parameters come back when this closes");
                         });
                     }
-                    let lesson = self.explain_lesson();
-                    egui::ScrollArea::vertical().show(ui, |ui| teaching::show(ui, lesson))
+                    self.teaching_panel(ui)
                 });
         }
         true
@@ -386,8 +385,7 @@ impl eframe::App for OrthoglideApp {
                     if self.screen.drawer_open {
                         self.controls(ui);
                     } else {
-                        let lesson = self.explain_lesson();
-                        egui::ScrollArea::vertical().show(ui, |ui| teaching::show(ui, lesson));
+                        self.teaching_panel(ui);
                     }
                 });
                 self.publish(&ctx, started, pressed);

@@ -56,15 +56,15 @@ impl Lesson {
         self.total_percent - self.profile_percent
     }
 
-    /// The lesson in the headline's words: "bang-bang on the COM line lowers the peak force by
-    /// 32.1 %; the bang-bang profile alone, on the platform line, lowers it by 27.5 %, so
-    /// planning in COM space adds 4.6 points." ("Of com-line/bang-bang's \u{2212}32.1 % peak
+    /// The lesson in the headline's words: "bang-bang on the COM line lowers the peak shaking
+    /// force by 32.1 %; the bang-bang profile alone, on the platform line, lowers it by 27.5 %,
+    /// so planning in COM space adds 4.6 points." ("Of com-line/bang-bang's \u{2212}32.1 % peak
     /// force, ..." left a newcomer parsing signs, and the cases' code names read as code.)
     pub fn sentence(&self) -> String {
         format!(
             "bang-bang on the COM line {}; the bang-bang profile alone, on the platform line, {}, \
              so planning in COM space {}.",
-            wording::lowers_by("the peak force", self.total_percent),
+            wording::lowers_by("the peak shaking force", self.total_percent),
             wording::lowers_by("it", self.profile_percent),
             wording::points_added(self.planning_points()),
         )
@@ -135,7 +135,7 @@ mod tests {
         assert_eq!(lesson_for(&settings, baseline), Some(lesson));
         assert_eq!(
             lesson.sentence(),
-            "bang-bang on the COM line lowers the peak force by 32.1 %; the bang-bang profile \
+            "bang-bang on the COM line lowers the peak shaking force by 32.1 %; the bang-bang profile \
              alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6 \
              points."
         );
@@ -149,7 +149,7 @@ mod tests {
         };
         assert_eq!(
             worse.sentence(),
-            "bang-bang on the COM line raises the peak force by 5.0 %; the bang-bang profile \
+            "bang-bang on the COM line raises the peak shaking force by 5.0 %; the bang-bang profile \
              alone, on the platform line, lowers it by 3.0 %, so planning in COM space costs 8.0 \
              points."
         );
@@ -159,7 +159,7 @@ mod tests {
         };
         assert_eq!(
             even.sentence(),
-            "bang-bang on the COM line leaves the peak force unchanged; the bang-bang profile \
+            "bang-bang on the COM line leaves the peak shaking force unchanged; the bang-bang profile \
              alone, on the platform line, leaves it unchanged, so planning in COM space adds \
              nothing."
         );

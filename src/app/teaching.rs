@@ -3,6 +3,10 @@
 
 use egui::RichText;
 
+use super::OrthoglideApp;
+use super::refusal::Cause;
+use crate::physics::{CaseSpec, PlanningMode, Profile};
+
 const METHOD: [&str; 5] = [
     "The Orthoglide's three orthogonal actuators push parallelogram legs that keep its platform translating.",
     "Every motion accelerates the robot's common centre of mass (COM), and the frame feels the shaking force F = M s'' (M: total moving mass, s'': COM acceleration).",
@@ -28,6 +32,39 @@ const READING: [&str; 4] = [
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
 ];
 
+/// The three comparisons that take the paper's reduction apart, each as (button, what it
+/// isolates, [case 1, case 2]). A lecturer asked "how much is the profile, how much the COM
+/// line?" can show each part on the robots and the charts, not only state it.
+pub(super) const COMPARISONS: [(&str, &str, [CaseSpec; 2]); 3] = [
+    (
+        "The paper's comparison",
+        "the whole method: the COM on a line with bang-bang against the platform on a line with a quintic",
+        CaseSpec::PAPER,
+    ),
+    (
+        "The profile alone",
+        "both platforms on the same line; bang-bang against the quintic",
+        [
+            CaseSpec::PAPER[0],
+            CaseSpec {
+                mode: PlanningMode::PlatformLine,
+                profile: Profile::BangBang,
+            },
+        ],
+    ),
+    (
+        "The COM line alone",
+        "both with bang-bang; the COM on a line against the platform on a line",
+        [
+            CaseSpec {
+                mode: PlanningMode::PlatformLine,
+                profile: Profile::BangBang,
+            },
+            CaseSpec::PAPER[1],
+        ],
+    ),
+];
+
 /// The model document: served beside the app on the web (web/build.sh copies it), in the
 /// repository natively.
 const MODEL_DOCUMENT: &str = if cfg!(target_arch = "wasm32") {
@@ -36,9 +73,28 @@ const MODEL_DOCUMENT: &str = if cfg!(target_arch = "wasm32") {
     "docs/model.md"
 };
 
+impl OrthoglideApp {
+    /// The panel, scrolling, with a picked comparison loaded as the two cases.
+    pub(super) fn teaching_panel(&mut self, ui: &mut egui::Ui) {
+        let lesson = self.explain_lesson();
+        let cases = self.settings.cases;
+        let picked = egui::ScrollArea::vertical()
+            .show(ui, |ui| show(ui, lesson, &cases))
+            .inner;
+        if let Some(pair) = picked {
+            self.propose(Cause::Other, |s| s.cases = pair);
+        }
+    }
+}
+
 /// The panel; `lesson` is the baseline's name and how the current motion's reduction splits
-/// between the profile and planning in COM space (`ranking::Lesson::sentence`).
-pub(super) fn show(ui: &mut egui::Ui, lesson: Option<(String, String)>) {
+/// between the profile and planning in COM space (`ranking::Lesson::sentence`), `cases` the
+/// cases shown. Returns the cases of a comparison the user picked.
+fn show(
+    ui: &mut egui::Ui,
+    lesson: Option<(String, String)>,
+    cases: &[CaseSpec; 2],
+) -> Option<[CaseSpec; 2]> {
     ui.heading("How it works");
     for (index, sentence) in METHOD.iter().enumerate() {
         ui.label(format!("{}. {sentence}", index + 1));
@@ -50,6 +106,7 @@ pub(super) fn show(ui: &mut egui::Ui, lesson: Option<(String, String)>) {
             "Against case 1 ({baseline}), {sentence} Compare all profiles ranks the ten."
         ));
     }
+    let picked = comparisons(ui, cases);
     ui.add_space(6.0);
     ui.label(RichText::new("Equations").strong());
     for equation in EQUATIONS {
@@ -72,4 +129,42 @@ pub(super) fn show(ui: &mut egui::Ui, lesson: Option<(String, String)>) {
         ui.hyperlink_to(RichText::new("the model document").small(), MODEL_DOCUMENT)
             .on_hover_text(MODEL_DOCUMENT);
     });
+    picked
+}
+
+/// The comparisons under their heading, each with what it isolates.
+fn comparisons(ui: &mut egui::Ui, cases: &[CaseSpec; 2]) -> Option<[CaseSpec; 2]> {
+    ui.add_space(6.0);
+    ui.label(RichText::new("See each part on the robots").strong());
+    comparison_buttons(ui, cases, true)
+}
+
+/// One button per comparison, the one shown selected; the cases of the one clicked. Where
+/// `described`, a line under each says what it isolates; otherwise its tooltip does.
+pub(super) fn comparison_buttons(
+    ui: &mut egui::Ui,
+    cases: &[CaseSpec; 2],
+    described: bool,
+) -> Option<[CaseSpec; 2]> {
+    let mut picked = None;
+    for (button, isolates, pair) in COMPARISONS {
+        let shown = *cases == pair;
+        let names = format!("case 1: {}; case 2: {}", pair[0].title(), pair[1].title());
+        let hover = if described {
+            names
+        } else {
+            format!("{isolates} ({names})")
+        };
+        // Framed, not a selectable label: unselected, those read as plain text.
+        let response = ui
+            .add(egui::Button::new(button).selected(shown))
+            .on_hover_text(hover);
+        if response.clicked() && !shown {
+            picked = Some(pair);
+        }
+        if described {
+            ui.weak(isolates);
+        }
+    }
+    picked
 }

@@ -13,8 +13,16 @@ const NARROW_KEY_PT: f32 = 14.0;
 impl OrthoglideApp {
     /// The short key to the picture (a projector's, a phone's), one line per thing shown, each
     /// case's name in its colour: the robots themselves are grey, so the names tie each to its
-    /// curve and arrow.
-    pub(super) fn short_key(&self, scene: &Scene, font_pt: f32) -> egui::text::LayoutJob {
+    /// curve and arrow. `stacked`: each name on a line of its own under what it names, the
+    /// other lines broken in two, for a key that must be narrow and keep the names whole.
+    pub(super) fn short_key(
+        &self,
+        scene: &Scene,
+        font_pt: f32,
+        stacked: bool,
+    ) -> egui::text::LayoutJob {
+        // Where a stacked key breaks a line: after a label, or between two things.
+        let gap = if stacked { "\n" } else { " " };
         let font = egui::FontId::proportional(font_pt);
         let mut job = egui::text::LayoutJob::default();
         let mut add = |text: &str, colour: palette::Colour| {
@@ -34,20 +42,21 @@ impl OrthoglideApp {
         // without it a 20 s motion's milli-newtons looked as large as a 1 s motion's newtons.
         let scale = scene
             .force_arrow_scale_text()
-            .map_or(String::new(), |scale| format!(", {scale}"));
+            .map_or(String::new(), |scale| format!(",{gap}{scale}"));
         match (self.view.show_both, names.as_slice()) {
             (true, [baseline, balanced, ..]) => {
                 // In the parameters' words (case 1, the baseline; case 2, compared): a projector
                 // showed only the cases' names, and the back row asked which was the usual way.
-                add("solid, compared: ", palette::TEXT);
+                add(&format!("solid, compared:{gap}"), palette::TEXT);
                 add(balanced, palette::case_text_colour(1));
-                add("\ntranslucent, baseline: ", palette::TEXT);
+                add(&format!("\ntranslucent, baseline:{gap}"), palette::TEXT);
                 add(baseline, palette::case_text_colour(0));
                 // Each robot carries its own COM mark (the translucent one's a halo): "the COM"
                 // left a newcomer asking whose, and "magenta balls" showed one ball.
                 add(
                     &format!(
-                        "\nmagenta ball: the COM; halo: the baseline's\narrows: shaking force{scale}"
+                        "\nmagenta ball: the COM;{gap}halo: the baseline's COM\narrows: shaking \
+                         force{scale}"
                     ),
                     palette::TEXT,
                 );
@@ -72,7 +81,7 @@ impl OrthoglideApp {
             small: false,
         };
         let toggled = button.show(ctx, open, |ui| {
-            let key = self.short_key(scene, NARROW_KEY_PT);
+            let key = self.short_key(scene, NARROW_KEY_PT, false);
             egui::Frame::new()
                 .fill(egui::Color32::from_white_alpha(220))
                 .corner_radius(4.0)

@@ -10,7 +10,8 @@ use super::render::{FrameSize, check_png_path, paper_target, save_png};
 use super::{CliError, output};
 use crate::export::sweeps::{self as export, SweepContext};
 use crate::figure::Figures;
-use crate::physics::map::{MapError, MapSpec, Plane, map_plane};
+use crate::physics::map::{MapError, MapSpec, Plane, map_plane_with};
+use crate::physics::sampling::Detail;
 use crate::physics::sweep::{self, SweepAxis};
 use crate::physics::{ParamId, Vec3};
 use crate::ui::heatmap::MapQuantity;
@@ -34,6 +35,9 @@ enum Quantity {
     Force,
     /// The peak shaking moment's reduction.
     Moment,
+    /// The peak actuator power's change (worked out only when asked for: the JSON and CSV
+    /// gain each case's peak actuator power and its reduction).
+    ActuatorPower,
 }
 
 #[derive(Args)]
@@ -185,12 +189,18 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
         extent_m: args.extent,
         resolution: args.resolution,
     };
-    let map = map_plane(
+    let quantity = match args.quantity {
+        Quantity::Force => MapQuantity::Force,
+        Quantity::Moment => MapQuantity::Moment,
+        Quantity::ActuatorPower => MapQuantity::ActuatorPower,
+    };
+    let map = map_plane_with(
         &setup.params,
         &setup.planner,
         &setup.request,
         &setup.cases,
         &spec,
+        quantity.detail(),
     )
     .map_err(|err| map_error(err, args))?;
     let cases = names(&setup);
@@ -199,6 +209,7 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
         planner: (setup.planner != setup.params).then_some(&setup.planner),
         request: &setup.request,
         cases: &cases,
+        detail: quantity.detail(),
     };
     match args.output.format {
         SweepFormat::Json => output::emit(args.output.out.as_deref(), |out| {
@@ -214,15 +225,12 @@ pub(super) fn run_map(args: &MapArgs) -> Result<(), CliError> {
             Ok(export::write_csv(
                 &["x_m", "y_m", "z_m"],
                 &cases,
+                context.detail,
                 rows,
                 out,
             )?)
         }),
         SweepFormat::Png => {
-            let quantity = match args.quantity {
-                Quantity::Force => MapQuantity::Force,
-                Quantity::Moment => MapQuantity::Moment,
-            };
             let image = Figures::new()?.map_frame(&map, quantity, size)?;
             args.output.save_figure(&image)
         }
@@ -278,6 +286,7 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         planner: fixed_plan,
         request: &setup.request,
         cases: &cases,
+        detail: Detail::Loads,
     };
     match args.output.format {
         SweepFormat::Json => output::emit(args.output.out.as_deref(), |out| {
@@ -290,7 +299,13 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                 .iter()
                 .zip(&points)
                 .map(|(v, p)| (vec![*v], p.clone()));
-            Ok(export::write_csv(&[swept], &cases, rows, out)?)
+            Ok(export::write_csv(
+                &[swept],
+                &cases,
+                Detail::Loads,
+                rows,
+                out,
+            )?)
         }),
         SweepFormat::Png => {
             let label = match axis {

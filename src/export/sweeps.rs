@@ -3,6 +3,7 @@
 use std::io::Write;
 
 use crate::physics::map::ReductionMap;
+use crate::physics::sampling::Detail;
 use crate::physics::sweep::{Status, SweepPoint};
 use crate::physics::{RobotParams, Vec3};
 
@@ -20,16 +21,24 @@ struct PointRecord<'a> {
     peak_moment_nm: Vec<Option<f64>>,
     force_reduction_percent: Option<f64>,
     moment_reduction_percent: Option<f64>,
+    /// Only where the map or sweep worked out the actuators.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    peak_actuator_power_w: Option<Vec<Option<f64>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    actuator_power_reduction_percent: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<&'a str>,
 }
 
 fn record<'a>(
     point: &'a SweepPoint,
+    detail: Detail,
     cases: usize,
     target_m: Option<&Vec3>,
     value: Option<f64>,
 ) -> PointRecord<'a> {
+    // A point that failed has no peaks, yet its record keeps the map's keys.
+    let with_actuators = detail == Detail::Full;
     let per_case = |pick: fn(&crate::physics::sweep::CasePeaks) -> f64| {
         (0..cases)
             .map(|k| point.peaks.get(k).map(pick))
@@ -43,6 +52,12 @@ fn record<'a>(
         peak_moment_nm: per_case(|p| p.peak_moment_nm),
         force_reduction_percent: point.force_reduction_percent(),
         moment_reduction_percent: point.moment_reduction_percent(),
+        peak_actuator_power_w: with_actuators.then(|| {
+            (0..cases)
+                .map(|k| point.peaks.get(k).and_then(|p| p.peak_actuator_power_w))
+                .collect()
+        }),
+        actuator_power_reduction_percent: point.actuator_power_reduction_percent(),
         error: point.error.as_deref(),
     }
 }
@@ -70,6 +85,8 @@ pub struct SweepContext<'a> {
     pub request: &'a crate::physics::MotionRequest,
     /// The cases' names, the baseline first.
     pub cases: &'a [String],
+    /// What each point worked out: [`Detail::Full`] adds the peak actuator power.
+    pub detail: Detail,
 }
 
 impl<'a> SweepContext<'a> {
@@ -112,7 +129,15 @@ pub fn write_map_json(
         cells: map
             .cells
             .iter()
-            .map(|cell| record(&cell.point, cases, Some(&cell.target_m), None))
+            .map(|cell| {
+                record(
+                    &cell.point,
+                    context.detail,
+                    cases,
+                    Some(&cell.target_m),
+                    None,
+                )
+            })
             .collect(),
     };
     serde_json::to_writer(std::io::BufWriter::new(out), &document)
@@ -143,7 +168,7 @@ pub fn write_sweep_json(
         points: values
             .iter()
             .zip(points)
-            .map(|(value, point)| record(point, cases, None, Some(*value)))
+            .map(|(value, point)| record(point, context.detail, cases, None, Some(*value)))
             .collect(),
     };
     serde_json::to_writer(std::io::BufWriter::new(out), &document)
@@ -154,9 +179,11 @@ pub fn write_sweep_json(
 pub fn write_csv(
     leading: &[&str],
     cases: &[String],
+    detail: Detail,
     rows: impl Iterator<Item = (Vec<f64>, SweepPoint)>,
     out: impl Write,
 ) -> csv::Result<()> {
+    let with_actuators = detail == Detail::Full;
     let mut writer = csv::Writer::from_writer(out);
     let mut header: Vec<String> = leading.iter().map(|s| s.to_string()).collect();
     header.push("status".into());
@@ -166,6 +193,14 @@ pub fn write_csv(
     }
     header.push("force_reduction_percent".into());
     header.push("moment_reduction_percent".into());
+    if with_actuators {
+        header.extend(
+            cases
+                .iter()
+                .map(|case| format!("peak_actuator_power_w {case}")),
+        );
+        header.push("actuator_power_reduction_percent".into());
+    }
     writer.write_record(&header)?;
     let number = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
     for (lead, point) in rows {
@@ -178,6 +213,13 @@ pub fn write_csv(
         }
         row.push(number(point.force_reduction_percent()));
         row.push(number(point.moment_reduction_percent()));
+        if with_actuators {
+            row.extend(
+                (0..cases.len())
+                    .map(|k| number(point.peaks.get(k).and_then(|p| p.peak_actuator_power_w))),
+            );
+            row.push(number(point.actuator_power_reduction_percent()));
+        }
         writer.write_record(&row)?;
     }
     writer.flush()?;

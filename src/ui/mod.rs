@@ -5,6 +5,7 @@ mod chart_labels;
 mod chart_marks;
 pub mod charts;
 mod component_labels;
+pub mod corner_key;
 mod crossings;
 mod halo_label;
 pub mod heatmap;

@@ -31,14 +31,7 @@ pub fn paint_labels(
             })
         })
         .collect();
-    // Across the view: the camera's right vector, from the inverse of its view matrix (once a
-    // frame, not once a sphere).
-    let right = camera.view().inverse().x_axis.truncate();
-    let keep_clear: Vec<Rect> = scene
-        .label_keep_clear
-        .iter()
-        .filter_map(|&(centre, radius_m)| screen_disc(rect, camera, right, centre, radius_m))
-        .collect();
+    let keep_clear = screen_discs(rect, camera, &scene.label_keep_clear);
     let spots = place_labels(
         &shown
             .iter()
@@ -71,6 +64,18 @@ pub fn paint_labels(
         }
         painter.galley(spot.min, galley, colour32(label.colour));
     }
+}
+
+/// The squares on screen around world spheres (centre, radius in m) inside `rect`'s picture,
+/// leaving out those behind the camera.
+pub fn screen_discs(rect: Rect, camera: &OrbitCamera, spheres: &[(glam::Vec3, f32)]) -> Vec<Rect> {
+    // Across the view: the camera's right vector, from the inverse of its view matrix (once,
+    // not once a sphere).
+    let right = camera.view().inverse().x_axis.truncate();
+    spheres
+        .iter()
+        .filter_map(|&(centre, radius_m)| screen_disc(rect, camera, right, centre, radius_m))
+        .collect()
 }
 
 /// The square on screen around a world sphere of `radius_m` at `centre`, inside `rect`'s

@@ -253,7 +253,7 @@ fn on_a_laptop_the_explanation_takes_the_parameters_place_until_closed() {
         // The split the ranking holds, for the paper's motion: 27.5 % from the profile, 32.1 %
         // in all (the issue's figures, from the CLI's table).
         harness.get_by_label_contains(
-            "lowers the peak force by 32.1 %; the bang-bang profile alone, on the platform \
+            "lowers the peak shaking force by 32.1 %; the bang-bang profile alone, on the platform \
              line, lowers it by 27.5 %, so planning in COM space adds 4.6",
         );
         // The middle keeps its width: its playback row ends left of the explanation (at

@@ -68,13 +68,15 @@ fn one_click_shows_what_a_plan_that_ignores_the_payload_loses() {
 fn the_headline_says_on_hover_how_much_of_the_reduction_is_the_profiles() {
     let mut harness = sized_harness("", (1400.0, 900.0), None);
     harness.run_steps(6);
-    harness.get_by_label("peak force 32.1 % lower").hover();
+    harness
+        .get_by_label("peak shaking force 32.1 % lower")
+        .hover();
     // egui waits a moment before it shows a tooltip; the harness's clock moves with its steps.
     harness.run_steps(6);
     // The paper's motion: 27.5 % from the bang-bang profile alone, 32.1 % in all (the CLI's
     // table, `simulate --case platform-line/bang-bang`).
     harness.get_by_label_contains(
-        "Bang-bang on the COM line lowers the peak force by 32.1 %; the bang-bang profile \
+        "Bang-bang on the COM line lowers the peak shaking force by 32.1 %; the bang-bang profile \
          alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6",
     );
 }
@@ -108,7 +110,9 @@ fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() 
     let power = harness
         .get_by_label(&format!("peak actuator power {higher_percent:.1} % higher"))
         .rect();
-    let force = harness.get_by_label("peak force 32.1 % lower").rect();
+    let force = harness
+        .get_by_label("peak shaking force 32.1 % lower")
+        .rect();
     assert!(
         (power.center().y - force.center().y).abs() < 12.0,
         "{power:?} {force:?}"
@@ -124,4 +128,51 @@ fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() 
             "{query} at {size:?}"
         );
     }
+}
+
+/// The headline's peak force reduction, in %.
+fn headline_force_percent(
+    harness: &egui_kittest::Harness<'static, orthoglide::app::OrthoglideApp>,
+) -> f64 {
+    let labels: Vec<String> = harness
+        .get_all_by_role(Role::Label)
+        .filter_map(|node| node.value())
+        .collect();
+    labels
+        .iter()
+        .find_map(|text| {
+            text.strip_prefix("peak shaking force ")?
+                .strip_suffix(" % lower")
+        })
+        .and_then(|number| number.parse().ok())
+        .unwrap_or_else(|| panic!("no headline in {labels:?}"))
+}
+
+#[test]
+fn the_explanation_shows_each_part_of_the_reduction_on_the_robots() {
+    let mut harness = sized_harness("", (1400.0, 900.0), None);
+    harness.run_steps(6);
+    harness.get_by_label("Explain").click();
+    harness.run_steps(4);
+    harness.get_by_label("The profile alone").click();
+    harness.run_steps(4);
+    let [baseline, compared] = harness.state().settings().cases;
+    assert_eq!(baseline, CaseSpec::PAPER[0]);
+    assert_eq!(compared.to_string(), "platform-line/bang-bang");
+    // The issue's figures for the paper's motion: the bang-bang profile alone on the platform
+    // line lowers the peak force by 27.5 %, on the COM line by 32.1 %.
+    assert_eq!(headline_force_percent(&harness), 27.5);
+    harness.get_by_label("The COM line alone").click();
+    harness.run_steps(4);
+    let [baseline, compared] = harness.state().settings().cases;
+    assert_eq!(baseline.to_string(), "platform-line/bang-bang");
+    assert_eq!(compared, CaseSpec::PAPER[1]);
+    // Against the bang-bang platform line: 1 - (1 - 0.321) / (1 - 0.275) = 6.3 %, within what
+    // the two figures' rounding to a tenth leaves (6.2 to 6.5 %).
+    let com_line_alone = headline_force_percent(&harness);
+    assert!((6.2..=6.5).contains(&com_line_alone), "{com_line_alone}");
+    harness.get_by_label("The paper's comparison").click();
+    harness.run_steps(4);
+    assert_eq!(harness.state().settings().cases, CaseSpec::PAPER);
+    assert_eq!(headline_force_percent(&harness), 32.1);
 }

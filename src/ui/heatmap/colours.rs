@@ -4,6 +4,7 @@
 use egui::Color32;
 
 use crate::physics::map::ReductionMap;
+use crate::physics::sampling::Detail;
 use crate::physics::sweep::{Status, SweepPoint};
 
 /// Which reduction the colours show.
@@ -14,14 +15,26 @@ pub enum MapQuantity {
     Force,
     /// Of the peak shaking moment.
     Moment,
+    /// Of the peak actuator power: what the balance costs the actuators (mostly an increase).
+    ActuatorPower,
 }
 
 impl MapQuantity {
-    /// "force" or "moment", as the title and the toggle say.
+    /// "force", "moment" or "actuator power", as the title and the toggle say.
     pub fn name(self) -> &'static str {
         match self {
             MapQuantity::Force => "force",
             MapQuantity::Moment => "moment",
+            MapQuantity::ActuatorPower => "actuator power",
+        }
+    }
+
+    /// What a map must work out for this quantity: the actuators only where it shows them
+    /// (they cost about a fifth more time a sample).
+    pub fn detail(self) -> Detail {
+        match self {
+            MapQuantity::Force | MapQuantity::Moment => Detail::Loads,
+            MapQuantity::ActuatorPower => Detail::Full,
         }
     }
 
@@ -30,6 +43,7 @@ impl MapQuantity {
         match self {
             MapQuantity::Force => point.force_reduction_percent(),
             MapQuantity::Moment => point.moment_reduction_percent(),
+            MapQuantity::ActuatorPower => point.actuator_power_reduction_percent(),
         }
     }
 }

@@ -87,6 +87,7 @@ mod tests {
         let peaks = |f: f64| CasePeaks {
             peak_force_n: f,
             peak_moment_nm: f,
+            peak_actuator_power_w: None,
         };
         MapCell {
             target_m: Vec3::zeros(),

@@ -1,0 +1,111 @@
+//! The *Map* tab against the full simulation run here cell by cell: what the balance costs
+//! the actuators, and where each part of the reduction (the profile, the COM line) pays off.
+
+use egui_kittest::kittest::Queryable;
+use orthoglide::physics::{CaseResult, CaseSpec, CaseSummary, MotionRequest, RobotParams, Vec3};
+
+use super::sized_harness;
+
+/// How case 2's `figure` compares with case 1's over the live map, worked out here target by
+/// target with the full simulation: 25 x 25 over [-0.15, 0.15] m on the xy slice through the
+/// paper's target (z = -0.11), 101 samples. The cells lower and higher by how many %, and how
+/// many unchanged (under 0.05 % either way, as in the headline).
+fn live_map_changes(
+    cases: [CaseSpec; 2],
+    figure: fn(&CaseSummary) -> f64,
+) -> (Vec<f64>, Vec<f64>, usize) {
+    let robot = RobotParams::default();
+    let (mut lower, mut higher, mut unchanged) = (Vec::new(), Vec::new(), 0);
+    let at = |k: usize| -0.15 + 0.3 * k as f64 / 24.0;
+    for row in 0..25 {
+        for column in 0..25 {
+            let request = MotionRequest {
+                to_m: Vec3::new(at(column), at(row), -0.11),
+                samples: 101,
+                ..MotionRequest::paper()
+            };
+            let [baseline, compared] = cases.map(|case| {
+                figure(
+                    &CaseResult::simulate(&robot, &request, &case)
+                        .expect("every cell of this slice solves")
+                        .summary,
+                )
+            });
+            let lower_percent = 100.0 * (baseline - compared) / baseline;
+            if lower_percent.abs() < 0.05 {
+                unchanged += 1;
+            } else if lower_percent > 0.0 {
+                lower.push(lower_percent);
+            } else {
+                higher.push(-lower_percent);
+            }
+        }
+    }
+    (lower, higher, unchanged)
+}
+
+fn most(values: &[f64]) -> f64 {
+    values.iter().copied().fold(0.0, f64::max)
+}
+
+#[test]
+fn the_map_shows_where_the_balance_costs_the_actuators_most() {
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    harness.run_steps(6);
+    harness.get_by_label("actuator power").click();
+    harness.run_steps(6);
+    harness.get_by_label_contains("peak actuator power of case 2 against case 1, xy slice");
+    // The largest |f_i rho_i'| of any actuator, each case's.
+    let (lower, higher, unchanged) = live_map_changes(CaseSpec::PAPER, |s| s.peak_actuator_power_w);
+    // A cost in most of the slice, not everywhere: the map has something to show.
+    assert!(
+        higher.len() > 300 && !lower.is_empty(),
+        "{} {}",
+        higher.len(),
+        lower.len()
+    );
+    let mut expected = format!(
+        "of 625 cells: lower in {} (by up to {:.1} %), higher in {} (by up to {:.1} %)",
+        lower.len(),
+        most(&lower),
+        higher.len(),
+        most(&higher)
+    );
+    if unchanged > 0 {
+        expected += &format!(", unchanged in {unchanged}");
+    }
+    harness.get_by_label(&expected);
+    // Back to the force: the shaking force pays off in every cell.
+    harness.get_by_label("force").click();
+    harness.run_steps(4);
+    harness.get_by_label_contains("lower in every cell");
+}
+
+#[test]
+fn the_map_shows_where_the_com_line_alone_pays_off() {
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    harness.run_steps(6);
+    harness.get_by_label("The COM line alone").click();
+    harness.run_steps(6);
+    let cases = harness.state().settings().cases;
+    assert_eq!(cases[0].to_string(), "platform-line/bang-bang");
+    assert_eq!(cases[1], CaseSpec::PAPER[1]);
+    harness.get_by_label_contains("peak force of case 2 against case 1, xy slice");
+    let (lower, higher, unchanged) = live_map_changes(cases, |s| s.peak_force_n);
+    // Planning in COM space pays off in every cell, but by very different amounts across the
+    // slice: where it matters is what this map is for.
+    assert!(
+        higher.is_empty() && unchanged == 0,
+        "{higher:?} {unchanged}"
+    );
+    let least = lower.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(most(&lower) - least > 5.0, "{least} to {}", most(&lower));
+    harness.get_by_label(&format!(
+        "lower in every cell: by {least:.1} to {:.1} %",
+        most(&lower)
+    ));
+    // The paper's comparison is a click away.
+    harness.get_by_label("The paper's comparison").click();
+    harness.run_steps(4);
+    assert_eq!(harness.state().settings().cases, CaseSpec::PAPER);
+}
