@@ -15,7 +15,7 @@ mod constant;
 mod stacking;
 
 use constant::{ConstantCurve, LabelWidths, Side, constant_label_place};
-use stacking::{CursorZone, LabelRoom, MarkerBox, stack_labels};
+use stacking::{CursorZone, Curves, LabelRoom, MarkerBox, stack_labels};
 
 /// A label's width in plot units, as egui_plot lays out its text (in the small text style), with
 /// its halo each side (as `label_height` counts it): a fixed share of the duration was too
@@ -325,6 +325,7 @@ pub(super) fn peak_labels(
             Extreme::Constant { .. } => None,
         })
         .collect();
+    let samples: Vec<&[Sample]> = cases.iter().map(|case| case.samples).collect();
     stack_labels(
         &mut labels,
         label_height(plot),
@@ -333,6 +334,12 @@ pub(super) fn peak_labels(
             time_s: (bounds.min()[0], bounds.max()[0]),
             cursor,
             markers: &markers,
+            curves: Curves {
+                kind,
+                samples: &samples,
+                half_width: curve_half_width,
+                stroke_s,
+            },
         },
     );
     labels

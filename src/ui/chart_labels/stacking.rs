@@ -2,6 +2,9 @@
 //! markers: each one that covers another is moved beside its marker or lifted, or left out.
 
 use super::{CursorLabels, PeakLabel};
+use crate::physics::Sample;
+use crate::ui::charts::ChartKind;
+use crate::ui::crossings::{Rectangle, time_inside};
 
 /// Moves each label that would cover an earlier case's (their times overlap and they stand
 /// less than a label's height apart: two peaks close together wrote "peak 1.240 N" over "peak
@@ -32,8 +35,8 @@ pub(super) fn stack_labels(
             labels: earlier,
             height,
         };
-        rest[0] = place(&label, &earlier, top, &room).or_else(|| {
-            place(&label, &earlier, top, &without_markers).map(|placed| PeakLabel {
+        rest[0] = place(&label, index, &earlier, top, &room).or_else(|| {
+            place(&label, index, &earlier, top, &without_markers).map(|placed| PeakLabel {
                 over_markers: true,
                 ..placed
             })
@@ -64,18 +67,26 @@ impl Earlier<'_> {
     }
 }
 
-/// Where `label` goes among the `earlier` ones (and as tall) in `room` under `top`: where it
-/// stands, beside its marker, lifted over what it covers, or over the cursor's labels; `None`
-/// where none holds.
+/// Where `label` (case `case`'s) goes among the `earlier` ones (and as tall) in `room` under
+/// `top`: where it stands, beside its marker, lifted over what it covers, or over the cursor's
+/// labels, the first of those that holds and that the other cases' curves run through least;
+/// `None` where none holds. (Placed where it held, "peak 0.03282 N m" stood on the baseline's
+/// curve on a laptop's moment chart.)
 fn place(
     label: &PeakLabel,
+    case: usize,
     earlier: &Earlier<'_>,
     top: f64,
     room: &LabelRoom<'_>,
 ) -> Option<PeakLabel> {
     let height = earlier.height;
-    if room.holds(label, height) && earlier.covered_by(label).is_none() {
-        return Some(label.clone());
+    let crossed_s = |candidate: &PeakLabel| room.curves.through(candidate, case, height);
+    let as_it_stands =
+        (room.holds(label, height) && earlier.covered_by(label).is_none()).then(|| label.clone());
+    if let Some(standing) = &as_it_stands
+        && crossed_s(standing) <= 0.0
+    {
+        return as_it_stands;
     }
     let fits = |moved: &PeakLabel| {
         room.holds(moved, height) && earlier.covered_by(moved).is_none() && moved.top(height) <= top
@@ -111,11 +122,60 @@ fn place(
         over.value += cursor.high + height - label.bottom(height);
         over
     });
-    beside
+    // `min_by` keeps the first of equals: where every place is crossed alike, the order above.
+    as_it_stands
         .into_iter()
-        .chain([lifted])
-        .chain(over_cursor)
-        .find(|moved| fits(moved))
+        .chain(
+            beside
+                .into_iter()
+                .chain([lifted])
+                .chain(over_cursor)
+                .filter(|moved| fits(moved)),
+        )
+        .map(|candidate| (crossed_s(&candidate), candidate))
+        .min_by(|(a, _), (b, _)| a.total_cmp(b))
+        .map(|(_, candidate)| candidate)
+}
+
+/// The cases' curves as the labels keep off them: each label off every case's curve but its
+/// own, which a peak label stands above.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Curves<'a> {
+    pub(super) kind: ChartKind,
+    /// Every case's samples, in case order: a label's index among the chart's is its case's.
+    pub(super) samples: &'a [&'a [Sample]],
+    /// Half the widest curve's width, in values, and its width in seconds.
+    pub(super) half_width: f64,
+    pub(super) stroke_s: f64,
+}
+
+impl Curves<'_> {
+    /// No curves to keep off.
+    #[cfg(test)]
+    pub(super) const NONE: Curves<'static> = Curves {
+        kind: ChartKind::ForceMagnitude,
+        samples: &[],
+        half_width: 0.0,
+        stroke_s: 0.0,
+    };
+
+    /// How long, in seconds, the curves of cases other than `case` run through `label`, lines
+    /// `height` tall, widened by a curve's half width (`crossings::time_inside`).
+    fn through(&self, label: &PeakLabel, case: usize, height: f64) -> f64 {
+        let rectangle = Rectangle {
+            time_s: label.span_s(),
+            values: (
+                label.bottom(height) - self.half_width,
+                label.top(height) + self.half_width,
+            ),
+        };
+        self.samples
+            .iter()
+            .enumerate()
+            .filter(|&(other, _)| other != case)
+            .map(|(_, samples)| time_inside(self.kind, samples, rectangle, self.stroke_s))
+            .sum()
+    }
 }
 
 /// Where the cursor's value labels stand: beside the cursor (`labels`), from a label's height
@@ -174,6 +234,8 @@ pub(super) struct LabelRoom<'a> {
     pub(super) time_s: (f64, f64),
     pub(super) cursor: Option<CursorZone>,
     pub(super) markers: &'a [MarkerBox],
+    /// What a label is placed off where it can be, but may cross where no place clears it.
+    pub(super) curves: Curves<'a>,
 }
 
 impl LabelRoom<'_> {

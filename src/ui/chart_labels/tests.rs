@@ -146,6 +146,7 @@ const ROOM: LabelRoom<'static> = LabelRoom {
     time_s: (-0.1, 1.1),
     cursor: None,
     markers: &[],
+    curves: Curves::NONE,
 };
 
 /// The cursor at `t_s` with both cases' values at 1.0, its labels 0.2 s wide.
@@ -417,6 +418,7 @@ fn a_peak_just_before_the_cursor_near_the_end_keeps_its_label_above_the_cursors(
         time_s: (-0.05, 1.05),
         cursor: CursorZone::around(cursor_labels, [1.774, 1.314]),
         markers: &markers,
+        curves: Curves::NONE,
     };
     let mut labels = vec![Some(label.clone())];
     stack_labels(&mut labels, height, 3.0, room);
@@ -505,4 +507,58 @@ fn labels_near_the_ends_grow_inwards() {
     assert_eq!(label_anchor(0.0, 1.0), egui::Align2::LEFT_BOTTOM);
     assert_eq!(label_anchor(0.5, 1.0), egui::Align2::CENTER_BOTTOM);
     assert_eq!(label_anchor(0.97, 1.0), egui::Align2::RIGHT_BOTTOM);
+}
+
+#[test]
+fn a_peak_label_steps_off_the_other_cases_curve_where_a_place_beside_its_marker_is_clear() {
+    let height = 0.1;
+    // Case 0's |F| runs at 1.05 N until 0.5 s and at 0.2 N after: through the middle of case
+    // 1's label centred at 0.5 s (0.4..0.6 s, 1.0..1.1 N) for its first 0.1 s, on the
+    // marker's left for the whole label, and clear of it on the right but for the drop.
+    let other = force_curve(|t_s| if t_s < 0.5 { 1.05 } else { 0.2 });
+    let own = force_curve(|_| 0.5);
+    let samples: [&[Sample]; 2] = [&other, &own];
+    let curves = Curves {
+        kind: ChartKind::ForceMagnitude,
+        samples: &samples,
+        half_width: 0.0,
+        stroke_s: 0.0,
+    };
+    let room = LabelRoom { curves, ..ROOM };
+    let mut labels = vec![None, Some(centred_label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 3.0, room);
+    let placed = labels[1].clone().expect("kept");
+    assert_eq!(placed.anchor, egui::Align2::LEFT_BOTTOM, "{placed:?}");
+    assert_eq!(placed.value, 1.0);
+    // Its own curve does not count: the same label as case 0's stays centred over a curve of
+    // its own running through it.
+    let mut labels = vec![Some(centred_label(0.5, 1.0)), None];
+    stack_labels(&mut labels, height, 3.0, room);
+    assert_eq!(labels[0], Some(centred_label(0.5, 1.0)));
+    // Without the curves, where it stands.
+    let mut labels = vec![None, Some(centred_label(0.5, 1.0))];
+    stack_labels(&mut labels, height, 3.0, ROOM);
+    assert_eq!(labels[1], Some(centred_label(0.5, 1.0)));
+}
+
+#[test]
+fn a_peak_label_that_every_place_crosses_takes_the_least_crossed() {
+    let height = 0.1;
+    // A level curve at 1.05 N crosses the label wherever it stands beside its marker; lifted
+    // over the cursor's labels (whose values reach 1.0) it clears it.
+    let other = force_curve(|_| 1.05);
+    let samples: [&[Sample]; 2] = [&other, &other];
+    let room = LabelRoom {
+        curves: Curves {
+            kind: ChartKind::ForceMagnitude,
+            samples: &samples,
+            half_width: 0.0,
+            stroke_s: 0.0,
+        },
+        ..cursor_at(0.2)
+    };
+    let mut labels = vec![None, Some(centred_label(0.8, 1.0))];
+    stack_labels(&mut labels, height, 3.0, room);
+    let placed = labels[1].clone().expect("kept");
+    assert!(placed.bottom(height) > 1.05, "{placed:?}");
 }
