@@ -155,10 +155,8 @@ pub(super) fn comparison_buttons(
         } else {
             format!("{isolates} ({names})")
         };
-        // Framed, not a selectable label: unselected, those read as plain text.
-        let response = ui
-            .add(egui::Button::new(button).selected(shown))
-            .on_hover_text(hover);
+        // The app's framed toggle: as selectable labels, the unselected read as plain text.
+        let response = super::buttons::toggle(ui, shown, button).on_hover_text(hover);
         if response.clicked() && !shown {
             picked = Some(pair);
         }
