@@ -97,6 +97,12 @@ fn map_cells_agree_with_simulate_for_their_targets() {
             assert_eq!(output.status.code(), Some(2), "{to}: {status}");
             assert!(cell["peak_force_n"][0].is_null());
             assert!(cell["error"].is_string());
+            // Asked for, the actuators' keys are on every cell, null where it failed.
+            assert_eq!(
+                powered.get("actuator_power_reduction_percent"),
+                Some(&serde_json::Value::Null)
+            );
+            assert!(powered["peak_actuator_power_w"][0].is_null());
         }
         statuses.insert(status);
     }

@@ -131,7 +131,8 @@ pub fn map_plane(
 }
 
 /// [`map_plane`] with the figures `detail` asks for: [`Detail::Full`] adds each case's peak
-/// actuator power (about as costly as the full simulation, none of its samples stored).
+/// actuator power, from the full simulation's samples streamed (none stored); about 1.4 times
+/// the time of the loads alone (criterion's `map/`).
 pub fn map_plane_with(
     robot: &RobotParams,
     planner: &RobotParams,

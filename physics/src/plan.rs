@@ -61,6 +61,13 @@ impl CaseSpec {
             profile: Profile::BangBang,
         },
     ];
+
+    /// The paper's profile on the baseline's line, `platform-line/bang-bang`: the case that
+    /// tells the profile's share of the paper's reduction from the COM line's.
+    pub const PLATFORM_BANG_BANG: CaseSpec = CaseSpec {
+        mode: PlanningMode::PlatformLine,
+        profile: Profile::BangBang,
+    };
 }
 
 impl CaseSpec {

@@ -129,37 +129,30 @@ pub fn case_peaks_with(
     case: &CaseSpec,
     detail: Detail,
 ) -> Result<CasePeaks, PhysicsError> {
-    if detail == Detail::Full {
-        let (mut force_sq, mut moment_sq, mut power_w) = (0.0_f64, 0.0_f64, 0.0_f64);
-        sampling::for_each_sample(robot, planner, request, case, Detail::Full, |sample| {
-            force_sq = force_sq.max(sample.force_n.norm_squared());
-            moment_sq = moment_sq.max(sample.moment_nm.norm_squared());
-            power_w = power_w.max(sample.actuator_powers_w.amax());
-        })?;
-        return Ok(CasePeaks {
-            peak_force_n: force_sq.sqrt(),
-            peak_moment_nm: moment_sq.sqrt(),
-            peak_actuator_power_w: Some(power_w),
-        });
-    }
     // The square root is monotonic and correctly rounded, so the root of the largest square is
-    // bit for bit the largest root: two square roots per case instead of two per sample.
-    if let Some((force_sq, moment_sq)) = peaks::peak_squares(robot, planner, request, case) {
+    // bit for bit the largest root: two square roots per case instead of two per sample. The
+    // lanes' peaks work out no actuator forces, so only the loads are taken from them.
+    let from_lanes = (detail == Detail::Loads)
+        .then(|| peaks::peak_squares(robot, planner, request, case))
+        .flatten();
+    if let Some((force_sq, moment_sq)) = from_lanes {
         return Ok(CasePeaks {
             peak_force_n: force_sq.sqrt(),
             peak_moment_nm: moment_sq.sqrt(),
             peak_actuator_power_w: None,
         });
     }
-    let (mut force_sq, mut moment_sq) = (0.0_f64, 0.0_f64);
-    sampling::for_each_sample(robot, planner, request, case, Detail::Loads, |sample| {
+    let (mut force_sq, mut moment_sq, mut power_w) = (0.0_f64, 0.0_f64, 0.0_f64);
+    sampling::for_each_sample(robot, planner, request, case, detail, |sample| {
         force_sq = force_sq.max(sample.force_n.norm_squared());
         moment_sq = moment_sq.max(sample.moment_nm.norm_squared());
+        // Zero where the loads alone were asked for (`Detail::Loads` leaves the powers at 0).
+        power_w = power_w.max(sample.actuator_powers_w.amax());
     })?;
     Ok(CasePeaks {
         peak_force_n: force_sq.sqrt(),
         peak_moment_nm: moment_sq.sqrt(),
-        peak_actuator_power_w: None,
+        peak_actuator_power_w: (detail == Detail::Full).then_some(power_w),
     })
 }
 

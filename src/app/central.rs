@@ -126,13 +126,18 @@ impl OrthoglideApp {
     /// A camera that fits the whole motion into the view under its top `covered_share` (of
     /// the height), keeping the user's angles.
     fn framed_camera(&self, aspect: f32, covered_share: f32) -> OrbitCamera {
-        let duration = self.settings.duration_s;
-        let points: Vec<glam::Vec3> = (0..=4)
-            .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
-            .collect();
         self.view
             .camera
-            .framing_below(&points, aspect, FRAME_FILL, covered_share)
+            .framing_below(&self.motion_points(), aspect, FRAME_FILL, covered_share)
+    }
+
+    /// The sliders, platform and COM of the robots shown at five times over the motion: where
+    /// the robot goes, for the camera to frame and the projector's key to keep clear of.
+    fn motion_points(&self) -> Vec<glam::Vec3> {
+        let duration = self.settings.duration_s;
+        (0..=4)
+            .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
+            .collect()
     }
 
     fn status_line(&self, ui: &mut egui::Ui) {
@@ -295,9 +300,9 @@ impl OrthoglideApp {
                 let corner = rect.left_top() + Vec2::splat(6.0);
                 // Wrapped short of the robot where one line per thing would cover it: the
                 // camera centres the robot, and at 1280 x 720 the key hid the z slider.
-                let duration = self.settings.duration_s;
-                let robot: Vec<(glam::Vec3, f32)> = (0..=4)
-                    .flat_map(|k| self.robot_points(duration * f64::from(k) / 4.0))
+                let robot: Vec<(glam::Vec3, f32)> = self
+                    .motion_points()
+                    .into_iter()
                     .map(|point| (point, KEY_KEEPS_CLEAR_M))
                     .collect();
                 let keep_clear = overlay::screen_discs(rect, &self.view.camera, &robot);
@@ -318,7 +323,12 @@ impl OrthoglideApp {
                         KEY_LEAST_WIDTH_PT,
                         |width| wrapped(width).size(),
                     );
-                    galley = wrapped(width);
+                    let narrow = wrapped(width);
+                    // Where nothing narrow enough to read clears the robot, the taller stacked
+                    // key would only cover more of it: one line each, as before.
+                    if !corner_key::covers(corner, narrow.size(), &keep_clear) {
+                        galley = narrow;
+                    }
                 }
                 let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
                 painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));

@@ -69,6 +69,17 @@ struct MapKey {
 }
 
 impl MapKey {
+    /// Whether the map made for this key can show what `wanted` asks: the same inputs, and the
+    /// actuators too where `wanted` needs them. A map with the actuators holds the very force
+    /// and moment peaks of one without (the same samples), so going back from the actuator
+    /// power to the force redoes nothing.
+    fn serves(&self, wanted: &MapKey) -> bool {
+        self.settings == wanted.settings
+            && self.plane == wanted.plane
+            && self.at_m == wanted.at_m
+            && (self.detail == wanted.detail || self.detail == Detail::Full)
+    }
+
     fn of(settings: &Settings, plane: Plane, detail: Detail) -> Self {
         let (_, _, normal) = plane.axes();
         let mut settings = settings.clone();
@@ -122,7 +133,12 @@ impl OrthoglideApp {
             self.map.plane.plane(),
             self.map.quantity.detail(),
         );
-        if self.map.computed.as_ref().is_none_or(|(k, _)| *k != key) {
+        if self
+            .map
+            .computed
+            .as_ref()
+            .is_none_or(|(k, _)| !k.serves(&key))
+        {
             let started = web_time::Instant::now();
             let spec = MapSpec {
                 plane: key.plane,
@@ -153,7 +169,9 @@ impl OrthoglideApp {
         // phone held upright that left the map 60 pt wide, so there they stack.
         let width = ui.available_width();
         if width < MAP_BESIDE_FIGURES_MIN_PT {
-            let size = egui::vec2(width, width.clamp(220.0, 640.0));
+            // Taller than wide by the title's and the range line's wrapped lines, which a
+            // phone's narrow column takes above the square plot (the panel scrolls).
+            let size = egui::vec2(width, (width + 40.0).clamp(220.0, 680.0));
             ui.allocate_ui(size, |ui| self.map_column(ui));
             self.target_column(ui);
             return;
@@ -173,7 +191,9 @@ impl OrthoglideApp {
         let Some((_, Some(map))) = &self.map.computed else {
             return;
         };
-        let font_px = (ui.available_height() / 28.0).clamp(13.0, 22.0);
+        // From the column's shorter side: a phone's column is taller than wide (the title's
+        // lines above the plot), and type sized from its height took the plot's width.
+        let font_px = (ui.available_height().min(ui.available_width()) / 28.0).clamp(13.0, 22.0);
         let response = heatmap::show(
             ui,
             map,

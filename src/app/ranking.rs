@@ -69,6 +69,21 @@ impl Lesson {
             wording::points_added(self.planning_points()),
         )
     }
+
+    /// The lesson against `baseline`: where case 1 is the bang-bang profile on the platform
+    /// line already, the profile has nothing left to give ("the bang-bang profile alone ...
+    /// leaves it unchanged" said nothing), and all the change is planning in COM space.
+    pub fn sentence_against(&self, baseline: &CaseSpec) -> String {
+        if *baseline == CaseSpec::PLATFORM_BANG_BANG {
+            format!(
+                "the bang-bang profile is case 1's already, so the change is planning in COM \
+                 space alone: bang-bang on the COM line {}.",
+                wording::lowers_by("the peak shaking force", self.total_percent)
+            )
+        } else {
+            self.sentence()
+        }
+    }
 }
 
 /// The lesson for `settings`' motion and robot from its two bang-bang cases alone, for the
@@ -135,9 +150,9 @@ mod tests {
         assert_eq!(lesson_for(&settings, baseline), Some(lesson));
         assert_eq!(
             lesson.sentence(),
-            "bang-bang on the COM line lowers the peak shaking force by 32.1 %; the bang-bang profile \
-             alone, on the platform line, lowers it by 27.5 %, so planning in COM space adds 4.6 \
-             points."
+            "bang-bang on the COM line lowers the peak shaking force by 32.1 %; the bang-bang \
+             profile alone, on the platform line, lowers it by 27.5 %, so planning in COM space \
+             adds 4.6 points."
         );
     }
 
@@ -149,9 +164,9 @@ mod tests {
         };
         assert_eq!(
             worse.sentence(),
-            "bang-bang on the COM line raises the peak shaking force by 5.0 %; the bang-bang profile \
-             alone, on the platform line, lowers it by 3.0 %, so planning in COM space costs 8.0 \
-             points."
+            "bang-bang on the COM line raises the peak shaking force by 5.0 %; the bang-bang \
+             profile alone, on the platform line, lowers it by 3.0 %, so planning in COM space \
+             costs 8.0 points."
         );
         let even = Lesson {
             profile_percent: 0.01,
@@ -159,9 +174,27 @@ mod tests {
         };
         assert_eq!(
             even.sentence(),
-            "bang-bang on the COM line leaves the peak shaking force unchanged; the bang-bang profile \
-             alone, on the platform line, leaves it unchanged, so planning in COM space adds \
-             nothing."
+            "bang-bang on the COM line leaves the peak shaking force unchanged; the bang-bang \
+             profile alone, on the platform line, leaves it unchanged, so planning in COM space \
+             adds nothing."
+        );
+    }
+
+    #[test]
+    fn against_a_bang_bang_baseline_the_lesson_is_the_com_lines_alone() {
+        let planning_alone = Lesson {
+            profile_percent: 0.0,
+            total_percent: 6.34,
+        };
+        assert_eq!(
+            planning_alone.sentence_against(&CaseSpec::PLATFORM_BANG_BANG),
+            "the bang-bang profile is case 1's already, so the change is planning in COM space \
+             alone: bang-bang on the COM line lowers the peak shaking force by 6.3 %."
+        );
+        // Against any other baseline, the split.
+        assert_eq!(
+            planning_alone.sentence_against(&CaseSpec::PAPER[0]),
+            planning_alone.sentence()
         );
     }
 }

@@ -61,7 +61,11 @@ impl OrthoglideApp {
                 lesson
             }
         };
-        Some((self.settings.cases[0].title(), lesson?.sentence()))
+        let baseline_case = &self.settings.cases[0];
+        Some((
+            baseline_case.title(),
+            lesson?.sentence_against(baseline_case),
+        ))
     }
 
     pub(super) fn ranking_view(&mut self, ui: &mut egui::Ui) {
@@ -85,7 +89,7 @@ impl OrthoglideApp {
             self.settings.cases[0].title()
         ));
         if let Some(lesson) = ranking::lesson(rows, baseline.peak_force_n) {
-            ui.label(RichText::new(lesson.sentence()).strong());
+            ui.label(RichText::new(lesson.sentence_against(&self.settings.cases[0])).strong());
         }
         // Tall enough for every row where the window allows (at 900 px the charts' height held
         // nine of the ten, the tenth behind a faint scroll bar): a row is a framed button's

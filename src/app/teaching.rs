@@ -5,7 +5,7 @@ use egui::RichText;
 
 use super::OrthoglideApp;
 use super::refusal::Cause;
-use crate::physics::{CaseSpec, PlanningMode, Profile};
+use crate::physics::CaseSpec;
 
 const METHOD: [&str; 5] = [
     "The Orthoglide's three orthogonal actuators push parallelogram legs that keep its platform translating.",
@@ -44,24 +44,12 @@ pub(super) const COMPARISONS: [(&str, &str, [CaseSpec; 2]); 3] = [
     (
         "The profile alone",
         "both platforms on the same line; bang-bang against the quintic",
-        [
-            CaseSpec::PAPER[0],
-            CaseSpec {
-                mode: PlanningMode::PlatformLine,
-                profile: Profile::BangBang,
-            },
-        ],
+        [CaseSpec::PAPER[0], CaseSpec::PLATFORM_BANG_BANG],
     ),
     (
         "The COM line alone",
         "both with bang-bang; the COM on a line against the platform on a line",
-        [
-            CaseSpec {
-                mode: PlanningMode::PlatformLine,
-                profile: Profile::BangBang,
-            },
-            CaseSpec::PAPER[1],
-        ],
+        [CaseSpec::PLATFORM_BANG_BANG, CaseSpec::PAPER[1]],
     ),
 ];
 

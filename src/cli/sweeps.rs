@@ -71,7 +71,8 @@ pub(super) struct MapArgs {
     resolution: usize,
     #[command(flatten)]
     motion: MotionArgs,
-    /// What the PNG's colours show.
+    /// What the PNG's colours show; `actuator-power` also adds each case's peak actuator power
+    /// and its reduction to the JSON and CSV.
     #[arg(long, value_enum, default_value = "force")]
     quantity: Quantity,
     #[command(flatten)]
@@ -302,7 +303,7 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
             Ok(export::write_csv(
                 &[swept],
                 &cases,
-                Detail::Loads,
+                context.detail,
                 rows,
                 out,
             )?)

@@ -4,7 +4,7 @@ use std::io::Write;
 
 use crate::physics::map::ReductionMap;
 use crate::physics::sampling::Detail;
-use crate::physics::sweep::{Status, SweepPoint};
+use crate::physics::sweep::{CasePeaks, Status, SweepPoint};
 use crate::physics::{RobotParams, Vec3};
 
 use super::triple;
@@ -21,11 +21,12 @@ struct PointRecord<'a> {
     peak_moment_nm: Vec<Option<f64>>,
     force_reduction_percent: Option<f64>,
     moment_reduction_percent: Option<f64>,
-    /// Only where the map or sweep worked out the actuators.
+    /// Only where the map or sweep worked out the actuators (then on every point, `null` where
+    /// a point has none, as the loads' keys are).
     #[serde(skip_serializing_if = "Option::is_none")]
     peak_actuator_power_w: Option<Vec<Option<f64>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    actuator_power_reduction_percent: Option<f64>,
+    actuator_power_reduction_percent: Option<Option<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<&'a str>,
 }
@@ -39,25 +40,22 @@ fn record<'a>(
 ) -> PointRecord<'a> {
     // A point that failed has no peaks, yet its record keeps the map's keys.
     let with_actuators = detail == Detail::Full;
-    let per_case = |pick: fn(&crate::physics::sweep::CasePeaks) -> f64| {
+    let per_case = |pick: fn(&CasePeaks) -> Option<f64>| {
         (0..cases)
-            .map(|k| point.peaks.get(k).map(pick))
+            .map(|k| point.peaks.get(k).and_then(pick))
             .collect::<Vec<_>>()
     };
     PointRecord {
         target_m: target_m.map(triple),
         value,
         status: point.status,
-        peak_force_n: per_case(|p| p.peak_force_n),
-        peak_moment_nm: per_case(|p| p.peak_moment_nm),
+        peak_force_n: per_case(|p| Some(p.peak_force_n)),
+        peak_moment_nm: per_case(|p| Some(p.peak_moment_nm)),
         force_reduction_percent: point.force_reduction_percent(),
         moment_reduction_percent: point.moment_reduction_percent(),
-        peak_actuator_power_w: with_actuators.then(|| {
-            (0..cases)
-                .map(|k| point.peaks.get(k).and_then(|p| p.peak_actuator_power_w))
-                .collect()
-        }),
-        actuator_power_reduction_percent: point.actuator_power_reduction_percent(),
+        peak_actuator_power_w: with_actuators.then(|| per_case(|p| p.peak_actuator_power_w)),
+        actuator_power_reduction_percent: with_actuators
+            .then(|| point.actuator_power_reduction_percent()),
         error: point.error.as_deref(),
     }
 }
@@ -214,10 +212,8 @@ pub fn write_csv(
         row.push(number(point.force_reduction_percent()));
         row.push(number(point.moment_reduction_percent()));
         if with_actuators {
-            row.extend(
-                (0..cases.len())
-                    .map(|k| number(point.peaks.get(k).and_then(|p| p.peak_actuator_power_w))),
-            );
+            let power_w = |k: usize| point.peaks.get(k).and_then(|p| p.peak_actuator_power_w);
+            row.extend((0..cases.len()).map(|k| number(power_w(k))));
             row.push(number(point.actuator_power_reduction_percent()));
         }
         writer.write_record(&row)?;

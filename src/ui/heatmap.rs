@@ -40,8 +40,8 @@ pub fn show(
     let title = format!(
         // "Against case 1", not "reduction": a reduction of "−36 %" read as a double negative.
         // Case 2 named: "peak force against case 1" left a newcomer asking whose.
-        "peak {} of case 2 against case 1, {} slice at {} = {} m",
-        quantity.name(),
+        "{} of case 2 against case 1, {} slice at {} = {} m",
+        quantity.figure(),
         map.spec.plane.name(),
         AXIS_NAMES[normal],
         super::wording::signed_number(map.spec.at_m, 3)
@@ -105,9 +105,7 @@ pub fn show(
     if let Some(index) = hovered_cell {
         let cell = &map.cells[index];
         let what = match quantity.of(&cell.point) {
-            Some(r) if cell.point.status == Status::Ok => {
-                super::wording::reduction(&format!("peak {}", quantity.name()), r).0
-            }
+            Some(r) if cell.point.status == Status::Ok => quantity.worded(r),
             _ => cell.point.status.name().replace('-', " "),
         };
         let t = &cell.target_m;

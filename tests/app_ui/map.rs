@@ -4,6 +4,8 @@
 use egui_kittest::kittest::Queryable;
 use orthoglide::physics::{CaseResult, CaseSpec, CaseSummary, MotionRequest, RobotParams, Vec3};
 
+use orthoglide::app::SummarySink;
+
 use super::sized_harness;
 
 /// How case 2's `figure` compares with case 1's over the live map, worked out here target by
@@ -50,11 +52,18 @@ fn most(values: &[f64]) -> f64 {
 
 #[test]
 fn the_map_shows_where_the_balance_costs_the_actuators_most() {
-    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), Some(sink.clone()));
     harness.run_steps(6);
     harness.get_by_label("actuator power").click();
     harness.run_steps(6);
     harness.get_by_label_contains("peak actuator power of case 2 against case 1, xy slice");
+    let map_ms = || {
+        super::summary(&sink)["map_ms"]
+            .as_f64()
+            .expect("a map was made")
+    };
+    let with_actuators_ms = map_ms();
     // The largest |f_i rho_i'| of any actuator, each case's.
     let (lower, higher, unchanged) = live_map_changes(CaseSpec::PAPER, |s| s.peak_actuator_power_w);
     // A cost in most of the slice, not everywhere: the map has something to show.
@@ -75,10 +84,12 @@ fn the_map_shows_where_the_balance_costs_the_actuators_most() {
         expected += &format!(", unchanged in {unchanged}");
     }
     harness.get_by_label(&expected);
-    // Back to the force: the shaking force pays off in every cell.
+    // Back to the force: the shaking force pays off in every cell, read from the same map (its
+    // force peaks are those of the same samples), not made again.
     harness.get_by_label("force").click();
     harness.run_steps(4);
     harness.get_by_label_contains("lower in every cell");
+    assert_eq!(map_ms(), with_actuators_ms);
 }
 
 #[test]
@@ -90,7 +101,7 @@ fn the_map_shows_where_the_com_line_alone_pays_off() {
     let cases = harness.state().settings().cases;
     assert_eq!(cases[0].to_string(), "platform-line/bang-bang");
     assert_eq!(cases[1], CaseSpec::PAPER[1]);
-    harness.get_by_label_contains("peak force of case 2 against case 1, xy slice");
+    harness.get_by_label_contains("peak shaking force of case 2 against case 1, xy slice");
     let (lower, higher, unchanged) = live_map_changes(cases, |s| s.peak_force_n);
     // Planning in COM space pays off in every cell, but by very different amounts across the
     // slice: where it matters is what this map is for.

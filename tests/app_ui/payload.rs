@@ -171,8 +171,30 @@ fn the_explanation_shows_each_part_of_the_reduction_on_the_robots() {
     // the two figures' rounding to a tenth leaves (6.2 to 6.5 %).
     let com_line_alone = headline_force_percent(&harness);
     assert!((6.2..=6.5).contains(&com_line_alone), "{com_line_alone}");
+    // The panel's lesson says so, not that the profile "leaves it unchanged".
+    harness.get_by_label_contains(&format!(
+        "the bang-bang profile is case 1's already, so the change is planning in COM space \
+         alone: bang-bang on the COM line lowers the peak shaking force by {com_line_alone:.1} %."
+    ));
     harness.get_by_label("The paper's comparison").click();
     harness.run_steps(4);
     assert_eq!(harness.state().settings().cases, CaseSpec::PAPER);
     assert_eq!(headline_force_percent(&harness), 32.1);
+}
+
+#[test]
+fn a_phones_headline_keeps_the_force_and_the_moment_on_one_row() {
+    // "peak shaking force 32.1 % lower" and "peak moment 20.6 % lower" overran a 390 px row at
+    // the phone's 18 pt: the moment wrapped onto a row of its own, taken from the charts.
+    let mut harness = sized_harness("", (390.0, 844.0), None);
+    harness.run_steps(6);
+    let force = harness
+        .get_by_label("peak shaking force 32.1 % lower")
+        .rect();
+    let moment = harness.get_by_label("peak moment 20.6 % lower").rect();
+    assert!(
+        (force.center().y - moment.center().y).abs() < 6.0 && moment.left() > force.right(),
+        "{force:?} {moment:?}"
+    );
+    assert!(moment.right() <= 390.0, "{moment:?}");
 }

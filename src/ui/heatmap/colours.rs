@@ -6,6 +6,7 @@ use egui::Color32;
 use crate::physics::map::ReductionMap;
 use crate::physics::sampling::Detail;
 use crate::physics::sweep::{Status, SweepPoint};
+use crate::ui::wording;
 
 /// Which reduction the colours show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -20,17 +21,30 @@ pub enum MapQuantity {
 }
 
 impl MapQuantity {
-    /// "force", "moment" or "actuator power", as the title and the toggle say.
-    pub fn name(self) -> &'static str {
+    /// The figure in the headline's words: "peak shaking force", "peak moment", "peak actuator
+    /// power".
+    pub fn figure(self) -> &'static str {
         match self {
-            MapQuantity::Force => "force",
-            MapQuantity::Moment => "moment",
-            MapQuantity::ActuatorPower => "actuator power",
+            MapQuantity::Force => "peak shaking force",
+            MapQuantity::Moment => "peak moment",
+            MapQuantity::ActuatorPower => "peak actuator power",
+        }
+    }
+
+    /// A cell's change in the headline's words: a reduction of a load is better or worse
+    /// ("peak shaking force 32.1 % lower", "+8.0 % (worse than the baseline)"), the actuators'
+    /// power a cost, neither ("peak actuator power 7.3 % higher"), as the headline says it.
+    pub fn worded(self, reduction_percent: f64) -> String {
+        match self {
+            MapQuantity::Force | MapQuantity::Moment => {
+                wording::reduction(self.figure(), reduction_percent).0
+            }
+            MapQuantity::ActuatorPower => wording::change(self.figure(), reduction_percent),
         }
     }
 
     /// What a map must work out for this quantity: the actuators only where it shows them
-    /// (they cost about a fifth more time a sample).
+    /// (they take the map about 1.4 times as long).
     pub fn detail(self) -> Detail {
         match self {
             MapQuantity::Force | MapQuantity::Moment => Detail::Loads,
