@@ -80,12 +80,7 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
                     let stored_w = result
                         .samples
                         .iter()
-                        .flat_map(|s| {
-                            s.actuator_powers_w
-                                .iter()
-                                .map(|p| p.abs())
-                                .collect::<Vec<_>>()
-                        })
+                        .map(|s| s.actuator_powers_w.amax())
                         .fold(0.0, f64::max);
                     assert_eq!(peaks.peak_actuator_power_w, Some(stored_w), "{case}");
                 }

@@ -295,45 +295,7 @@ impl OrthoglideApp {
             Layout::Narrow => self.narrow_key(&ctx, rect, scene),
             // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
-            Layout::Presentation => {
-                let painter = ui.painter_at(rect);
-                let corner = rect.left_top() + Vec2::splat(6.0);
-                // Wrapped short of the robot where one line per thing would cover it: the
-                // camera centres the robot, and at 1280 x 720 the key hid the z slider.
-                let robot: Vec<(glam::Vec3, f32)> = self
-                    .motion_points()
-                    .into_iter()
-                    .map(|point| (point, KEY_KEEPS_CLEAR_M))
-                    .collect();
-                let keep_clear = overlay::screen_discs(rect, &self.view.camera, &robot);
-                let one_line_each = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, false);
-                let mut galley = painter.layout_job(one_line_each);
-                if corner_key::covers(corner, galley.size(), &keep_clear) {
-                    // Each name under its label, whole: wrapped at a width, "COM line ·" and
-                    // "bang-bang" fell on two lines.
-                    let stacked = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, true);
-                    let wrapped = |width: f32| {
-                        let mut key = stacked.clone();
-                        key.wrap.max_width = width;
-                        painter.layout_job(key)
-                    };
-                    let width = corner_key::wrap_width_clear_of(
-                        corner,
-                        &keep_clear,
-                        KEY_LEAST_WIDTH_PT,
-                        |width| wrapped(width).size(),
-                    );
-                    let narrow = wrapped(width);
-                    // Where nothing narrow enough to read clears the robot, the taller stacked
-                    // key would only cover more of it: one line each, as before.
-                    if !corner_key::covers(corner, narrow.size(), &keep_clear) {
-                        galley = narrow;
-                    }
-                }
-                let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
-                painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
-                painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
-            }
+            Layout::Presentation => self.presentation_key(ui, rect, scene),
             // The parameters panel shows it.
             Layout::Wide if self.screen.key_in_panel => {}
             Layout::Wide => {
@@ -355,5 +317,45 @@ impl OrthoglideApp {
                 }
             }
         }
+    }
+
+    /// The projector's short key in the view's top left corner: one line per thing where that
+    /// clears the robot, each name under its label and wrapped short of it otherwise.
+    fn presentation_key(&self, ui: &egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
+        let painter = ui.painter_at(rect);
+        let corner = rect.left_top() + Vec2::splat(6.0);
+        // Wrapped short of the robot where one line per thing would cover it: the
+        // camera centres the robot, and at 1280 x 720 the key hid the z slider.
+        let robot: Vec<(glam::Vec3, f32)> = self
+            .motion_points()
+            .into_iter()
+            .map(|point| (point, KEY_KEEPS_CLEAR_M))
+            .collect();
+        let keep_clear = overlay::screen_discs(rect, &self.view.camera, &robot);
+        let one_line_each = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, false);
+        let mut galley = painter.layout_job(one_line_each);
+        if corner_key::covers(corner, galley.size(), &keep_clear) {
+            // Each name under its label, whole: wrapped at a width, "COM line ·" and
+            // "bang-bang" fell on two lines.
+            let stacked = self.short_key(scene, PRESENTATION_SMALL_TEXT_PT, true);
+            let wrapped = |width: f32| {
+                let mut key = stacked.clone();
+                key.wrap.max_width = width;
+                painter.layout_job(key)
+            };
+            let width =
+                corner_key::wrap_width_clear_of(corner, &keep_clear, KEY_LEAST_WIDTH_PT, |width| {
+                    wrapped(width).size()
+                });
+            let narrow = wrapped(width);
+            // Where nothing narrow enough to read clears the robot, the taller stacked
+            // key would only cover more of it: one line each, as before.
+            if !corner_key::covers(corner, narrow.size(), &keep_clear) {
+                galley = narrow;
+            }
+        }
+        let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
+        painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
+        painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
     }
 }

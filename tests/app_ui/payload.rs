@@ -95,12 +95,7 @@ fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() 
         comparison.cases[case]
             .samples
             .iter()
-            .flat_map(|s| {
-                s.actuator_powers_w
-                    .iter()
-                    .map(|p| p.abs())
-                    .collect::<Vec<_>>()
-            })
+            .map(|s| s.actuator_powers_w.amax())
             .fold(0.0, f64::max)
     };
     let higher_percent = 100.0 * (peak_power_w(1) / peak_power_w(0) - 1.0);
