@@ -35,7 +35,7 @@ const READING: [&str; 4] = [
 /// The three comparisons that take the paper's reduction apart, each as (button, what it
 /// isolates, [case 1, case 2]). A lecturer asked "how much is the profile, how much the COM
 /// line?" can show each part on the robots and the charts, not only state it.
-pub(super) const COMPARISONS: [(&str, &str, [CaseSpec; 2]); 3] = [
+const COMPARISONS: [(&str, &str, [CaseSpec; 2]); 3] = [
     (
         "The paper's comparison",
         "the whole method: the COM on a line with bang-bang against the platform on a line with a quintic",

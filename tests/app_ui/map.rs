@@ -1,7 +1,8 @@
 //! The *Map* tab against the full simulation run here cell by cell: what the balance costs
 //! the actuators, and where each part of the reduction (the profile, the COM line) pays off.
 
-use egui_kittest::kittest::Queryable;
+use egui::accesskit::Toggled;
+use egui_kittest::kittest::{NodeT, Queryable};
 use orthoglide::physics::{CaseResult, CaseSpec, CaseSummary, MotionRequest, RobotParams, Vec3};
 
 use orthoglide::app::SummarySink;
@@ -115,6 +116,10 @@ fn the_map_shows_where_the_com_line_alone_pays_off() {
         "lower in every cell: by {least:.1} to {:.1} %",
         most(&lower)
     ));
+    // A screen reader hears which comparison is shown: the buttons are toggles.
+    let toggled = |label: &str| harness.get_by_label(label).accesskit_node().toggled();
+    assert_eq!(toggled("The COM line alone"), Some(Toggled::True));
+    assert_eq!(toggled("The paper's comparison"), Some(Toggled::False));
     // The paper's comparison is a click away.
     harness.get_by_label("The paper's comparison").click();
     harness.run_steps(4);
