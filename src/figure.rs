@@ -184,7 +184,7 @@ impl Figures {
                 if let (Some(force), Some(moment)) = reductions {
                     ui.horizontal_wrapped(|ui| {
                         for (what, reduction) in [
-                            ("peak shaking force", force),
+                            (wording::PEAK_FORCE, force),
                             ("peak shaking moment", moment),
                         ] {
                             let (text, colour) = wording::reduction(what, reduction);

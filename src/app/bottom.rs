@@ -86,8 +86,8 @@ impl OrthoglideApp {
         );
         // None where the baseline has no peak to compare with (a motion of zero length).
         let texts = force.zip(moment).map(|(force, moment)| {
-            let (force_text, force_colour) = wording::reduction("peak shaking force", force);
-            let (moment_text, moment_colour) = wording::reduction("peak moment", moment);
+            let (force_text, force_colour) = wording::reduction(wording::PEAK_FORCE, force);
+            let (moment_text, moment_colour) = wording::reduction(wording::PEAK_MOMENT, moment);
             // The force and the moment on one row, in type up to a seventh smaller where the
             // row is short: "shaking" made a phone's moment wrap onto a row of its own, taken
             // from the charts' height.
@@ -134,7 +134,7 @@ impl OrthoglideApp {
                 {
                     ui.add(
                         egui::Label::new(
-                            RichText::new(wording::change("peak actuator power", power))
+                            RichText::new(wording::change(wording::PEAK_ACTUATOR_POWER, power))
                                 .size(size * 0.7)
                                 .color(colour32(palette::TEXT)),
                         )

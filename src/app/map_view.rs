@@ -59,7 +59,7 @@ impl PlaneChoice {
 }
 
 /// The inputs a map depends on; a target moved within the slice keeps the map.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 struct MapKey {
     settings: Settings,
     plane: Plane,
@@ -319,7 +319,7 @@ impl OrthoglideApp {
         let informed = self.solution.force_reduction_percent(1);
         let actual = run.force_reduction_percent(1);
         if let (Some(informed), Some(actual)) = (informed, actual) {
-            ui.label(RichText::new(wording::reduction("peak shaking force", actual).0).strong());
+            ui.label(RichText::new(wording::reduction(wording::PEAK_FORCE, actual).0).strong());
             ui.label(format!(
                 "with the plan made for {} kg; a plan that knows the payload: {}",
                 super::fields::shown(self.map.planned_payload_kg),

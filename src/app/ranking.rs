@@ -64,7 +64,7 @@ impl Lesson {
         format!(
             "bang-bang on the COM line {}; the bang-bang profile alone, on the platform line, {}, \
              so planning in COM space {}.",
-            wording::lowers_by("the peak shaking force", self.total_percent),
+            wording::lowers_by(&format!("the {}", wording::PEAK_FORCE), self.total_percent),
             wording::lowers_by("it", self.profile_percent),
             wording::points_added(self.planning_points()),
         )
@@ -78,7 +78,7 @@ impl Lesson {
             format!(
                 "the bang-bang profile is case 1's already, so the change is planning in COM \
                  space alone: bang-bang on the COM line {}.",
-                wording::lowers_by("the peak shaking force", self.total_percent)
+                wording::lowers_by(&format!("the {}", wording::PEAK_FORCE), self.total_percent)
             )
         } else {
             self.sentence()

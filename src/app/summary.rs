@@ -188,7 +188,7 @@ impl OrthoglideApp {
         let mut text = format!("Target {:.3}, {:.3}, {:.3} metres.", t.x, t.y, t.z);
         for (what, reduction) in [
             (
-                "peak shaking force",
+                crate::ui::wording::PEAK_FORCE,
                 self.solution.force_reduction_percent(1),
             ),
             (

@@ -2,6 +2,14 @@
 
 use crate::scene::{Colour, palette};
 
+/// The figures' names in every headline, map and lesson, so that one screen never calls one
+/// figure two things ("peak force" above a chart of actuator forces read as theirs).
+pub const PEAK_FORCE: &str = "peak shaking force";
+/// The moment's, short where the force's "shaking" has been said beside it.
+pub const PEAK_MOMENT: &str = "peak moment";
+/// What the balance costs the actuators.
+pub const PEAK_ACTUATOR_POWER: &str = "peak actuator power";
+
 /// Below this a change is shown as none: figures printed to 0.1 % would otherwise read "-0.0 %".
 const UNCHANGED_PERCENT: f64 = 0.05;
 

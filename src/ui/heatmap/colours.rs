@@ -25,9 +25,9 @@ impl MapQuantity {
     /// power".
     pub fn figure(self) -> &'static str {
         match self {
-            MapQuantity::Force => "peak shaking force",
-            MapQuantity::Moment => "peak moment",
-            MapQuantity::ActuatorPower => "peak actuator power",
+            MapQuantity::Force => wording::PEAK_FORCE,
+            MapQuantity::Moment => wording::PEAK_MOMENT,
+            MapQuantity::ActuatorPower => wording::PEAK_ACTUATOR_POWER,
         }
     }
 
