@@ -257,6 +257,66 @@ fn sweep_and_plan_config_keep_their_contracts() {
 }
 
 #[test]
+fn a_payload_sweep_with_the_actuators_agrees_with_simulate_at_each_payload() {
+    let dir = scratch_dir("sweep-actuators");
+    let args = ["sweep", "--payload", "0:1.2:3", "--samples", "201"];
+    let plain = json(&args);
+    let with_actuators = json(&[&args[..], &["--actuators"]].concat());
+    let points = with_actuators["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3);
+    for (k, (point, bare)) in points
+        .iter()
+        .zip(plain["points"].as_array().unwrap())
+        .enumerate()
+    {
+        // Without the flag the keys stay as they were; with it, the loads do not change.
+        assert!(bare.get("peak_actuator_power_w").is_none());
+        assert_eq!(point["peak_force_n"], bare["peak_force_n"]);
+        let payload_kg = 0.6 * k as f64;
+        assert_eq!(point["value"].as_f64(), Some(payload_kg));
+        let config = dir.join(format!("payload-{k}.toml"));
+        std::fs::write(&config, format!("[masses]\npayload_kg = {payload_kg:?}\n")).unwrap();
+        // The sweep's default target is the paper's, which `simulate` is given here.
+        let simulated = json(&[
+            "simulate",
+            "--to",
+            "-0.1,0.07,-0.11",
+            "--samples",
+            "201",
+            "--format",
+            "json",
+            "--config",
+            config.to_str().unwrap(),
+        ]);
+        for case in 0..2 {
+            assert_eq!(
+                point["peak_actuator_power_w"][case],
+                simulated["cases"][case]["peak_actuator_power_w"],
+                "{payload_kg} kg"
+            );
+        }
+        let reduction = point["actuator_power_reduction_percent"].as_f64().unwrap();
+        let simulated_reduction = simulated["cases"][1]["actuator_power_reduction_percent"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            (reduction - simulated_reduction).abs() < 1e-9,
+            "{payload_kg} kg"
+        );
+    }
+    // The CSV gains the same columns, last.
+    let csv = orthoglide(&[&args[..], &["--actuators", "--format", "csv"]].concat());
+    assert!(csv.status.success());
+    let text = String::from_utf8(csv.stdout).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(
+        header.ends_with("actuator_power_reduction_percent"),
+        "{header}"
+    );
+    assert_eq!(text.lines().count(), 4);
+}
+
+#[test]
 fn bad_map_and_sweep_input_exits_2_with_one_line_and_no_file() {
     let dir = scratch_dir("bad-map");
     let out = dir.join("never.json");

@@ -337,6 +337,59 @@ fn a_payload_sweep_runs_each_payload_as_simulate_would() {
 }
 
 #[test]
+fn a_payload_sweep_with_the_actuators_is_simulate_under_a_plan_made_for_no_payload() {
+    let robot = RobotParams::default();
+    let motion = request(201);
+    let planner = robot;
+    let payloads = [0.0, 0.7, 2.0];
+    let run = |detail| {
+        sweep::sweep_with(
+            &robot,
+            Some(&planner),
+            &motion,
+            &CaseSpec::PAPER,
+            SweepAxis::Payload,
+            &payloads,
+            detail,
+        )
+        .unwrap()
+    };
+    let (loads, full) = (run(Detail::Loads), run(Detail::Full));
+    for ((payload, loads), full) in payloads.iter().zip(&loads).zip(&full) {
+        let mut carried = robot;
+        carried.masses.payload_kg = *payload;
+        let expected =
+            Comparison::run_planned(&carried, &planner, &motion, &CaseSpec::PAPER, Keep::Samples)
+                .unwrap();
+        for (case, simulated) in expected.cases.iter().enumerate() {
+            let peaks = &full.peaks[case];
+            // The largest |f_i rho_i'| over the stored samples, worked out here from them.
+            let stored_w = simulated
+                .samples
+                .iter()
+                .map(|s| s.actuator_powers_w.amax())
+                .fold(0.0, f64::max);
+            assert_eq!(peaks.peak_actuator_power_w, Some(stored_w), "{payload} kg");
+            assert_eq!(loads.peaks[case].peak_actuator_power_w, None);
+            // The loads are those of the same samples, and of the sweep without the actuators.
+            assert_eq!(peaks.peak_force_n, simulated.summary.peak_force_n);
+            assert_eq!(peaks.peak_moment_nm, simulated.summary.peak_moment_nm);
+            assert_eq!(peaks.peak_force_n, loads.peaks[case].peak_force_n);
+        }
+        let (baseline_w, balanced_w) = (
+            full.peaks[0].peak_actuator_power_w.unwrap(),
+            full.peaks[1].peak_actuator_power_w.unwrap(),
+        );
+        let expected_percent = 100.0 * (baseline_w - balanced_w) / baseline_w;
+        let got = full.actuator_power_reduction_percent().unwrap();
+        assert!(
+            (got - expected_percent).abs() < 1e-12,
+            "{got} {expected_percent}"
+        );
+    }
+}
+
+#[test]
 fn a_3d_grid_is_the_stack_of_its_slices() {
     let robot = RobotParams::default();
     let motion = request(51);

@@ -270,6 +270,28 @@ pub fn sweep(
     axis: SweepAxis,
     values: &[f64],
 ) -> Result<Vec<SweepPoint>, PhysicsError> {
+    sweep_with(
+        robot,
+        fixed_plan,
+        request,
+        cases,
+        axis,
+        values,
+        Detail::Loads,
+    )
+}
+
+/// [`sweep`] with the figures `detail` asks for at each point ([`case_peaks_with`]): with
+/// [`Detail::Full`], what the balance costs the actuators at each payload or duration.
+pub fn sweep_with(
+    robot: &RobotParams,
+    fixed_plan: Option<&RobotParams>,
+    request: &MotionRequest,
+    cases: &[CaseSpec],
+    axis: SweepAxis,
+    values: &[f64],
+    detail: Detail,
+) -> Result<Vec<SweepPoint>, PhysicsError> {
     let variant = |value: f64| {
         let (mut robot, mut request) = (*robot, *request);
         match axis {
@@ -285,6 +307,12 @@ pub fn sweep(
     }
     Ok(run_all(values, |&value| {
         let (robot, request) = variant(value);
-        point(&robot, fixed_plan.unwrap_or(&robot), &request, cases)
+        point_with(
+            &robot,
+            fixed_plan.unwrap_or(&robot),
+            &request,
+            cases,
+            detail,
+        )
     }))
 }

@@ -15,7 +15,6 @@ use crate::physics::sampling::Detail;
 use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
 use crate::ui::heatmap::{self, MapQuantity};
 use crate::ui::payload_chart::{self, PayloadCurves};
-use crate::ui::wording;
 
 /// Grid points per side in the app: fine enough to see the pattern, coarse enough to redo
 /// live on a software-rendered browser (25^2 cells x 2 cases x 101 samples).
@@ -102,7 +101,9 @@ impl OrthoglideApp {
                 choice(ui, &mut self.map.plane, PlaneChoice(index), plane.name());
             }
             ui.separator();
-            ui.label("Colour:");
+            // The map's colours and the payload chart both: one choice, both answers.
+            ui.label("Show:")
+                .on_hover_text("What the map's colours and the payload chart show");
             choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
             choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
             // What the balance costs where: the question after "where does it pay off".
@@ -316,14 +317,18 @@ impl OrthoglideApp {
             }
             return;
         }
-        let informed = self.solution.force_reduction_percent(1);
-        let actual = run.force_reduction_percent(1);
+        // The quantity the map shows: a lecturer who switched to the actuators' power sees its
+        // cost under the wrong plan too.
+        let quantity = self.map.quantity;
+        let figure = quantity.summary_figure();
+        let informed = self.solution.reduction_percent(1, figure);
+        let actual = run.reduction_percent(1, figure);
         if let (Some(informed), Some(actual)) = (informed, actual) {
-            ui.label(RichText::new(wording::reduction(wording::PEAK_FORCE, actual).0).strong());
+            ui.label(RichText::new(quantity.worded(actual)).strong());
             ui.label(format!(
                 "with the plan made for {} kg; a plan that knows the payload: {}",
                 super::fields::shown(self.map.planned_payload_kg),
-                wording::reduction("", informed).0.trim()
+                quantity.worded_as("", informed).trim()
             ));
         }
         if let Some(case) = run.cases.last() {
@@ -348,10 +353,10 @@ impl OrthoglideApp {
             return;
         };
         ui.add_space(6.0);
-        ui.label(format!(
-            "Peak force reduction against the payload carried: solid, a plan that knows it; \
-             dashed, the plan made for {} kg",
-            super::fields::shown(planned_kg)
+        let quantity = self.map.quantity;
+        ui.label(payload_chart::caption(
+            quantity,
+            &format!("{} kg", super::fields::shown(planned_kg)),
         ));
         let failed = curves.failed_points();
         if failed > 0 {
@@ -360,7 +365,7 @@ impl OrthoglideApp {
                 curves.payloads_kg.len()
             ));
         }
-        payload_chart::show(ui, curves, PAYLOAD_CHART_HEIGHT_PT);
+        payload_chart::show(ui, curves, quantity, PAYLOAD_CHART_HEIGHT_PT);
     }
 }
 

@@ -1,8 +1,9 @@
-//! The payload panel's chart data: the force reduction against the carried payload, under a
-//! plan that knows the payload and under the panel's fixed plan.
+//! The payload panel's chart data: the comparison at each carried payload, under a plan that
+//! knows the payload and under the panel's fixed plan, with the actuators worked out too.
 
 use super::settings::Settings;
-use crate::physics::sweep::{self, SweepAxis, SweepPoint};
+use crate::physics::sampling::Detail;
+use crate::physics::sweep::{self, SweepAxis};
 use crate::physics::{MotionRequest, PhysicsError};
 use crate::ui::payload_chart::PayloadCurves;
 
@@ -31,27 +32,23 @@ pub(super) fn payload_curves(
     };
     let mut planner = settings.params;
     planner.masses.payload_kg = planned_kg;
+    // The actuators too (1.4 times the work of the loads alone, a millisecond at most here), so
+    // that the chart switches between the map's quantities without working anything out again.
     let run = |fixed_plan| {
-        sweep::sweep(
+        sweep::sweep_with(
             &settings.params,
             fixed_plan,
             &request,
             &settings.cases,
             SweepAxis::Payload,
             &payloads,
+            Detail::Full,
         )
     };
-    let (informed, fixed_plan) = (run(None)?, run(Some(&planner))?);
-    let curve = |points: &[SweepPoint]| -> Vec<Option<f64>> {
-        points
-            .iter()
-            .map(SweepPoint::force_reduction_percent)
-            .collect()
-    };
     Ok(PayloadCurves {
+        informed: run(None)?,
+        fixed_plan: run(Some(&planner))?,
         payloads_kg: payloads,
-        informed_percent: curve(&informed),
-        fixed_plan_percent: curve(&fixed_plan),
         carried_kg,
     })
 }
@@ -59,7 +56,9 @@ pub(super) fn payload_curves(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::summary::Figure;
     use crate::physics::{CaseSpec, Comparison, RobotParams};
+    use crate::ui::heatmap::MapQuantity;
 
     fn paper_settings(carried_kg: f64) -> Settings {
         let mut settings = Settings::default();
@@ -80,15 +79,18 @@ mod tests {
             samples,
             ..settings.request()
         };
+        let figures = [
+            (MapQuantity::Force, Figure::PeakForce),
+            (MapQuantity::Moment, Figure::PeakMoment),
+            (MapQuantity::ActuatorPower, Figure::PeakActuatorPower),
+        ];
         for (k, &payload_kg) in curves.payloads_kg.iter().enumerate().step_by(5) {
             let mut robot = RobotParams::default();
             robot.masses.payload_kg = payload_kg;
             let mut planner = robot;
             planner.masses.payload_kg = planned_kg;
             // The full simulation, every sample stored: another path through the library.
-            let informed = Comparison::run(&robot, &request, &CaseSpec::PAPER)
-                .expect("solves")
-                .force_reduction_percent(1);
+            let informed = Comparison::run(&robot, &request, &CaseSpec::PAPER).expect("solves");
             let fixed = Comparison::run_planned(
                 &robot,
                 &planner,
@@ -96,17 +98,19 @@ mod tests {
                 &CaseSpec::PAPER,
                 crate::physics::Keep::Samples,
             )
-            .expect("solves")
-            .force_reduction_percent(1);
-            for (charted, simulated) in [
-                (curves.informed_percent[k], informed),
-                (curves.fixed_plan_percent[k], fixed),
-            ] {
-                let (charted, simulated) = (charted.expect("ok"), simulated.expect("ok"));
-                assert!(
-                    (charted - simulated).abs() < 1e-9,
-                    "{payload_kg} kg: {charted} against {simulated}"
-                );
+            .expect("solves");
+            for (quantity, figure) in figures {
+                let [charted_informed, charted_fixed] = curves.percents(quantity);
+                for (charted, simulated) in [
+                    (charted_informed[k], informed.reduction_percent(1, figure)),
+                    (charted_fixed[k], fixed.reduction_percent(1, figure)),
+                ] {
+                    let (charted, simulated) = (charted.expect("ok"), simulated.expect("ok"));
+                    assert!(
+                        (charted - simulated).abs() < 1e-9,
+                        "{quantity:?} at {payload_kg} kg: {charted} against {simulated}"
+                    );
+                }
             }
         }
     }
@@ -125,11 +129,12 @@ mod tests {
         };
         // A plan made for the payload carried is the plan that knows it, to the last bit.
         let k = at(planned_kg);
-        assert_eq!(curves.informed_percent[k], curves.fixed_plan_percent[k]);
+        let [informed_percent, fixed_plan_percent] = curves.percents(MapQuantity::Force);
+        assert_eq!(informed_percent[k], fixed_plan_percent[k]);
         // Elsewhere the fixed plan's COM leaves its line, and its reduction differs.
         for kg in [0.0, 1.5] {
             let k = at(kg);
-            let (informed, fixed) = (curves.informed_percent[k], curves.fixed_plan_percent[k]);
+            let (informed, fixed) = (informed_percent[k], fixed_plan_percent[k]);
             assert!(
                 (informed.expect("ok") - fixed.expect("ok")).abs() > 0.05,
                 "{kg} kg: {informed:?} {fixed:?}"

@@ -161,6 +161,10 @@ pub(super) struct SweepArgs {
     /// End platform pose X,Y,Z in metres (default: the paper's).
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vector, allow_hyphen_values = true)]
     to: Option<Vec3>,
+    /// Work out what the balance costs the actuators too: each case's peak actuator power and
+    /// its reduction join the JSON and CSV, and the PNG gains its chart.
+    #[arg(long)]
+    actuators: bool,
     #[command(flatten)]
     motion: MotionArgs,
     #[command(flatten)]
@@ -260,13 +264,19 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
     };
     let values = sweep::linspace(range.first, range.last, range.count);
     let fixed_plan = args.motion.plan_config.is_some().then_some(&setup.planner);
-    let points = sweep::sweep(
+    let detail = if args.actuators {
+        Detail::Full
+    } else {
+        Detail::Loads
+    };
+    let points = sweep::sweep_with(
         &setup.params,
         fixed_plan,
         &setup.request,
         &setup.cases,
         axis,
         &values,
+        detail,
     )
     .map_err(|err| match err {
         // Only the swept quantity's refusal names the range; any other names its own flag.
@@ -287,7 +297,7 @@ pub(super) fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         planner: fixed_plan,
         request: &setup.request,
         cases: &cases,
-        detail: Detail::Loads,
+        detail,
     };
     match args.output.format {
         SweepFormat::Json => output::emit(args.output.out.as_deref(), |out| {

@@ -6,7 +6,7 @@ use image::RgbaImage;
 
 use super::Figures;
 use crate::physics::map::ReductionMap;
-use crate::physics::sweep::{Status, SweepPoint};
+use crate::physics::sweep::{CasePeaks, Status, SweepPoint};
 use crate::render::headless::GpuError;
 use crate::scene::palette;
 use crate::ui::colour32;
@@ -44,7 +44,8 @@ impl Figures {
     }
 
     /// A 1D sweep: each case's peak force and moment against the swept value (`label` with its
-    /// unit), failed points left out of the lines and listed under them.
+    /// unit), and its peak actuator power where the sweep worked it out; failed points left
+    /// out of the lines and listed under them.
     pub fn sweep_frame(
         &mut self,
         label: &str,
@@ -53,9 +54,26 @@ impl Figures {
         points: &[SweepPoint],
         size_px: [u32; 2],
     ) -> Result<RgbaImage, GpuError> {
+        type Pick = fn(&CasePeaks) -> Option<f64>;
+        let mut charts: Vec<(&'static str, &'static str, Pick)> = vec![
+            ("peak |F|", "N", |p| Some(p.peak_force_n)),
+            ("peak |M|", "N m", |p| Some(p.peak_moment_nm)),
+        ];
+        let with_actuators = points
+            .iter()
+            .flat_map(|p| &p.peaks)
+            .any(|p| p.peak_actuator_power_w.is_some());
+        if with_actuators {
+            charts.push(("peak actuator power", "W", |p| p.peak_actuator_power_w));
+        }
+        let title = if with_actuators {
+            format!("Peak shaking force, moment and actuator power against {label}")
+        } else {
+            format!("Peak shaking force and moment against {label}")
+        };
         self.egui_figure(size_px, |ui| {
             ui.label(
-                RichText::new(format!("Peak shaking force and moment against {label}"))
+                RichText::new(title.as_str())
                     .font(FontId::proportional(20.0))
                     .color(colour32(palette::TEXT)),
             );
@@ -68,17 +86,9 @@ impl Figures {
             if !failed.is_empty() {
                 ui.label(format!("not run through: {}", failed.join(", ")));
             }
-            let height = (ui.available_height() - 16.0) / 2.0;
-            for (quantity, base, pick) in [
-                (
-                    "peak |F|",
-                    "N",
-                    (|p: &crate::physics::sweep::CasePeaks| p.peak_force_n)
-                        as fn(&crate::physics::sweep::CasePeaks) -> f64,
-                ),
-                ("peak |M|", "N m", |p| p.peak_moment_nm),
-            ] {
-                let peaks = || points.iter().flat_map(|p| p.peaks.iter().map(pick));
+            let height = (ui.available_height() - 16.0) / charts.len() as f32;
+            for &(quantity, base, pick) in &charts {
+                let peaks = || points.iter().flat_map(|p| p.peaks.iter().filter_map(pick));
                 // In the unit the app's charts would take: a slow sweep's forces in mN.
                 let unit = DisplayUnit::for_values(base, peaks());
                 ui.label(format!("{quantity} [{}]", unit.name()));
@@ -98,7 +108,8 @@ impl Figures {
                                 .iter()
                                 .zip(points)
                                 .filter_map(|(v, p)| {
-                                    p.peaks.get(case).map(|k| [*v, unit.of(pick(k))])
+                                    let peak = pick(p.peaks.get(case)?)?;
+                                    Some([*v, unit.of(peak)])
                                 })
                                 .collect();
                             let colour = palette::CASES[case % palette::CASES.len()];

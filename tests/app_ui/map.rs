@@ -3,7 +3,9 @@
 
 use egui::accesskit::Toggled;
 use egui_kittest::kittest::{NodeT, Queryable};
-use orthoglide::physics::{CaseResult, CaseSpec, CaseSummary, MotionRequest, RobotParams, Vec3};
+use orthoglide::physics::{
+    CaseResult, CaseSpec, CaseSummary, Keep, MotionRequest, RobotParams, Vec3,
+};
 
 use orthoglide::app::SummarySink;
 
@@ -124,4 +126,52 @@ fn the_map_shows_where_the_com_line_alone_pays_off() {
     harness.get_by_label("The paper's comparison").click();
     harness.run_steps(4);
     assert_eq!(harness.state().settings().cases, CaseSpec::PAPER);
+}
+
+#[test]
+fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    harness.run_steps(6);
+    harness
+        .get_by_label("Carry 0.5 kg, planned for 0 kg")
+        .click();
+    harness.run_steps(6);
+    harness.get_by_label("actuator power").click();
+    harness.run_steps(6);
+    // Worked out here: the robot carrying 0.5 kg, the COM line planned for none, and the plan
+    // that knows the payload; the largest |f_i rho_i'| of each case's stored samples.
+    let peak_power_w = |robot: &RobotParams, planner: &RobotParams, case: &CaseSpec| {
+        CaseResult::run(robot, planner, &MotionRequest::paper(), case, Keep::Samples)
+            .expect("the paper's motion")
+            .samples
+            .iter()
+            .map(|s| s.actuator_powers_w.amax())
+            .fold(0.0, f64::max)
+    };
+    let bare = RobotParams::default();
+    let mut carrying = bare;
+    carrying.masses.payload_kg = 0.5;
+    let higher_percent = |planner: &RobotParams| {
+        let [baseline, balanced] =
+            CaseSpec::PAPER.map(|case| peak_power_w(&carrying, planner, &case));
+        100.0 * (balanced - baseline) / baseline
+    };
+    let (ignored, known) = (higher_percent(&bare), higher_percent(&carrying));
+    assert!(ignored > 0.05 && known > 0.05, "{ignored} {known}");
+    harness.get_by_label(&format!("peak actuator power {ignored:.1} % higher"));
+    harness.get_by_label(&format!(
+        "with the plan made for 0 kg; a plan that knows the payload: {known:.1} % higher"
+    ));
+    harness.get_by_label_contains(
+        "How much higher the peak actuator power is against the payload carried",
+    );
+    // Back to the force: the panel's figures and its chart follow.
+    harness.get_by_label("force").click();
+    harness.run_steps(4);
+    harness.get_by_label_contains("Peak shaking force reduction against the payload carried");
+    assert!(
+        harness
+            .query_by_label_contains("How much higher the peak actuator power")
+            .is_none()
+    );
 }

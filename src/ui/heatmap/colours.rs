@@ -5,6 +5,7 @@ use egui::Color32;
 
 use crate::physics::map::ReductionMap;
 use crate::physics::sampling::Detail;
+use crate::physics::summary::Figure;
 use crate::physics::sweep::{Status, SweepPoint};
 use crate::ui::wording;
 
@@ -35,11 +36,26 @@ impl MapQuantity {
     /// ("peak shaking force 32.1 % lower", "+8.0 % (worse than the baseline)"), the actuators'
     /// power a cost, neither ("peak actuator power 7.3 % higher"), as the headline says it.
     pub fn worded(self, reduction_percent: f64) -> String {
+        self.worded_as(self.figure(), reduction_percent)
+    }
+
+    /// [`Self::worded`] with `what` for the figure's name ("" leaves "7.3 % higher" after a
+    /// space): the same way of saying the change, where the name was said before.
+    pub fn worded_as(self, what: &str, reduction_percent: f64) -> String {
         match self {
             MapQuantity::Force | MapQuantity::Moment => {
-                wording::reduction(self.figure(), reduction_percent).0
+                wording::reduction(what, reduction_percent).0
             }
-            MapQuantity::ActuatorPower => wording::change(self.figure(), reduction_percent),
+            MapQuantity::ActuatorPower => wording::change(what, reduction_percent),
+        }
+    }
+
+    /// The per-case figure of a simulated case's summary that this quantity compares.
+    pub fn summary_figure(self) -> Figure {
+        match self {
+            MapQuantity::Force => Figure::PeakForce,
+            MapQuantity::Moment => Figure::PeakMoment,
+            MapQuantity::ActuatorPower => Figure::PeakActuatorPower,
         }
     }
 
