@@ -1,33 +1,24 @@
 //! The *Map* tab: the reduction over the slice through the current target (a click on a cell
-//! moves the target there), and what a plan that ignores the payload loses.
-
-use egui::RichText;
+//! moves the target there), the target's figures, and the sweep panels under them.
 
 use super::OrthoglideApp;
 use super::buttons::choice;
 use super::layout::Layout;
-use super::payload_sweep;
 use super::refusal::Cause;
 use super::settings::Settings;
+use super::sweep_panels::SweepPanels;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane_with};
-use crate::physics::param_table::{self, ParamId};
 use crate::physics::sampling::Detail;
-use crate::physics::{Comparison, Keep, MotionRequest, Vec3};
+use crate::physics::{MotionRequest, Vec3};
 use crate::ui::heatmap::{self, MapQuantity};
-use crate::ui::payload_chart::{self, PayloadCurves};
 
 /// Grid points per side in the app: fine enough to see the pattern, coarse enough to redo
 /// live on a software-rendered browser (25^2 cells x 2 cases x 101 samples).
 const LIVE_RESOLUTION: usize = 25;
 /// Samples per motion in the live map; the peaks move by well under 1 % against 1001.
-const LIVE_SAMPLES: usize = 101;
+pub(super) const LIVE_SAMPLES: usize = 101;
 /// The slice covers the conditioned workspace and a little more.
 const LIVE_EXTENT_M: f64 = 0.15;
-/// What the payload panel's one-click example carries beyond the planned payload, in kg: about
-/// half the platform's mass, enough to show in the figures.
-const DEMO_PAYLOAD_KG: f64 = 0.5;
-/// The payload chart's height, in points: its two curves and their gap read at this size.
-const PAYLOAD_CHART_HEIGHT_PT: f32 = 130.0;
 /// Below this width (points) the target's figures go under the map rather than beside it.
 const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 
@@ -35,15 +26,12 @@ const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 #[derive(Default)]
 pub(crate) struct MapPanel {
     plane: PlaneChoice,
-    quantity: MapQuantity,
+    /// What the map colours, and the sweep panels beside it chart.
+    pub(super) quantity: MapQuantity,
     /// The settings (target excluded but for the slice's offset) and the map made of them.
     computed: Option<(MapKey, Option<ReductionMap>)>,
-    /// The payload the plan assumes, in kg; 0 at first: a plan that ignores the payload.
-    planned_payload_kg: f64,
-    /// The last payload comparison, for its settings and planned payload.
-    payload_run: ForPlan<Comparison>,
-    /// The same for the chart against the carried payload.
-    payload_curves: ForPlan<PayloadCurves>,
+    /// The payload and duration panels beside the map.
+    pub(super) sweeps: SweepPanels,
     /// Building the last map, in milliseconds.
     pub(crate) last_map_ms: Option<f64>,
 }
@@ -230,173 +218,6 @@ impl OrthoglideApp {
         };
         self.reductions(ui, headline_pt, false);
         ui.add_space(8.0);
-        self.payload_panel(ui);
+        self.sweep_panels(ui);
     }
-
-    /// The plan made for one payload, run with the payload carried.
-    fn payload_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Payload");
-        // The Robot panel's spec for the same value: its range, and its id, so that a refusal
-        // marks the panel's row too.
-        let payload = param_table::spec(ParamId::Payload);
-        let mut carried_kg = self.settings.params.masses.payload_kg;
-        ui.horizontal(|ui| {
-            // One value with the parameters' payload, which a newcomer took for a second one.
-            ui.label("carried (the robot's payload):");
-            let changed = ui
-                .add(payload_value(&mut carried_kg))
-                .on_hover_text("The payload the robot carries (the Robot panel's payload)")
-                .changed();
-            if changed {
-                self.propose(Cause::Field(payload.key), |s| {
-                    s.params.masses.payload_kg = carried_kg;
-                });
-            }
-        });
-        ui.horizontal(|ui| {
-            ui.label("planned for:");
-            ui.add(payload_value(&mut self.map.planned_payload_kg));
-        });
-        self.payload_figures(ui, payload);
-        self.payload_chart(ui, payload);
-    }
-
-    /// What the plan made for the planned payload loses on the robot carrying another, or a
-    /// button that sets such a payload.
-    fn payload_figures(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
-        let planned_kg = self.map.planned_payload_kg;
-        let settings = &self.settings;
-        let run = for_plan(&mut self.map.payload_run, settings, planned_kg, || {
-            let mut planner = settings.params;
-            planner.masses.payload_kg = planned_kg;
-            Comparison::run_planned(
-                &settings.params,
-                &planner,
-                &settings.request(),
-                &settings.cases,
-                Keep::Summary,
-            )
-            .ok()
-        });
-        let Some(run) = run else {
-            ui.label("the plan for that payload does not solve on this motion");
-            return;
-        };
-        if (self.settings.params.masses.payload_kg - planned_kg).abs() < 0.005 {
-            // Equal payloads: the plan knows the robot, nothing is lost, and the figures
-            // below ("strays 0.00 mm") would only say so in numbers.
-            ui.label(
-                "The plan knows the payload, so the COM stays on its line. Set a carried \
-                 payload other than the planned one to see what a plan that ignores it loses.",
-            );
-            // One click for a lecture: a part the plan was not told about.
-            let demo_kg = if planned_kg + DEMO_PAYLOAD_KG <= payload.range.high {
-                planned_kg + DEMO_PAYLOAD_KG
-            } else {
-                planned_kg - DEMO_PAYLOAD_KG
-            };
-            let label = format!(
-                "Carry {} kg, planned for {} kg",
-                super::fields::shown(demo_kg),
-                super::fields::shown(planned_kg)
-            );
-            // In a row of its own, so that the column's justified layout leaves it its width.
-            let clicked = ui
-                .horizontal(|ui| {
-                    ui.button(label)
-                        .on_hover_text(
-                            "Sets the carried payload; the plan stays made for the planned one",
-                        )
-                        .clicked()
-                })
-                .inner;
-            if clicked {
-                self.propose(Cause::Field(payload.key), |s| {
-                    s.params.masses.payload_kg = demo_kg;
-                });
-            }
-            return;
-        }
-        // The quantity the map shows: a lecturer who switched to the actuators' power sees its
-        // cost under the wrong plan too.
-        let quantity = self.map.quantity;
-        let figure = quantity.summary_figure();
-        let informed = self.solution.reduction_percent(1, figure);
-        let actual = run.reduction_percent(1, figure);
-        if let (Some(informed), Some(actual)) = (informed, actual) {
-            ui.label(RichText::new(quantity.worded(actual)).strong());
-            ui.label(format!(
-                "with the plan made for {} kg; a plan that knows the payload: {}",
-                super::fields::shown(self.map.planned_payload_kg),
-                quantity.worded_as("", informed).trim()
-            ));
-        }
-        if let Some(case) = run.cases.last() {
-            ui.label(format!(
-                "{}: the COM strays up to {:.2} mm from its line",
-                case.title,
-                case.summary.max_com_deviation_m * 1e3
-            ));
-        }
-    }
-
-    /// The peak force reduction against the carried payload, under a plan that knows it and
-    /// under the planned payload's: where the two part is what ignoring the payload costs.
-    fn payload_chart(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
-        let planned_kg = self.map.planned_payload_kg;
-        let settings = &self.settings;
-        let curves = for_plan(&mut self.map.payload_curves, settings, planned_kg, || {
-            payload_sweep::payload_curves(settings, planned_kg, LIVE_SAMPLES, payload.range.high)
-                .ok()
-        });
-        let Some(curves) = curves else {
-            return;
-        };
-        ui.add_space(6.0);
-        let quantity = self.map.quantity;
-        ui.label(payload_chart::caption(
-            quantity,
-            &format!("{} kg", super::fields::shown(planned_kg)),
-        ));
-        let failed = curves.failed_points();
-        if failed > 0 {
-            ui.label(format!(
-                "{failed} of {} payloads do not solve on this motion (gaps in the lines)",
-                curves.payloads_kg.len()
-            ));
-        }
-        payload_chart::show(ui, curves, quantity, PAYLOAD_CHART_HEIGHT_PT);
-    }
-}
-
-/// What was computed for some settings and a planned payload (None where it failed), kept
-/// until either changes.
-type ForPlan<T> = Option<(Settings, f64, Option<T>)>;
-
-/// `slot`'s value for `settings` and `planned_kg`, computed again where either has changed.
-fn for_plan<'a, T>(
-    slot: &'a mut ForPlan<T>,
-    settings: &Settings,
-    planned_kg: f64,
-    compute: impl FnOnce() -> Option<T>,
-) -> Option<&'a T> {
-    let fresh = slot
-        .as_ref()
-        .is_some_and(|(kept, kg, _)| kept == settings && *kg == planned_kg);
-    if !fresh {
-        *slot = Some((settings.clone(), planned_kg, compute()));
-    }
-    slot.as_ref().and_then(|(_, _, value)| value.as_ref())
-}
-
-/// A payload's drag value, written as the Robot panel's field writes it ("0 kg", "0.125 kg": two
-/// fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12") and over the panel's
-/// range, so the two read as one value.
-fn payload_value(kg: &mut f64) -> egui::DragValue<'_> {
-    let range = param_table::spec(ParamId::Payload).range;
-    egui::DragValue::new(kg)
-        .range(range.low..=range.high)
-        .speed(0.01)
-        .custom_formatter(|value, _| super::fields::shown(value))
-        .suffix(" kg")
 }

@@ -7,10 +7,12 @@ pub mod charts;
 mod component_labels;
 pub mod corner_key;
 mod crossings;
+pub mod duration_chart;
 mod halo_label;
 pub mod heatmap;
 pub mod overlay;
 pub mod payload_chart;
+pub mod sweep_chart;
 #[cfg(test)]
 mod test_curves;
 #[cfg(test)]

@@ -1,5 +1,6 @@
-//! The *Map* tab against the full simulation run here cell by cell: what the balance costs
-//! the actuators, and where each part of the reduction (the profile, the COM line) pays off.
+//! The *Map* tab against the full simulation run here cell by cell or motion by motion: what
+//! the balance costs the actuators, where each part of the reduction (the profile, the COM
+//! line) pays off, and what the payload and the duration change.
 
 use egui::accesskit::Toggled;
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -174,4 +175,58 @@ fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
             .query_by_label_contains("How much higher the peak actuator power")
             .is_none()
     );
+}
+
+#[test]
+fn the_duration_panel_shows_the_loads_reduction_stays_and_the_actuators_cost_grows_with_speed() {
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    harness.run_steps(6);
+    harness.get_by_label("the duration").click();
+    harness.run_steps(6);
+    // Worked out here, as the panel samples it (101 samples): the paper's comparison four
+    // times as fast and three times as slow as the paper's 1 s.
+    let robot = RobotParams::default();
+    let change_percent = |duration_s: f64, figure: fn(&CaseSummary) -> f64| {
+        let request = MotionRequest {
+            duration_s,
+            samples: 101,
+            ..MotionRequest::paper()
+        };
+        let [baseline, balanced] = CaseSpec::PAPER.map(|case| {
+            figure(
+                &CaseResult::simulate(&robot, &request, &case)
+                    .expect("the paper's motion")
+                    .summary,
+            )
+        });
+        100.0 * (balanced - baseline) / baseline
+    };
+    let force = |s: &CaseSummary| s.peak_force_n;
+    let (fast, slow) = (change_percent(0.25, force), change_percent(3.0, force));
+    // The accelerations scale as 1/T^2 in both cases: the ratio, to rounding, stays.
+    assert!((fast - slow).abs() < 1e-9, "{fast} {slow}");
+    harness.get_by_label(&format!(
+        "peak shaking force {:.1} % lower at every duration from 0.25 to 3 s: both cases' peak \
+         shaking forces scale alike with the duration.",
+        -fast
+    ));
+    harness.get_by_label_contains("Peak shaking force reduction against the motion's duration");
+    harness.get_by_label("actuator power").click();
+    harness.run_steps(6);
+    let power = |s: &CaseSummary| s.peak_actuator_power_w;
+    let (fast, slow) = (change_percent(0.25, power), change_percent(3.0, power));
+    assert!(fast > slow + 5.0, "{fast} {slow}");
+    harness.get_by_label(&format!(
+        "peak actuator power {fast:.1} % higher at 0.25 s, {slow:.1} % higher at 3 s: the \
+         inertial forces scale as 1/T\u{b2}, the weights the actuators hold up do not."
+    ));
+    harness.get_by_label_contains(
+        "How much higher the peak actuator power is against the motion's duration",
+    );
+    // The span is the motion's own duration's: from a quarter of it to three times it.
+    let mut slower = sized_harness("tab=map&duration=2", (1280.0, 800.0), None);
+    slower.run_steps(6);
+    slower.get_by_label("the duration").click();
+    slower.run_steps(6);
+    slower.get_by_label_contains("lower at every duration from 0.5 to 6 s");
 }

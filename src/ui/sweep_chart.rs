@@ -1,0 +1,170 @@
+//! A small chart of a one-dimensional sweep: case 2's change against case 1 at each swept
+//! value (a payload, a duration), of the quantity the map shows, with the current value marked.
+
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
+
+use super::charts::with_value_ticks;
+use super::colour32;
+use super::heatmap::MapQuantity;
+use crate::physics::sweep::SweepPoint;
+use crate::scene::palette;
+use crate::units::DisplayUnit;
+
+/// One curve: the sweep's points under one plan, and how it is drawn.
+pub struct Curve<'a> {
+    /// Its name (and its id in the plot).
+    pub name: &'static str,
+    /// One point per swept value.
+    pub points: &'a [SweepPoint],
+    /// Solid, or dashed for a plan made for another robot.
+    pub style: LineStyle,
+}
+
+/// What a sweep chart shows: the swept values, the curves over them, and the current value.
+pub struct SweepChart<'a> {
+    /// The plot's id.
+    pub id: &'static str,
+    /// The x axis' label with its unit ("carried payload [kg]").
+    pub x_label: &'static str,
+    /// The swept values, ascending.
+    pub xs: &'a [f64],
+    /// The curves, each with one point per value.
+    pub curves: Vec<Curve<'a>>,
+    /// Where the line marking the current value goes.
+    pub marked_x: f64,
+}
+
+/// How the chart's axis reads `quantity`: a load's reduction as "lower by", the actuators'
+/// power, which the balance mostly raises, as "higher by" (the sign turned so that the curve
+/// climbs with the cost).
+pub fn axis_reading(quantity: MapQuantity) -> (&'static str, f64) {
+    match quantity {
+        MapQuantity::Force | MapQuantity::Moment => ("lower by [%]", 1.0),
+        MapQuantity::ActuatorPower => ("higher by [%]", -1.0),
+    }
+}
+
+/// `quantity`'s figure as a caption begins a sentence with it: "Peak shaking force reduction",
+/// "How much higher the peak actuator power is".
+pub fn caption_subject(quantity: MapQuantity) -> String {
+    let what = match quantity {
+        MapQuantity::Force | MapQuantity::Moment => format!("{} reduction", quantity.figure()),
+        MapQuantity::ActuatorPower => format!("How much higher the {} is", quantity.figure()),
+    };
+    let mut chars = what.chars();
+    chars
+        .next()
+        .map(|first| first.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
+}
+
+/// The runs of solved points of `values` against `xs`: a failed point breaks the line rather
+/// than joining its neighbours across it.
+fn solved_runs(xs: &[f64], values: &[Option<f64>]) -> Vec<Vec<[f64; 2]>> {
+    let mut runs: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
+    for (&x, value) in xs.iter().zip(values) {
+        match (value, runs.last_mut()) {
+            (Some(percent), Some(run)) => run.push([x, *percent]),
+            (None, Some(run)) if !run.is_empty() => runs.push(Vec::new()),
+            _ => {}
+        }
+    }
+    runs.retain(|run| !run.is_empty());
+    runs
+}
+
+/// The chart of `quantity`, `height_pt` tall, in case 2's colour, a dark line at the marked
+/// value; fixed bounds, as a live demo's charts keep.
+pub fn show(ui: &mut egui::Ui, chart: &SweepChart, quantity: MapQuantity, height_pt: f32) {
+    let colour = colour32(palette::case_colour(1));
+    let text = colour32(palette::TEXT);
+    let (axis_label, sign) = axis_reading(quantity);
+    let values: Vec<Vec<Option<f64>>> = chart
+        .curves
+        .iter()
+        .map(|curve| {
+            curve
+                .points
+                .iter()
+                .map(|p| quantity.of(p).map(|percent| sign * percent))
+                .collect()
+        })
+        .collect();
+    // Bounds on multiples of 5 %: a short chart has room for three labels, and the curves part
+    // by a few points over a kilogram, which a span of their own would have made look a fall.
+    let solved = || values.iter().flatten().flatten().copied();
+    let low = 5.0 * (solved().fold(f64::INFINITY, f64::min) / 5.0).floor();
+    let high = 5.0 * (solved().fold(f64::NEG_INFINITY, f64::max) / 5.0).ceil();
+    let plot = with_value_ticks(
+        Plot::new(chart.id).height(height_pt),
+        (chart.x_label, None),
+        (axis_label.to_string(), DisplayUnit::base("%")),
+    );
+    let plot = if low.is_finite() && high.is_finite() {
+        plot.include_y(low.min(high - 5.0)).include_y(high)
+    } else {
+        plot
+    };
+    plot.allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .show_y(false)
+        .include_x(0.0)
+        .show(ui, |plot| {
+            for (curve, values) in chart.curves.iter().zip(&values) {
+                for (k, run) in solved_runs(chart.xs, values).into_iter().enumerate() {
+                    plot.line(
+                        Line::new(curve.name, PlotPoints::from(run))
+                            .id((curve.name, k))
+                            .color(colour)
+                            .style(curve.style)
+                            .width(2.5)
+                            .allow_band(false),
+                    );
+                }
+            }
+            plot.vline(
+                VLine::new("marked", chart.marked_x)
+                    .id((chart.id, "marked"))
+                    .color(text)
+                    .width(2.0),
+            );
+        });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_point_breaks_the_line() {
+        let xs = [0.0, 0.5, 1.0, 1.5, 2.0];
+        let values = [Some(30.0), Some(31.0), None, Some(29.0), Some(28.0)];
+        assert_eq!(
+            solved_runs(&xs, &values),
+            vec![
+                vec![[0.0, 30.0], [0.5, 31.0]],
+                vec![[1.5, 29.0], [2.0, 28.0]]
+            ]
+        );
+        assert!(solved_runs(&xs, &[None; 5]).is_empty());
+    }
+
+    #[test]
+    fn the_caption_names_the_figure_and_which_way_it_reads() {
+        assert_eq!(
+            caption_subject(MapQuantity::Force),
+            "Peak shaking force reduction"
+        );
+        assert_eq!(
+            caption_subject(MapQuantity::ActuatorPower),
+            "How much higher the peak actuator power is"
+        );
+        assert_eq!(
+            axis_reading(MapQuantity::ActuatorPower),
+            ("higher by [%]", -1.0)
+        );
+        assert_eq!(axis_reading(MapQuantity::Moment), ("lower by [%]", 1.0));
+    }
+}
