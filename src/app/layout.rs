@@ -247,6 +247,8 @@ pub(super) struct LayoutReport {
     pub(super) charts_px: Option<CssRect>,
     /// The *Map* tab's plot square, when shown.
     pub(super) map_plot_px: Option<CssRect>,
+    /// The *Map* tab's payload or duration chart's plot frame, when shown.
+    pub(super) sweep_plot_px: Option<CssRect>,
     /// The *Record* button, when shown.
     pub(super) record_button_px: Option<CssRect>,
     /// The *Presentation* button, when shown in the bar.

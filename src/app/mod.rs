@@ -365,6 +365,7 @@ impl eframe::App for OrthoglideApp {
         self.screen.report_before = self.screen.report.clone();
         self.screen.report.charts_px = None;
         self.screen.report.map_plot_px = None;
+        self.screen.report.sweep_plot_px = None;
         self.screen.report.record_button_px = None;
         self.screen.report.presentation_button_px = None;
         self.screen.report.chart_time_axis = None;

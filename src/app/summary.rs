@@ -121,6 +121,9 @@ pub struct Summary {
     pub charts_px: Option<[f32; 4]>,
     /// The *Map* tab's plot square, `[x, y, width, height]` in CSS pixels, when shown.
     pub map_plot_px: Option<[f32; 4]>,
+    /// The *Map* tab's payload or duration chart's plot frame, `[x, y, width, height]` in CSS
+    /// pixels, when shown.
+    pub sweep_plot_px: Option<[f32; 4]>,
     /// The *Record* button, `[x, y, width, height]` in CSS pixels, when shown.
     pub record_button_px: Option<[f32; 4]>,
     /// The *Presentation* button, `[x, y, width, height]` in CSS pixels, when in the bar.
@@ -283,6 +286,7 @@ impl OrthoglideApp {
             viewport_px: self.screen.report.viewport_px,
             charts_px: self.screen.report.charts_px,
             map_plot_px: self.screen.report.map_plot_px,
+            sweep_plot_px: self.screen.report.sweep_plot_px,
             record_button_px: self.screen.report.record_button_px,
             presentation_button_px: self.screen.report.presentation_button_px,
             robot_px: self.screen.report.robot_px,

@@ -48,6 +48,12 @@ pub(crate) struct SweepPanels {
 }
 
 impl OrthoglideApp {
+    /// Where the sweep chart shown went, for tests and tools.
+    fn report_sweep_plot(&mut self, ui: &egui::Ui, rect: egui::Rect) {
+        self.screen.report.sweep_plot_px =
+            Some(super::layout::css_rect(rect, ui.ctx().zoom_factor()));
+    }
+
     /// The choice of what varies, then its panel.
     pub(super) fn sweep_panels(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
@@ -107,7 +113,12 @@ impl OrthoglideApp {
                 curves.durations_s.len()
             ));
         }
-        duration_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
+        let response = duration_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
+        self.report_sweep_plot(ui, response.plot_rect);
+        if let Some(duration_s) = response.clicked {
+            let duration_s = to_three_figures(duration_s);
+            self.propose(Cause::Field(spec.key), |s| s.duration_s = duration_s);
+        }
     }
 
     /// The plan made for one payload, run with the payload carried.
@@ -254,8 +265,26 @@ impl OrthoglideApp {
                 curves.payloads_kg.len()
             ));
         }
-        payload_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
+        let response = payload_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
+        self.report_sweep_plot(ui, response.plot_rect);
+        if let Some(kg) = response.clicked {
+            let kg = to_three_figures(kg);
+            self.propose(Cause::Field(payload.key), |s| {
+                s.params.masses.payload_kg = kg;
+            });
+        }
     }
+}
+
+/// A clicked value to three significant figures: the pointer's float noise would have written
+/// "1.2374 s" in the field and the link, and a fixed number of decimals would have rounded a
+/// short motion's 0.4 ms to nothing.
+fn to_three_figures(value: f64) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(2 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
 }
 
 /// What was computed for some inputs (None where it failed), kept until they change.
@@ -285,4 +314,18 @@ fn payload_value(kg: &mut f64) -> egui::DragValue<'_> {
         .speed(0.01)
         .custom_formatter(|value, _| super::fields::shown(value))
         .suffix(" kg")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::to_three_figures;
+
+    #[test]
+    fn a_clicked_value_keeps_three_significant_figures() {
+        assert_eq!(to_three_figures(1.2374), 1.24);
+        assert_eq!(to_three_figures(0.25), 0.25);
+        assert_eq!(to_three_figures(0.000_437_2), 0.000_437);
+        assert_eq!(to_three_figures(12.345), 12.3);
+        assert_eq!(to_three_figures(0.0), 0.0);
+    }
 }

@@ -4,7 +4,7 @@
 use egui_plot::LineStyle;
 
 use super::heatmap::MapQuantity;
-use super::sweep_chart::{self, Curve, SweepChart};
+use super::sweep_chart::{self, Curve, SweepChart, SweepChartResponse};
 use crate::physics::sweep::{Status, SweepPoint};
 
 /// Below this spread, in percentage points, a curve over the durations reads as flat: the
@@ -80,13 +80,20 @@ fn seconds(duration_s: f64) -> String {
 /// The chart's caption.
 pub fn caption(quantity: MapQuantity) -> String {
     format!(
-        "{} against the motion's duration, the COM line planned for the robot as it is",
+        "{} against the motion's duration, the COM line planned for the robot as it is; a \
+         click sets the duration",
         sweep_chart::caption_subject(quantity)
     )
 }
 
-/// The chart of `quantity`, `height_pt` tall, a dark line at the motion's duration.
-pub fn show(ui: &mut egui::Ui, curves: &DurationCurves, quantity: MapQuantity, height_pt: f32) {
+/// The chart of `quantity`, `height_pt` tall, a dark line at the motion's duration. Reports the
+/// duration clicked, in s.
+pub fn show(
+    ui: &mut egui::Ui,
+    curves: &DurationCurves,
+    quantity: MapQuantity,
+    height_pt: f32,
+) -> SweepChartResponse {
     let chart = SweepChart {
         id: "duration chart",
         x_label: "duration [s]",
@@ -98,7 +105,7 @@ pub fn show(ui: &mut egui::Ui, curves: &DurationCurves, quantity: MapQuantity, h
         }],
         marked_x: curves.duration_s,
     };
-    sweep_chart::show(ui, &chart, quantity, height_pt);
+    sweep_chart::show(ui, &chart, quantity, height_pt)
 }
 
 #[cfg(test)]

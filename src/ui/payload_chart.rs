@@ -5,7 +5,7 @@
 use egui_plot::LineStyle;
 
 use super::heatmap::MapQuantity;
-use super::sweep_chart::{self, Curve, SweepChart};
+use super::sweep_chart::{self, Curve, SweepChart, SweepChartResponse};
 use crate::physics::sweep::{Status, SweepPoint};
 
 /// The comparison at each payload under two plans, each point with every case's peaks (the
@@ -44,14 +44,20 @@ impl PayloadCurves {
 pub fn caption(quantity: MapQuantity, planned_kg: &str) -> String {
     format!(
         "{} against the payload carried: solid, a plan that knows it; dashed, the plan made \
-         for {planned_kg}",
+         for {planned_kg}; a click sets the payload carried",
         sweep_chart::caption_subject(quantity)
     )
 }
 
 /// The chart of `quantity`, `height_pt` tall: solid where the plan knows the payload, dashed
-/// where it was made for the fixed one; a dark line at the carried payload.
-pub fn show(ui: &mut egui::Ui, curves: &PayloadCurves, quantity: MapQuantity, height_pt: f32) {
+/// where it was made for the fixed one; a dark line at the carried payload. Reports the payload
+/// clicked, in kg.
+pub fn show(
+    ui: &mut egui::Ui,
+    curves: &PayloadCurves,
+    quantity: MapQuantity,
+    height_pt: f32,
+) -> SweepChartResponse {
     let chart = SweepChart {
         id: "payload chart",
         x_label: "carried payload [kg]",
@@ -70,7 +76,7 @@ pub fn show(ui: &mut egui::Ui, curves: &PayloadCurves, quantity: MapQuantity, he
         ],
         marked_x: curves.carried_kg,
     };
-    sweep_chart::show(ui, &chart, quantity, height_pt);
+    sweep_chart::show(ui, &chart, quantity, height_pt)
 }
 
 #[cfg(test)]
@@ -133,6 +139,9 @@ mod tests {
             caption(MapQuantity::Force, "0 kg")
                 .starts_with("Peak shaking force reduction against the payload carried")
         );
-        assert!(caption(MapQuantity::Moment, "0.5 kg").ends_with("the plan made for 0.5 kg"));
+        assert!(
+            caption(MapQuantity::Moment, "0.5 kg")
+                .ends_with("the plan made for 0.5 kg; a click sets the payload carried")
+        );
     }
 }

@@ -73,9 +73,24 @@ fn solved_runs(xs: &[f64], values: &[Option<f64>]) -> Vec<Vec<[f64; 2]>> {
     runs
 }
 
+/// What the user did on a sweep chart, and where it is.
+pub struct SweepChartResponse {
+    /// The swept value under a click (or where a drag let go), within the swept range: the
+    /// caller sets it, as a click on a map cell sets the target. Not while a drag goes on: each
+    /// value is a re-solve and a new map.
+    pub clicked: Option<f64>,
+    /// The plot's frame on screen, in points.
+    pub plot_rect: egui::Rect,
+}
+
 /// The chart of `quantity`, `height_pt` tall, in case 2's colour, a dark line at the marked
 /// value; fixed bounds, as a live demo's charts keep.
-pub fn show(ui: &mut egui::Ui, chart: &SweepChart, quantity: MapQuantity, height_pt: f32) {
+pub fn show(
+    ui: &mut egui::Ui,
+    chart: &SweepChart,
+    quantity: MapQuantity,
+    height_pt: f32,
+) -> SweepChartResponse {
     let colour = colour32(palette::case_colour(1));
     let text = colour32(palette::TEXT);
     let (axis_label, sign) = axis_reading(quantity);
@@ -105,7 +120,8 @@ pub fn show(ui: &mut egui::Ui, chart: &SweepChart, quantity: MapQuantity, height
     } else {
         plot
     };
-    plot.allow_drag(false)
+    let response = plot
+        .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
@@ -130,7 +146,22 @@ pub fn show(ui: &mut egui::Ui, chart: &SweepChart, quantity: MapQuantity, height
                     .color(text)
                     .width(2.0),
             );
+            let response = plot.response();
+            let chosen = response.clicked() || response.drag_stopped();
+            plot.pointer_coordinate()
+                .filter(|_| chosen)
+                .map(|point| point.x)
         });
+    SweepChartResponse {
+        clicked: response.inner.and_then(|x| within(chart.xs, x)),
+        plot_rect: *response.transform.frame(),
+    }
+}
+
+/// `x` brought within the swept values' range; None where there are none.
+fn within(xs: &[f64], x: f64) -> Option<f64> {
+    let (&first, &last) = (xs.first()?, xs.last()?);
+    Some(x.clamp(first, last))
 }
 
 #[cfg(test)]
@@ -149,6 +180,15 @@ mod tests {
             ]
         );
         assert!(solved_runs(&xs, &[None; 5]).is_empty());
+    }
+
+    #[test]
+    fn a_click_left_of_the_curves_is_their_first_value_and_an_empty_sweep_gives_none() {
+        let xs = [0.25, 1.0, 3.0];
+        assert_eq!(within(&xs, -0.1), Some(0.25));
+        assert_eq!(within(&xs, 1.7), Some(1.7));
+        assert_eq!(within(&xs, 9.0), Some(3.0));
+        assert_eq!(within(&[], 1.0), None);
     }
 
     #[test]

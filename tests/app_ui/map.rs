@@ -8,7 +8,8 @@ use orthoglide::physics::{
     CaseResult, CaseSpec, CaseSummary, Keep, MotionRequest, RobotParams, Vec3,
 };
 
-use orthoglide::app::SummarySink;
+use egui_kittest::Harness;
+use orthoglide::app::{OrthoglideApp, SummarySink};
 
 use super::sized_harness;
 
@@ -229,4 +230,44 @@ fn the_duration_panel_shows_the_loads_reduction_stays_and_the_actuators_cost_gro
     slower.get_by_label("the duration").click();
     slower.run_steps(6);
     slower.get_by_label_contains("lower at every duration from 0.5 to 6 s");
+}
+
+#[test]
+fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_the_payload() {
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), Some(sink.clone()));
+    harness.run_steps(6);
+    harness.get_by_label("the duration").click();
+    harness.run_steps(6);
+    let click_across = |harness: &mut Harness<'_, OrthoglideApp>, share: f32| {
+        let [x, y, w, h] = super::rect(&super::summary(&sink)["sweep_plot_px"]);
+        let at = egui::pos2((x + share as f64 * w) as f32, (y + 0.5 * h) as f32);
+        harness.hover_at(at);
+        harness.run_steps(1);
+        harness.drag_at(at);
+        harness.run_steps(1);
+        harness.drop_at(at);
+        harness.run_steps(6);
+    };
+    // The chart spans 0 to 3 s (the span from 0.25 s, and zero): 80 % across is about 2.4 s.
+    click_across(&mut harness, 0.8);
+    let duration_s = harness.state().settings().duration_s;
+    assert!((2.1..2.7).contains(&duration_s), "{duration_s}");
+    // Written as a person would: three figures at most.
+    assert_eq!(duration_s, (duration_s * 100.0).round() / 100.0);
+    // The span follows the new duration: from a quarter of it to three times it, written to
+    // the millisecond.
+    let ms = |s: f64| (s * 1e3).round() / 1e3;
+    harness.get_by_label_contains(&format!(
+        "at every duration from {} to {} s",
+        ms(duration_s / 4.0),
+        ms(3.0 * duration_s)
+    ));
+    // The payload chart spans 0 to 2 kg: 25 % across is about half a kilogram, carried.
+    harness.get_by_label("the payload").click();
+    harness.run_steps(6);
+    click_across(&mut harness, 0.25);
+    let payload_kg = harness.state().settings().params.masses.payload_kg;
+    assert!((0.3..0.7).contains(&payload_kg), "{payload_kg}");
+    assert_eq!(payload_kg, (payload_kg * 100.0).round() / 100.0);
 }
