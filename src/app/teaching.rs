@@ -25,11 +25,12 @@ const EQUATIONS: [&str; 6] = [
 ];
 
 /// What in the charts looks odd at first sight and is the model, not a glitch.
-const READING: [&str; 4] = [
+const READING: [&str; 5] = [
     "Bang-bang on the COM line has a flat |F|: its COM acceleration keeps one size and only flips sign at mid-motion.",
     "The shaking moment |M| is taken about O, where the three actuator axes meet (the platform's home pose, p = 0), and counts the links' inertia only, as the frame feels it.",
     "A bang-bang profile's shaking moment jumps at mid-motion, where its acceleration flips sign at once.",
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
+    "Balancing is not free: bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, so the peak actuator power is mostly higher. The Map tab shows where (Show: actuator power) and what speed does to it (Vary: the duration): the faster the motion, the more it costs.",
 ];
 
 /// The three comparisons that take the paper's reduction apart, each as (button, what it
