@@ -48,6 +48,25 @@ pub fn fixed(value: f64, decimals: usize) -> String {
     }
 }
 
+/// `value` rounded to `figures` significant figures, as a value a person picks is written: a
+/// click's float noise ("1.2374 s") to "1.24", where fixed decimals would have rounded a short
+/// motion's 0.4 ms to nothing. Zero, and what is not finite, stay as they are.
+pub fn to_significant(value: f64, figures: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let decimals = figures - 1 - value.abs().log10().floor() as i32;
+    // Through a whole power of ten either way: dividing by 0.1, which no double holds exactly,
+    // left 1230.0000000000002.
+    if decimals >= 0 {
+        let scale = 10f64.powi(decimals);
+        (value * scale).round() / scale
+    } else {
+        let scale = 10f64.powi(-decimals);
+        (value / scale).round() * scale
+    }
+}
+
 /// Values under this share of their unit read in a smaller one (`for_largest`). A hundredth,
 /// not one: the paper's moments (0.03282 N m) keep their newton metres, as the literature writes
 /// them, and only values that four significant digits would push past the fifth decimal change
@@ -124,6 +143,22 @@ impl DisplayUnit {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_picked_value_keeps_its_significant_figures_and_no_float_noise() {
+        assert_eq!(to_significant(1.2374, 3), 1.24);
+        assert_eq!(to_significant(0.25, 3), 0.25);
+        assert_eq!(to_significant(0.000_437_2, 3), 0.000_437);
+        assert_eq!(to_significant(-12.345, 3), -12.3);
+        assert_eq!(to_significant(1234.0, 3), 1230.0);
+        assert_eq!(to_significant(0.0, 3), 0.0);
+        // Written back, nothing of the arithmetic shows.
+        assert_eq!(format!("{}", to_significant(0.622_51, 3)), "0.623");
+        assert_eq!(
+            format!("{}", to_significant(7.470_000_000_000_001, 3)),
+            "7.47"
+        );
+    }
 
     #[test]
     fn trailing_zeros_go_but_a_whole_numbers_stay() {

@@ -173,3 +173,22 @@ fn names_round_trip_and_garbage_is_refused() {
         assert!(bad.parse::<Profile>().is_err(), "{bad}");
     }
 }
+
+#[test]
+fn the_power_that_accelerates_a_point_mass_peaks_a_fifth_higher_under_bang_bang() {
+    // The Explain panel's figures: max |s' s''| over the normalised motion, 8 for bang-bang
+    // (speed 2 and acceleration 4 just before mid-motion) and 6.694 for the quintic, whose
+    // s' s'' = 1800 tau^3 (1 - tau)^3 (1 - 2 tau) was maximised by hand outside this code.
+    let peak_power = |profile: Profile| {
+        (0..=400_000)
+            .map(|k| {
+                let point = profile.eval(k as f64 / 400_000.0);
+                (point.ds * point.dds).abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    assert_close(peak_power(Profile::BangBang), 8.0, 1e-4, "bang-bang");
+    assert_close(peak_power(Profile::Quintic), 6.694, 1e-3, "quintic");
+    let ratio = peak_power(Profile::BangBang) / peak_power(Profile::Quintic);
+    assert!((1.15..1.25).contains(&ratio), "about a fifth: {ratio}");
+}

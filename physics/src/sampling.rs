@@ -80,8 +80,8 @@ fn fill(
 pub enum Detail {
     /// Everything, the actuator forces and powers included.
     Full,
-    /// The motion and the shaking force and moment only (maps and sweeps need no more); the
-    /// actuator forces and powers are left at zero.
+    /// The motion and the shaking force and moment only (what maps and sweeps of the loads
+    /// need); the actuator forces and powers are left at zero.
     Loads,
 }
 

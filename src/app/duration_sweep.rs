@@ -14,19 +14,25 @@ const DURATION_POINTS: usize = 23;
 /// slow, where the actuators' cost of the paper's motion goes from about 16 % to 5 %.
 const SPAN_OF_DURATION: (f64, f64) = (0.25, 3.0);
 
-/// The curve for `settings`' motion and cases, each motion sampled `samples` times, over
-/// durations around `settings`' own within the duration's range.
-pub(super) fn duration_curves(
-    settings: &Settings,
-    samples: usize,
-) -> Result<DurationCurves, PhysicsError> {
+/// The span charted around a motion of `duration_s`: from a quarter of it to three times it,
+/// within the duration's range, first and last in s.
+pub(super) fn span_around(duration_s: f64) -> (f64, f64) {
     let range = param_table::spec(ParamId::Duration).range;
     let clamp = |s: f64| s.clamp(range.low, range.high);
-    let durations_s = sweep::linspace(
-        clamp(SPAN_OF_DURATION.0 * settings.duration_s),
-        clamp(SPAN_OF_DURATION.1 * settings.duration_s),
-        DURATION_POINTS,
-    );
+    (
+        clamp(SPAN_OF_DURATION.0 * duration_s),
+        clamp(SPAN_OF_DURATION.1 * duration_s),
+    )
+}
+
+/// The curve for `settings`' motion and cases over `span_s` (first and last duration, in s),
+/// each motion sampled `samples` times.
+pub(super) fn duration_curves(
+    settings: &Settings,
+    span_s: (f64, f64),
+    samples: usize,
+) -> Result<DurationCurves, PhysicsError> {
+    let durations_s = sweep::linspace(span_s.0, span_s.1, DURATION_POINTS);
     let request = MotionRequest {
         samples,
         ..settings.request()
@@ -43,7 +49,7 @@ pub(super) fn duration_curves(
     Ok(DurationCurves {
         durations_s,
         points,
-        duration_s: settings.duration_s,
+        motion_duration_s: settings.duration_s,
     })
 }
 
@@ -57,11 +63,14 @@ mod tests {
     #[test]
     fn each_point_is_the_paper_comparison_run_for_that_duration() {
         let samples = 101;
-        let curves = duration_curves(&Settings::default(), samples).expect("the paper's motion");
+        let span_s = span_around(1.0);
+        assert_eq!(span_s, (0.25, 3.0));
+        let curves =
+            duration_curves(&Settings::default(), span_s, samples).expect("the paper's motion");
         assert_eq!(curves.durations_s.len(), DURATION_POINTS);
         assert_eq!(curves.durations_s.first(), Some(&0.25));
         assert_eq!(curves.durations_s.last(), Some(&3.0));
-        for (k, &duration_s) in curves.durations_s.iter().enumerate().step_by(7) {
+        for (k, &duration_s) in curves.durations_s.iter().enumerate() {
             let request = MotionRequest {
                 duration_s,
                 samples,
@@ -72,6 +81,7 @@ mod tests {
                 .expect("solves");
             for (quantity, figure) in [
                 (MapQuantity::Force, Figure::PeakForce),
+                (MapQuantity::Moment, Figure::PeakMoment),
                 (MapQuantity::ActuatorPower, Figure::PeakActuatorPower),
             ] {
                 let charted = quantity.of(&curves.points[k]).expect("ok");
@@ -90,7 +100,7 @@ mod tests {
         // powers scale alike, and the comparison is the same at every duration.
         let mut settings = Settings::default();
         settings.params.environment.gravity_mps2 = [0.0; 3];
-        let curves = duration_curves(&settings, 101).expect("solves");
+        let curves = duration_curves(&settings, span_around(1.0), 101).expect("solves");
         let powers: Vec<f64> = curves
             .points
             .iter()
@@ -99,8 +109,11 @@ mod tests {
         let spread = powers.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
             - powers.iter().fold(f64::INFINITY, |a, &b| a.min(b));
         assert!(spread < 1e-6, "{powers:?}");
+        // And a tiny motion's span stays within the duration's range.
+        assert_eq!(span_around(2e-3).0, 1e-3);
         // With gravity, the fast end costs the actuators more than the slow one.
-        let with_gravity = duration_curves(&Settings::default(), 101).expect("solves");
+        let with_gravity =
+            duration_curves(&Settings::default(), span_around(1.0), 101).expect("solves");
         let first = with_gravity.points[0].actuator_power_reduction_percent();
         let last = with_gravity.points[DURATION_POINTS - 1].actuator_power_reduction_percent();
         assert!(

@@ -26,7 +26,7 @@ const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 #[derive(Default)]
 pub(crate) struct MapPanel {
     plane: PlaneChoice,
-    /// What the map colours, and the sweep panels beside it chart.
+    /// What the map colours, and the sweep panels under the target's figures chart.
     pub(super) quantity: MapQuantity,
     /// The settings (target excluded but for the slice's offset) and the map made of them.
     computed: Option<(MapKey, Option<ReductionMap>)>,
@@ -89,9 +89,10 @@ impl OrthoglideApp {
                 choice(ui, &mut self.map.plane, PlaneChoice(index), plane.name());
             }
             ui.separator();
-            // The map's colours and the payload chart both: one choice, both answers.
-            ui.label("Show:")
-                .on_hover_text("What the map's colours and the payload chart show");
+            // The map's colours and the panels under the target's figures: one choice for all.
+            ui.label("Show:").on_hover_text(
+                "What the map's colours, the payload and duration charts and their figures show",
+            );
             choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
             choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
             // What the balance costs where: the question after "where does it pay off".

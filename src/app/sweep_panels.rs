@@ -15,6 +15,7 @@ use crate::physics::param_table::{self, ParamId};
 use crate::physics::{Comparison, Keep};
 use crate::ui::duration_chart::{self, DurationCurves};
 use crate::ui::payload_chart::{self, PayloadCurves};
+use crate::units::to_significant;
 
 /// What the payload panel's one-click example carries beyond the planned payload, in kg: about
 /// half the platform's mass, enough to show in the figures.
@@ -43,8 +44,10 @@ pub(crate) struct SweepPanels {
     payload_run: Kept<(Settings, f64), Comparison>,
     /// The same for the chart against the carried payload.
     payload_curves: Kept<(Settings, f64), PayloadCurves>,
-    /// The chart against the duration, for its settings.
-    duration_curves: Kept<Settings, DurationCurves>,
+    /// The durations the chart spans, first and last, in s; None until the panel is shown.
+    duration_span_s: Option<(f64, f64)>,
+    /// The chart against the duration, for its settings and span.
+    duration_curves: Kept<(Settings, (f64, f64)), DurationCurves>,
 }
 
 impl OrthoglideApp {
@@ -56,6 +59,7 @@ impl OrthoglideApp {
 
     /// The choice of what varies, then its panel.
     pub(super) fn sweep_panels(&mut self, ui: &mut egui::Ui) {
+        let before = self.map.sweeps.varied;
         ui.horizontal(|ui| {
             ui.heading("Vary");
             let varied = &mut self.map.sweeps.varied;
@@ -64,6 +68,10 @@ impl OrthoglideApp {
             choice(ui, varied, Varied::Duration, "the duration")
                 .on_hover_text("The motion made faster or slower");
         });
+        if self.map.sweeps.varied != before {
+            // Opened again, the duration chart spans the motion's duration as it is now.
+            self.map.sweeps.duration_span_s = None;
+        }
         match self.map.sweeps.varied {
             Varied::Payload => self.payload_panel(ui),
             Varied::Duration => self.duration_panel(ui),
@@ -77,24 +85,28 @@ impl OrthoglideApp {
         ui.horizontal(|ui| {
             ui.label("duration (the Motion panel's):");
             let changed = ui
-                .add(
-                    egui::DragValue::new(&mut duration_s)
-                        .range(spec.range.low..=spec.range.high)
-                        .speed(0.01)
-                        .custom_formatter(|value, _| super::fields::shown(value))
-                        .suffix(" s"),
-                )
+                .add(param_value(spec, &mut duration_s))
                 .on_hover_text("The motion's duration (the Motion panel's)")
                 .changed();
             if changed {
                 self.propose(Cause::Field(spec.key), |s| s.duration_s = duration_s);
             }
         });
+        // The span stays while the duration lies in it, so that a click moves the marked line
+        // over a chart that stays put; a duration typed outside it centres a new one.
+        let duration_s = self.settings.duration_s;
+        let span_s = match self.map.sweeps.duration_span_s {
+            Some((first_s, last_s)) if (first_s..=last_s).contains(&duration_s) => {
+                (first_s, last_s)
+            }
+            _ => duration_sweep::span_around(duration_s),
+        };
+        self.map.sweeps.duration_span_s = Some(span_s);
         let settings = &self.settings;
         let curves = kept(
             &mut self.map.sweeps.duration_curves,
-            settings.clone(),
-            || duration_sweep::duration_curves(settings, LIVE_SAMPLES).ok(),
+            (settings.clone(), span_s),
+            || duration_sweep::duration_curves(settings, span_s, LIVE_SAMPLES).ok(),
         );
         let Some(curves) = curves else {
             ui.label("the motion does not solve at these durations");
@@ -116,7 +128,7 @@ impl OrthoglideApp {
         let response = duration_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
         self.report_sweep_plot(ui, response.plot_rect);
         if let Some(duration_s) = response.clicked {
-            let duration_s = to_three_figures(duration_s);
+            let duration_s = to_significant(duration_s, 3);
             self.propose(Cause::Field(spec.key), |s| s.duration_s = duration_s);
         }
     }
@@ -131,7 +143,7 @@ impl OrthoglideApp {
             // One value with the parameters' payload, which a newcomer took for a second one.
             ui.label("carried (the robot's payload):");
             let changed = ui
-                .add(payload_value(&mut carried_kg))
+                .add(param_value(payload, &mut carried_kg))
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
                 .changed();
             if changed {
@@ -142,7 +154,10 @@ impl OrthoglideApp {
         });
         ui.horizontal(|ui| {
             ui.label("planned for:");
-            ui.add(payload_value(&mut self.map.sweeps.planned_payload_kg));
+            ui.add(param_value(
+                payload,
+                &mut self.map.sweeps.planned_payload_kg,
+            ));
         });
         self.payload_figures(ui, payload);
         self.payload_chart(ui, payload);
@@ -231,8 +246,8 @@ impl OrthoglideApp {
         }
     }
 
-    /// The peak force reduction against the carried payload, under a plan that knows it and
-    /// under the planned payload's: where the two part is what ignoring the payload costs.
+    /// The map's quantity against the carried payload, under a plan that knows it and under the
+    /// planned payload's: where the two part is what ignoring the payload costs.
     fn payload_chart(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
         let planned_kg = self.map.sweeps.planned_payload_kg;
         let settings = &self.settings;
@@ -268,23 +283,13 @@ impl OrthoglideApp {
         let response = payload_chart::show(ui, curves, quantity, SWEEP_CHART_HEIGHT_PT);
         self.report_sweep_plot(ui, response.plot_rect);
         if let Some(kg) = response.clicked {
-            let kg = to_three_figures(kg);
+            // Three figures: a click's float noise would have written "0.4537 kg" in the field.
+            let kg = to_significant(kg, 3);
             self.propose(Cause::Field(payload.key), |s| {
                 s.params.masses.payload_kg = kg;
             });
         }
     }
-}
-
-/// A clicked value to three significant figures: the pointer's float noise would have written
-/// "1.2374 s" in the field and the link, and a fixed number of decimals would have rounded a
-/// short motion's 0.4 ms to nothing.
-fn to_three_figures(value: f64) -> f64 {
-    if value == 0.0 || !value.is_finite() {
-        return value;
-    }
-    let scale = 10f64.powi(2 - value.abs().log10().floor() as i32);
-    (value * scale).round() / scale
 }
 
 /// What was computed for some inputs (None where it failed), kept until they change.
@@ -304,28 +309,14 @@ fn kept<K: PartialEq, T>(
     slot.as_ref().and_then(|(_, value)| value.as_ref())
 }
 
-/// A payload's drag value, written as the Robot panel's field writes it ("0 kg", "0.125 kg": two
-/// fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12") and over the panel's
-/// range, so the two read as one value.
-fn payload_value(kg: &mut f64) -> egui::DragValue<'_> {
-    let range = param_table::spec(ParamId::Payload).range;
-    egui::DragValue::new(kg)
-        .range(range.low..=range.high)
+/// A parameter's drag value, written as its field in the Motion or Robot panel writes it ("0
+/// kg", "0.125 kg": two fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12")
+/// and over the field's range, so the two read as one value.
+fn param_value<'a>(spec: &param_table::ParamSpec, value: &'a mut f64) -> egui::DragValue<'a> {
+    let unit = spec.range.unit;
+    egui::DragValue::new(value)
+        .range(spec.range.low..=spec.range.high)
         .speed(0.01)
         .custom_formatter(|value, _| super::fields::shown(value))
-        .suffix(" kg")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::to_three_figures;
-
-    #[test]
-    fn a_clicked_value_keeps_three_significant_figures() {
-        assert_eq!(to_three_figures(1.2374), 1.24);
-        assert_eq!(to_three_figures(0.25), 0.25);
-        assert_eq!(to_three_figures(0.000_437_2), 0.000_437);
-        assert_eq!(to_three_figures(12.345), 12.3);
-        assert_eq!(to_three_figures(0.0), 0.0);
-    }
+        .suffix(format!(" {unit}"))
 }

@@ -30,7 +30,7 @@ const READING: [&str; 5] = [
     "The shaking moment |M| is taken about O, where the three actuator axes meet (the platform's home pose, p = 0), and counts the links' inertia only, as the frame feels it.",
     "A bang-bang profile's shaking moment jumps at mid-motion, where its acceleration flips sign at once.",
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
-    "Balancing is not free: bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, so the peak actuator power is mostly higher. The Map tab shows where (Show: actuator power) and what speed does to it (Vary: the duration): the faster the motion, the more it costs.",
+    "Balancing is not free. Bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, and it still accelerates at full size at that speed, so the power that accelerates the robot peaks about a fifth higher (8 S^2 / t^3 against 6.7 S^2 / t^3 for a point mass), while the power that holds it up grows only with the speed. The faster the motion, the larger the first share and the more the balance costs the actuators: the Map tab shows where (Show: actuator power) and at what speed (Vary: the duration).",
 ];
 
 /// The three comparisons that take the paper's reduction apart, each as (button, what it

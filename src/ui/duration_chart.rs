@@ -5,7 +5,8 @@ use egui_plot::LineStyle;
 
 use super::heatmap::MapQuantity;
 use super::sweep_chart::{self, Curve, SweepChart, SweepChartResponse};
-use crate::physics::sweep::{Status, SweepPoint};
+use crate::physics::sweep::SweepPoint;
+use crate::units::to_significant;
 
 /// Below this spread, in percentage points, a curve over the durations reads as flat: the
 /// headline's own resolution (0.1 %) halved.
@@ -19,17 +20,14 @@ pub struct DurationCurves {
     pub durations_s: Vec<f64>,
     /// One point per duration.
     pub points: Vec<SweepPoint>,
-    /// The motion's own duration, in s.
-    pub duration_s: f64,
+    /// The motion's own duration, in s, which the chart marks.
+    pub motion_duration_s: f64,
 }
 
 impl DurationCurves {
     /// How many durations fail.
     pub fn failed_points(&self) -> usize {
-        self.points
-            .iter()
-            .filter(|p| p.status != Status::Ok)
-            .count()
+        sweep_chart::failed_points(&[&self.points])
     }
 
     /// What the curve of `quantity` says, in one sentence: the same at every duration, or how
@@ -50,9 +48,15 @@ impl DurationCurves {
         let (first_s, last_s) = (seconds(first_s), seconds(last_s));
         let figure = quantity.figure();
         if most - least < FLAT_SPREAD_POINTS {
+            // "every duration" only where every one ran through.
+            let every = if self.failed_points() == 0 {
+                "every duration"
+            } else {
+                "every duration that solves"
+            };
             return Some(format!(
-                "{} at every duration from {first_s} to {last_s} s: both cases' {figure}s scale \
-                 alike with the duration.",
+                "{} at {every} from {first_s} to {last_s} s: both cases' {figure}s scale alike \
+                 with the duration.",
                 quantity.worded(first)
             ));
         }
@@ -71,10 +75,10 @@ impl DurationCurves {
     }
 }
 
-/// A duration as the lesson writes it: to the millisecond, no trailing zeros ("0.25", "3").
+/// A duration as the lesson writes it: three significant figures, as a click sets one ("0.25",
+/// "3", "0.000437").
 fn seconds(duration_s: f64) -> String {
-    let rounded = (duration_s * 1e3).round() / 1e3;
-    format!("{rounded}")
+    format!("{}", to_significant(duration_s, 3))
 }
 
 /// The chart's caption.
@@ -103,7 +107,7 @@ pub fn show(
             points: &curves.points,
             style: LineStyle::Solid,
         }],
-        marked_x: curves.duration_s,
+        marked_x: curves.motion_duration_s,
     };
     sweep_chart::show(ui, &chart, quantity, height_pt)
 }
@@ -111,35 +115,15 @@ pub fn show(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::sweep::CasePeaks;
-
-    /// A point whose baseline peaks are 10 and case 2's `force`, `power`: reductions of
-    /// 100 (10 - x) / 10 %.
-    fn point(force: f64, power: f64) -> SweepPoint {
-        SweepPoint {
-            status: Status::Ok,
-            peaks: vec![
-                CasePeaks {
-                    peak_force_n: 10.0,
-                    peak_moment_nm: 10.0,
-                    peak_actuator_power_w: Some(10.0),
-                },
-                CasePeaks {
-                    peak_force_n: force,
-                    peak_moment_nm: force,
-                    peak_actuator_power_w: Some(power),
-                },
-            ],
-            error: None,
-        }
-    }
+    use crate::physics::sweep::Status;
+    use crate::ui::sweep_chart::tests::point_against_ten as point;
 
     #[test]
     fn a_flat_curve_is_the_same_at_every_duration_a_changing_one_says_from_what_to_what() {
         let curves = DurationCurves {
             durations_s: vec![0.25, 1.0, 3.0],
             points: vec![point(6.8, 11.6), point(6.8, 10.7), point(6.8, 10.5)],
-            duration_s: 1.0,
+            motion_duration_s: 1.0,
         };
         assert_eq!(
             curves.lesson(MapQuantity::Force).as_deref(),

@@ -6,7 +6,7 @@ use egui_plot::LineStyle;
 
 use super::heatmap::MapQuantity;
 use super::sweep_chart::{self, Curve, SweepChart, SweepChartResponse};
-use crate::physics::sweep::{Status, SweepPoint};
+use crate::physics::sweep::SweepPoint;
 
 /// The comparison at each payload under two plans, each point with every case's peaks (the
 /// actuator power among them), so that switching the quantity charted works nothing out again.
@@ -25,11 +25,7 @@ pub struct PayloadCurves {
 impl PayloadCurves {
     /// How many payloads fail under either plan.
     pub fn failed_points(&self) -> usize {
-        self.informed
-            .iter()
-            .zip(&self.fixed_plan)
-            .filter(|(a, b)| a.status != Status::Ok || b.status != Status::Ok)
-            .count()
+        sweep_chart::failed_points(&[&self.informed, &self.fixed_plan])
     }
 
     /// `quantity`'s reduction at each payload, in %, under the plan that knows the payload and
@@ -82,25 +78,16 @@ pub fn show(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::sweep::CasePeaks;
+    use crate::physics::sweep::Status;
+    use crate::ui::sweep_chart::tests::point_against_ten;
 
     #[test]
     fn a_payload_fails_where_either_plan_fails_and_each_quantity_is_read_from_the_peaks() {
         let kg = [0.0, 0.5, 1.0, 1.5, 2.0];
-        // A point's peaks for a baseline of 10 and case 2 at `value`: a reduction of
-        // 100 (10 - value) / 10 %.
+        // Case 2 at `value` against a baseline of 10 (a reduction of 100 (10 - value) / 10 %),
+        // or a failed point.
         let point = |value: Option<f64>| match value {
-            Some(value) => SweepPoint {
-                status: Status::Ok,
-                peaks: [10.0, value]
-                    .map(|peak| CasePeaks {
-                        peak_force_n: peak,
-                        peak_moment_nm: peak,
-                        peak_actuator_power_w: Some(peak),
-                    })
-                    .to_vec(),
-                error: None,
-            },
+            Some(value) => point_against_ten(value, value),
             None => SweepPoint {
                 status: Status::Unreachable,
                 peaks: Vec::new(),

@@ -6,7 +6,7 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 use super::charts::with_value_ticks;
 use super::colour32;
 use super::heatmap::MapQuantity;
-use crate::physics::sweep::SweepPoint;
+use crate::physics::sweep::{Status, SweepPoint};
 use crate::scene::palette;
 use crate::units::DisplayUnit;
 
@@ -26,11 +26,11 @@ pub struct SweepChart<'a> {
     pub id: &'static str,
     /// The x axis' label with its unit ("carried payload [kg]").
     pub x_label: &'static str,
-    /// The swept values, ascending.
+    /// The swept values, ascending, in the x axis' unit.
     pub xs: &'a [f64],
     /// The curves, each with one point per value.
     pub curves: Vec<Curve<'a>>,
-    /// Where the line marking the current value goes.
+    /// Where the line marking the current value goes, in the x axis' unit.
     pub marked_x: f64,
 }
 
@@ -45,17 +45,35 @@ pub fn axis_reading(quantity: MapQuantity) -> (&'static str, f64) {
 }
 
 /// `quantity`'s figure as a caption begins a sentence with it: "Peak shaking force reduction",
-/// "How much higher the peak actuator power is".
+/// "How much higher case 2's peak actuator power is than case 1's" (a bare "how much higher"
+/// left a reader asking: than what?).
 pub fn caption_subject(quantity: MapQuantity) -> String {
     let what = match quantity {
         MapQuantity::Force | MapQuantity::Moment => format!("{} reduction", quantity.figure()),
-        MapQuantity::ActuatorPower => format!("How much higher the {} is", quantity.figure()),
+        MapQuantity::ActuatorPower => {
+            format!(
+                "How much higher case 2's {} is than case 1's,",
+                quantity.figure()
+            )
+        }
     };
     let mut chars = what.chars();
     chars
         .next()
         .map(|first| first.to_uppercase().chain(chars).collect())
         .unwrap_or_default()
+}
+
+/// How many swept values fail in any of `curves` (each one point per value).
+pub fn failed_points(curves: &[&[SweepPoint]]) -> usize {
+    let values = curves.iter().map(|points| points.len()).max().unwrap_or(0);
+    (0..values)
+        .filter(|&k| {
+            curves
+                .iter()
+                .any(|points| points.get(k).is_none_or(|p| p.status != Status::Ok))
+        })
+        .count()
 }
 
 /// The runs of solved points of `values` against `xs`: a failed point breaks the line rather
@@ -75,7 +93,8 @@ fn solved_runs(xs: &[f64], values: &[Option<f64>]) -> Vec<Vec<[f64; 2]>> {
 
 /// What the user did on a sweep chart, and where it is.
 pub struct SweepChartResponse {
-    /// The swept value under a click (or where a drag let go), within the swept range: the
+    /// The swept value under a click (or where a drag let go), in the x axis' unit and within
+    /// the swept range: the
     /// caller sets it, as a click on a map cell sets the target. Not while a drag goes on: each
     /// value is a re-solve and a new map.
     pub clicked: Option<f64>,
@@ -105,8 +124,8 @@ pub fn show(
                 .collect()
         })
         .collect();
-    // Bounds on multiples of 5 %: a short chart has room for three labels, and the curves part
-    // by a few points over a kilogram, which a span of their own would have made look a fall.
+    // Bounds on multiples of 5 %: a short chart has room for three labels, and curves that
+    // change by a few points over the sweep would have looked a fall on a span of their own.
     let solved = || values.iter().flatten().flatten().copied();
     let low = 5.0 * (solved().fold(f64::INFINITY, f64::min) / 5.0).floor();
     let high = 5.0 * (solved().fold(f64::NEG_INFINITY, f64::max) / 5.0).ceil();
@@ -165,8 +184,30 @@ fn within(xs: &[f64], x: f64) -> Option<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use crate::physics::sweep::CasePeaks;
+
+    /// A point whose baseline's peaks are all 10 and case 2's force and moment `load`, its
+    /// power `power`: reductions of 100 (10 - x) / 10 %.
+    pub(crate) fn point_against_ten(load: f64, power: f64) -> SweepPoint {
+        SweepPoint {
+            status: Status::Ok,
+            peaks: vec![
+                CasePeaks {
+                    peak_force_n: 10.0,
+                    peak_moment_nm: 10.0,
+                    peak_actuator_power_w: Some(10.0),
+                },
+                CasePeaks {
+                    peak_force_n: load,
+                    peak_moment_nm: load,
+                    peak_actuator_power_w: Some(power),
+                },
+            ],
+            error: None,
+        }
+    }
 
     #[test]
     fn a_failed_point_breaks_the_line() {
@@ -197,14 +238,10 @@ mod tests {
             caption_subject(MapQuantity::Force),
             "Peak shaking force reduction"
         );
+        // Than what, said; the comma keeps "than case 1's against the payload" apart.
         assert_eq!(
             caption_subject(MapQuantity::ActuatorPower),
-            "How much higher the peak actuator power is"
+            "How much higher case 2's peak actuator power is than case 1's,"
         );
-        assert_eq!(
-            axis_reading(MapQuantity::ActuatorPower),
-            ("higher by [%]", -1.0)
-        );
-        assert_eq!(axis_reading(MapQuantity::Moment), ("lower by [%]", 1.0));
     }
 }

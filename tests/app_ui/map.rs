@@ -165,7 +165,7 @@ fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
         "with the plan made for 0 kg; a plan that knows the payload: {known:.1} % higher"
     ));
     harness.get_by_label_contains(
-        "How much higher the peak actuator power is against the payload carried",
+        "How much higher case 2's peak actuator power is than case 1's, against the payload carried",
     );
     // Back to the force: the panel's figures and its chart follow.
     harness.get_by_label("force").click();
@@ -173,7 +173,7 @@ fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
     harness.get_by_label_contains("Peak shaking force reduction against the payload carried");
     assert!(
         harness
-            .query_by_label_contains("How much higher the peak actuator power")
+            .query_by_label_contains("How much higher case 2's peak actuator power")
             .is_none()
     );
 }
@@ -222,7 +222,7 @@ fn the_duration_panel_shows_the_loads_reduction_stays_and_the_actuators_cost_gro
          inertial forces scale as 1/T\u{b2}, the weights the actuators hold up do not."
     ));
     harness.get_by_label_contains(
-        "How much higher the peak actuator power is against the motion's duration",
+        "How much higher case 2's peak actuator power is than case 1's, against the motion's duration",
     );
     // The span is the motion's own duration's: from a quarter of it to three times it.
     let mut slower = sized_harness("tab=map&duration=2", (1280.0, 800.0), None);
@@ -249,25 +249,26 @@ fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_
         harness.drop_at(at);
         harness.run_steps(6);
     };
+    // Three significant figures, by the formatter's rounding rather than the app's arithmetic.
+    let three_figures = |value: f64| format!("{value:.2e}").parse::<f64>().expect("a number");
     // The chart spans 0 to 3 s (the span from 0.25 s, and zero): 80 % across is about 2.4 s.
     click_across(&mut harness, 0.8);
     let duration_s = harness.state().settings().duration_s;
     assert!((2.1..2.7).contains(&duration_s), "{duration_s}");
-    // Written as a person would: three figures at most.
-    assert_eq!(duration_s, (duration_s * 100.0).round() / 100.0);
-    // The span follows the new duration: from a quarter of it to three times it, written to
-    // the millisecond.
-    let ms = |s: f64| (s * 1e3).round() / 1e3;
-    harness.get_by_label_contains(&format!(
-        "at every duration from {} to {} s",
-        ms(duration_s / 4.0),
-        ms(3.0 * duration_s)
-    ));
+    assert_eq!(duration_s, three_figures(duration_s));
+    // The span stays while the duration lies in it: the marked line moves over the same chart.
+    harness.get_by_label_contains("at every duration from 0.25 to 3 s");
+    // Typed outside it, in the Motion panel, the duration gets a span of its own: from a
+    // quarter of it to three times it.
+    super::retype(&mut harness, &format!("{duration_s}"), "8");
+    assert_eq!(harness.state().settings().duration_s, 8.0);
+    harness.run_steps(4);
+    harness.get_by_label_contains("at every duration from 2 to 24 s");
     // The payload chart spans 0 to 2 kg: 25 % across is about half a kilogram, carried.
     harness.get_by_label("the payload").click();
     harness.run_steps(6);
     click_across(&mut harness, 0.25);
     let payload_kg = harness.state().settings().params.masses.payload_kg;
     assert!((0.3..0.7).contains(&payload_kg), "{payload_kg}");
-    assert_eq!(payload_kg, (payload_kg * 100.0).round() / 100.0);
+    assert_eq!(payload_kg, three_figures(payload_kg));
 }
