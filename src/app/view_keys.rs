@@ -66,6 +66,18 @@ impl OrthoglideApp {
                 palette::TEXT,
             ),
         }
+        // A payload the audience is told about has its block under the platform; on one line
+        // even in a stacked key, which a second line pushed over the "workspace" label.
+        let payload_kg = self.settings.params.masses.payload_kg;
+        if payload_kg > 0.0 {
+            add(
+                &format!(
+                    "\ndark block: {} kg payload",
+                    crate::units::without_trailing_zeros(&crate::units::measured(payload_kg))
+                ),
+                palette::TEXT,
+            );
+        }
         job
     }
 

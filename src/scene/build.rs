@@ -7,6 +7,7 @@ use glam::Vec3;
 
 use super::arrows;
 use super::palette::{self, Colour};
+use super::payload;
 pub use super::robot::RobotLook;
 use super::robot::{self, RobotPose};
 use super::stage::{add_grid, add_rails, add_reachable, add_workspace};
@@ -270,6 +271,12 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
         };
         if let Some(pose) = pose_at(params, case.samples, options.time_s) {
             robot::add_robot(&mut scene, &pose, case.colour, look);
+            payload::add(
+                &mut scene,
+                pose.platform,
+                (case.colour, look),
+                params.masses.payload_kg,
+            );
             if look == RobotLook::Solid {
                 add_com_cues(&mut scene, pose.com);
             }
@@ -280,7 +287,7 @@ pub fn build_scene(params: &RobotParams, cases: &[CaseView], options: &SceneOpti
             }
         }
     }
-    scene.legend = legend_rows(cases, options, arrow_scale);
+    scene.legend = legend_rows(cases, options, arrow_scale, params.masses.payload_kg);
     scene.force_arrow_scale = arrow_scale;
     scene
 }
@@ -291,6 +298,7 @@ fn legend_rows(
     cases: &[CaseView],
     options: &SceneOptions,
     arrow_scale: Option<arrows::ArrowScale>,
+    payload_kg: f64,
 ) -> Vec<LegendEntry> {
     // Each robot drawn carries its ball and its arrow: with two, "the" centre of mass beside
     // two balls read as one; with one, "arrows at each COM" spoke of a second arrow nowhere to
@@ -346,6 +354,7 @@ fn legend_rows(
             swatch: Swatch::Dots,
         });
     }
+    rows.extend(payload::legend_row(payload_kg));
     rows
 }
 
@@ -357,7 +366,12 @@ pub fn comparison_legend(comparison: &Comparison, options: &SceneOptions) -> Vec
         .show_force_arrows
         .then(|| arrows::scale_for(&views, &options.robots))
         .flatten();
-    legend_rows(&views, options, arrow_scale)
+    legend_rows(
+        &views,
+        options,
+        arrow_scale,
+        comparison.params.masses.payload_kg,
+    )
 }
 
 /// Each case of `comparison` as a frame draws it, coloured by the palette in order.

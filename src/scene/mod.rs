@@ -4,6 +4,7 @@ mod arrows;
 pub mod build;
 pub mod camera;
 pub mod palette;
+mod payload;
 pub mod robot;
 mod stage;
 
@@ -171,6 +172,8 @@ pub enum Swatch {
     /// Arrows one above the other, in the row's colour and then in this one: the force arrows,
     /// one per case in its colour (a single neutral arrow read as a third, black kind).
     Arrows(Colour),
+    /// A filled square: the payload's block.
+    Block,
 }
 
 /// One row of the legend.

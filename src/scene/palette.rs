@@ -65,6 +65,9 @@ pub const RAIL: Colour = Colour::srgb(0x40, 0x3F, 0x3D);
 pub const SLIDER: Colour = Colour::srgb(0xA9, 0xA7, 0xA3);
 /// The parallelogram legs.
 pub const LEG: Colour = Colour::srgb(0x6E, 0x6C, 0x68);
+/// The payload, a block of steel under the platform: darker than the legs, lighter than the
+/// rails.
+pub const PAYLOAD: Colour = Colour::srgb(0x55, 0x52, 0x4C);
 /// The joints at either end of the legs.
 pub const JOINT: Colour = Colour::srgb(0x2E, 0x2D, 0x2B);
 /// The common centre of mass: its marker and its path.

@@ -30,7 +30,7 @@ const PARALLELOGRAM_HALF_WIDTH_M: f32 = 0.022;
 const BAR_RADIUS_M: f32 = 0.0045;
 const CROSSBAR_RADIUS_M: f32 = 0.004;
 const JOINT_RADIUS_M: f32 = 0.0068;
-const PLATFORM_HALF_SIDE_M: f32 = 0.024;
+pub(super) const PLATFORM_HALF_SIDE_M: f32 = 0.024;
 /// The radius of the COM marker's disc, in metres.
 pub const COM_RADIUS_M: f32 = 0.017;
 pub(crate) const COM_OUTLINE_RADIUS_M: f32 = 0.0215;
@@ -43,7 +43,7 @@ const GHOST_ALPHA: u8 = 110;
 const GHOST_THICKNESS: f32 = 0.7;
 
 /// How thick `look`'s parts are against the solid robot's.
-fn thickness(look: RobotLook) -> f32 {
+pub(super) fn thickness(look: RobotLook) -> f32 {
     match look {
         RobotLook::Solid => 1.0,
         RobotLook::Ghost => GHOST_THICKNESS,
@@ -62,7 +62,7 @@ fn crossbar_direction(axis: usize) -> Vec3 {
 /// A part's colour: its own on the solid robot; the case's colour, see-through, on a ghost. In
 /// the parts' own greys a ghost beside the solid robot was grey on grey and hard to see, and
 /// in its case's colour it matches that case's curves.
-fn tint(part: Colour, look: RobotLook, accent: Colour) -> Colour {
+pub(super) fn tint(part: Colour, look: RobotLook, accent: Colour) -> Colour {
     match look {
         RobotLook::Solid => part,
         RobotLook::Ghost => accent.with_alpha(GHOST_ALPHA),

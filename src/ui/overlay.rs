@@ -152,6 +152,14 @@ fn paint_swatch(painter: &egui::Painter, rect: Rect, swatch: Swatch, colour: Col
                 painter.circle_filled(Pos2::new(x, centre.y), rect.height() * 0.16, colour);
             }
         }
+        Swatch::Block => {
+            let side = rect.height() * 0.7;
+            painter.rect_filled(
+                Rect::from_center_size(centre, Vec2::splat(side)),
+                1.0,
+                colour,
+            );
+        }
         Swatch::Marker => {
             let radius = rect.height() * 0.38;
             painter.circle_filled(centre, radius * 1.25, colour32(palette::COM_OUTLINE));

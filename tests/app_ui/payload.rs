@@ -193,3 +193,13 @@ fn a_phones_headline_keeps_the_force_and_the_moment_on_one_row() {
     );
     assert!(moment.right() <= 390.0, "{moment:?}");
 }
+
+#[test]
+fn a_payload_carried_is_in_the_key_and_none_is_not() {
+    let mut carrying = super::sized_harness("payload_kg=0.5", (1280.0, 800.0), None);
+    carrying.run_steps(8);
+    carrying.get_by_label_contains("dark block under the platform: the payload, 0.5 kg");
+    let mut bare = super::sized_harness("", (1280.0, 800.0), None);
+    bare.run_steps(8);
+    assert!(bare.query_by_label_contains("the payload,").is_none());
+}

@@ -163,3 +163,53 @@ fn the_translucent_robots_com_is_a_halo_round_the_solid_robots_ball() {
     // Drawn first, so the solid ball stays whole on top of it.
     assert!(halo.0 < solid_ball.0);
 }
+
+#[test]
+fn a_payload_is_a_steel_block_under_each_platform_and_a_row_of_the_key() {
+    let mut params = RobotParams::default();
+    let request = MotionRequest::paper();
+    let blocks = |scene: &Scene| -> Vec<Solid> {
+        scene
+            .solids
+            .iter()
+            .filter(|s| s.shape == Shape::Cube && s.colour == palette::PAYLOAD)
+            .cloned()
+            .collect()
+    };
+    let bare = Comparison::run(&params, &request, &CaseSpec::PAPER).expect("solves");
+    let options = SceneOptions::for_cases(2, 0.3);
+    let scene = comparison_scene_with(&params, &bare, &options);
+    assert!(blocks(&scene).is_empty());
+    assert!(!scene.legend.iter().any(|row| row.swatch == Swatch::Block));
+    params.masses.payload_kg = 0.5;
+    let carrying = Comparison::run(&params, &request, &CaseSpec::PAPER).expect("solves");
+    let solid_only = SceneOptions {
+        robots: vec![(1, RobotLook::Solid)],
+        ..SceneOptions::for_cases(2, 0.3)
+    };
+    let scene = comparison_scene_with(&params, &carrying, &solid_only);
+    let [block] = blocks(&scene).try_into().expect("one block for one robot");
+    // 0.5 kg of steel (7850 kg/m^3) is a cube of 39.9 mm: (0.5 / 7850)^(1/3) = 0.03993 m.
+    // The unit cube is [-1, 1]^3: its x column is half the side.
+    let side_m = 2.0 * block.transform.x_axis.truncate().length();
+    assert!((side_m - 0.039_93).abs() < 1e-4, "{side_m}");
+    // Under the platform, touching its underside (the platform's half side is 24 mm).
+    let pose = pose_at(&params, &carrying.cases[1].samples, 0.3).expect("a pose");
+    let below = pose.platform - block.origin();
+    assert!(below.x.abs() < 1e-6 && below.y.abs() < 1e-6, "{below:?}");
+    assert!((below.z - (0.024 + 0.5 * side_m)).abs() < 1e-4, "{below:?}");
+    let row = scene.legend.last().expect("rows");
+    assert_eq!(row.swatch, Swatch::Block);
+    assert!(row.text.contains("the payload, 0.5 kg"), "{}", row.text);
+    // Both robots carry it: a block each (the translucent one's in its case's colour).
+    let cubes = |scene: &Scene| {
+        scene
+            .solids
+            .iter()
+            .filter(|s| s.shape == Shape::Cube)
+            .count()
+    };
+    let with = comparison_scene_with(&params, &carrying, &options);
+    let without = comparison_scene_with(&RobotParams::default(), &bare, &options);
+    assert_eq!(cubes(&with), cubes(&without) + 2);
+}
