@@ -101,6 +101,10 @@ impl OrthoglideApp {
                 &mut self.map.quantity,
                 MapQuantity::ActuatorPower,
                 "actuator power",
+            )
+            .on_hover_text(
+                "The peak actuator power: the largest |force × speed| of any of the three \
+                 actuators over the motion",
             );
             // Where each part of the reduction pays off, the profile's and the COM line's, on a
             // row of its own: after the colours, its last button wrapped away from the rest.
@@ -218,6 +222,15 @@ impl OrthoglideApp {
             22.0
         };
         self.reductions(ui, headline_pt, false);
+        // The payload panel below plans for another payload: say which plan these figures are
+        // of, or a reader takes the two for one figure that disagrees with itself.
+        let carried_kg = self.settings.params.masses.payload_kg;
+        if carried_kg > 0.0 {
+            ui.label(format!(
+                "the COM line planned for the payload carried, {} kg",
+                super::fields::shown(carried_kg)
+            ));
+        }
         ui.add_space(8.0);
         self.sweep_panels(ui);
     }

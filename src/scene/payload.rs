@@ -45,6 +45,23 @@ pub(super) fn add(
     ));
     // Labels ("start", "end") step aside from it as from the COM.
     scene.label_keep_clear.push((centre, half_m * 3f32.sqrt()));
+    // Named on the robot the picture is about: dark on the dark rails, the block alone was
+    // hard to find from the back of a room.
+    if look == RobotLook::Solid {
+        scene.context_label(
+            centre - Vec3::Z * (half_m + LABEL_BELOW_M),
+            format!("payload {} kg", mass_text(payload_kg)),
+            palette::TEXT,
+        );
+    }
+}
+
+/// How far under the block its label's anchor sits, in metres.
+const LABEL_BELOW_M: f32 = 0.015;
+
+/// A payload's mass as the key and the label write it: "0.5", "1.25".
+fn mass_text(payload_kg: f64) -> String {
+    crate::units::without_trailing_zeros(&crate::units::measured(payload_kg)).to_string()
 }
 
 /// The key's row for a payload of `payload_kg`, where there is one.
@@ -54,7 +71,7 @@ pub(super) fn legend_row(payload_kg: f64) -> Option<LegendEntry> {
         text: format!(
             "dark block under the platform: the payload, {} kg (the model takes its mass at \
              the platform's centre)",
-            crate::units::without_trailing_zeros(&crate::units::measured(payload_kg))
+            mass_text(payload_kg)
         ),
         colour: palette::PAYLOAD,
         swatch: Swatch::Block,

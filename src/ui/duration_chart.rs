@@ -54,9 +54,15 @@ impl DurationCurves {
             } else {
                 "every duration that solves"
             };
+            // Why flat, in the figure's own law: the loads follow the accelerations, 1/T^2; the
+            // powers (flat without gravity only) forces times speeds, 1/T^3.
+            let law = match quantity {
+                MapQuantity::Force | MapQuantity::Moment => "1/T\u{b2}, as the accelerations do",
+                MapQuantity::ActuatorPower => "1/T\u{b3}, as forces times speeds do",
+            };
             return Some(format!(
-                "{} at {every} from {first_s} to {last_s} s: both cases' {figure}s scale alike \
-                 with the duration.",
+                "{} at {every} from {first_s} to {last_s} s: both cases' {figure}s scale as \
+                 {law}.",
                 quantity.worded(first)
             ));
         }
@@ -129,7 +135,7 @@ mod tests {
             curves.lesson(MapQuantity::Force).as_deref(),
             Some(
                 "peak shaking force 32.0 % lower at every duration from 0.25 to 3 s: both \
-                 cases' peak shaking forces scale alike with the duration."
+                 cases' peak shaking forces scale as 1/T\u{b2}, as the accelerations do."
             )
         );
         assert_eq!(
@@ -137,6 +143,18 @@ mod tests {
             Some(
                 "peak actuator power 16.0 % higher at 0.25 s, 5.0 % higher at 3 s: the \
                  inertial forces scale as 1/T\u{b2}, the weights the actuators hold up do not."
+            )
+        );
+        // Without gravity the powers too scale alike, by their own law.
+        let flat_power = DurationCurves {
+            points: vec![point(6.8, 11.6); 3],
+            ..curves.clone()
+        };
+        assert_eq!(
+            flat_power.lesson(MapQuantity::ActuatorPower).as_deref(),
+            Some(
+                "peak actuator power 16.0 % higher at every duration from 0.25 to 3 s: both \
+                 cases' peak actuator powers scale as 1/T\u{b3}, as forces times speeds do."
             )
         );
         let failed = DurationCurves {

@@ -145,7 +145,6 @@ pub fn show(
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .show_y(false)
-        .include_x(0.0)
         .show(ui, |plot| {
             for (curve, values) in chart.curves.iter().zip(&values) {
                 for (k, run) in solved_runs(chart.xs, values).into_iter().enumerate() {

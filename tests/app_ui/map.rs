@@ -161,6 +161,8 @@ fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
     let (ignored, known) = (higher_percent(&bare), higher_percent(&carrying));
     assert!(ignored > 0.05 && known > 0.05, "{ignored} {known}");
     harness.get_by_label(&format!("peak actuator power {ignored:.1} % higher"));
+    // The target's own figures say which plan they are of.
+    harness.get_by_label("the COM line planned for the payload carried, 0.5 kg");
     harness.get_by_label(&format!(
         "with the plan made for 0 kg; a plan that knows the payload: {known:.1} % higher"
     ));
@@ -208,7 +210,7 @@ fn the_duration_panel_shows_the_loads_reduction_stays_and_the_actuators_cost_gro
     assert!((fast - slow).abs() < 1e-9, "{fast} {slow}");
     harness.get_by_label(&format!(
         "peak shaking force {:.1} % lower at every duration from 0.25 to 3 s: both cases' peak \
-         shaking forces scale alike with the duration.",
+         shaking forces scale as 1/T\u{b2}, as the accelerations do.",
         -fast
     ));
     harness.get_by_label_contains("Peak shaking force reduction against the motion's duration");

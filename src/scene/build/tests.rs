@@ -198,6 +198,15 @@ fn a_payload_is_a_steel_block_under_each_platform_and_a_row_of_the_key() {
     let below = pose.platform - block.origin();
     assert!(below.x.abs() < 1e-6 && below.y.abs() < 1e-6, "{below:?}");
     assert!((below.z - (0.024 + 0.5 * side_m)).abs() < 1e-4, "{below:?}");
+    // Named beside it, once: on the solid robot.
+    let named = |scene: &Scene| {
+        scene
+            .labels
+            .iter()
+            .filter(|label| label.text == "payload 0.5 kg")
+            .count()
+    };
+    assert_eq!(named(&scene), 1);
     let row = scene.legend.last().expect("rows");
     assert_eq!(row.swatch, Swatch::Block);
     assert!(row.text.contains("the payload, 0.5 kg"), "{}", row.text);
@@ -212,4 +221,5 @@ fn a_payload_is_a_steel_block_under_each_platform_and_a_row_of_the_key() {
     let with = comparison_scene_with(&params, &carrying, &options);
     let without = comparison_scene_with(&RobotParams::default(), &bare, &options);
     assert_eq!(cubes(&with), cubes(&without) + 2);
+    assert_eq!(named(&with), 1);
 }

@@ -19,7 +19,7 @@ pub(super) fn width(ui: &egui::Ui, scale: &ColourScale, font_px: f32) -> f32 {
         .map(|fraction| reduction_tick(scale.at(fraction)))
         .iter()
         .map(String::as_str)
-        .chain(["largest", "smallest", "reduction", "increase"])
+        .chain(["largest", "smallest", "reduction", "increase", "unchanged"])
         .map(|text| {
             let galley =
                 ui.painter()
@@ -53,11 +53,16 @@ impl Canvas {
             );
         }
         let x = bar.right() + BAR_GAP_PT;
-        for fraction in [0.0, 0.5, 1.0] {
+        let middle = middle_tick(scale, side, self.font_px);
+        for (fraction, text) in [
+            (0.0, reduction_tick(scale.at(0.0))),
+            middle,
+            (1.0, reduction_tick(scale.at(1.0))),
+        ] {
             self.label(
                 pos2(x, bar.bottom() - fraction as f32 * side),
                 Align2::LEFT_CENTER,
-                reduction_tick(scale.at(fraction)),
+                text,
             );
         }
         if side < self.font_px * 9.0 {
@@ -84,6 +89,58 @@ impl Canvas {
             pos2(x, bar.bottom() - self.font_px * 1.2),
             Align2::LEFT_BOTTOM,
             bottom,
+        );
+    }
+}
+
+/// The bar's middle tick, as (fraction of the height from the bottom, words): "unchanged" where
+/// the range runs from a reduction to an increase and zero lies clear of the ends' words (a
+/// reader looked for the white, no change, and found "3 % higher" beside it); the middle's value
+/// otherwise.
+fn middle_tick(scale: &ColourScale, side_pt: f32, font_px: f32) -> (f64, String) {
+    let (low, high) = (scale.low_percent, scale.high_percent);
+    if low < 0.0 && high > 0.0 {
+        let zero = -low / (high - low);
+        // The ends carry a number and two lines of words: 3.5 lines of room from either.
+        let room = f64::from(3.5 * font_px / side_pt.max(1.0));
+        if (room..=1.0 - room).contains(&zero) {
+            return (zero, "unchanged".to_string());
+        }
+    }
+    (0.5, reduction_tick(scale.at(0.5)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_range_across_zero_marks_no_change_where_there_is_room() {
+        let across = ColourScale {
+            low_percent: -12.0,
+            high_percent: 6.0,
+        };
+        // 12 / 18 of the way up; 3.5 lines of 13 px leave 0.2 of a 230 px bar at either end.
+        let (fraction, text) = middle_tick(&across, 230.0, 13.0);
+        assert!((fraction - 12.0 / 18.0).abs() < 1e-12);
+        assert_eq!(text, "unchanged");
+        // Zero by an end, where the ends' words stand: the middle's value instead.
+        let near_end = ColourScale {
+            low_percent: -1.0,
+            high_percent: 30.0,
+        };
+        assert_eq!(
+            middle_tick(&near_end, 230.0, 13.0),
+            (0.5, "15 % lower".to_string())
+        );
+        // A range of one sign has no zero on it.
+        let lower = ColourScale {
+            low_percent: 30.0,
+            high_percent: 36.0,
+        };
+        assert_eq!(
+            middle_tick(&lower, 230.0, 13.0),
+            (0.5, "33 % lower".to_string())
         );
     }
 }
