@@ -115,6 +115,60 @@ pub fn lesson(rows: &[RankRow], baseline_peak_force_n: f64) -> Option<Lesson> {
     })
 }
 
+/// What the ranking says of the actuators: of the profiles that lower the peak shaking force
+/// below case 1's, the one that asks the least peak actuator power, with both changes against
+/// case 1, in % (positive: lower). The paper's bang-bang lowers the force most and costs the
+/// actuators 7 % more; a profile of lower peak speed can lower both.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CostLesson {
+    /// The profile and planning mode.
+    pub case: CaseSpec,
+    /// Its peak shaking force against case 1's.
+    pub force_percent: f64,
+    /// Its peak actuator power against case 1's.
+    pub power_percent: f64,
+}
+
+impl CostLesson {
+    /// "Of the profiles that lower the peak shaking force, COM line · trapezoidal asks the least
+    /// of the actuators: its peak actuator power 11.2 % lower than case 1's, with the peak
+    /// shaking force 23.6 % lower."
+    pub fn sentence(&self) -> String {
+        format!(
+            "Of the profiles that lower the {}, {} asks the least of the actuators: {} than case \
+             1's, with the {}.",
+            wording::PEAK_FORCE,
+            self.case.title(),
+            wording::change(
+                &format!("its {}", wording::PEAK_ACTUATOR_POWER),
+                self.power_percent
+            ),
+            wording::reduction(wording::PEAK_FORCE, self.force_percent).0
+        )
+    }
+}
+
+/// The ranking's [`CostLesson`] against case 1's figures `baseline`; None where no profile
+/// lowers the peak shaking force.
+pub fn cost_lesson(rows: &[RankRow], baseline: &CaseSummary) -> Option<CostLesson> {
+    rows.iter()
+        .filter_map(|row| Some((row.case, row.summary.as_ref().ok()?)))
+        .filter_map(|(case, summary)| {
+            Some(CostLesson {
+                case,
+                force_percent: reduction_percent(baseline.peak_force_n, summary.peak_force_n)?,
+                power_percent: reduction_percent(
+                    baseline.peak_actuator_power_w,
+                    summary.peak_actuator_power_w,
+                )?,
+            })
+        })
+        // Lower by more than the headline's "unchanged" (0.05 %): the baseline itself is no
+        // answer.
+        .filter(|lesson| lesson.force_percent >= 0.05)
+        .max_by(|a, b| a.power_percent.total_cmp(&b.power_percent))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -195,6 +249,45 @@ mod tests {
         assert_eq!(
             planning_alone.sentence_against(&CaseSpec::PAPER[0]),
             planning_alone.sentence()
+        );
+    }
+
+    #[test]
+    fn of_the_profiles_that_lower_the_force_the_cost_lesson_names_the_cheapest_for_the_actuators() {
+        let settings = Settings::default();
+        let request = settings.request();
+        // Every profile in both modes, simulated here one by one, and the baseline's figures.
+        let simulate = |case: &CaseSpec| {
+            CaseResult::simulate(&settings.params, &request, case)
+                .expect("the paper's motion")
+                .summary
+        };
+        let baseline = simulate(&CaseSpec::PAPER[0]);
+        let lower = |of: f64, baseline: f64| 100.0 * (baseline - of) / baseline;
+        let (cheapest, least_w) = PlanningMode::ALL
+            .iter()
+            .flat_map(|&mode| Profile::catalogue().map(move |profile| CaseSpec { mode, profile }))
+            .map(|case| (case, simulate(&case)))
+            .filter(|(_, s)| lower(s.peak_force_n, baseline.peak_force_n) >= 0.05)
+            .map(|(case, s)| (case, s.peak_actuator_power_w))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("bang-bang lowers the force");
+        let lesson = cost_lesson(&rank(&settings), &baseline).expect("a profile lowers it");
+        assert_eq!(lesson.case, cheapest);
+        // For the paper's motion: the COM line's trapezoid, its peak speed 1.5 S / T, not
+        // bang-bang's 2 S / T.
+        assert_eq!(lesson.case.to_string(), "com-line/trapezoidal");
+        let power = lower(least_w, baseline.peak_actuator_power_w);
+        assert!((lesson.power_percent - power).abs() < 1e-9);
+        assert!(power > 5.0, "{power}");
+        assert_eq!(
+            lesson.sentence(),
+            format!(
+                "Of the profiles that lower the peak shaking force, COM line \u{b7} trapezoidal \
+                 asks the least of the actuators: its peak actuator power {power:.1} % lower \
+                 than case 1's, with the peak shaking force {:.1} % lower.",
+                lesson.force_percent
+            )
         );
     }
 }

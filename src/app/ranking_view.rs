@@ -91,6 +91,10 @@ impl OrthoglideApp {
         if let Some(lesson) = ranking::lesson(rows, baseline.peak_force_n) {
             ui.label(RichText::new(lesson.sentence_against(&self.settings.cases[0])).strong());
         }
+        // What the table says of the actuators: the balance's cost is the profile's too.
+        if let Some(cost) = ranking::cost_lesson(rows, &baseline) {
+            ui.label(cost.sentence());
+        }
         // Tall enough for every row where the window allows (at 900 px the charts' height held
         // nine of the ten, the tenth behind a faint scroll bar): a row is a framed button's
         // height, the grid's 4 points and a point to spare.
