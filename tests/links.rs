@@ -34,6 +34,10 @@ const KEYS: &[&str] = &[
     "chart",
     "kiosk",
     "tab",
+    "plane",
+    "show",
+    "vary",
+    "planned_kg",
     "az",
     "el",
     "dist",
@@ -73,6 +77,14 @@ const VALUES: &[&str] = &[
     "force",
     "map",
     "ranking",
+    "yz",
+    "zx",
+    "xy",
+    "actuator-power",
+    "duration",
+    "payload",
+    "0.5",
+    "-0.5",
     "maybe",
     "0x10",
     " 1",
@@ -135,6 +147,7 @@ proptest! {
         prop_assert_eq!(again_view.presentation, view.presentation);
         prop_assert_eq!(again_view.presented, view.presented);
         prop_assert_eq!(again_view.tab, view.tab);
+        prop_assert_eq!(again_view.map, view.map);
 
         // It solves, or the physics says why; a solved state draws at its time.
         match Comparison::run(&settings.params, &settings.request(), &settings.cases) {

@@ -25,24 +25,12 @@ const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 /// What the *Map* tab shows and what it last computed, for which inputs.
 #[derive(Default)]
 pub(crate) struct MapPanel {
-    plane: PlaneChoice,
-    /// What the map colours, and the sweep panels under the target's figures chart.
-    pub(super) quantity: MapQuantity,
     /// The settings (target excluded but for the slice's offset) and the map made of them.
     computed: Option<(MapKey, Option<ReductionMap>)>,
-    /// The payload and duration panels beside the map.
+    /// The payload and duration panels under the target's figures.
     pub(super) sweeps: SweepPanels,
     /// Building the last map, in milliseconds.
     pub(crate) last_map_ms: Option<f64>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-struct PlaneChoice(usize);
-
-impl PlaneChoice {
-    fn plane(self) -> Plane {
-        Plane::ALL[self.0 % Plane::ALL.len()]
-    }
 }
 
 /// The inputs a map depends on; a target moved within the slice keeps the map.
@@ -85,20 +73,25 @@ impl OrthoglideApp {
     pub(super) fn map_view(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label("Slice:");
-            for (index, plane) in Plane::ALL.into_iter().enumerate() {
-                choice(ui, &mut self.map.plane, PlaneChoice(index), plane.name());
+            for plane in Plane::ALL {
+                choice(ui, &mut self.view.map.plane, plane, plane.name());
             }
             ui.separator();
             // The map's colours and the panels under the target's figures: one choice for all.
             ui.label("Show:").on_hover_text(
                 "What the map's colours, the payload and duration charts and their figures show",
             );
-            choice(ui, &mut self.map.quantity, MapQuantity::Force, "force");
-            choice(ui, &mut self.map.quantity, MapQuantity::Moment, "moment");
+            choice(ui, &mut self.view.map.quantity, MapQuantity::Force, "force");
+            choice(
+                ui,
+                &mut self.view.map.quantity,
+                MapQuantity::Moment,
+                "moment",
+            );
             // What the balance costs where: the question after "where does it pay off".
             choice(
                 ui,
-                &mut self.map.quantity,
+                &mut self.view.map.quantity,
                 MapQuantity::ActuatorPower,
                 "actuator power",
             )
@@ -124,8 +117,8 @@ impl OrthoglideApp {
         });
         let key = MapKey::of(
             &self.settings,
-            self.map.plane.plane(),
-            self.map.quantity.detail(),
+            self.view.map.plane,
+            self.view.map.quantity.detail(),
         );
         if self
             .map
@@ -191,7 +184,7 @@ impl OrthoglideApp {
         let response = heatmap::show(
             ui,
             map,
-            self.map.quantity,
+            self.view.map.quantity,
             Some(self.settings.to_m),
             font_px,
         );
@@ -203,7 +196,7 @@ impl OrthoglideApp {
             // The map's two axes to the micrometre: a cell's centre carries the grid's float
             // noise, which a link then wrote in seventeen digits ("to=0.12499999999999997").
             // The slice's own coordinate is the target's, as typed.
-            let (first, second, _) = self.map.plane.plane().axes();
+            let (first, second, _) = self.view.map.plane.axes();
             for axis in [first, second] {
                 target[axis] = super::settings::to_micrometres(target[axis]);
             }

@@ -1,7 +1,9 @@
 //! What the app shows: the motion and robot (solved) and the view (not solved), both shareable.
 
+use crate::physics::map::Plane;
 use crate::physics::{CaseSpec, MotionRequest, RobotParams, Vec3};
 use crate::scene::OrbitCamera;
+use crate::ui::heatmap::MapQuantity;
 
 /// Everything the physics depends on.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,6 +77,57 @@ pub struct View {
     pub presented: Presented,
     /// The 3D view's camera.
     pub camera: OrbitCamera,
+    /// The *Map* tab's choices, which a link keeps for a lecture prepared beforehand.
+    pub map: MapView,
+}
+
+/// What the *Map* tab shows: the slice, the quantity, what its panel varies, and the payload
+/// the payload panel's plan is made for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapView {
+    /// The slice through the target.
+    pub plane: Plane,
+    /// What the map colours and the sweep panels chart.
+    pub quantity: MapQuantity,
+    /// What the panel under the target's figures varies.
+    pub varied: Varied,
+    /// The payload the payload panel's plan assumes, in kg; 0 at first: a plan that ignores
+    /// the payload.
+    pub planned_payload_kg: f64,
+}
+
+impl Default for MapView {
+    fn default() -> Self {
+        Self {
+            plane: Plane::Xy,
+            quantity: MapQuantity::Force,
+            varied: Varied::Payload,
+            planned_payload_kg: 0.0,
+        }
+    }
+}
+
+/// What the *Map* tab's panel varies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Varied {
+    /// The payload carried, under a plan that knows it and one made for another.
+    #[default]
+    Payload,
+    /// The motion's duration.
+    Duration,
+}
+
+impl Varied {
+    /// Both, in the order the panel offers them.
+    pub const ALL: [Varied; 2] = [Varied::Payload, Varied::Duration];
+
+    /// Its word in links (`vary=duration`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Varied::Payload => "payload",
+            Varied::Duration => "duration",
+        }
+    }
 }
 
 impl Default for View {
@@ -93,6 +146,7 @@ impl Default for View {
             kiosk: false,
             presented: Presented::Force,
             camera: OrbitCamera::default(),
+            map: MapView::default(),
         }
     }
 }

@@ -10,7 +10,7 @@ use super::duration_sweep;
 use super::map_view::LIVE_SAMPLES;
 use super::payload_sweep;
 use super::refusal::Cause;
-use super::settings::Settings;
+use super::settings::{Settings, Varied};
 use crate::physics::param_table::{self, ParamId};
 use crate::physics::{Comparison, Keep};
 use crate::ui::duration_chart::{self, DurationCurves};
@@ -24,22 +24,10 @@ const DEMO_PAYLOAD_KG: f64 = 0.5;
 /// this size.
 const SWEEP_CHART_HEIGHT_PT: f32 = 130.0;
 
-/// What the panels vary.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-enum Varied {
-    /// The payload carried, under a plan that knows it and one made for another.
-    #[default]
-    Payload,
-    /// The motion's duration.
-    Duration,
-}
-
-/// What the panels show and what they last computed, for which inputs.
+/// What the panels last computed, for which inputs (what they show is the view's,
+/// `View::map`, which a link keeps).
 #[derive(Default)]
 pub(crate) struct SweepPanels {
-    varied: Varied,
-    /// The payload the plan assumes, in kg; 0 at first: a plan that ignores the payload.
-    planned_payload_kg: f64,
     /// The last payload comparison, for its settings and planned payload.
     payload_run: Kept<(Settings, f64), Comparison>,
     /// The same for the chart against the carried payload.
@@ -59,20 +47,20 @@ impl OrthoglideApp {
 
     /// The choice of what varies, then its panel.
     pub(super) fn sweep_panels(&mut self, ui: &mut egui::Ui) {
-        let before = self.map.sweeps.varied;
+        let before = self.view.map.varied;
         ui.horizontal(|ui| {
             ui.heading("Vary");
-            let varied = &mut self.map.sweeps.varied;
+            let varied = &mut self.view.map.varied;
             choice(ui, varied, Varied::Payload, "the payload")
                 .on_hover_text("The payload carried, and a plan that ignores it");
             choice(ui, varied, Varied::Duration, "the duration")
                 .on_hover_text("The motion made faster or slower");
         });
-        if self.map.sweeps.varied != before {
+        if self.view.map.varied != before {
             // Opened again, the duration chart spans the motion's duration as it is now.
             self.map.sweeps.duration_span_s = None;
         }
-        match self.map.sweeps.varied {
+        match self.view.map.varied {
             Varied::Payload => self.payload_panel(ui),
             Varied::Duration => self.duration_panel(ui),
         }
@@ -112,7 +100,7 @@ impl OrthoglideApp {
             ui.label("the motion does not solve at these durations");
             return;
         };
-        let quantity = self.map.quantity;
+        let quantity = self.view.map.quantity;
         if let Some(lesson) = curves.lesson(quantity) {
             ui.label(lesson);
         }
@@ -154,10 +142,7 @@ impl OrthoglideApp {
         });
         ui.horizontal(|ui| {
             ui.label("planned for:");
-            ui.add(param_value(
-                payload,
-                &mut self.map.sweeps.planned_payload_kg,
-            ));
+            ui.add(param_value(payload, &mut self.view.map.planned_payload_kg));
         });
         self.payload_figures(ui, payload);
         self.payload_chart(ui, payload);
@@ -166,7 +151,7 @@ impl OrthoglideApp {
     /// What the plan made for the planned payload loses on the robot carrying another, or a
     /// button that sets such a payload.
     fn payload_figures(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
-        let planned_kg = self.map.sweeps.planned_payload_kg;
+        let planned_kg = self.view.map.planned_payload_kg;
         let settings = &self.settings;
         let run = kept(
             &mut self.map.sweeps.payload_run,
@@ -225,7 +210,7 @@ impl OrthoglideApp {
         }
         // The quantity the map shows: a lecturer who switched to the actuators' power sees its
         // cost under the wrong plan too.
-        let quantity = self.map.quantity;
+        let quantity = self.view.map.quantity;
         let figure = quantity.summary_figure();
         let informed = self.solution.reduction_percent(1, figure);
         let actual = run.reduction_percent(1, figure);
@@ -233,7 +218,7 @@ impl OrthoglideApp {
             ui.label(RichText::new(quantity.worded(actual)).strong());
             ui.label(format!(
                 "with the plan made for {} kg; a plan that knows the payload: {}",
-                super::fields::shown(self.map.sweeps.planned_payload_kg),
+                super::fields::shown(self.view.map.planned_payload_kg),
                 quantity.worded_as("", informed).trim()
             ));
         }
@@ -249,7 +234,7 @@ impl OrthoglideApp {
     /// The map's quantity against the carried payload, under a plan that knows it and under the
     /// planned payload's: where the two part is what ignoring the payload costs.
     fn payload_chart(&mut self, ui: &mut egui::Ui, payload: &param_table::ParamSpec) {
-        let planned_kg = self.map.sweeps.planned_payload_kg;
+        let planned_kg = self.view.map.planned_payload_kg;
         let settings = &self.settings;
         let curves = kept(
             &mut self.map.sweeps.payload_curves,
@@ -268,7 +253,7 @@ impl OrthoglideApp {
             return;
         };
         ui.add_space(6.0);
-        let quantity = self.map.quantity;
+        let quantity = self.view.map.quantity;
         ui.label(payload_chart::caption(
             quantity,
             &format!("{} kg", super::fields::shown(planned_kg)),

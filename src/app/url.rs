@@ -3,13 +3,14 @@
 //! Each key is parsed on its own; a bad value is reported and leaves that part of the state
 //! as it was, so a mangled link still opens the app.
 
-use super::settings::{MAX_SPEED, MIN_SPEED, Presented, Settings, View};
+use super::settings::{MAX_SPEED, MIN_SPEED, MapView, Presented, Settings, Varied, View};
 use crate::parse::{parse_number, parse_vector, quote};
 use crate::physics::error::shown_number;
-use crate::physics::param_table::{Access, DURATION, ROBOT_FIELDS, RobotField};
+use crate::physics::param_table::{Access, DURATION, ParamId, ROBOT_FIELDS, RobotField};
 use crate::physics::params::check;
 use crate::physics::{CaseSpec, RobotParams, Vec3};
 use crate::scene::OrbitCamera;
+use crate::ui::heatmap::MapQuantity;
 
 /// A number as the link writes it: exactly (Rust's shortest round-trip digits), plainly where
 /// that is short ("0.001", "10000") and in a power of ten where the plain form runs long: it
@@ -69,6 +70,20 @@ pub fn to_query(settings: &Settings, view: &View) -> String {
     }
     if view.presented != Presented::Force {
         pairs.push(("chart", view.presented.name().into()));
+    }
+    // The map's choices, each only where it is not the default.
+    let (map, default_map) = (view.map, super::settings::MapView::default());
+    if map.plane != default_map.plane {
+        pairs.push(("plane", map.plane.name().into()));
+    }
+    if map.quantity != default_map.quantity {
+        pairs.push(("show", map.quantity.name().into()));
+    }
+    if map.varied != default_map.varied {
+        pairs.push(("vary", map.varied.name().into()));
+    }
+    if map.planned_payload_kg != default_map.planned_payload_kg {
+        pairs.push(("planned_kg", number(map.planned_payload_kg)));
     }
     pairs
         .iter()
@@ -169,6 +184,43 @@ fn apply_robot_field(
     Ok(())
 }
 
+/// Applies one of the *Map* tab's keys (`plane`, `show`, `vary`, `planned_kg`) to `map`.
+fn apply_map_key(key: &str, value: &str, map: &mut MapView) -> Result<(), String> {
+    match key {
+        "plane" => {
+            map.plane = value
+                .parse()
+                .map_err(|_| format!("plane {} is not xy, yz or zx", quote(value)))?;
+        }
+        "show" => {
+            map.quantity = MapQuantity::ALL
+                .into_iter()
+                .find(|quantity| quantity.name() == value)
+                .ok_or_else(|| {
+                    format!(
+                        "show {} is not force, moment or actuator-power",
+                        quote(value)
+                    )
+                })?;
+        }
+        "vary" => {
+            map.varied = Varied::ALL
+                .into_iter()
+                .find(|varied| varied.name() == value)
+                .ok_or_else(|| format!("vary {} is not payload or duration", quote(value)))?;
+        }
+        // The payload's own range: the plan is made for a payload the robot could carry.
+        "planned_kg" => {
+            let kg = parse_number(value)?;
+            let spec = crate::physics::param_table::spec(ParamId::Payload);
+            check(spec, kg).map_err(|_| format!("{} {}", shown_number(kg), spec.requirement()))?;
+            map.planned_payload_kg = kg;
+        }
+        _ => return Err("unknown key".to_string()),
+    }
+    Ok(())
+}
+
 /// Applies a query (with or without `?`) to the state; returns one message per refused key.
 /// The physics it leaves may still be unsolvable: the caller solves and falls back.
 pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec<String> {
@@ -217,6 +269,9 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
                         .find(|presented| presented.name() == value)
                         .ok_or_else(|| format!("chart {} is not force or moment", quote(&value)))?;
                 }
+                "plane" | "show" | "vary" | "planned_kg" => {
+                    apply_map_key(key, &value, &mut view.map)?;
+                }
                 // Read, never written: a link copied at a stand opens the app, not the tour.
                 "kiosk" => view.kiosk = boolean(&value)?,
                 "az" | "el" | "dist" => {
@@ -250,82 +305,4 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn state_round_trips_through_the_query() {
-        let mut settings = Settings {
-            to_m: Vec3::new(0.05, -0.02, 0.03),
-            duration_s: 0.8,
-            ..Settings::default()
-        };
-        settings.cases[1] = "com-line/s-curve:0.4".parse().unwrap();
-        settings.params.masses.payload_kg = 0.25;
-        settings.params.environment.gravity_mps2 = [0.0, -9.81, 0.0];
-        let mut view = View {
-            speed: 0.5,
-            presentation: true,
-            presented: Presented::Moment,
-            ..View::default()
-        };
-        view.camera.azimuth_deg = 120.0;
-        let query = to_query(&settings, &view);
-        let (mut back, mut back_view) = (Settings::default(), View::default());
-        assert!(apply_query(&query, &mut back, &mut back_view).is_empty());
-        assert_eq!(back, settings);
-        assert_eq!(back_view.speed, 0.5);
-        assert!(back_view.presentation);
-        assert_eq!(back_view.presented, Presented::Moment);
-        assert_eq!(back_view.camera.azimuth_deg, 120.0);
-    }
-
-    #[test]
-    fn garbage_keys_are_refused_one_by_one() {
-        let (mut settings, mut view) = (Settings::default(), View::default());
-        let huge = "9".repeat(50_000);
-        let query = format!(
-            "?to=abc&duration=NaN&from=1e400,0,0&case1={huge}&leg_kg=-1&present=maybe&zzz=1&to2"
-        );
-        let warnings = apply_query(&query, &mut settings, &mut view);
-        assert_eq!(warnings.len(), 8, "{warnings:#?}");
-        assert!(warnings.iter().all(|w| w.len() < 200));
-        assert_eq!(settings, Settings::default());
-        assert!(!view.presentation);
-    }
-
-    #[test]
-    fn a_time_past_the_end_reads_as_the_end() {
-        let (mut settings, mut view) = (Settings::default(), View::default());
-        assert!(apply_query("duration=2&t=1e300", &mut settings, &mut view).is_empty());
-        assert_eq!(view.time_s, 2.0);
-    }
-
-    #[test]
-    fn numbers_are_written_exactly_and_plainly_where_short() {
-        assert_eq!(number(0.001), "0.001");
-        assert_eq!(number(10000.0), "10000");
-        assert_eq!(number(-0.062499999999999986), "-0.062499999999999986");
-        assert_eq!(number(1e-300), "1e-300");
-        assert_eq!(number(1.5e300), "1.5e300");
-    }
-
-    proptest::proptest! {
-        #[test]
-        fn every_finite_number_reads_back_to_the_bit(value in proptest::num::f64::NORMAL
-            | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO) {
-            let written = number(value);
-            let back: f64 = written.parse().expect("a number");
-            proptest::prop_assert_eq!(back.to_bits(), value.to_bits(), "{}", written);
-            proptest::prop_assert!(written.len() <= 24, "{}", written);
-        }
-    }
-
-    #[test]
-    fn percent_encoding_decodes() {
-        assert_eq!(decode("com-line%2Fs-curve%3A0.5"), "com-line/s-curve:0.5");
-        assert_eq!(decode("100%"), "100%");
-        assert_eq!(decode("%zz"), "%zz");
-        assert_eq!(encode("a b&c"), "a%20b%26c");
-    }
-}
+mod tests;

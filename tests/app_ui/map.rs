@@ -274,3 +274,33 @@ fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_
     assert!((0.3..0.7).contains(&payload_kg), "{payload_kg}");
     assert_eq!(payload_kg, three_figures(payload_kg));
 }
+
+#[test]
+fn a_link_opens_the_map_as_it_was_shared() {
+    // A lecture prepared beforehand: the yz slice by the actuators' power, the duration panel,
+    // and a plan made for 0.5 kg.
+    let query = "tab=map&plane=yz&show=actuator-power&vary=duration&planned_kg=0.5";
+    let sink = SummarySink::default();
+    let mut harness = sized_harness(query, (1280.0, 800.0), Some(sink.clone()));
+    harness.run_steps(8);
+    let toggled = |label: &str| harness.get_by_label(label).accesskit_node().toggled();
+    for on in ["yz", "actuator power", "the duration"] {
+        assert_eq!(toggled(on), Some(Toggled::True), "{on}");
+    }
+    for off in ["xy", "force", "the payload"] {
+        assert_eq!(toggled(off), Some(Toggled::False), "{off}");
+    }
+    harness.get_by_label_contains("peak actuator power of case 2 against case 1, yz slice");
+    // The link the app writes keeps them, and the planned payload the panel shows.
+    let written = super::summary(&sink)["query"]
+        .as_str()
+        .unwrap_or_default()
+        .to_owned();
+    assert!(
+        written.ends_with("&tab=map&plane=yz&show=actuator-power&vary=duration&planned_kg=0.5"),
+        "{written}"
+    );
+    harness.get_by_label("the payload").click();
+    harness.run_steps(6);
+    harness.get_by_label_contains("with the plan made for 0.5 kg;");
+}

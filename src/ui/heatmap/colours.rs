@@ -22,6 +22,22 @@ pub enum MapQuantity {
 }
 
 impl MapQuantity {
+    /// All three, in the order the map offers them.
+    pub const ALL: [MapQuantity; 3] = [
+        MapQuantity::Force,
+        MapQuantity::Moment,
+        MapQuantity::ActuatorPower,
+    ];
+
+    /// Its word in links and on the command line (`show=actuator-power`).
+    pub fn name(self) -> &'static str {
+        match self {
+            MapQuantity::Force => "force",
+            MapQuantity::Moment => "moment",
+            MapQuantity::ActuatorPower => "actuator-power",
+        }
+    }
+
     /// The figure in the headline's words: "peak shaking force", "peak moment", "peak actuator
     /// power".
     pub fn figure(self) -> &'static str {
