@@ -326,6 +326,35 @@ fn the_map_tab_moves_the_target_and_the_map_is_timed_in_the_browser() {
     });
     std::fs::write(artifacts().join("map_figures.json"), figures.to_string()).unwrap();
     eprintln!("map figures: {figures}");
+
+    // A link to the actuators' cost against the duration opens that panel; a click on its
+    // chart, 80 % across a span of 0.25 to 3 s, sets a duration of about 2.45 s.
+    let shared = open(
+        &session,
+        server,
+        "&tab=map&show=actuator-power&vary=duration",
+        (1280, 800),
+        "map_duration_1280x800",
+    );
+    let query = shared["query"].as_str().unwrap_or_default();
+    assert!(
+        query.contains("show=actuator-power&vary=duration"),
+        "{query}"
+    );
+    let chart = rect(&shared["sweep_plot_px"]);
+    assert!(
+        chart[2] > 200.0 && chart[3] > 80.0,
+        "the chart is readable: {chart:?}"
+    );
+    let click = [chart[0] + 0.8 * chart[2], chart[1] + 0.5 * chart[3]];
+    session.drag(click, click, 1);
+    let slower = session.wait_for(
+        "const s = window.orthoglide.summary(); return s.duration_s > 2 ? s : null;",
+        Duration::from_secs(20),
+    );
+    let duration_s = slower["duration_s"].as_f64().unwrap_or_default();
+    assert!((2.1..2.7).contains(&duration_s), "{duration_s}");
+    assert_no_console_errors(&session, "the duration panel");
 }
 
 #[test]

@@ -253,7 +253,7 @@ fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_
     };
     // Three significant figures, by the formatter's rounding rather than the app's arithmetic.
     let three_figures = |value: f64| format!("{value:.2e}").parse::<f64>().expect("a number");
-    // The chart spans 0 to 3 s (the span from 0.25 s, and zero): 80 % across is about 2.4 s.
+    // The chart spans 0.25 to 3 s and a margin: 80 % across is about 2.45 s.
     click_across(&mut harness, 0.8);
     let duration_s = harness.state().settings().duration_s;
     assert!((2.1..2.7).contains(&duration_s), "{duration_s}");
