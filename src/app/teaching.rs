@@ -25,12 +25,13 @@ const EQUATIONS: [&str; 6] = [
 ];
 
 /// What in the charts looks odd at first sight and is the model, not a glitch.
-const READING: [&str; 5] = [
+const READING: [&str; 6] = [
     "Bang-bang on the COM line has a flat |F|: its COM acceleration keeps one size and only flips sign at mid-motion.",
     "The shaking moment |M| is taken about O, where the three actuator axes meet (the platform's home pose, p = 0), and counts the links' inertia only, as the frame feels it.",
     "A bang-bang profile's shaking moment jumps at mid-motion, where its acceleration flips sign at once.",
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
-    "Balancing is not free. Bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, and it still accelerates at full size at that speed, so the power that accelerates the robot peaks about a fifth higher (8 S^2 / t^3 against 6.7 S^2 / t^3 for a point mass), while the power that holds it up grows only with the speed. The faster the motion, the larger the first share and the more the balance costs the actuators: the Map tab shows where (Show: actuator power) and at what speed (Vary: the duration).",
+    "Balancing is not free. Bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, and it still accelerates at full size at that speed, so the power that accelerates the robot peaks about a fifth higher (8 S^2 / t^3 against 6.7 S^2 / t^3 for a point mass), while the power that holds it up grows only with the speed.",
+    "So the faster the motion, the more the balance costs the actuators. The Map tab shows where (Show: actuator power) and at what speed (Vary: the duration); Compare all profiles names the profile that lowers the force for the least actuator power.",
 ];
 
 /// The three comparisons that take the paper's reduction apart, each as (button, what it
