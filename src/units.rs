@@ -67,6 +67,12 @@ pub fn to_significant(value: f64, figures: i32) -> f64 {
     }
 }
 
+/// A value a person picked (a payload, a duration), written to three significant figures
+/// without trailing zeros: "0.5", "2.49", "0.0000001", "1000000".
+pub fn three_figures(value: f64) -> String {
+    format!("{}", to_significant(value, 3))
+}
+
 /// Values under this share of their unit read in a smaller one (`for_largest`). A hundredth,
 /// not one: the paper's moments (0.03282 N m) keep their newton metres, as the literature writes
 /// them, and only values that four significant digits would push past the fifth decimal change

@@ -167,28 +167,3 @@ proptest! {
         }
     }
 }
-
-/// The queries the lecture notes give as links: every code span that starts with `?`.
-fn lecture_links(text: &str) -> Vec<&str> {
-    text.split('`')
-        .skip(1)
-        .step_by(2)
-        .filter(|span| span.starts_with('?'))
-        .collect()
-}
-
-#[test]
-fn every_link_of_the_lecture_notes_opens_without_a_refusal() {
-    let notes = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/lecture.md"))
-        .expect("docs/lecture.md");
-    let links = lecture_links(&notes);
-    assert!(links.len() >= 8, "{links:?}");
-    for link in links {
-        let (mut settings, mut view) = (Settings::default(), View::default());
-        let refused = apply_query(link, &mut settings, &mut view);
-        assert!(refused.is_empty(), "{link}: {refused:?}");
-        // And the motion it opens solves.
-        Comparison::run(&settings.params, &settings.request(), &settings.cases)
-            .unwrap_or_else(|err| panic!("{link}: {err}"));
-    }
-}

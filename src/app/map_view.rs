@@ -5,7 +5,7 @@ use super::OrthoglideApp;
 use super::buttons::choice;
 use super::layout::Layout;
 use super::refusal::Cause;
-use super::settings::Settings;
+use super::settings::{Settings, Varied};
 use super::sweep_panels::SweepPanels;
 use crate::physics::map::{MapSpec, Plane, ReductionMap, map_plane_with};
 use crate::physics::sampling::Detail;
@@ -22,7 +22,7 @@ const LIVE_EXTENT_M: f64 = 0.15;
 /// Below this width (points) the target's figures go under the map rather than beside it.
 const MAP_BESIDE_FIGURES_MIN_PT: f32 = 520.0;
 
-/// What the *Map* tab shows and what it last computed, for which inputs.
+/// What the *Map* tab last computed, for which inputs (what it shows is the view's, `View::map`).
 #[derive(Default)]
 pub(crate) struct MapPanel {
     /// The settings (target excluded but for the slice's offset) and the map made of them.
@@ -215,13 +215,18 @@ impl OrthoglideApp {
             22.0
         };
         self.reductions(ui, headline_pt, false);
-        // The payload panel below plans for another payload: say which plan these figures are
-        // of, or a reader takes the two for one figure that disagrees with itself.
-        let carried_kg = self.settings.params.masses.payload_kg;
-        if carried_kg > 0.0 {
+        // Where the payload panel below plans for another payload, say which plan these
+        // figures are of, or a reader takes the two for one figure that disagrees with itself.
+        let (carried_kg, planned_kg) = (
+            self.settings.params.masses.payload_kg,
+            self.view.map.planned_payload_kg,
+        );
+        if self.view.map.varied == Varied::Payload && (carried_kg - planned_kg).abs() >= 0.005 {
             ui.label(format!(
-                "the COM line planned for the payload carried, {} kg",
-                super::fields::shown(carried_kg)
+                "These figures are of a plan made for the payload carried, {} kg; the panel \
+                 below plans for {} kg.",
+                super::fields::shown(carried_kg),
+                super::fields::shown(planned_kg)
             ));
         }
         ui.add_space(8.0);

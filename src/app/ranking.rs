@@ -133,16 +133,37 @@ impl CostLesson {
     /// "Of the profiles that lower the peak shaking force, COM line · trapezoidal asks the least
     /// of the actuators: its peak actuator power 11.2 % lower than case 1's, with the peak
     /// shaking force 23.6 % lower."
+    /// Where every such profile costs the actuators more, the sentence says so rather than
+    /// call the least increase a saving.
     pub fn sentence(&self) -> String {
+        let power = self.power_percent;
+        let (verb, change) = if power.abs() < 0.05 {
+            (
+                "asks the least of the actuators",
+                format!("its {} as case 1's", wording::PEAK_ACTUATOR_POWER),
+            )
+        } else if power > 0.0 {
+            (
+                "asks the least of the actuators",
+                format!(
+                    "its {} {power:.1} % lower than case 1's",
+                    wording::PEAK_ACTUATOR_POWER
+                ),
+            )
+        } else {
+            (
+                "costs the actuators least, and still more than case 1",
+                format!(
+                    "its {} {:.1} % higher than case 1's",
+                    wording::PEAK_ACTUATOR_POWER,
+                    -power
+                ),
+            )
+        };
         format!(
-            "Of the profiles that lower the {}, {} asks the least of the actuators: {} than case \
-             1's, with the {}.",
+            "Of the profiles that lower the {}, {} {verb}: {change}, with the {}.",
             wording::PEAK_FORCE,
             self.case.title(),
-            wording::change(
-                &format!("its {}", wording::PEAK_ACTUATOR_POWER),
-                self.power_percent
-            ),
             wording::reduction(wording::PEAK_FORCE, self.force_percent).0
         )
     }
@@ -280,14 +301,40 @@ mod tests {
         let power = lower(least_w, baseline.peak_actuator_power_w);
         assert!((lesson.power_percent - power).abs() < 1e-9);
         assert!(power > 5.0, "{power}");
+        let force = lower(simulate(&cheapest).peak_force_n, baseline.peak_force_n);
+        assert!((lesson.force_percent - force).abs() < 1e-9, "{force}");
         assert_eq!(
             lesson.sentence(),
             format!(
                 "Of the profiles that lower the peak shaking force, COM line \u{b7} trapezoidal \
                  asks the least of the actuators: its peak actuator power {power:.1} % lower \
-                 than case 1's, with the peak shaking force {:.1} % lower.",
-                lesson.force_percent
+                 than case 1's, with the peak shaking force {force:.1} % lower."
             )
+        );
+    }
+
+    #[test]
+    fn where_every_profile_that_lowers_the_force_costs_more_the_sentence_says_so() {
+        let costly = CostLesson {
+            case: CaseSpec::PAPER[1],
+            force_percent: 32.1,
+            power_percent: -7.3,
+        };
+        assert_eq!(
+            costly.sentence(),
+            "Of the profiles that lower the peak shaking force, COM line \u{b7} bang-bang costs \
+             the actuators least, and still more than case 1: its peak actuator power 7.3 % \
+             higher than case 1's, with the peak shaking force 32.1 % lower."
+        );
+        let even = CostLesson {
+            power_percent: 0.01,
+            ..costly
+        };
+        assert!(
+            even.sentence()
+                .contains("asks the least of the actuators: its peak actuator power as case 1's,"),
+            "{}",
+            even.sentence()
         );
     }
 }

@@ -3,9 +3,10 @@
 //! Each key is parsed on its own; a bad value is reported and leaves that part of the state
 //! as it was, so a mangled link still opens the app.
 
-use super::settings::{MAX_SPEED, MIN_SPEED, MapView, Presented, Settings, Varied, View};
+use super::settings::{MAX_SPEED, MIN_SPEED, Presented, Settings, Varied, View};
 use crate::parse::{parse_number, parse_vector, quote};
 use crate::physics::error::shown_number;
+use crate::physics::map::Plane;
 use crate::physics::param_table::{Access, DURATION, ParamId, ROBOT_FIELDS, RobotField};
 use crate::physics::params::check;
 use crate::physics::{CaseSpec, RobotParams, Vec3};
@@ -184,41 +185,36 @@ fn apply_robot_field(
     Ok(())
 }
 
-/// Applies one of the *Map* tab's keys (`plane`, `show`, `vary`, `planned_kg`) to `map`.
-fn apply_map_key(key: &str, value: &str, map: &mut MapView) -> Result<(), String> {
-    match key {
-        "plane" => {
-            map.plane = value
-                .parse()
-                .map_err(|_| format!("plane {} is not xy, yz or zx", quote(value)))?;
-        }
-        "show" => {
-            map.quantity = MapQuantity::ALL
-                .into_iter()
-                .find(|quantity| quantity.name() == value)
-                .ok_or_else(|| {
-                    format!(
-                        "show {} is not force, moment or actuator-power",
-                        quote(value)
-                    )
-                })?;
-        }
-        "vary" => {
-            map.varied = Varied::ALL
-                .into_iter()
-                .find(|varied| varied.name() == value)
-                .ok_or_else(|| format!("vary {} is not payload or duration", quote(value)))?;
-        }
-        // The payload's own range: the plan is made for a payload the robot could carry.
-        "planned_kg" => {
-            let kg = parse_number(value)?;
-            let spec = crate::physics::param_table::spec(ParamId::Payload);
-            check(spec, kg).map_err(|_| format!("{} {}", shown_number(kg), spec.requirement()))?;
-            map.planned_payload_kg = kg;
-        }
-        _ => return Err("unknown key".to_string()),
-    }
-    Ok(())
+/// The one of `all` whose `name` is `value`, or a refusal that lists the names: "show 'power'
+/// is not force, moment or actuator-power".
+fn named<T: Copy>(
+    key: &str,
+    value: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T, String> {
+    all.iter()
+        .copied()
+        .find(|&item| name(item) == value)
+        .ok_or_else(|| {
+            let names: Vec<&str> = all.iter().map(|&item| name(item)).collect();
+            let (last, rest) = names.split_last().map_or(("", &[][..]), |(l, r)| (*l, r));
+            let listed = if rest.is_empty() {
+                last.to_string()
+            } else {
+                format!("{} or {last}", rest.join(", "))
+            };
+            format!("{key} {} is not {listed}", quote(value))
+        })
+}
+
+/// The payload a plan may be made for: the payload's own range (a plan for a payload the robot
+/// could carry).
+fn planned_payload_kg(value: &str) -> Result<f64, String> {
+    let kg = parse_number(value)?;
+    let spec = crate::physics::param_table::spec(ParamId::Payload);
+    check(spec, kg).map_err(|_| format!("{} {}", shown_number(kg), spec.requirement()))?;
+    Ok(kg)
 }
 
 /// Applies a query (with or without `?`) to the state; returns one message per refused key.
@@ -257,21 +253,18 @@ pub fn apply_query(query: &str, settings: &mut Settings, view: &mut View) -> Vec
                 "reachable" => view.show_reachable = boolean(&value)?,
                 "tab" => {
                     use super::BottomTab;
-                    view.tab = [BottomTab::Charts, BottomTab::Ranking, BottomTab::Map]
-                        .into_iter()
-                        .find(|tab| tab.name() == value)
-                        .ok_or_else(|| format!("tab '{value}' is not charts, ranking or map"))?;
+                    let tabs = [BottomTab::Charts, BottomTab::Ranking, BottomTab::Map];
+                    view.tab = named(key, &value, &tabs, BottomTab::name)?;
                 }
                 "present" => view.presentation = boolean(&value)?,
-                "chart" => {
-                    view.presented = Presented::ALL
-                        .into_iter()
-                        .find(|presented| presented.name() == value)
-                        .ok_or_else(|| format!("chart {} is not force or moment", quote(&value)))?;
+                "chart" => view.presented = named(key, &value, &Presented::ALL, Presented::name)?,
+                // The *Map* tab's choices.
+                "plane" => view.map.plane = named(key, &value, &Plane::ALL, Plane::name)?,
+                "show" => {
+                    view.map.quantity = named(key, &value, &MapQuantity::ALL, MapQuantity::name)?;
                 }
-                "plane" | "show" | "vary" | "planned_kg" => {
-                    apply_map_key(key, &value, &mut view.map)?;
-                }
+                "vary" => view.map.varied = named(key, &value, &Varied::ALL, Varied::name)?,
+                "planned_kg" => view.map.planned_payload_kg = planned_payload_kg(&value)?,
                 // Read, never written: a link copied at a stand opens the app, not the tour.
                 "kiosk" => view.kiosk = boolean(&value)?,
                 "az" | "el" | "dist" => {

@@ -73,7 +73,7 @@ impl OrthoglideApp {
             add(
                 &format!(
                     "\ndark block: {} kg payload",
-                    crate::units::without_trailing_zeros(&crate::units::measured(payload_kg))
+                    crate::units::three_figures(payload_kg)
                 ),
                 palette::TEXT,
             );

@@ -10,7 +10,7 @@ use super::{LegendEntry, Scene, Solid, Swatch};
 /// Steel's density, in kg/m^3: the block is the cube of steel that weighs the payload.
 const STEEL_DENSITY_KG_PER_M3: f64 = 7850.0;
 /// The largest block drawn, half its side in metres: 4 kg of steel, twice the payload chart's
-/// span. Heavier payloads (the range reaches far past what the robot could carry) keep this
+/// least span. Heavier payloads (the range reaches far past what the robot could carry) keep this
 /// size rather than bury the robot; the key gives the mass.
 const MOST_HALF_SIDE_M: f32 = 0.04;
 
@@ -46,10 +46,11 @@ pub(super) fn add(
     // Labels ("start", "end") step aside from it as from the COM.
     scene.label_keep_clear.push((centre, half_m * 3f32.sqrt()));
     // Named on the robot the picture is about: dark on the dark rails, the block alone was
-    // hard to find from the back of a room.
+    // hard to find from the back of a room. Anchored outside the block's own keep-clear sphere,
+    // which a context label standing inside it could never leave.
     if look == RobotLook::Solid {
         scene.context_label(
-            centre - Vec3::Z * (half_m + LABEL_BELOW_M),
+            centre - Vec3::Z * (half_m * 3f32.sqrt() + LABEL_BELOW_M),
             format!("payload {} kg", mass_text(payload_kg)),
             palette::TEXT,
         );
@@ -59,9 +60,10 @@ pub(super) fn add(
 /// How far under the block its label's anchor sits, in metres.
 const LABEL_BELOW_M: f32 = 0.015;
 
-/// A payload's mass as the key and the label write it: "0.5", "1.25".
+/// A payload's mass as the key and the label write it: "0.5", "1.25", and a tiny one as it is
+/// ("0.0000001", where four significant digits at most five decimals wrote "0").
 fn mass_text(payload_kg: f64) -> String {
-    crate::units::without_trailing_zeros(&crate::units::measured(payload_kg)).to_string()
+    crate::units::three_figures(payload_kg)
 }
 
 /// The key's row for a payload of `payload_kg`, where there is one.

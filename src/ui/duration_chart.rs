@@ -6,7 +6,7 @@ use egui_plot::LineStyle;
 use super::heatmap::MapQuantity;
 use super::sweep_chart::{self, Curve, SweepChart, SweepChartResponse};
 use crate::physics::sweep::SweepPoint;
-use crate::units::to_significant;
+use crate::units::three_figures;
 
 /// Below this spread, in percentage points, a curve over the durations reads as flat: the
 /// headline's own resolution (0.1 %) halved.
@@ -54,15 +54,14 @@ impl DurationCurves {
             } else {
                 "every duration that solves"
             };
-            // Why flat, in the figure's own law: the loads follow the accelerations, 1/T^2; the
-            // powers (flat without gravity only) forces times speeds, 1/T^3.
+            // Why flat, in the loads' own law: they follow the accelerations, 1/T^2. The
+            // powers hold to one law only without gravity, so theirs are said to scale alike.
             let law = match quantity {
-                MapQuantity::Force | MapQuantity::Moment => "1/T\u{b2}, as the accelerations do",
-                MapQuantity::ActuatorPower => "1/T\u{b3}, as forces times speeds do",
+                MapQuantity::Force | MapQuantity::Moment => "as 1/T\u{b2}, as the accelerations do",
+                MapQuantity::ActuatorPower => "alike with the duration",
             };
             return Some(format!(
-                "{} at {every} from {first_s} to {last_s} s: both cases' {figure}s scale as \
-                 {law}.",
+                "{} at {every} from {first_s} to {last_s} s: both cases' {figure}s scale {law}.",
                 quantity.worded(first)
             ));
         }
@@ -84,7 +83,7 @@ impl DurationCurves {
 /// A duration as the lesson writes it: three significant figures, as a click sets one ("0.25",
 /// "3", "0.000437").
 fn seconds(duration_s: f64) -> String {
-    format!("{}", to_significant(duration_s, 3))
+    three_figures(duration_s)
 }
 
 /// The chart's caption.
@@ -154,7 +153,7 @@ mod tests {
             flat_power.lesson(MapQuantity::ActuatorPower).as_deref(),
             Some(
                 "peak actuator power 16.0 % higher at every duration from 0.25 to 3 s: both \
-                 cases' peak actuator powers scale as 1/T\u{b3}, as forces times speeds do."
+                 cases' peak actuator powers scale alike with the duration."
             )
         );
         let failed = DurationCurves {

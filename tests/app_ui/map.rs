@@ -162,7 +162,10 @@ fn the_payload_panel_shows_what_the_map_shows_the_actuators_cost_included() {
     assert!(ignored > 0.05 && known > 0.05, "{ignored} {known}");
     harness.get_by_label(&format!("peak actuator power {ignored:.1} % higher"));
     // The target's own figures say which plan they are of.
-    harness.get_by_label("the COM line planned for the payload carried, 0.5 kg");
+    harness.get_by_label(
+        "These figures are of a plan made for the payload carried, 0.5 kg; the panel below plans \
+         for 0 kg.",
+    );
     harness.get_by_label(&format!(
         "with the plan made for 0 kg; a plan that knows the payload: {known:.1} % higher"
     ));
@@ -253,7 +256,8 @@ fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_
     };
     // Three significant figures, by the formatter's rounding rather than the app's arithmetic.
     let three_figures = |value: f64| format!("{value:.2e}").parse::<f64>().expect("a number");
-    // The chart spans 0.25 to 3 s and a margin: 80 % across is about 2.45 s.
+    // The chart spans 0.25 to 3 s and the plot's margins: 80 % across lies between 2.1 and
+    // 2.7 s whatever the margins' size.
     click_across(&mut harness, 0.8);
     let duration_s = harness.state().settings().duration_s;
     assert!((2.1..2.7).contains(&duration_s), "{duration_s}");

@@ -1,6 +1,7 @@
 //! The query round trip, refusals one by one, and numbers written as a person reads them.
 
 use super::*;
+use crate::app::settings::MapView;
 
 #[test]
 fn state_round_trips_through_the_query() {
@@ -55,7 +56,23 @@ fn the_maps_choices_are_refused_in_words_naming_each() {
         assert!(warning.starts_with(&format!("URL: '{key}'")), "{warning}");
     }
     assert!(warnings[3].contains("-1"), "{}", warnings[3]);
+    assert!(
+        warnings[0].ends_with("plane 'xz' is not xy, yz or zx; ignored"),
+        "{}",
+        warnings[0]
+    );
     assert_eq!(view.map, MapView::default());
+    // Numbers that are not a payload, each refused on its own line naming the key.
+    for bad in ["NaN", "inf", "1e400", "1e7", "abc"] {
+        let warnings = apply_query(&format!("planned_kg={bad}"), &mut settings, &mut view);
+        assert_eq!(warnings.len(), 1, "{bad}: {warnings:?}");
+        assert!(
+            warnings[0].starts_with("URL: 'planned_kg'"),
+            "{}",
+            warnings[0]
+        );
+    }
+    assert_eq!(view.map.planned_payload_kg, 0.0);
 }
 
 #[test]

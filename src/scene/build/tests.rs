@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::physics::{CaseSpec, MotionRequest};
-use crate::scene::{Layer, Shape, Solid};
+use crate::scene::{Layer, Shape, Solid, Swatch};
 
 /// The prototype and the paper's motion, both cases solved.
 fn paper_comparison() -> (RobotParams, Comparison) {
@@ -207,6 +207,30 @@ fn a_payload_is_a_steel_block_under_each_platform_and_a_row_of_the_key() {
             .count()
     };
     assert_eq!(named(&scene), 1);
+    // Its anchor lies outside the block's keep-clear sphere, which a context label inside it
+    // could never leave (it would be dropped): a 2 kg block's too.
+    for kg in [0.5, 2.0, 1e6] {
+        params.masses.payload_kg = kg;
+        let heavy = Comparison::run(&params, &request, &CaseSpec::PAPER).expect("solves");
+        let scene = comparison_scene_with(&params, &heavy, &solid_only);
+        let [block] = blocks(&scene).try_into().expect("one block");
+        let label = scene
+            .labels
+            .iter()
+            .find(|label| label.text.starts_with("payload "))
+            .expect("named");
+        let (_, keep_clear_m) = scene
+            .label_keep_clear
+            .iter()
+            .copied()
+            .find(|(centre, _)| *centre == block.origin())
+            .expect("the block is kept clear of");
+        assert!(
+            label.anchor.distance(block.origin()) > keep_clear_m,
+            "{kg} kg"
+        );
+    }
+    params.masses.payload_kg = 0.5;
     let row = scene.legend.last().expect("rows");
     assert_eq!(row.swatch, Swatch::Block);
     assert!(row.text.contains("the payload, 0.5 kg"), "{}", row.text);

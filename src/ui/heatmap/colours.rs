@@ -29,7 +29,7 @@ impl MapQuantity {
         MapQuantity::ActuatorPower,
     ];
 
-    /// Its word in links and on the command line (`show=actuator-power`).
+    /// Its word in links (`show=actuator-power`), as the command line's `--quantity` spells it.
     pub fn name(self) -> &'static str {
         match self {
             MapQuantity::Force => "force",
