@@ -2,23 +2,17 @@
 //! robot: identical models give today's results, and a payload the plan ignores moves the COM
 //! off its line by the displacement worked out here by hand.
 
+mod common;
+
+use common::paper_request;
 use orthoglide::physics::sampling::Detail;
 use orthoglide::physics::sweep::{self, Status, SweepAxis};
-use orthoglide::physics::{
-    CaseResult, CaseSpec, ComModel, Comparison, Keep, MotionRequest, RobotParams, Vec3,
-};
-
-fn request(samples: usize) -> MotionRequest {
-    MotionRequest {
-        samples,
-        ..MotionRequest::paper()
-    }
-}
+use orthoglide::physics::{CaseResult, CaseSpec, ComModel, Comparison, Keep, RobotParams, Vec3};
 
 #[test]
 fn identical_models_give_todays_results_through_the_plan_path() {
     let robot = RobotParams::default();
-    let motion = request(1001);
+    let motion = paper_request(1001);
     let today = Comparison::run(&robot, &motion, &CaseSpec::PAPER).unwrap();
     // The summary-only path streams the same samples.
     let streamed =
@@ -64,7 +58,7 @@ fn a_payload_the_plan_ignores_moves_the_com_off_its_line_as_worked_out_here() {
     let mut robot = planner;
     let payload_kg = 0.8;
     robot.masses.payload_kg += payload_kg;
-    let motion = request(401);
+    let motion = paper_request(401);
     let spec = CaseSpec::PAPER[1];
     let run = CaseResult::run(&robot, &planner, &motion, &spec, Keep::Samples).unwrap();
     // The planner's COM line: S_plan(t) = S0 + s(t) (Sf - S0), with the planner's masses.
@@ -109,7 +103,7 @@ fn a_payload_the_plan_ignores_moves_the_com_off_its_line_as_worked_out_here() {
 #[test]
 fn a_payload_sweep_runs_each_payload_as_simulate_would() {
     let robot = RobotParams::default();
-    let motion = request(201);
+    let motion = paper_request(201);
     let payloads = sweep::linspace(0.0, 2.0, 5);
     assert_eq!(payloads, vec![0.0, 0.5, 1.0, 1.5, 2.0]);
     let points = sweep::sweep(
@@ -163,7 +157,7 @@ fn a_payload_sweep_runs_each_payload_as_simulate_would() {
 #[test]
 fn a_payload_sweep_with_the_actuators_is_simulate_under_a_plan_made_for_no_payload() {
     let robot = RobotParams::default();
-    let motion = request(201);
+    let motion = paper_request(201);
     let planner = robot;
     let payloads = [0.0, 0.7, 2.0];
     let run = |detail| {

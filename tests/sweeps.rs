@@ -2,6 +2,9 @@
 //! against the stored ones (sweeps over payload and duration, and plans made for another
 //! robot: `plans.rs`).
 
+mod common;
+
+use common::paper_request;
 use std::collections::HashMap;
 
 use orthoglide::physics::map::{MapSpec, Plane, map_plane, map_plane_with, map_volume};
@@ -11,13 +14,6 @@ use orthoglide::physics::{
     CaseResult, CaseSpec, Comparison, Keep, KinematicsError, MotionRequest, RobotParams, Vec3,
     kinematics,
 };
-
-fn request(samples: usize) -> MotionRequest {
-    MotionRequest {
-        samples,
-        ..MotionRequest::paper()
-    }
-}
 
 #[test]
 fn every_map_cell_is_what_simulate_says_for_its_target() {
@@ -32,7 +28,7 @@ fn every_map_cell_is_what_simulate_says_for_its_target() {
     let from = Vec3::new(0.02, 0.05, -0.03);
     let motion = MotionRequest {
         from_m: from,
-        ..request(101)
+        ..paper_request(101)
     };
     let cases = [
         CaseSpec::PAPER[0],
@@ -127,7 +123,7 @@ fn a_target_beyond_the_legs_is_unreachable_and_one_past_the_parallel_singularity
     let point = |to: Vec3| {
         let motion = MotionRequest {
             to_m: to,
-            ..request(51)
+            ..paper_request(51)
         };
         sweep::point(&robot, &robot, &motion, &CaseSpec::PAPER).status
     };
@@ -151,7 +147,7 @@ fn a_target_beyond_the_legs_is_unreachable_and_one_past_the_parallel_singularity
 #[test]
 fn from_home_the_map_has_the_robots_symmetry() {
     let robot = RobotParams::default();
-    let motion = request(101);
+    let motion = paper_request(101);
     let spec = |plane| MapSpec {
         plane,
         at_m: -0.04,
@@ -195,7 +191,7 @@ fn from_home_the_map_has_the_robots_symmetry() {
 #[test]
 fn a_3d_grid_is_the_stack_of_its_slices() {
     let robot = RobotParams::default();
-    let motion = request(51);
+    let motion = paper_request(51);
     let spec = MapSpec {
         plane: Plane::Xy,
         at_m: 0.0,
@@ -225,7 +221,7 @@ fn a_3d_grid_is_the_stack_of_its_slices() {
 #[test]
 fn the_streamed_csv_is_the_stored_one_byte_for_byte() {
     let robot = RobotParams::default();
-    let motion = request(301);
+    let motion = paper_request(301);
     let cases = [CaseSpec::PAPER[0], CaseSpec::PAPER[1]];
     let stored = Comparison::run(&robot, &motion, &cases).unwrap();
     let mut expected = Vec::new();
@@ -244,7 +240,7 @@ fn the_replayed_json_is_the_stored_one_byte_for_byte() {
     let mut robot = RobotParams::default();
     robot.masses.payload_kg = 0.3;
     let planner = RobotParams::default();
-    let motion = request(301);
+    let motion = paper_request(301);
     let cases = [CaseSpec::PAPER[0], CaseSpec::PAPER[1]];
     let stored = Comparison::run_planned(&robot, &planner, &motion, &cases, Keep::Samples).unwrap();
     let summary =

@@ -5,13 +5,21 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use orthoglide::physics::{RobotParams, Vec3};
+use orthoglide::physics::{MotionRequest, RobotParams, Vec3};
 
 pub const L: f64 = 0.31;
 pub const OFFSET: f64 = 0.1;
 pub const M1: f64 = 0.396;
 pub const M2: f64 = 0.248;
 pub const M3: f64 = 0.905;
+
+/// The paper's motion, sampled `samples` times.
+pub fn paper_request(samples: usize) -> MotionRequest {
+    MotionRequest {
+        samples,
+        ..MotionRequest::paper()
+    }
+}
 
 pub fn total_mass() -> f64 {
     3.0 * (M1 + M2) + M3
