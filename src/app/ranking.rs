@@ -133,6 +133,7 @@ impl CostLesson {
     /// "Of the profiles that lower the peak shaking force, COM line · trapezoidal asks the least
     /// of the actuators: its peak actuator power 11.2 % lower than case 1's, with the peak
     /// shaking force 23.6 % lower."
+    ///
     /// Where every such profile costs the actuators more, the sentence says so rather than
     /// call the least increase a saving.
     pub fn sentence(&self) -> String {
@@ -140,7 +141,7 @@ impl CostLesson {
         let (verb, change) = if power.abs() < 0.05 {
             (
                 "asks the least of the actuators",
-                format!("its {} as case 1's", wording::PEAK_ACTUATOR_POWER),
+                format!("its {} the same as case 1's", wording::PEAK_ACTUATOR_POWER),
             )
         } else if power > 0.0 {
             (
@@ -331,8 +332,9 @@ mod tests {
             ..costly
         };
         assert!(
-            even.sentence()
-                .contains("asks the least of the actuators: its peak actuator power as case 1's,"),
+            even.sentence().contains(
+                "the least of the actuators: its peak actuator power the same as case 1's,"
+            ),
             "{}",
             even.sentence()
         );
