@@ -314,6 +314,36 @@ fn a_payload_sweep_with_the_actuators_agrees_with_simulate_at_each_payload() {
         "{header}"
     );
     assert_eq!(text.lines().count(), 4);
+    // The PNG: one chart per figure, so the baseline's blue line crosses the figure's middle
+    // column once per chart: twice (force, moment), three times with the actuators' power.
+    let blue_crossings = |extra: &[&str]| {
+        let png = dir.join("sweep.png");
+        let status = orthoglide(
+            &[
+                &args[..],
+                &["--format", "png", "--out", png.to_str().unwrap()],
+                extra,
+            ]
+            .concat(),
+        );
+        assert!(
+            status.status.success(),
+            "{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+        let image = image::open(&png).unwrap().to_rgba8();
+        let x = image.width() / 2;
+        // The baseline's blue, #1F4E9C, as drawn (antialiased edges left out).
+        let blue = |y: u32| {
+            let [r, g, b, _] = image.get_pixel(x, y).0;
+            r < 0x50 && (0x30..0x70).contains(&g) && b > 0x80
+        };
+        (1..image.height())
+            .filter(|&y| blue(y) && !blue(y - 1))
+            .count()
+    };
+    assert_eq!(blue_crossings(&[]), 2);
+    assert_eq!(blue_crossings(&["--actuators"]), 3);
 }
 
 #[test]
