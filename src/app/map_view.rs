@@ -221,7 +221,9 @@ impl OrthoglideApp {
             self.settings.params.masses.payload_kg,
             self.view.map.planned_payload_kg,
         );
-        if self.view.map.varied == Varied::Payload && (carried_kg - planned_kg).abs() >= 0.005 {
+        if self.view.map.varied == Varied::Payload
+            && super::sweep_panels::plans_differ(carried_kg, planned_kg)
+        {
             ui.label(format!(
                 "These figures are of a plan made for the payload carried, {} kg; the panel \
                  below plans for {} kg.",

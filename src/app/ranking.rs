@@ -3,7 +3,7 @@
 use super::settings::Settings;
 use crate::physics::summary::reduction_percent;
 use crate::physics::{CaseResult, CaseSpec, CaseSummary, PlanningMode, Profile};
-use crate::ui::wording;
+use crate::ui::wording::{self, Way};
 
 /// One row of the ranking.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,29 +137,21 @@ impl CostLesson {
     /// Where every such profile costs the actuators more, the sentence says so rather than
     /// call the least increase a saving.
     pub fn sentence(&self) -> String {
-        let power = self.power_percent;
-        let (verb, change) = if power.abs() < 0.05 {
-            (
+        let power = wording::PEAK_ACTUATOR_POWER;
+        // The headline's rule for which way a change goes, and when it is none.
+        let (verb, change) = match Way::of(self.power_percent) {
+            Way::Unchanged => (
                 "asks the least of the actuators",
-                format!("its {} the same as case 1's", wording::PEAK_ACTUATOR_POWER),
-            )
-        } else if power > 0.0 {
-            (
+                format!("its {power} the same as case 1's"),
+            ),
+            Way::Up(lower) => (
                 "asks the least of the actuators",
-                format!(
-                    "its {} {power:.1} % lower than case 1's",
-                    wording::PEAK_ACTUATOR_POWER
-                ),
-            )
-        } else {
-            (
+                format!("its {power} {lower:.1} % lower than case 1's"),
+            ),
+            Way::Down(higher) => (
                 "costs the actuators least, and still more than case 1",
-                format!(
-                    "its {} {:.1} % higher than case 1's",
-                    wording::PEAK_ACTUATOR_POWER,
-                    -power
-                ),
-            )
+                format!("its {power} {higher:.1} % higher than case 1's"),
+            ),
         };
         format!(
             "Of the profiles that lower the {}, {} {verb}: {change}, with the {}.",
@@ -185,9 +177,8 @@ pub fn cost_lesson(rows: &[RankRow], baseline: &CaseSummary) -> Option<CostLesso
                 )?,
             })
         })
-        // Lower by more than the headline's "unchanged" (0.05 %): the baseline itself is no
-        // answer.
-        .filter(|lesson| lesson.force_percent >= 0.05)
+        // Lower by more than the headline calls unchanged: the baseline itself is no answer.
+        .filter(|lesson| matches!(Way::of(lesson.force_percent), Way::Up(_)))
         .max_by(|a, b| a.power_percent.total_cmp(&b.power_percent))
 }
 

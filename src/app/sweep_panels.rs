@@ -173,7 +173,7 @@ impl OrthoglideApp {
             ui.label("the plan for that payload does not solve on this motion");
             return;
         };
-        if (self.settings.params.masses.payload_kg - planned_kg).abs() < 0.005 {
+        if !plans_differ(self.settings.params.masses.payload_kg, planned_kg) {
             // Equal payloads: the plan knows the robot, nothing is lost, and the figures
             // below ("strays 0.00 mm") would only say so in numbers.
             ui.label(
@@ -275,6 +275,12 @@ impl OrthoglideApp {
             });
         }
     }
+}
+
+/// Whether a plan made for `planned_kg` is another than one for the `carried_kg`: apart by half
+/// the panel's last shown digit (0.01 kg), so that a drag's float noise counts as the same.
+pub(super) fn plans_differ(carried_kg: f64, planned_kg: f64) -> bool {
+    (carried_kg - planned_kg).abs() >= 0.005
 }
 
 /// What was computed for some inputs (None where it failed), kept until they change.
