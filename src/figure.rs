@@ -106,13 +106,12 @@ impl Figures {
         let view = canvas.create_view(&Default::default());
         self.paint_egui(&view, size_px, None, |ui| {
             let rect = ui.max_rect();
-            overlay::paint_labels(ui.painter(), rect, scene, camera, 15.0);
-            axes::paint_axes(ui.painter(), rect, camera, 15.0, scene.background);
-            egui::Area::new(egui::Id::unique("legend"))
+            let axes = axes::paint_axes(ui.painter(), rect, camera, 15.0, scene.background);
+            let legend = egui::Area::new(egui::Id::unique("legend"))
                 .fade_in(false)
                 .fixed_pos(rect.min + egui::vec2(14.0, 14.0))
                 .show(ui.ctx(), |ui| overlay::legend(ui, scene, 14.0));
-            egui::Area::new(egui::Id::unique("caption"))
+            let caption = egui::Area::new(egui::Id::unique("caption"))
                 .fade_in(false)
                 .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(14.0, -12.0))
                 .show(ui.ctx(), |ui| {
@@ -124,6 +123,9 @@ impl Figures {
                         );
                     }
                 });
+            // The labels last, clear of what is drawn over the picture.
+            let covered = [axes, legend.response.rect, caption.response.rect];
+            overlay::paint_labels(ui.painter(), rect, scene, camera, 15.0, &covered);
         })?;
         self.read(&canvas)
     }

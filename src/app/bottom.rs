@@ -39,6 +39,9 @@ fn headline_pt(narrow: bool, width_pt: f32) -> f32 {
     }
 }
 
+/// The room a phone's charts keep for their scroll handle, in points.
+const NARROW_CHARTS_SCROLL_ROOM_PT: f32 = 6.0;
+
 /// Room above a phone's charts, in points: the top tick's label stands half above its plot, and
 /// the charts' scroll area cut it in half.
 const NARROW_CHART_TOP_ROOM_PT: f32 = 6.0;
@@ -215,7 +218,7 @@ impl OrthoglideApp {
         // the window, not the panel: a panel sized by charts sized by the panel would feed back
         // on itself.
         let width = if narrow {
-            ui.available_width()
+            ui.available_width() - NARROW_CHARTS_SCROLL_ROOM_PT
         } else {
             ui.available_width() / kinds.len() as f32 - 8.0
         };
@@ -258,15 +261,21 @@ impl OrthoglideApp {
             chart.scrubbed_s
         };
         let area = if narrow {
-            egui::ScrollArea::vertical()
-                .max_height(shown_below_pt.max(height))
-                .show(ui, |ui| {
-                    ui.add_space(NARROW_CHART_TOP_ROOM_PT);
-                    for kind in kinds {
-                        scrubbed = show(ui, kind).or(scrubbed);
-                    }
-                })
-                .inner_rect
+            ui.scope(|ui| {
+                // Room for the handle beside the charts: at rest in sight on a touch screen, it
+                // stood over the plots' right edge.
+                ui.spacing_mut().scroll.floating_allocated_width = NARROW_CHARTS_SCROLL_ROOM_PT;
+                egui::ScrollArea::vertical()
+                    .max_height(shown_below_pt.max(height))
+                    .show(ui, |ui| {
+                        ui.add_space(NARROW_CHART_TOP_ROOM_PT);
+                        for kind in kinds {
+                            scrubbed = show(ui, kind).or(scrubbed);
+                        }
+                    })
+                    .inner_rect
+            })
+            .inner
         } else {
             ui.horizontal(|ui| {
                 for kind in kinds {

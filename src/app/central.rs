@@ -246,7 +246,8 @@ impl OrthoglideApp {
         };
         self.screen.report.viewport_px = Some(css_rect(rect, zoom));
         self.screen.report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
-        self.view_overlays(ui, rect, &legend);
+        let covered = self.view_overlays(ui, rect, &legend);
+        output.paint_labels(ui, &self.view.camera, &covered);
         if let Some((axis, coordinate)) = output.proposed_coordinate_m {
             // The hint has taught what it says: it would only cover the view from now on.
             self.screen.show_hint = false;
@@ -276,28 +277,41 @@ impl OrthoglideApp {
     }
 
     /// The dismissable hint at the top left, the axes at the top right and the legend at the
-    /// bottom left of the view.
-    fn view_overlays(&mut self, ui: &mut egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
+    /// bottom left of the view; returns what they cover, for the labels to keep clear of.
+    fn view_overlays(
+        &mut self,
+        ui: &mut egui::Ui,
+        rect: egui::Rect,
+        scene: &scene::Scene,
+    ) -> Vec<egui::Rect> {
         let ctx = ui.ctx().clone();
         let presenting = self.screen.layout == Layout::Presentation;
         let hinting = self.screen.show_hint && !presenting;
+        let mut covered = Vec::new();
         // On a phone the hint spans the view's width, and the axes would stick out beside it.
         if !(hinting && self.screen.layout == Layout::Narrow) {
             let camera = &self.view.camera;
-            axes::paint_axes(&ui.painter_at(rect), rect, camera, 14.0, scene.background);
+            let painter = ui.painter_at(rect);
+            covered.push(axes::paint_axes(
+                &painter,
+                rect,
+                camera,
+                14.0,
+                scene.background,
+            ));
         }
-        self.first_look_hint(&ctx, rect, hinting);
+        covered.extend(self.first_look_hint(&ctx, rect, hinting));
         // On a projector a short key says which robot is which, in the view's top left corner:
         // the camera frames the robot in the middle, and a strip along the bottom covered its
         // base. On a phone the full legend would cover the robot: the short key waits behind a
         // button, as nothing else on a phone says which robot is which case.
-        match self.screen.layout {
-            Layout::Narrow => self.narrow_key(&ctx, rect, scene),
+        let key = match self.screen.layout {
+            Layout::Narrow => Some(self.narrow_key(&ctx, rect, scene)),
             // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
-            Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => {}
-            Layout::Presentation => self.presentation_key(ui, rect, scene),
+            Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => None,
+            Layout::Presentation => Some(self.presentation_key(ui, rect, scene)),
             // The parameters panel shows it.
-            Layout::Wide if self.screen.key_in_panel => {}
+            Layout::Wide if self.screen.key_in_panel => None,
             Layout::Wide => {
                 // Open by default where the view is tall enough to keep the robot clear of it.
                 let open = self
@@ -311,17 +325,26 @@ impl OrthoglideApp {
                     hover: "Show or hide what the colours, beads and tube are",
                     small: true,
                 };
-                let toggled = button.show(&ctx, open, |ui| overlay::legend(ui, scene, 11.0));
+                let (toggled, shown) =
+                    button.show(&ctx, open, |ui| overlay::legend(ui, scene, 11.0));
                 if toggled {
                     self.screen.legend_open = Some(!open);
                 }
+                Some(shown)
             }
-        }
+        };
+        covered.extend(key);
+        covered
     }
 
     /// The projector's short key in the view's top left corner: one line per thing where that
     /// clears the robot, each name under its label and wrapped short of it otherwise.
-    fn presentation_key(&self, ui: &egui::Ui, rect: egui::Rect, scene: &scene::Scene) {
+    fn presentation_key(
+        &self,
+        ui: &egui::Ui,
+        rect: egui::Rect,
+        scene: &scene::Scene,
+    ) -> egui::Rect {
         let painter = ui.painter_at(rect);
         let corner = rect.left_top() + Vec2::splat(6.0);
         // Wrapped short of the robot where one line per thing would cover it: the
@@ -357,5 +380,6 @@ impl OrthoglideApp {
         let plate = egui::Rect::from_min_size(corner, galley.size()).expand(3.0);
         painter.rect_filled(plate, 4.0, egui::Color32::from_white_alpha(220));
         painter.galley(corner, galley, egui::Color32::PLACEHOLDER);
+        plate
     }
 }

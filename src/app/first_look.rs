@@ -22,12 +22,18 @@ const TOUCH_HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{2
     target. Drag elsewhere to orbit, two fingers to pan, pinch to zoom.";
 
 impl OrthoglideApp {
-    /// The hint at the view's top left while `hinting`; on a phone, where it spans the view's
-    /// width, how far down it reaches, for the camera to frame the robot under it.
-    pub(super) fn first_look_hint(&mut self, ctx: &egui::Context, rect: egui::Rect, hinting: bool) {
+    /// The hint at the view's top left while `hinting`, and what it covers; on a phone, where it
+    /// spans the view's width, how far down it reaches, for the camera to frame the robot under
+    /// it.
+    pub(super) fn first_look_hint(
+        &mut self,
+        ctx: &egui::Context,
+        rect: egui::Rect,
+        hinting: bool,
+    ) -> Option<egui::Rect> {
         self.screen.hint_cover_pt = 0.0;
         if !hinting {
-            return;
+            return None;
         }
         let shown = egui::Area::new(egui::Id::unique("first look hint"))
             .fixed_pos(rect.left_top() + Vec2::splat(8.0))
@@ -75,5 +81,7 @@ impl OrthoglideApp {
         if self.screen.layout == Layout::Narrow && self.screen.show_hint {
             self.screen.hint_cover_pt = shown.response.rect.bottom() - rect.top() + 4.0;
         }
+        // Dismissed this frame, it covers nothing.
+        self.screen.show_hint.then_some(shown.response.rect)
     }
 }

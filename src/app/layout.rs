@@ -26,12 +26,12 @@ pub(super) const NARROW_BELOW_CSS_PX: f32 = CONTROLS_MIN_PT + CENTRAL_MIN_PT;
 /// view: a phone on its side. At 932x430 the wide layout left the view a 120 px strip.
 pub(super) const SHORT_BELOW_CSS_PX: f32 = 520.0;
 
-/// The least height of a control on a phone on its side, in points, from 416 px of height up
-/// (less below, where the charts beside the view would be left too short).
 /// How visible a scroll handle is at rest on a touch screen's layout (egui's floating bars
 /// show only under a hovering pointer).
 const NARROW_DORMANT_SCROLL_OPACITY: f32 = 0.6;
 
+/// The least height of a control on a phone on its side, in points, from 416 px of height up
+/// (less below, where the charts beside the view would be left too short).
 const PHONE_ON_ITS_SIDE_CONTROL_PT: f32 = 32.0;
 
 /// A window (a projector's, a phone's on its side) at least this much wider than tall gets its

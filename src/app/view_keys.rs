@@ -66,13 +66,12 @@ impl OrthoglideApp {
                 palette::TEXT,
             ),
         }
-        // A payload the audience is told about has its block under the platform; on one line
-        // even in a stacked key, which a second line pushed over the "workspace" label.
+        // A payload the audience is told about has its block under the platform.
         let payload_kg = self.settings.params.masses.payload_kg;
         if payload_kg > 0.0 {
             add(
                 &format!(
-                    "\ndark block: {} kg payload",
+                    "\ndark block:{gap}{} kg payload",
                     crate::units::three_figures(payload_kg)
                 ),
                 palette::TEXT,
@@ -82,7 +81,13 @@ impl OrthoglideApp {
     }
 
     /// A phone's key: a button at the view's bottom left that opens the short key above it.
-    pub(super) fn narrow_key(&mut self, ctx: &egui::Context, rect: egui::Rect, scene: &Scene) {
+    /// Returns what the button and the key cover.
+    pub(super) fn narrow_key(
+        &mut self,
+        ctx: &egui::Context,
+        rect: egui::Rect,
+        scene: &Scene,
+    ) -> egui::Rect {
         let open = self.screen.legend_open.unwrap_or(false);
         let button = FoldingKey {
             id: "phone key",
@@ -92,7 +97,7 @@ impl OrthoglideApp {
             // A finger's button, as the phone's other controls.
             small: false,
         };
-        let toggled = button.show(ctx, open, |ui| {
+        let (toggled, shown) = button.show(ctx, open, |ui| {
             let key = self.short_key(scene, NARROW_KEY_PT, false);
             egui::Frame::new()
                 .fill(egui::Color32::from_white_alpha(220))
@@ -107,6 +112,7 @@ impl OrthoglideApp {
         if toggled {
             self.screen.legend_open = Some(!open);
         }
+        shown
     }
 }
 
@@ -121,14 +127,15 @@ pub(super) struct FoldingKey {
 }
 
 impl FoldingKey {
-    /// Draws the button, and `key` above it when `open`; whether the button was pressed.
+    /// Draws the button, and `key` above it when `open`; whether the button was pressed, and
+    /// what the two cover.
     pub(super) fn show(
         self,
         ctx: &egui::Context,
         open: bool,
         key: impl FnOnce(&mut egui::Ui),
-    ) -> bool {
-        egui::Area::new(egui::Id::unique(self.id))
+    ) -> (bool, egui::Rect) {
+        let shown = egui::Area::new(egui::Id::unique(self.id))
             .pivot(Align2::LEFT_BOTTOM)
             .fixed_pos(self.corner)
             .order(egui::Order::Middle)
@@ -140,7 +147,7 @@ impl FoldingKey {
                 let button = egui::Button::new(label);
                 let button = if self.small { button.small() } else { button };
                 ui.add(button).on_hover_text(self.hover).clicked()
-            })
-            .inner
+            });
+        (shown.inner, shown.response.rect)
     }
 }

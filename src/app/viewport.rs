@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use egui::{Pos2, Rect, Sense, Vec2};
+use egui::{Galley, Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 
 use super::handles::{
@@ -186,6 +186,11 @@ pub(super) struct ViewportOutput {
     pub handle_origin_pt: Option<[f32; 2]>,
     pub handle_tips_pt: [Option<[f32; 2]>; 3],
     pub rect: Option<Rect>,
+    /// The scene as drawn, the handles in it, for its labels: they go on once the plates over
+    /// the view are drawn, clear of them.
+    pub scene: Option<Arc<Scene>>,
+    /// The refusal beside the handles: its plate and its words.
+    pub refusal: Option<(Rect, Arc<Galley>)>,
 }
 
 impl Viewport {
@@ -254,9 +259,9 @@ impl Viewport {
         let frame_nr = ui.ctx().cumulative_frame_nr();
         let first_frame_nr = *self.first_frame_nr.get_or_insert(frame_nr);
         let make_spare = frame_nr > first_frame_nr && self.quality == FULL && self.drag.is_none();
-        paint(ui, rect, scene, camera, self.quality, make_spare);
+        output.scene = Some(paint(ui, rect, scene, camera, self.quality, make_spare));
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
-            paint_refusal_beside(ui, rect, origin, text);
+            output.refusal = Some(refusal_beside(ui, rect, origin, text));
         }
         output
     }
@@ -357,9 +362,10 @@ fn zoom_and_pan(ui: &egui::Ui, camera: &mut OrbitCamera, rect: Rect) {
 }
 
 /// The refusal next to the target handles, on a plate so it reads over the scene.
-fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
-    let painter = ui.painter_at(rect);
-    let galley = painter.layout(
+/// The refusal's words laid out right of and below the handles' `origin`, inside the view, and
+/// the plate under them.
+fn refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) -> (Rect, Arc<Galley>) {
+    let galley = ui.painter().layout(
         text.to_string(),
         egui::FontId::proportional(15.0),
         crate::ui::colour32(palette::REFUSED),
@@ -370,16 +376,33 @@ fn paint_refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) {
     let mut corner = origin + Vec2::new(18.0, 18.0);
     corner.x = corner.x.min(rect.right() - size.x).max(rect.left());
     corner.y = corner.y.min(rect.bottom() - size.y).max(rect.top());
-    let plate = Rect::from_min_size(corner, size);
-    painter.rect_filled(plate, 6.0, egui::Color32::from_white_alpha(235));
-    painter.galley(
-        plate.min + Vec2::splat(6.0),
-        galley,
-        egui::Color32::PLACEHOLDER,
-    );
+    (Rect::from_min_size(corner, size), galley)
 }
 
-/// Hands the scene to the renderer through a paint callback, then labels it.
+impl ViewportOutput {
+    /// The scene's labels, clear of `covered` (the plates drawn over the view this frame) and of
+    /// the refusal, then the refusal over all: the words that say why the drag stopped are not
+    /// to be hidden by a label.
+    pub(super) fn paint_labels(&self, ui: &egui::Ui, camera: &OrbitCamera, covered: &[Rect]) {
+        let (Some(rect), Some(scene)) = (self.rect, &self.scene) else {
+            return;
+        };
+        let painter = ui.painter_at(rect);
+        let mut covered = covered.to_vec();
+        covered.extend(self.refusal.as_ref().map(|(plate, _)| *plate));
+        overlay::paint_labels(&painter, rect, scene, camera, 14.0, &covered);
+        if let Some((plate, galley)) = &self.refusal {
+            painter.rect_filled(*plate, 6.0, egui::Color32::from_white_alpha(235));
+            painter.galley(
+                plate.min + Vec2::splat(6.0),
+                galley.clone(),
+                egui::Color32::PLACEHOLDER,
+            );
+        }
+    }
+}
+
+/// Hands the scene to the renderer through a paint callback; returns it, to be labelled.
 fn paint(
     ui: &egui::Ui,
     rect: Rect,
@@ -387,7 +410,7 @@ fn paint(
     camera: &OrbitCamera,
     quality: Quality,
     make_spare: bool,
-) {
+) -> Arc<Scene> {
     // The compositor stretches the texture over the view, so a lower scale only softens it.
     let pixels_per_point = ui.ctx().pixels_per_point() * quality.render_scale;
     let size_px = [
@@ -405,5 +428,5 @@ fn paint(
             make_spare,
         },
     ));
-    overlay::paint_labels(&ui.painter_at(rect), rect, &scene, camera, 14.0);
+    scene
 }

@@ -20,13 +20,14 @@ pub fn screen_axes(camera: &OrbitCamera) -> [(Vec2, f32); 3] {
 
 /// Draws the gizmo in `rect`'s top-right corner, its labels at `font_size`: the camera looks
 /// down on the robot, so above it and right of the vertical rail is the emptiest part of a view.
+/// Returns the square it covers, its letters included.
 pub fn paint_axes(
     painter: &egui::Painter,
     rect: Rect,
     camera: &OrbitCamera,
     font_size: f32,
     background: Colour,
-) {
+) -> Rect {
     // Smaller in a small view, where a corner is part of the robot's picture.
     let length_pt = (2.2 * font_size).min(0.1 * rect.width().min(rect.height()));
     // Room for a label beyond an axis pointing straight up or sideways: 0.8 font sizes to its
@@ -74,6 +75,7 @@ pub fn paint_axes(
             colour32(texts[axis]),
         );
     }
+    Rect::from_center_size(centre, Vec2::splat(2.0 * margin))
 }
 
 #[cfg(test)]

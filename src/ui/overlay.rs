@@ -10,12 +10,16 @@ use crate::scene::{Label, LegendEntry, OrbitCamera, Scene, Swatch, palette};
 /// motion's labels go first, each at its anchor or, where that is taken, just above, below, right
 /// or left of it (at the anchor if all are taken: a motion label is never dropped); the frame's
 /// labels (axis letters, region names) follow, only where one of those places is free.
+/// `covered` are the plates drawn over the view (a hint, a key, the axes): no place under one is
+/// free, so a frame label is not hidden under a plate, nor cut at its edge, where a place beside
+/// it would have shown it whole.
 pub fn paint_labels(
     painter: &egui::Painter,
     rect: Rect,
     scene: &Scene,
     camera: &OrbitCamera,
     font_size: f32,
+    covered: &[Rect],
 ) {
     let font = FontId::proportional(font_size);
     let shown: Vec<(&Label, Pos2, std::sync::Arc<egui::Galley>)> = scene
@@ -31,7 +35,8 @@ pub fn paint_labels(
             })
         })
         .collect();
-    let keep_clear = screen_discs(rect, camera, &scene.label_keep_clear);
+    let mut keep_clear = screen_discs(rect, camera, &scene.label_keep_clear);
+    keep_clear.extend_from_slice(covered);
     let spots = place_labels(
         &shown
             .iter()
@@ -291,6 +296,60 @@ mod tests {
             "{disc:?}"
         );
         assert!((disc.center() - rect.center()).length() < 0.01, "{disc:?}");
+    }
+
+    #[test]
+    fn a_frame_label_under_a_plate_stands_beside_it_and_a_motion_label_keeps_its_anchor() {
+        let camera = OrbitCamera::default();
+        let view = Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0));
+        // Both at the point the camera looks at, the view's middle.
+        let label = |text: &str, context| Label {
+            anchor: camera.target,
+            text: text.into(),
+            colour: palette::TEXT,
+            context,
+        };
+        let scene = Scene {
+            labels: vec![label("workspace", true)],
+            ..Scene::default()
+        };
+        // A plate over the view's middle, reaching a few points past it on the right.
+        let plate = Rect::from_min_max(Pos2::new(200.0, 250.0), Pos2::new(405.0, 350.0));
+        let spots = |scene: &Scene, covered: &[Rect]| {
+            let covered = covered.to_vec();
+            let scene = scene.clone();
+            crate::ui::test_paint::painted_words(view.size(), 1, move |ui| {
+                paint_labels(ui.painter(), view, &scene, &camera, 14.0, &covered);
+            })
+        };
+        // With nothing over the view, on its anchor: over the plate's place.
+        let bare = spots(&scene, &[]);
+        assert!(
+            bare.iter().all(|word| word.rect.intersects(plate)),
+            "{bare:?}"
+        );
+        // Under the plate it moves to the one free place, right of it, whole.
+        let moved = spots(&scene, &[plate]);
+        assert!(!moved.is_empty(), "a free place was right of the plate");
+        for word in &moved {
+            assert!(!word.rect.intersects(plate), "{word:?} under {plate:?}");
+            assert!(word.rect.left() > plate.right() - 1.0, "{word:?}");
+        }
+        // Where every place around it is under the plate, a frame label is left out, and a
+        // motion label stays on its anchor.
+        let wide = view.shrink(50.0);
+        assert!(spots(&scene, &[wide]).is_empty());
+        let motion = Scene {
+            labels: vec![label("end", false)],
+            ..Scene::default()
+        };
+        let kept = spots(&motion, &[wide]);
+        assert!(!kept.is_empty());
+        assert!(
+            kept.iter()
+                .all(|word| (word.rect.center() - view.center()).length() < 3.0),
+            "{kept:?}"
+        );
     }
 
     #[test]

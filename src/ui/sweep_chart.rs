@@ -102,6 +102,22 @@ pub struct SweepChartResponse {
     pub plot_rect: egui::Rect,
 }
 
+/// The value axis's bounds for `values` (in %) and the step they are multiples of: 5 % where
+/// the values span up to 10 %, so that curves that change by a few points over the sweep do not
+/// look a fall on a span of their own; 10 % beyond, where 5 % steps would be more labels than a
+/// short chart has room for, and egui's ticks skipped the lowest (power 5.1 to 16.0 % higher
+/// over the durations read on an axis of 10 and 20 alone, from 5 % up).
+fn bounds_percent(values: impl Iterator<Item = f64> + Clone) -> (f64, f64, f64) {
+    let least = values.clone().fold(f64::INFINITY, f64::min);
+    let most = values.fold(f64::NEG_INFINITY, f64::max);
+    let step = if most - least > 10.0 { 10.0 } else { 5.0 };
+    (
+        step * (least / step).floor(),
+        step * (most / step).ceil(),
+        step,
+    )
+}
+
 /// The chart of `quantity`, `height_pt` tall, in case 2's colour, a dark line at the marked
 /// value; fixed bounds, as a live demo's charts keep.
 pub fn show(
@@ -124,18 +140,14 @@ pub fn show(
                 .collect()
         })
         .collect();
-    // Bounds on multiples of 5 %: a short chart has room for three labels, and curves that
-    // change by a few points over the sweep would have looked a fall on a span of their own.
-    let solved = || values.iter().flatten().flatten().copied();
-    let low = 5.0 * (solved().fold(f64::INFINITY, f64::min) / 5.0).floor();
-    let high = 5.0 * (solved().fold(f64::NEG_INFINITY, f64::max) / 5.0).ceil();
+    let (low, high, step) = bounds_percent(values.iter().flatten().flatten().copied());
     let plot = with_value_ticks(
         Plot::new(chart.id).height(height_pt),
         (chart.x_label, None),
         (axis_label.to_string(), DisplayUnit::base("%")),
     );
     let plot = if low.is_finite() && high.is_finite() {
-        plot.include_y(low.min(high - 5.0)).include_y(high)
+        plot.include_y(low.min(high - step)).include_y(high)
     } else {
         plot
     };
@@ -220,6 +232,23 @@ pub(crate) mod tests {
             ]
         );
         assert!(solved_runs(&xs, &[None; 5]).is_empty());
+    }
+
+    #[test]
+    fn the_value_axis_ends_on_the_step_below_and_above_the_values() {
+        // The payload's force reductions: a few points apart, on 5 % steps.
+        assert_eq!(
+            bounds_percent([29.2, 31.3, 32.1].into_iter()),
+            (25.0, 35.0, 5.0)
+        );
+        // The durations' power increases, 5.1 to 16.0 %: on 10 % steps from 0, so that a tick
+        // stands below the curve's low end.
+        assert_eq!(
+            bounds_percent([16.0, 9.0, 5.1].into_iter()),
+            (0.0, 20.0, 10.0)
+        );
+        // A power that falls: the same rule on the other side of zero.
+        assert_eq!(bounds_percent([-11.2, -3.0].into_iter()), (-15.0, 0.0, 5.0));
     }
 
     #[test]

@@ -28,3 +28,65 @@ fn a_laptops_hint_leaves_the_robots_upright_slider_in_sight() {
         );
     }
 }
+
+/// Every text egui painted in the harness's last frame that reads `word`, as rectangles.
+fn painted(
+    harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>,
+    word: &str,
+) -> Vec<egui::Rect> {
+    harness
+        .output()
+        .shapes
+        .iter()
+        .filter_map(|clipped| match &clipped.shape {
+            egui::Shape::Text(text) if text.galley.text() == word => {
+                Some(egui::Rect::from_min_size(text.pos, text.galley.size()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn the_views_labels_stand_clear_of_the_hint_and_the_axes() {
+    // On the Map tab at 1280 x 800 the view is short, and "workspace" stood at the hint's right
+    // edge, cut to "kspace": it was placed before the hint was drawn over it.
+    let sink = SummarySink::default();
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), Some(sink.clone()));
+    harness.run_steps(6);
+    let text = harness.get_by_label_contains("Drag the red").rect();
+    let button = harness.get_by_label("Got it").rect();
+    // The popup's frame reaches a little past its words and its button.
+    let hint = text.union(button).expand(4.0);
+    let [x, y, w, h] = rect(&summary(&sink)["viewport_px"]);
+    let view = egui::Rect::from_min_size(
+        egui::pos2(x as f32, y as f32),
+        egui::vec2(w as f32, h as f32),
+    );
+    // The axes' letters stand in the view's top right corner, within 50 pt of its edges.
+    let axes_corner = egui::Rect::from_min_max(
+        egui::pos2(view.right() - 50.0, view.top()),
+        egui::pos2(view.right(), view.top() + 50.0),
+    );
+    // Drawn at all (five times: four times in a halo, once in its colour).
+    assert!(
+        !painted(&harness, "workspace").is_empty(),
+        "the workspace is named"
+    );
+    for label in ["workspace", "start", "end", "COM"] {
+        for spot in painted(&harness, label) {
+            assert!(
+                view.contains_rect(spot),
+                "{label} at {spot:?} lies in the view"
+            );
+            assert!(
+                !spot.intersects(hint),
+                "{label} at {spot:?} under the hint {hint:?}"
+            );
+            assert!(
+                !spot.intersects(axes_corner),
+                "{label} at {spot:?} on the axes"
+            );
+        }
+    }
+}
