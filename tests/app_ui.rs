@@ -51,6 +51,34 @@ fn summary(sink: &SummarySink) -> serde_json::Value {
     serde_json::from_str(&sink.borrow()).expect("the summary is JSON")
 }
 
+/// Where egui painted each text that reads `word` in the harness's last frame (a halo's copies
+/// each on its own).
+fn painted(harness: &Harness<'static, OrthoglideApp>, word: &str) -> Vec<egui::Rect> {
+    painted_where(harness, |text| text == word)
+}
+
+/// Where egui painted each text that holds `part` in the harness's last frame.
+fn painted_containing(harness: &Harness<'static, OrthoglideApp>, part: &str) -> Vec<egui::Rect> {
+    painted_where(harness, |text| text.contains(part))
+}
+
+fn painted_where(
+    harness: &Harness<'static, OrthoglideApp>,
+    wanted: impl Fn(&str) -> bool,
+) -> Vec<egui::Rect> {
+    harness
+        .output()
+        .shapes
+        .iter()
+        .filter_map(|clipped| match &clipped.shape {
+            egui::Shape::Text(text) if wanted(text.galley.text()) => {
+                Some(egui::Rect::from_min_size(text.pos, text.galley.size()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
 fn rect(value: &serde_json::Value) -> [f64; 4] {
     let a = value.as_array().expect("a rectangle");
     std::array::from_fn(|i| a[i].as_f64().unwrap())

@@ -287,20 +287,10 @@ impl OrthoglideApp {
         let ctx = ui.ctx().clone();
         let presenting = self.screen.layout == Layout::Presentation;
         let hinting = self.screen.show_hint && !presenting;
-        let mut covered = Vec::new();
-        // On a phone the hint spans the view's width, and the axes would stick out beside it.
-        if !(hinting && self.screen.layout == Layout::Narrow) {
-            let camera = &self.view.camera;
-            let painter = ui.painter_at(rect);
-            covered.push(axes::paint_axes(
-                &painter,
-                rect,
-                camera,
-                14.0,
-                scene.background,
-            ));
-        }
-        covered.extend(self.first_look_hint(&ctx, rect, hinting));
+        let mut covered: Vec<egui::Rect> = self
+            .first_look_hint(&ctx, rect, hinting)
+            .into_iter()
+            .collect();
         // On a projector a short key says which robot is which, in the view's top left corner:
         // the camera frames the robot in the middle, and a strip along the bottom covered its
         // base. On a phone the full legend would cover the robot: the short key waits behind a
@@ -334,6 +324,24 @@ impl OrthoglideApp {
             }
         };
         covered.extend(key);
+        // The axes last, where nothing else stands: a phone's hint spans its view's width, and
+        // a small projector window's key reached the top right corner, its plate over "+x".
+        let axes_font_pt = 14.0;
+        if !covered
+            .iter()
+            .any(|plate| plate.intersects(axes::axes_square(rect, axes_font_pt)))
+        {
+            let painter = ui.painter_at(rect);
+            let camera = &self.view.camera;
+            let background = scene.background;
+            covered.push(axes::paint_axes(
+                &painter,
+                rect,
+                camera,
+                axes_font_pt,
+                background,
+            ));
+        }
         covered
     }
 

@@ -18,9 +18,26 @@ pub fn screen_axes(camera: &OrbitCamera) -> [(Vec2, f32); 3] {
     })
 }
 
-/// Draws the gizmo in `rect`'s top-right corner, its labels at `font_size`: the camera looks
-/// down on the robot, so above it and right of the vertical rail is the emptiest part of a view.
-/// Returns the square it covers, its letters included.
+/// The length of the gizmo's axes in `rect`, labelled at `font_size`: smaller in a small view,
+/// where a corner is part of the robot's picture.
+fn axis_length_pt(rect: Rect, font_size: f32) -> f32 {
+    (2.2 * font_size).min(0.1 * rect.width().min(rect.height()))
+}
+
+/// The square the gizmo takes in `rect`'s top-right corner, its letters included.
+pub fn axes_square(rect: Rect, font_size: f32) -> Rect {
+    // Room for a label beyond an axis pointing straight up or sideways: 0.8 font sizes to its
+    // centre, half its height or width (about 0.7) beyond, and a little air.
+    let margin = axis_length_pt(rect, font_size) + 1.7 * font_size;
+    Rect::from_min_max(
+        Pos2::new(rect.right() - 2.0 * margin, rect.top()),
+        Pos2::new(rect.right(), rect.top() + 2.0 * margin),
+    )
+}
+
+/// Draws the gizmo in `rect`'s top-right corner (`axes_square`), its labels at `font_size`: the
+/// camera looks down on the robot, so above it and right of the vertical rail is the emptiest
+/// part of a view. Returns the square it covers.
 pub fn paint_axes(
     painter: &egui::Painter,
     rect: Rect,
@@ -28,12 +45,9 @@ pub fn paint_axes(
     font_size: f32,
     background: Colour,
 ) -> Rect {
-    // Smaller in a small view, where a corner is part of the robot's picture.
-    let length_pt = (2.2 * font_size).min(0.1 * rect.width().min(rect.height()));
-    // Room for a label beyond an axis pointing straight up or sideways: 0.8 font sizes to its
-    // centre, half its height or width (about 0.7) beyond, and a little air.
-    let margin = length_pt + 1.7 * font_size;
-    let centre = Pos2::new(rect.right() - margin, rect.top() + margin);
+    let length_pt = axis_length_pt(rect, font_size);
+    let square = axes_square(rect, font_size);
+    let centre = square.center();
     let named = [
         (palette::AXIS_X, "+x"),
         (palette::AXIS_Y, "+y"),
@@ -75,7 +89,7 @@ pub fn paint_axes(
             colour32(texts[axis]),
         );
     }
-    Rect::from_center_size(centre, Vec2::splat(2.0 * margin))
+    square
 }
 
 #[cfg(test)]

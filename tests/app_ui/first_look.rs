@@ -3,7 +3,7 @@
 use egui_kittest::kittest::Queryable;
 use orthoglide::app::SummarySink;
 
-use super::{rect, sized_harness, summary};
+use super::{painted, rect, sized_harness, summary};
 
 #[test]
 fn a_laptops_hint_leaves_the_robots_upright_slider_in_sight() {
@@ -27,24 +27,6 @@ fn a_laptops_hint_leaves_the_robots_upright_slider_in_sight() {
             hint.right()
         );
     }
-}
-
-/// Every text egui painted in the harness's last frame that reads `word`, as rectangles.
-fn painted(
-    harness: &egui_kittest::Harness<'_, orthoglide::app::OrthoglideApp>,
-    word: &str,
-) -> Vec<egui::Rect> {
-    harness
-        .output()
-        .shapes
-        .iter()
-        .filter_map(|clipped| match &clipped.shape {
-            egui::Shape::Text(text) if text.galley.text() == word => {
-                Some(egui::Rect::from_min_size(text.pos, text.galley.size()))
-            }
-            _ => None,
-        })
-        .collect()
 }
 
 #[test]

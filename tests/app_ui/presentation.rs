@@ -5,7 +5,7 @@ use egui_kittest::kittest::Queryable;
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
 use orthoglide::units::measured;
 
-use super::{harness, sized_harness, summary};
+use super::{harness, painted, painted_containing, sized_harness, summary};
 
 /// Each case's name, |F| and |M| at `t_s` of the paper's motion, each drawn straight between
 /// the samples either side.
@@ -199,4 +199,27 @@ fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
     // One loop, as on a phone's own bar: a drop-down inside the menu closed the menu before a
     // choice could be made.
     assert!(harness.query_by_label("recording length").is_none());
+}
+
+#[test]
+fn the_axes_stand_whole_or_not_at_all_beside_the_projectors_key() {
+    // In a 640 x 360 window the key reached the view's top right corner, and its plate lay
+    // over the axes' "+x".
+    for (size, axes_drawn) in [((640.0, 360.0), false), ((1280.0, 720.0), true)] {
+        let mut harness = sized_harness("present=1", size, None);
+        harness.run_steps(6);
+        let key = painted_containing(&harness, "solid, compared");
+        assert_eq!(key.len(), 1, "at {size:?} one key: {key:?}");
+        let letters: Vec<egui::Rect> = ["+x", "+y", "+z"]
+            .iter()
+            .flat_map(|letter| painted(&harness, letter))
+            .collect();
+        for letter in &letters {
+            assert!(
+                !letter.intersects(key[0]),
+                "at {size:?} {letter:?} under the key"
+            );
+        }
+        assert_eq!(!letters.is_empty(), axes_drawn, "at {size:?}: {letters:?}");
+    }
 }
