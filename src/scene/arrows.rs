@@ -3,7 +3,7 @@
 use glam::Vec3;
 
 use super::build::{CaseView, locate, to_scene};
-use super::palette::Colour;
+use super::palette::{self, Colour};
 use super::robot::{self, RobotLook};
 use super::{Layer, Scene, Shape, Solid};
 use crate::physics::Sample;
@@ -13,6 +13,8 @@ use crate::units::{DisplayUnit, without_trailing_zeros};
 const FORCE_ARROW_MAX_M: f64 = 0.12;
 const FORCE_ARROW_RADIUS_M: f32 = 0.0045;
 const FORCE_ARROW_HEAD_M: f32 = 0.022;
+/// The dark rim round the solid robot's arrow: about a pixel at 1080p, where the shaft is ten.
+const ARROW_RIM_M: f32 = 0.0012;
 
 /// A frame's force arrows: their length per newton, and the unit their key writes it in (the
 /// largest drawn peak's).
@@ -129,15 +131,35 @@ pub(super) fn add(
     let base = com + direction * robot::COM_OUTLINE_RADIUS_M;
     let head = FORCE_ARROW_HEAD_M.min(0.5 * length);
     let neck = base + direction * (length - head);
+    let tip = base + direction * length;
+    // The solid robot's arrow in a dark rim, as its COM ball: the force points along the
+    // motion, so the arrow lies on its own case's path, in its colour, and on a projector its
+    // edges were lost in the path's. The overlay ignores depth and keeps the order given, so
+    // the rim drawn first shows only round the arrow.
+    if look == RobotLook::Solid {
+        let rim = ARROW_RIM_M;
+        for solid in [
+            Solid::segment(
+                Shape::Cylinder,
+                base,
+                neck,
+                radius_m + rim,
+                palette::COM_OUTLINE,
+            ),
+            Solid::segment(
+                Shape::Cone,
+                neck - direction * rim,
+                tip + direction * (2.0 * rim),
+                HEAD_WIDTH * radius_m + rim,
+                palette::COM_OUTLINE,
+            ),
+        ] {
+            scene.solids.push(solid.with_layer(Layer::Overlay));
+        }
+    }
     for solid in [
         Solid::segment(Shape::Cylinder, base, neck, radius_m, colour),
-        Solid::segment(
-            Shape::Cone,
-            neck,
-            base + direction * length,
-            HEAD_WIDTH * radius_m,
-            colour,
-        ),
+        Solid::segment(Shape::Cone, neck, tip, HEAD_WIDTH * radius_m, colour),
     ] {
         scene
             .solids

@@ -91,12 +91,19 @@ fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_on
             .collect()
     };
     let shafts = of_shape(Shape::Cylinder);
-    let [sleeve, core] = shafts.as_slice() else {
-        panic!("two arrow shafts, found {}", shafts.len());
+    let [sleeve, rim, core] = shafts.as_slice() else {
+        panic!(
+            "three arrow shafts (sleeve, rim, core), found {}",
+            shafts.len()
+        );
     };
-    // The overlay is drawn in order: the sleeve first, so the solid robot's arrow shows on it.
+    // The overlay is drawn in order: the sleeve first, so the solid robot's arrow shows on it,
+    // then the solid robot's dark rim, a little wider than its arrow, under it.
     let radius_m = |s: &Solid| s.transform.transform_vector3(glam::Vec3::X).length();
     assert!((radius_m(sleeve) / radius_m(core) - 2.0).abs() < 1e-4);
+    let rim_m = radius_m(rim) - radius_m(core);
+    assert!((0.5e-3..2e-3).contains(&rim_m), "a rim of {rim_m} m");
+    assert_eq!(rim.colour, palette::COM_OUTLINE);
     assert_eq!(
         sleeve.colour,
         palette::case_colour(0).with_alpha(sleeve.colour.a)
@@ -107,11 +114,18 @@ fn the_translucent_robots_arrow_is_a_wider_see_through_sleeve_under_the_solid_on
     // quintic's at t, the core the bang-bang's constant 1.314 N.
     let scale = frame.force_arrow_scale.expect("arrows are drawn").m_per_n;
     let heads = of_shape(Shape::Cone);
-    for (index, (shaft, head)) in [(sleeve, heads[0]), (core, heads[1])]
+    let [sleeve_head, rim_head, core_head] = heads.as_slice() else {
+        panic!("three arrow heads, found {}", heads.len());
+    };
+    // The rim's head reaches past the arrow's tip and below its neck, and is wider.
+    let along = |s: &Solid| s.transform.transform_vector3(glam::Vec3::Z).length();
+    assert!(along(rim_head) > along(core_head) + 2.0 * rim_m);
+    assert!(radius_m(rim_head) > radius_m(core_head));
+    assert_eq!(rim_head.colour, palette::COM_OUTLINE);
+    for (index, (shaft, head)) in [(sleeve, *sleeve_head), (core, *core_head)]
         .into_iter()
         .enumerate()
     {
-        let along = |s: &Solid| s.transform.transform_vector3(glam::Vec3::Z).length();
         let force_n = arrows::force_at(&comparison.cases[index].samples, time_s)
             .expect("t is inside the motion")
             .length();
