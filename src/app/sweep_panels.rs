@@ -14,6 +14,7 @@ use super::settings::{Settings, Varied};
 use crate::physics::param_table::{self, ParamId};
 use crate::physics::{Comparison, Keep};
 use crate::ui::duration_chart::{self, DurationCurves};
+use crate::ui::heatmap::MapQuantity;
 use crate::ui::payload_chart::{self, PayloadCurves};
 use crate::units::to_significant;
 
@@ -105,7 +106,11 @@ impl OrthoglideApp {
             ui.label(lesson);
         }
         ui.add_space(6.0);
-        ui.label(duration_chart::caption(quantity));
+        caption_with_other_quantity(
+            ui,
+            duration_chart::caption(quantity),
+            &mut self.view.map.quantity,
+        );
         let failed = curves.failed_points();
         if failed > 0 {
             ui.label(format!(
@@ -254,10 +259,11 @@ impl OrthoglideApp {
         };
         ui.add_space(6.0);
         let quantity = self.view.map.quantity;
-        ui.label(payload_chart::caption(
+        let caption = payload_chart::caption(
             quantity,
             &format!("{} kg", super::fields::shown(planned_kg)),
-        ));
+        );
+        caption_with_other_quantity(ui, caption, &mut self.view.map.quantity);
         let failed = curves.failed_points();
         if failed > 0 {
             ui.label(format!(
@@ -275,6 +281,27 @@ impl OrthoglideApp {
             });
         }
     }
+}
+
+/// A chart's caption, and after it a link to the chart of the other side of the balance:
+/// what the force gains and what the actuators pay are one *Show:* choice apart, at the
+/// Map tab's top, and a reader of the payload's force chart did not find the cost.
+fn caption_with_other_quantity(ui: &mut egui::Ui, caption: String, shown: &mut MapQuantity) {
+    let (words, other) = match *shown {
+        MapQuantity::Force | MapQuantity::Moment => {
+            ("the actuators' cost", MapQuantity::ActuatorPower)
+        }
+        MapQuantity::ActuatorPower => ("the shaking force", MapQuantity::Force),
+    };
+    ui.horizontal_wrapped(|ui| {
+        ui.label(caption);
+        let link = ui
+            .link(format!("show {words}"))
+            .on_hover_text("The same as the Show: choice above: the map and both charts");
+        if link.clicked() {
+            *shown = other;
+        }
+    });
 }
 
 /// Whether a plan made for `planned_kg` is another than one for the `carried_kg`: apart by half

@@ -8,8 +8,9 @@ use crate::scene::{Label, LegendEntry, OrbitCamera, Scene, Swatch, palette};
 /// Draws every scene label near its anchor's projection inside `rect` (projection depends only
 /// on the aspect ratio, so points and pixels give the same place), none over another. The
 /// motion's labels go first, each at its anchor or, where that is taken, just above, below, right
-/// or left of it (at the anchor if all are taken: a motion label is never dropped); the frame's
-/// labels (axis letters, region names) follow, only where one of those places is free.
+/// or left of it, or by one of its corners (at the anchor if all are taken: a motion label is
+/// never dropped); the frame's labels (axis letters, region names) follow, only where one of
+/// those places is free.
 /// `covered` are the plates drawn over the view (a hint, a key, the axes): no place under one is
 /// free, so a frame label is not hidden under a plate, nor cut at its edge, where a place beside
 /// it would have shown it whole.
@@ -103,9 +104,10 @@ fn screen_disc(
 }
 
 /// Where each label (anchor, size, whether it is a frame label) goes, in the order given: the
-/// motion's labels first, each at the first free one of five spots (on the anchor, above,
-/// below, right, left), or on the anchor if none is free; then the frame's labels, at a free
-/// spot or nowhere (`None`). A spot over one of `keep_clear` is not free.
+/// motion's labels first, each at the first free one of nine spots (on the anchor, above,
+/// below, right, left, then the four corners round it), or on the anchor if none is free; then
+/// the frame's labels, at a free spot or nowhere (`None`). A spot over one of `keep_clear` is
+/// not free.
 fn place_labels(labels: &[(Pos2, Vec2, bool)], keep_clear: &[Rect]) -> Vec<Option<Rect>> {
     let mut spots = vec![None; labels.len()];
     let mut taken: Vec<Rect> = keep_clear.to_vec();
@@ -117,12 +119,18 @@ fn place_labels(labels: &[(Pos2, Vec2, bool)], keep_clear: &[Rect]) -> Vec<Optio
         // A full label's size plus the 1 pt kept around each placed label, so that a label
         // moved aside clears one of its own size at the anchor.
         let (across, along) = (size.x + 2.5, size.y + 2.5);
+        // The corners last: a label there still touches its anchor's corner, and they gave
+        // "workspace" a place where a plate over the view and the robot's labels took the rest.
         let candidates = [
             Vec2::ZERO,
             Vec2::new(0.0, -along),
             Vec2::new(0.0, along),
             Vec2::new(across, 0.0),
             Vec2::new(-across, 0.0),
+            Vec2::new(across, -along),
+            Vec2::new(-across, -along),
+            Vec2::new(across, along),
+            Vec2::new(-across, along),
         ]
         .map(|offset| Rect::from_center_size(anchor + offset, size));
         let free = candidates
@@ -272,13 +280,22 @@ mod tests {
                 assert!(!overlap(a, b), "{a:?} over {b:?}");
             }
         }
-        // Every motion label is drawn, at its anchor or one label's size (and a gap) from it.
+        // Every motion label is drawn, at its anchor or one label's size (and a gap) from it,
+        // across, along or both.
         for spot in &spots[..3] {
             let spot = spot.expect("a motion label is never dropped");
-            assert!((spot.center() - at).length() <= size.x + 3.0, "{spot:?}");
+            let off = spot.center() - at;
+            assert!(
+                off.x.abs() <= size.x + 3.0 && off.y.abs() <= size.y + 3.0,
+                "{spot:?}"
+            );
         }
-        // Five spots around the point: the three motion labels leave two for the rest.
-        assert_eq!(spots[3..].iter().flatten().count(), 2);
+        // Nine spots around the point: the three motion labels leave six, for the five others.
+        assert_eq!(spots[3..].iter().flatten().count(), 5);
+        // And a sixth frame label would have the last; a seventh, none.
+        let mut crowded = labels.clone();
+        crowded.extend([(at, size, true); 2]);
+        assert_eq!(place_labels(&crowded, &[]).iter().flatten().count(), 9);
     }
 
     #[test]

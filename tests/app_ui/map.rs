@@ -280,6 +280,30 @@ fn a_click_on_the_duration_chart_sets_the_duration_and_one_on_the_payload_chart_
 }
 
 #[test]
+fn a_link_under_each_sweep_chart_shows_the_other_side_of_the_balance() {
+    let mut harness = sized_harness("tab=map", (1280.0, 800.0), None);
+    harness.run_steps(6);
+    let shown = |harness: &Harness<'_, OrthoglideApp>, name: &str| {
+        harness.get_by_label(name).accesskit_node().toggled() == Some(Toggled::True)
+    };
+    assert!(shown(&harness, "force"));
+    for vary in ["the payload", "the duration"] {
+        harness.get_by_label(vary).click();
+        harness.run_steps(4);
+        // From the force's chart to the actuators' cost: the Show: choice follows, map and all.
+        harness.get_by_label("show the actuators' cost").click();
+        harness.run_steps(4);
+        assert!(shown(&harness, "actuator power"), "{vary}");
+        harness.get_by_label_contains("How much higher case 2's peak actuator power");
+        // And back.
+        harness.get_by_label("show the shaking force").click();
+        harness.run_steps(4);
+        assert!(shown(&harness, "force"), "{vary}");
+        harness.get_by_label_contains("Peak shaking force reduction against the");
+    }
+}
+
+#[test]
 fn a_link_opens_the_map_as_it_was_shared() {
     // A lecture prepared beforehand: the yz slice by the actuators' power, the duration panel,
     // and a plan made for 0.5 kg.
