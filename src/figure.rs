@@ -106,7 +106,9 @@ impl Figures {
         let view = canvas.create_view(&Default::default());
         self.paint_egui(&view, size_px, None, |ui| {
             let rect = ui.max_rect();
-            let axes = axes::paint_axes(ui.painter(), rect, camera, 15.0, scene.background);
+            // The labels' place in the paint order, under the axes: they are placed last, clear
+            // of everything drawn over the picture.
+            let labels = ui.painter().add(egui::Shape::Noop);
             let legend = egui::Area::new(egui::Id::unique("legend"))
                 .fade_in(false)
                 .fixed_pos(rect.min + egui::vec2(14.0, 14.0))
@@ -123,9 +125,23 @@ impl Figures {
                         );
                     }
                 });
-            // The labels last, clear of what is drawn over the picture.
-            let covered = [axes, legend.response.rect, caption.response.rect];
-            overlay::paint_labels(ui.painter(), rect, scene, camera, 15.0, &covered);
+            let mut covered = vec![legend.response.rect, caption.response.rect];
+            // The axes where the legend leaves them room, as in the app.
+            if !covered
+                .iter()
+                .any(|plate| plate.intersects(axes::axes_square(rect, 15.0)))
+            {
+                let background = scene.background;
+                covered.push(axes::paint_axes(
+                    ui.painter(),
+                    rect,
+                    camera,
+                    15.0,
+                    background,
+                ));
+            }
+            let shapes = overlay::label_shapes(ui.painter(), rect, scene, camera, 15.0, &covered);
+            ui.painter().set(labels, egui::Shape::Vec(shapes));
         })?;
         self.read(&canvas)
     }

@@ -12,6 +12,8 @@ mod layouts;
 mod map;
 #[path = "app_ui/monkey.rs"]
 mod monkey;
+#[path = "app_ui/painted.rs"]
+mod painted;
 #[path = "app_ui/payload.rs"]
 mod payload;
 #[path = "app_ui/phone.rs"]
@@ -27,6 +29,7 @@ use egui_kittest::{Harness, SnapshotOptions};
 use orthoglide::app::settings::Settings;
 use orthoglide::app::{OrthoglideApp, SummarySink};
 use orthoglide::physics::Vec3;
+use painted::{painted, painted_containing};
 
 const SIZE: (f32, f32) = (1400.0, 900.0);
 
@@ -49,34 +52,6 @@ fn sized_harness(
 /// The app's `summary()` JSON as the page would publish it.
 fn summary(sink: &SummarySink) -> serde_json::Value {
     serde_json::from_str(&sink.borrow()).expect("the summary is JSON")
-}
-
-/// Where egui painted each text that reads `word` in the harness's last frame (a halo's copies
-/// each on its own).
-fn painted(harness: &Harness<'static, OrthoglideApp>, word: &str) -> Vec<egui::Rect> {
-    painted_where(harness, |text| text == word)
-}
-
-/// Where egui painted each text that holds `part` in the harness's last frame.
-fn painted_containing(harness: &Harness<'static, OrthoglideApp>, part: &str) -> Vec<egui::Rect> {
-    painted_where(harness, |text| text.contains(part))
-}
-
-fn painted_where(
-    harness: &Harness<'static, OrthoglideApp>,
-    wanted: impl Fn(&str) -> bool,
-) -> Vec<egui::Rect> {
-    harness
-        .output()
-        .shapes
-        .iter()
-        .filter_map(|clipped| match &clipped.shape {
-            egui::Shape::Text(text) if wanted(text.galley.text()) => {
-                Some(egui::Rect::from_min_size(text.pos, text.galley.size()))
-            }
-            _ => None,
-        })
-        .collect()
 }
 
 fn rect(value: &serde_json::Value) -> [f64; 4] {

@@ -247,7 +247,7 @@ impl OrthoglideApp {
         self.screen.report.viewport_px = Some(css_rect(rect, zoom));
         self.screen.report.robot_px = self.robot_box(rect).map(|r| css_rect(r, zoom));
         let covered = self.view_overlays(ui, rect, &legend);
-        output.paint_labels(ui, &self.view.camera, &covered);
+        output.paint_labels_and_refusal(ui, &self.view.camera, &covered);
         if let Some((axis, coordinate)) = output.proposed_coordinate_m {
             // The hint has taught what it says: it would only cover the view from now on.
             self.screen.show_hint = false;
@@ -276,8 +276,10 @@ impl OrthoglideApp {
         )
     }
 
-    /// The dismissable hint at the top left, the axes at the top right and the legend at the
-    /// bottom left of the view; returns what they cover, for the labels to keep clear of.
+    /// What is drawn over the view: the dismissable hint at its top left, the key (a phone's
+    /// folded at the bottom left, a projector's at the top left, elsewhere the folding legend at
+    /// the bottom left unless the panel holds it) and the axes at the top right; returns what
+    /// they cover, for the labels to keep clear of.
     fn view_overlays(
         &mut self,
         ui: &mut egui::Ui,
@@ -297,7 +299,8 @@ impl OrthoglideApp {
         // button, as nothing else on a phone says which robot is which case.
         let key = match self.screen.layout {
             Layout::Narrow => Some(self.narrow_key(&ctx, rect, scene)),
-            // A view too short for the key and the robot (a 640 x 360 window) keeps the robot.
+            // A view too short for the key and the robot (a phone held on its side in
+            // presentation) keeps the robot.
             Layout::Presentation if rect.height() < PRESENTATION_KEY_MIN_VIEW_PT => None,
             Layout::Presentation => Some(self.presentation_key(ui, rect, scene)),
             // The parameters panel shows it.

@@ -22,9 +22,9 @@ const TOUCH_HINT: &str = "Drag the red, green and blue arrows at \u{201c}end\u{2
     target. Drag elsewhere to orbit, two fingers to pan, pinch to zoom.";
 
 impl OrthoglideApp {
-    /// The hint at the view's top left while `hinting`, and what it covers; on a phone, where it
-    /// spans the view's width, how far down it reaches, for the camera to frame the robot under
-    /// it.
+    /// The hint at the view's top left while `hinting`; returns the rectangle it covers. On a
+    /// phone, where it spans the view's width, it also keeps how far down it reaches
+    /// (`hint_cover_pt`), for the camera to frame the robot under it.
     pub(super) fn first_look_hint(
         &mut self,
         ctx: &egui::Context,

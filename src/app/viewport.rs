@@ -13,10 +13,10 @@ use super::handles::{
 use super::quality::page_pixels::PagePixels;
 use super::quality::{FULL, Quality, QualityControl};
 use crate::render::{Compositor, RendererSettings, SceneRenderer};
-use crate::scene::{OrbitCamera, Scene, palette};
-use crate::ui::overlay;
+use crate::scene::{OrbitCamera, Scene};
 
 mod drawing_quality;
+mod labels;
 
 /// Renderer state that lives in egui-wgpu's callback resources, as the paint callback needs it.
 pub struct ViewportResources {
@@ -177,8 +177,10 @@ impl Viewport {
     }
 }
 
-/// What a frame of the viewport reports.
+/// What a frame of the viewport reports. Its labels and refusal are still to be painted
+/// (`paint_labels_and_refusal`), once the plates over the view are drawn.
 #[derive(Debug, Clone, Default)]
+#[must_use = "the view's labels and refusal are painted from it"]
 pub(super) struct ViewportOutput {
     /// The axis and the coordinate the user is dragging the target to this frame, not yet checked.
     pub proposed_coordinate_m: Option<(usize, f64)>,
@@ -191,6 +193,8 @@ pub(super) struct ViewportOutput {
     pub scene: Option<Arc<Scene>>,
     /// The refusal beside the handles: its plate and its words.
     pub refusal: Option<(Rect, Arc<Galley>)>,
+    /// Where the labels go in the paint order, reserved before the plates over the view.
+    pub labels_slot: Option<egui::layers::ShapeIdx>,
 }
 
 impl Viewport {
@@ -260,8 +264,10 @@ impl Viewport {
         let first_frame_nr = *self.first_frame_nr.get_or_insert(frame_nr);
         let make_spare = frame_nr > first_frame_nr && self.quality == FULL && self.drag.is_none();
         output.scene = Some(paint(ui, rect, scene, camera, self.quality, make_spare));
+        // The labels' place in the paint order: over the picture, under the plates drawn next.
+        output.labels_slot = Some(ui.painter_at(rect).add(egui::Shape::Noop));
         if let (Some(text), Some(origin)) = (refusal, handles.origin) {
-            output.refusal = Some(refusal_beside(ui, rect, origin, text));
+            output.refusal = Some(labels::refusal_beside(ui, rect, origin, text));
         }
         output
     }
@@ -358,47 +364,6 @@ fn zoom_and_pan(ui: &egui::Ui, camera: &mut OrbitCamera, rect: Rect) {
             touch.translation_delta.x / rect.height(),
             touch.translation_delta.y / rect.height(),
         );
-    }
-}
-
-/// The refusal next to the target handles, on a plate so it reads over the scene.
-/// The refusal's words laid out right of and below the handles' `origin`, inside the view, and
-/// the plate under them.
-fn refusal_beside(ui: &egui::Ui, rect: Rect, origin: Pos2, text: &str) -> (Rect, Arc<Galley>) {
-    let galley = ui.painter().layout(
-        text.to_string(),
-        egui::FontId::proportional(15.0),
-        crate::ui::colour32(palette::REFUSED),
-        (rect.width() * 0.45).max(120.0),
-    );
-    let size = galley.size() + Vec2::splat(12.0);
-    // Right of and below the handles, kept inside the view.
-    let mut corner = origin + Vec2::new(18.0, 18.0);
-    corner.x = corner.x.min(rect.right() - size.x).max(rect.left());
-    corner.y = corner.y.min(rect.bottom() - size.y).max(rect.top());
-    (Rect::from_min_size(corner, size), galley)
-}
-
-impl ViewportOutput {
-    /// The scene's labels, clear of `covered` (the plates drawn over the view this frame) and of
-    /// the refusal, then the refusal over all: the words that say why the drag stopped are not
-    /// to be hidden by a label.
-    pub(super) fn paint_labels(&self, ui: &egui::Ui, camera: &OrbitCamera, covered: &[Rect]) {
-        let (Some(rect), Some(scene)) = (self.rect, &self.scene) else {
-            return;
-        };
-        let painter = ui.painter_at(rect);
-        let mut covered = covered.to_vec();
-        covered.extend(self.refusal.as_ref().map(|(plate, _)| *plate));
-        overlay::paint_labels(&painter, rect, scene, camera, 14.0, &covered);
-        if let Some((plate, galley)) = &self.refusal {
-            painter.rect_filled(*plate, 6.0, egui::Color32::from_white_alpha(235));
-            painter.galley(
-                plate.min + Vec2::splat(6.0),
-                galley.clone(),
-                egui::Color32::PLACEHOLDER,
-            );
-        }
     }
 }
 

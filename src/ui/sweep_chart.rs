@@ -104,9 +104,10 @@ pub struct SweepChartResponse {
 
 /// The value axis's bounds for `values` (in %) and the step they are multiples of: 5 % where
 /// the values span up to 10 %, so that curves that change by a few points over the sweep do not
-/// look a fall on a span of their own; 10 % beyond, where 5 % steps would be more labels than a
-/// short chart has room for, and egui's ticks skipped the lowest (power 5.1 to 16.0 % higher
-/// over the durations read on an axis of 10 and 20 alone, from 5 % up).
+/// look a fall on a span of their own; 10 % beyond, the step a short chart labels at such a span
+/// (power 5.1 to 16.0 % higher over the durations, on bounds from 5 %, was labelled at 10 and 20
+/// alone, nothing under the curve's low end). Over spans past about 20 % the chart labels every
+/// 20 %, and the lowest bound may again be unlabelled.
 fn bounds_percent(values: impl Iterator<Item = f64> + Clone) -> (f64, f64, f64) {
     let least = values.clone().fold(f64::INFINITY, f64::min);
     let most = values.fold(f64::NEG_INFINITY, f64::max);

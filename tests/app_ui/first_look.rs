@@ -45,11 +45,21 @@ fn the_views_labels_stand_clear_of_the_hint_and_the_axes() {
         egui::pos2(x as f32, y as f32),
         egui::vec2(w as f32, h as f32),
     );
-    // The axes' letters stand in the view's top right corner, within 50 pt of its edges.
-    let axes_corner = egui::Rect::from_min_max(
-        egui::pos2(view.right() - 50.0, view.top()),
-        egui::pos2(view.right(), view.top() + 50.0),
+    // The axes gizmo: its letters in the view's top right corner, within 130 pt of its edges
+    // (the handles have their own "+x", "+y", "+z" by the robot), and the square they span.
+    let top_right = egui::Rect::from_min_max(
+        egui::pos2(view.right() - 130.0, view.top()),
+        egui::pos2(view.right(), view.top() + 130.0),
     );
+    let letters: Vec<egui::Rect> = ["+x", "+y", "+z"]
+        .iter()
+        .flat_map(|letter| painted(&harness, letter))
+        .filter(|spot| top_right.contains_rect(*spot))
+        .collect();
+    assert!(letters.len() >= 3, "the axes are drawn: {letters:?}");
+    let axes_corner = letters
+        .iter()
+        .fold(letters[0], |square, letter| square.union(*letter));
     // Drawn at all (five times: four times in a halo, once in its colour).
     assert!(
         !painted(&harness, "workspace").is_empty(),

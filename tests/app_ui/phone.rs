@@ -244,3 +244,24 @@ fn a_touch_screen_shows_where_it_scrolls_without_a_hovering_pointer() {
         assert_eq!(opacity > 0.0, at_rest, "at {size:?}: {opacity}");
     }
 }
+
+#[test]
+fn a_phones_charts_leave_their_scroll_handle_its_own_strip() {
+    // At rest the handle is in sight on a touch screen (it shows where one scrolls), at the
+    // panel's right edge: it stood over the plots' right edge, 6 pt wide.
+    let handle_pt = 6.0;
+    for size in [(390.0, 844.0), (768.0, 1024.0)] {
+        let sink = SummarySink::default();
+        let mut harness = sized_harness("", size, Some(sink.clone()));
+        harness.run_steps(6);
+        let report = summary(&sink);
+        let plot_right = report["chart_time_axis"]["right_x"].as_f64().unwrap();
+        // The panel's margins are alike on both sides.
+        let [charts_left, ..] = rect(&report["charts_px"]);
+        let panel_right = f64::from(size.0) - charts_left;
+        assert!(
+            plot_right + handle_pt <= panel_right + 0.5,
+            "at {size:?} the plot ends at {plot_right} px, the panel at {panel_right} px"
+        );
+    }
+}
