@@ -327,3 +327,23 @@ fn summary_figures_match_closed_forms_on_made_up_samples() {
         "positive work",
     );
 }
+
+#[test]
+fn the_power_peak_is_timed_at_the_sample_that_reaches_it() {
+    use orthoglide::physics::CaseSummary;
+    // The z actuator absorbs a pulse of 3 W centred on 1.3 s; the x one delivers 1 W at most.
+    let samples: Vec<Sample> = (0..=2000)
+        .map(|k| {
+            let t_s = k as f64 * 1e-3;
+            let pulse = -3.0 * (-(t_s - 1.3).powi(2) / 0.01).exp();
+            Sample {
+                t_s,
+                actuator_powers_w: Vec3::new((6.0 * t_s).sin(), 0.0, pulse),
+                ..Sample::default()
+            }
+        })
+        .collect();
+    let s = CaseSummary::of_samples(&samples);
+    assert_close(s.peak_actuator_power_w, 3.0, 1e-12, "the pulse's |P|");
+    assert_close(s.peak_actuator_power_time_s, 1.3, 1e-12, "the pulse's time");
+}

@@ -91,6 +91,16 @@ fn the_notes_quote_the_robots_figures() {
         format!("{:.1} points", force - alone),
         "the COM line's part",
     );
+    // Step 2: the peak actuator powers the power chart marks, the balanced one's at
+    // mid-motion (to a sample: bang-bang's speed peaks there as its acceleration flips).
+    for case in &comparison.cases {
+        let peak_w = case.summary.peak_actuator_power_w;
+        assert_quotes(&notes, format!("{peak_w:.3} W"), "a peak actuator power");
+    }
+    let balanced = &comparison.cases[1];
+    let step_s = balanced.samples[1].t_s - balanced.samples[0].t_s;
+    let mid_s = 0.5 * MotionRequest::paper().duration_s;
+    assert!((balanced.summary.peak_actuator_power_time_s - mid_s).abs() <= step_s + 1e-12);
     // Step 4: the actuators' cost of bang-bang, and the trapezoid on the COM line.
     let cost = -power_reduction(&comparison);
     assert_quotes(&notes, format!("{cost:.1} % more"), "bang-bang's cost");

@@ -32,6 +32,8 @@ pub struct CaseSummary {
     pub rms_actuator_force_n: [f64; 3],
     /// The largest |f_i rho_i'| over actuators and samples.
     pub peak_actuator_power_w: f64,
+    /// When that power peak occurs, in seconds (the first sample that reaches it).
+    pub peak_actuator_power_time_s: f64,
     /// The work the actuators deliver, counting only what they put in (no regeneration):
     /// the sum over actuators of the integral of max(f_i rho_i', 0), the power taken as linear
     /// between samples (exact at its zero crossings).
@@ -108,7 +110,11 @@ impl SummaryAccumulator {
             *peak = peak.max(force.abs());
         }
         let powers = sample.actuator_powers_w;
-        summary.peak_actuator_power_w = summary.peak_actuator_power_w.max(powers.amax());
+        let power = powers.amax();
+        if power > summary.peak_actuator_power_w {
+            summary.peak_actuator_power_w = power;
+            summary.peak_actuator_power_time_s = sample.t_s;
+        }
         if let Some((t_s, previous)) = self.previous_power {
             summary.positive_work_j += (0..3)
                 .map(|axis| positive_area(previous[axis], powers[axis], sample.t_s - t_s))

@@ -39,6 +39,10 @@ fn headline_pt(narrow: bool, width_pt: f32) -> f32 {
     }
 }
 
+/// What the headline's actuator power says on hover.
+const POWER_HOVER: &str = "What the balance costs the actuators: the largest power |f \u{3c1}'| of \
+    any actuator, case 2 relative to case 1 (Compare all profiles lists it for every profile)";
+
 /// The room a phone's charts keep for their scroll handle, in points.
 const NARROW_CHARTS_SCROLL_ROOM_PT: f32 = 6.0;
 
@@ -87,10 +91,24 @@ impl OrthoglideApp {
             self.solution.force_reduction_percent(1),
             self.solution.moment_reduction_percent(1),
         );
+        let power = self
+            .solution
+            .reduction_percent(1, Figure::PeakActuatorPower);
+        // A projector charting the actuators' power says what the balance costs them where it
+        // says the moment otherwise: beside the force, the figure its one chart shows.
+        let power_beside = names_said_below
+            && self.view.presentation
+            && self.presented_kind() == ChartKind::LargestActuatorPower;
         // None where the baseline has no peak to compare with (a motion of zero length).
         let texts = force.zip(moment).map(|(force, moment)| {
             let (force_text, force_colour) = wording::reduction(wording::PEAK_FORCE, force);
-            let (moment_text, moment_colour) = wording::reduction(wording::PEAK_MOMENT, moment);
+            let (moment_text, moment_colour) = match power.filter(|_| power_beside) {
+                Some(power) => (
+                    wording::change(wording::PEAK_ACTUATOR_POWER, power),
+                    palette::TEXT,
+                ),
+                None => wording::reduction(wording::PEAK_MOMENT, moment),
+            };
             // The force and the moment on one row, in type up to a seventh smaller where the
             // row is short: "shaking" made a phone's moment wrap onto a row of its own, taken
             // from the charts' height.
@@ -126,12 +144,13 @@ impl OrthoglideApp {
                     )
                     .wrap_mode(egui::TextWrapMode::Extend),
                 )
-                .on_hover_text("Peak shaking moment of case 2 relative to case 1");
+                .on_hover_text(if power_beside {
+                    POWER_HOVER
+                } else {
+                    "Peak shaking moment of case 2 relative to case 1"
+                });
                 // What the balance costs the actuators, beside what it saves the frame, where
                 // the screen has the room (not a phone's, not a projector's).
-                let power = self
-                    .solution
-                    .reduction_percent(1, Figure::PeakActuatorPower);
                 if let (Some(power), Layout::Wide, false) =
                     (power, self.screen.layout, names_said_below)
                 {
@@ -143,11 +162,7 @@ impl OrthoglideApp {
                         )
                         .wrap_mode(egui::TextWrapMode::Extend),
                     )
-                    .on_hover_text(
-                        "What the balance costs the actuators: the largest power |f \u{3c1}'| of \
-                         any actuator, case 2 relative to case 1 (Compare all profiles lists it \
-                         for every profile)",
-                    );
+                    .on_hover_text(POWER_HOVER);
                 }
             }
             if names_said_below {
@@ -197,7 +212,7 @@ impl OrthoglideApp {
             // pushed the first chart below the panel's fold: there they wait in a menu, and
             // *Reset zoom* follows it (the tab row has no room left for it).
             if narrow {
-                let (shown, all) = (self.bottom.chart_kinds.len(), ChartKind::ALL.len());
+                let (shown, all) = (self.bottom.chart_kinds.len(), ChartKind::IN_PANEL.len());
                 ui.menu_button(format!("Choose charts ({shown} of {all})"), |ui| {
                     self.chart_checkboxes(ui);
                 });
@@ -207,7 +222,7 @@ impl OrthoglideApp {
             }
         });
         let cases = charts::case_series(&self.solution);
-        let kinds: Vec<ChartKind> = ChartKind::ALL
+        let kinds: Vec<ChartKind> = ChartKind::IN_PANEL
             .into_iter()
             .filter(|kind| self.bottom.chart_kinds.contains(kind))
             .collect();
@@ -307,7 +322,7 @@ impl OrthoglideApp {
 
     /// A checkbox per chart kind, each showing or hiding its chart.
     fn chart_checkboxes(&mut self, ui: &mut egui::Ui) {
-        for kind in ChartKind::ALL {
+        for kind in ChartKind::IN_PANEL {
             let mut shown = self.bottom.chart_kinds.contains(&kind);
             if ui
                 .checkbox(&mut shown, kind.short_name())

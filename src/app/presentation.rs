@@ -49,7 +49,7 @@ impl OrthoglideApp {
     }
 
     /// The quantity presentation charts and reads out: the chosen one, the force in a kiosk.
-    fn presented_kind(&self) -> crate::ui::charts::ChartKind {
+    pub(super) fn presented_kind(&self) -> crate::ui::charts::ChartKind {
         if self.view.kiosk {
             Presented::Force.chart_kind()
         } else {
@@ -57,9 +57,9 @@ impl OrthoglideApp {
         }
     }
 
-    /// Presentation's choice of chart, in the playback bar: "|F|" or "|M|", as the chart's title
-    /// and the readout name them, short enough to leave the bar one row on a 640 pt window;
-    /// also the F and M keys. Not in a kiosk, whose tour is about the force, nor outside
+    /// Presentation's choice of chart, in the playback bar: "|F|", "|M|" or "max |P|", as the
+    /// chart's title and the readout name them, short enough to leave the bar one row on a 640
+    /// pt window; also the F, M and P keys. Not in a kiosk, whose tour is about the force, nor outside
     /// presentation.
     pub(super) fn presented_selector(&mut self, ui: &mut egui::Ui) {
         if !self.view.presentation || self.view.kiosk {

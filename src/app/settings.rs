@@ -152,18 +152,21 @@ impl Default for View {
 }
 
 /// Presentation mode's one chart: the shaking force, which the method lowers, or the moment,
-/// which it does not aim at and a lecturer may want to show as honestly.
+/// which it does not aim at and a lecturer may want to show as honestly, or the largest
+/// actuator power, what the balance costs the actuators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Presented {
     /// |F|(t), the default: what the headline leads with.
     Force,
     /// |M|(t) about O.
     Moment,
+    /// max_i |f_i rho_i'|(t).
+    Power,
 }
 
 impl Presented {
-    /// Both, in the order the selector shows them.
-    pub const ALL: [Presented; 2] = [Presented::Force, Presented::Moment];
+    /// All three, in the order the selector shows them.
+    pub const ALL: [Presented; 3] = [Presented::Force, Presented::Moment, Presented::Power];
 
     /// The chart that shows it.
     pub fn chart_kind(self) -> crate::ui::charts::ChartKind {
@@ -171,6 +174,7 @@ impl Presented {
         match self {
             Presented::Force => ChartKind::ForceMagnitude,
             Presented::Moment => ChartKind::MomentMagnitude,
+            Presented::Power => ChartKind::LargestActuatorPower,
         }
     }
 
@@ -179,6 +183,7 @@ impl Presented {
         match self {
             Presented::Force => "force",
             Presented::Moment => "moment",
+            Presented::Power => "power",
         }
     }
 
@@ -187,6 +192,7 @@ impl Presented {
         match self {
             Presented::Force => egui::Key::F,
             Presented::Moment => egui::Key::M,
+            Presented::Power => egui::Key::P,
         }
     }
 }

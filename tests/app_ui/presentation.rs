@@ -83,6 +83,65 @@ fn the_m_key_charts_the_moment_and_the_readout_follows() {
     );
 }
 
+#[test]
+fn the_p_key_charts_what_the_balance_costs_the_actuators_and_the_headline_says_it() {
+    let sink = orthoglide::app::SummarySink::default();
+    let mut harness = sized_harness("present=1&t=0.3", (1280.0, 720.0), Some(sink.clone()));
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(4);
+    harness.key_press(egui::Key::P);
+    harness.run_steps(4);
+    let t_s = summary(&sink)["time_s"].as_f64().expect("a time");
+    // Worked out here from each sample's actuator forces and speeds: the largest |f_i rho_i'|.
+    let comparison = Comparison::run(
+        &RobotParams::default(),
+        &MotionRequest::paper(),
+        &CaseSpec::PAPER,
+    )
+    .expect("the paper's motion solves");
+    let largest_w = |sample: &orthoglide::physics::Sample| {
+        (0..3)
+            .map(|i| (sample.actuator_forces_n[i] * sample.actuator_speed_mps[i]).abs())
+            .fold(0.0, f64::max)
+    };
+    harness.get_by_label("max |P| now:");
+    let mut peaks_w = Vec::new();
+    for case in &comparison.cases {
+        let after = case
+            .samples
+            .iter()
+            .position(|sample| sample.t_s > t_s)
+            .expect("t is inside the motion");
+        let (a, b) = (&case.samples[after - 1], &case.samples[after]);
+        let along = (t_s - a.t_s) / (b.t_s - a.t_s);
+        let now_w = largest_w(a) + along * (largest_w(b) - largest_w(a));
+        harness.get_by_label(&format!("{} {} W", case.title, measured(now_w)));
+        peaks_w.push(case.samples.iter().map(largest_w).fold(0.0, f64::max));
+    }
+    // Beside the force, the figure the chart shows: the peak power, case 2 against case 1, in
+    // the moment's place.
+    let higher = 100.0 * (peaks_w[1] - peaks_w[0]) / peaks_w[0];
+    assert!(higher > 1.0, "the balance costs the actuators: {higher}");
+    harness.get_by_label(&format!("peak actuator power {higher:.1} % higher"));
+    assert!(harness.query_by_label_contains("peak moment").is_none());
+    harness.get_by_label("peak shaking force 32.1 % lower");
+    let query = summary(&sink)["query"]
+        .as_str()
+        .expect("a query")
+        .to_string();
+    assert!(query.contains("chart=power"), "{query}");
+    harness_at(&query).get_by_label("max |P| now:");
+    // Back to the moment: the headline says it again.
+    harness.key_press(egui::Key::M);
+    harness.run_steps(4);
+    harness.get_by_label_contains("peak moment");
+    assert!(
+        harness
+            .query_by_label_contains("peak actuator power")
+            .is_none()
+    );
+}
+
 fn harness_at(query: &str) -> egui_kittest::Harness<'static, orthoglide::app::OrthoglideApp> {
     let mut harness = harness(query);
     harness.run_steps(4);
@@ -93,7 +152,7 @@ fn harness_at(query: &str) -> egui_kittest::Harness<'static, orthoglide::app::Or
 fn the_bar_offers_both_charts_and_a_bad_link_keeps_the_force() {
     let mut harness = harness_at("present=1&chart=torque");
     // The link's bad value is named and the rest of it applies.
-    harness.get_by_label_contains("'chart': chart 'torque' is not force or moment");
+    harness.get_by_label_contains("'chart': chart 'torque' is not force, moment or power");
     harness.get_by_label("|F| now:");
     // The bar's choice names the quantity as the chart's title and the readout do.
     harness.get_by_label("|M|").click();

@@ -20,11 +20,16 @@ pub enum ChartKind {
     ActuatorForces,
     /// f_i rho_i' per actuator.
     ActuatorPowers,
+    /// max_i |f_i rho_i'|(t): the most loaded actuator's power, whose peak is the peak actuator
+    /// power the headline compares (what the balance costs the actuators), peaks marked.
+    LargestActuatorPower,
 }
 
 impl ChartKind {
-    /// Every chart, in the order the app offers them.
-    pub const ALL: [ChartKind; 7] = [
+    /// The charts the charts panel offers, in its order. The largest actuator power is
+    /// presentation's one chart of the actuators' cost: the panel has each actuator's power, and
+    /// an eighth checkbox took a row of its own from a 1024 px laptop's charts.
+    pub const IN_PANEL: [ChartKind; 7] = [
         ChartKind::ForceMagnitude,
         ChartKind::ForceComponents,
         ChartKind::MomentMagnitude,
@@ -44,6 +49,7 @@ impl ChartKind {
             ChartKind::ActuatorSpeeds => "actuator speeds",
             ChartKind::ActuatorForces => "actuator forces",
             ChartKind::ActuatorPowers => "actuator powers",
+            ChartKind::LargestActuatorPower => "max |P|",
         }
     }
 
@@ -57,6 +63,7 @@ impl ChartKind {
             ChartKind::ActuatorSpeeds => "actuator speeds",
             ChartKind::ActuatorForces => "actuator forces",
             ChartKind::ActuatorPowers => "actuator powers",
+            ChartKind::LargestActuatorPower => "largest actuator power |f \u{3c1}'|",
         }
     }
 
@@ -70,6 +77,7 @@ impl ChartKind {
             ChartKind::ActuatorSpeeds => "rho'",
             ChartKind::ActuatorForces => "f",
             ChartKind::ActuatorPowers => "P",
+            ChartKind::LargestActuatorPower => "max |P|",
         }
     }
 
@@ -82,7 +90,7 @@ impl ChartKind {
             ChartKind::MomentMagnitude => "N m",
             ChartKind::ActuatorPositions => "m",
             ChartKind::ActuatorSpeeds => "m/s",
-            ChartKind::ActuatorPowers => "W",
+            ChartKind::ActuatorPowers | ChartKind::LargestActuatorPower => "W",
         }
     }
 
@@ -119,13 +127,16 @@ impl ChartKind {
             ChartKind::ActuatorSpeeds => Some(sample.actuator_speed_mps),
             ChartKind::ActuatorForces => Some(sample.actuator_forces_n),
             ChartKind::ActuatorPowers => Some(sample.actuator_powers_w),
-            ChartKind::ForceMagnitude | ChartKind::MomentMagnitude => None,
+            ChartKind::ForceMagnitude
+            | ChartKind::MomentMagnitude
+            | ChartKind::LargestActuatorPower => None,
         }
     }
 
     pub(in crate::ui) fn magnitude(self, sample: &Sample) -> f64 {
         match self {
             ChartKind::MomentMagnitude => sample.moment_nm.norm(),
+            ChartKind::LargestActuatorPower => sample.actuator_powers_w.amax(),
             _ => sample.force_n.norm(),
         }
     }
@@ -137,6 +148,10 @@ impl ChartKind {
             ChartKind::MomentMagnitude => {
                 Some((summary.peak_moment_time_s, summary.peak_moment_nm))
             }
+            ChartKind::LargestActuatorPower => Some((
+                summary.peak_actuator_power_time_s,
+                summary.peak_actuator_power_w,
+            )),
             _ => None,
         }
     }

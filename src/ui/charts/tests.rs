@@ -248,3 +248,38 @@ fn a_resting_pointer_marks_where_a_click_scrubs_and_draws_no_level_across_the_pl
         "a line across the plot: {added:?}"
     );
 }
+
+#[test]
+fn the_largest_actuator_power_chart_peaks_where_the_headlines_power_does() {
+    let comparison = paper_motion_over(1.0);
+    let kind = ChartKind::LargestActuatorPower;
+    assert!(!kind.has_components());
+    for case in &comparison.cases {
+        // Each sample's value, from its actuators' forces and speeds.
+        let largest_w = |s: &crate::physics::Sample| {
+            (0..3)
+                .map(|i| (s.actuator_forces_n[i] * s.actuator_speed_mps[i]).abs())
+                .fold(0.0, f64::max)
+        };
+        for sample in &case.samples {
+            let expected = largest_w(sample);
+            assert!((kind.magnitude(sample) - expected).abs() <= 1e-12 * expected.max(1.0));
+        }
+        // Its peak is the largest of them, at the first sample that reaches it.
+        let (peak_index, peak_w) =
+            case.samples
+                .iter()
+                .map(largest_w)
+                .enumerate()
+                .fold(
+                    (0, 0.0),
+                    |best, (k, w)| if w > best.1 { (k, w) } else { best },
+                );
+        let (time_s, value_w) = kind.peak(&case.summary).expect("a peak");
+        assert!(
+            (value_w - peak_w).abs() <= 1e-12 * peak_w,
+            "{value_w} {peak_w}"
+        );
+        assert_eq!(time_s, case.samples[peak_index].t_s);
+    }
+}
