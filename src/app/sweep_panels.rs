@@ -294,9 +294,14 @@ fn caption_with_other_quantity(ui: &mut egui::Ui, caption: String, shown: &mut M
         MapQuantity::ActuatorPower => ("the shaking force", MapQuantity::Force),
     };
     ui.horizontal_wrapped(|ui| {
-        ui.label(caption);
+        // A sentence of its own: run on after "a click sets the duration", the link read as
+        // the caption's last words.
+        ui.label(format!("{caption}."));
+        // Whole, on the next row where the caption's last leaves too little: split over two,
+        // its words were two pieces far apart.
+        ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
         let link = ui
-            .link(format!("show {words}"))
+            .link(format!("Show {words}"))
             .on_hover_text("The same as the Show: choice above: the map and both charts");
         if link.clicked() {
             *shown = other;

@@ -291,12 +291,12 @@ fn a_link_under_each_sweep_chart_shows_the_other_side_of_the_balance() {
         harness.get_by_label(vary).click();
         harness.run_steps(4);
         // From the force's chart to the actuators' cost: the Show: choice follows, map and all.
-        harness.get_by_label("show the actuators' cost").click();
+        harness.get_by_label("Show the actuators' cost").click();
         harness.run_steps(4);
         assert!(shown(&harness, "actuator power"), "{vary}");
         harness.get_by_label_contains("How much higher case 2's peak actuator power");
         // And back.
-        harness.get_by_label("show the shaking force").click();
+        harness.get_by_label("Show the shaking force").click();
         harness.run_steps(4);
         assert!(shown(&harness, "force"), "{vary}");
         harness.get_by_label_contains("Peak shaking force reduction against the");
