@@ -10,6 +10,7 @@ mod duration_sweep;
 mod fields;
 mod first_look;
 mod handles;
+mod headline;
 mod kiosk;
 mod layout;
 mod map_view;

@@ -2,10 +2,21 @@
 //! the bar's *|M|*), with the readout and the link following; its fit from a phone to 1080p.
 
 use egui_kittest::kittest::Queryable;
-use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
+use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams, Sample};
 use orthoglide::units::measured;
 
 use super::{harness, painted, painted_containing, sized_harness, summary};
+
+/// `value` of a case's samples at `t_s`, drawn straight between the samples either side.
+fn at_time(samples: &[Sample], t_s: f64, value: impl Fn(&Sample) -> f64) -> f64 {
+    let after = samples
+        .iter()
+        .position(|sample| sample.t_s > t_s)
+        .expect("t is inside the motion");
+    let (a, b) = (&samples[after - 1], &samples[after]);
+    let along = (t_s - a.t_s) / (b.t_s - a.t_s);
+    value(a) + along * (value(b) - value(a))
+}
 
 /// Each case's name, |F| and |M| at `t_s` of the paper's motion, each drawn straight between
 /// the samples either side.
@@ -20,18 +31,10 @@ fn readings_at(t_s: f64) -> Vec<(String, f64, f64)> {
         .cases
         .iter()
         .map(|case| {
-            let after = case
-                .samples
-                .iter()
-                .position(|sample| sample.t_s > t_s)
-                .expect("t is inside the motion");
-            let (a, b) = (&case.samples[after - 1], &case.samples[after]);
-            let along = (t_s - a.t_s) / (b.t_s - a.t_s);
-            let between = |from: f64, to: f64| from + along * (to - from);
             (
                 case.title.clone(),
-                between(a.force_n.norm(), b.force_n.norm()),
-                between(a.moment_nm.norm(), b.moment_nm.norm()),
+                at_time(&case.samples, t_s, |s| s.force_n.norm()),
+                at_time(&case.samples, t_s, |s| s.moment_nm.norm()),
             )
         })
         .collect()
@@ -99,7 +102,7 @@ fn the_p_key_charts_what_the_balance_costs_the_actuators_and_the_headline_says_i
         &CaseSpec::PAPER,
     )
     .expect("the paper's motion solves");
-    let largest_w = |sample: &orthoglide::physics::Sample| {
+    let largest_w = |sample: &Sample| {
         (0..3)
             .map(|i| (sample.actuator_forces_n[i] * sample.actuator_speed_mps[i]).abs())
             .fold(0.0, f64::max)
@@ -107,14 +110,7 @@ fn the_p_key_charts_what_the_balance_costs_the_actuators_and_the_headline_says_i
     harness.get_by_label("max |P| now:");
     let mut peaks_w = Vec::new();
     for case in &comparison.cases {
-        let after = case
-            .samples
-            .iter()
-            .position(|sample| sample.t_s > t_s)
-            .expect("t is inside the motion");
-        let (a, b) = (&case.samples[after - 1], &case.samples[after]);
-        let along = (t_s - a.t_s) / (b.t_s - a.t_s);
-        let now_w = largest_w(a) + along * (largest_w(b) - largest_w(a));
+        let now_w = at_time(&case.samples, t_s, largest_w);
         harness.get_by_label(&format!("{} {} W", case.title, measured(now_w)));
         peaks_w.push(case.samples.iter().map(largest_w).fold(0.0, f64::max));
     }
