@@ -127,19 +127,15 @@ impl Figures {
                 });
             let mut covered = vec![legend.response.rect, caption.response.rect];
             // The axes where the legend leaves them room, as in the app.
-            if !covered
-                .iter()
-                .any(|plate| plate.intersects(axes::axes_square(rect, 15.0)))
-            {
-                let background = scene.background;
-                covered.push(axes::paint_axes(
-                    ui.painter(),
-                    rect,
-                    camera,
-                    15.0,
-                    background,
-                ));
-            }
+            let axes = axes::paint_axes_clear_of(
+                ui.painter(),
+                rect,
+                camera,
+                15.0,
+                scene.background,
+                &covered,
+            );
+            covered.extend(axes);
             let shapes = overlay::label_shapes(ui.painter(), rect, scene, camera, 15.0, &covered);
             ui.painter().set(labels, egui::Shape::Vec(shapes));
         })?;

@@ -329,22 +329,16 @@ impl OrthoglideApp {
         covered.extend(key);
         // The axes last, where nothing else stands: a phone's hint spans its view's width, and
         // a small projector window's key reached the top right corner, its plate over "+x".
-        let axes_font_pt = 14.0;
-        if !covered
-            .iter()
-            .any(|plate| plate.intersects(axes::axes_square(rect, axes_font_pt)))
-        {
-            let painter = ui.painter_at(rect);
-            let camera = &self.view.camera;
-            let background = scene.background;
-            covered.push(axes::paint_axes(
-                &painter,
-                rect,
-                camera,
-                axes_font_pt,
-                background,
-            ));
-        }
+        let painter = ui.painter_at(rect);
+        let axes = axes::paint_axes_clear_of(
+            &painter,
+            rect,
+            &self.view.camera,
+            14.0,
+            scene.background,
+            &covered,
+        );
+        covered.extend(axes);
         covered
     }
 

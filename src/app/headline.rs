@@ -39,11 +39,11 @@ impl OrthoglideApp {
         let power = self
             .solution
             .reduction_percent(1, Figure::PeakActuatorPower);
-        // A projector charting the actuators' power says what the balance costs them where it
-        // says the moment otherwise: beside the force, the figure its one chart shows.
-        let power_beside = names_said_below
-            && self.view.presentation
-            && self.presented_kind() == ChartKind::LargestActuatorPower;
+        // A projector (the one caller that says the names below) charting the actuators' power
+        // says what the balance costs them where it says the moment otherwise: beside the
+        // force, the figure its one chart shows.
+        let power_beside =
+            names_said_below && self.presented_kind() == ChartKind::LargestActuatorPower;
         // None where the baseline has no peak to compare with (a motion of zero length).
         let texts = force.zip(moment).map(|(force, moment)| {
             let (force_text, force_colour) = wording::reduction(wording::PEAK_FORCE, force);

@@ -92,6 +92,22 @@ pub fn paint_axes(
     square
 }
 
+/// Draws the gizmo as `paint_axes` does unless one of `covered` (the plates already drawn over
+/// the view) reaches into its square: a label or a key over the axes hides a letter, and the
+/// gizmo is the least needed of them. Returns the square it covers when drawn.
+pub fn paint_axes_clear_of(
+    painter: &egui::Painter,
+    rect: Rect,
+    camera: &OrbitCamera,
+    font_size: f32,
+    background: Colour,
+    covered: &[Rect],
+) -> Option<Rect> {
+    let square = axes_square(rect, font_size);
+    let free = !covered.iter().any(|plate| plate.intersects(square));
+    free.then(|| paint_axes(painter, rect, camera, font_size, background))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
