@@ -1,7 +1,7 @@
 //! Benchmarks of headless frames on whatever adapter there is (lavapipe on a CPU-only machine).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use orthoglide::figure::{Figures, encode_png};
+use orthoglide::figure::{Caption, Figures, encode_png};
 use orthoglide::physics::workspace::{DEFAULT_MIN_INVERSE_CONDITION, conditioned_cube};
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams};
 use orthoglide::scene::{OrbitCamera, comparison_scene};
@@ -21,12 +21,18 @@ fn frames(c: &mut Criterion) {
     group.sample_size(20);
     group.bench_function("scene + overlay + readback", |b| {
         let scene = comparison_scene(&params, &comparison, 0.5, workspace);
-        b.iter(|| figures.scene_frame(&scene, &camera, size, &[]).unwrap())
+        b.iter(|| {
+            figures
+                .scene_frame(&scene, &camera, size, &Caption::default())
+                .unwrap()
+        })
     });
     group.bench_function("scene + overlay + readback + PNG", |b| {
         b.iter(|| {
             let scene = comparison_scene(&params, &comparison, 0.5, workspace);
-            let image = figures.scene_frame(&scene, &camera, size, &[]).unwrap();
+            let image = figures
+                .scene_frame(&scene, &camera, size, &Caption::default())
+                .unwrap();
             let mut png = Vec::new();
             encode_png(&image, &mut png).unwrap();
             png

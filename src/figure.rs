@@ -9,7 +9,7 @@ use image::RgbaImage;
 use crate::physics::Comparison;
 use crate::render::headless::{GpuError, HeadlessGpu};
 use crate::render::{RendererSettings, SceneRenderer};
-use crate::scene::{OrbitCamera, Scene, palette};
+use crate::scene::{Colour, OrbitCamera, Scene, palette};
 use crate::ui::charts::{self, Chart, ChartKind};
 use crate::ui::{axes, colour32, overlay, wording};
 
@@ -18,6 +18,16 @@ mod sweeps;
 /// egui blends in gamma space (its text is tuned for it), so figures are finished on a plain
 /// 8-bit canvas holding sRGB-encoded bytes; the scene's sRGB output is copied in bit for bit.
 const CANVAS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// The words under a 3D frame: the result, in larger type and in the colour the app gives it,
+/// over the frame's figures in small type.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Caption {
+    /// "peak shaking force 32.1 % lower", as the app's headline says it.
+    pub result: Option<(String, Colour)>,
+    /// The time and the cases' figures, a line each.
+    pub lines: Vec<String>,
+}
 
 /// Everything needed to draw figures without a window; reuse it for sequences.
 pub struct Figures {
@@ -75,13 +85,13 @@ impl Figures {
         self.gpu.check_size(size_px[0], size_px[1])
     }
 
-    /// The 3D scene with labels, legend and caption lines.
+    /// The 3D scene with labels, legend and caption.
     pub fn scene_frame(
         &mut self,
         scene: &Scene,
         camera: &OrbitCamera,
         size_px: [u32; 2],
-        caption: &[String],
+        caption: &Caption,
     ) -> Result<RgbaImage, GpuError> {
         self.check_size(size_px)?;
         let canvas = self.canvas(size_px);
@@ -117,7 +127,17 @@ impl Figures {
                 .fade_in(false)
                 .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(14.0, -12.0))
                 .show(ui.ctx(), |ui| {
-                    for line in caption {
+                    // The frame's message, larger than its figures: at 13 pt, under a 15 pt
+                    // legend, it was the smallest text in the picture.
+                    if let Some((result, colour)) = &caption.result {
+                        ui.label(
+                            RichText::new(result)
+                                .font(FontId::proportional(20.0))
+                                .strong()
+                                .color(colour32(*colour)),
+                        );
+                    }
+                    for line in &caption.lines {
                         ui.label(
                             RichText::new(line)
                                 .font(FontId::proportional(13.0))

@@ -208,7 +208,7 @@ pub static ROBOT_FIELDS: [RobotField; 9] = [
             key: "geometry.slider_offset_m",
             url_key: "slider_offset",
             label: "slider offset l",
-            tooltip: "Offset l of the slider's joint A from B, along both non-axial directions",
+            tooltip: "Offset l of the slider's joint A from B: l along the slider's axis and l along one other",
             range: Range::closed(0.0, MAX_LENGTH_M, "m"),
         },
         access: Access::Scalar {

@@ -11,7 +11,8 @@ use super::param_table::{Access, CONFIGURATION_SIGN, LEG_INERTIA, ParamSpec, ROB
 pub struct Geometry {
     /// L = |B_i C_i|.
     pub leg_length_m: f64,
-    /// l: the offset of A_i from B_i along both of its non-axial directions.
+    /// l: the offset of A_i from B_i, l along axis i and l along one other axis
+    /// (`A_x = (rho_x + l, 0, l)`, and y, z in turn).
     pub slider_offset_m: f64,
     /// s_x, s_y, s_z, each +1 or -1.
     pub configuration_signs: [f64; 3],

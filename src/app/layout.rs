@@ -93,10 +93,18 @@ impl Layout {
     /// `(width, height)` CSS pixels: on a phone held upright a finger's width (at egui's 20 pt a
     /// newcomer kept missing them), less on a short one, down to egui's own, since 40 pt rows
     /// under the 3D view left it a 90 px strip at 360 px. On its side the phone has the charts
-    /// beside the view, whose height the rows no longer take: up to 32 pt there.
+    /// beside the view, whose height the rows no longer take: up to 32 pt there. Presenting on
+    /// a phone or a tablet held upright, the same as its own bar: Pause, |F| and |M| were half
+    /// the height of the phone's Play. (Not in a small window on its side, which may be a
+    /// projector's 640x360 as well as a phone's: there the rows would take the view's height.)
     pub(super) fn control_height_pt(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         let default_pt = egui::style::Spacing::default().interact_size.y;
         match self {
+            Layout::Presentation
+                if height_css_px > width_css_px && width_css_px < NARROW_BELOW_CSS_PX =>
+            {
+                Layout::Narrow.control_height_pt((width_css_px, height_css_px))
+            }
             Layout::Narrow if Self::chart_fits_beside((width_css_px, height_css_px)) => {
                 (height_css_px / 13.0).clamp(default_pt, PHONE_ON_ITS_SIDE_CONTROL_PT)
             }
@@ -310,6 +318,21 @@ mod tests {
             assert!((27.5..=32.0).contains(&row_pt), "{window:?}: {row_pt} pt");
         }
         assert_eq!(Layout::Wide.control_height_pt((1024.0, 844.0)), 20.0);
+        // Presenting: a finger's width on a phone or tablet held upright, egui's own on any
+        // window on its side.
+        assert_eq!(Layout::Presentation.control_height_pt((390.0, 844.0)), 40.0);
+        assert_eq!(
+            Layout::Presentation.control_height_pt((768.0, 1024.0)),
+            40.0
+        );
+        for window in [
+            (640.0, 360.0),
+            (844.0, 390.0),
+            (1280.0, 720.0),
+            (900.0, 1000.0),
+        ] {
+            assert_eq!(Layout::Presentation.control_height_pt(window), 20.0);
+        }
     }
 
     #[test]

@@ -107,14 +107,14 @@ impl OrthoglideApp {
             if let Some(pair) = super::teaching::comparison_buttons(ui, &cases, false) {
                 self.propose(Cause::Other, |s| s.cases = pair);
             }
-            ui.separator();
-            // In a user's words: what one cell is, then how many there are.
-            ui.label(format!(
-                "each cell: the motion from the start to that target, on the plane through the \
-                 current target ({LIVE_RESOLUTION}\u{d7}{LIVE_RESOLUTION} targets, \
-                 {LIVE_SAMPLES} samples each); click one to move the target there"
-            ));
         });
+        // In a user's words: what one cell is, then how many there are. A line of its own: run
+        // on after the Compare buttons, it wrapped back under them.
+        ui.label(format!(
+            "Each cell: the motion from the start to that target, on the plane through the \
+             current target ({LIVE_RESOLUTION}\u{d7}{LIVE_RESOLUTION} targets, \
+             {LIVE_SAMPLES} samples each); click one to move the target there."
+        ));
         let key = MapKey::of(
             &self.settings,
             self.view.map.plane,

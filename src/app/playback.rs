@@ -17,6 +17,12 @@ const SHIFT_NUDGE_M: f64 = 0.01;
 /// choice in it.
 const PRESENTATION_ONE_ROW_PT: f32 = 600.0;
 
+/// Below this width (points) a one-row bar narrows the speed's slider to `SHORT_SPEED_SLIDER_PT`:
+/// the speed is set once a talk and the time scrubbed all through it, and at 640 pt the
+/// scrubber was left 70 pt beside a 100 pt speed slider.
+const SHORT_ROW_PT: f32 = 900.0;
+const SHORT_SPEED_SLIDER_PT: f32 = 50.0;
+
 impl OrthoglideApp {
     pub(super) fn toggle_play(&mut self) {
         if !self.view.playing && self.view.time_s >= self.settings.duration_s {
@@ -116,6 +122,7 @@ impl OrthoglideApp {
         // own, as in presentation where the row would not fit.
         let two_rows = self.screen.layout == Layout::Narrow
             || (self.view.presentation && ui.available_width() < PRESENTATION_ONE_ROW_PT);
+        let short_row = !two_rows && ui.available_width() < SHORT_ROW_PT;
         ui.horizontal(|ui| {
             let label = if self.view.playing { "Pause" } else { "Play" };
             if ui
@@ -128,6 +135,9 @@ impl OrthoglideApp {
             ui.checkbox(&mut self.view.looping, "loop")
                 .on_hover_text("Start again at the end");
             ui.label("speed");
+            if short_row {
+                ui.spacing_mut().slider_width = SHORT_SPEED_SLIDER_PT;
+            }
             ui.add(
                 egui::Slider::new(&mut self.view.speed, MIN_SPEED..=MAX_SPEED)
                     .logarithmic(true)

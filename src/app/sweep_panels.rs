@@ -294,7 +294,7 @@ fn caption_with_other_quantity(ui: &mut egui::Ui, caption: String, shown: &mut M
         MapQuantity::ActuatorPower => ("the shaking force", MapQuantity::Force),
     };
     ui.horizontal_wrapped(|ui| {
-        // A sentence of its own: run on after "a click sets the duration", the link read as
+        // A sentence of its own: run on after "a click sets it", the link read as
         // the caption's last words.
         ui.label(format!("{caption}."));
         // Whole, on the next row where the caption's last leaves too little: split over two,

@@ -9,7 +9,7 @@ use crate::physics::CaseSpec;
 
 const METHOD: [&str; 5] = [
     "The Orthoglide's three orthogonal actuators push parallelogram legs that keep its platform translating.",
-    "Every motion accelerates the robot's common centre of mass (COM), and the frame feels the shaking force F = M s'' (M: total moving mass, s'': COM acceleration).",
+    "Every motion accelerates the robot's common centre of mass (COM): that takes the force F = M s'' (M: total moving mass, s'': COM acceleration), and the frame is shaken by its reaction, the shaking force.",
     "Usually the platform follows a straight line with a quintic profile, whose peak acceleration is 10 S / (sqrt(3) t^2) for a stroke S in time t.",
     "The paper moves the COM itself on a straight line with a bang-bang profile instead, whose peak 4 S / t^2 is the least any rest-to-rest motion can have: about 31 % less.",
     "At every instant a 3x3 nonlinear system (eq. 12) gives the platform pose whose COM lies on that line, and the inverse kinematics gives the actuators.",
@@ -30,7 +30,7 @@ const READING: [&str; 6] = [
     "The shaking moment |M| is taken about O, where the three actuator axes meet (the platform's home pose, p = 0), and counts the links' inertia only, as the frame feels it.",
     "A bang-bang profile's shaking moment jumps at mid-motion, where its acceleration flips sign at once.",
     "The actuator forces hold the robot up against gravity: with the paper's masses the vertical (z) one stays near 20 N, at rest too.",
-    "Balancing is not free. Bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, and it still accelerates at full size at that speed, so the power that accelerates the robot peaks about a fifth higher (8 S^2 / t^3 against 6.7 S^2 / t^3 for a point mass), while the power that holds it up grows only with the speed.",
+    "Balancing is not free. Bang-bang's peak speed is 2 S / t against the quintic's 1.875 S / t, and its acceleration is still at full size at that speed. The power that holds the robot up against gravity grows with that speed, and in the paper's 1 s motion it is most of the peak (the z actuator braking the descent): 7 % higher. The power that accelerates the robot peaks about a fifth higher (8 M S^2 / t^3 against 6.7 M S^2 / t^3 for a point mass of mass M), and it takes over as the motion gets faster.",
     "So the faster the motion, the more the balance costs the actuators. The Map tab shows where (Show: actuator power) and at what speed (Vary: the duration); Compare all profiles names the profile that lowers the force for the least actuator power.",
 ];
 

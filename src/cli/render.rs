@@ -8,11 +8,12 @@ use image::RgbaImage;
 use super::animation::Format;
 use super::args::{MotionArgs, parse_vector};
 use super::{CliError, animation, output};
-use crate::figure::Figures;
+use crate::figure::{Caption, Figures};
 use crate::physics::reachable::{RadialSurface, Region};
 use crate::physics::workspace;
 use crate::physics::{Comparison, Vec3};
 use crate::scene::{self, OrbitCamera};
+use crate::ui::wording;
 use crate::units::DisplayUnit;
 
 /// The paper's end pose, the default target of the renderers.
@@ -167,14 +168,14 @@ pub(super) fn save_png(path: &Path, image: &RgbaImage) -> Result<(), CliError> {
     })
 }
 
-fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
+fn caption(comparison: &Comparison, time_s: f64) -> Caption {
     // The unit the app's force chart would write these peaks in.
     let peaks_n = comparison
         .cases
         .iter()
         .map(|case| case.summary.peak_force_n);
     let unit = DisplayUnit::for_values("N", peaks_n);
-    let mut lines = vec![format!(
+    let lines = vec![format!(
         "t = {time_s:.3} s of {} s; peak |F|: {}",
         comparison.request.duration_s,
         comparison
@@ -184,10 +185,13 @@ fn caption(comparison: &Comparison, time_s: f64) -> Vec<String> {
             .collect::<Vec<_>>()
             .join(", ")
     )];
-    if let Some(reduction) = comparison.force_reduction_percent(1) {
-        lines.push(format!("peak shaking force reduced by {reduction:.1} %"));
-    }
-    lines
+    // In the app's words and colour: a frame on a slide beside the app's screenshot said
+    // "reduced by 32.1 %" where the app says "32.1 % lower", and would have written a worse
+    // result as "reduced by -5.0 %".
+    let result = comparison
+        .force_reduction_percent(1)
+        .map(|reduction| wording::reduction(wording::PEAK_FORCE, reduction));
+    Caption { result, lines }
 }
 
 /// The instants drawn: one (`--time`, the link's time, or mid-motion) or `--frames` of them.
@@ -341,4 +345,42 @@ pub(super) fn run_chart(args: &ChartArgs) -> Result<(), CliError> {
         .map_err(|err| CliError(format!("--width/--height: {err}")))?;
     let image = figures.chart_frame(&comparison, size)?;
     save_png(&args.out, &image)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{CaseSpec, MotionRequest, RobotParams};
+    use crate::scene::palette;
+
+    fn paper_with(cases: [CaseSpec; 2]) -> Comparison {
+        Comparison::run(&RobotParams::default(), &MotionRequest::paper(), &cases).expect("solves")
+    }
+
+    #[test]
+    fn a_frames_result_is_worded_and_coloured_as_the_apps_headline() {
+        let comparison = paper_with(CaseSpec::PAPER);
+        let [baseline_n, balanced_n] =
+            [0, 1].map(|index| comparison.cases[index].summary.peak_force_n);
+        let lower_percent = 100.0 * (1.0 - balanced_n / baseline_n);
+        let frame_caption = caption(&comparison, 0.3);
+        assert_eq!(
+            frame_caption.result,
+            Some((
+                format!("peak shaking force {lower_percent:.1} % lower"),
+                palette::TEXT
+            ))
+        );
+        assert!(frame_caption.lines[0].starts_with("t = 0.300 s of 1 s; peak |F|: "));
+        // The other way round the balanced case is the baseline, and the result is worse.
+        let swapped = paper_with([CaseSpec::PAPER[1], CaseSpec::PAPER[0]]);
+        let worse_percent = 100.0 * (baseline_n / balanced_n - 1.0);
+        assert_eq!(
+            caption(&swapped, 0.0).result,
+            Some((
+                format!("peak shaking force +{worse_percent:.1} % (worse than the baseline)"),
+                palette::REFUSED
+            ))
+        );
+    }
 }

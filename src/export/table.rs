@@ -141,14 +141,15 @@ fn effort_block(out: &mut String, comparison: &Comparison) {
             "N",
             CaseSummary::max_peak_actuator_force_n,
         ),
-        ("RMS f", "N", CaseSummary::max_rms_actuator_force_n),
+        // The most loaded actuator's, as the peak power and the reductions are.
+        ("max RMS f", "N", CaseSummary::max_rms_actuator_force_n),
         ("peak power", "W", |s| s.peak_actuator_power_w),
         ("work+", "J", |s| s.positive_work_j),
     ];
     let effort = effort.map(|column| in_unit(column, &summaries));
     let _ = writeln!(
         out,
-        "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
+        "{:<26} {:>26} {:>14} {:>15} {:>10} {:>11} {:>11} {:>11}",
         "case",
         effort[0].header,
         effort[1].header,
@@ -178,7 +179,7 @@ fn effort_block(out: &mut String, comparison: &Comparison) {
         });
         let _ = writeln!(
             out,
-            "{:<26} {:>26} {:>12} {:>15} {:>10} {:>11} {:>11} {:>11}",
+            "{:<26} {:>26} {:>14} {:>15} {:>10} {:>11} {:>11} {:>11}",
             case.name,
             forces.join(", "),
             effort[1].cell(s),

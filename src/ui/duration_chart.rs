@@ -89,8 +89,8 @@ fn seconds(duration_s: f64) -> String {
 /// The chart's caption.
 pub fn caption(quantity: MapQuantity) -> String {
     format!(
-        "{} against the motion's duration, the COM line planned for the robot as it is; a \
-         click sets the duration",
+        "{} against the motion's duration, the COM line planned for the robot as it is; the \
+         dark line marks the motion's duration, and a click sets it",
         sweep_chart::caption_subject(quantity)
     )
 }

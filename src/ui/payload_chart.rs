@@ -40,7 +40,7 @@ impl PayloadCurves {
 pub fn caption(quantity: MapQuantity, planned_kg: &str) -> String {
     format!(
         "{} against the payload carried: solid, a plan that knows it; dashed, the plan made \
-         for {planned_kg}; a click sets the payload carried",
+         for {planned_kg}; the dark line marks the payload carried, and a click sets it",
         sweep_chart::caption_subject(quantity)
     )
 }
@@ -126,9 +126,8 @@ mod tests {
             caption(MapQuantity::Force, "0 kg")
                 .starts_with("Peak shaking force reduction against the payload carried")
         );
-        assert!(
-            caption(MapQuantity::Moment, "0.5 kg")
-                .ends_with("the plan made for 0.5 kg; a click sets the payload carried")
-        );
+        assert!(caption(MapQuantity::Moment, "0.5 kg").ends_with(
+            "the plan made for 0.5 kg; the dark line marks the payload carried, and a click sets it"
+        ));
     }
 }

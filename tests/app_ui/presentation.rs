@@ -1,7 +1,8 @@
 //! Presentation mode's one chart: the force by default, the moment on request (the M key, or
 //! the bar's *|M|*), with the readout and the link following; its fit from a phone to 1080p.
 
-use egui_kittest::kittest::Queryable;
+use egui::accesskit::Role;
+use egui_kittest::kittest::{By, Queryable};
 use orthoglide::physics::{CaseSpec, Comparison, MotionRequest, RobotParams, Sample};
 use orthoglide::units::measured;
 
@@ -247,6 +248,11 @@ fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
         );
     }
     assert!(harness.query_by_label("Record").is_none());
+    // The playback bar is a finger's height, as on the phone's own screen (they were 20 pt).
+    for name in ["Pause", "|F|", "|M|", "max |P|"] {
+        let height_pt = harness.get_by_label(name).rect().height();
+        assert!(height_pt >= 36.0, "{name} is {height_pt:.1} pt tall");
+    }
     harness.get_by_label("More").click();
     harness.run_steps(2);
     harness.get_by_label("Record");
@@ -254,6 +260,28 @@ fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
     // One loop, as on a phone's own bar: a drop-down inside the menu closed the menu before a
     // choice could be made.
     assert!(harness.query_by_label("recording length").is_none());
+}
+
+#[test]
+fn a_small_projectors_bar_gives_the_scrubber_the_width_rather_than_the_speed() {
+    // At 640x360 the scrubber was 70 pt beside the speed's 100 pt: the time is scrubbed all
+    // through a talk, the speed set once.
+    let mut harness = super::sized_harness("present=1", (640.0, 360.0), None);
+    harness.run_steps(6);
+    // The bar's two sliders, left to right: the speed's, then the scrubber.
+    let mut sliders: Vec<egui::Rect> = harness
+        .query_all(By::new().role(Role::Slider))
+        .map(|slider| slider.rect())
+        .collect();
+    sliders.sort_by(|a, b| a.left().total_cmp(&b.left()));
+    let [speed, time] = sliders[..] else {
+        panic!("the bar has sliders at {sliders:?}");
+    };
+    let (time_pt, speed_pt) = (time.width(), speed.width());
+    assert!(
+        time_pt >= 2.0 * speed_pt,
+        "the scrubber is {time_pt:.0} pt, the speed {speed_pt:.0} pt"
+    );
 }
 
 #[test]
