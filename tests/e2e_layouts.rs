@@ -127,6 +127,13 @@ fn the_app_at_the_sizes_people_use() {
         let [x, _, width, _] = rect(&pocket[key]);
         assert!(x >= 0.0 && x + width <= 390.5, "{key} {:?}", pocket[key]);
     }
+    // The view keeps two fifths of the screen under the finger-sized bar: when the controls'
+    // 40 pt reached the headline's and the readout's lines too, it was left 300 px of 844.
+    let [_, _, _, view_height_px] = rect(&pocket["viewport_px"]);
+    assert!(
+        view_height_px >= 0.4 * 844.0,
+        "the view is {view_height_px:.0} px of 844"
+    );
     assert!(
         pocket["query"]
             .as_str()
