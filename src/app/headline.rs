@@ -12,6 +12,11 @@ use crate::ui::charts::ChartKind;
 use crate::ui::{colour32, wording};
 
 /// What the headline's actuator power says on hover.
+/// The least width (points) at which a phone's or a tablet's headline also gives the actuators'
+/// cost: a tablet's (752 pt upright) has the room for it and the names on one row; a phone's
+/// (374 pt) would give it a row of its own, taken from its one chart.
+const POWER_IN_NARROW_LEAST_PT: f32 = 560.0;
+
 const POWER_HOVER: &str = "What the balance costs the actuators: the largest power |f \u{3c1}'| of \
     any actuator, case 2 relative to case 1 (Compare all profiles lists it for every profile)";
 
@@ -63,6 +68,13 @@ impl OrthoglideApp {
             let size = shrunk_to(size, row_pt, ui.available_width(), size * 6.0 / 7.0);
             (size, force_text, force_colour, second_text, second_colour)
         });
+        // What the balance costs the actuators, beside what it saves the frame, where the screen
+        // has the room (not a phone's, not a projector's, whose chart may say it).
+        let power_after = power.filter(|_| match self.screen.layout {
+            Layout::Wide => true,
+            Layout::Narrow => ui.available_width() >= POWER_IN_NARROW_LEAST_PT,
+            Layout::Presentation => false,
+        });
         ui.horizontal_wrapped(|ui| {
             if let Some((size, force_text, force_colour, second_text, second_colour)) = texts {
                 ui.label(
@@ -94,11 +106,7 @@ impl OrthoglideApp {
                 } else {
                     "Peak shaking moment of case 2 relative to case 1"
                 });
-                // What the balance costs the actuators, beside what it saves the frame, where
-                // the screen has the room (not a phone's, not a projector's).
-                if let (Some(power), Layout::Wide, false) =
-                    (power, self.screen.layout, names_said_below)
-                {
+                if let Some(power) = power_after {
                     ui.add(
                         egui::Label::new(
                             RichText::new(wording::change(wording::PEAK_ACTUATOR_POWER, power))

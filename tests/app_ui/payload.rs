@@ -112,6 +112,20 @@ fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() 
         (power.center().y - force.center().y).abs() < 12.0,
         "{power:?} {force:?}"
     );
+    // A tablet held upright has the room, on the row its cases' names take anyway (students
+    // there saw what the balance saves and not what it costs).
+    let mut tablet = sized_harness("", (768.0, 1024.0), None);
+    tablet.run_steps(6);
+    let power = tablet
+        .get_by_label(&format!("peak actuator power {higher_percent:.1} % higher"))
+        .rect();
+    let names = tablet
+        .get_by_label("COM line · bang-bang against platform line · quintic")
+        .rect();
+    assert!(
+        (power.center().y - names.center().y).abs() < 12.0 && power.right() <= 768.0,
+        "{power:?} {names:?}"
+    );
     // Not on a phone, whose charts have little height to give, nor on a projector.
     for (query, size) in [("", (390.0, 844.0)), ("present=1", (1280.0, 720.0))] {
         let mut harness = sized_harness(query, size, None);
