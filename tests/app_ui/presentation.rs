@@ -253,6 +253,15 @@ fn a_phone_presenting_keeps_its_bar_in_one_row_with_the_way_out_in_sight() {
         let height_pt = harness.get_by_label(name).rect().height();
         assert!(height_pt >= 36.0, "{name} is {height_pt:.1} pt tall");
     }
+    // The headline's and the readout's lines are text and keep their own height: at the
+    // controls' 40 pt each row was mostly air, taken from the 3D view.
+    let moment = harness.get_by_label_contains("peak moment").rect();
+    let readout = harness.get_by_label("|F| now:").rect();
+    let gap_pt = readout.top() - moment.bottom();
+    assert!(
+        (0.0..10.0).contains(&gap_pt),
+        "{gap_pt:.1} pt between the moment's line and the readout's"
+    );
     harness.get_by_label("More").click();
     harness.run_steps(2);
     harness.get_by_label("Record");
