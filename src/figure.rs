@@ -19,8 +19,8 @@ mod sweeps;
 /// 8-bit canvas holding sRGB-encoded bytes; the scene's sRGB output is copied in bit for bit.
 const CANVAS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// The words under a 3D frame: the result, in larger type and in the colour the app gives it,
-/// over the frame's figures in small type.
+/// The words in a 3D frame's bottom-left corner: the result, in larger type and in the colour
+/// the app gives it, over the frame's figures in small type.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Caption {
     /// "peak shaking force 32.1 % lower", as the app's headline says it.
@@ -127,8 +127,8 @@ impl Figures {
                 .fade_in(false)
                 .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(14.0, -12.0))
                 .show(ui.ctx(), |ui| {
-                    // The frame's message, larger than its figures: at 13 pt, under a 15 pt
-                    // legend, it was the smallest text in the picture.
+                    // The frame's message, larger than its figures: at 13 pt, beside the 14 pt
+                    // legend and the 15 pt labels, it was the smallest text in the picture.
                     if let Some((result, colour)) = &caption.result {
                         ui.label(
                             RichText::new(result)

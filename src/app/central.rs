@@ -164,12 +164,7 @@ impl OrthoglideApp {
     pub(super) fn central(&mut self, ui: &mut egui::Ui, pressed: bool) {
         self.status_line(ui);
         if self.screen.layout == Layout::Presentation {
-            // Rows of text, not of controls: a phone's finger-sized rows (`control_height_pt`)
-            // made each line of the headline and the readout 40 pt tall, taken from the view.
-            ui.scope(|ui| {
-                ui.spacing_mut().interact_size.y = egui::style::Spacing::default().interact_size.y;
-                self.presentation_overlay(ui);
-            });
+            self.presentation_overlay(ui);
             if self.screen.chart_beside {
                 let available = ui.available_rect_before_wrap();
                 let split_x = available.left() + available.width() * VIEW_SHARE_BESIDE_CHART;

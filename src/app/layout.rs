@@ -94,16 +94,18 @@ impl Layout {
     /// newcomer kept missing them), less on a short one, down to egui's own, since 40 pt rows
     /// under the 3D view left it a 90 px strip at 360 px. On its side the phone has the charts
     /// beside the view, whose height the rows no longer take: up to 32 pt there. Presenting on
-    /// a phone or a tablet held upright, the same as its own bar: Pause, |F| and |M| were half
-    /// the height of the phone's Play. (Not in a small window on its side, which may be a
-    /// projector's 640x360 as well as a phone's: there the rows would take the view's height.)
+    /// a phone or a tablet held upright, as tall on screen as its own bar (in points, less the
+    /// presentation's zoom): Pause, |F| and |M| were half the height of the phone's Play. (Not
+    /// in a small window on its side, which may be a projector's 640x360 as well as a phone's:
+    /// there the rows would take the view's height.)
     pub(super) fn control_height_pt(self, (width_css_px, height_css_px): (f32, f32)) -> f32 {
         let default_pt = egui::style::Spacing::default().interact_size.y;
         match self {
             Layout::Presentation
                 if height_css_px > width_css_px && width_css_px < NARROW_BELOW_CSS_PX =>
             {
-                Layout::Narrow.control_height_pt((width_css_px, height_css_px))
+                let window = (width_css_px, height_css_px);
+                Layout::Narrow.control_height_pt(window) / self.zoom_factor(window)
             }
             Layout::Narrow if Self::chart_fits_beside((width_css_px, height_css_px)) => {
                 (height_css_px / 13.0).clamp(default_pt, PHONE_ON_ITS_SIDE_CONTROL_PT)
@@ -321,10 +323,9 @@ mod tests {
         // Presenting: a finger's width on a phone or tablet held upright, egui's own on any
         // window on its side.
         assert_eq!(Layout::Presentation.control_height_pt((390.0, 844.0)), 40.0);
-        assert_eq!(
-            Layout::Presentation.control_height_pt((768.0, 1024.0)),
-            40.0
-        );
+        // A tablet's: 40 CSS px under its zoom of 1.2.
+        let tablet_pt = Layout::Presentation.control_height_pt((768.0, 1024.0));
+        assert!((tablet_pt * 1.2 - 40.0).abs() < 1e-4, "{tablet_pt}");
         for window in [
             (640.0, 360.0),
             (844.0, 390.0),

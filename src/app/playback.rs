@@ -17,11 +17,11 @@ const SHIFT_NUDGE_M: f64 = 0.01;
 /// choice in it.
 const PRESENTATION_ONE_ROW_PT: f32 = 600.0;
 
-/// Below this width (points) a one-row bar narrows the speed's slider to `SHORT_SPEED_SLIDER_PT`:
-/// the speed is set once a talk and the time scrubbed all through it, and at 640 pt the
-/// scrubber was left 70 pt beside a 100 pt speed slider.
-const SHORT_ROW_PT: f32 = 900.0;
-const SHORT_SPEED_SLIDER_PT: f32 = 50.0;
+/// The share of a one-row bar the speed's slider takes, from `SPEED_SLIDER_LEAST_PT` up to
+/// egui's 100 pt: the speed is set once a talk and the time scrubbed all through it, and at
+/// 640 pt the scrubber was left 70 pt beside a 100 pt speed slider.
+const SPEED_SLIDER_SHARE: f32 = 1.0 / 12.0;
+const SPEED_SLIDER_LEAST_PT: f32 = 50.0;
 
 impl OrthoglideApp {
     pub(super) fn toggle_play(&mut self) {
@@ -122,7 +122,7 @@ impl OrthoglideApp {
         // own, as in presentation where the row would not fit.
         let two_rows = self.screen.layout == Layout::Narrow
             || (self.view.presentation && ui.available_width() < PRESENTATION_ONE_ROW_PT);
-        let short_row = !two_rows && ui.available_width() < SHORT_ROW_PT;
+        let row_pt = ui.available_width();
         ui.horizontal(|ui| {
             let label = if self.view.playing { "Pause" } else { "Play" };
             if ui
@@ -135,8 +135,10 @@ impl OrthoglideApp {
             ui.checkbox(&mut self.view.looping, "loop")
                 .on_hover_text("Start again at the end");
             ui.label("speed");
-            if short_row {
-                ui.spacing_mut().slider_width = SHORT_SPEED_SLIDER_PT;
+            if !two_rows {
+                let most_pt = egui::style::Spacing::default().slider_width;
+                ui.spacing_mut().slider_width =
+                    (SPEED_SLIDER_SHARE * row_pt).clamp(SPEED_SLIDER_LEAST_PT, most_pt);
             }
             ui.add(
                 egui::Slider::new(&mut self.view.speed, MIN_SPEED..=MAX_SPEED)

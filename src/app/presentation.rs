@@ -115,16 +115,18 @@ impl OrthoglideApp {
             size = lines_size_pt(ui, lines, wanted_pt, room_width_pt);
         }
         for line in lines {
-            ui.horizontal_wrapped(|ui| {
-                for (text, case) in line.iter() {
-                    let text = RichText::new(text.as_str()).size(size);
-                    ui.label(match case {
-                        Some(index) => text
-                            .strong()
-                            .color(colour32(palette::case_text_colour(*index))),
-                        None => text,
-                    });
-                }
+            super::headline::text_rows(ui, |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    for (text, case) in line.iter() {
+                        let text = RichText::new(text.as_str()).size(size);
+                        ui.label(match case {
+                            Some(index) => text
+                                .strong()
+                                .color(colour32(palette::case_text_colour(*index))),
+                            None => text,
+                        });
+                    }
+                })
             });
         }
         // A stand has no one to say what the method is: the kiosk says it in a line, where both

@@ -9,7 +9,7 @@ use crate::physics::CaseSpec;
 
 const METHOD: [&str; 5] = [
     "The Orthoglide's three orthogonal actuators push parallelogram legs that keep its platform translating.",
-    "Every motion accelerates the robot's common centre of mass (COM): that takes the force F = M s'' (M: total moving mass, s'': COM acceleration), and the frame is shaken by its reaction, the shaking force.",
+    "Every motion accelerates the robot's common centre of mass (COM): that takes the shaking force F = M s'' (M: total moving mass, s'': COM acceleration), and the frame feels its reaction, -F.",
     "Usually the platform follows a straight line with a quintic profile, whose peak acceleration is 10 S / (sqrt(3) t^2) for a stroke S in time t.",
     "The paper moves the COM itself on a straight line with a bang-bang profile instead, whose peak 4 S / t^2 is the least any rest-to-rest motion can have: about 31 % less.",
     "At every instant a 3x3 nonlinear system (eq. 12) gives the platform pose whose COM lies on that line, and the inverse kinematics gives the actuators.",
