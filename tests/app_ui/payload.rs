@@ -100,32 +100,25 @@ fn the_headline_says_what_the_balance_costs_the_actuators_where_there_is_room() 
     };
     let higher_percent = 100.0 * (peak_power_w(1) / peak_power_w(0) - 1.0);
     assert!((7.0..7.6).contains(&higher_percent), "{higher_percent}");
-    let mut harness = sized_harness("", (1400.0, 900.0), None);
-    harness.run_steps(6);
-    let power = harness
-        .get_by_label(&format!("peak actuator power {higher_percent:.1} % higher"))
-        .rect();
-    let force = harness
-        .get_by_label("peak shaking force 32.1 % lower")
-        .rect();
-    assert!(
-        (power.center().y - force.center().y).abs() < 12.0,
-        "{power:?} {force:?}"
-    );
-    // A tablet held upright has the room, on the row its cases' names take anyway (students
-    // there saw what the balance saves and not what it costs).
-    let mut tablet = sized_harness("", (768.0, 1024.0), None);
-    tablet.run_steps(6);
-    let power = tablet
-        .get_by_label(&format!("peak actuator power {higher_percent:.1} % higher"))
-        .rect();
-    let names = tablet
-        .get_by_label("COM line · bang-bang against platform line · quintic")
-        .rect();
-    assert!(
-        (power.center().y - names.center().y).abs() < 12.0 && power.right() <= 768.0,
-        "{power:?} {names:?}"
-    );
+    let power_label = format!("peak actuator power {higher_percent:.1} % higher");
+    // On a laptop beside the force; on a tablet held upright on the row its cases' names take
+    // anyway (students there saw what the balance saves and not what it costs).
+    for (size, beside) in [
+        ((1400.0, 900.0), "peak shaking force 32.1 % lower"),
+        (
+            (768.0, 1024.0),
+            "COM line · bang-bang against platform line · quintic",
+        ),
+    ] {
+        let mut harness = sized_harness("", size, None);
+        harness.run_steps(6);
+        let power = harness.get_by_label(&power_label).rect();
+        let beside = harness.get_by_label(beside).rect();
+        assert!(
+            (power.center().y - beside.center().y).abs() < 12.0 && power.right() <= size.0,
+            "at {size:?}: {power:?} beside {beside:?}"
+        );
+    }
     // Not on a phone, whose charts have little height to give, nor on a projector.
     for (query, size) in [("", (390.0, 844.0)), ("present=1", (1280.0, 720.0))] {
         let mut harness = sized_harness(query, size, None);
