@@ -141,7 +141,7 @@ fn effort_block(out: &mut String, comparison: &Comparison) {
             "N",
             CaseSummary::max_peak_actuator_force_n,
         ),
-        // The most loaded actuator's, as the peak power and the reductions are.
+        // The largest of the three actuators' RMS forces, as the peak power is the largest power.
         ("max RMS f", "N", CaseSummary::max_rms_actuator_force_n),
         ("peak power", "W", |s| s.peak_actuator_power_w),
         ("work+", "J", |s| s.positive_work_j),
