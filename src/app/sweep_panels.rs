@@ -73,8 +73,7 @@ impl OrthoglideApp {
         let mut duration_s = self.settings.duration_s;
         ui.horizontal(|ui| {
             ui.label("duration (the Motion panel's):");
-            let changed = ui
-                .add(param_value(spec, &mut duration_s))
+            let changed = add_param_value(ui, spec, &mut duration_s)
                 .on_hover_text("The motion's duration (the Motion panel's)")
                 .changed();
             if changed {
@@ -135,8 +134,7 @@ impl OrthoglideApp {
         ui.horizontal(|ui| {
             // One value with the parameters' payload, which a newcomer took for a second one.
             ui.label("carried (the robot's payload):");
-            let changed = ui
-                .add(param_value(payload, &mut carried_kg))
+            let changed = add_param_value(ui, payload, &mut carried_kg)
                 .on_hover_text("The payload the robot carries (the Robot panel's payload)")
                 .changed();
             if changed {
@@ -147,7 +145,7 @@ impl OrthoglideApp {
         });
         ui.horizontal(|ui| {
             ui.label("planned for:");
-            ui.add(param_value(payload, &mut self.view.map.planned_payload_kg));
+            add_param_value(ui, payload, &mut self.view.map.planned_payload_kg);
         });
         self.payload_figures(ui, payload);
         self.payload_chart(ui, payload);
@@ -332,14 +330,26 @@ fn kept<K: PartialEq, T>(
     slot.as_ref().and_then(|(_, value)| value.as_ref())
 }
 
-/// A parameter's drag value, written as its field in the Motion or Robot panel writes it ("0
-/// kg", "0.125 kg": two fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as "0.12")
-/// and over the field's range, so the two read as one value.
-fn param_value<'a>(spec: &param_table::ParamSpec, value: &'a mut f64) -> egui::DragValue<'a> {
+/// Adds a parameter's drag value, written as its field in the Motion or Robot panel writes it
+/// ("0 kg", "0.125 kg": two fixed decimals wrote the panel's 0 as "0.00" and its 0.125 as
+/// "0.12") and over the field's range, so the two read as one value; at rest in the fields'
+/// colour, since in egui's grey, beside the panel's buttons, a reviewer took "0 kg" for a
+/// button or a disabled control.
+fn add_param_value(
+    ui: &mut egui::Ui,
+    spec: &param_table::ParamSpec,
+    value: &mut f64,
+) -> egui::Response {
     let unit = spec.range.unit;
-    egui::DragValue::new(value)
+    let field = egui::DragValue::new(value)
         .range(spec.range.low..=spec.range.high)
         .speed(0.01)
         .custom_formatter(|value, _| super::fields::shown(value))
-        .suffix(format!(" {unit}"))
+        .suffix(format!(" {unit}"));
+    ui.scope(|ui| {
+        let visuals = ui.visuals_mut();
+        visuals.widgets.inactive.weak_bg_fill = visuals.text_edit_bg_color();
+        ui.add(field)
+    })
+    .inner
 }

@@ -18,6 +18,42 @@ fn the_map_tabs_payload_reads_as_the_robot_panels() {
         .filter(|value| value.contains("kg"))
         .collect::<Vec<_>>();
     assert_eq!(carried, ["0.125 kg", "0 kg"], "{carried:?}");
+    // And they look like its fields, white at rest: in egui's grey, beside the panel's
+    // buttons, a reviewer took "0 kg" for a button or a disabled control.
+    let field_fill = harness.ctx.global_style().visuals.text_edit_bg_color();
+    for node in harness
+        .get_all_by_role(Role::SpinButton)
+        .filter(|node| node.value().is_some_and(|value| value.contains("kg")))
+    {
+        let field = node.rect();
+        let fills = painted_fills(&harness, field);
+        assert!(
+            fills.contains(&field_fill),
+            "{:?} at {field:?} is painted in {fills:?}, not {field_fill:?}",
+            node.value()
+        );
+    }
+}
+
+/// The fills of the rectangles egui painted over `rect` (to half a point) in the last frame.
+fn painted_fills(
+    harness: &egui_kittest::Harness<'static, orthoglide::app::OrthoglideApp>,
+    rect: egui::Rect,
+) -> Vec<egui::Color32> {
+    harness
+        .output()
+        .shapes
+        .iter()
+        .filter_map(|clipped| match &clipped.shape {
+            egui::Shape::Rect(shape)
+                if (shape.rect.min - rect.min).length() < 0.5
+                    && (shape.rect.max - rect.max).length() < 0.5 =>
+            {
+                Some(shape.fill)
+            }
+            _ => None,
+        })
+        .collect()
 }
 
 #[test]
